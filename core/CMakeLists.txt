@@ -1,0 +1,18 @@
+homing_library(NAME core
+  SOURCES
+    src/atomic_file.cpp
+    src/cahv_camera.cpp
+    src/camera_conversion.cpp
+    src/camera_io.cpp
+    src/camera_ray.cpp
+    src/image_pyramid.cpp
+    src/input_error.cpp
+    src/pinhole_camera.cpp
+    src/robust_weights.cpp
+    src/scheduler.cpp
+    src/se3.cpp
+    src/so3.cpp
+    src/stereo.cpp
+    src/subpixel_peak.cpp
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc fmt::fmt
+  PRIVATE_DEPS PkgConfig::PUGIXML)

@@ -1,0 +1,20 @@
+#pragma once
+// The error every reader of user input returns: which file, where in it, which field,
+// and what is wrong. Line and column are 1-based; 0 means unknown.
+#include <filesystem>
+#include <string>
+
+namespace homing::core {
+
+struct InputError {
+  std::filesystem::path file;
+  int line = 0;
+  int column = 0;
+  std::string field;    // e.g. "camera_matrix", "steps[3].range_m"
+  std::string message;  // what is wrong, with the offending value
+
+  // "file:line:col: field: message" (parts that are unknown are left out).
+  std::string ToString() const;
+};
+
+}  // namespace homing::core

@@ -1,0 +1,21 @@
+#pragma once
+// Scenario files: YAML with a `kind` that selects the job. The built-in default is
+// what `homing run` does without a file.
+#include <expected>
+#include <filesystem>
+#include <variant>
+
+#include "homing/core/input_error.hpp"
+#include "homing/scenarios/point_approach.hpp"
+
+namespace homing::scenarios {
+
+using Scenario = std::variant<PointApproachConfig>;
+
+std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
+
+// The main job's built-in default (until the closed-loop rendezvous lands: the rover
+// point approach campaign).
+Scenario DefaultScenario();
+
+}  // namespace homing::scenarios

@@ -1,0 +1,46 @@
+#pragma once
+// Typed reads from a YAML scenario with errors that name file, line, column and the
+// full field path (e.g. "camera.baseline_m"). Unknown keys are errors too, so a typo
+// never silently falls back to a default.
+#include <yaml-cpp/yaml.h>
+
+#include <expected>
+#include <filesystem>
+#include <initializer_list>
+#include <string>
+
+#include "homing/core/input_error.hpp"
+
+namespace homing::scenarios {
+
+class YamlFields {
+ public:
+  YamlFields(YAML::Node node, std::filesystem::path file, std::string path);
+
+  // Reads `key` if present (keeping `value` as the default otherwise).
+  std::expected<void, core::InputError> Read(const std::string& key, double& value) const;
+  std::expected<void, core::InputError> Read(const std::string& key, int& value) const;
+  std::expected<void, core::InputError> Read(const std::string& key, bool& value) const;
+  std::expected<void, core::InputError> Read(const std::string& key, std::string& value) const;
+  // A nested map; an absent key gives an empty map.
+  std::expected<YamlFields, core::InputError> Child(const std::string& key) const;
+  // Fails on any key not in `allowed`.
+  std::expected<void, core::InputError> AllowOnly(std::initializer_list<const char*> allowed) const;
+
+  core::InputError ErrorAt(const std::string& key, std::string message) const;
+  const std::filesystem::path& file() const { return file_; }
+
+ private:
+  template <typename T>
+  std::expected<void, core::InputError> ReadScalar(const std::string& key, T& value, const char* type_name) const;
+  std::string FieldPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+
+  YAML::Node node_;
+  std::filesystem::path file_;
+  std::string path_;
+};
+
+// Parses a YAML file into a root map; errors carry the parser's line and column.
+std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file);
+
+}  // namespace homing::scenarios

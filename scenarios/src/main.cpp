@@ -1,0 +1,106 @@
+// `homing`: the command-line tool. run / validate / bench.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
+#include <algorithm>
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "homing/scenarios/exit_codes.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+
+#ifndef HOMING_VERSION
+#define HOMING_VERSION "unknown"
+#endif
+
+namespace hs = homing::scenarios;
+
+namespace {
+
+int RunScenario(const hs::Scenario& scenario, const std::string& out_dir) {
+  const auto& config = std::get<hs::PointApproachConfig>(scenario);
+  const hs::PointApproachCampaign campaign = hs::RunPointApproachCampaign(config);
+  if (auto ok = hs::WritePointApproachOutputs(campaign, out_dir); !ok) {
+    fmt::print(stderr, "homing: {}\n", ok.error());
+    return hs::kExitOutputFailed;
+  }
+  fmt::print("{}", hs::PointApproachSummaryJson(campaign));
+  fmt::print(stderr, "homing: wrote {}/summary.json, runs.csv, cycles.csv\n", out_dir);
+  const bool all_reached = std::all_of(campaign.tracked.begin(), campaign.tracked.end(), [](const auto& r) {
+    return r.outcome == homing::core::MissionOutcome::kReachedGoal;
+  });
+  return all_reached ? hs::kExitOk : hs::kExitGoalNotMet;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  CLI::App app{"homing: vision navigation and visual servoing for targeted approaches"};
+  app.set_version_flag("--version", std::string("homing ") + HOMING_VERSION);
+  app.require_subcommand(0, 1);
+  app.footer(
+      "Exit codes: 0 ok, 1 goal not met (outputs written), 2 usage, 3 bad input file, 4 output not written, "
+      "5 internal error.");
+
+  std::string run_file, out_dir = "out/default";
+  CLI::App* run = app.add_subcommand("run", "Run a scenario file (or the built-in default) and write its results");
+  run->add_option("file", run_file, "Scenario YAML (default: the built-in default scenario)");
+  run->add_option("--out", out_dir, "Output directory")->capture_default_str();
+
+  std::vector<std::string> validate_files;
+  CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
+  validate->add_option("files", validate_files, "Scenario YAML files")->required();
+
+  std::string bench_name, bench_out = "out/bench";
+  CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
+  bench->add_option("name", bench_name, "render | edge | closedloop")->required();
+  bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
+
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    app.exit(e);
+    return hs::kExitUsage;
+  }
+
+  try {
+    if (*validate) {
+      int rc = hs::kExitOk;
+      for (const auto& f : validate_files) {
+        if (auto s = hs::LoadScenario(f); !s) {
+          fmt::print(stderr, "{}\n", s.error().ToString());
+          rc = hs::kExitBadInput;
+        } else {
+          fmt::print("{}: ok\n", f);
+        }
+      }
+      return rc;
+    }
+    if (*bench) {
+      // The benchmarks come with the components they measure (issues 3-5).
+      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (known: render, edge, closedloop)\n",
+                 bench_name);
+      return hs::kExitUsage;
+    }
+    // `homing` alone and `homing run` without a file both run the built-in default.
+    hs::Scenario scenario = hs::DefaultScenario();
+    if (!run_file.empty()) {
+      auto loaded = hs::LoadScenario(run_file);
+      if (!loaded) {
+        fmt::print(stderr, "{}\n", loaded.error().ToString());
+        return hs::kExitBadInput;
+      }
+      scenario = *loaded;
+    }
+    return RunScenario(scenario, out_dir);
+  } catch (const std::exception& e) {
+    fmt::print(stderr, "homing: internal error: {}\n", e.what());
+    return hs::kExitInternal;
+  }
+}

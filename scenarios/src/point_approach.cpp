@@ -1,0 +1,304 @@
+#include "homing/scenarios/point_approach.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <nlohmann/json.hpp>
+#include <numbers>
+#include <random>
+
+#include "homing/core/atomic_file.hpp"
+#include "homing/core/camera_conversion.hpp"
+#include "homing/core/se3.hpp"
+#include "homing/core/stereo.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+using core::Mat3;
+using core::SE3;
+using core::Vec2;
+using core::Vec3;
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Rover frame: x forward, y left, z up. Camera frame: x right, y down, z forward.
+Mat3 BodyToCamera() {
+  Mat3 R;
+  R.col(0) = Vec3(0, -1, 0);
+  R.col(1) = Vec3(0, 0, -1);
+  R.col(2) = Vec3(1, 0, 0);
+  return R;
+}
+
+SE3 PlanarPose(double x, double y, double heading_rad) {
+  return SE3(core::ExpSO3(Vec3(0, 0, heading_rad)), Vec3(x, y, 0));
+}
+
+struct Mast {
+  double pan_rad = 0.0, tilt_rad = 0.0;
+};
+
+class PointApproachMission {
+ public:
+  PointApproachMission(const PointApproachConfig& c, std::uint64_t seed, bool tracking)
+      : c_(c), rng_(seed), tracking_(tracking) {
+    camera_.width_px = c.width_px;
+    camera_.height_px = c.height_px;
+    camera_.fx = camera_.fy = c.FocalPx();
+    camera_.cx = (c.width_px - 1) / 2.0;
+    camera_.cy = (c.height_px - 1) / 2.0;
+    camera_.distortion.k1 = c.radial_k1;
+    const double b = c.target_bearing_deg * kDeg;
+    target_W_ = Vec3(c.target_range_m * std::cos(b), c.target_range_m * std::sin(b), c.target_height_m);
+    // Designation: the operator's pixel is the true one; stereo gives the first estimate.
+    PointAt(target_W_);
+    const auto first = MeasureTarget();
+    target_W_est_ = first ? wMr_est_ * first->point : target_W_;
+    designation_error_m_ = (target_W_est_ - target_W_).norm();
+  }
+
+  void Acquire() { PointAt(wMr_est_.Inverse() * target_W_est_); }
+
+  core::TrackReport Track() {
+    const Vec3 predicted_R = wMr_est_.Inverse() * target_W_est_;
+    const double predicted = predicted_R.head<2>().norm();
+    if (!tracking_) return {true, predicted};
+    const auto measured = MeasureTarget();
+    if (!measured) return {false, predicted};
+    // Seed 001 loss criterion 3: the distance correction must stay within tolerance
+    // (the stereo range error at this range plus the odometry error of the last step).
+    // Eq. 1 with a 1 px disparity error is the 3-sigma range error; slip is a bias
+    // the wheel odometry cannot see, bounded by its mean plus three sigma.
+    const double stereo_sigma = core::StereoRangeError(measured->range_m, c_.baseline_m, c_.FocalPx(), 1.0) / 3.0;
+    const double odometry_bound = (c_.slip_mean + 3.0 * c_.slip_sigma) * last_step_m_;
+    const double tolerance = std::hypot(c_.distance_tolerance_sigma * stereo_sigma, odometry_bound);
+    const double distance = measured->point.head<2>().norm();
+    if (std::abs(distance - predicted) > tolerance) return {false, predicted};
+    target_W_est_ = wMr_est_ * measured->point;
+    return {true, distance};
+  }
+
+  void Act(double step_m) {
+    // Turn to face the estimated target, then drive. Truth slips; odometry does not know.
+    const Vec3 p = wMr_est_.Inverse() * target_W_est_;
+    const double turn = std::atan2(p.y(), p.x());
+    std::normal_distribution<double> slip(c_.slip_mean, c_.slip_sigma);
+    std::normal_distribution<double> heading(0.0, c_.heading_sigma_deg * kDeg);
+    const double actual = step_m * std::clamp(1.0 - slip(rng_), 0.0, 1.0);
+    const double actual_turn = turn + heading(rng_);
+    wMr_true_ = wMr_true_ * PlanarPose(0, 0, actual_turn) * PlanarPose(actual, 0, 0);
+    odometry_increment_ = PlanarPose(0, 0, turn) * PlanarPose(step_m, 0, 0);
+    last_step_m_ = step_m;
+  }
+
+  void EstimatePose() { wMr_est_ = wMr_est_ * odometry_increment_; }
+
+  double TrueDistance() const { return (wMr_true_.Inverse() * target_W_).head<2>().norm(); }
+  // Target position error in the rover frame: what the arm or the goal would miss by.
+  double TargetError() const {
+    return ((wMr_est_.Inverse() * target_W_est_) - (wMr_true_.Inverse() * target_W_)).norm();
+  }
+  double designation_error_m() const { return designation_error_m_; }
+
+ private:
+  // Simple (aligned) pointing: the mast head looks at the point.
+  void PointAt(const Vec3& p_R) {
+    mast_.pan_rad = std::atan2(p_R.y(), p_R.x());
+    mast_.tilt_rad = std::atan2(c_.mast_height_m - p_R.z(), p_R.head<2>().norm());
+  }
+
+  SE3 RoverToCamera(double side) const {
+    const SE3 rMhead(core::ExpSO3(Vec3(0, 0, mast_.pan_rad)) * core::ExpSO3(Vec3(0, mast_.tilt_rad, 0)),
+                     Vec3(0, 0, c_.mast_height_m));
+    return rMhead * SE3(BodyToCamera(), Vec3(0, side * c_.baseline_m / 2.0, 0));
+  }
+
+  // Point stereo through CAHVOR models expressed in the rover frame.
+  std::expected<core::Triangulation, std::string> MeasureTarget() {
+    const auto left = core::PinholeToCahvor(camera_, RoverToCamera(+1.0));
+    const auto right = core::PinholeToCahvor(camera_, RoverToCamera(-1.0));
+    if (!left || !right) return std::unexpected(std::string("camera model"));
+    const Vec3 target_R = wMr_true_.Inverse() * target_W_;
+    std::normal_distribution<double> noise(0.0, c_.pixel_noise_px);
+    Vec2 px[2];
+    const core::CahvorCamera* cams[2] = {&*left, &*right};
+    for (int i = 0; i < 2; ++i) {
+      const auto proj = cams[i]->Project(target_R);
+      if (!proj) return std::unexpected(std::string(core::ToString(proj.error())));
+      px[i] = proj->pixel + Vec2(noise(rng_), noise(rng_));
+      if (!camera_.InImage(px[i])) return std::unexpected(std::string("target out of the image"));
+    }
+    return core::TriangulatePixels(*left, px[0], *right, px[1], c_.pixel_noise_px);
+  }
+
+  PointApproachConfig c_;
+  std::mt19937_64 rng_;
+  bool tracking_;
+  core::PinholeCamera camera_;
+  Vec3 target_W_, target_W_est_;
+  SE3 wMr_true_, wMr_est_, odometry_increment_;
+  Mast mast_;
+  double last_step_m_ = 0.0;
+  double designation_error_m_ = 0.0;
+};
+
+// A mission that records ground truth per stop around the real one.
+struct RecordingMission {
+  PointApproachMission& mission;
+  std::vector<std::pair<double, double>> truth;  // true distance, target error per stop
+  void Acquire() { mission.Acquire(); }
+  core::TrackReport Track() {
+    const core::TrackReport r = mission.Track();
+    truth.emplace_back(mission.TrueDistance(), mission.TargetError());
+    return r;
+  }
+  void Act(double step_m) { mission.Act(step_m); }
+  void EstimatePose() { mission.EstimatePose(); }
+};
+
+struct Stats {
+  double mean = 0, rms = 0, max = 0, p997 = 0;
+};
+Stats Summarise(std::vector<double> v) {
+  Stats s;
+  if (v.empty()) return s;
+  for (double x : v) {
+    s.mean += x;
+    s.rms += x * x;
+    s.max = std::max(s.max, x);
+  }
+  s.mean /= v.size();
+  s.rms = std::sqrt(s.rms / v.size());
+  std::sort(v.begin(), v.end());
+  s.p997 = v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(0.997 * v.size())) - 1)];
+  return s;
+}
+
+nlohmann::json ToJson(const Stats& s) {
+  return {{"mean", s.mean}, {"rms", s.rms}, {"max", s.max}, {"p99_7", s.p997}};
+}
+
+}  // namespace
+
+std::expected<void, std::string> PointApproachConfig::Validate() const {
+  auto positive = [](const char* name, double v) -> std::expected<void, std::string> {
+    if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
+    return {};
+  };
+  for (auto [n, v] : {std::pair{"camera.focal_length_m", focal_length_m}, {"camera.pixel_size_m", pixel_size_m},
+                      {"camera.baseline_m", baseline_m}, {"camera.mast_height_m", mast_height_m},
+                      {"target.range_m", target_range_m}, {"approach.navigator_max_step_m", navigator_max_step_m},
+                      {"approach.pose_estimator_max_step_m", pose_estimator_max_step_m},
+                      {"tracker.distance_tolerance_sigma", distance_tolerance_sigma}}) {
+    if (auto ok = positive(n, v); !ok) return ok;
+  }
+  if (width_px < 16 || height_px < 16) return std::unexpected(fmt::format("camera.width_px and height_px must be >= 16 (got {}x{})", width_px, height_px));
+  if (!(pixel_noise_px >= 0.0)) return std::unexpected(fmt::format("camera.pixel_noise_px must be >= 0 (got {})", pixel_noise_px));
+  if (monte_carlo_runs < 1) return std::unexpected(fmt::format("monte_carlo_runs must be >= 1 (got {})", monte_carlo_runs));
+  if (!(goal_distance_m > 0.0 && goal_distance_m < target_range_m)) {
+    return std::unexpected(fmt::format("approach.goal_distance_m must be in (0, target.range_m) (got {})", goal_distance_m));
+  }
+  if (!(slip_mean >= 0.0 && slip_mean < 1.0)) return std::unexpected(fmt::format("odometry.slip_mean must be in [0, 1) (got {})", slip_mean));
+  if (!(slip_sigma >= 0.0)) return std::unexpected(fmt::format("odometry.slip_sigma must be >= 0 (got {})", slip_sigma));
+  if (!(heading_sigma_deg >= 0.0)) return std::unexpected(fmt::format("odometry.heading_sigma_deg must be >= 0 (got {})", heading_sigma_deg));
+  core::StopAndTrackParams p;
+  p.step = {step_fraction, navigator_max_step_m, pose_estimator_max_step_m};
+  p.exit = {goal_distance_m, goal_tolerance_m};
+  p.tracker.max_lost_updates = max_lost_updates;
+  if (auto ok = p.Validate(); !ok) return std::unexpected("approach/tracker: " + ok.error());
+  return {};
+}
+
+PointApproachRun RunPointApproach(const PointApproachConfig& config, std::uint64_t seed, bool tracking) {
+  PointApproachMission mission(config, seed, tracking);
+  RecordingMission recorder{mission, {}};
+  core::StopAndTrackParams params;
+  params.step = {config.step_fraction, config.navigator_max_step_m, config.pose_estimator_max_step_m};
+  params.exit = {config.goal_distance_m, config.goal_tolerance_m};
+  params.tracker.max_lost_updates = config.max_lost_updates;
+  const core::StopAndTrackLog log = core::RunStopAndTrack(recorder, params);
+  PointApproachRun run;
+  run.seed = seed;
+  run.tracking = tracking;
+  run.outcome = log.outcome;
+  run.stops = static_cast<int>(log.cycles.size());
+  run.designation_error_m = mission.designation_error_m();
+  run.final_distance_m = mission.TrueDistance();
+  run.final_target_error_m = mission.TargetError();
+  for (std::size_t i = 0; i < log.cycles.size(); ++i) {
+    run.cycles.push_back({log.cycles[i], recorder.truth[i].first, recorder.truth[i].second});
+  }
+  return run;
+}
+
+PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config) {
+  PointApproachCampaign out{config, {}, {}};
+  for (int i = 0; i < config.monte_carlo_runs; ++i) {
+    const std::uint64_t seed = config.seed + static_cast<std::uint64_t>(i);
+    out.tracked.push_back(RunPointApproach(config, seed, true));
+    out.untracked.push_back(RunPointApproach(config, seed, false));
+  }
+  return out;
+}
+
+std::string PointApproachSummaryJson(const PointApproachCampaign& campaign) {
+  const PointApproachConfig& c = campaign.config;
+  const core::ApproachErrorBudget budget =
+      core::ComputeApproachErrorBudget(c.baseline_m, c.FocalPx(), c.target_range_m, c.goal_distance_m, 1.0, 0.02);
+  auto collect = [](const std::vector<PointApproachRun>& runs, auto field) {
+    std::vector<double> v;
+    for (const auto& r : runs) v.push_back(field(r));
+    return v;
+  };
+  auto reached = [](const std::vector<PointApproachRun>& runs) {
+    return std::count_if(runs.begin(), runs.end(),
+                         [](const PointApproachRun& r) { return r.outcome == core::MissionOutcome::kReachedGoal; });
+  };
+  nlohmann::json j;
+  j["kind"] = "point_approach";
+  j["name"] = c.name;
+  j["runs"] = c.monte_carlo_runs;
+  j["seed"] = c.seed;
+  j["seed001_table1_budget_3sigma_m"] = {{"designation", budget.designation_error_m},
+                                         {"no_tracking", budget.no_tracking_error_m},
+                                         {"tracking_1px_drift", budget.TrackingError(1.0)},
+                                         {"tracking_10px_drift", budget.TrackingError(10.0)}};
+  j["designation_error_m"] = ToJson(Summarise(collect(campaign.tracked, [](const auto& r) { return r.designation_error_m; })));
+  for (auto [key, runs] : {std::pair{"tracking", &campaign.tracked}, {"no_tracking", &campaign.untracked}}) {
+    j[key] = {{"reached_goal", reached(*runs)},
+              {"stops", ToJson(Summarise(collect(*runs, [](const auto& r) { return double(r.stops); })))},
+              {"final_target_error_m", ToJson(Summarise(collect(*runs, [](const auto& r) { return r.final_target_error_m; })))},
+              {"final_distance_m", ToJson(Summarise(collect(*runs, [](const auto& r) { return r.final_distance_m; })))}};
+  }
+  const double tracked_rms = j["tracking"]["final_target_error_m"]["rms"];
+  const double untracked_rms = j["no_tracking"]["final_target_error_m"]["rms"];
+  j["improvement_factor"] = tracked_rms > 0 ? untracked_rms / tracked_rms : 0.0;
+  return j.dump(2) + "\n";
+}
+
+std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCampaign& campaign,
+                                                           const std::filesystem::path& out_dir) {
+  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", PointApproachSummaryJson(campaign)); !ok) return ok;
+  std::string runs = "seed,tracking,outcome,stops,designation_error_m,final_distance_m,final_target_error_m\n";
+  for (const auto* list : {&campaign.tracked, &campaign.untracked}) {
+    for (const auto& r : *list) {
+      runs += fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f}\n", r.seed, r.tracking ? 1 : 0, core::ToString(r.outcome),
+                          r.stops, r.designation_error_m, r.final_distance_m, r.final_target_error_m);
+    }
+  }
+  if (auto ok = core::WriteFileAtomically(out_dir / "runs.csv", runs); !ok) return ok;
+  std::string cycles = "stop,state,target_found,estimated_distance_m,true_distance_m,target_error_m,step_m,step_limited_by\n";
+  if (!campaign.tracked.empty()) {
+    for (const auto& cy : campaign.tracked.front().cycles) {
+      cycles += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", cy.record.cycle,
+                            core::ToString(cy.record.status.state), cy.record.report.target_found ? 1 : 0,
+                            cy.record.report.distance_to_target_m, cy.true_distance_m, cy.target_error_m,
+                            cy.record.step.step_m, core::ToString(cy.record.step.limited_by));
+    }
+  }
+  return core::WriteFileAtomically(out_dir / "cycles.csv", cycles);
+}
+
+}  // namespace homing::scenarios

@@ -1,0 +1,87 @@
+#include "homing/scenarios/yaml_fields.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace homing::scenarios {
+
+YamlFields::YamlFields(YAML::Node node, std::filesystem::path file, std::string path)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+
+core::InputError YamlFields::ErrorAt(const std::string& key, std::string message) const {
+  YAML::Mark mark = node_.Mark();
+  if (node_.IsMap() && node_[key]) mark = node_[key].Mark();
+  return core::InputError{file_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0,
+                          FieldPath(key), std::move(message)};
+}
+
+template <typename T>
+std::expected<void, core::InputError> YamlFields::ReadScalar(const std::string& key, T& value,
+                                                             const char* type_name) const {
+  if (!node_.IsMap() || !node_[key]) return {};
+  const YAML::Node n = node_[key];
+  if (!n.IsScalar()) return std::unexpected(ErrorAt(key, fmt::format("must be a {}", type_name)));
+  try {
+    value = n.as<T>();
+  } catch (const YAML::Exception&) {
+    return std::unexpected(ErrorAt(key, fmt::format("'{}' is not a {}", n.Scalar(), type_name)));
+  }
+  if constexpr (std::is_floating_point_v<T>) {
+    if (!std::isfinite(value)) return std::unexpected(ErrorAt(key, fmt::format("'{}' is not finite", n.Scalar())));
+  }
+  return {};
+}
+
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, double& value) const {
+  return ReadScalar(key, value, "number");
+}
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value) const {
+  return ReadScalar(key, value, "integer");
+}
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, bool& value) const {
+  return ReadScalar(key, value, "boolean");
+}
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::string& value) const {
+  return ReadScalar(key, value, "string");
+}
+
+std::expected<YamlFields, core::InputError> YamlFields::Child(const std::string& key) const {
+  if (!node_.IsMap() || !node_[key]) return YamlFields(YAML::Node(YAML::NodeType::Map), file_, FieldPath(key));
+  const YAML::Node n = node_[key];
+  if (!n.IsMap()) return std::unexpected(ErrorAt(key, "must be a map of fields"));
+  return YamlFields(n, file_, FieldPath(key));
+}
+
+std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_list<const char*> allowed) const {
+  if (!node_.IsMap()) return {};
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
+      std::string list;
+      for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
+      return std::unexpected(ErrorAt(key, fmt::format("unknown field (expected one of: {})", list)));
+    }
+  }
+  return {};
+}
+
+std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file) {
+  std::error_code ec;
+  if (!std::filesystem::exists(file, ec)) {
+    return std::unexpected(core::InputError{file, 0, 0, "", "file does not exist"});
+  }
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(file.string());
+  } catch (const YAML::ParserException& e) {
+    return std::unexpected(core::InputError{file, e.mark.line + 1, e.mark.column + 1, "", e.msg});
+  } catch (const YAML::Exception& e) {
+    return std::unexpected(core::InputError{file, 0, 0, "", e.what()});
+  }
+  if (!root.IsMap()) return std::unexpected(core::InputError{file, 1, 1, "", "a scenario file must be a YAML map"});
+  return YamlFields(root, file, "");
+}
+
+}  // namespace homing::scenarios

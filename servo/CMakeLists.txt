@@ -1,0 +1,2 @@
+# Visual-servo laws and the approach planner land with issue 5.
+homing_library(NAME servo DEPS homing::models)

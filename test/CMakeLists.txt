@@ -1,0 +1,46 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# homing_test(NAME name SOURCES ... LIBS ... [CXX17])
+# CXX17 marks a ViSP oracle test: ViSP 3.5's headers do not compile as C++20+.
+function(homing_test)
+  cmake_parse_arguments(HT "CXX17" "NAME" "SOURCES;LIBS" ${ARGN})
+  add_executable(${HT_NAME} ${HT_SOURCES})
+  target_link_libraries(${HT_NAME} PRIVATE ${HT_LIBS} GTest::gtest GTest::gtest_main homing_warnings)
+  target_compile_definitions(${HT_NAME} PRIVATE HOMING_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  if(HT_CXX17)
+    set_target_properties(${HT_NAME} PROPERTIES CXX_STANDARD 17)
+  endif()
+  gtest_discover_tests(${HT_NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
+                       PROPERTIES TIMEOUT 600)
+endfunction()
+
+homing_test(NAME core_tests
+  SOURCES
+    core/se3_test.cpp
+    core/pinhole_camera_test.cpp
+    core/cahv_camera_test.cpp
+    core/camera_io_test.cpp
+    core/stereo_test.cpp
+    core/robust_test.cpp
+    core/image_test.cpp
+    core/scheduler_test.cpp
+  LIBS homing::core opencv_calib3d opencv_imgcodecs mrcal)
+
+homing_test(NAME scenario_tests
+  SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp
+  LIBS homing::scenarios)
+add_dependencies(scenario_tests homing)
+target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")
+
+if(HOMING_WITH_VISP)
+  # Oracle tests: homing compared with ViSP in the same process. Built as C++17 and
+  # passing only std and Eigen types across (see oracle/visp_adapter.hpp).
+  add_library(homing_visp_adapter STATIC oracle/visp_adapter.cpp)
+  set_target_properties(homing_visp_adapter PROPERTIES CXX_STANDARD 17)
+  target_include_directories(homing_visp_adapter PUBLIC oracle)
+  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision)
+  homing_test(NAME oracle_tests
+    SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp
+    LIBS homing::core homing_visp_adapter)
+endif()

@@ -1,0 +1,68 @@
+#include "visp_adapter.hpp"
+
+#include <visp3/core/vpCameraParameters.h>
+#include <visp3/core/vpColVector.h>
+#include <visp3/core/vpMeterPixelConversion.h>
+#include <visp3/core/vpRobust.h>
+#include <visp3/core/vpXmlParserCamera.h>
+
+namespace homing::oracle {
+
+std::vector<double> VispRobustWeights(const std::vector<double>& residuals, VispEstimator estimator, double mad_min,
+                                      double* mad_out) {
+  vpRobust robust;
+  robust.setMinMedianAbsoluteDeviation(mad_min);
+  vpColVector r(static_cast<unsigned int>(residuals.size())), w;
+  for (unsigned int i = 0; i < r.size(); ++i) r[i] = residuals[i];
+  const vpRobust::vpRobustEstimatorType type = estimator == VispEstimator::kTukey   ? vpRobust::TUKEY
+                                               : estimator == VispEstimator::kHuber ? vpRobust::HUBER
+                                                                                    : vpRobust::CAUCHY;
+  robust.MEstimator(type, r, w);
+  if (mad_out != nullptr) *mad_out = robust.getMedianAbsoluteDeviation();
+  return std::vector<double>(w.data, w.data + w.size());
+}
+
+VispCamera VispLoadCameraXml(const std::string& path, const std::string& name, bool with_distortion) {
+  VispCamera out;
+  vpCameraParameters cam;
+  vpXmlParserCamera parser;
+  const auto model = with_distortion ? vpCameraParameters::perspectiveProjWithDistortion
+                                     : vpCameraParameters::perspectiveProjWithoutDistortion;
+  if (parser.parse(cam, path, name, model) != vpXmlParserCamera::SEQUENCE_OK) {
+    out.error = "vpXmlParserCamera::parse failed";
+    return out;
+  }
+  out.ok = true;
+  out.width = static_cast<int>(parser.getWidth());
+  out.height = static_cast<int>(parser.getHeight());
+  out.px = cam.get_px();
+  out.py = cam.get_py();
+  out.u0 = cam.get_u0();
+  out.v0 = cam.get_v0();
+  out.has_distortion = with_distortion;
+  out.kud = with_distortion ? cam.get_kud() : 0.0;
+  out.kdu = with_distortion ? cam.get_kdu() : 0.0;
+  return out;
+}
+
+bool VispSaveCameraXml(const std::string& path, const std::string& name, const VispCamera& c) {
+  vpCameraParameters cam;
+  cam.initPersProjWithDistortion(c.px, c.py, c.u0, c.v0, c.kud, c.kdu);
+  vpXmlParserCamera parser;
+  return parser.save(cam, path, name, static_cast<unsigned int>(c.width), static_cast<unsigned int>(c.height)) ==
+         vpXmlParserCamera::SEQUENCE_OK;
+}
+
+Eigen::Vector2d VispMeterToPixel(const VispCamera& c, double x, double y) {
+  vpCameraParameters cam;
+  if (c.has_distortion) {
+    cam.initPersProjWithDistortion(c.px, c.py, c.u0, c.v0, c.kud, c.kdu);
+  } else {
+    cam.initPersProjWithoutDistortion(c.px, c.py, c.u0, c.v0);
+  }
+  double u = 0, v = 0;
+  vpMeterPixelConversion::convertPoint(cam, x, y, u, v);
+  return Eigen::Vector2d(u, v);
+}
+
+}  // namespace homing::oracle

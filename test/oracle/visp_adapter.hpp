@@ -1,0 +1,31 @@
+#pragma once
+// The ViSP side of the oracle tests, compiled as C++17 (ViSP 3.5's headers do not
+// build as C++20+). Only std and Eigen types cross this boundary.
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace homing::oracle {
+
+enum class VispEstimator { kTukey, kHuber, kCauchy };
+
+// vpRobust::MEstimator on the residuals, with vpRobust::setMinMedianAbsoluteDeviation.
+std::vector<double> VispRobustWeights(const std::vector<double>& residuals, VispEstimator estimator, double mad_min,
+                                      double* mad_out);
+
+struct VispCamera {
+  bool ok = false;
+  std::string error;
+  int width = 0, height = 0;
+  double px = 0, py = 0, u0 = 0, v0 = 0, kud = 0, kdu = 0;
+  bool has_distortion = false;
+};
+
+// vpXmlParserCamera::parse with the model with or without distortion.
+VispCamera VispLoadCameraXml(const std::string& path, const std::string& name, bool with_distortion);
+// vpXmlParserCamera::save of a camera with distortion (kud, kdu).
+bool VispSaveCameraXml(const std::string& path, const std::string& name, const VispCamera& camera);
+// vpMeterPixelConversion::convertPoint (normalised -> pixel) with the camera's model.
+Eigen::Vector2d VispMeterToPixel(const VispCamera& camera, double x, double y);
+
+}  // namespace homing::oracle

@@ -1,0 +1,102 @@
+// The `homing` command line: exit codes and error messages for bad input, and that a
+// run writes its outputs.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+namespace {
+
+struct Result {
+  int code;
+  std::string output;
+};
+
+Result RunCli(const std::string& args) {
+  const std::string cmd = std::string(HOMING_CLI) + " " + args + " 2>&1";
+  FILE* pipe = ::popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::fgets(buf, sizeof buf, pipe) != nullptr) out += buf;
+  const int status = ::pclose(pipe);
+  return {WEXITSTATUS(status), out};
+}
+
+std::filesystem::path Temp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("homing_cli_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+void Write(const std::filesystem::path& p, const std::string& s) { std::ofstream(p) << s; }
+
+TEST(Cli, VersionAndHelp) {
+  EXPECT_EQ(RunCli("--version").code, 0);
+  EXPECT_NE(RunCli("--version").output.find("homing 0."), std::string::npos);
+  const Result help = RunCli("--help");
+  EXPECT_EQ(help.code, 0);
+  for (const char* s : {"run", "validate", "bench", "Exit codes"}) EXPECT_NE(help.output.find(s), std::string::npos) << s;
+  EXPECT_EQ(RunCli("--no-such-flag").code, 2);
+}
+
+TEST(Cli, ValidateReportsFileLineAndField) {
+  const auto good = Temp("good.yaml");
+  Write(good, "kind: point_approach\nmonte_carlo_runs: 2\ncamera:\n  baseline_m: 0.3\n");
+  EXPECT_EQ(RunCli("validate " + good.string()).code, 0);
+
+  const auto typo = Temp("typo.yaml");
+  Write(typo, "kind: point_approach\ncamera:\n  baselin_m: 0.3\n");
+  Result r = RunCli("validate " + typo.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("typo.yaml:3:3: camera.baselin_m: unknown field"), std::string::npos) << r.output;
+
+  const auto bad_value = Temp("bad_value.yaml");
+  Write(bad_value, "kind: point_approach\ncamera:\n  baseline_m: -0.2\n");
+  r = RunCli("validate " + bad_value.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("bad_value.yaml:3:15: camera.baseline_m: must be positive"), std::string::npos) << r.output;
+
+  const auto not_number = Temp("nan.yaml");
+  Write(not_number, "kind: point_approach\ntarget:\n  range_m: .nan\n");
+  r = RunCli("validate " + not_number.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("target.range_m"), std::string::npos) << r.output;
+
+  const auto broken = Temp("broken.yaml");
+  Write(broken, "kind: point_approach\ncamera: [1, 2\n");
+  r = RunCli("validate " + broken.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("broken.yaml:"), std::string::npos) << r.output;
+
+  const auto kind = Temp("kind.yaml");
+  Write(kind, "kind: teleport\n");
+  r = RunCli("validate " + kind.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("unknown kind 'teleport'"), std::string::npos) << r.output;
+
+  r = RunCli("run " + Temp("missing.yaml").string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("does not exist"), std::string::npos);
+}
+
+TEST(Cli, RunWritesSummaryAndTables) {
+  const auto file = Temp("small.yaml");
+  Write(file, "kind: point_approach\nmonte_carlo_runs: 3\nseed: 5\n");
+  const auto out = Temp("out");
+  const Result r = RunCli("run " + file.string() + " --out " + out.string());
+  EXPECT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["runs"], 3);
+  EXPECT_EQ(j["tracking"]["reached_goal"], 3);
+  EXPECT_TRUE(std::filesystem::exists(out / "runs.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "cycles.csv"));
+  for (const auto& e : std::filesystem::directory_iterator(out)) {
+    EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left a temporary file";
+  }
+}
+
+}  // namespace

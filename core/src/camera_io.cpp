@@ -50,7 +50,13 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationImpl(const std::fi
   if (!std::filesystem::exists(path)) return std::unexpected(Error(path, 0, "", "file does not exist"));
   cv::FileStorage fs;
   try {
-    if (!fs.open(path.string(), cv::FileStorage::READ)) {
+    // OpenCV needs its "%YAML:1.0" header; ROS camera_info files are plain YAML 1.1.
+    auto text = ReadTextFile(path);
+    if (!text) return std::unexpected(Error(path, 0, "", text.error()));
+    const std::string ext = path.extension().string();
+    const bool yaml = ext == ".yaml" || ext == ".yml";
+    if (yaml && text->rfind("%YAML", 0) != 0) *text = "%YAML:1.0\n---\n" + *text;
+    if (!fs.open(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY | (yaml ? cv::FileStorage::FORMAT_YAML : 0))) {
       return std::unexpected(Error(path, 0, "", "cannot be parsed as OpenCV YAML/XML"));
     }
   } catch (const cv::Exception& e) {

@@ -56,6 +56,7 @@ class PointApproachMission {
     PointAt(target_W_);
     const auto first = MeasureTarget();
     target_W_est_ = first ? wMr_est_ * first->point : target_W_;
+    last_fix_range_m_ = first ? first->range_m : c.target_range_m;
     designation_error_m_ = (target_W_est_ - target_W_).norm();
   }
 
@@ -67,15 +68,19 @@ class PointApproachMission {
     if (!tracking_) return {true, predicted};
     const auto measured = MeasureTarget();
     if (!measured) return {false, predicted};
-    // Seed 001 loss criterion 3: the distance correction must stay within tolerance
-    // (the stereo range error at this range plus the odometry error of the last step).
-    // Eq. 1 with a 1 px disparity error is the 3-sigma range error; slip is a bias
-    // the wheel odometry cannot see, bounded by its mean plus three sigma.
-    const double stereo_sigma = core::StereoRangeError(measured->range_m, c_.baseline_m, c_.FocalPx(), 1.0) / 3.0;
-    const double odometry_bound = (c_.slip_mean + 3.0 * c_.slip_sigma) * last_step_m_;
-    const double tolerance = std::hypot(c_.distance_tolerance_sigma * stereo_sigma, odometry_bound);
+    // Seed 001 loss criterion 3, tolerance recomputed at every update (its Fig. 5):
+    // the 3-sigma stereo range errors of this and of the last accepted measurement
+    // (eq. 1 with 1 px is 3 sigma) and the slip the wheel odometry cannot see since
+    // that measurement, bounded by its mean plus three sigma.
+    const double stereo_now = core::StereoRangeError(measured->range_m, c_.baseline_m, c_.FocalPx(), 1.0);
+    const double stereo_prev = core::StereoRangeError(last_fix_range_m_, c_.baseline_m, c_.FocalPx(), 1.0);
+    const double k = c_.distance_tolerance_sigma / 3.0;
+    const double odometry_bound = (c_.slip_mean + 3.0 * c_.slip_sigma) * driven_since_fix_m_;
+    const double tolerance = std::hypot(k * stereo_now, k * stereo_prev, odometry_bound);
     const double distance = measured->point.head<2>().norm();
     if (std::abs(distance - predicted) > tolerance) return {false, predicted};
+    last_fix_range_m_ = measured->range_m;
+    driven_since_fix_m_ = 0.0;
     target_W_est_ = wMr_est_ * measured->point;
     return {true, distance};
   }
@@ -90,7 +95,7 @@ class PointApproachMission {
     const double actual_turn = turn + heading(rng_);
     wMr_true_ = wMr_true_ * PlanarPose(0, 0, actual_turn) * PlanarPose(actual, 0, 0);
     odometry_increment_ = PlanarPose(0, 0, turn) * PlanarPose(step_m, 0, 0);
-    last_step_m_ = step_m;
+    driven_since_fix_m_ += step_m;
   }
 
   void EstimatePose() { wMr_est_ = wMr_est_ * odometry_increment_; }
@@ -140,7 +145,8 @@ class PointApproachMission {
   Vec3 target_W_, target_W_est_;
   SE3 wMr_true_, wMr_est_, odometry_increment_;
   Mast mast_;
-  double last_step_m_ = 0.0;
+  double last_fix_range_m_ = 0.0;    // range of the last accepted stereo measurement
+  double driven_since_fix_m_ = 0.0;  // commanded travel since then
   double designation_error_m_ = 0.0;
 };
 

@@ -10,9 +10,13 @@ namespace homing::scenarios {
 YamlFields::YamlFields(YAML::Node node, std::filesystem::path file, std::string path)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
 
-core::InputError YamlFields::ErrorAt(const std::string& key, std::string message) const {
+core::InputError YamlFields::ErrorAt(const std::string& key, std::string message, bool at_key) const {
   YAML::Mark mark = node_.Mark();
-  if (node_.IsMap() && node_[key]) mark = node_[key].Mark();
+  if (node_.IsMap()) {
+    for (const auto& kv : node_) {
+      if (kv.first.as<std::string>() == key) mark = at_key ? kv.first.Mark() : kv.second.Mark();
+    }
+  }
   return core::InputError{file_, mark.line >= 0 ? mark.line + 1 : 0, mark.column >= 0 ? mark.column + 1 : 0,
                           FieldPath(key), std::move(message)};
 }
@@ -61,7 +65,7 @@ std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_lis
     if (std::none_of(allowed.begin(), allowed.end(), [&](const char* a) { return key == a; })) {
       std::string list;
       for (const char* a : allowed) list += (list.empty() ? "" : ", ") + std::string(a);
-      return std::unexpected(ErrorAt(key, fmt::format("unknown field (expected one of: {})", list)));
+      return std::unexpected(ErrorAt(key, fmt::format("unknown field (expected one of: {})", list), true));
     }
   }
   return {};

@@ -97,7 +97,11 @@ TEST(CahvoreCamera, ProjectionEqualsMrcalForAllLinearities) {
                                            R.x(),  R.y(),  R.z(),   E.x(),   E.y(),   E.z()};
       char name[128];
       std::snprintf(name, sizeof(name), "LENSMODEL_CAHVORE_linearity=%.2f", linearity);
-      for (const Vec3& P : PointsInView(rig, rng, 60, 0.7)) {
+      for (Vec3 P : PointsInView(rig, rng, 60, 0.7)) {
+        // Gennery's CAHVORE is non-central (the pupil moves with the angle), but
+        // mrcal 2.2 normalises the point to unit length before its Newton loop (later
+        // mrcal versions do not). On points at unit distance from C the two agree.
+        P = rig.C + (P - rig.C).normalized();
         const auto ours = m.Project(P);
         ASSERT_TRUE(ours);
         const Vec2 theirs = MrcalProject(name, intrinsics, rig.R.transpose() * (P - rig.C));

@@ -112,7 +112,11 @@ TEST(Irls, RecoversAPoseOnSE3ThroughOutliers) {
     const Vec3 pc = truth * po;
     p.p_o.push_back(po);
     Vec2 xy(pc.x() / pc.z(), pc.y() / pc.z());
-    if (i % 7 == 0) xy += test::RandomVec3(rng, 0.2).head<2>();  // 12 % outliers
+    if (i % 7 == 0) {  // 12 % gross outliers, 0.05 to 0.2 (normalised units) off
+      // Gross in both coordinates: each residual component is weighted on its own.
+      const Vec2 dir(rng() % 2 ? 1.0 : -1.0, rng() % 2 ? 1.0 : -1.0);
+      xy += (0.05 + 0.15 * std::abs(test::RandomVec3(rng, 1.0).x())) * dir;
+    }
     p.xy.push_back(xy);
   }
   const SE3 start = SE3::Exp((Twist() << 0.05, -0.03, 0.1, 0.05, 0.04, -0.06).finished()) * truth;

@@ -69,9 +69,12 @@ TEST(CameraOracle, ViSPXmlReadsBackAndProjectsLikeViSP) {
       EXPECT_NEAR((*p - q).norm(), 0.0, 1e-9) << x << "," << y;
     }
   }
+  // ViSP saved only the model with distortion: asking for the one without fails in
+  // both readers, and ours says which element is missing.
+  EXPECT_FALSE(homing::oracle::VispLoadCameraXml(path.string(), "lab", false).ok);
   const auto undistorted = homing::core::ReadVispCameraXml(path, "lab", false);
-  ASSERT_TRUE(undistorted);
-  EXPECT_EQ(undistorted->distortion.k1, 0.0);
+  ASSERT_FALSE(undistorted);
+  EXPECT_EQ(undistorted.error().field, "model");
   std::filesystem::remove(path);
 }
 

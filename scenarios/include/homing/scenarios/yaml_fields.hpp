@@ -27,7 +27,8 @@ class YamlFields {
   // Fails on any key not in `allowed`.
   std::expected<void, core::InputError> AllowOnly(std::initializer_list<const char*> allowed) const;
 
-  core::InputError ErrorAt(const std::string& key, std::string message) const;
+  // Points at the key's value (or, with at_key, at the key itself).
+  core::InputError ErrorAt(const std::string& key, std::string message, bool at_key = false) const;
   const std::filesystem::path& file() const { return file_; }
 
  private:

@@ -2,10 +2,10 @@
 
 #include <unistd.h>
 
+#include <fmt/format.h>
 #include <cerrno>
 #include <cstdio>
 #include <cstring>
-#include <fmt/format.h>
 #include <fstream>
 #include <sstream>
 
@@ -15,11 +15,13 @@ std::expected<void, std::string> WriteFileAtomically(const std::filesystem::path
   std::error_code ec;
   if (path.has_parent_path()) {
     std::filesystem::create_directories(path.parent_path(), ec);
-    if (ec) return std::unexpected(fmt::format("{}: cannot create directory: {}", path.parent_path().string(), ec.message()));
+    if (ec)
+      return std::unexpected(fmt::format("{}: cannot create directory: {}", path.parent_path().string(), ec.message()));
   }
   const std::filesystem::path tmp = path.string() + fmt::format(".tmp.{}", ::getpid());
   std::FILE* f = std::fopen(tmp.c_str(), "wb");
-  if (f == nullptr) return std::unexpected(fmt::format("{}: cannot open for writing: {}", tmp.string(), std::strerror(errno)));
+  if (f == nullptr)
+    return std::unexpected(fmt::format("{}: cannot open for writing: {}", tmp.string(), std::strerror(errno)));
   const bool wrote = std::fwrite(content.data(), 1, content.size(), f) == content.size();
   const bool flushed = std::fflush(f) == 0 && ::fsync(::fileno(f)) == 0;
   const bool closed = std::fclose(f) == 0;

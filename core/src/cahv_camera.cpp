@@ -1,7 +1,7 @@
 #include "homing/core/cahv_camera.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 #include <numbers>
 
 namespace homing::core {

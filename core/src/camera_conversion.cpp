@@ -1,7 +1,7 @@
 #include "homing/core/camera_conversion.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace homing::core {
 
@@ -41,7 +41,8 @@ std::expected<PinholeFromCahv, std::string> CahvToPinhole(const CahvCamera& cahv
   const Vec3 v = cahv.VerticalAxis();
   const double skew = std::asin(std::clamp(h.dot(v), -1.0, 1.0));
   if (std::abs(skew) > max_skew_rad) {
-    return std::unexpected(fmt::format("H' and V' are not orthogonal (skew {:.3g} rad > {:.3g} rad)", skew, max_skew_rad));
+    return std::unexpected(
+        fmt::format("H' and V' are not orthogonal (skew {:.3g} rad > {:.3g} rad)", skew, max_skew_rad));
   }
   Mat3 R;
   R.col(0) = h;

@@ -1,9 +1,9 @@
 #include "homing/core/camera_io.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <charconv>
 #include <cmath>
-#include <fmt/format.h>
 #include <map>
 #include <opencv2/core.hpp>
 #include <opencv2/core/persistence.hpp>
@@ -31,7 +31,8 @@ std::expected<cv::Mat, std::string> ReadMatrixNode(const cv::FileNode& node) {
     std::vector<double> data;
     node["data"] >> data;
     if (rows <= 0 || cols <= 0 || static_cast<int>(data.size()) != rows * cols) {
-      return std::unexpected(fmt::format("rows x cols = {} x {} does not match {} data values", rows, cols, data.size()));
+      return std::unexpected(
+          fmt::format("rows x cols = {} x {} does not match {} data values", rows, cols, data.size()));
     }
     m = cv::Mat(rows, cols, CV_64F, data.data()).clone();
   } else if (node.isSeq()) {
@@ -151,11 +152,11 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibration(const std::filesy
   return ReadOpenCvCalibrationImpl(path);
 }
 
-std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::path& path, const PinholeCamera& camera) {
+std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::path& path,
+                                                        const PinholeCamera& camera) {
   if (auto ok = camera.Validate(); !ok) return ok;
   try {
-    cv::FileStorage fs(path.extension() == ".xml" ? ".xml" : ".yml",
-                       cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    cv::FileStorage fs(path.extension() == ".xml" ? ".xml" : ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
     fs << "image_width" << camera.width_px << "image_height" << camera.height_px;
     const cv::Mat K = (cv::Mat_<double>(3, 3) << camera.fx, 0, camera.cx, 0, camera.fy, camera.cy, 0, 0, 1);
     fs << "camera_matrix" << K;
@@ -284,10 +285,12 @@ std::string FormatJplCameraModel(const CahvModel& model) {
         }
       },
       model);
-  const char* kind = std::holds_alternative<CahvCamera>(model)    ? "CAHV"
+  const char* kind = std::holds_alternative<CahvCamera>(model)     ? "CAHV"
                      : std::holds_alternative<CahvorCamera>(model) ? "CAHVOR"
                                                                    : "CAHVORE";
-  auto v3 = [](const char* key, const Vec3& v) { return fmt::format("{} = {:.17g} {:.17g} {:.17g}\n", key, v.x(), v.y(), v.z()); };
+  auto v3 = [](const char* key, const Vec3& v) {
+    return fmt::format("{} = {:.17g} {:.17g} {:.17g}\n", key, v.x(), v.y(), v.z());
+  };
   std::string out = fmt::format("# written by homing\nModel = {} = camera,cmod\n\n", kind);
   out += fmt::format("Dimensions = {} {}\n\n", cahv.width_px, cahv.height_px);
   out += v3("C", cahv.C) + v3("A", cahv.A) + v3("H", cahv.H) + v3("V", cahv.V);
@@ -313,12 +316,13 @@ std::expected<void, std::string> WriteJplCameraModel(const std::filesystem::path
 }
 
 std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem::path& path,
-                                                          const std::string& camera_name, bool prefer_distortion) {
+                                                           const std::string& camera_name, bool prefer_distortion) {
   auto text = ReadTextFile(path);
   if (!text) return std::unexpected(Error(path, 0, "", text.error()));
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(text->data(), text->size());
-  if (!parsed) return std::unexpected(Error(path, LineOf(*text, parsed.offset), "", std::string("XML: ") + parsed.description()));
+  if (!parsed)
+    return std::unexpected(Error(path, LineOf(*text, parsed.offset), "", std::string("XML: ") + parsed.description()));
   const pugi::xml_node root = doc.child("root");
   if (!root) return std::unexpected(Error(path, 0, "root", "missing <root> element (not a ViSP camera file)"));
   pugi::xml_node camera;
@@ -329,16 +333,17 @@ std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem
     }
   }
   if (!camera) {
-    return std::unexpected(Error(path, 0, "camera",
-                                 camera_name.empty() ? "no <camera> element"
-                                                     : fmt::format("no <camera> named '{}'", camera_name)));
+    return std::unexpected(
+        Error(path, 0, "camera",
+              camera_name.empty() ? "no <camera> element" : fmt::format("no <camera> named '{}'", camera_name)));
   }
   auto number = [&](const pugi::xml_node& parent, const char* tag) -> std::expected<double, InputError> {
     const pugi::xml_node n = parent.child(tag);
     const int line = LineOf(*text, (n ? n : parent).offset_debug());
     if (!n) return std::unexpected(Error(path, line, tag, "missing"));
     auto v = ParseNumbers(n.child_value());
-    if (!v || v->size() != 1) return std::unexpected(Error(path, line, tag, fmt::format("'{}' is not a number", n.child_value())));
+    if (!v || v->size() != 1)
+      return std::unexpected(Error(path, line, tag, fmt::format("'{}' is not a number", n.child_value())));
     return (*v)[0];
   };
   PinholeCamera cam;
@@ -361,7 +366,8 @@ std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem
                                    fmt::format("'{}' is not supported (perspective models only)", type)));
     }
   }
-  if (!chosen) return std::unexpected(Error(path, LineOf(*text, camera.offset_debug()), "model", "no perspective model"));
+  if (!chosen)
+    return std::unexpected(Error(path, LineOf(*text, camera.offset_debug()), "model", "no perspective model"));
   for (auto [tag, dst] : {std::pair{"px", &cam.fx}, {"py", &cam.fy}, {"u0", &cam.cx}, {"v0", &cam.cy}}) {
     auto v = number(chosen, tag);
     if (!v) return std::unexpected(v.error());
@@ -373,7 +379,8 @@ std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem
     if (!kud) return std::unexpected(kud.error());
     cam.distortion.k1 = *kud;
   }
-  if (auto ok = cam.Validate(); !ok) return std::unexpected(Error(path, LineOf(*text, chosen.offset_debug()), "", ok.error()));
+  if (auto ok = cam.Validate(); !ok)
+    return std::unexpected(Error(path, LineOf(*text, chosen.offset_debug()), "", ok.error()));
   return cam;
 }
 
@@ -402,8 +409,8 @@ std::expected<void, std::string> WriteVispCameraXml(const std::filesystem::path&
   if (auto ok = camera.Validate(); !ok) return ok;
   const Distortion& d = camera.distortion;
   if (d.k2 != 0 || d.p1 != 0 || d.p2 != 0 || d.k3 != 0 || d.k4 != 0 || d.k5 != 0 || d.k6 != 0) {
-    return std::unexpected(fmt::format("{}: ViSP's perspective model holds only k1 (kud); this camera has more terms",
-                                       path.string()));
+    return std::unexpected(
+        fmt::format("{}: ViSP's perspective model holds only k1 (kud); this camera has more terms", path.string()));
   }
   pugi::xml_document doc;
   pugi::xml_node root = doc.append_child("root");

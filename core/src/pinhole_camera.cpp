@@ -1,7 +1,7 @@
 #include "homing/core/pinhole_camera.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace homing::core {
 
@@ -15,14 +15,17 @@ bool Distortion::IsZero() const {
 std::expected<void, std::string> PinholeCamera::Validate() const {
   if (width_px <= 0) return std::unexpected(fmt::format("width_px must be positive (got {})", width_px));
   if (height_px <= 0) return std::unexpected(fmt::format("height_px must be positive (got {})", height_px));
-  if (!(std::isfinite(fx) && fx > 0)) return std::unexpected(fmt::format("fx must be positive and finite (got {})", fx));
-  if (!(std::isfinite(fy) && fy > 0)) return std::unexpected(fmt::format("fy must be positive and finite (got {})", fy));
+  if (!(std::isfinite(fx) && fx > 0))
+    return std::unexpected(fmt::format("fx must be positive and finite (got {})", fx));
+  if (!(std::isfinite(fy) && fy > 0))
+    return std::unexpected(fmt::format("fy must be positive and finite (got {})", fy));
   if (!std::isfinite(cx)) return std::unexpected(fmt::format("cx must be finite (got {})", cx));
   if (!std::isfinite(cy)) return std::unexpected(fmt::format("cy must be finite (got {})", cy));
   const char* names[] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
   const auto d = distortion.ToArray();
   for (int i = 0; i < 8; ++i) {
-    if (!std::isfinite(d[i])) return std::unexpected(fmt::format("distortion {} must be finite (got {})", names[i], d[i]));
+    if (!std::isfinite(d[i]))
+      return std::unexpected(fmt::format("distortion {} must be finite (got {})", names[i], d[i]));
   }
   return {};
 }
@@ -94,8 +97,8 @@ std::expected<Ray, ProjectionError> PinholeCamera::Unproject(const Vec2& pixel) 
 }
 
 bool PinholeCamera::InImage(const Vec2& pixel, double margin_px) const {
-  return pixel.x() >= -0.5 + margin_px && pixel.y() >= -0.5 + margin_px &&
-         pixel.x() <= width_px - 0.5 - margin_px && pixel.y() <= height_px - 0.5 - margin_px;
+  return pixel.x() >= -0.5 + margin_px && pixel.y() >= -0.5 + margin_px && pixel.x() <= width_px - 0.5 - margin_px &&
+         pixel.y() <= height_px - 0.5 - margin_px;
 }
 
 }  // namespace homing::core

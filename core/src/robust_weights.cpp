@@ -1,8 +1,8 @@
 #include "homing/core/robust_weights.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 #include <limits>
 
 namespace homing::core {

@@ -1,7 +1,7 @@
 // The stop-and-track scheduler: step policy, exit criterion, tracker state machine.
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
-#include <fmt/format.h>
 
 #include "homing/core/step_policy.hpp"
 #include "homing/core/stop_and_track.hpp"
@@ -32,7 +32,8 @@ std::expected<void, std::string> StepPolicy::Validate() const {
     return std::unexpected(fmt::format("navigator_max_step_m must be positive (got {})", navigator_max_step_m));
   }
   if (!(pose_estimator_max_step_m > 0.0)) {
-    return std::unexpected(fmt::format("pose_estimator_max_step_m must be positive (got {})", pose_estimator_max_step_m));
+    return std::unexpected(
+        fmt::format("pose_estimator_max_step_m must be positive (got {})", pose_estimator_max_step_m));
   }
   return {};
 }

@@ -1,7 +1,7 @@
 #include "homing/core/se3.hpp"
 
-#include <cmath>
 #include <fmt/format.h>
+#include <cmath>
 
 namespace homing::core {
 namespace {

@@ -1,8 +1,8 @@
 #include "homing/core/subpixel_peak.hpp"
 
+#include <fmt/format.h>
 #include <Eigen/Dense>
 #include <cmath>
-#include <fmt/format.h>
 
 namespace homing::core {
 
@@ -32,7 +32,8 @@ std::expected<SubpixelPeak, std::string> BiquadraticPeak(const Mat3& n) {
   if (!(Hs(0, 0) < 0.0 && Hs.determinant() > 0.0)) return std::unexpected(std::string("fit has no maximum"));
   const Vec2 offset = -Hs.inverse() * Vec2(c[1], c[2]);
   if (!(std::abs(offset.x()) < 1.0 && std::abs(offset.y()) < 1.0)) {
-    return std::unexpected(fmt::format("maximum ({:.3f}, {:.3f}) is outside the 3x3 neighbourhood", offset.x(), offset.y()));
+    return std::unexpected(
+        fmt::format("maximum ({:.3f}, {:.3f}) is outside the 3x3 neighbourhood", offset.x(), offset.y()));
   }
   const double x = offset.x(), y = offset.y();
   return SubpixelPeak{offset, c[0] + c[1] * x + c[2] * y + c[3] * x * x + c[4] * x * y + c[5] * y * y};

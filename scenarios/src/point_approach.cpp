@@ -182,9 +182,7 @@ Stats Summarise(std::vector<double> v) {
   return s;
 }
 
-nlohmann::json ToJson(const Stats& s) {
-  return {{"mean", s.mean}, {"rms", s.rms}, {"max", s.max}, {"p99_7", s.p997}};
-}
+nlohmann::json ToJson(const Stats& s) { return {{"mean", s.mean}, {"rms", s.rms}, {"max", s.max}, {"p99_7", s.p997}}; }
 
 }  // namespace
 
@@ -193,22 +191,32 @@ std::expected<void, std::string> PointApproachConfig::Validate() const {
     if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
     return {};
   };
-  for (auto [n, v] : {std::pair{"camera.focal_length_m", focal_length_m}, {"camera.pixel_size_m", pixel_size_m},
-                      {"camera.baseline_m", baseline_m}, {"camera.mast_height_m", mast_height_m},
-                      {"target.range_m", target_range_m}, {"approach.navigator_max_step_m", navigator_max_step_m},
+  for (auto [n, v] : {std::pair{"camera.focal_length_m", focal_length_m},
+                      {"camera.pixel_size_m", pixel_size_m},
+                      {"camera.baseline_m", baseline_m},
+                      {"camera.mast_height_m", mast_height_m},
+                      {"target.range_m", target_range_m},
+                      {"approach.navigator_max_step_m", navigator_max_step_m},
                       {"approach.pose_estimator_max_step_m", pose_estimator_max_step_m},
                       {"tracker.distance_tolerance_sigma", distance_tolerance_sigma}}) {
     if (auto ok = positive(n, v); !ok) return ok;
   }
-  if (width_px < 16 || height_px < 16) return std::unexpected(fmt::format("camera.width_px and height_px must be >= 16 (got {}x{})", width_px, height_px));
-  if (!(pixel_noise_px >= 0.0)) return std::unexpected(fmt::format("camera.pixel_noise_px must be >= 0 (got {})", pixel_noise_px));
-  if (monte_carlo_runs < 1) return std::unexpected(fmt::format("monte_carlo_runs must be >= 1 (got {})", monte_carlo_runs));
+  if (width_px < 16 || height_px < 16)
+    return std::unexpected(fmt::format("camera.width_px and height_px must be >= 16 (got {}x{})", width_px, height_px));
+  if (!(pixel_noise_px >= 0.0))
+    return std::unexpected(fmt::format("camera.pixel_noise_px must be >= 0 (got {})", pixel_noise_px));
+  if (monte_carlo_runs < 1)
+    return std::unexpected(fmt::format("monte_carlo_runs must be >= 1 (got {})", monte_carlo_runs));
   if (!(goal_distance_m > 0.0 && goal_distance_m < target_range_m)) {
-    return std::unexpected(fmt::format("approach.goal_distance_m must be in (0, target.range_m) (got {})", goal_distance_m));
+    return std::unexpected(
+        fmt::format("approach.goal_distance_m must be in (0, target.range_m) (got {})", goal_distance_m));
   }
-  if (!(slip_mean >= 0.0 && slip_mean < 1.0)) return std::unexpected(fmt::format("odometry.slip_mean must be in [0, 1) (got {})", slip_mean));
-  if (!(slip_sigma >= 0.0)) return std::unexpected(fmt::format("odometry.slip_sigma must be >= 0 (got {})", slip_sigma));
-  if (!(heading_sigma_deg >= 0.0)) return std::unexpected(fmt::format("odometry.heading_sigma_deg must be >= 0 (got {})", heading_sigma_deg));
+  if (!(slip_mean >= 0.0 && slip_mean < 1.0))
+    return std::unexpected(fmt::format("odometry.slip_mean must be in [0, 1) (got {})", slip_mean));
+  if (!(slip_sigma >= 0.0))
+    return std::unexpected(fmt::format("odometry.slip_sigma must be >= 0 (got {})", slip_sigma));
+  if (!(heading_sigma_deg >= 0.0))
+    return std::unexpected(fmt::format("odometry.heading_sigma_deg must be >= 0 (got {})", heading_sigma_deg));
   core::StopAndTrackParams p;
   p.step = {step_fraction, navigator_max_step_m, pose_estimator_max_step_m};
   p.exit = {goal_distance_m, goal_tolerance_m};
@@ -271,12 +279,15 @@ std::string PointApproachSummaryJson(const PointApproachCampaign& campaign) {
                                          {"no_tracking", budget.no_tracking_error_m},
                                          {"tracking_1px_drift", budget.TrackingError(1.0)},
                                          {"tracking_10px_drift", budget.TrackingError(10.0)}};
-  j["designation_error_m"] = ToJson(Summarise(collect(campaign.tracked, [](const auto& r) { return r.designation_error_m; })));
+  j["designation_error_m"] =
+      ToJson(Summarise(collect(campaign.tracked, [](const auto& r) { return r.designation_error_m; })));
   for (auto [key, runs] : {std::pair{"tracking", &campaign.tracked}, {"no_tracking", &campaign.untracked}}) {
-    j[key] = {{"reached_goal", reached(*runs)},
-              {"stops", ToJson(Summarise(collect(*runs, [](const auto& r) { return double(r.stops); })))},
-              {"final_target_error_m", ToJson(Summarise(collect(*runs, [](const auto& r) { return r.final_target_error_m; })))},
-              {"final_distance_m", ToJson(Summarise(collect(*runs, [](const auto& r) { return r.final_distance_m; })))}};
+    j[key] = {
+        {"reached_goal", reached(*runs)},
+        {"stops", ToJson(Summarise(collect(*runs, [](const auto& r) { return double(r.stops); })))},
+        {"final_target_error_m",
+         ToJson(Summarise(collect(*runs, [](const auto& r) { return r.final_target_error_m; })))},
+        {"final_distance_m", ToJson(Summarise(collect(*runs, [](const auto& r) { return r.final_distance_m; })))}};
   }
   const double tracked_rms = j["tracking"]["final_target_error_m"]["rms"];
   const double untracked_rms = j["no_tracking"]["final_target_error_m"]["rms"];
@@ -295,7 +306,8 @@ std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCa
     }
   }
   if (auto ok = core::WriteFileAtomically(out_dir / "runs.csv", runs); !ok) return ok;
-  std::string cycles = "stop,state,target_found,estimated_distance_m,true_distance_m,target_error_m,step_m,step_limited_by\n";
+  std::string cycles =
+      "stop,state,target_found,estimated_distance_m,true_distance_m,target_error_m,step_m,step_limited_by\n";
   if (!campaign.tracked.empty()) {
     for (const auto& cy : campaign.tracked.front().cycles) {
       cycles += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", cy.record.cycle,

@@ -7,15 +7,15 @@
 namespace homing::scenarios {
 namespace {
 
-#define HOMING_TRY(expr)                                     \
-  do {                                                       \
+#define HOMING_TRY(expr)                                              \
+  do {                                                                \
     if (auto _ok = (expr); !_ok) return std::unexpected(_ok.error()); \
   } while (0)
 
 std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const YamlFields& root) {
   PointApproachConfig c;
-  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "monte_carlo_runs", "camera", "target", "approach", "odometry",
-                             "tracker"}));
+  HOMING_TRY(root.AllowOnly(
+      {"kind", "name", "seed", "monte_carlo_runs", "camera", "target", "approach", "odometry", "tracker"}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = static_cast<int>(c.seed);
   HOMING_TRY(root.Read("seed", seed));
@@ -45,8 +45,8 @@ std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const Ya
 
   auto approach = root.Child("approach");
   if (!approach) return std::unexpected(approach.error());
-  HOMING_TRY(approach->AllowOnly({"goal_distance_m", "tolerance_m", "step_fraction", "navigator_max_step_m",
-                                  "pose_estimator_max_step_m"}));
+  HOMING_TRY(approach->AllowOnly(
+      {"goal_distance_m", "tolerance_m", "step_fraction", "navigator_max_step_m", "pose_estimator_max_step_m"}));
   HOMING_TRY(approach->Read("goal_distance_m", c.goal_distance_m));
   HOMING_TRY(approach->Read("tolerance_m", c.goal_tolerance_m));
   HOMING_TRY(approach->Read("step_fraction", c.step_fraction));

@@ -93,8 +93,8 @@ TEST(CahvoreCamera, ProjectionEqualsMrcalForAllLinearities) {
       const Vec3 R(0.02, -0.08, 0.01), E(0.004 * trial, -0.01, 0.003);
       const CahvoreCamera m{CahvorCamera{ToCahv(rig), OpticalAxis(rig, alpha, beta), R}, E, linearity};
       ASSERT_TRUE(m.Validate());
-      const std::vector<double> intrinsics{rig.fx, rig.fy, rig.cx,  rig.cy,  alpha,   beta,
-                                           R.x(),  R.y(),  R.z(),   E.x(),   E.y(),   E.z()};
+      const std::vector<double> intrinsics{rig.fx, rig.fy, rig.cx, rig.cy, alpha, beta,
+                                           R.x(),  R.y(),  R.z(),  E.x(),  E.y(), E.z()};
       char name[128];
       std::snprintf(name, sizeof(name), "LENSMODEL_CAHVORE_linearity=%.2f", linearity);
       for (Vec3 P : PointsInView(rig, rng, 60, 0.7)) {

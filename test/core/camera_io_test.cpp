@@ -74,8 +74,9 @@ TEST(CameraIo, ReadsOpenCvSampleAndRosCameraInfo) {
 
 TEST(CameraIo, OpenCvErrorsNameTheField) {
   const auto path = Temp("bad.yaml");
-  WriteText(path, "%YAML:1.0\n---\nimage_width: 640\ncamera_matrix: !!opencv-matrix\n   rows: 2\n   cols: 2\n"
-                  "   dt: d\n   data: [ 1., 0., 0., 1. ]\n");
+  WriteText(path,
+            "%YAML:1.0\n---\nimage_width: 640\ncamera_matrix: !!opencv-matrix\n   rows: 2\n   cols: 2\n"
+            "   dt: d\n   data: [ 1., 0., 0., 1. ]\n");
   const auto e = ReadOpenCvCalibration(path);
   ASSERT_FALSE(e);
   EXPECT_EQ(e.error().field, "camera_matrix");

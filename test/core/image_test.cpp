@@ -13,7 +13,8 @@ namespace {
 cv::Mat GaussianBlob(int w, int h, double cx, double cy, double sigma) {
   cv::Mat img(h, w, CV_64F);
   for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) img.at<double>(y, x) = std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2 * sigma * sigma));
+    for (int x = 0; x < w; ++x)
+      img.at<double>(y, x) = std::exp(-((x - cx) * (x - cx) + (y - cy) * (y - cy)) / (2 * sigma * sigma));
   }
   return img;
 }

@@ -45,10 +45,12 @@ TEST(SO3, JacobiansMatchFiniteDifferences) {
       Vec3 d = Vec3::Zero();
       d[k] = h;
       // exp(phi + d) = exp(phi) exp(Jr d)  and  = exp(Jl d) exp(phi)
-      const Vec3 right = (LogSO3(ExpSO3(phi).transpose() * ExpSO3(phi + d)) -
-                          LogSO3(ExpSO3(phi).transpose() * ExpSO3(phi - d))) / (2 * h);
-      const Vec3 left = (LogSO3(ExpSO3(phi + d) * ExpSO3(phi).transpose()) -
-                         LogSO3(ExpSO3(phi - d) * ExpSO3(phi).transpose())) / (2 * h);
+      const Vec3 right =
+          (LogSO3(ExpSO3(phi).transpose() * ExpSO3(phi + d)) - LogSO3(ExpSO3(phi).transpose() * ExpSO3(phi - d))) /
+          (2 * h);
+      const Vec3 left =
+          (LogSO3(ExpSO3(phi + d) * ExpSO3(phi).transpose()) - LogSO3(ExpSO3(phi - d) * ExpSO3(phi).transpose())) /
+          (2 * h);
       EXPECT_NEAR((right - Jr.col(k)).norm(), 0.0, 1e-8);
       EXPECT_NEAR((left - Jl.col(k)).norm(), 0.0, 1e-8);
     }
@@ -124,8 +126,8 @@ TEST(SE3, InterpolationEndpointsAndMidpoint) {
   EXPECT_TRUE((m * (a.Inverse() * m)).IsApprox(b, 1e-10));  // equal halves of the geodesic
   const SE3 d = InterpolateDecoupled(a, b, 0.25);
   EXPECT_NEAR((d.translation() - (0.75 * a.translation() + 0.25 * b.translation())).norm(), 0.0, 1e-12);
-  EXPECT_NEAR(RotationAngleBetween(a.rotation(), d.rotation()),
-              0.25 * RotationAngleBetween(a.rotation(), b.rotation()), 1e-10);
+  EXPECT_NEAR(RotationAngleBetween(a.rotation(), d.rotation()), 0.25 * RotationAngleBetween(a.rotation(), b.rotation()),
+              1e-10);
 }
 
 TEST(SE3, FromMatrixRejectsBadInput) {

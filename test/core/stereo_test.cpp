@@ -27,8 +27,8 @@ TEST(StereoErrorModel, ReproducesSeed001TableI) {
   for (const Row& row : {Row{0.016, 0.30, 9.7, 18.7, 0.4, 0.06}, Row{0.006, 0.20, 38.8, 42.0, 1.6, 0.16}}) {
     const double fp = FocalLengthPixels(row.f_m, kPixel);  // eq. 2
     const ApproachErrorBudget b = ComputeApproachErrorBudget(row.baseline_m, fp, 10.0, 2.0, 1.0, 0.02);
-    EXPECT_DOUBLE_EQ(Cm(b.designation_error_m), row.designation_cm);  // eq. 1 at 10 m
-    EXPECT_DOUBLE_EQ(Cm(b.tracking_range_error_m), row.range2m_cm);   // eq. 1 at 2 m
+    EXPECT_DOUBLE_EQ(Cm(b.designation_error_m), row.designation_cm);          // eq. 1 at 10 m
+    EXPECT_DOUBLE_EQ(Cm(b.tracking_range_error_m), row.range2m_cm);           // eq. 1 at 2 m
     EXPECT_NEAR(b.drift_error_per_px_m * 100.0, row.drift_per_px_cm, 0.005);  // eq. 4, 1 px at 2 m
     // Eq. 3 with the 16 cm navigation error (2 % of 8 m). The seed chains its rounded
     // column-2 value (38.8 -> 42.0; unrounded 38.75 gives 41.9): both are checked.

@@ -38,7 +38,8 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_NE(RunCli("--version").output.find("homing 0."), std::string::npos);
   const Result help = RunCli("--help");
   EXPECT_EQ(help.code, 0);
-  for (const char* s : {"run", "validate", "bench", "Exit codes"}) EXPECT_NE(help.output.find(s), std::string::npos) << s;
+  for (const char* s : {"run", "validate", "bench", "Exit codes"})
+    EXPECT_NE(help.output.find(s), std::string::npos) << s;
   EXPECT_EQ(RunCli("--no-such-flag").code, 2);
 }
 
@@ -97,6 +98,21 @@ TEST(Cli, RunWritesSummaryAndTables) {
   for (const auto& e : std::filesystem::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left a temporary file";
   }
+}
+
+}  // namespace
+
+namespace {
+
+TEST(Cli, EveryShippedScenarioFileValidates) {
+  int count = 0;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(std::string(HOMING_SOURCE_DIR) + "/scenarios")) {
+    if (e.path().extension() != ".yaml") continue;
+    ++count;
+    const Result r = RunCli("validate " + e.path().string());
+    EXPECT_EQ(r.code, 0) << r.output;
+  }
+  EXPECT_GE(count, 1);
 }
 
 }  // namespace

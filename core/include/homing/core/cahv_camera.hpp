@@ -39,8 +39,8 @@ struct CahvCamera {
 
 struct CahvorCamera {
   CahvCamera cahv;
-  Vec3 O = Vec3::UnitZ();   // optical axis of the radial distortion (unit)
-  Vec3 R = Vec3::Zero();    // radial distortion r0, r1, r2
+  Vec3 O = Vec3::UnitZ();  // optical axis of the radial distortion (unit)
+  Vec3 R = Vec3::Zero();   // radial distortion r0, r1, r2
 
   std::expected<void, std::string> Validate() const;
   std::expected<Projection, ProjectionError> Project(const Vec3& p) const;
@@ -49,7 +49,7 @@ struct CahvorCamera {
 
 struct CahvoreCamera {
   CahvorCamera cahvor;
-  Vec3 E = Vec3::Zero();    // entrance-pupil terms e0, e1, e2
+  Vec3 E = Vec3::Zero();  // entrance-pupil terms e0, e1, e2
   // Gennery's model type: 1 perspective (linearity 1), 2 fisheye (linearity 0),
   // 3 general (linearity given).
   double linearity = 1.0;

@@ -20,8 +20,8 @@ std::expected<CahvorCamera, std::string> PinholeToCahvor(const PinholeCamera& ca
 
 struct PinholeFromCahv {
   PinholeCamera camera;
-  SE3 wMc;               // camera frame (x = H', y = V', z = A) in W
-  double skew_rad = 0.0; // angle between H' and V' minus 90 deg
+  SE3 wMc;                // camera frame (x = H', y = V', z = A) in W
+  double skew_rad = 0.0;  // angle between H' and V' minus 90 deg
 };
 // Inverse of PinholeToCahv. A CAHV model whose H' and V' are not orthogonal (a skewed
 // sensor) cannot be represented without skew: fails if |skew| > max_skew_rad.

@@ -16,8 +16,7 @@ namespace homing::core {
 // OpenCV calibration file (camera_matrix, distortion_coefficients, image_width,
 // image_height), as written by OpenCV's calibration sample; or a ROS camera_info YAML.
 std::expected<PinholeCamera, InputError> ReadOpenCvCalibration(const std::filesystem::path& path);
-std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::path& path,
-                                                        const PinholeCamera& camera);
+std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::path& path, const PinholeCamera& camera);
 
 // One of the JPL models, by which keys the file has (O and R make CAHVOR, E makes CAHVORE).
 using CahvModel = std::variant<CahvCamera, CahvorCamera, CahvoreCamera>;
@@ -29,8 +28,8 @@ std::expected<void, std::string> WriteJplCameraModel(const std::filesystem::path
 // ViSP camera XML. camera_name picks a <camera> by <name> (empty: the first one);
 // the model with distortion is used when present and prefer_distortion is true.
 std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem::path& path,
-                                                          const std::string& camera_name = "",
-                                                          bool prefer_distortion = true);
+                                                           const std::string& camera_name = "",
+                                                           bool prefer_distortion = true);
 // Writes both ViSP models. ViSP's distortion has only kud (= k1) and its inverse kdu,
 // which is fitted here by least squares over the image. Fails if the camera has any
 // other distortion term, since ViSP's perspective model cannot hold it.

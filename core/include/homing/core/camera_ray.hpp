@@ -10,10 +10,10 @@ namespace homing::core {
 // Why a 3D point has no image. These are normal outcomes (a target behind the camera,
 // outside a fisheye's domain), so projection returns std::expected rather than throwing.
 enum class ProjectionError {
-  kBehindCamera,    // the point is on or behind the camera's image plane
-  kOutsideDomain,   // the lens model is not defined there (e.g. past a fisheye's 90 deg)
-  kNoConvergence,   // an iterative model failed to converge (reported, never silent)
-  kNotFinite,       // the input had a NaN or an infinity
+  kBehindCamera,   // the point is on or behind the camera's image plane
+  kOutsideDomain,  // the lens model is not defined there (e.g. past a fisheye's 90 deg)
+  kNoConvergence,  // an iterative model failed to converge (reported, never silent)
+  kNotFinite,      // the input had a NaN or an infinity
 };
 std::string_view ToString(ProjectionError e);
 

@@ -3,10 +3,10 @@
 // any problem that gives residuals and a Jacobian at a state and can retract a step
 // onto its manifold (a vector space, SE(3), ...). The weights come from
 // robust_weights.hpp and are recomputed at every iteration.
+#include <fmt/format.h>
 #include <cmath>
 #include <concepts>
 #include <expected>
-#include <fmt/format.h>
 #include <string>
 
 #include <Eigen/Cholesky>
@@ -17,13 +17,12 @@
 namespace homing::core {
 
 template <typename P>
-concept LeastSquaresProblem =
-    requires(const P& p, const typename P::State& x, const Eigen::VectorXd& delta, Eigen::VectorXd& r,
-             Eigen::MatrixXd& J) {
-      typename P::State;
-      { p.Evaluate(x, r, J) } -> std::same_as<void>;  // r (m), J (m x n) at x
-      { p.Retract(x, delta) } -> std::convertible_to<typename P::State>;
-    };
+concept LeastSquaresProblem = requires(const P& p, const typename P::State& x, const Eigen::VectorXd& delta,
+                                       Eigen::VectorXd& r, Eigen::MatrixXd& J) {
+  typename P::State;
+  { p.Evaluate(x, r, J) } -> std::same_as<void>;  // r (m), J (m x n) at x
+  { p.Retract(x, delta) } -> std::convertible_to<typename P::State>;
+};
 
 struct IrlsOptions {
   int max_iterations = 30;
@@ -36,8 +35,10 @@ struct IrlsOptions {
 
   std::expected<void, std::string> Validate() const {
     if (max_iterations < 1) return std::unexpected(fmt::format("max_iterations must be >= 1 (got {})", max_iterations));
-    if (!(initial_damping >= 0)) return std::unexpected(fmt::format("initial_damping must be >= 0 (got {})", initial_damping));
-    if (!(step_tolerance > 0)) return std::unexpected(fmt::format("step_tolerance must be > 0 (got {})", step_tolerance));
+    if (!(initial_damping >= 0))
+      return std::unexpected(fmt::format("initial_damping must be >= 0 (got {})", initial_damping));
+    if (!(step_tolerance > 0))
+      return std::unexpected(fmt::format("step_tolerance must be > 0 (got {})", step_tolerance));
     return estimator.Validate();
   }
 };
@@ -47,13 +48,14 @@ struct IrlsResult {
   State x;
   int iterations = 0;
   bool converged = false;
-  double cost = 0.0;            // 1/2 sum w r^2 at x
-  Eigen::VectorXd weights;      // the last robust weights
-  double scale = 0.0;           // the last MAD scale
+  double cost = 0.0;              // 1/2 sum w r^2 at x
+  Eigen::VectorXd weights;        // the last robust weights
+  double scale = 0.0;             // the last MAD scale
   Eigen::MatrixXd normal_matrix;  // J^T W J at x: the information matrix
   // Covariance of x: scale^2 (J^T W J)^-1 (the robust scale as the noise sigma).
   Eigen::MatrixXd Covariance() const {
-    return scale * scale * normal_matrix.ldlt().solve(Eigen::MatrixXd::Identity(normal_matrix.rows(), normal_matrix.cols()));
+    return scale * scale *
+           normal_matrix.ldlt().solve(Eigen::MatrixXd::Identity(normal_matrix.rows(), normal_matrix.cols()));
   }
 };
 

@@ -60,8 +60,8 @@ double CrossRangeError(double range_m, double focal_px, double drift_px);
 // Seed 001 section 4.2: the target approach accuracy budget of a stereo camera pair
 // for a traverse from start_range_m to goal_range_m.
 struct ApproachErrorBudget {
-  double designation_error_m;  // eq. 1 at the start range
-  double no_tracking_error_m;  // eq. 3: RSS of designation and navigation error
+  double designation_error_m;     // eq. 1 at the start range
+  double no_tracking_error_m;     // eq. 3: RSS of designation and navigation error
   double tracking_range_error_m;  // eq. 1 at the goal range
   double drift_error_per_px_m;    // eq. 4 at the goal range, per pixel of drift
   // Eq. 5: RSS of the goal-range stereo error and drift_px pixels of drift.

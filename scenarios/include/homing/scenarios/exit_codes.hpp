@@ -3,12 +3,12 @@
 namespace homing::scenarios {
 
 enum ExitCode : int {
-  kExitOk = 0,             // the job ran and met its goal
-  kExitGoalNotMet = 1,     // the job ran, outputs are written, but it did not converge / reach the goal
-  kExitUsage = 2,          // bad command line
-  kExitBadInput = 3,       // a scenario, camera or model file is malformed (message names file:line:field)
-  kExitOutputFailed = 4,   // results could not be written
-  kExitInternal = 5,       // a bug: an unexpected exception
+  kExitOk = 0,            // the job ran and met its goal
+  kExitGoalNotMet = 1,    // the job ran, outputs are written, but it did not converge / reach the goal
+  kExitUsage = 2,         // bad command line
+  kExitBadInput = 3,      // a scenario, camera or model file is malformed (message names file:line:field)
+  kExitOutputFailed = 4,  // results could not be written
+  kExitInternal = 5,      // a bug: an unexpected exception
 };
 
 }  // namespace homing::scenarios

@@ -1,0 +1,23 @@
+#!/usr/bin/env bash
+# One command from a fresh Debian bookworm machine (as root) to a result:
+#   scripts/quickstart.sh run    install what is missing, build, run the main job (built-in default)
+#   scripts/quickstart.sh test   install what is missing, build, run the whole test suite (ctest)
+# Extra arguments after `run` go to `homing run` (e.g. a scenario file and --out DIR).
+set -euo pipefail
+cd "$(dirname "$0")/.."
+
+mode="${1:-}"
+case "$mode" in
+  run|test) shift ;;
+  *) echo "usage: $0 run [homing run args...] | test" >&2; exit 2 ;;
+esac
+
+scripts/install-deps.sh
+cmake --preset release >/dev/null
+cmake --build --preset release
+
+if [ "$mode" = run ]; then
+  exec build/bin/homing run "$@"
+else
+  exec ctest --preset release
+fi

@@ -64,7 +64,6 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationImpl(const std::fi
     return std::unexpected(Error(path, 0, "", fmt::format("parse error: {}", e.msg)));
   }
   PinholeCamera cam;
-  const bool ros = !fs["camera_name"].empty() || (fs["camera_matrix"].isMap() && !fs["camera_matrix"]["data"].empty());
   const char* k_name = fs["camera_matrix"].empty() && !fs["K"].empty() ? "K" : "camera_matrix";
   const cv::FileNode k_node = fs[k_name];
   if (k_node.empty()) return std::unexpected(Error(path, 0, "camera_matrix", "missing"));
@@ -81,7 +80,7 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationImpl(const std::fi
   cam.fy = k(1, 1);
   cam.cx = k(0, 2);
   cam.cy = k(1, 2);
-  const char* d_name = ros ? "distortion_coefficients" : "distortion_coefficients";
+  const char* d_name = "distortion_coefficients";  // OpenCV's and ROS's name; older files use D or dist_coeffs
   cv::FileNode d_node = fs[d_name];
   if (d_node.empty()) d_node = fs["dist_coeffs"];
   if (d_node.empty()) d_node = fs["D"];

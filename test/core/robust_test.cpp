@@ -132,6 +132,32 @@ TEST(Irls, RecoversAPoseOnSE3ThroughOutliers) {
   }
 }
 
+TEST(Irls, ReportedCovarianceMatchesTheMonteCarloSpread) {
+  // The same line, Gaussian noise only: the spread of the estimates over many noise
+  // draws must match scale^2 (J^T W J)^-1 reported by a single solve.
+  const int n = 100, trials = 400;
+  const double sigma = 0.05;
+  std::mt19937 rng(12);
+  std::normal_distribution<double> noise(0.0, sigma);
+  LineFit p;
+  p.x = Eigen::VectorXd::LinSpaced(n, -2.0, 2.0);
+  p.y.resize(n);
+  double sum_a = 0, sum_a2 = 0, reported_var_a = 0;
+  for (int t = 0; t < trials; ++t) {
+    for (int i = 0; i < n; ++i) p.y[i] = 0.8 * p.x[i] + 0.1 + noise(rng);
+    IrlsOptions opts;
+    opts.estimator.scale_floor = 1e-6;
+    const auto fit = SolveIrls(p, LineFit::State(0.0, 0.0), opts);
+    sum_a += fit.x[0];
+    sum_a2 += fit.x[0] * fit.x[0];
+    reported_var_a += fit.Covariance()(0, 0) / trials;
+  }
+  const double mean = sum_a / trials;
+  const double sample_var = sum_a2 / trials - mean * mean;
+  EXPECT_NEAR(mean, 0.8, 4.0 * std::sqrt(sample_var / trials));
+  EXPECT_NEAR(std::sqrt(reported_var_a / sample_var), 1.0, 0.12);
+}
+
 TEST(Irls, ValidateNamesTheBadOption) {
   IrlsOptions o;
   o.max_iterations = 0;

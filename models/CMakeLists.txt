@@ -1,2 +1,13 @@
-# Meshes (assimp), .cao line models and the Embree ray scene land with issue 3.
-homing_library(NAME models DEPS homing::core)
+find_package(assimp 5.2 REQUIRED)
+find_package(embree 3 REQUIRED)
+homing_library(NAME models
+  SOURCES
+    src/cao_io.cpp
+    src/line_model.cpp
+    src/mesh.cpp
+    src/mesh_io.cpp
+    src/ray_scene.cpp
+    src/satellite.cpp
+    src/space_scaling.cpp
+  DEPS homing::core
+  PRIVATE_DEPS assimp::assimp embree fmt::fmt)

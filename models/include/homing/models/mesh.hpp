@@ -1,0 +1,62 @@
+#pragma once
+// homing's triangle mesh: metres, the object's own frame (for the satellite mock-up:
+// origin at the bus centre, +z out of the approach face with the docking ring, solar
+// wings along +-y). Materials are named; the renderer maps a material's class (from its
+// name) to optical properties. Every triangle belongs to a named part, which is what the
+// renderer's id mask reports.
+#include <expected>
+#include <string>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "homing/core/se3.hpp"
+
+namespace homing::models {
+
+using Vec3f = Eigen::Vector3f;
+
+enum class MaterialClass {
+  kDiffuse,     // matte paint
+  kWhitePaint,  // radiators, reflector backs: bright, slightly glossy
+  kMli,         // crinkled thermal blanket film: perturbed normals, strong glints
+  kSolarCell,   // dark and glossy
+  kMetal,       // bare metal (rings, booms): specular
+  kBlack,       // black paint, baffles
+};
+
+// Class from a material name's prefix: mli*, solar*, metal*, white*, black*, else diffuse.
+MaterialClass ClassifyMaterialName(const std::string& name);
+
+struct Material {
+  std::string name;
+  MaterialClass material_class = MaterialClass::kDiffuse;
+  float albedo = 0.6f;     // diffuse reflectance in [0, 1]
+  float specular = 0.0f;   // specular reflectance in [0, 1]
+  float shininess = 20.0f; // Blinn-Phong exponent
+};
+// Default optical properties of a class (used when a mesh file gives only a name).
+Material DefaultMaterial(const std::string& name);
+
+struct TriangleMesh {
+  std::vector<Vec3f> vertices;
+  std::vector<Eigen::Vector3i> triangles;
+  std::vector<int> triangle_material;  // index into materials, one per triangle
+  std::vector<int> triangle_part;      // index into part_names, one per triangle
+  std::vector<Material> materials;
+  std::vector<std::string> part_names;
+
+  // Empty on success; names the first defect (index out of range, NaN vertex, ...).
+  std::expected<void, std::string> Validate() const;
+  bool empty() const { return triangles.empty(); }
+
+  // Index of a material or part by name, added if absent.
+  int MaterialIndex(const std::string& name);
+  int PartIndex(const std::string& name);
+  // Appends another mesh transformed by oMother (its frame in this mesh's frame).
+  void Append(const TriangleMesh& other, const core::SE3& oMother);
+  // Axis-aligned bounds.
+  Eigen::AlignedBox3f Bounds() const;
+};
+
+}  // namespace homing::models

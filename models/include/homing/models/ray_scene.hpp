@@ -1,0 +1,68 @@
+#pragma once
+// The Embree 3 ray scene: the only place homing calls Embree. Each mesh is built into its
+// own BVH once; objects are instances of those meshes, so moving an object only updates
+// its transform and the small top-level BVH. The renderer (sim/) and the tracker's
+// visibility test (tracker/) both ask this scene.
+#include <array>
+#include <cstdint>
+#include <expected>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "homing/models/mesh.hpp"
+
+namespace homing::models {
+
+struct RayHit {
+  float t = 0.0f;       // distance along the (unit) ray direction
+  int object = -1;      // AddObject() index
+  int triangle = -1;    // triangle index in that object's mesh
+  Vec3f normal_w;       // unit geometric normal in the world frame (mesh winding)
+  Vec3f point_o;        // hit point in the object's frame
+};
+
+// 16 rays at once (Embree packets). Directions need not be unit; t is then in units of
+// the direction's length. Inactive lanes have valid = 0.
+struct alignas(64) RayPacket16 {
+  std::array<int, 16> valid{};
+  std::array<float, 16> ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear{}, tfar{};
+};
+struct alignas(64) HitPacket16 {
+  std::array<float, 16> t{};          // +inf where nothing was hit
+  std::array<int, 16> object{}, triangle{};
+  std::array<float, 16> nx{}, ny{}, nz{};  // unit world geometric normal
+};
+
+class RayScene {
+ public:
+  static std::expected<RayScene, std::string> Create();
+  RayScene(RayScene&&) noexcept;
+  RayScene& operator=(RayScene&&) noexcept;
+  ~RayScene();
+
+  // Adds an object (an instance of `mesh` at pose wMo); returns its index. The mesh's
+  // BVH is built here, once. Fails for an invalid or empty mesh.
+  std::expected<int, std::string> AddObject(std::shared_ptr<const TriangleMesh> mesh, const core::SE3& wMo);
+  void SetPose(int object, const core::SE3& wMo);
+  // Rebuilds the top level after AddObject/SetPose; queries need a committed scene.
+  void Commit();
+
+  std::optional<RayHit> Intersect(const Vec3f& origin, const Vec3f& unit_dir, float tnear, float tfar) const;
+  bool Occluded(const Vec3f& origin, const Vec3f& unit_dir, float tnear, float tfar) const;
+  void Intersect16(const RayPacket16& rays, HitPacket16& hits) const;
+  // occluded[i] = 1 where lane i is blocked before tfar.
+  void Occluded16(const RayPacket16& rays, std::array<int, 16>& occluded) const;
+
+  int object_count() const;
+  const TriangleMesh& mesh(int object) const;
+  const core::SE3& pose(int object) const;
+
+ private:
+  struct Impl;
+  explicit RayScene(std::unique_ptr<Impl> impl);
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace homing::models

@@ -1,0 +1,92 @@
+#include "homing/models/mesh_io.hpp"
+
+#include <fmt/format.h>
+
+#include <assimp/Importer.hpp>
+#include <assimp/postprocess.h>
+#include <assimp/scene.h>
+
+#include "homing/core/atomic_file.hpp"
+
+namespace homing::models {
+namespace {
+
+core::InputError Error(const std::filesystem::path& p, std::string msg) {
+  return core::InputError{p, 0, 0, "", std::move(msg)};
+}
+
+void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, TriangleMesh& out) {
+  const aiMatrix4x4 M = parent * node.mTransformation;
+  for (unsigned k = 0; k < node.mNumMeshes; ++k) {
+    const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
+    std::string part = node.mName.length > 0 ? node.mName.C_Str() : mesh.mName.C_Str();
+    if (part.empty()) part = fmt::format("mesh_{}", node.mMeshes[k]);
+    aiString mat_name;
+    if (mesh.mMaterialIndex < scene.mNumMaterials) scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_NAME, mat_name);
+    const int mi = out.MaterialIndex(mat_name.length > 0 ? mat_name.C_Str() : "default");
+    const int pi = out.PartIndex(part);
+    const int base = static_cast<int>(out.vertices.size());
+    for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      const aiVector3D p = M * mesh.mVertices[v];
+      out.vertices.emplace_back(float(p.x * scale), float(p.y * scale), float(p.z * scale));
+    }
+    for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
+      const aiFace& face = mesh.mFaces[f];
+      if (face.mNumIndices != 3) continue;  // points and lines carry no surface
+      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
+      out.triangle_material.push_back(mi);
+      out.triangle_part.push_back(pi);
+    }
+  }
+  for (unsigned c = 0; c < node.mNumChildren; ++c) AddNode(scene, *node.mChildren[c], M, scale, out);
+}
+
+}  // namespace
+
+std::expected<TriangleMesh, core::InputError> LoadMesh(const std::filesystem::path& path,
+                                                       const MeshLoadOptions& options) {
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) return std::unexpected(Error(path, "mesh file does not exist"));
+  if (!(options.scale_to_m > 0.0)) return std::unexpected(Error(path, "scale_to_m must be positive"));
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(
+      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  if (scene == nullptr || scene->mRootNode == nullptr) {
+    return std::unexpected(Error(path, fmt::format("cannot import mesh: {}", importer.GetErrorString())));
+  }
+  TriangleMesh mesh;
+  AddNode(*scene, *scene->mRootNode, aiMatrix4x4(), options.scale_to_m, mesh);
+  if (mesh.empty()) return std::unexpected(Error(path, "mesh has no triangles"));
+  if (auto ok = mesh.Validate(); !ok) return std::unexpected(Error(path, ok.error()));
+  return mesh;
+}
+
+std::expected<void, std::string> WriteObj(const std::filesystem::path& path, const TriangleMesh& mesh) {
+  if (auto ok = mesh.Validate(); !ok) return std::unexpected(fmt::format("{}: {}", path.string(), ok.error()));
+  const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
+  std::string m = "# homing materials: the name's prefix selects the renderer's optics\n";
+  for (const Material& mat : mesh.materials) {
+    m += fmt::format("newmtl {}\nKd {:.3f} {:.3f} {:.3f}\nKs {:.3f} {:.3f} {:.3f}\nNs {:.1f}\n\n", mat.name, mat.albedo,
+                     mat.albedo, mat.albedo, mat.specular, mat.specular, mat.specular, mat.shininess);
+  }
+  std::string o = fmt::format("# homing mesh, metres\nmtllib {}\n", mtl.filename().string());
+  for (const Vec3f& v : mesh.vertices) o += fmt::format("v {:.6f} {:.6f} {:.6f}\n", v.x(), v.y(), v.z());
+  int part = -1, material = -1;
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    if (mesh.triangle_part[i] != part) {
+      part = mesh.triangle_part[i];
+      o += fmt::format("g {}\n", mesh.part_names[part]);
+      material = -1;
+    }
+    if (mesh.triangle_material[i] != material) {
+      material = mesh.triangle_material[i];
+      o += fmt::format("usemtl {}\n", mesh.materials[material].name);
+    }
+    const auto& t = mesh.triangles[i];
+    o += fmt::format("f {} {} {}\n", t.x() + 1, t.y() + 1, t.z() + 1);
+  }
+  if (auto ok = core::WriteFileAtomically(mtl, m); !ok) return ok;
+  return core::WriteFileAtomically(path, o);
+}
+
+}  // namespace homing::models

@@ -27,6 +27,10 @@ homing_test(NAME core_tests
     core/scheduler_test.cpp
   LIBS homing::core opencv_calib3d opencv_imgcodecs mrcal)
 
+homing_test(NAME models_tests
+  SOURCES models/cao_io_test.cpp models/mesh_test.cpp models/ray_scene_test.cpp models/satellite_test.cpp
+  LIBS homing::models)
+
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp
   LIBS homing::scenarios)
@@ -39,8 +43,9 @@ if(HOMING_WITH_VISP)
   add_library(homing_visp_adapter STATIC oracle/visp_adapter.cpp)
   set_target_properties(homing_visp_adapter PROPERTIES CXX_STANDARD 17)
   target_include_directories(homing_visp_adapter PUBLIC oracle)
-  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision)
+  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt)
   homing_test(NAME oracle_tests
-    SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp
-    LIBS homing::core homing_visp_adapter)
+    SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp oracle/cao_oracle_test.cpp
+    LIBS homing::core homing::models homing_visp_adapter)
+  target_compile_definitions(oracle_tests PRIVATE VISP_IMAGES_DIR="/usr/share/visp-images-data/ViSP-images")
 endif()

@@ -5,6 +5,7 @@
 #include <visp3/core/vpMeterPixelConversion.h>
 #include <visp3/core/vpRobust.h>
 #include <visp3/core/vpXmlParserCamera.h>
+#include <visp3/mbt/vpMbEdgeTracker.h>
 
 namespace homing::oracle {
 
@@ -63,6 +64,27 @@ Eigen::Vector2d VispMeterToPixel(const VispCamera& c, double x, double y) {
   double u = 0, v = 0;
   vpMeterPixelConversion::convertPoint(cam, x, y, u, v);
   return Eigen::Vector2d(u, v);
+}
+
+VispCaoPolygons VispLoadCaoPolygons(const std::string& path) {
+  VispCaoPolygons out;
+  try {
+    vpMbEdgeTracker tracker;
+    tracker.loadModel(path);
+    vpMbHiddenFaces<vpMbtPolygon>& faces = tracker.getFaces();
+    for (unsigned int i = 0; i < faces.size(); ++i) {
+      vpMbtPolygon* poly = faces[i];
+      std::vector<Eigen::Vector3d> pts;
+      for (unsigned int k = 0; k < poly->getNbPoint(); ++k) {
+        const vpPoint& p = poly->getPoint(k);
+        pts.emplace_back(p.get_oX(), p.get_oY(), p.get_oZ());
+      }
+      out.polygons.push_back(pts);
+    }
+  } catch (const vpException& e) {
+    out.error = e.getMessage();
+  }
+  return out;
 }
 
 }  // namespace homing::oracle

@@ -28,4 +28,13 @@ bool VispSaveCameraXml(const std::string& path, const std::string& name, const V
 // vpMeterPixelConversion::convertPoint (normalised -> pixel) with the camera's model.
 Eigen::Vector2d VispMeterToPixel(const VispCamera& camera, double x, double y);
 
+// Loads a .cao file with vpMbEdgeTracker::loadModel and returns every polygon ViSP
+// builds (faces, and 2-point polygons for lines), each as its 3D points in the object
+// frame. Empty with `error` set if ViSP throws.
+struct VispCaoPolygons {
+  std::vector<std::vector<Eigen::Vector3d>> polygons;
+  std::string error;
+};
+VispCaoPolygons VispLoadCaoPolygons(const std::string& path);
+
 }  // namespace homing::oracle

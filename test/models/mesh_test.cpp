@@ -1,0 +1,114 @@
+// Mesh loading through assimp (OBJ+MTL, STL, PLY, glTF) and the OBJ writer.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+
+#include "homing/core/atomic_file.hpp"
+#include "homing/models/mesh_io.hpp"
+#include "homing/models/satellite.hpp"
+
+namespace homing::models {
+namespace {
+
+std::filesystem::path Temp(const std::string& name) {
+  const auto dir = std::filesystem::temp_directory_path() / ("homing_mesh_" + std::to_string(::getpid()));
+  std::filesystem::create_directories(dir);
+  return dir / name;
+}
+
+double Area(const TriangleMesh& m) {
+  double a = 0;
+  for (const auto& t : m.triangles) {
+    a += 0.5 * (m.vertices[t[1]] - m.vertices[t[0]]).cross(m.vertices[t[2]] - m.vertices[t[0]]).norm();
+  }
+  return a;
+}
+
+TEST(Mesh, ObjRoundTripKeepsGeometryPartsAndMaterials) {
+  const TriangleMesh sat = BuildSatelliteMesh(SatelliteParams{});
+  ASSERT_TRUE(sat.Validate());
+  const auto path = Temp("sat.obj");
+  ASSERT_TRUE(WriteObj(path, sat));
+  const auto back = LoadMesh(path);
+  ASSERT_TRUE(back) << back.error().ToString();
+  EXPECT_EQ(back->triangles.size(), sat.triangles.size());
+  EXPECT_NEAR(Area(*back), Area(sat), 1e-6 * Area(sat));
+  EXPECT_TRUE(back->Bounds().isApprox(sat.Bounds(), 1e-5f));
+  for (const char* part : {"bus", "docking_ring", "reflector_0", "wing_+y_panel_0"}) {
+    EXPECT_NE(std::find(back->part_names.begin(), back->part_names.end(), part), back->part_names.end()) << part;
+  }
+  bool has_mli = false;
+  for (const auto& m : back->materials) has_mli |= m.material_class == MaterialClass::kMli;
+  EXPECT_TRUE(has_mli);
+}
+
+TEST(Mesh, LoadsStlAndPlyWithScale) {
+  const auto stl = Temp("tri.stl");
+  ASSERT_TRUE(core::WriteFileAtomically(stl,
+                                        "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1000 0 0\n"
+                                        "vertex 0 1000 0\nendloop\nendfacet\nendsolid t\n"));
+  const auto m = LoadMesh(stl, {0.001});
+  ASSERT_TRUE(m) << m.error().ToString();
+  EXPECT_EQ(m->triangles.size(), 1u);
+  EXPECT_NEAR(Area(*m), 0.5, 1e-9);
+  const auto ply = Temp("quad.ply");
+  ASSERT_TRUE(core::WriteFileAtomically(ply,
+                                        "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
+                                        "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
+                                        "end_header\n0 0 0\n2 0 0\n2 1 0\n0 1 0\n4 0 1 2 3\n"));
+  const auto q = LoadMesh(ply);
+  ASSERT_TRUE(q) << q.error().ToString();
+  EXPECT_EQ(q->triangles.size(), 2u);  // the quad is triangulated
+  EXPECT_NEAR(Area(*q), 2.0, 1e-9);
+}
+
+TEST(Mesh, LoadsGltf) {
+  // A one-triangle glTF with an embedded base64 buffer (3 float3 positions, 3 uint16 indices).
+  const auto path = Temp("tri.gltf");
+  ASSERT_TRUE(core::WriteFileAtomically(
+      path,
+      R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0,"name":"panel"}],)"
+      R"("meshes":[{"primitives":[{"attributes":{"POSITION":1},"indices":0}]}],)"
+      R"("buffers":[{"uri":"data:application/octet-stream;base64,AAABAAIAAAAAAAAAAAAAAAAAAAAAAIA/AAAAAAAAAAAAAAAAAACAPwAAAAA=","byteLength":44}],)"
+      R"("bufferViews":[{"buffer":0,"byteOffset":0,"byteLength":6,"target":34963},{"buffer":0,"byteOffset":8,"byteLength":36,"target":34962}],)"
+      R"("accessors":[{"bufferView":0,"byteOffset":0,"componentType":5123,"count":3,"type":"SCALAR","max":[2],"min":[0]},)"
+      R"({"bufferView":1,"byteOffset":0,"componentType":5126,"count":3,"type":"VEC3","max":[1,1,0],"min":[0,0,0]}]})"));
+  const auto m = LoadMesh(path);
+  ASSERT_TRUE(m) << m.error().ToString();
+  EXPECT_EQ(m->triangles.size(), 1u);
+  EXPECT_NEAR(Area(*m), 0.5, 1e-6);
+}
+
+TEST(Mesh, MissingEmptyAndBrokenFilesAreClearErrors) {
+  const auto missing = LoadMesh(Temp("nope.obj"));
+  ASSERT_FALSE(missing);
+  EXPECT_NE(missing.error().ToString().find("nope.obj"), std::string::npos);
+  EXPECT_NE(missing.error().message.find("does not exist"), std::string::npos);
+  const auto empty = Temp("empty.obj");
+  ASSERT_TRUE(core::WriteFileAtomically(empty, "# nothing\nv 0 0 0\n"));
+  const auto e = LoadMesh(empty);
+  ASSERT_FALSE(e);
+  const auto junk = Temp("junk.ply");
+  ASSERT_TRUE(core::WriteFileAtomically(junk, "ply\nthis is not a ply file\n"));
+  EXPECT_FALSE(LoadMesh(junk));
+}
+
+TEST(Mesh, ValidateNamesTheDefect) {
+  TriangleMesh m = BuildCubeMesh(1.0);
+  m.triangles[3].x() = 99;
+  EXPECT_NE(m.Validate().error().find("triangle 3"), std::string::npos);
+  m = BuildCubeMesh(1.0);
+  m.vertices[2].y() = std::nanf("");
+  EXPECT_NE(m.Validate().error().find("vertex 2"), std::string::npos);
+}
+
+TEST(Mesh, MaterialClassesFromNames) {
+  EXPECT_EQ(ClassifyMaterialName("MLI_gold"), MaterialClass::kMli);
+  EXPECT_EQ(ClassifyMaterialName("solar_cell"), MaterialClass::kSolarCell);
+  EXPECT_EQ(ClassifyMaterialName("metal_ring"), MaterialClass::kMetal);
+  EXPECT_EQ(ClassifyMaterialName("white_radiator"), MaterialClass::kWhitePaint);
+  EXPECT_EQ(ClassifyMaterialName("paint"), MaterialClass::kDiffuse);
+}
+
+}  // namespace
+}  // namespace homing::models

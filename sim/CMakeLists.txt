@@ -1,2 +1,9 @@
-# The Embree renderer, sensor model and rover world land with issue 3 and later.
-homing_library(NAME sim DEPS homing::models)
+find_package(TBB REQUIRED)
+homing_library(NAME sim
+  SOURCES
+    src/lighting.cpp
+    src/renderer.cpp
+    src/sensor.cpp
+    src/visible_edges.cpp
+  DEPS homing::models opencv_core opencv_imgproc
+  PRIVATE_DEPS TBB::tbb fmt::fmt)

@@ -143,6 +143,13 @@ bool RayScene::Occluded(const Vec3f& o, const Vec3f& d, float tnear, float tfar)
   return r.tfar < 0.0f;  // Embree sets tfar to -inf on a hit
 }
 
+bool RayScene::Visible(const Vec3f& from, const Vec3f& point, float tolerance_m) const {
+  const Vec3f d = point - from;
+  const float dist = d.norm();
+  if (!(dist > tolerance_m)) return true;
+  return !Occluded(from, d / dist, 0.0f, dist - tolerance_m);
+}
+
 void RayScene::Intersect16(const RayPacket16& in, HitPacket16& out) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);

@@ -51,6 +51,9 @@ class RayScene {
 
   std::optional<RayHit> Intersect(const Vec3f& origin, const Vec3f& unit_dir, float tnear, float tfar) const;
   bool Occluded(const Vec3f& origin, const Vec3f& unit_dir, float tnear, float tfar) const;
+  // True if nothing blocks the segment from `from` to within tolerance_m of `point`
+  // (the tolerance keeps a point on a surface from occluding itself).
+  bool Visible(const Vec3f& from, const Vec3f& point, float tolerance_m = 2e-4f) const;
   void Intersect16(const RayPacket16& rays, HitPacket16& hits) const;
   // occluded[i] = 1 where lane i is blocked before tfar.
   void Occluded16(const RayPacket16& rays, std::array<int, 16>& occluded) const;

@@ -1,0 +1,65 @@
+#pragma once
+// Ray-traced images of a models::RayScene with exact ground truth: per pixel radiance
+// through the sensor model, ray distance, and the part id; Embree 16-wide packets on all
+// cores (TBB). The camera is one of core's models (pinhole with distortion, CAHVOR,
+// CAHVORE) defined in its own camera frame, placed by wMc.
+#include <cstdint>
+#include <string>
+#include <variant>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/cahv_camera.hpp"
+#include "homing/core/pinhole_camera.hpp"
+#include "homing/models/ray_scene.hpp"
+#include "homing/sim/lighting.hpp"
+#include "homing/sim/sensor.hpp"
+
+namespace homing::sim {
+
+using CameraModel = std::variant<core::PinholeCamera, core::CahvorCamera, core::CahvoreCamera>;
+
+struct RenderOptions {
+  int supersampling = 2;     // s x s samples per pixel (antialiasing)
+  bool star_field = false;   // sparse stars instead of black space
+  int threads = 0;           // 0: all cores
+  float mli_roughness = 0.35f;   // amplitude of the crinkled-film normal perturbation
+  float mli_cell_m = 0.0015f;    // size of the film's crinkles (mock-up metres)
+};
+
+struct RenderOutput {
+  cv::Mat image;     // the sensor's output (CV_8U, CV_16U or CV_32F)
+  cv::Mat radiance;  // CV_32F, before the sensor
+  cv::Mat range;     // CV_32F, distance from the projection centre along the pixel-centre ray; +inf on background
+  cv::Mat id;        // CV_16U, 0 background, else 1 + global part index (see part_labels)
+  std::vector<std::string> part_labels;  // label of id k+1: "object/part"
+};
+
+// Precomputed rays of a camera (per sample), so a frame only transforms and traces them.
+class Renderer {
+ public:
+  Renderer(CameraModel camera, int width_px, int height_px, RenderOptions options = {});
+
+  // Renders the committed scene from camera pose wMc.
+  RenderOutput Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
+                      const SensorModel& sensor) const;
+  // Primary rays only (no shading, shadows or sensor): the benchmark's ceiling.
+  void TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const;
+
+  int width() const { return width_; }
+  int height() const { return height_; }
+  const RenderOptions& options() const { return options_; }
+
+ private:
+  struct Sample {
+    float ox, oy, oz, dx, dy, dz;  // camera frame
+  };
+  CameraModel camera_;
+  int width_, height_;
+  RenderOptions options_;
+  std::vector<Sample> samples_;  // width*height*s*s, grouped per pixel
+  std::vector<Sample> centres_;  // one per pixel (the ground-truth ray)
+};
+
+}  // namespace homing::sim

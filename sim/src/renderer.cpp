@@ -1,0 +1,291 @@
+#include "homing/sim/renderer.hpp"
+
+#include <fmt/format.h>
+#include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
+
+#include <cmath>
+#include <limits>
+#include <numbers>
+
+namespace homing::sim {
+namespace {
+
+using models::MaterialClass;
+using models::Vec3f;
+
+constexpr float kInvPi = static_cast<float>(1.0 / std::numbers::pi);
+
+inline std::uint32_t Hash(int x, int y, int z) {
+  std::uint32_t h = static_cast<std::uint32_t>(x) * 73856093u ^ static_cast<std::uint32_t>(y) * 19349663u ^
+                    static_cast<std::uint32_t>(z) * 83492791u;
+  h ^= h >> 13;
+  h *= 0x5bd1e995u;
+  return h ^ (h >> 15);
+}
+inline float HashUnit(int x, int y, int z) { return (Hash(x, y, z) & 0xFFFFFF) / float(0x800000) - 1.0f; }
+
+// Smooth value noise in [-1, 1] on an integer lattice.
+float ValueNoise(const Vec3f& p, int channel) {
+  const Eigen::Vector3f f = p.array().floor();
+  const Eigen::Vector3f t = p - f;
+  const Eigen::Vector3f s = t.array() * t.array() * (3.0f - 2.0f * t.array());
+  const int x = int(f.x()), y = int(f.y()), z = int(f.z()) + 1013 * channel;
+  float v = 0.0f;
+  for (int k = 0; k < 8; ++k) {
+    const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
+    const float w = (dx ? s.x() : 1 - s.x()) * (dy ? s.y() : 1 - s.y()) * (dz ? s.z() : 1 - s.z());
+    v += w * HashUnit(x + dx, y + dy, z + dz);
+  }
+  return v;
+}
+
+float Smoothstep(float e0, float e1, float x) {
+  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
+  return t * t * (3.0f - 2.0f * t);
+}
+
+template <typename F>
+void InArena(int threads, F&& f) {
+  if (threads <= 0) {
+    f();
+  } else {
+    tbb::task_arena arena(threads);
+    arena.execute(f);
+  }
+}
+
+struct LaneHit {
+  bool hit = false;
+  float t = 0;
+  int object = -1, triangle = -1;
+  Vec3f p, n_geo, n, v;  // point, geometric normal facing the ray, shading normal, to-camera
+  const models::Material* material = nullptr;
+};
+
+}  // namespace
+
+Renderer::Renderer(CameraModel camera, int width_px, int height_px, RenderOptions options)
+    : camera_(std::move(camera)), width_(width_px), height_(height_px), options_(options) {
+  const int s = std::max(1, options_.supersampling);
+  options_.supersampling = s;
+  samples_.resize(static_cast<std::size_t>(width_) * height_ * s * s);
+  centres_.resize(static_cast<std::size_t>(width_) * height_);
+  auto ray = [&](double u, double v) -> Sample {
+    const auto r = std::visit([&](const auto& c) { return c.Unproject(core::Vec2(u, v)); }, camera_);
+    if (!r) return Sample{0, 0, 0, 0, 0, 0};  // outside the lens model: never hits
+    return Sample{float(r->origin.x()), float(r->origin.y()), float(r->origin.z()),
+                  float(r->direction.x()), float(r->direction.y()), float(r->direction.z())};
+  };
+  tbb::parallel_for(0, height_, [&](int y) {
+    for (int x = 0; x < width_; ++x) {
+      centres_[std::size_t(y) * width_ + x] = ray(x, y);
+      for (int j = 0; j < s; ++j) {
+        for (int i = 0; i < s; ++i) {
+          samples_[((std::size_t(y) * width_ + x) * s + j) * s + i] = ray(x + (i + 0.5) / s - 0.5, y + (j + 0.5) / s - 0.5);
+        }
+      }
+    }
+  });
+}
+
+namespace {
+
+// Packs up to 16 camera-frame samples into a world-frame packet.
+int FillPacket(const void* samples_ptr, std::size_t first, std::size_t count, const Eigen::Matrix3f& R,
+               const Vec3f& t, models::RayPacket16& p) {
+  struct S {
+    float ox, oy, oz, dx, dy, dz;
+  };
+  const S* samples = static_cast<const S*>(samples_ptr);
+  int n = 0;
+  for (int i = 0; i < 16; ++i) {
+    if (std::size_t(i) >= count) {
+      p.valid[i] = 0;
+      continue;
+    }
+    const S& s = samples[first + i];
+    const Vec3f d = R * Vec3f(s.dx, s.dy, s.dz);
+    const Vec3f o = R * Vec3f(s.ox, s.oy, s.oz) + t;
+    p.valid[i] = d.squaredNorm() > 0 ? -1 : 0;
+    p.ox[i] = o.x(), p.oy[i] = o.y(), p.oz[i] = o.z();
+    p.dx[i] = d.x(), p.dy[i] = d.y(), p.dz[i] = d.z();
+    p.tnear[i] = 0.0f, p.tfar[i] = std::numeric_limits<float>::infinity();
+    n += p.valid[i] != 0;
+  }
+  return n;
+}
+
+}  // namespace
+
+RenderOutput Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
+                              const SensorModel& sensor) const {
+  const int s = options_.supersampling;
+  const int per_pixel = s * s;
+  const Eigen::Matrix3f R = wMc.rotation().cast<float>();
+  const Vec3f T = wMc.translation().cast<float>();
+  RenderOutput out;
+  out.radiance = cv::Mat(height_, width_, CV_32F, cv::Scalar(0));
+  out.range = cv::Mat(height_, width_, CV_32F, cv::Scalar(std::numeric_limits<float>::infinity()));
+  out.id = cv::Mat(height_, width_, CV_16U, cv::Scalar(0));
+  std::vector<int> part_offset(scene.object_count() + 1, 0);
+  for (int o = 0; o < scene.object_count(); ++o) {
+    part_offset[o + 1] = part_offset[o] + static_cast<int>(scene.mesh(o).part_names.size());
+    for (const auto& name : scene.mesh(o).part_names) out.part_labels.push_back(fmt::format("{}/{}", o, name));
+  }
+  const float mli_freq = 1.0f / options_.mli_cell_m;
+
+  auto shade_row = [&](int y) {
+    float* rad = out.radiance.ptr<float>(y);
+    const std::size_t row_first = std::size_t(y) * width_ * per_pixel;
+    const std::size_t row_count = std::size_t(width_) * per_pixel;
+    std::vector<float> acc(width_, 0.0f);
+    for (std::size_t c = 0; c < row_count; c += 16) {
+      models::RayPacket16 rays;
+      const std::size_t count = std::min<std::size_t>(16, row_count - c);
+      if (FillPacket(samples_.data(), row_first + c, count, R, T, rays) == 0) continue;
+      models::HitPacket16 hits;
+      scene.Intersect16(rays, hits);
+      LaneHit lane[16];
+      float radiance[16] = {};
+      for (int i = 0; i < 16; ++i) {
+        if (!rays.valid[i]) continue;
+        const Vec3f d(rays.dx[i], rays.dy[i], rays.dz[i]);
+        if (hits.object[i] < 0) {
+          if (options_.star_field) {  // sparse fixed stars: a hash of the direction cell
+            const int cx = int(std::floor(d.x() / d.norm() * 900)), cy = int(std::floor(d.y() / d.norm() * 900)),
+                      cz = int(std::floor(d.z() / d.norm() * 900));
+            const std::uint32_t h = Hash(cx, cy, cz);
+            if ((h & 1023u) == 0) radiance[i] = 0.3f * ((h >> 10) & 255u) / 255.0f;
+          }
+          continue;
+        }
+        LaneHit& L = lane[i];
+        L.hit = true;
+        L.t = hits.t[i];
+        L.object = hits.object[i];
+        L.triangle = hits.triangle[i];
+        L.p = Vec3f(rays.ox[i], rays.oy[i], rays.oz[i]) + L.t * d;
+        L.n_geo = Vec3f(hits.nx[i], hits.ny[i], hits.nz[i]);
+        if (L.n_geo.dot(d) > 0) L.n_geo = -L.n_geo;
+        L.n = L.n_geo;
+        L.v = -d.normalized();
+        const models::TriangleMesh& mesh = scene.mesh(L.object);
+        L.material = &mesh.materials[mesh.triangle_material[L.triangle]];
+        if (L.material->material_class == MaterialClass::kMli) {
+          // Crinkled film: perturb the normal by smooth noise fixed to the object.
+          const Vec3f po = (scene.pose(L.object).Inverse() * L.p.cast<double>()).cast<float>() * mli_freq;
+          Vec3f g(ValueNoise(po, 0), ValueNoise(po, 1), ValueNoise(po, 2));
+          g -= g.dot(L.n) * L.n;
+          L.n = (L.n + options_.mli_roughness * g).normalized();
+        }
+        radiance[i] = L.material->albedo * kInvPi * float(lighting.ambient);
+      }
+      auto add_light = [&](const Vec3f* dir_to_light, const float* irradiance, const float* dist, bool shadows) {
+        models::RayPacket16 shadow;
+        bool any = false;
+        for (int i = 0; i < 16; ++i) {
+          shadow.valid[i] = 0;
+          if (!lane[i].hit || irradiance[i] <= 0.0f) continue;
+          if (lane[i].n_geo.dot(dir_to_light[i]) <= 0.0f || lane[i].n.dot(dir_to_light[i]) <= 0.0f) continue;
+          const Vec3f o = lane[i].p + 1e-5f * lane[i].n_geo;
+          shadow.valid[i] = -1;
+          shadow.ox[i] = o.x(), shadow.oy[i] = o.y(), shadow.oz[i] = o.z();
+          shadow.dx[i] = dir_to_light[i].x(), shadow.dy[i] = dir_to_light[i].y(), shadow.dz[i] = dir_to_light[i].z();
+          shadow.tnear[i] = 0.0f, shadow.tfar[i] = dist[i];
+          any = true;
+        }
+        if (!any) return;
+        std::array<int, 16> blocked{};
+        if (shadows) scene.Occluded16(shadow, blocked);
+        for (int i = 0; i < 16; ++i) {
+          if (!shadow.valid[i] || blocked[i]) continue;
+          const LaneHit& L = lane[i];
+          const models::Material& m = *L.material;
+          const float cos_i = L.n.dot(dir_to_light[i]);
+          float f = m.albedo * kInvPi;
+          if (m.specular > 0.0f) {  // normalised Blinn-Phong
+            const Vec3f h = (dir_to_light[i] + L.v).normalized();
+            f += m.specular * (m.shininess + 8.0f) * (kInvPi / 8.0f) * std::pow(std::max(0.0f, L.n.dot(h)), m.shininess);
+          }
+          radiance[i] += f * irradiance[i] * cos_i;
+        }
+      };
+      Vec3f dirs[16];
+      float irr[16], dist[16];
+      for (const DirectionalLight& sun : lighting.suns) {
+        const Vec3f Ld = sun.direction_w.cast<float>();
+        for (int i = 0; i < 16; ++i) dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
+        add_light(dirs, irr, dist, sun.shadows);
+      }
+      for (const SpotLight& spot : lighting.spots) {
+        const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
+        const float c_out = std::cos(float(spot.outer_half_angle_rad)), c_in = std::cos(float(spot.inner_half_angle_rad));
+        for (int i = 0; i < 16; ++i) {
+          irr[i] = 0.0f;
+          if (!lane[i].hit) continue;
+          const Vec3f to = P - lane[i].p;
+          const float d2 = to.squaredNorm(), d = std::sqrt(d2);
+          dirs[i] = to / d;
+          dist[i] = d;
+          irr[i] = float(spot.intensity) * Smoothstep(c_out, c_in, -dirs[i].dot(axis)) / d2;
+        }
+        add_light(dirs, irr, dist, spot.shadows);
+      }
+      for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel] += radiance[i];
+      if (per_pixel == 1) {  // the samples are the pixel centres: ground truth from the same hits
+        for (std::size_t i = 0; i < count; ++i) {
+          if (!lane[i].hit) continue;
+          const int x = int((c + i));
+          out.range.ptr<float>(y)[x] = lane[i].t * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
+          out.id.ptr<std::uint16_t>(y)[x] = std::uint16_t(
+              1 + part_offset[lane[i].object] + scene.mesh(lane[i].object).triangle_part[lane[i].triangle]);
+        }
+      }
+    }
+    for (int x = 0; x < width_; ++x) rad[x] = acc[x] / per_pixel;
+    if (per_pixel > 1) {
+      for (int x0 = 0; x0 < width_; x0 += 16) {
+        models::RayPacket16 rays;
+        const std::size_t count = std::min(16, width_ - x0);
+        if (FillPacket(centres_.data(), std::size_t(y) * width_ + x0, count, R, T, rays) == 0) continue;
+        models::HitPacket16 hits;
+        scene.Intersect16(rays, hits);
+        for (std::size_t i = 0; i < count; ++i) {
+          if (!rays.valid[i] || hits.object[i] < 0) continue;
+          out.range.ptr<float>(y)[x0 + i] = hits.t[i] * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
+          out.id.ptr<std::uint16_t>(y)[x0 + i] =
+              std::uint16_t(1 + part_offset[hits.object[i]] + scene.mesh(hits.object[i]).triangle_part[hits.triangle[i]]);
+        }
+      }
+    }
+  };
+  InArena(options_.threads, [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
+      for (int y = r.begin(); y < r.end(); ++y) shade_row(y);
+    });
+    out.image = ApplySensor(out.radiance, sensor);
+  });
+  return out;
+}
+
+void Renderer::TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const {
+  const int per_pixel = options_.supersampling * options_.supersampling;
+  const Eigen::Matrix3f R = wMc.rotation().cast<float>();
+  const Vec3f T = wMc.translation().cast<float>();
+  InArena(options_.threads, [&] {
+    tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
+      for (int y = r.begin(); y < r.end(); ++y) {
+        const std::size_t first = std::size_t(y) * width_ * per_pixel, n = std::size_t(width_) * per_pixel;
+        for (std::size_t c = 0; c < n; c += 16) {
+          models::RayPacket16 rays;
+          if (FillPacket(samples_.data(), first + c, std::min<std::size_t>(16, n - c), R, T, rays) == 0) continue;
+          models::HitPacket16 hits;
+          scene.Intersect16(rays, hits);
+        }
+      }
+    });
+  });
+}
+
+}  // namespace homing::sim

@@ -1,0 +1,108 @@
+#include "homing/sim/sensor.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <tbb/parallel_for.h>
+
+namespace homing::sim {
+namespace {
+
+// splitmix64: a counter-based generator, so noise does not depend on thread order.
+inline std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+inline double Uniform(std::uint64_t& state) {  // in (0, 1)
+  state = Mix(state);
+  return ((state >> 11) + 0.5) * (1.0 / 9007199254740992.0);
+}
+inline double Poisson(double lambda, std::uint64_t& state) {  // Knuth, exact for small means
+  if (lambda <= 0.0) return 0.0;
+  const double limit = std::exp(-lambda);
+  double p = 1.0;
+  int k = -1;
+  do {
+    ++k;
+    p *= Uniform(state);
+  } while (p > limit);
+  return k;
+}
+
+}  // namespace
+
+std::expected<void, std::string> SensorModel::Validate() const {
+  for (auto [name, v] : {std::pair{"electrons_per_radiance", electrons_per_radiance},
+                         {"gain_dn_per_electron", gain_dn_per_electron}, {"full_well_electrons", full_well_electrons}}) {
+    if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
+  }
+  for (auto [name, v] : {std::pair{"read_noise_electrons", read_noise_electrons}, {"defocus_sigma_px", defocus_sigma_px},
+                         {"motion_blur_px", motion_blur_px}}) {
+    if (!(v >= 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be >= 0 (got {})", name, v));
+  }
+  return {};
+}
+
+cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& s) {
+  CV_Assert(radiance.type() == CV_32F);
+  cv::Mat e;
+  radiance.convertTo(e, CV_32F, s.electrons_per_radiance);
+  if (s.defocus_sigma_px > 0.0) cv::GaussianBlur(e, e, cv::Size(), s.defocus_sigma_px);
+  if (s.motion_blur_px >= 1.0) {
+    const int n = static_cast<int>(std::ceil(s.motion_blur_px)) | 1;
+    cv::Mat k = cv::Mat::zeros(n, n, CV_32F);
+    const cv::Point2f c(n / 2.0f, n / 2.0f);
+    const cv::Point2f d(std::cos(s.motion_blur_angle_rad) * s.motion_blur_px / 2.0f,
+                        std::sin(s.motion_blur_angle_rad) * s.motion_blur_px / 2.0f);
+    cv::line(k, c - d, c + d, cv::Scalar(1.0), 1, cv::LINE_AA);
+    k /= cv::sum(k)[0];
+    cv::filter2D(e, e, -1, k);
+  }
+  const int depth = s.format == PixelFormat::kU8 ? CV_8U : s.format == PixelFormat::kU16 ? CV_16U : CV_32F;
+  const double max_dn = s.format == PixelFormat::kU8 ? 255.0 : s.format == PixelFormat::kU16 ? 65535.0 : 1e30;
+  cv::Mat out(e.size(), depth);
+  const std::uint64_t key = Mix(s.seed) ^ Mix(s.frame_index + 0x5851F42D4C957F2Dull);
+  tbb::parallel_for(0, e.rows, [&](int y) {
+    const float* src = e.ptr<float>(y);
+    std::uint64_t state = key ^ Mix(static_cast<std::uint64_t>(y));  // one stream per row
+    double spare = 0.0;
+    bool has_spare = false;
+    auto gaussian = [&]() {  // Box-Muller, both outputs used
+      if (has_spare) {
+        has_spare = false;
+        return spare;
+      }
+      const double u1 = Uniform(state), u2 = Uniform(state);
+      const double r = std::sqrt(-2.0 * std::log(u1)), a = 6.283185307179586 * u2;
+      spare = r * std::sin(a);
+      has_spare = true;
+      return r * std::cos(a);
+    };
+    for (int x = 0; x < e.cols; ++x) {
+      const double mean = std::max(0.0f, src[x]);
+      double electrons;
+      if (s.shot_noise && mean > 30.0) {
+        // Normal limit of the Poisson: shot and read noise add their variances.
+        electrons = mean + std::sqrt(mean + s.read_noise_electrons * s.read_noise_electrons) * gaussian();
+        electrons = std::min(electrons, s.full_well_electrons);
+      } else {
+        electrons = s.shot_noise ? Poisson(mean, state) : mean;
+        electrons = std::min(electrons, s.full_well_electrons) + s.read_noise_electrons * gaussian();
+      }
+      const double dn = std::clamp(electrons * s.gain_dn_per_electron, 0.0, max_dn);
+      if (depth == CV_8U) {
+        out.ptr<std::uint8_t>(y)[x] = static_cast<std::uint8_t>(std::lround(dn));
+      } else if (depth == CV_16U) {
+        out.ptr<std::uint16_t>(y)[x] = static_cast<std::uint16_t>(std::lround(dn));
+      } else {
+        out.ptr<float>(y)[x] = static_cast<float>(dn);
+      }
+    }
+  });
+  return out;
+}
+
+}  // namespace homing::sim

@@ -31,6 +31,10 @@ homing_test(NAME models_tests
   SOURCES models/cao_io_test.cpp models/mesh_test.cpp models/ray_scene_test.cpp models/satellite_test.cpp
   LIBS homing::models)
 
+homing_test(NAME sim_tests
+  SOURCES sim/renderer_test.cpp
+  LIBS homing::sim)
+
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp
   LIBS homing::scenarios)

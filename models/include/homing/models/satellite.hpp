@@ -14,7 +14,7 @@ struct SatelliteParams {
   core::Vec3 bus_size_m{0.048, 0.046, 0.090};  // E3000 bus ~2.4 x 2.3 x 4.5 m
   int panels_per_wing = 5;
   double panel_length_m = 0.045;   // along y
-  double panel_width_m = 0.036;    // along x
+  double panel_width_m = 0.052;    // along x (E3000 panels ~2.6 m wide)
   double panel_thickness_m = 0.0012;
   double panel_gap_m = 0.0015;
   double yoke_length_m = 0.035;

@@ -1,2 +1,5 @@
-# Benchmarks (each runs its peer in the same process) land with the issues that set
-# performance targets (render: issue 3, edge: issue 4, closedloop: issue 5).
+# Benchmarks: each measures its peer in the same process. Run by `homing bench NAME`.
+add_library(homing_bench STATIC src/render_bench.cpp)
+target_include_directories(homing_bench PUBLIC include)
+target_link_libraries(homing_bench PUBLIC homing::sim PRIVATE homing_warnings nlohmann_json::nlohmann_json)
+add_library(homing::bench ALIAS homing_bench)

@@ -1,11 +1,12 @@
 homing_library(NAME scenarios
   SOURCES
+    src/gallery.cpp
     src/point_approach.cpp
     src/scenario_file.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
-       nlohmann_json::nlohmann_json fmt::fmt)
+       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs)
 
 add_executable(homing src/main.cpp)
 target_compile_definitions(homing PRIVATE HOMING_VERSION="${PROJECT_VERSION}")
-target_link_libraries(homing PRIVATE homing::scenarios CLI11::CLI11 homing_warnings)
+target_link_libraries(homing PRIVATE homing::scenarios homing::bench CLI11::CLI11 homing_warnings)

@@ -32,7 +32,7 @@ homing_test(NAME models_tests
   LIBS homing::models)
 
 homing_test(NAME sim_tests
-  SOURCES sim/renderer_test.cpp
+  SOURCES sim/renderer_test.cpp sim/sensor_test.cpp
   LIBS homing::sim)
 
 homing_test(NAME scenario_tests

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "homing/bench/render_bench.hpp"
 #include "homing/scenarios/exit_codes.hpp"
+#include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 
 #ifndef HOMING_VERSION
@@ -58,6 +60,10 @@ int main(int argc, char** argv) {
   bench->add_option("name", bench_name, "render | edge | closedloop")->required();
   bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
 
+  std::string gallery_out = "docs/gallery";
+  CLI::App* gallery = app.add_subcommand("gallery", "Render the satellite mock-up gallery (far, mid, near, low light) as PNG");
+  gallery->add_option("--out", gallery_out, "Output directory")->capture_default_str();
+
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -83,10 +89,28 @@ int main(int argc, char** argv) {
       return rc;
     }
     if (*bench) {
-      // The benchmarks come with the components they measure (issues 3-5).
-      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (known: render, edge, closedloop)\n",
-                 bench_name);
+      if (bench_name == "render") {
+        auto result = homing::bench::RunRenderBench(bench_out);
+        if (!result) {
+          fmt::print(stderr, "homing: {}\n", result.error());
+          return hs::kExitOutputFailed;
+        }
+        fmt::print("{}", *result);
+        return hs::kExitOk;
+      }
+      // The other benchmarks come with the components they measure (issues 4-5).
+      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render; to come: edge, "
+                 "closedloop)\n", bench_name);
       return hs::kExitUsage;
+    }
+    if (*gallery) {
+      auto written = hs::WriteGallery(gallery_out);
+      if (!written) {
+        fmt::print(stderr, "homing: {}\n", written.error());
+        return hs::kExitOutputFailed;
+      }
+      for (const auto& f : *written) fmt::print("{}\n", f.string());
+      return hs::kExitOk;
     }
     // `homing` alone and `homing run` without a file both run the built-in default.
     hs::Scenario scenario = hs::DefaultScenario();

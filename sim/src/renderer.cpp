@@ -120,14 +120,22 @@ int FillPacket(const void* samples_ptr, std::size_t first, std::size_t count, co
 
 RenderOutput Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
                               const SensorModel& sensor) const {
+  RenderOutput out;
+  Render(scene, wMc, lighting, sensor, out);
+  return out;
+}
+
+void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
+                      const SensorModel& sensor, RenderOutput& out) const {
   const int s = options_.supersampling;
   const int per_pixel = s * s;
   const Eigen::Matrix3f R = wMc.rotation().cast<float>();
   const Vec3f T = wMc.translation().cast<float>();
-  RenderOutput out;
-  out.radiance = cv::Mat(height_, width_, CV_32F, cv::Scalar(0));
-  out.range = cv::Mat(height_, width_, CV_32F, cv::Scalar(std::numeric_limits<float>::infinity()));
-  out.id = cv::Mat(height_, width_, CV_16U, cv::Scalar(0));
+  // Every radiance pixel is written below; range and id only where a ray hits.
+  out.radiance.create(height_, width_, CV_32F);
+  out.range.create(height_, width_, CV_32F);
+  out.id.create(height_, width_, CV_16U);
+  out.part_labels.clear();
   std::vector<int> part_offset(scene.object_count() + 1, 0);
   for (int o = 0; o < scene.object_count(); ++o) {
     part_offset[o + 1] = part_offset[o] + static_cast<int>(scene.mesh(o).part_names.size());
@@ -137,6 +145,8 @@ RenderOutput Renderer::Render(const models::RayScene& scene, const core::SE3& wM
 
   auto shade_row = [&](int y) {
     float* rad = out.radiance.ptr<float>(y);
+    std::fill_n(out.range.ptr<float>(y), width_, std::numeric_limits<float>::infinity());
+    std::fill_n(out.id.ptr<std::uint16_t>(y), width_, std::uint16_t{0});
     const std::size_t row_first = std::size_t(y) * width_ * per_pixel;
     const std::size_t row_count = std::size_t(width_) * per_pixel;
     std::vector<float> acc(width_, 0.0f);
@@ -264,9 +274,8 @@ RenderOutput Renderer::Render(const models::RayScene& scene, const core::SE3& wM
     tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
       for (int y = r.begin(); y < r.end(); ++y) shade_row(y);
     });
-    out.image = ApplySensor(out.radiance, sensor);
+    ApplySensor(out.radiance, sensor, out.image);
   });
-  return out;
 }
 
 void Renderer::TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const {

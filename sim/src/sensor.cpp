@@ -39,7 +39,8 @@ std::expected<void, std::string> SensorModel::Validate() const {
                          {"gain_dn_per_electron", gain_dn_per_electron}, {"full_well_electrons", full_well_electrons}}) {
     if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
   }
-  for (auto [name, v] : {std::pair{"read_noise_electrons", read_noise_electrons}, {"defocus_sigma_px", defocus_sigma_px},
+  for (auto [name, v] : {std::pair{"read_noise_electrons", read_noise_electrons}, {"black_level_dn", black_level_dn},
+                         {"defocus_sigma_px", defocus_sigma_px},
                          {"motion_blur_px", motion_blur_px}}) {
     if (!(v >= 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be >= 0 (got {})", name, v));
   }
@@ -47,9 +48,20 @@ std::expected<void, std::string> SensorModel::Validate() const {
 }
 
 cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& s) {
+  cv::Mat out;
+  ApplySensor(radiance, s, out);
+  return out;
+}
+
+void ApplySensor(const cv::Mat& radiance, const SensorModel& s, cv::Mat& out) {
   CV_Assert(radiance.type() == CV_32F);
-  cv::Mat e;
-  radiance.convertTo(e, CV_32F, s.electrons_per_radiance);
+  // Optics blur acts on the irradiance; without blur the radiance is read in place.
+  cv::Mat e = radiance;
+  double scale = s.electrons_per_radiance;
+  if (s.defocus_sigma_px > 0.0 || s.motion_blur_px >= 1.0) {
+    radiance.convertTo(e, CV_32F, s.electrons_per_radiance);
+    scale = 1.0;
+  }
   if (s.defocus_sigma_px > 0.0) cv::GaussianBlur(e, e, cv::Size(), s.defocus_sigma_px);
   if (s.motion_blur_px >= 1.0) {
     const int n = static_cast<int>(std::ceil(s.motion_blur_px)) | 1;
@@ -63,7 +75,7 @@ cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& s) {
   }
   const int depth = s.format == PixelFormat::kU8 ? CV_8U : s.format == PixelFormat::kU16 ? CV_16U : CV_32F;
   const double max_dn = s.format == PixelFormat::kU8 ? 255.0 : s.format == PixelFormat::kU16 ? 65535.0 : 1e30;
-  cv::Mat out(e.size(), depth);
+  out.create(e.size(), depth);
   const std::uint64_t key = Mix(s.seed) ^ Mix(s.frame_index + 0x5851F42D4C957F2Dull);
   tbb::parallel_for(0, e.rows, [&](int y) {
     const float* src = e.ptr<float>(y);
@@ -75,14 +87,15 @@ cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& s) {
         has_spare = false;
         return spare;
       }
-      const double u1 = Uniform(state), u2 = Uniform(state);
-      const double r = std::sqrt(-2.0 * std::log(u1)), a = 6.283185307179586 * u2;
+      // Single precision is ample for noise and twice as fast as double here.
+      const float u1 = static_cast<float>(Uniform(state)), u2 = static_cast<float>(Uniform(state));
+      const float r = std::sqrt(-2.0f * std::log(u1)), a = 6.2831853f * u2;
       spare = r * std::sin(a);
       has_spare = true;
-      return r * std::cos(a);
+      return static_cast<double>(r * std::cos(a));
     };
     for (int x = 0; x < e.cols; ++x) {
-      const double mean = std::max(0.0f, src[x]);
+      const double mean = std::max(0.0, src[x] * scale);
       double electrons;
       if (s.shot_noise && mean > 30.0) {
         // Normal limit of the Poisson: shot and read noise add their variances.
@@ -92,17 +105,16 @@ cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& s) {
         electrons = s.shot_noise ? Poisson(mean, state) : mean;
         electrons = std::min(electrons, s.full_well_electrons) + s.read_noise_electrons * gaussian();
       }
-      const double dn = std::clamp(electrons * s.gain_dn_per_electron, 0.0, max_dn);
+      const double dn = std::clamp(electrons * s.gain_dn_per_electron + s.black_level_dn, 0.0, max_dn);
       if (depth == CV_8U) {
-        out.ptr<std::uint8_t>(y)[x] = static_cast<std::uint8_t>(std::lround(dn));
+        out.ptr<std::uint8_t>(y)[x] = static_cast<std::uint8_t>(dn + 0.5);  // dn >= 0
       } else if (depth == CV_16U) {
-        out.ptr<std::uint16_t>(y)[x] = static_cast<std::uint16_t>(std::lround(dn));
+        out.ptr<std::uint16_t>(y)[x] = static_cast<std::uint16_t>(dn + 0.5);
       } else {
         out.ptr<float>(y)[x] = static_cast<float>(dn);
       }
     }
   });
-  return out;
 }
 
 }  // namespace homing::sim

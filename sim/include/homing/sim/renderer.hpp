@@ -24,8 +24,8 @@ struct RenderOptions {
   int supersampling = 2;     // s x s samples per pixel (antialiasing)
   bool star_field = false;   // sparse stars instead of black space
   int threads = 0;           // 0: all cores
-  float mli_roughness = 0.35f;   // amplitude of the crinkled-film normal perturbation
-  float mli_cell_m = 0.0015f;    // size of the film's crinkles (mock-up metres)
+  float mli_roughness = 0.3f;    // amplitude of the crinkled-film normal perturbation
+  float mli_cell_m = 0.004f;     // size of the film's crinkles (mock-up metres, ~20 cm real)
 };
 
 struct RenderOutput {
@@ -44,6 +44,10 @@ class Renderer {
   // Renders the committed scene from camera pose wMc.
   RenderOutput Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
                       const SensorModel& sensor) const;
+  // The same into `out`, reusing its buffers: a frame loop allocates nothing (fresh
+  // pages cost more than the shading on a virtual machine).
+  void Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting, const SensorModel& sensor,
+              RenderOutput& out) const;
   // Primary rays only (no shading, shadows or sensor): the benchmark's ceiling.
   void TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const;
 

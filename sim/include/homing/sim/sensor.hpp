@@ -18,6 +18,7 @@ struct SensorModel {
   double gain_dn_per_electron = 0.02;       // DN per electron (8 bit: 255 DN at 12750 e-)
   double full_well_electrons = 20000.0;
   double read_noise_electrons = 8.0;        // 1 sigma
+  double black_level_dn = 0.0;              // offset added before clamping at 0 (keeps dark noise unclipped)
   bool shot_noise = true;
   double defocus_sigma_px = 0.0;            // Gaussian blur of the optics
   double motion_blur_px = 0.0;              // length of a linear motion blur
@@ -31,5 +32,7 @@ struct SensorModel {
 
 // radiance: CV_32F. Returns CV_8U, CV_16U or CV_32F (DN, unquantised) per `format`.
 cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& sensor);
+// The same into `out`, reusing its buffer when it has the right size and type.
+void ApplySensor(const cv::Mat& radiance, const SensorModel& sensor, cv::Mat& out);
 
 }  // namespace homing::sim

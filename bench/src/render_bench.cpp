@@ -1,0 +1,101 @@
+#include "homing/bench/render_bench.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <nlohmann/json.hpp>
+#include <thread>
+#include <vector>
+
+#include "homing/core/atomic_file.hpp"
+#include "homing/models/satellite.hpp"
+#include "homing/models/space_scaling.hpp"
+#include "homing/sim/renderer.hpp"
+
+namespace homing::bench {
+namespace {
+
+template <typename F>
+double MedianMs(int frames, F&& f) {
+  for (int i = 0; i < 3; ++i) f(i);
+  std::vector<double> ms;
+  for (int i = 0; i < frames; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f(i);
+    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
+  return ms[ms.size() / 2];
+}
+
+}  // namespace
+
+std::expected<std::string, std::string> RunRenderBench(const std::filesystem::path& out_dir,
+                                                       const RenderBenchOptions& o) {
+  auto scene = models::RayScene::Create();
+  if (!scene) return std::unexpected(scene.error());
+  const models::SatelliteParams params;
+  auto added = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(params)),
+                                core::SE3::FromThetaU(core::Vec3::Zero(), core::Vec3(0.15, -0.2, 0.05)));
+  if (!added) return std::unexpected(added.error());
+  scene->Commit();
+  core::PinholeCamera cam;
+  cam.width_px = 640;
+  cam.height_px = 480;
+  cam.fx = cam.fy = models::SpaceScaling{}.LabFocalPx(640);
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  cam.distortion.k1 = -0.05;
+  core::Mat3 R;  // on the +z axis looking back at the approach face
+  R.col(0) = core::Vec3(1, 0, 0);
+  R.col(1) = core::Vec3(0, -1, 0);
+  R.col(2) = core::Vec3(0, 0, -1);
+  const core::SE3 wMc(R, core::Vec3(0.02, -0.01, o.distance_m));
+  sim::Lighting light;
+  light.ambient = 0.03;
+  light.suns.push_back({core::Vec3(0.4, 0.3, 0.866).normalized(), 1.0, true});
+  sim::SensorModel sensor;
+
+  sim::RenderOptions all, one;
+  all.supersampling = one.supersampling = 1;
+  one.threads = 1;
+  const sim::Renderer r_all(cam, 640, 480, all), r_one(cam, 640, 480, one);
+  sim::RenderOutput buffers;  // a frame loop reuses its buffers, as a simulation does
+  auto frame = [&](const sim::Renderer& r) {
+    return [&](int i) {
+      sim::SensorModel s = sensor;
+      s.frame_index = static_cast<std::uint64_t>(i);
+      r.Render(*scene, wMc, light, s, buffers);
+    };
+  };
+  const double frame_all = MedianMs(o.frames, frame(r_all));
+  const double frame_one = MedianMs(o.frames, frame(r_one));
+  const double primary_all = MedianMs(o.frames, [&](int) { r_all.TracePrimaryOnly(*scene, wMc); });
+  sim::RenderOptions aa = all;
+  aa.supersampling = 2;
+  const sim::Renderer r_aa(cam, 640, 480, aa);
+  const double frame_aa = MedianMs(o.frames, frame(r_aa));
+
+  // Hit coverage of the frame, for context.
+  const sim::RenderOutput shot = r_all.Render(*scene, wMc, light, sensor);
+  const double coverage = cv::countNonZero(shot.id) / double(640 * 480);
+
+  nlohmann::json j;
+  j["width"] = 640;
+  j["height"] = 480;
+  j["distance_m"] = o.distance_m;
+  j["supersampling"] = 1;
+  j["threads_all"] = std::thread::hardware_concurrency();
+  j["lighting"] = "sun with shadows, ambient, Blinn-Phong specular, MLI normal noise, Poisson + read noise";
+  j["target_coverage"] = coverage;
+  j["frame_ms_1_thread"] = frame_one;
+  j["frame_ms_all_threads"] = frame_all;
+  j["frame_ms_all_threads_2x2_antialiased"] = frame_aa;
+  j["primary_ms_all_threads"] = primary_all;
+  j["mrays_per_s"] = 640.0 * 480.0 / (primary_all * 1e3);
+  j["cost_ratio"] = frame_all / primary_all;
+  const std::string text = j.dump(2) + "\n";
+  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok) return std::unexpected(ok.error());
+  return text;
+}
+
+}  // namespace homing::bench

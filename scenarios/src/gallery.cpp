@@ -1,0 +1,104 @@
+#include "homing/scenarios/gallery.hpp"
+
+#include <fmt/format.h>
+
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "homing/core/atomic_file.hpp"
+#include "homing/models/satellite.hpp"
+#include "homing/models/space_scaling.hpp"
+#include "homing/sim/renderer.hpp"
+#include "homing/sim/visible_edges.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+using core::SE3;
+using core::Vec3;
+
+SE3 LookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
+  const Vec3 z = (target - eye).normalized();
+  const Vec3 x = z.cross(up).normalized();
+  core::Mat3 R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return SE3(R, eye);
+}
+
+std::expected<void, std::string> WritePng(const std::filesystem::path& path, const cv::Mat& image) {
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", image, png)) return std::unexpected(fmt::format("{}: PNG encoding failed", path.string()));
+  return core::WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
+}
+
+}  // namespace
+
+std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(const std::filesystem::path& out_dir) {
+  core::PinholeCamera cam;
+  cam.width_px = 640;
+  cam.height_px = 480;
+  cam.fx = cam.fy = models::SpaceScaling{}.LabFocalPx(640);
+  cam.cx = 319.5;
+  cam.cy = 239.5;
+  sim::RenderOptions options;
+  options.supersampling = 3;
+  options.star_field = true;
+  const sim::Renderer renderer(cam, 640, 480, options);
+
+  struct Shot {
+    const char* name;
+    double distance_m;
+    bool low_light;
+    bool edge_on;
+    const char* model;  // far, near, detailed
+  };
+  const Shot shots[] = {{"far_1.56m", 1.56, false, false, "far"},     {"mid_0.62m", 0.62, false, false, "detailed"},
+                        {"near_0.135m", 0.135, false, false, "near"}, {"low_light_0.62m", 0.62, true, false, "near"},
+                        {"edge_on_0.9m", 0.9, false, true, "far"}};
+  std::vector<std::filesystem::path> written;
+  for (const Shot& s : shots) {
+    models::SatelliteParams p;
+    if (s.edge_on) p.wing_angle_rad = 1.5707963267948966;
+    auto scene = models::RayScene::Create();
+    if (!scene) return std::unexpected(scene.error());
+    if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3()); !ok) {
+      return std::unexpected(ok.error());
+    }
+    scene->Commit();
+    const Vec3 target = s.distance_m < 0.3 ? p.DockingPort() : Vec3::Zero();
+    const Vec3 eye = target + Vec3(0.08 * s.distance_m, -0.12 * s.distance_m, s.distance_m);
+    const SE3 wMc = LookAt(eye, target, Vec3(0, 1, 0));
+    sim::Lighting light;
+    if (s.low_light) {
+      light.ambient = 0.004;
+      light.suns.push_back({Vec3(-0.5, 0.2, 0.84).normalized(), 0.12, true});
+    } else {
+      light.ambient = 0.02;
+      light.suns.push_back({Vec3(0.4, 0.3, 0.866).normalized(), 1.0, true});
+    }
+    sim::SensorModel sensor;
+    sensor.seed = 11;
+    const sim::RenderOutput out = renderer.Render(*scene, wMc, light, sensor);
+    const auto path = out_dir / fmt::format("{}.png", s.name);
+    if (auto ok = WritePng(path, out.image); !ok) return std::unexpected(ok.error());
+    written.push_back(path);
+    // The same frame with the visible edges of the line model drawn in green.
+    const models::LineModel model = std::string(s.model) == "far"    ? models::BuildSatelliteFarModel(p)
+                                    : std::string(s.model) == "near" ? models::BuildSatelliteNearModel(p)
+                                                                     : models::BuildSatelliteDetailedModel(p);
+    cv::Mat overlay;
+    cv::cvtColor(out.image, overlay, cv::COLOR_GRAY2BGR);
+    for (const auto& e : sim::SampleModelEdges(*scene, 0, model, cam, wMc, 640, 480, 1.0)) {
+      if (e.visible) cv::circle(overlay, cv::Point(int(std::lround(e.pixel.x())), int(std::lround(e.pixel.y()))), 0,
+                                cv::Scalar(0, 220, 0), -1);
+    }
+    const auto overlay_path = out_dir / fmt::format("{}_{}_model.png", s.name, s.model);
+    if (auto ok = WritePng(overlay_path, overlay); !ok) return std::unexpected(ok.error());
+    written.push_back(overlay_path);
+  }
+  return written;
+}
+
+}  // namespace homing::scenarios

@@ -90,7 +90,8 @@ class CaoParser {
         if (!v) return std::unexpected(v.error());
         p[c] = *v;
       }
-      if (version_ == 2 && l->tokens.size() < 5) return Err(*l, l->tokens.back(), fmt::format("point[{}]", k), "V2 points need x y z i j");
+      if (version_ == 2 && l->tokens.size() < 5)
+        return Err(*l, l->tokens.back(), fmt::format("point[{}]", k), "V2 points need x y z i j");
       model.points.push_back(p);
     }
     std::vector<std::pair<int, int>> line_points;
@@ -133,7 +134,8 @@ class CaoParser {
       model.faces.push_back(face);
     }
     // Lines that bound a face are its edges, not standalone lines (as ViSP does).
-    for (auto it = lines_in_faces.rbegin(); it != lines_in_faces.rend(); ++it) model.lines.erase(model.lines.begin() + *it);
+    for (auto it = lines_in_faces.rbegin(); it != lines_in_faces.rend(); ++it)
+      model.lines.erase(model.lines.begin() + *it);
     auto n_faces = Count("faces from points");
     if (!n_faces) return std::unexpected(n_faces.error());
     for (int k = 0; k < *n_faces; ++k) {
@@ -222,7 +224,8 @@ class CaoParser {
     const std::string& s = l.tokens[i].text;
     double v = 0;
     auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || ptr != s.data() + s.size()) return Err(l, l.tokens[i], field, "'" + s + "' is not a number");
+    if (ec != std::errc() || ptr != s.data() + s.size())
+      return Err(l, l.tokens[i], field, "'" + s + "' is not a number");
     if (!std::isfinite(v)) return Err(l, l.tokens[i], field, "'" + s + "' is not finite");
     return v;
   }
@@ -232,7 +235,8 @@ class CaoParser {
     const std::string& s = l.tokens[i].text;
     int v = 0;
     auto [ptr, ec] = std::from_chars(s.data(), s.data() + s.size(), v);
-    if (ec != std::errc() || ptr != s.data() + s.size()) return Err(l, l.tokens[i], field, "'" + s + "' is not an integer");
+    if (ec != std::errc() || ptr != s.data() + s.size())
+      return Err(l, l.tokens[i], field, "'" + s + "' is not an integer");
     return v;
   }
 
@@ -245,7 +249,8 @@ class CaoParser {
     return *n;
   }
 
-  std::expected<int, InputError> Index(const Line& l, std::size_t i, int count, int base, const std::string& field) const {
+  std::expected<int, InputError> Index(const Line& l, std::size_t i, int count, int base,
+                                       const std::string& field) const {
     auto v = Int(l, i, field);
     if (!v) return v;
     if (*v < 0 || *v >= count) {
@@ -295,8 +300,10 @@ class CaoParser {
       bool found = false;
       for (std::size_t e = 0; e < edges.size() && !found; ++e) {
         if (used[e]) continue;
-        if (edges[e].first == poly.back()) poly.push_back(edges[e].second), used[e] = found = true;
-        else if (edges[e].second == poly.back()) poly.push_back(edges[e].first), used[e] = found = true;
+        if (edges[e].first == poly.back())
+          poly.push_back(edges[e].second), used[e] = found = true;
+        else if (edges[e].second == poly.back())
+          poly.push_back(edges[e].first), used[e] = found = true;
       }
       if (!found) {  // not a closed chain: fall back to each line's first point (ViSP's rule)
         poly.clear();
@@ -376,8 +383,10 @@ std::string ParamText(const std::string& name, const LodSettings& lod) {
   std::string s;
   if (!name.empty()) s += fmt::format(" name=\"{}\"", name);
   if (lod.use_lod) s += fmt::format(" useLod={}", *lod.use_lod ? "true" : "false");
-  if (lod.min_line_length_threshold) s += fmt::format(" minLineLengthThreshold={:.17g}", *lod.min_line_length_threshold);
-  if (lod.min_polygon_area_threshold) s += fmt::format(" minPolygonAreaThreshold={:.17g}", *lod.min_polygon_area_threshold);
+  if (lod.min_line_length_threshold)
+    s += fmt::format(" minLineLengthThreshold={:.17g}", *lod.min_line_length_threshold);
+  if (lod.min_polygon_area_threshold)
+    s += fmt::format(" minPolygonAreaThreshold={:.17g}", *lod.min_polygon_area_threshold);
   return s;
 }
 
@@ -407,7 +416,8 @@ std::string FormatCao(const LineModel& m) {
     s += ParamText(f.name, f.lod) + "\n";
   }
   s += fmt::format("# 3D cylinders\n{}\n", m.cylinders.size());
-  for (const auto& c : m.cylinders) s += fmt::format("{} {} {:.17g}{}\n", c.p1, c.p2, c.radius_m, ParamText(c.name, c.lod));
+  for (const auto& c : m.cylinders)
+    s += fmt::format("{} {} {:.17g}{}\n", c.p1, c.p2, c.radius_m, ParamText(c.name, c.lod));
   s += fmt::format("# 3D circles\n{}\n", m.circles.size());
   for (const auto& c : m.circles) {
     s += fmt::format("{:.17g} {} {} {}{}\n", c.radius_m, c.center, c.p1, c.p2, ParamText(c.name, c.lod));

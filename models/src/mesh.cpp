@@ -58,10 +58,12 @@ std::expected<void, std::string> TriangleMesh::Validate() const {
       return std::unexpected(fmt::format("triangle {} indexes a vertex outside [0, {})", i, nv));
     }
     if (triangle_material[i] < 0 || triangle_material[i] >= static_cast<int>(materials.size())) {
-      return std::unexpected(fmt::format("triangle {} has material index {} of {}", i, triangle_material[i], materials.size()));
+      return std::unexpected(
+          fmt::format("triangle {} has material index {} of {}", i, triangle_material[i], materials.size()));
     }
     if (triangle_part[i] < 0 || triangle_part[i] >= static_cast<int>(part_names.size())) {
-      return std::unexpected(fmt::format("triangle {} has part index {} of {}", i, triangle_part[i], part_names.size()));
+      return std::unexpected(
+          fmt::format("triangle {} has part index {} of {}", i, triangle_part[i], part_names.size()));
     }
   }
   return {};

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
-#include <assimp/Importer.hpp>
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "homing/core/atomic_file.hpp"
 
@@ -33,7 +33,8 @@ void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]), base + int(face.mIndices[2]));
+      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]),
+                                 base + int(face.mIndices[2]));
       out.triangle_material.push_back(mi);
       out.triangle_part.push_back(pi);
     }
@@ -49,8 +50,8 @@ std::expected<TriangleMesh, core::InputError> LoadMesh(const std::filesystem::pa
   if (!std::filesystem::exists(path, ec)) return std::unexpected(Error(path, "mesh file does not exist"));
   if (!(options.scale_to_m > 0.0)) return std::unexpected(Error(path, "scale_to_m must be positive"));
   Assimp::Importer importer;
-  const aiScene* scene = importer.ReadFile(
-      path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  const aiScene* scene =
+      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     return std::unexpected(Error(path, fmt::format("cannot import mesh: {}", importer.GetErrorString())));
   }

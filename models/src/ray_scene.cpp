@@ -37,7 +37,8 @@ RayScene::~RayScene() = default;
 std::expected<RayScene, std::string> RayScene::Create() {
   auto impl = std::make_unique<Impl>();
   impl->device = rtcNewDevice(nullptr);
-  if (impl->device == nullptr) return std::unexpected(fmt::format("Embree device: error {}", int(rtcGetDeviceError(nullptr))));
+  if (impl->device == nullptr)
+    return std::unexpected(fmt::format("Embree device: error {}", int(rtcGetDeviceError(nullptr))));
   impl->top = rtcNewScene(impl->device);
   rtcSetSceneBuildQuality(impl->top, RTC_BUILD_QUALITY_LOW);  // a handful of instances, rebuilt per move
   rtcCommitScene(impl->top);

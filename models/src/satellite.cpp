@@ -56,7 +56,8 @@ void AddDish(TriangleMesh& m, const SE3& pose, double radius, double depth, int 
     const double rr = radius * r / rings;
     for (int s = 0; s < segments; ++s) {
       const double a = 2 * std::numbers::pi * s / segments;
-      m.vertices.push_back((pose * Vec3(rr * std::cos(a), rr * std::sin(a), depth * (rr / radius) * (rr / radius))).cast<float>());
+      m.vertices.push_back(
+          (pose * Vec3(rr * std::cos(a), rr * std::sin(a), depth * (rr / radius) * (rr / radius))).cast<float>());
     }
   }
   auto idx = [&](int r, int s) { return centre + 1 + (r - 1) * segments + (s % segments); };
@@ -98,9 +99,7 @@ SE3 WingPose(const SatelliteParams& p, int side) {
   return SE3(core::ExpSO3(Vec3(0, p.wing_angle_rad, 0)), Vec3(0, side * p.bus_size_m.y() / 2, 0));
 }
 
-double PanelStart(const SatelliteParams& p, int k) {
-  return p.yoke_length_m + k * (p.panel_length_m + p.panel_gap_m);
-}
+double PanelStart(const SatelliteParams& p, int k) { return p.yoke_length_m + k * (p.panel_length_m + p.panel_gap_m); }
 
 SE3 ReflectorPose(const SatelliteParams& p, int k) {
   const int side = k < 2 ? 1 : -1;
@@ -120,11 +119,13 @@ void AddRectFace(LineModel& m, const SE3& pose, double x0, double x1, double y0,
 void AddBusBox(LineModel& m, const SatelliteParams& p) {
   const Vec3 h = p.bus_size_m / 2;
   const int b = static_cast<int>(m.points.size());
-  for (int i = 0; i < 8; ++i) m.points.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+  for (int i = 0; i < 8; ++i)
+    m.points.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
   // Outward counter-clockwise faces of the box (bit 0: x, bit 1: y, bit 2: z).
   const int faces[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3}, {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
   const char* names[6] = {"bus_+x", "bus_-x", "bus_+y", "bus_-y", "bus_+z", "bus_-z"};
-  for (int f = 0; f < 6; ++f) m.faces.push_back({{b + faces[f][0], b + faces[f][1], b + faces[f][2], b + faces[f][3]}, names[f], {}});
+  for (int f = 0; f < 6; ++f)
+    m.faces.push_back({{b + faces[f][0], b + faces[f][1], b + faces[f][2], b + faces[f][3]}, names[f], {}});
 }
 
 void AddCircle(LineModel& m, const SE3& pose, double radius, const std::string& name) {
@@ -160,8 +161,10 @@ void AddWingOutlines(LineModel& m, const SatelliteParams& p, bool per_panel) {
 
 void AddNearDetails(LineModel& m, const SatelliteParams& p) {
   const double top = p.bus_size_m.z() / 2;
-  AddCircle(m, SE3(core::Mat3::Identity(), Vec3(0, 0, top + p.ring_height_m)), p.ring_outer_radius_m, "docking_ring_outer");
-  AddCircle(m, SE3(core::Mat3::Identity(), Vec3(0, 0, top + p.ring_height_m)), p.ring_inner_radius_m, "docking_ring_inner");
+  AddCircle(m, SE3(core::Mat3::Identity(), Vec3(0, 0, top + p.ring_height_m)), p.ring_outer_radius_m,
+            "docking_ring_outer");
+  AddCircle(m, SE3(core::Mat3::Identity(), Vec3(0, 0, top + p.ring_height_m)), p.ring_inner_radius_m,
+            "docking_ring_inner");
   for (int k = 0; k < 4; ++k) {
     const SE3 pose = ReflectorPose(p, k) * SE3(core::Mat3::Identity(), Vec3(0, 0, p.reflector_depth_m));
     AddCircle(m, pose, p.reflector_diameter_m / 2, fmt::format("reflector_{}", k));

@@ -54,8 +54,10 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
     bool edge_on;
     const char* model;  // far, near, detailed
   };
-  const Shot shots[] = {{"far_1.56m", 1.56, false, false, "far"},     {"mid_0.62m", 0.62, false, false, "detailed"},
-                        {"near_0.135m", 0.135, false, false, "near"}, {"low_light_0.62m", 0.62, true, false, "near"},
+  const Shot shots[] = {{"far_1.56m", 1.56, false, false, "far"},
+                        {"mid_0.62m", 0.62, false, false, "detailed"},
+                        {"near_0.135m", 0.135, false, false, "near"},
+                        {"low_light_0.62m", 0.62, true, false, "near"},
                         {"edge_on_0.9m", 0.9, false, true, "far"}};
   std::vector<std::filesystem::path> written;
   for (const Shot& s : shots) {
@@ -63,7 +65,8 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
     if (s.edge_on) p.wing_angle_rad = 1.5707963267948966;
     auto scene = models::RayScene::Create();
     if (!scene) return std::unexpected(scene.error());
-    if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3()); !ok) {
+    if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3());
+        !ok) {
       return std::unexpected(ok.error());
     }
     scene->Commit();
@@ -91,8 +94,9 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
     cv::Mat overlay;
     cv::cvtColor(out.image, overlay, cv::COLOR_GRAY2BGR);
     for (const auto& e : sim::SampleModelEdges(*scene, 0, model, cam, wMc, 640, 480, 1.0)) {
-      if (e.visible) cv::circle(overlay, cv::Point(int(std::lround(e.pixel.x())), int(std::lround(e.pixel.y()))), 0,
-                                cv::Scalar(0, 220, 0), -1);
+      if (e.visible)
+        cv::circle(overlay, cv::Point(int(std::lround(e.pixel.x())), int(std::lround(e.pixel.y()))), 0,
+                   cv::Scalar(0, 220, 0), -1);
     }
     const auto overlay_path = out_dir / fmt::format("{}_{}_model.png", s.name, s.model);
     if (auto ok = WritePng(overlay_path, overlay); !ok) return std::unexpected(ok.error());

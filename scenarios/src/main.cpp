@@ -11,6 +11,7 @@
 #include "homing/bench/render_bench.hpp"
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
+#include "homing/scenarios/model_export.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 
 #ifndef HOMING_VERSION
@@ -61,8 +62,13 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
 
   std::string gallery_out = "docs/gallery";
-  CLI::App* gallery = app.add_subcommand("gallery", "Render the satellite mock-up gallery (far, mid, near, low light) as PNG");
+  CLI::App* gallery =
+      app.add_subcommand("gallery", "Render the satellite mock-up gallery (far, mid, near, low light) as PNG");
   gallery->add_option("--out", gallery_out, "Output directory")->capture_default_str();
+
+  std::string models_out = "models/data";
+  CLI::App* export_models = app.add_subcommand("models", "Write the mock-up mesh (OBJ+MTL) and its .cao line models");
+  export_models->add_option("--out", models_out, "Output directory")->capture_default_str();
 
   try {
     app.parse(argc, argv);
@@ -99,9 +105,20 @@ int main(int argc, char** argv) {
         return hs::kExitOk;
       }
       // The other benchmarks come with the components they measure (issues 4-5).
-      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render; to come: edge, "
-                 "closedloop)\n", bench_name);
+      fmt::print(stderr,
+                 "homing: benchmark '{}' is not available in this build (available: render; to come: edge, "
+                 "closedloop)\n",
+                 bench_name);
       return hs::kExitUsage;
+    }
+    if (*export_models) {
+      auto written = hs::ExportModels(models_out);
+      if (!written) {
+        fmt::print(stderr, "homing: {}\n", written.error());
+        return hs::kExitOutputFailed;
+      }
+      for (const auto& f : *written) fmt::print("{}\n", f.string());
+      return hs::kExitOk;
     }
     if (*gallery) {
       auto written = hs::WriteGallery(gallery_out);

@@ -74,7 +74,7 @@ Renderer::Renderer(CameraModel camera, int width_px, int height_px, RenderOption
   auto ray = [&](double u, double v) -> Sample {
     const auto r = std::visit([&](const auto& c) { return c.Unproject(core::Vec2(u, v)); }, camera_);
     if (!r) return Sample{0, 0, 0, 0, 0, 0};  // outside the lens model: never hits
-    return Sample{float(r->origin.x()), float(r->origin.y()), float(r->origin.z()),
+    return Sample{float(r->origin.x()),    float(r->origin.y()),    float(r->origin.z()),
                   float(r->direction.x()), float(r->direction.y()), float(r->direction.z())};
   };
   tbb::parallel_for(0, height_, [&](int y) {
@@ -82,7 +82,8 @@ Renderer::Renderer(CameraModel camera, int width_px, int height_px, RenderOption
       centres_[std::size_t(y) * width_ + x] = ray(x, y);
       for (int j = 0; j < s; ++j) {
         for (int i = 0; i < s; ++i) {
-          samples_[((std::size_t(y) * width_ + x) * s + j) * s + i] = ray(x + (i + 0.5) / s - 0.5, y + (j + 0.5) / s - 0.5);
+          samples_[((std::size_t(y) * width_ + x) * s + j) * s + i] =
+              ray(x + (i + 0.5) / s - 0.5, y + (j + 0.5) / s - 0.5);
         }
       }
     }
@@ -92,8 +93,8 @@ Renderer::Renderer(CameraModel camera, int width_px, int height_px, RenderOption
 namespace {
 
 // Packs up to 16 camera-frame samples into a world-frame packet.
-int FillPacket(const void* samples_ptr, std::size_t first, std::size_t count, const Eigen::Matrix3f& R,
-               const Vec3f& t, models::RayPacket16& p) {
+int FillPacket(const void* samples_ptr, std::size_t first, std::size_t count, const Eigen::Matrix3f& R, const Vec3f& t,
+               models::RayPacket16& p) {
   struct S {
     float ox, oy, oz, dx, dy, dz;
   };
@@ -216,7 +217,8 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
           float f = m.albedo * kInvPi;
           if (m.specular > 0.0f) {  // normalised Blinn-Phong
             const Vec3f h = (dir_to_light[i] + L.v).normalized();
-            f += m.specular * (m.shininess + 8.0f) * (kInvPi / 8.0f) * std::pow(std::max(0.0f, L.n.dot(h)), m.shininess);
+            f +=
+                m.specular * (m.shininess + 8.0f) * (kInvPi / 8.0f) * std::pow(std::max(0.0f, L.n.dot(h)), m.shininess);
           }
           radiance[i] += f * irradiance[i] * cos_i;
         }
@@ -225,12 +227,14 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
       float irr[16], dist[16];
       for (const DirectionalLight& sun : lighting.suns) {
         const Vec3f Ld = sun.direction_w.cast<float>();
-        for (int i = 0; i < 16; ++i) dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
+        for (int i = 0; i < 16; ++i)
+          dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
         add_light(dirs, irr, dist, sun.shadows);
       }
       for (const SpotLight& spot : lighting.spots) {
         const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
-        const float c_out = std::cos(float(spot.outer_half_angle_rad)), c_in = std::cos(float(spot.inner_half_angle_rad));
+        const float c_out = std::cos(float(spot.outer_half_angle_rad)),
+                    c_in = std::cos(float(spot.inner_half_angle_rad));
         for (int i = 0; i < 16; ++i) {
           irr[i] = 0.0f;
           if (!lane[i].hit) continue;
@@ -248,8 +252,8 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
           if (!lane[i].hit) continue;
           const int x = int((c + i));
           out.range.ptr<float>(y)[x] = lane[i].t * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
-          out.id.ptr<std::uint16_t>(y)[x] = std::uint16_t(
-              1 + part_offset[lane[i].object] + scene.mesh(lane[i].object).triangle_part[lane[i].triangle]);
+          out.id.ptr<std::uint16_t>(y)[x] = std::uint16_t(1 + part_offset[lane[i].object] +
+                                                          scene.mesh(lane[i].object).triangle_part[lane[i].triangle]);
         }
       }
     }
@@ -264,8 +268,8 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
         for (std::size_t i = 0; i < count; ++i) {
           if (!rays.valid[i] || hits.object[i] < 0) continue;
           out.range.ptr<float>(y)[x0 + i] = hits.t[i] * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
-          out.id.ptr<std::uint16_t>(y)[x0 + i] =
-              std::uint16_t(1 + part_offset[hits.object[i]] + scene.mesh(hits.object[i]).triangle_part[hits.triangle[i]]);
+          out.id.ptr<std::uint16_t>(y)[x0 + i] = std::uint16_t(
+              1 + part_offset[hits.object[i]] + scene.mesh(hits.object[i]).triangle_part[hits.triangle[i]]);
         }
       }
     }

@@ -2,9 +2,9 @@
 
 #include <fmt/format.h>
 
+#include <tbb/parallel_for.h>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
-#include <tbb/parallel_for.h>
 
 namespace homing::sim {
 namespace {
@@ -36,10 +36,12 @@ inline double Poisson(double lambda, std::uint64_t& state) {  // Knuth, exact fo
 
 std::expected<void, std::string> SensorModel::Validate() const {
   for (auto [name, v] : {std::pair{"electrons_per_radiance", electrons_per_radiance},
-                         {"gain_dn_per_electron", gain_dn_per_electron}, {"full_well_electrons", full_well_electrons}}) {
+                         {"gain_dn_per_electron", gain_dn_per_electron},
+                         {"full_well_electrons", full_well_electrons}}) {
     if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
   }
-  for (auto [name, v] : {std::pair{"read_noise_electrons", read_noise_electrons}, {"black_level_dn", black_level_dn},
+  for (auto [name, v] : {std::pair{"read_noise_electrons", read_noise_electrons},
+                         {"black_level_dn", black_level_dn},
                          {"defocus_sigma_px", defocus_sigma_px},
                          {"motion_blur_px", motion_blur_px}}) {
     if (!(v >= 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be >= 0 (got {})", name, v));

@@ -2,6 +2,8 @@
 // mesh (every model segment lies on the mesh surface), and the seed 004 scaling.
 #include <gtest/gtest.h>
 
+#include <limits>
+
 #include "homing/models/ray_scene.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
@@ -15,7 +17,8 @@ TEST(Satellite, MeshHasEveryPartAtMockupScale) {
   ASSERT_TRUE(m.Validate());
   const auto box = m.Bounds();
   // Wing span ~ 2 * (bus/2 + yoke + 5 panels): about 0.6 m, i.e. ~30 m in space.
-  EXPECT_NEAR(box.sizes().y(), 2 * (p.bus_size_m.y() / 2 + p.yoke_length_m + 5 * p.panel_length_m + 4 * p.panel_gap_m), 1e-6);
+  EXPECT_NEAR(box.sizes().y(), 2 * (p.bus_size_m.y() / 2 + p.yoke_length_m + 5 * p.panel_length_m + 4 * p.panel_gap_m),
+              1e-6);
   EXPECT_GT(box.sizes().y() * 50.0, 25.0);
   EXPECT_LT(box.sizes().y() * 50.0, 40.0);
   for (const char* part : {"bus", "docking_ring", "reflector_0", "reflector_3", "wing_-y_panel_4", "wing_+y_yoke"}) {
@@ -23,28 +26,59 @@ TEST(Satellite, MeshHasEveryPartAtMockupScale) {
   }
 }
 
-TEST(Satellite, LineModelSegmentsLieOnTheMeshSurface) {
+// Distance from q to the mesh along +-n (within 5 mm), or +inf.
+double SurfaceDistanceAlong(const RayScene& scene, const core::Vec3& q, const core::Vec3& n) {
+  double best = std::numeric_limits<double>::infinity();
+  for (double sign : {1.0, -1.0}) {
+    const Vec3f d = (sign * n).normalized().cast<float>();
+    if (const auto hit = scene.Intersect(q.cast<float>() - 0.005f * d, d, 0.0f, 0.01f)) {
+      best = std::min(best, std::abs(hit->t - 0.005));
+    }
+  }
+  return best;
+}
+
+TEST(Satellite, LineModelEdgesLieOnTheMeshSurface) {
+  // Every face edge and circle of the three line models is an edge of the mesh: points
+  // just inside each face (0.3 mm from the edge) are on the mesh surface, to within the
+  // panel half-thickness that the line models ignore.
   const SatelliteParams p;
   auto scene = RayScene::Create();
   ASSERT_TRUE(scene);
   ASSERT_TRUE(scene->AddObject(std::make_shared<const TriangleMesh>(BuildSatelliteMesh(p)), core::SE3()));
   scene->Commit();
-  for (const LineModel& model : {BuildSatelliteFarModel(p), BuildSatelliteNearModel(p), BuildSatelliteDetailedModel(p)}) {
-    for (const auto& [a, b] : model.Segments()) {
-      for (double s : {0.1, 0.5, 0.9}) {
-        const core::Vec3 q = a + s * (b - a);
-        // A point on the surface is within 1.5 mm (the panel half-thickness) of a hit along some axis.
-        double best = 1e9;
-        for (int axis = 0; axis < 3; ++axis) {
-          for (float sign : {1.0f, -1.0f}) {
-            Vec3f d = Vec3f::Zero();
-            d[axis] = sign;
-            const Vec3f o = q.cast<float>() - 0.01f * d;
-            if (const auto hit = scene->Intersect(o, d, 0.0f, 0.02f)) best = std::min(best, std::abs(hit->t - 0.01));
-          }
+  const double tol = p.panel_thickness_m / 2 + 1e-4;
+  for (const LineModel& model :
+       {BuildSatelliteFarModel(p), BuildSatelliteNearModel(p), BuildSatelliteDetailedModel(p)}) {
+    for (const ModelFace& f : model.faces) {
+      core::Vec3 centroid = core::Vec3::Zero();
+      for (int i : f.points) centroid += model.points[i] / double(f.points.size());
+      const core::Vec3 n = (model.points[f.points[1]] - model.points[f.points[0]])
+                               .cross(model.points[f.points[2]] - model.points[f.points[0]]);
+      for (std::size_t e = 0; e < f.points.size(); ++e) {
+        const core::Vec3 a = model.points[f.points[e]], b = model.points[f.points[(e + 1) % f.points.size()]];
+        for (double s : {0.1, 0.5, 0.9}) {
+          const core::Vec3 q = a + s * (b - a);
+          const core::Vec3 inside = q + 3e-4 * (centroid - q).normalized();
+          EXPECT_LT(SurfaceDistanceAlong(*scene, inside, n), tol) << f.name << " at " << q.transpose();
         }
-        EXPECT_LT(best, 1.5e-3) << "segment point " << q.transpose();
       }
+    }
+    for (const ModelCircle& c : model.circles) {
+      const core::Vec3 o = model.points[c.center];
+      const core::Vec3 u = (model.points[c.p1] - o).normalized(), v = (model.points[c.p2] - o).normalized();
+      for (int k = 0; k < 12; ++k) {
+        const double ang = 2 * 3.141592653589793 * k / 12;
+        // The surface lies inside an outer rim and outside an inner one: try both sides.
+        const core::Vec3 dir = std::cos(ang) * u + std::sin(ang) * v;
+        const double d = std::min(SurfaceDistanceAlong(*scene, o + (c.radius_m - 3e-4) * dir, u.cross(v)),
+                                  SurfaceDistanceAlong(*scene, o + (c.radius_m + 3e-4) * dir, u.cross(v)));
+        EXPECT_LT(d, tol) << c.name << " at angle " << ang;
+      }
+    }
+    for (const ModelLine& l : model.lines) {  // yokes: a point on the beam's top
+      const core::Vec3 q = 0.5 * (model.points[l.p1] + model.points[l.p2]);
+      EXPECT_LT(SurfaceDistanceAlong(*scene, q, core::Vec3::UnitZ()), 1e-3) << l.name;
     }
   }
   EXPECT_EQ(BuildSatelliteFarModel(p).faces.size(), 6u + 2u);

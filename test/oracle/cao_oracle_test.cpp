@@ -22,8 +22,8 @@ bool SameCycle(const std::vector<Eigen::Vector3d>& a, const std::vector<Eigen::V
   return false;
 }
 
-void ExpectSameFacesAsViSP(const std::string& relative) {
-  const std::string path = std::string(VISP_IMAGES_DIR) + "/" + relative;
+void ExpectSameFacesAsViSP(const std::string& relative, const std::string& root = VISP_IMAGES_DIR) {
+  const std::string path = root + "/" + relative;
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   const auto ours = homing::models::ReadCao(path);
   ASSERT_TRUE(ours) << ours.error().ToString();
@@ -33,9 +33,9 @@ void ExpectSameFacesAsViSP(const std::string& relative) {
   for (const auto& p : visp.polygons) {
     if (p.size() >= 3) visp_faces.push_back(p);
   }
-  // ViSP adds four quadrilaterals per cylinder for its visibility test; the faces of
-  // the file itself must be the same set.
-  ASSERT_EQ(ours->faces.size() + 4 * ours->cylinders.size(), visp_faces.size()) << relative;
+  // ViSP adds four quadrilaterals per cylinder and one polygon per circle for its
+  // visibility test; the faces of the file itself must be the same set.
+  ASSERT_EQ(ours->faces.size() + 4 * ours->cylinders.size() + ours->circles.size(), visp_faces.size()) << relative;
   std::vector<bool> used(visp_faces.size(), false);
   for (const auto& f : ours->faces) {
     std::vector<Eigen::Vector3d> pts;
@@ -51,5 +51,11 @@ void ExpectSameFacesAsViSP(const std::string& relative) {
 TEST(CaoOracle, CubeLoadsLikeViSP) { ExpectSameFacesAsViSP("mbt/cube.cao"); }
 TEST(CaoOracle, CubeAndCylinderLoadsLikeViSP) { ExpectSameFacesAsViSP("mbt/cube_and_cylinder.cao"); }
 TEST(CaoOracle, CastleWithIncludesLoadsLikeViSP) { ExpectSameFacesAsViSP("mbt-depth/castel/chateau.cao"); }
+
+TEST(CaoOracle, HomingMockupModelsLoadLikeViSP) {
+  for (const char* m : {"mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao"}) {
+    ExpectSameFacesAsViSP(m, std::string(HOMING_SOURCE_DIR) + "/models/data");
+  }
+}
 
 }  // namespace

@@ -116,3 +116,24 @@ TEST(Cli, EveryShippedScenarioFileValidates) {
 }
 
 }  // namespace
+
+namespace {
+
+// Golden data: models/data/ must be what the generator writes today. To regenerate after
+// changing the mock-up: build/bin/homing models --out models/data
+TEST(Cli, CommittedMockupFilesMatchTheGenerator) {
+  const auto out = Temp("models");
+  const Result r = RunCli("models --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  for (const char* f :
+       {"mockup_1_50.obj", "mockup_1_50.mtl", "mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao"}) {
+    std::ifstream a(out / f), b(std::filesystem::path(HOMING_SOURCE_DIR) / "models/data" / f);
+    ASSERT_TRUE(a && b) << f;
+    std::stringstream sa, sb;
+    sa << a.rdbuf();
+    sb << b.rdbuf();
+    EXPECT_EQ(sa.str(), sb.str()) << f << " differs: regenerate with `homing models --out models/data`";
+  }
+}
+
+}  // namespace

@@ -158,8 +158,8 @@ TEST(Renderer, SatelliteWingTipEdgesMatchTheProjection) {
   auto scene = models::RayScene::Create();
   ASSERT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3()));
   scene->Commit();
-  const double tip = p.bus_size_m.y() / 2 + p.yoke_length_m + p.panels_per_wing * (p.panel_length_m + p.panel_gap_m) -
-                     p.panel_gap_m;
+  const double tip =
+      p.bus_size_m.y() / 2 + p.yoke_length_m + p.panels_per_wing * (p.panel_length_m + p.panel_gap_m) - p.panel_gap_m;
   const Vec3 tip_centre(0, tip - p.panel_length_m / 2, p.panel_thickness_m / 2);
   const SE3 wMc = LookAt(Vec3(0, tip - 0.12, 0.25), tip_centre, Vec3(0, 1, 0));
   const CameraModel cam = LabCamera(true);
@@ -170,9 +170,8 @@ TEST(Renderer, SatelliteWingTipEdgesMatchTheProjection) {
   const auto centre_px = std::get<core::PinholeCamera>(cam).Project(cMw * tip_centre);
   ASSERT_TRUE(centre_px);
   const double z = p.panel_thickness_m / 2, w = p.panel_width_m / 2, y0 = tip - p.panel_length_m;
-  const std::pair<Vec3, Vec3> edges[] = {{Vec3(-w, tip, z), Vec3(w, tip, z)},
-                                         {Vec3(w, y0, z), Vec3(w, tip, z)},
-                                         {Vec3(-w, y0, z), Vec3(-w, tip, z)}};
+  const std::pair<Vec3, Vec3> edges[] = {
+      {Vec3(-w, tip, z), Vec3(w, tip, z)}, {Vec3(w, y0, z), Vec3(w, tip, z)}, {Vec3(-w, y0, z), Vec3(-w, tip, z)}};
   int samples = 0;
   double max_abs = 0, sum = 0;
   for (const auto& [a, b] : edges) {
@@ -308,6 +307,31 @@ TEST(VisibleEdges, HiddenEdgesOfACubeAreNotVisible) {
   EXPECT_EQ(visible[2], total[2]);
   EXPECT_EQ(visible[3], total[3]);
   EXPECT_GT(total[2], 20);
+}
+
+TEST(VisibleEdges, DockingRingSeenFromTheFrontIsVisibleAndItsBackIsNot) {
+  const models::SatelliteParams p;
+  auto scene = models::RayScene::Create();
+  ASSERT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3()));
+  scene->Commit();
+  const models::LineModel near = models::BuildSatelliteNearModel(p);
+  const std::size_t n_segments = near.Segments().size();
+  auto ring_visibility = [&](const Vec3& eye) {
+    const SE3 wMc = LookAt(eye, p.DockingPort(), Vec3(0, 1, 0));
+    int visible = 0, total = 0;
+    for (const auto& e : SampleModelEdges(*scene, 0, near, LabCamera(false), wMc, 640, 480)) {
+      if (e.segment != static_cast<int>(n_segments)) continue;  // circle 0: the ring's outer rim
+      ++total;
+      visible += e.visible;
+    }
+    return std::pair{visible, total};
+  };
+  const auto [front_visible, front_total] = ring_visibility(p.DockingPort() + Vec3(0.01, 0.02, 0.3));
+  EXPECT_GT(front_total, 100);
+  EXPECT_EQ(front_visible, front_total);
+  const auto [back_visible, back_total] = ring_visibility(Vec3(0.01, 0.02, -0.4));  // behind the bus
+  EXPECT_GT(back_total, 50);
+  EXPECT_EQ(back_visible, 0);
 }
 
 }  // namespace

@@ -26,7 +26,7 @@ TEST(Sensor, ShotAndReadNoiseHaveTheirVariances) {
   s.gain_dn_per_electron = 1.0;  // DN = electrons
   s.electrons_per_radiance = 1.0;
   s.full_well_electrons = 1e9;
-  s.black_level_dn = 1000.0;  // so that no noise is clipped at 0
+  s.black_level_dn = 1000.0;            // so that no noise is clipped at 0
   for (double mean_e : {5.0, 400.0}) {  // the exact Poisson and its normal limit
     s.read_noise_electrons = 0.0;
     const cv::Mat flat(400, 400, CV_32F, cv::Scalar(mean_e));

@@ -8,7 +8,7 @@
 namespace homing::bench {
 
 struct RenderBenchOptions {
-  int frames = 30;       // timed frames per measurement (after 3 warm-up frames)
+  int frames = 30;          // timed frames per measurement (after 3 warm-up frames)
   double distance_m = 1.0;  // camera to mock-up centre
 };
 

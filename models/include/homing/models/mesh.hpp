@@ -31,9 +31,9 @@ MaterialClass ClassifyMaterialName(const std::string& name);
 struct Material {
   std::string name;
   MaterialClass material_class = MaterialClass::kDiffuse;
-  float albedo = 0.6f;     // diffuse reflectance in [0, 1]
-  float specular = 0.0f;   // specular reflectance in [0, 1]
-  float shininess = 20.0f; // Blinn-Phong exponent
+  float albedo = 0.6f;      // diffuse reflectance in [0, 1]
+  float specular = 0.0f;    // specular reflectance in [0, 1]
+  float shininess = 20.0f;  // Blinn-Phong exponent
 };
 // Default optical properties of a class (used when a mesh file gives only a name).
 Material DefaultMaterial(const std::string& name);

@@ -16,11 +16,11 @@
 namespace homing::models {
 
 struct RayHit {
-  float t = 0.0f;       // distance along the (unit) ray direction
-  int object = -1;      // AddObject() index
-  int triangle = -1;    // triangle index in that object's mesh
-  Vec3f normal_w;       // unit geometric normal in the world frame (mesh winding)
-  Vec3f point_o;        // hit point in the object's frame
+  float t = 0.0f;     // distance along the (unit) ray direction
+  int object = -1;    // AddObject() index
+  int triangle = -1;  // triangle index in that object's mesh
+  Vec3f normal_w;     // unit geometric normal in the world frame (mesh winding)
+  Vec3f point_o;      // hit point in the object's frame
 };
 
 // 16 rays at once (Embree packets). Directions need not be unit; t is then in units of
@@ -30,7 +30,7 @@ struct alignas(64) RayPacket16 {
   std::array<float, 16> ox{}, oy{}, oz{}, dx{}, dy{}, dz{}, tnear{}, tfar{};
 };
 struct alignas(64) HitPacket16 {
-  std::array<float, 16> t{};          // +inf where nothing was hit
+  std::array<float, 16> t{};  // +inf where nothing was hit
   std::array<int, 16> object{}, triangle{};
   std::array<float, 16> nx{}, ny{}, nz{};  // unit world geometric normal
 };

@@ -13,19 +13,19 @@ namespace homing::models {
 struct SatelliteParams {
   core::Vec3 bus_size_m{0.048, 0.046, 0.090};  // E3000 bus ~2.4 x 2.3 x 4.5 m
   int panels_per_wing = 5;
-  double panel_length_m = 0.045;   // along y
-  double panel_width_m = 0.052;    // along x (E3000 panels ~2.6 m wide)
+  double panel_length_m = 0.045;  // along y
+  double panel_width_m = 0.052;   // along x (E3000 panels ~2.6 m wide)
   double panel_thickness_m = 0.0012;
   double panel_gap_m = 0.0015;
   double yoke_length_m = 0.035;
-  double wing_angle_rad = 0.0;     // rotation of the wings about y (0: cells face +z)
+  double wing_angle_rad = 0.0;          // rotation of the wings about y (0: cells face +z)
   double reflector_diameter_m = 0.044;  // ~2.2 m
   double reflector_depth_m = 0.004;
   double reflector_tilt_rad = 0.35;     // outward tilt of the reflector axis from +z
   double ring_outer_radius_m = 0.0125;  // launcher adapter, ~1.2 m interface
   double ring_inner_radius_m = 0.0105;
   double ring_height_m = 0.005;
-  int segments = 48;                    // facets per circle
+  int segments = 48;  // facets per circle
 
   // The docking-port axis point: centre of the ring's outer face.
   core::Vec3 DockingPort() const { return {0, 0, bus_size_m.z() / 2 + ring_height_m}; }

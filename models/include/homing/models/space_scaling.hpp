@@ -7,9 +7,9 @@
 namespace homing::models {
 
 struct SpaceScaling {
-  double model_scale = 1.0 / 50.0;        // mock-up size / satellite size
-  double distance_ratio = 0.0024;         // dz_exp / dz_real (seed 004 Fig. 5)
-  double flight_fov_deg = 5.0;            // chaser camera field of view, x and y
+  double model_scale = 1.0 / 50.0;  // mock-up size / satellite size
+  double distance_ratio = 0.0024;   // dz_exp / dz_real (seed 004 Fig. 5)
+  double flight_fov_deg = 5.0;      // chaser camera field of view, x and y
 
   double ToSpaceDistance(double mockup_m) const { return mockup_m / distance_ratio; }
   double ToMockupDistance(double space_m) const { return space_m * distance_ratio; }

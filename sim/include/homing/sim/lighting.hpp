@@ -10,7 +10,7 @@
 
 namespace homing::sim {
 
-struct DirectionalLight {  // the sun
+struct DirectionalLight {                        // the sun
   core::Vec3 direction_w = core::Vec3(0, 0, 1);  // unit vector toward the light
   double irradiance = 1.0;
   bool shadows = true;

@@ -21,11 +21,11 @@ namespace homing::sim {
 using CameraModel = std::variant<core::PinholeCamera, core::CahvorCamera, core::CahvoreCamera>;
 
 struct RenderOptions {
-  int supersampling = 2;     // s x s samples per pixel (antialiasing)
-  bool star_field = false;   // sparse stars instead of black space
-  int threads = 0;           // 0: all cores
-  float mli_roughness = 0.3f;    // amplitude of the crinkled-film normal perturbation
-  float mli_cell_m = 0.004f;     // size of the film's crinkles (mock-up metres, ~20 cm real)
+  int supersampling = 2;       // s x s samples per pixel (antialiasing)
+  bool star_field = false;     // sparse stars instead of black space
+  int threads = 0;             // 0: all cores
+  float mli_roughness = 0.3f;  // amplitude of the crinkled-film normal perturbation
+  float mli_cell_m = 0.004f;   // size of the film's crinkles (mock-up metres, ~20 cm real)
 };
 
 struct RenderOutput {

@@ -17,11 +17,11 @@ struct SensorModel {
   double electrons_per_radiance = 20000.0;  // exposure: photo-electrons for radiance 1
   double gain_dn_per_electron = 0.02;       // DN per electron (8 bit: 255 DN at 12750 e-)
   double full_well_electrons = 20000.0;
-  double read_noise_electrons = 8.0;        // 1 sigma
-  double black_level_dn = 0.0;              // offset added before clamping at 0 (keeps dark noise unclipped)
+  double read_noise_electrons = 8.0;  // 1 sigma
+  double black_level_dn = 0.0;        // offset added before clamping at 0 (keeps dark noise unclipped)
   bool shot_noise = true;
-  double defocus_sigma_px = 0.0;            // Gaussian blur of the optics
-  double motion_blur_px = 0.0;              // length of a linear motion blur
+  double defocus_sigma_px = 0.0;  // Gaussian blur of the optics
+  double motion_blur_px = 0.0;    // length of a linear motion blur
   double motion_blur_angle_rad = 0.0;
   PixelFormat format = PixelFormat::kU8;
   std::uint64_t seed = 1;

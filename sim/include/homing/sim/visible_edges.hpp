@@ -11,14 +11,14 @@
 namespace homing::sim {
 
 struct EdgeSample {
-  int segment = 0;       // index into LineModel::Segments()
+  int segment = 0;       // index into LineModel::Segments(), then Segments().size() + circle index
   core::Vec2 pixel;      // projection of the sample
   core::Vec3 point_w;    // the sample on the model, world frame
   bool visible = false;  // in the image, in front of the camera and not occluded
 };
 
-// Samples every segment of `model` (attached to `object`, in its frame) every step_px
-// pixels of its projection.
+// Samples every segment and circle of `model` (attached to `object`, in its frame) every
+// step_px pixels of its projection.
 std::vector<EdgeSample> SampleModelEdges(const models::RayScene& scene, int object, const models::LineModel& model,
                                          const CameraModel& camera, const core::SE3& wMc, int width_px, int height_px,
                                          double step_px = 1.0);

@@ -1,0 +1,14 @@
+#pragma once
+// `homing models --out DIR`: writes the parametric mock-up as OBJ+MTL and its far, near
+// and detailed .cao line models (plus ViSP's cube as a small example). The copies in
+// models/data/ were written this way; a test checks they are still what the code makes.
+#include <expected>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace homing::scenarios {
+
+std::expected<std::vector<std::filesystem::path>, std::string> ExportModels(const std::filesystem::path& out_dir);
+
+}  // namespace homing::scenarios

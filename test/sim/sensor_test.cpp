@@ -67,6 +67,30 @@ TEST(Sensor, FramesDifferSeedsRepeat) {
   EXPECT_NE(s.Validate().error().find("read_noise_electrons"), std::string::npos);
 }
 
+TEST(Sensor, BlurSpreadsAPointAndKeepsItsFlux) {
+  SensorModel s;
+  s.format = PixelFormat::kF32;
+  s.shot_noise = false;
+  s.read_noise_electrons = 0.0;
+  s.gain_dn_per_electron = 1.0;
+  s.electrons_per_radiance = 1.0;
+  s.full_well_electrons = 1e9;
+  cv::Mat point(41, 41, CV_32F, cv::Scalar(0));
+  point.at<float>(20, 20) = 1000.0f;
+  s.defocus_sigma_px = 2.0;
+  cv::Mat out = ApplySensor(point, s);
+  EXPECT_EQ(point.at<float>(20, 20), 1000.0f);  // the input is not modified
+  EXPECT_NEAR(cv::sum(out)[0], 1000.0, 1.0);
+  EXPECT_LT(out.at<float>(20, 20), 1000.0f / (2 * 3.1416f * 4.0f) * 1.05f);  // peak of a 2 px Gaussian
+  EXPECT_NEAR(out.at<float>(20, 22) / out.at<float>(20, 20), std::exp(-0.5f), 0.05f);
+  s.defocus_sigma_px = 0.0;
+  s.motion_blur_px = 9.0;  // horizontal streak
+  out = ApplySensor(point, s);
+  EXPECT_NEAR(cv::sum(out)[0], 1000.0, 1.0);
+  EXPECT_GT(out.at<float>(20, 24), 50.0f);
+  EXPECT_LT(out.at<float>(24, 20), 1.0f);
+}
+
 TEST(LightingSchedule, AbruptChangesAtSeed004Times) {
   LightingSchedule schedule;
   const double times[] = {0, 7, 45, 52, 57, 74, 88};  // seed 004 Fig. 12

@@ -35,6 +35,10 @@ homing_test(NAME sim_tests
   SOURCES sim/renderer_test.cpp sim/sensor_test.cpp
   LIBS homing::sim)
 
+homing_test(NAME tracker_tests
+  SOURCES tracker/edge_tracker_test.cpp
+  LIBS homing::tracker homing::sim)
+
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp
   LIBS homing::scenarios)

@@ -1,2 +1,9 @@
-# edge/ (issue 4) and target/ (rover issues) land here.
-homing_library(NAME tracker DEPS homing::models)
+homing_library(NAME tracker
+  SOURCES
+    src/edge/edge_modality.cpp
+    src/edge/edge_params.cpp
+    src/edge/edge_tracker.cpp
+    src/edge/moving_edge.cpp
+    src/edge/pose_optimizer.cpp
+  DEPS homing::models opencv_core opencv_imgproc
+  PRIVATE_DEPS fmt::fmt)

@@ -1,0 +1,227 @@
+// The moving-edge tracker by stage, against ground truth: the moving-edge search on
+// synthetic edges with a known subpixel position, pose recovery from a perturbed pose on
+// noise-free renders, distance-based model switching with hysteresis, and failure paths
+// that end in LOST/FAILED instead of a crash.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+
+#include "homing/models/satellite.hpp"
+#include "homing/sim/renderer.hpp"
+#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/edge/moving_edge.hpp"
+
+namespace homing::tracker::edge {
+namespace {
+
+using core::SE3;
+using core::Vec2;
+using core::Vec3;
+
+// A vertical step edge at x = edge_x (exact area coverage per pixel), dark left.
+cv::Mat StepEdge(double edge_x, float dark, float bright) {
+  cv::Mat img(64, 100, CV_32F);
+  for (int y = 0; y < img.rows; ++y) {
+    for (int x = 0; x < img.cols; ++x) {
+      const double cover = std::clamp(x + 0.5 - edge_x, 0.0, 1.0);  // fraction of the pixel right of the edge
+      img.at<float>(y, x) = float(dark + (bright - dark) * cover);
+    }
+  }
+  return img;
+}
+
+TEST(MovingEdge, FindsAStepEdgeToSubpixelAccuracy) {
+  EdgeTrackerParams p;
+  for (double edge : {50.0, 50.25, 50.5, 50.8}) {
+    const cv::Mat img = StepEdge(edge, 20.0f, 200.0f);
+    const auto m = SearchMovingEdge(img, Vec2(47.0, 30.0), Vec2(1, 0), 6, 0.0, p);
+    ASSERT_TRUE(m);
+    // The edge lies between the pixel centres at x = edge - 0.5 and edge + 0.5.
+    EXPECT_NEAR(47.0 + m->offset_px, edge - 0.5 + 0.5, 0.01) << edge;
+    EXPECT_GT(m->contrast, 0.0);
+  }
+}
+
+TEST(MovingEdge, KeepsTheExpectedPolarityAndRange) {
+  EdgeTrackerParams p;
+  const cv::Mat img = StepEdge(50.0, 200.0f, 20.0f);                               // bright to dark: negative contrast
+  EXPECT_FALSE(SearchMovingEdge(img, Vec2(47.0, 30.0), Vec2(1, 0), 6, +90.0, p));  // wrong sign
+  const auto m = SearchMovingEdge(img, Vec2(47.0, 30.0), Vec2(1, 0), 6, -90.0, p);
+  ASSERT_TRUE(m);
+  EXPECT_LT(m->contrast, 0.0);
+  EXPECT_FALSE(SearchMovingEdge(img, Vec2(40.0, 30.0), Vec2(1, 0), 6, 0.0, p));  // 10 px away: out of range
+  EXPECT_FALSE(SearchMovingEdge(cv::Mat(64, 100, CV_32F, cv::Scalar(7)), Vec2(47, 30), Vec2(1, 0), 6, 0.0, p));
+}
+
+core::PinholeCamera Camera() {
+  core::PinholeCamera c;
+  c.width_px = 640;
+  c.height_px = 480;
+  c.fx = c.fy = 880.0;
+  c.cx = 319.5;
+  c.cy = 239.5;
+  c.distortion.k1 = -0.05;
+  return c;
+}
+
+// cMo for a camera at `eye` (object frame) looking at `target`.
+SE3 CameraLookingAt(const Vec3& eye, const Vec3& target) {
+  const Vec3 z = (target - eye).normalized();
+  const Vec3 x = z.cross(Vec3(0, 1, 0)).normalized();
+  core::Mat3 R;
+  R.col(0) = x;
+  R.col(1) = z.cross(x);
+  R.col(2) = z;
+  return SE3(R, eye).Inverse();
+}
+
+struct World {
+  models::SatelliteParams params;
+  models::RayScene scene;
+};
+
+World MakeWorld() {
+  World w{models::SatelliteParams{}, std::move(*models::RayScene::Create())};
+  EXPECT_TRUE(
+      w.scene.AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(w.params)), SE3()));
+  w.scene.Commit();
+  return w;
+}
+
+cv::Mat Render(const World& w, const SE3& cMo, int supersampling = 3, double noise_e = 0.0) {
+  sim::RenderOptions opt;
+  opt.supersampling = supersampling;
+  sim::Lighting light;
+  light.ambient = 0.05;
+  light.suns.push_back({Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
+  sim::SensorModel sensor;
+  sensor.shot_noise = noise_e > 0;
+  sensor.read_noise_electrons = noise_e;
+  return sim::Renderer(Camera(), 640, 480, opt).Render(w.scene, cMo.Inverse(), light, sensor).image;
+}
+
+models::LineModel CubeModel(double side) {  // like ViSP's mbt/cube.cao
+  models::LineModel m;
+  for (int i = 0; i < 8; ++i) m.points.emplace_back(i & 1 ? side : 0, i & 2 ? side : 0, i & 4 ? side : 0);
+  const int faces[6][4] = {{1, 3, 7, 5}, {0, 4, 6, 2}, {2, 6, 7, 3}, {0, 1, 5, 4}, {4, 5, 7, 6}, {0, 2, 3, 1}};
+  for (const auto& f : faces) m.faces.push_back({{f[0], f[1], f[2], f[3]}, "", {}});
+  return m;
+}
+
+struct PoseRecovery {
+  core::PoseError error;
+  EdgeTrackResult result;
+};
+
+PoseRecovery Recover(const models::RayScene& scene, const models::LineModel& model, const SE3& truth,
+                     const cv::Mat& image, double sample_step_px = 5.0) {
+  EdgeTrackerConfig config;
+  config.levels = PresetC1(model);
+  config.levels[0].params.sample_step_px = sample_step_px;
+  auto tracker = EdgeTracker::Create(config, Camera(), &scene);
+  EXPECT_TRUE(tracker) << tracker.error();
+  const SE3 start = SE3::Exp((core::Twist() << 0.002, -0.0015, 0.004, 0.004, -0.003, 0.005).finished()) * truth;
+  tracker->Initialize(start);
+  EdgeTrackResult r;
+  for (int frame = 0; frame < 3; ++frame) r = tracker->Track(image);
+  return {core::PoseDifference(r.cMo, truth), r};
+}
+
+TEST(EdgeTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
+  auto scene = models::RayScene::Create();
+  ASSERT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildCubeMesh(0.084)), SE3()));
+  scene->Commit();
+  const SE3 truth = CameraLookingAt(Vec3(0.16, -0.12, 0.3), Vec3(0.042, 0.042, 0.042));
+  sim::RenderOptions opt;
+  opt.supersampling = 4;
+  sim::Lighting light;
+  light.ambient = 0.1;
+  light.suns.push_back({Vec3(0.5, -0.3, 0.8).normalized(), 1.0, true});
+  sim::SensorModel sensor;
+  sensor.shot_noise = false;
+  sensor.read_noise_electrons = 0.0;
+  const cv::Mat image = sim::Renderer(Camera(), 640, 480, opt).Render(*scene, truth.Inverse(), light, sensor).image;
+  // Sites every 2 px: this checks the update itself, not C1's sampling density.
+  const PoseRecovery p = Recover(*scene, CubeModel(0.084), truth, image, 2.0);
+  std::printf("cube pose recovery: %.4f mm, %.4f deg, %d/%d sites, residual %.3f px\n", p.error.translation_m * 1e3,
+              p.error.rotation_rad * 180 / M_PI, p.result.found, p.result.sites, p.result.residual_rms_px);
+  ASSERT_TRUE(p.result.target_found);
+  EXPECT_LT(p.error.translation_m, 1e-4);
+  EXPECT_LT(p.error.rotation_rad * 180 / M_PI, 0.01);
+  // The reported covariance is consistent with the error (within 5 sigma).
+  const double sigma_t = std::sqrt(p.result.covariance.topLeftCorner<3, 3>().trace());
+  EXPECT_GT(sigma_t, 0.0);
+  EXPECT_LT(p.error.translation_m, 5.0 * sigma_t);
+}
+
+TEST(EdgeTracker, RecoversAPerturbedPoseOnTheMockup) {
+  // The detailed line model ignores the panels' 1.2 mm thickness and the MLI's glints:
+  // the error is that of a real simplified model, reported here.
+  const World w = MakeWorld();
+  const SE3 truth = CameraLookingAt(Vec3(0.05, -0.08, 0.5), Vec3(0, 0, 0.02));
+  const PoseRecovery p = Recover(w.scene, models::BuildSatelliteDetailedModel(w.params), truth, Render(w, truth));
+  std::printf("mock-up pose recovery: %.4f mm, %.4f deg, %d/%d sites, residual %.3f px\n", p.error.translation_m * 1e3,
+              p.error.rotation_rad * 180 / M_PI, p.result.found, p.result.sites, p.result.residual_rms_px);
+  ASSERT_TRUE(p.result.target_found);
+  EXPECT_LT(p.error.translation_m / truth.translation().norm(), 0.0004);  // 0.04 % of the distance
+  EXPECT_LT(p.error.rotation_rad * 180 / M_PI, 0.1);
+}
+
+TEST(EdgeTracker, SwitchesModelsByDistanceWithHysteresis) {
+  const World w = MakeWorld();
+  EdgeTrackerConfig config;
+  config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  ASSERT_TRUE(tracker);
+  // Bands: far [0.43, inf), near [0, 0.43); hysteresis 0.02 m: far is left below 0.41 m and
+  // near at 0.45 m and above.
+  const double distances[] = {0.47, 0.45, 0.43, 0.42, 0.405, 0.40, 0.42, 0.44, 0.448, 0.455, 0.47};
+  const char* expected[] = {"far", "far", "far", "far", "far", "near", "near", "near", "near", "near", "far"};
+  auto pose_at = [&](double d) { return CameraLookingAt(Vec3(0.02, -0.03, 0.0) + Vec3(0, 0, d), Vec3(0, 0, 0)); };
+  tracker->Initialize(pose_at(0.48));
+  for (int i = 0; i < 11; ++i) {
+    const EdgeTrackResult r = tracker->Track(Render(w, pose_at(distances[i]), 2));
+    std::printf("frame %d d=%.3f model=%s found=%d/%d frac=%.2f res=%.3f err=%.3f mm\n", i, distances[i],
+                r.model.c_str(), r.found, r.sites, r.found_fraction, r.residual_rms_px,
+                1e3 * core::PoseDifference(r.cMo, pose_at(distances[i])).translation_m);
+    EXPECT_TRUE(r.target_found) << "frame " << i;
+    // The level is chosen from the pose at the start of the frame (the previous estimate).
+    EXPECT_EQ(r.model, expected[i]) << "frame " << i << " at " << distances[i] << " m";
+    // 1 to 2 cm per frame is 20x the seed's nominal speed; the switch must not lose the target.
+    EXPECT_LT(core::PoseDifference(r.cMo, pose_at(distances[i])).translation_m, 0.003 * distances[i]) << "frame " << i;
+  }
+}
+
+TEST(EdgeTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {
+  const World w = MakeWorld();
+  EdgeTrackerConfig config;
+  config.levels = PresetC1(models::BuildSatelliteDetailedModel(w.params));
+  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  ASSERT_TRUE(tracker);
+  const SE3 truth = CameraLookingAt(Vec3(0.0, -0.05, 0.6), Vec3(0, 0, 0));
+  tracker->Initialize(truth);
+  const cv::Mat black(480, 640, CV_8U, cv::Scalar(0));
+  EXPECT_EQ(tracker->Track(black).status.state, core::TrackerState::kLost);
+  EXPECT_EQ(tracker->Track(black).status.state, core::TrackerState::kLost);
+  const EdgeTrackResult failed = tracker->Track(black);
+  EXPECT_EQ(failed.status.state, core::TrackerState::kFailed);
+  EXPECT_FALSE(failed.target_found);
+  EXPECT_TRUE(failed.cMo.IsApprox(truth));  // the last good pose is kept
+  EXPECT_EQ(tracker->Track(Render(w, truth, 1)).status.state, core::TrackerState::kFailed);  // until re-initialised
+  tracker->Initialize(truth);
+  EXPECT_TRUE(tracker->Track(Render(w, truth, 1)).target_found);
+  // A pose at NaN, and a target behind the camera: reported, not a crash.
+  core::Mat3 R = core::Mat3::Identity();
+  tracker->Initialize(SE3(R, Vec3(std::nan(""), 0, 1)));
+  EXPECT_FALSE(tracker->Track(Render(w, truth, 1)).target_found);
+  tracker->Initialize(SE3(R, Vec3(0, 0, -1)));
+  EXPECT_EQ(tracker->Track(Render(w, truth, 1)).status.state, core::TrackerState::kLost);
+  // The target far outside the view: no sites.
+  tracker->Initialize(SE3(R, Vec3(5.0, 0, 1)));
+  const EdgeTrackResult away = tracker->Track(Render(w, truth, 1));
+  EXPECT_FALSE(away.target_found);
+  EXPECT_EQ(away.sites, 0);
+}
+
+}  // namespace
+}  // namespace homing::tracker::edge

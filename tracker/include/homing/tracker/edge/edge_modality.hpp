@@ -1,0 +1,61 @@
+#pragma once
+// The edge modality: one line model's moving edges as a source of residuals for the
+// pose optimiser (see pose_optimizer.hpp). Each iteration of correspondences samples
+// the visible model edges at the current pose, searches their moving edges and freezes
+// the matches; each update iteration linearises the point-to-line distances (seed 004
+// eq. 1) about the current pose. Visibility is exact: an occlusion ray against the full
+// mesh per site (models::RayScene), after a back-face test for the model's faces.
+#include <map>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/pinhole_camera.hpp"
+#include "homing/core/se3.hpp"
+#include "homing/models/line_model.hpp"
+#include "homing/models/ray_scene.hpp"
+#include "homing/tracker/edge/edge_params.hpp"
+
+namespace homing::tracker::edge {
+
+struct EdgeSite {
+  core::Vec3 point_o = core::Vec3::Zero();  // on the model, object frame
+  core::Vec2 pixel = core::Vec2::Zero();    // projection at the pose the search was made from
+  core::Vec2 normal = core::Vec2::Zero();   // unit image normal of the projected edge there
+  core::Vec2 match = core::Vec2::Zero();    // the moving edge found along the normal
+  double contrast = 0.0;
+  int feature = 0;  // segment index, then circles
+  bool found = false;
+};
+
+class EdgeModality {
+ public:
+  // `scene`/`object` give the full mesh for visibility (nullptr: back-face test only).
+  EdgeModality(models::LineModel model, EdgeTrackerParams params, const models::RayScene* scene = nullptr,
+               int object = 0);
+
+  // Samples the visible edges at cMo and searches their moving edges in `image` (CV_32F).
+  void ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera, const core::SE3& cMo);
+  // Residuals (px, signed distance of each match to the projected edge) and their
+  // Jacobian with respect to a left perturbation of cMo (camera-frame twist (v, w)).
+  void Linearize(const core::PinholeCamera& camera, const core::SE3& cMo, Eigen::VectorXd& residuals,
+                 Eigen::Matrix<double, Eigen::Dynamic, 6>& jacobian) const;
+
+  const std::vector<EdgeSite>& sites() const { return sites_; }
+  int found_count() const;
+  double FoundFraction() const;
+  const EdgeTrackerParams& params() const { return params_; }
+  const models::LineModel& model() const { return model_; }
+  // Forgets the contrasts of previous matches (after a model switch or a re-initialisation).
+  void ResetContrasts() { feature_contrast_.clear(); }
+
+ private:
+  models::LineModel model_;
+  EdgeTrackerParams params_;
+  const models::RayScene* scene_;
+  int object_;
+  std::vector<EdgeSite> sites_;
+  std::map<int, double> feature_contrast_;  // median contrast of each feature's last matches
+};
+
+}  // namespace homing::tracker::edge

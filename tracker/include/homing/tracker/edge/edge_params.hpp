@@ -1,0 +1,46 @@
+#pragma once
+// Parameters of the moving-edge tracker (seed 004 section II): sample step S, search
+// range R, at most K virtual-visual-servoing iterations, the robust estimator, and the
+// moving-edge likelihood test. A ModelLevel pairs one line model with the distance band
+// it is used in and its own S, R, K (seed 004 Table I).
+#include <expected>
+#include <string>
+#include <vector>
+
+#include "homing/core/robust_weights.hpp"
+#include "homing/models/line_model.hpp"
+
+namespace homing::tracker::edge {
+
+struct EdgeTrackerParams {
+  double sample_step_px = 10.0;  // S
+  int search_range_px = 6;       // R, each side of the projected edge
+  int max_iterations = 5;        // K
+  double convergence_px = 1e-3;  // stop when the pose step moves sites less than this (rms)
+  double min_contrast = 8.0;     // minimum gradient (grey levels per px) of a moving edge
+  // A match must keep the contrast of the site's last match within these ratios (ViSP's
+  // mu1, mu2); the sign must be the same.
+  double contrast_ratio_min = 0.4;
+  double contrast_ratio_max = 2.5;
+  int border_px = 8;                 // sites this close to the image border are discarded
+  double min_valid_fraction = 0.25;  // below this fraction of found sites the frame is a loss
+  core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.5};  // scale floor 0.5 px
+
+  std::expected<void, std::string> Validate() const;
+};
+
+struct ModelLevel {
+  std::string name;
+  models::LineModel model;
+  double min_distance_m = 0.0;  // used while min <= camera-target distance < max
+  double max_distance_m = 1e9;
+  EdgeTrackerParams params;
+};
+
+// Seed 004 Table I. C1: one detailed model, R 6, S 5, K 30. C2: far model above 0.43 m
+// (R 6, S 10, K 5), near model below (R 11, S 8, K 5).
+std::vector<ModelLevel> PresetC1(const models::LineModel& detailed);
+std::vector<ModelLevel> PresetC2(const models::LineModel& far, const models::LineModel& near,
+                                 double switch_distance_m = 0.43);
+
+}  // namespace homing::tracker::edge

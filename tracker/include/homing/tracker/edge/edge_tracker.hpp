@@ -1,0 +1,75 @@
+#pragma once
+// The model-based edge tracker of seed 004: per frame, choose the line model for the
+// camera-target distance (with hysteresis), search moving edges, refine the pose by
+// robust virtual visual servoing, report its covariance and health, and feed core's
+// tracker state machine. Losing the target is a reported outcome, never an exception.
+#include <expected>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/tracker_state.hpp"
+#include "homing/tracker/edge/edge_modality.hpp"
+#include "homing/tracker/edge/pose_optimizer.hpp"
+
+namespace homing::tracker::edge {
+
+struct EdgeTrackerConfig {
+  std::vector<ModelLevel> levels;     // seed 004 Table I: PresetC1 or PresetC2
+  double switch_hysteresis_m = 0.02;  // a level is left only this far outside its band
+  int correspondence_iterations = 2;  // moving-edge searches per frame, each followed by K updates
+  double max_residual_px = 2.5;       // a robust residual above this is a loss
+  core::TrackerStateParams state;
+
+  std::expected<void, std::string> Validate() const;
+};
+
+struct EdgeTrackResult {
+  core::SE3 cMo;
+  core::Mat6 covariance = core::Mat6::Zero();
+  bool target_found = false;
+  core::TrackerStatus status;
+  int level = 0;
+  std::string model;
+  bool switched = false;
+  int sites = 0, found = 0;
+  double found_fraction = 0.0;
+  double residual_rms_px = 0.0;
+  int iterations = 0;
+  double distance_m = 0.0;
+};
+
+class EdgeTracker {
+ public:
+  // scene: the target's full mesh in the object frame (identity pose), for visibility;
+  // nullptr uses back-face tests only.
+  static std::expected<EdgeTracker, std::string> Create(EdgeTrackerConfig config, core::PinholeCamera camera,
+                                                        const models::RayScene* scene = nullptr);
+
+  // (Re)starts tracking from a known pose; clears LOST/FAILED.
+  void Initialize(const core::SE3& cMo);
+  // Tracks one grey image (CV_8U or CV_32F).
+  EdgeTrackResult Track(const cv::Mat& image);
+  // An external event (e.g. a sudden illumination change, seed 004 IV.C.3) selects a
+  // level by index until the next Initialize or until distance moves it.
+  void ForceLevel(int level);
+
+  const core::SE3& pose() const { return cMo_; }
+  int level() const { return level_; }
+  const EdgeModality& modality(int level) const { return modalities_.at(level); }
+
+ private:
+  EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, const models::RayScene* scene);
+  int LevelFor(double distance_m) const;
+
+  EdgeTrackerConfig config_;
+  core::PinholeCamera camera_;
+  std::vector<EdgeModality> modalities_;
+  core::SE3 cMo_;
+  core::TrackerStatus status_;
+  int level_ = 0;
+  bool initialized_ = false;
+};
+
+}  // namespace homing::tracker::edge

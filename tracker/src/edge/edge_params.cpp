@@ -1,0 +1,47 @@
+#include "homing/tracker/edge/edge_params.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace homing::tracker::edge {
+
+std::expected<void, std::string> EdgeTrackerParams::Validate() const {
+  if (!(sample_step_px >= 1.0))
+    return std::unexpected(fmt::format("sample_step_px must be >= 1 (got {})", sample_step_px));
+  if (search_range_px < 1 || search_range_px > 100) {
+    return std::unexpected(fmt::format("search_range_px must be in [1, 100] (got {})", search_range_px));
+  }
+  if (max_iterations < 1) return std::unexpected(fmt::format("max_iterations must be >= 1 (got {})", max_iterations));
+  if (!(min_contrast > 0.0)) return std::unexpected(fmt::format("min_contrast must be > 0 (got {})", min_contrast));
+  if (!(contrast_ratio_min > 0.0 && contrast_ratio_min < 1.0 && contrast_ratio_max > 1.0)) {
+    return std::unexpected(std::string("need 0 < contrast_ratio_min < 1 < contrast_ratio_max"));
+  }
+  if (!(min_valid_fraction >= 0.0 && min_valid_fraction <= 1.0)) {
+    return std::unexpected(fmt::format("min_valid_fraction must be in [0, 1] (got {})", min_valid_fraction));
+  }
+  return estimator.Validate();
+}
+
+std::vector<ModelLevel> PresetC1(const models::LineModel& detailed) {
+  ModelLevel l{"detailed", detailed, 0.0, 1e9, {}};
+  l.params.search_range_px = 6;
+  l.params.sample_step_px = 5.0;
+  l.params.max_iterations = 30;
+  return {l};
+}
+
+std::vector<ModelLevel> PresetC2(const models::LineModel& far, const models::LineModel& near,
+                                 double switch_distance_m) {
+  ModelLevel f{"far", far, switch_distance_m, 1e9, {}};
+  f.params.search_range_px = 6;
+  f.params.sample_step_px = 10.0;
+  f.params.max_iterations = 5;
+  ModelLevel n{"near", near, 0.0, switch_distance_m, {}};
+  n.params.search_range_px = 11;
+  n.params.sample_step_px = 8.0;
+  n.params.max_iterations = 5;
+  return {f, n};
+}
+
+}  // namespace homing::tracker::edge

@@ -1,0 +1,114 @@
+#include "homing/tracker/edge/edge_tracker.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace homing::tracker::edge {
+
+std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
+  if (levels.empty()) return std::unexpected(std::string("levels: at least one line model is needed"));
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    if (auto ok = levels[i].params.Validate(); !ok)
+      return std::unexpected(fmt::format("levels[{}]: {}", i, ok.error()));
+    if (!(levels[i].min_distance_m < levels[i].max_distance_m)) {
+      return std::unexpected(fmt::format("levels[{}]: min_distance_m must be below max_distance_m", i));
+    }
+    if (levels[i].model.points.empty()) return std::unexpected(fmt::format("levels[{}]: the line model is empty", i));
+  }
+  if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(std::string("switch_hysteresis_m must be >= 0"));
+  if (correspondence_iterations < 1) return std::unexpected(std::string("correspondence_iterations must be >= 1"));
+  if (!(max_residual_px > 0.0)) return std::unexpected(std::string("max_residual_px must be > 0"));
+  return {};
+}
+
+EdgeTracker::EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, const models::RayScene* scene)
+    : config_(std::move(config)), camera_(std::move(camera)) {
+  for (const ModelLevel& l : config_.levels) modalities_.emplace_back(l.model, l.params, scene, 0);
+}
+
+std::expected<EdgeTracker, std::string> EdgeTracker::Create(EdgeTrackerConfig config, core::PinholeCamera camera,
+                                                            const models::RayScene* scene) {
+  if (auto ok = config.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = camera.Validate(); !ok) return std::unexpected("camera: " + ok.error());
+  return EdgeTracker(std::move(config), std::move(camera), scene);
+}
+
+void EdgeTracker::Initialize(const core::SE3& cMo) {
+  cMo_ = cMo;
+  status_ = core::ClearTrackerStatus();
+  initialized_ = true;
+  for (auto& m : modalities_) m.ResetContrasts();
+  level_ = LevelFor(cMo.translation().norm());
+}
+
+void EdgeTracker::ForceLevel(int level) {
+  if (level >= 0 && level < static_cast<int>(modalities_.size()) && level != level_) {
+    level_ = level;
+    modalities_[level_].ResetContrasts();
+  }
+}
+
+int EdgeTracker::LevelFor(double d) const {
+  for (std::size_t i = 0; i < config_.levels.size(); ++i) {
+    if (d >= config_.levels[i].min_distance_m && d < config_.levels[i].max_distance_m) return static_cast<int>(i);
+  }
+  return 0;
+}
+
+EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
+  EdgeTrackResult out;
+  out.cMo = cMo_;
+  out.level = level_;
+  out.model = config_.levels[level_].name;
+  const bool pose_ok =
+      initialized_ && cMo_.translation().allFinite() && cMo_.rotation().allFinite() && cMo_.translation().z() > 0.0;
+  cv::Mat gray;
+  if (image.empty() || image.channels() != 1 || !pose_ok || status_.state == core::TrackerState::kFailed) {
+    status_ = core::UpdateTrackerStatus(status_, false, config_.state);
+    out.status = status_;
+    return out;
+  }
+  image.convertTo(gray, CV_32F);
+  // Distance-based model switching with hysteresis (seed 004 Table I, d_s).
+  out.distance_m = cMo_.translation().norm();
+  const ModelLevel& current = config_.levels[level_];
+  if (out.distance_m < current.min_distance_m - config_.switch_hysteresis_m ||
+      out.distance_m >= current.max_distance_m + config_.switch_hysteresis_m) {
+    const int next = LevelFor(out.distance_m);
+    if (next != level_) {
+      level_ = next;
+      modalities_[level_].ResetContrasts();
+      out.switched = true;
+    }
+  }
+  out.level = level_;
+  out.model = config_.levels[level_].name;
+  EdgeModality& modality = modalities_[level_];
+  const EdgeTrackerParams& p = config_.levels[level_].params;
+  core::SE3 pose = cMo_;
+  PoseSolution sol;
+  for (int c = 0; c < config_.correspondence_iterations; ++c) {
+    modality.ComputeCorrespondences(gray, camera_, pose);
+    sol = OptimizePose({&modality}, camera_, pose, p.max_iterations, p.convergence_px);
+    pose = sol.cMo;
+  }
+  out.sites = static_cast<int>(modality.sites().size());
+  out.found = modality.found_count();
+  out.found_fraction = modality.FoundFraction();
+  out.residual_rms_px = sol.residual_rms_px;
+  out.iterations = sol.iterations;
+  const bool finite = pose.translation().allFinite() && pose.rotation().allFinite() && sol.covariance.allFinite();
+  out.target_found = finite && sol.used_sites >= 6 && out.found_fraction >= p.min_valid_fraction &&
+                     out.residual_rms_px <= config_.max_residual_px && pose.translation().z() > 0.0;
+  status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
+  out.status = status_;
+  if (out.target_found) {
+    cMo_ = pose;
+    out.covariance = sol.covariance;
+  }
+  out.cMo = cMo_;
+  return out;
+}
+
+}  // namespace homing::tracker::edge

@@ -2,6 +2,7 @@ homing_library(NAME scenarios
   SOURCES
     src/gallery.cpp
     src/model_export.cpp
+    src/open_loop.cpp
     src/point_approach.cpp
     src/scenario_file.cpp
     src/yaml_fields.cpp

@@ -31,7 +31,7 @@ Material DefaultMaterial(const std::string& name) {
       m.albedo = 0.45f, m.specular = 0.9f, m.shininess = 200.0f;
       break;
     case MaterialClass::kSolarCell:
-      m.albedo = 0.06f, m.specular = 0.5f, m.shininess = 120.0f;
+      m.albedo = 0.2f, m.specular = 0.5f, m.shininess = 120.0f;  // cells under cover glass: dark, glossy
       break;
     case MaterialClass::kMetal:
       m.albedo = 0.35f, m.specular = 0.6f, m.shininess = 60.0f;

@@ -196,7 +196,7 @@ TriangleMesh BuildSatelliteMesh(const SatelliteParams& p) {
       const double yc = PanelStart(p, k) + p.panel_length_m / 2;
       AddBox(m, w * SE3(core::Mat3::Identity(), Vec3(0, side * yc, 0)),
              Vec3(p.panel_width_m / 2, p.panel_length_m / 2, p.panel_thickness_m / 2),
-             {"white_panel_edge", "white_panel_edge", "white_panel_edge", "white_panel_edge", "solar_cell",
+             {"black_panel_edge", "black_panel_edge", "black_panel_edge", "black_panel_edge", "solar_cell",
               "white_panel_back"},
              fmt::format("{}_panel_{}", wing, k));
     }

@@ -22,8 +22,7 @@ namespace hs = homing::scenarios;
 
 namespace {
 
-int RunScenario(const hs::Scenario& scenario, const std::string& out_dir) {
-  const auto& config = std::get<hs::PointApproachConfig>(scenario);
+int RunPointApproach(const hs::PointApproachConfig& config, const std::string& out_dir) {
   const hs::PointApproachCampaign campaign = hs::RunPointApproachCampaign(config);
   if (auto ok = hs::WritePointApproachOutputs(campaign, out_dir); !ok) {
     fmt::print(stderr, "homing: {}\n", ok.error());
@@ -35,6 +34,27 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir) {
     return r.outcome == homing::core::MissionOutcome::kReachedGoal;
   });
   return all_reached ? hs::kExitOk : hs::kExitGoalNotMet;
+}
+
+int RunOpenLoop(const hs::OpenLoopConfig& config, const std::string& out_dir) {
+  auto run = hs::RunOpenLoop(config);
+  if (!run) {
+    fmt::print(stderr, "homing: {}\n", run.error());
+    return hs::kExitBadInput;
+  }
+  if (auto ok = hs::WriteOpenLoopOutputs(*run, out_dir); !ok) {
+    fmt::print(stderr, "homing: {}\n", ok.error());
+    return hs::kExitOutputFailed;
+  }
+  fmt::print("{}", hs::OpenLoopSummaryJson(*run));
+  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv\n", out_dir);
+  const bool all_tracked = std::all_of(run->frames.begin(), run->frames.end(), [](const auto& f) { return f.tracked; });
+  return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
+}
+
+int RunScenario(const hs::Scenario& scenario, const std::string& out_dir) {
+  if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
+  return RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), out_dir);
 }
 
 }  // namespace

@@ -81,6 +81,62 @@ std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const Ya
   return c;
 }
 
+std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
+  OpenLoopConfig c;
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target",
+                             "render", "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change"}));
+  HOMING_TRY(root.Read("name", c.name));
+  int seed = static_cast<int>(c.seed);
+  HOMING_TRY(root.Read("seed", seed));
+  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
+  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(root.Read("configuration", c.configuration));
+  HOMING_TRY(root.Read("rate_hz", c.rate_hz));
+  HOMING_TRY(root.Read("speed_m_s", c.speed_m_s));
+  HOMING_TRY(root.Read("max_frames", c.max_frames));
+  HOMING_TRY(root.Read("initial_error_m", c.initial_error_m));
+  HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
+  auto traj = root.Child("trajectory");
+  if (!traj) return std::unexpected(traj.error());
+  HOMING_TRY(traj->AllowOnly({"start_distance_m", "flyaround_distance_m", "final_distance_m", "approach_angle_deg"}));
+  HOMING_TRY(traj->Read("start_distance_m", c.start_distance_m));
+  HOMING_TRY(traj->Read("flyaround_distance_m", c.flyaround_distance_m));
+  HOMING_TRY(traj->Read("final_distance_m", c.final_distance_m));
+  HOMING_TRY(traj->Read("approach_angle_deg", c.approach_angle_deg));
+  auto target = root.Child("target");
+  if (!target) return std::unexpected(target.error());
+  HOMING_TRY(target->AllowOnly({"wing_angle_deg"}));
+  HOMING_TRY(target->Read("wing_angle_deg", c.wing_angle_deg));
+  auto render = root.Child("render");
+  if (!render) return std::unexpected(render.error());
+  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
+  HOMING_TRY(render->Read("supersampling", c.supersampling));
+  HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
+  HOMING_TRY(render->Read("shot_noise", c.shot_noise));
+  auto lights = root.Items("lighting");
+  if (!lights) return std::unexpected(lights.error());
+  for (const YamlFields& l : *lights) {
+    HOMING_TRY(l.AllowOnly({"at_s", "ambient", "sun_direction", "sun_irradiance"}));
+    sim::LightingSchedule::Entry e;
+    e.lighting.ambient = 0.03;
+    core::Vec3 dir(0.35, 0.25, 0.9);
+    double irradiance = 1.0;
+    HOMING_TRY(l.Read("at_s", e.start_s));
+    HOMING_TRY(l.Read("ambient", e.lighting.ambient));
+    HOMING_TRY(l.Read("sun_direction", dir));
+    HOMING_TRY(l.Read("sun_irradiance", irradiance));
+    if (!(dir.norm() > 0)) return std::unexpected(l.ErrorAt("sun_direction", "must not be zero"));
+    if (irradiance > 0) e.lighting.suns.push_back({dir.normalized(), irradiance, true});
+    if (auto ok = e.lighting.Validate(); !ok) return std::unexpected(l.ErrorAt("ambient", ok.error()));
+    if (!c.lighting.entries.empty() && e.start_s <= c.lighting.entries.back().start_s) {
+      return std::unexpected(l.ErrorAt("at_s", "lighting entries must be in increasing time"));
+    }
+    c.lighting.entries.push_back(e);
+  }
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
 #undef HOMING_TRY
 
 }  // namespace
@@ -90,13 +146,18 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   if (!root) return std::unexpected(root.error());
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
-  if (kind.empty()) return std::unexpected(root->ErrorAt("kind", "missing (one of: point_approach)"));
+  if (kind.empty()) return std::unexpected(root->ErrorAt("kind", "missing (one of: point_approach, open_loop)"));
+  if (kind == "open_loop") {
+    auto c = ParseOpenLoop(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
-  return std::unexpected(root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: point_approach)", kind)));
+  return std::unexpected(root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: point_approach, open_loop)", kind)));
 }
 
 Scenario DefaultScenario() {

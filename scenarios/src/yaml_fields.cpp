@@ -51,6 +51,33 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, s
   return ReadScalar(key, value, "string");
 }
 
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, core::Vec3& value) const {
+  if (!node_.IsMap() || !node_[key]) return {};
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence() || n.size() != 3) return std::unexpected(ErrorAt(key, "must be a list of 3 numbers"));
+  for (int i = 0; i < 3; ++i) {
+    try {
+      value[i] = n[i].as<double>();
+    } catch (const YAML::Exception&) {
+      return std::unexpected(ErrorAt(key, fmt::format("element {} is not a number", i)));
+    }
+    if (!std::isfinite(value[i])) return std::unexpected(ErrorAt(key, fmt::format("element {} is not finite", i)));
+  }
+  return {};
+}
+
+std::expected<std::vector<YamlFields>, core::InputError> YamlFields::Items(const std::string& key) const {
+  std::vector<YamlFields> out;
+  if (!node_.IsMap() || !node_[key]) return out;
+  const YAML::Node n = node_[key];
+  if (!n.IsSequence()) return std::unexpected(ErrorAt(key, "must be a list"));
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    if (!n[i].IsMap()) return std::unexpected(ErrorAt(key, fmt::format("item {} must be a map of fields", i)));
+    out.emplace_back(n[i], file_, fmt::format("{}[{}]", FieldPath(key), i));
+  }
+  return out;
+}
+
 std::expected<YamlFields, core::InputError> YamlFields::Child(const std::string& key) const {
   if (!node_.IsMap() || !node_[key]) return YamlFields(YAML::Node(YAML::NodeType::Map), file_, FieldPath(key));
   const YAML::Node n = node_[key];

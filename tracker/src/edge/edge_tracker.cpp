@@ -38,15 +38,14 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
   cMo_ = cMo;
   status_ = core::ClearTrackerStatus();
   initialized_ = true;
+  forced_level_ = -1;
   for (auto& m : modalities_) m.ResetContrasts();
   level_ = LevelFor(cMo.translation().norm());
 }
 
 void EdgeTracker::ForceLevel(int level) {
-  if (level >= 0 && level < static_cast<int>(modalities_.size()) && level != level_) {
-    level_ = level;
-    modalities_[level_].ResetContrasts();
-  }
+  if (level < 0 || level >= static_cast<int>(modalities_.size())) return;
+  forced_level_ = level;
 }
 
 int EdgeTracker::LevelFor(double d) const {
@@ -73,14 +72,17 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   // Distance-based model switching with hysteresis (seed 004 Table I, d_s).
   out.distance_m = cMo_.translation().norm();
   const ModelLevel& current = config_.levels[level_];
-  if (out.distance_m < current.min_distance_m - config_.switch_hysteresis_m ||
-      out.distance_m >= current.max_distance_m + config_.switch_hysteresis_m) {
-    const int next = LevelFor(out.distance_m);
-    if (next != level_) {
-      level_ = next;
-      modalities_[level_].ResetContrasts();
-      out.switched = true;
-    }
+  int next = level_;
+  if (forced_level_ >= 0) {
+    next = forced_level_;
+  } else if (out.distance_m < current.min_distance_m - config_.switch_hysteresis_m ||
+             out.distance_m >= current.max_distance_m + config_.switch_hysteresis_m) {
+    next = LevelFor(out.distance_m);
+  }
+  if (next != level_) {
+    level_ = next;
+    modalities_[level_].ResetContrasts();
+    out.switched = true;
   }
   out.level = level_;
   out.model = config_.levels[level_].name;

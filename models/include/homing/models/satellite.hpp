@@ -15,7 +15,7 @@ struct SatelliteParams {
   int panels_per_wing = 5;
   double panel_length_m = 0.045;  // along y
   double panel_width_m = 0.052;   // along x (E3000 panels ~2.6 m wide)
-  double panel_thickness_m = 0.0012;
+  double panel_thickness_m = 0.0006;  // a thin plate, as on the mock-up
   double panel_gap_m = 0.0015;
   double yoke_length_m = 0.035;
   double wing_angle_rad = 0.0;          // rotation of the wings about y (0: cells face +z)

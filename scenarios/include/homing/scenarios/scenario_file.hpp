@@ -6,11 +6,12 @@
 #include <variant>
 
 #include "homing/core/input_error.hpp"
+#include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
 
 namespace homing::scenarios {
 
-using Scenario = std::variant<PointApproachConfig>;
+using Scenario = std::variant<PointApproachConfig, OpenLoopConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

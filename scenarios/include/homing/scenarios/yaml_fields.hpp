@@ -8,8 +8,10 @@
 #include <filesystem>
 #include <initializer_list>
 #include <string>
+#include <vector>
 
 #include "homing/core/input_error.hpp"
+#include "homing/core/types.hpp"
 
 namespace homing::scenarios {
 
@@ -22,6 +24,10 @@ class YamlFields {
   std::expected<void, core::InputError> Read(const std::string& key, int& value) const;
   std::expected<void, core::InputError> Read(const std::string& key, bool& value) const;
   std::expected<void, core::InputError> Read(const std::string& key, std::string& value) const;
+  // A list of three numbers, e.g. [0.3, 0.2, 0.9].
+  std::expected<void, core::InputError> Read(const std::string& key, core::Vec3& value) const;
+  // The maps of a list of maps (absent: empty).
+  std::expected<std::vector<YamlFields>, core::InputError> Items(const std::string& key) const;
   // A nested map; an absent key gives an empty map.
   std::expected<YamlFields, core::InputError> Child(const std::string& key) const;
   // Fails on any key not in `allowed`.

@@ -52,8 +52,10 @@ class EdgeTracker {
   // Tracks one grey image (CV_8U or CV_32F).
   EdgeTrackResult Track(const cv::Mat& image);
   // An external event (e.g. a sudden illumination change, seed 004 IV.C.3) selects a
-  // level by index until the next Initialize or until distance moves it.
+  // level by index, held until ReleaseLevel() (or the next Initialize); then the
+  // distance decides again.
   void ForceLevel(int level);
+  void ReleaseLevel() { forced_level_ = -1; }
 
   const core::SE3& pose() const { return cMo_; }
   int level() const { return level_; }
@@ -69,6 +71,7 @@ class EdgeTracker {
   core::SE3 cMo_;
   core::TrackerStatus status_;
   int level_ = 0;
+  int forced_level_ = -1;
   bool initialized_ = false;
 };
 

@@ -1,0 +1,75 @@
+#pragma once
+// Open-loop rendezvous scenarios with ground truth (seed 004 IV.B-C): a scripted camera
+// trajectory around the rendered mock-up (first translation along the optical axis toward
+// the mock-up centre, fly-around to the docking-port axis, final translation), tracked
+// frame by frame by the edge tracker; every frame's estimate is compared with the exact
+// pose. Errors are seed 004's measure: position error in the camera frame as a
+// percentage of the camera-target distance, rotation error per axis in degrees.
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "homing/core/se3.hpp"
+#include "homing/sim/lighting.hpp"
+
+namespace homing::scenarios {
+
+struct OpenLoopConfig {
+  std::string name = "nominal";
+  std::uint64_t seed = 1;
+  double rate_hz = 15.0;
+  double speed_m_s = 0.015;          // seed 004: 0.015 m/s (0.40 m/s in space)
+  double start_distance_m = 1.56;    // first translation from here ...
+  double flyaround_distance_m = 0.62;  // ... to here, then the fly-around at this distance
+  double final_distance_m = 0.135;   // final translation along the docking axis to here
+  double approach_angle_deg = 35.0;  // angle of the first translation from the docking axis
+  double wing_angle_deg = 0.0;       // 90: wings seen edge-on (seed 004 IV.C.2)
+  std::string configuration = "C2";  // C1 or C2 (seed 004 Table I)
+  int supersampling = 2;
+  double read_noise_electrons = 8.0;
+  bool shot_noise = true;
+  int max_frames = 0;                // 0: the whole trajectory
+  sim::LightingSchedule lighting;    // empty: the nominal sun
+  bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
+  double initial_error_m = 0.0;      // perturbation of the first pose given to the tracker
+
+  std::expected<void, std::string> Validate() const;
+};
+
+struct OpenLoopFrame {
+  double t_s = 0.0;
+  std::string phase;
+  double distance_m = 0.0;
+  std::string model;
+  core::SE3 cMo_true, cMo_est;
+  double err_pct[3] = {0, 0, 0};  // x, y, z position error, % of distance
+  double err_deg[3] = {0, 0, 0};  // rotation error about x, y, z
+  double cov_diag[6] = {0, 0, 0, 0, 0, 0};
+  int sites = 0, found = 0;
+  bool tracked = false;
+  std::string state;
+  double track_ms = 0.0;
+};
+
+struct OpenLoopRun {
+  OpenLoopConfig config;
+  std::vector<OpenLoopFrame> frames;
+  int model_switches = 0;
+};
+
+// The scripted camera pose (cMo) at time t, with its phase name; nullopt after the end.
+struct TrajectoryPoint {
+  core::SE3 cMo;
+  std::string phase;
+};
+std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& config, double t_s);
+
+std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& config);
+std::string OpenLoopSummaryJson(const OpenLoopRun& run);
+// summary.json and frames.csv, atomically.
+std::expected<void, std::string> WriteOpenLoopOutputs(const OpenLoopRun& run, const std::filesystem::path& out_dir);
+
+}  // namespace homing::scenarios

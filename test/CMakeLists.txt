@@ -40,7 +40,7 @@ homing_test(NAME tracker_tests
   LIBS homing::tracker homing::sim)
 
 homing_test(NAME scenario_tests
-  SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp
+  SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
   LIBS homing::scenarios)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")

@@ -69,14 +69,17 @@ Stats Of(const std::vector<double>& v, bool absolute) {
 std::expected<void, std::string> OpenLoopConfig::Validate() const {
   if (!(rate_hz > 0)) return std::unexpected(fmt::format("rate_hz must be positive (got {})", rate_hz));
   if (!(speed_m_s > 0)) return std::unexpected(fmt::format("speed_m_s must be positive (got {})", speed_m_s));
-  if (!(start_distance_m >= flyaround_distance_m && flyaround_distance_m >= final_distance_m && final_distance_m > 0.06)) {
-    return std::unexpected(std::string(
-        "distances must satisfy start_distance_m >= flyaround_distance_m >= final_distance_m > 0.06 (outside the bus)"));
+  if (!(start_distance_m >= flyaround_distance_m && flyaround_distance_m >= final_distance_m &&
+        final_distance_m > 0.06)) {
+    return std::unexpected(
+        std::string("distances must satisfy start_distance_m >= flyaround_distance_m >= final_distance_m > 0.06 "
+                    "(outside the bus)"));
   }
   if (configuration != "C1" && configuration != "C2") {
     return std::unexpected(fmt::format("configuration must be C1 or C2 (got '{}')", configuration));
   }
-  if (supersampling < 1 || supersampling > 8) return std::unexpected(fmt::format("supersampling must be 1..8 (got {})", supersampling));
+  if (supersampling < 1 || supersampling > 8)
+    return std::unexpected(fmt::format("supersampling must be 1..8 (got {})", supersampling));
   if (max_frames < 0) return std::unexpected(fmt::format("max_frames must be >= 0 (got {})", max_frames));
   return {};
 }
@@ -95,7 +98,8 @@ std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& c, doubl
     const double s = t2 > 0 ? (t - t1) / t2 : 1.0;
     return TrajectoryPoint{at(c.flyaround_distance_m, theta0 * (1.0 - s)), "fly_around"};
   }
-  if (t <= t1 + t2 + t3) return TrajectoryPoint{at(c.flyaround_distance_m - c.speed_m_s * (t - t1 - t2), 0.0), "final_translation"};
+  if (t <= t1 + t2 + t3)
+    return TrajectoryPoint{at(c.flyaround_distance_m - c.speed_m_s * (t - t1 - t2), 0.0), "final_translation"};
   return std::nullopt;
 }
 
@@ -105,7 +109,8 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
   p.wing_angle_rad = c.wing_angle_deg * kDeg;
   auto scene = models::RayScene::Create();
   if (!scene) return std::unexpected(scene.error());
-  if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3()); !ok) {
+  if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3());
+      !ok) {
     return std::unexpected(ok.error());
   }
   scene->Commit();
@@ -114,9 +119,9 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
   ro.supersampling = c.supersampling;
   const sim::Renderer renderer(camera, 640, 480, ro);
   tracker::edge::EdgeTrackerConfig tc;
-  tc.levels = c.configuration == "C1" ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
-                                      : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p),
-                                                                models::BuildSatelliteNearModel(p));
+  tc.levels = c.configuration == "C1"
+                  ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
+                  : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
   auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &*scene);
   if (!tracker) return std::unexpected(tracker.error());
   sim::LightingSchedule schedule = c.lighting;
@@ -202,17 +207,20 @@ std::string OpenLoopSummaryJson(const OpenLoopRun& run) {
   }
   const Stats m = Of(ms, false);
   j["ms_per_frame"] = {{"mean", m.mean}, {"std", m.sd}};
-  j["error_note"] = "position: |error| in the camera frame as % of the camera-target distance; rotation: |theta-u| per axis";
+  j["error_note"] =
+      "position: |error| in the camera frame as % of the camera-target distance; rotation: |theta-u| per axis";
   if (!run.frames.empty()) {
     const models::SpaceScaling s;
-    j["space_range_m"] = {s.ToSpaceDistance(run.frames.front().distance_m), s.ToSpaceDistance(run.frames.back().distance_m)};
+    j["space_range_m"] = {s.ToSpaceDistance(run.frames.front().distance_m),
+                          s.ToSpaceDistance(run.frames.back().distance_m)};
   }
   return j.dump(2) + "\n";
 }
 
 std::expected<void, std::string> WriteOpenLoopOutputs(const OpenLoopRun& run, const std::filesystem::path& out_dir) {
   std::string csv =
-      "t_s,phase,distance_m,model,tracked,state,sites,found,gt_tx,gt_ty,gt_tz,gt_tux,gt_tuy,gt_tuz,est_tx,est_ty,est_tz,"
+      "t_s,phase,distance_m,model,tracked,state,sites,found,gt_tx,gt_ty,gt_tz,gt_tux,gt_tuy,gt_tuz,est_tx,est_ty,est_"
+      "tz,"
       "est_tux,est_tuy,est_tuz,err_x_pct,err_y_pct,err_z_pct,err_rx_deg,err_ry_deg,err_rz_deg,var_vx,var_vy,var_vz,"
       "var_wx,var_wy,var_wz,ms\n";
   for (const auto& f : run.frames) {
@@ -224,8 +232,8 @@ std::expected<void, std::string> WriteOpenLoopOutputs(const OpenLoopRun& run, co
     csv += fmt::format("{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},", es.x(), es.y(), es.z(), etu.x(), etu.y(), etu.z());
     csv += fmt::format("{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},", f.err_pct[0], f.err_pct[1], f.err_pct[2],
                        f.err_deg[0], f.err_deg[1], f.err_deg[2]);
-    csv += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}\n", f.cov_diag[0], f.cov_diag[1], f.cov_diag[2],
-                       f.cov_diag[3], f.cov_diag[4], f.cov_diag[5], f.track_ms);
+    csv += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}\n", f.cov_diag[0], f.cov_diag[1],
+                       f.cov_diag[2], f.cov_diag[3], f.cov_diag[4], f.cov_diag[5], f.track_ms);
   }
   if (auto ok = core::WriteFileAtomically(out_dir / "frames.csv", csv); !ok) return ok;
   return core::WriteFileAtomically(out_dir / "summary.json", OpenLoopSummaryJson(run));

@@ -157,7 +157,8 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
-  return std::unexpected(root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: point_approach, open_loop)", kind)));
+  return std::unexpected(
+      root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: point_approach, open_loop)", kind)));
 }
 
 Scenario DefaultScenario() {

@@ -21,20 +21,20 @@ struct OpenLoopConfig {
   std::string name = "nominal";
   std::uint64_t seed = 1;
   double rate_hz = 15.0;
-  double speed_m_s = 0.015;          // seed 004: 0.015 m/s (0.40 m/s in space)
-  double start_distance_m = 1.56;    // first translation from here ...
+  double speed_m_s = 0.015;            // seed 004: 0.015 m/s (0.40 m/s in space)
+  double start_distance_m = 1.56;      // first translation from here ...
   double flyaround_distance_m = 0.62;  // ... to here, then the fly-around at this distance
-  double final_distance_m = 0.135;   // final translation along the docking axis to here
-  double approach_angle_deg = 35.0;  // angle of the first translation from the docking axis
-  double wing_angle_deg = 0.0;       // 90: wings seen edge-on (seed 004 IV.C.2)
-  std::string configuration = "C2";  // C1 or C2 (seed 004 Table I)
+  double final_distance_m = 0.135;     // final translation along the docking axis to here
+  double approach_angle_deg = 35.0;    // angle of the first translation from the docking axis
+  double wing_angle_deg = 0.0;         // 90: wings seen edge-on (seed 004 IV.C.2)
+  std::string configuration = "C2";    // C1 or C2 (seed 004 Table I)
   int supersampling = 2;
   double read_noise_electrons = 8.0;
   bool shot_noise = true;
-  int max_frames = 0;                // 0: the whole trajectory
-  sim::LightingSchedule lighting;    // empty: the nominal sun
+  int max_frames = 0;                          // 0: the whole trajectory
+  sim::LightingSchedule lighting;              // empty: the nominal sun
   bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
-  double initial_error_m = 0.0;      // perturbation of the first pose given to the tracker
+  double initial_error_m = 0.0;                // perturbation of the first pose given to the tracker
 
   std::expected<void, std::string> Validate() const;
 };

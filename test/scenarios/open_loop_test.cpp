@@ -1,0 +1,69 @@
+// A short version of scenarios/rendezvous/nominal.yaml against ground truth: every frame
+// tracked, and the errors (seed 004's measure, % of distance and degrees) at least as
+// good as the seed's own results (x, y < 0.08 %, z < 0.5 %, rotation < 5 deg). The
+// issue's tighter targets (half of those, and 1 deg) are tracked in the README.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "homing/scenarios/open_loop.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+OpenLoopConfig ShortNominal() {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/nominal.yaml");
+  EXPECT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  c.start_distance_m = 0.70;  // the last 5 s of the first translation
+  c.max_frames = 45;
+  return c;
+}
+
+TEST(OpenLoop, TrajectoryFollowsTheThreePhases) {
+  const OpenLoopConfig c =
+      std::get<OpenLoopConfig>(*LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/nominal.yaml"));
+  const auto start = OpenLoopTrajectory(c, 0.0);
+  ASSERT_TRUE(start);
+  EXPECT_NEAR(start->cMo.translation().norm(), 1.56, 1e-12);
+  EXPECT_EQ(start->phase, "first_translation");
+  // 0.94 m at 0.015 m/s: the fly-around starts at 62.7 s, 0.62 m from the centre.
+  const auto fly = OpenLoopTrajectory(c, 63.0);
+  ASSERT_TRUE(fly);
+  EXPECT_EQ(fly->phase, "fly_around");
+  EXPECT_NEAR(fly->cMo.translation().norm(), 0.62, 1e-12);
+  const double t_end = (1.56 - 0.62) / 0.015 + 0.62 * 35.0 * M_PI / 180.0 / 0.015 + (0.62 - 0.135) / 0.015;
+  const auto last = OpenLoopTrajectory(c, t_end - 1e-6);
+  ASSERT_TRUE(last);
+  EXPECT_EQ(last->phase, "final_translation");
+  EXPECT_NEAR(last->cMo.translation().norm(), 0.135, 1e-6);
+  // On the docking axis at the end: the camera looks straight down -z of the mock-up.
+  EXPECT_NEAR((last->cMo.rotation().transpose() * core::Vec3::UnitZ()).z(), -1.0, 1e-9);
+  EXPECT_FALSE(OpenLoopTrajectory(c, t_end + 1.0));
+}
+
+TEST(OpenLoop, ShortNominalTracksEveryFrameWithTheSeedAccuracy) {
+  const auto run = RunOpenLoop(ShortNominal());
+  ASSERT_TRUE(run) << run.error();
+  ASSERT_EQ(run->frames.size(), 45u);
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
+  std::printf("%s\n", j["error"].dump().c_str());
+  EXPECT_EQ(j["tracked_frames"], 45);
+  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.08);
+  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.08);
+  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.5);
+  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 5.0) << r;
+}
+
+TEST(OpenLoop, BadConfigurationsAreRejected) {
+  OpenLoopConfig c = ShortNominal();
+  c.configuration = "C3";
+  EXPECT_FALSE(RunOpenLoop(c));
+  c = ShortNominal();
+  c.final_distance_m = 0.01;  // inside the bus
+  EXPECT_NE(c.Validate().error().find("final_distance_m"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace homing::scenarios

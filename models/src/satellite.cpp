@@ -12,6 +12,9 @@ using core::Mat3;
 using core::SE3;
 using core::Vec3;
 
+constexpr double kYokeHalfWidth = 0.002;       // the yoke beam's cross-section, mock-up metres
+constexpr double kYokeHalfThickness = 0.0008;
+
 // Box centred at the pose origin; faces get materials by the direction of their normal
 // (index 0..5 = +x, -x, +y, -y, +z, -z).
 void AddBox(TriangleMesh& m, const SE3& pose, const Vec3& half, const std::array<std::string, 6>& materials,
@@ -170,11 +173,15 @@ void AddNearDetails(LineModel& m, const SatelliteParams& p) {
     AddCircle(m, pose, p.reflector_diameter_m / 2, fmt::format("reflector_{}", k));
   }
   for (int side : {1, -1}) {
-    const int b = static_cast<int>(m.points.size());
+    // The yoke beam's two long top edges (what the camera sees from the approach side),
+    // not its axis, which no image edge marks.
     const SE3 w = WingPose(p, side);
-    m.points.push_back(w * Vec3(0, 0, 0));
-    m.points.push_back(w * Vec3(0, side * p.yoke_length_m, 0));
-    m.lines.push_back({b, b + 1, side > 0 ? "yoke_+y" : "yoke_-y", {}});
+    for (double x : {-kYokeHalfWidth, kYokeHalfWidth}) {
+      const int b = static_cast<int>(m.points.size());
+      m.points.push_back(w * Vec3(x, 0, kYokeHalfThickness));
+      m.points.push_back(w * Vec3(x, side * p.yoke_length_m, kYokeHalfThickness));
+      m.lines.push_back({b, b + 1, fmt::format("yoke_{}y_{}", side > 0 ? "+" : "-", x > 0 ? "+x" : "-x"), {}});
+    }
   }
 }
 
@@ -191,7 +198,7 @@ TriangleMesh BuildSatelliteMesh(const SatelliteParams& p) {
     const SE3 w = WingPose(p, side);
     const std::string wing = side > 0 ? "wing_+y" : "wing_-y";
     AddBox(m, w * SE3(core::Mat3::Identity(), Vec3(0, side * p.yoke_length_m / 2, 0)),
-           Vec3(0.002, p.yoke_length_m / 2, 0.0008), "metal_yoke", wing + "_yoke");
+           Vec3(kYokeHalfWidth, p.yoke_length_m / 2, kYokeHalfThickness), "metal_yoke", wing + "_yoke");
     for (int k = 0; k < p.panels_per_wing; ++k) {
       const double yc = PanelStart(p, k) + p.panel_length_m / 2;
       AddBox(m, w * SE3(core::Mat3::Identity(), Vec3(0, side * yc, 0)),

@@ -76,8 +76,9 @@ TEST(Satellite, LineModelEdgesLieOnTheMeshSurface) {
         EXPECT_LT(d, tol) << c.name << " at angle " << ang;
       }
     }
-    for (const ModelLine& l : model.lines) {  // yokes: a point on the beam's top
-      const core::Vec3 q = 0.5 * (model.points[l.p1] + model.points[l.p2]);
+    for (const ModelLine& l : model.lines) {  // yokes: the beam's top edges, probed just inside
+      core::Vec3 q = 0.5 * (model.points[l.p1] + model.points[l.p2]);
+      q.x() -= std::copysign(2e-4, q.x());
       EXPECT_LT(SurfaceDistanceAlong(*scene, q, core::Vec3::UnitZ()), 1e-3) << l.name;
     }
   }

@@ -38,12 +38,7 @@ std::expected<std::string, std::string> RunRenderBench(const std::filesystem::pa
                                 core::SE3::FromThetaU(core::Vec3::Zero(), core::Vec3(0.15, -0.2, 0.05)));
   if (!added) return std::unexpected(added.error());
   scene->Commit();
-  core::PinholeCamera cam;
-  cam.width_px = 640;
-  cam.height_px = 480;
-  cam.fx = cam.fy = models::SpaceScaling{}.LabFocalPx(640);
-  cam.cx = 319.5;
-  cam.cy = 239.5;
+  core::PinholeCamera cam = models::SpaceScaling{}.LabCamera();
   cam.distortion.k1 = -0.05;
   core::Mat3 R;  // on the +z axis looking back at the approach face
   R.col(0) = core::Vec3(1, 0, 0);

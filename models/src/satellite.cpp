@@ -12,7 +12,7 @@ using core::Mat3;
 using core::SE3;
 using core::Vec3;
 
-constexpr double kYokeHalfWidth = 0.002;       // the yoke beam's cross-section, mock-up metres
+constexpr double kYokeHalfWidth = 0.002;  // the yoke beam's cross-section, mock-up metres
 constexpr double kYokeHalfThickness = 0.0008;
 
 // Box centred at the pose origin; faces get materials by the direction of their normal

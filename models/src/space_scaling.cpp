@@ -10,4 +10,14 @@ double SpaceScaling::LabFocalPx(int width_px) const {
   return f_flight * distance_ratio / model_scale;
 }
 
+core::PinholeCamera SpaceScaling::LabCamera(int width_px, int height_px) const {
+  core::PinholeCamera c;
+  c.width_px = width_px;
+  c.height_px = height_px;
+  c.fx = c.fy = LabFocalPx(width_px);
+  c.cx = (width_px - 1) / 2.0;
+  c.cy = (height_px - 1) / 2.0;
+  return c;
+}
+
 }  // namespace homing::models

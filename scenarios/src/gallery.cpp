@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "homing/core/atomic_file.hpp"
+#include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/sim/renderer.hpp"
@@ -17,16 +18,6 @@ namespace {
 using core::SE3;
 using core::Vec3;
 
-SE3 LookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
-  const Vec3 z = (target - eye).normalized();
-  const Vec3 x = z.cross(up).normalized();
-  core::Mat3 R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return SE3(R, eye);
-}
-
 std::expected<void, std::string> WritePng(const std::filesystem::path& path, const cv::Mat& image) {
   std::vector<std::uint8_t> png;
   if (!cv::imencode(".png", image, png)) return std::unexpected(fmt::format("{}: PNG encoding failed", path.string()));
@@ -36,12 +27,7 @@ std::expected<void, std::string> WritePng(const std::filesystem::path& path, con
 }  // namespace
 
 std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(const std::filesystem::path& out_dir) {
-  core::PinholeCamera cam;
-  cam.width_px = 640;
-  cam.height_px = 480;
-  cam.fx = cam.fy = models::SpaceScaling{}.LabFocalPx(640);
-  cam.cx = 319.5;
-  cam.cy = 239.5;
+  const core::PinholeCamera cam = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions options;
   options.supersampling = 3;
   options.star_field = true;
@@ -72,7 +58,7 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
     scene->Commit();
     const Vec3 target = s.distance_m < 0.3 ? p.DockingPort() : Vec3::Zero();
     const Vec3 eye = target + Vec3(0.08 * s.distance_m, -0.12 * s.distance_m, s.distance_m);
-    const SE3 wMc = LookAt(eye, target, Vec3(0, 1, 0));
+    const SE3 wMc = core::LookAt(eye, target, Vec3(0, 1, 0));
     sim::Lighting light;
     if (s.low_light) {
       light.ambient = 0.004;

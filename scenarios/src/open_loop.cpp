@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "homing/core/atomic_file.hpp"
+#include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/sim/renderer.hpp"
@@ -19,26 +20,6 @@ namespace {
 using core::SE3;
 using core::Vec3;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-SE3 CameraLookingAt(const Vec3& eye, const Vec3& target) {
-  const Vec3 z = (target - eye).normalized();
-  const Vec3 x = z.cross(Vec3(0, 1, 0)).normalized();
-  core::Mat3 R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return SE3(R, eye).Inverse();
-}
-
-core::PinholeCamera LabCamera() {
-  core::PinholeCamera c;
-  c.width_px = 640;
-  c.height_px = 480;
-  c.fx = c.fy = models::SpaceScaling{}.LabFocalPx(640);
-  c.cx = 319.5;
-  c.cy = 239.5;
-  return c;
-}
 
 sim::Lighting NominalSun() {
   sim::Lighting l;
@@ -90,7 +71,7 @@ std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& c, doubl
   const double t2 = c.flyaround_distance_m * std::abs(theta0) / c.speed_m_s;
   const double t3 = (c.flyaround_distance_m - c.final_distance_m) / c.speed_m_s;
   auto at = [&](double d, double theta) {
-    return CameraLookingAt(d * Vec3(std::sin(theta), 0.0, std::cos(theta)), Vec3::Zero());
+    return core::LookAt(d * Vec3(std::sin(theta), 0.0, std::cos(theta)), Vec3::Zero(), Vec3(0, 1, 0)).Inverse();
   };
   if (t < 0) return std::nullopt;
   if (t <= t1) return TrajectoryPoint{at(c.start_distance_m - c.speed_m_s * t, theta0), "first_translation"};
@@ -114,7 +95,7 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
     return std::unexpected(ok.error());
   }
   scene->Commit();
-  const core::PinholeCamera camera = LabCamera();
+  const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
   const sim::Renderer renderer(camera, 640, 480, ro);

@@ -8,6 +8,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "homing/core/camera_conversion.hpp"
+#include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/visible_edges.hpp"
@@ -31,16 +32,7 @@ core::PinholeCamera LabCamera(bool distorted) {
   return c;
 }
 
-// Camera at `eye` looking at `target` (camera y roughly along -up).
-SE3 LookAt(const Vec3& eye, const Vec3& target, const Vec3& up) {
-  const Vec3 z = (target - eye).normalized();
-  const Vec3 x = z.cross(up).normalized();
-  core::Mat3 R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return SE3(R, eye);
-}
+using core::LookAt;
 
 float Bilinear(const cv::Mat& img, const Vec2& p) {
   const int x = int(std::floor(p.x())), y = int(std::floor(p.y()));

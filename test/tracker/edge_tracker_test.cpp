@@ -6,6 +6,7 @@
 
 #include <cstdio>
 
+#include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
@@ -65,15 +66,7 @@ core::PinholeCamera Camera() {
 }
 
 // cMo for a camera at `eye` (object frame) looking at `target`.
-SE3 CameraLookingAt(const Vec3& eye, const Vec3& target) {
-  const Vec3 z = (target - eye).normalized();
-  const Vec3 x = z.cross(Vec3(0, 1, 0)).normalized();
-  core::Mat3 R;
-  R.col(0) = x;
-  R.col(1) = z.cross(x);
-  R.col(2) = z;
-  return SE3(R, eye).Inverse();
-}
+SE3 CameraLookingAt(const Vec3& eye, const Vec3& target) { return core::LookAt(eye, target, Vec3(0, 1, 0)).Inverse(); }
 
 struct World {
   models::SatelliteParams params;

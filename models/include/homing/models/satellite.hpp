@@ -13,8 +13,8 @@ namespace homing::models {
 struct SatelliteParams {
   core::Vec3 bus_size_m{0.048, 0.046, 0.090};  // E3000 bus ~2.4 x 2.3 x 4.5 m
   int panels_per_wing = 5;
-  double panel_length_m = 0.045;  // along y
-  double panel_width_m = 0.052;   // along x (E3000 panels ~2.6 m wide)
+  double panel_length_m = 0.045;      // along y
+  double panel_width_m = 0.052;       // along x (E3000 panels ~2.6 m wide)
   double panel_thickness_m = 0.0006;  // a thin plate, as on the mock-up
   double panel_gap_m = 0.0015;
   double yoke_length_m = 0.035;

@@ -31,13 +31,9 @@ double MedianMs(int frames, F&& f) {
 
 std::expected<std::string, std::string> RunRenderBench(const std::filesystem::path& out_dir,
                                                        const RenderBenchOptions& o) {
-  auto scene = models::RayScene::Create();
+  auto scene = models::BuildSatelliteScene(models::SatelliteParams{},
+                                           core::SE3::FromThetaU(core::Vec3::Zero(), core::Vec3(0.15, -0.2, 0.05)));
   if (!scene) return std::unexpected(scene.error());
-  const models::SatelliteParams params;
-  auto added = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(params)),
-                                core::SE3::FromThetaU(core::Vec3::Zero(), core::Vec3(0.15, -0.2, 0.05)));
-  if (!added) return std::unexpected(added.error());
-  scene->Commit();
   core::PinholeCamera cam = models::SpaceScaling{}.LabCamera();
   cam.distortion.k1 = -0.05;
   core::Mat3 R;  // on the +z axis looking back at the approach face

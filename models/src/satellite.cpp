@@ -221,6 +221,16 @@ TriangleMesh BuildSatelliteMesh(const SatelliteParams& p) {
   return m;
 }
 
+std::expected<RayScene, std::string> BuildSatelliteScene(const SatelliteParams& p, const core::SE3& wMo) {
+  auto scene = RayScene::Create();
+  if (!scene) return std::unexpected(scene.error());
+  if (auto ok = scene->AddObject(std::make_shared<const TriangleMesh>(BuildSatelliteMesh(p)), wMo); !ok) {
+    return std::unexpected(ok.error());
+  }
+  scene->Commit();
+  return scene;
+}
+
 LineModel BuildSatelliteFarModel(const SatelliteParams& p) {
   LineModel m;
   AddBusBox(m, p);

@@ -49,13 +49,8 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
   for (const Shot& s : shots) {
     models::SatelliteParams p;
     if (s.edge_on) p.wing_angle_rad = 1.5707963267948966;
-    auto scene = models::RayScene::Create();
+    auto scene = models::BuildSatelliteScene(p);
     if (!scene) return std::unexpected(scene.error());
-    if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3());
-        !ok) {
-      return std::unexpected(ok.error());
-    }
-    scene->Commit();
     const Vec3 target = s.distance_m < 0.3 ? p.DockingPort() : Vec3::Zero();
     const Vec3 eye = target + Vec3(0.08 * s.distance_m, -0.12 * s.distance_m, s.distance_m);
     const SE3 wMc = core::LookAt(eye, target, Vec3(0, 1, 0));

@@ -131,24 +131,17 @@ int main(int argc, char** argv) {
                  bench_name);
       return hs::kExitUsage;
     }
-    if (*export_models) {
-      auto written = hs::ExportModels(models_out);
+    // Commands that write files: list them, or say why they could not be written.
+    auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
       if (!written) {
         fmt::print(stderr, "homing: {}\n", written.error());
-        return hs::kExitOutputFailed;
+        return int{hs::kExitOutputFailed};
       }
       for (const auto& f : *written) fmt::print("{}\n", f.string());
-      return hs::kExitOk;
-    }
-    if (*gallery) {
-      auto written = hs::WriteGallery(gallery_out);
-      if (!written) {
-        fmt::print(stderr, "homing: {}\n", written.error());
-        return hs::kExitOutputFailed;
-      }
-      for (const auto& f : *written) fmt::print("{}\n", f.string());
-      return hs::kExitOk;
-    }
+      return int{hs::kExitOk};
+    };
+    if (*export_models) return report(hs::ExportModels(models_out));
+    if (*gallery) return report(hs::WriteGallery(gallery_out));
     // `homing` alone and `homing run` without a file both run the built-in default.
     hs::Scenario scenario = hs::DefaultScenario();
     if (!run_file.empty()) {

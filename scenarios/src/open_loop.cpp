@@ -88,13 +88,8 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
   models::SatelliteParams p;
   p.wing_angle_rad = c.wing_angle_deg * kDeg;
-  auto scene = models::RayScene::Create();
+  auto scene = models::BuildSatelliteScene(p);
   if (!scene) return std::unexpected(scene.error());
-  if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p)), SE3());
-      !ok) {
-    return std::unexpected(ok.error());
-  }
-  scene->Commit();
   const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;

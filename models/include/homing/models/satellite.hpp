@@ -5,8 +5,12 @@
 // several panels on yokes along +-y, and the launcher-adapter / docking ring on the +z
 // approach face. Object frame: origin at the bus centre, +z out of the approach face.
 // Lengths in metres at mock-up scale (see space_scaling.hpp for space units).
+#include <expected>
+#include <string>
+
 #include "homing/models/line_model.hpp"
 #include "homing/models/mesh.hpp"
+#include "homing/models/ray_scene.hpp"
 
 namespace homing::models {
 
@@ -32,6 +36,9 @@ struct SatelliteParams {
 };
 
 TriangleMesh BuildSatelliteMesh(const SatelliteParams& p);
+
+// A committed ray scene holding the mock-up as object 0 at pose wMo.
+std::expected<RayScene, std::string> BuildSatelliteScene(const SatelliteParams& p, const core::SE3& wMo = {});
 
 // The three line models of the tracker (seed 004 section IV.A, Table I):
 // far: bus outline and the two wing outlines (the sharp edges seen from afar);

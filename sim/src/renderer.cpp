@@ -143,6 +143,12 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
     for (const auto& name : scene.mesh(o).part_names) out.part_labels.push_back(fmt::format("{}/{}", o, name));
   }
   const float mli_freq = 1.0f / options_.mli_cell_m;
+  // World -> object transforms for the MLI texture, once per frame rather than per hit.
+  std::vector<std::pair<Eigen::Matrix3f, Vec3f>> oMw(scene.object_count());
+  for (int o = 0; o < scene.object_count(); ++o) {
+    const core::SE3 inv = scene.pose(o).Inverse();
+    oMw[o] = {inv.rotation().cast<float>(), inv.translation().cast<float>()};
+  }
 
   auto shade_row = [&](int y) {
     float* rad = out.radiance.ptr<float>(y);
@@ -185,13 +191,15 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
         L.material = &mesh.materials[mesh.triangle_material[L.triangle]];
         if (L.material->material_class == MaterialClass::kMli) {
           // Crinkled film: perturb the normal by smooth noise fixed to the object.
-          const Vec3f po = (scene.pose(L.object).Inverse() * L.p.cast<double>()).cast<float>() * mli_freq;
+          const Vec3f po = (oMw[L.object].first * L.p + oMw[L.object].second) * mli_freq;
           Vec3f g(ValueNoise(po, 0), ValueNoise(po, 1), ValueNoise(po, 2));
           g -= g.dot(L.n) * L.n;
           L.n = (L.n + options_.mli_roughness * g).normalized();
         }
         radiance[i] = L.material->albedo * kInvPi * float(lighting.ambient);
       }
+      bool any_hit = false;
+      for (int i = 0; i < 16; ++i) any_hit = any_hit || lane[i].hit;
       auto add_light = [&](const Vec3f* dir_to_light, const float* irradiance, const float* dist, bool shadows) {
         models::RayPacket16 shadow;
         bool any = false;
@@ -225,13 +233,16 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
       };
       Vec3f dirs[16];
       float irr[16], dist[16];
+      // Most packets of a space scene see only black sky: no lights to evaluate.
       for (const DirectionalLight& sun : lighting.suns) {
+        if (!any_hit) break;
         const Vec3f Ld = sun.direction_w.cast<float>();
         for (int i = 0; i < 16; ++i)
           dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
         add_light(dirs, irr, dist, sun.shadows);
       }
       for (const SpotLight& spot : lighting.spots) {
+        if (!any_hit) break;
         const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
         const float c_out = std::cos(float(spot.outer_half_angle_rad)),
                     c_in = std::cos(float(spot.inner_half_angle_rad));

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <tbb/parallel_for.h>
+#include <array>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
 
@@ -20,6 +21,29 @@ inline double Uniform(std::uint64_t& state) {  // in (0, 1)
   state = Mix(state);
   return ((state >> 11) + 0.5) * (1.0 / 9007199254740992.0);
 }
+// 65536 quantiles of the standard normal, (i + 1/2) / 65536: a table lookup per sample,
+// far cheaper than a logarithm per sample. Its variance is 0.9998, the tails stop at 4.3
+// sigma; plenty for sensor noise.
+const std::array<float, 65536>& NormalQuantiles() {
+  static const std::array<float, 65536> table = [] {
+    std::array<float, 65536> t{};
+    for (int i = 0; i < 65536; ++i) {
+      const double p = (i + 0.5) / 65536.0;
+      double x = 0.0;  // Newton on Phi(x) = p, Phi(x) = erfc(-x / sqrt 2) / 2
+      for (int it = 0; it < 60; ++it) {
+        const double f = 0.5 * std::erfc(-x / std::sqrt(2.0)) - p;
+        const double d = std::exp(-0.5 * x * x) / std::sqrt(2.0 * 3.141592653589793);
+        const double step = f / d;
+        x -= std::clamp(step, -1.0, 1.0);
+        if (std::abs(step) < 1e-12) break;
+      }
+      t[i] = static_cast<float>(x);
+    }
+    return t;
+  }();
+  return table;
+}
+
 inline double Poisson(double lambda, std::uint64_t& state) {  // Knuth, exact for small means
   if (lambda <= 0.0) return 0.0;
   const double limit = std::exp(-lambda);
@@ -95,24 +119,26 @@ void ApplySensor(const cv::Mat& radiance, const SensorModel& s, cv::Mat& out) {
   tbb::parallel_for(0, e.rows, [&](int y) {
     const float* src = e.ptr<float>(y);
     std::uint64_t state = key ^ Mix(static_cast<std::uint64_t>(y));  // one stream per row
-    double spare = 0.0;
-    bool has_spare = false;
-    auto gaussian = [&]() {  // Box-Muller, both outputs used
-      if (has_spare) {
-        has_spare = false;
-        return spare;
+    const std::array<float, 65536>& quantiles = NormalQuantiles();
+    std::uint64_t bits = 0;
+    int left = 0;
+    auto gaussian = [&]() {  // four 16-bit draws per generator step
+      if (left == 0) {
+        state = Mix(state);
+        bits = state;
+        left = 4;
       }
-      // Single precision is ample for noise and twice as fast as double here.
-      const float u1 = static_cast<float>(Uniform(state)), u2 = static_cast<float>(Uniform(state));
-      const float r = std::sqrt(-2.0f * std::log(u1)), a = 6.2831853f * u2;
-      spare = r * std::sin(a);
-      has_spare = true;
-      return static_cast<double>(r * std::cos(a));
+      const float g = quantiles[bits & 0xFFFF];
+      bits >>= 16;
+      --left;
+      return static_cast<double>(g);
     };
     for (int x = 0; x < e.cols; ++x) {
       const double mean = std::max(0.0, src[x] * scale);
       double electrons;
-      if (s.shot_noise && mean > 30.0) {
+      if (mean == 0.0) {  // black sky: read noise only
+        electrons = s.read_noise_electrons * gaussian();
+      } else if (s.shot_noise && mean > 30.0) {
         // Normal limit of the Poisson: shot and read noise add their variances.
         electrons = mean + std::sqrt(mean + s.read_noise_electrons * s.read_noise_electrons) * gaussian();
         electrons = std::min(electrons, s.full_well_electrons);

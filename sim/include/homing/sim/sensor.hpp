@@ -1,8 +1,10 @@
 #pragma once
 // The camera's sensor: optics blur, exposure and gain, photon (Poisson) and read
 // (Gaussian) noise, full-well saturation and quantisation. Deterministic: each pixel's
-// noise comes from a counter-based generator keyed by (seed, frame_index, pixel), so the
-// same inputs give the same image on any number of threads.
+// noise comes from a counter-based generator keyed by (seed, frame_index, row), so the
+// same inputs give the same image on any number of threads. Gaussian draws come from a
+// table of 65536 normal quantiles (variance 0.9998, tails to 4.3 sigma): a lookup per
+// sample instead of a logarithm, which made the noise the costliest part of a frame.
 #include <cstdint>
 #include <expected>
 #include <string>

@@ -3,11 +3,12 @@ homing_library(NAME scenarios
     src/gallery.cpp
     src/model_export.cpp
     src/open_loop.cpp
+    src/overlay.cpp
     src/point_approach.cpp
     src/scenario_file.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
-       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs)
+       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio)
 
 add_executable(homing src/main.cpp)
 target_compile_definitions(homing PRIVATE HOMING_VERSION="${PROJECT_VERSION}")

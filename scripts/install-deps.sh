@@ -9,7 +9,7 @@ packages=(
   libassimp-dev libembree-dev libtbb-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libpugixml-dev
-  libmrcal-dev python3-matplotlib
+  libmrcal-dev python3-matplotlib ffmpeg
 )
 
 missing=()

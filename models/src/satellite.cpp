@@ -162,16 +162,23 @@ void AddWingOutlines(LineModel& m, const SatelliteParams& p, bool per_panel) {
   }
 }
 
+// The rims of the four antenna dishes: white against space, the sharpest edges of the
+// central module, and off the bus's axis, so they fix the rotation about the wings' axis
+// that the wings (a flat strip along it) and the bus front cannot.
+void AddReflectorRims(LineModel& m, const SatelliteParams& p) {
+  for (int k = 0; k < 4; ++k) {
+    const SE3 pose = ReflectorPose(p, k) * SE3(core::Mat3::Identity(), Vec3(0, 0, p.reflector_depth_m));
+    AddCircle(m, pose, p.reflector_diameter_m / 2, fmt::format("reflector_{}", k));
+  }
+}
+
 void AddNearDetails(LineModel& m, const SatelliteParams& p) {
   const double top = p.bus_size_m.z() / 2;
   AddCircle(m, SE3(core::Mat3::Identity(), Vec3(0, 0, top + p.ring_height_m)), p.ring_outer_radius_m,
             "docking_ring_outer");
   AddCircle(m, SE3(core::Mat3::Identity(), Vec3(0, 0, top + p.ring_height_m)), p.ring_inner_radius_m,
             "docking_ring_inner");
-  for (int k = 0; k < 4; ++k) {
-    const SE3 pose = ReflectorPose(p, k) * SE3(core::Mat3::Identity(), Vec3(0, 0, p.reflector_depth_m));
-    AddCircle(m, pose, p.reflector_diameter_m / 2, fmt::format("reflector_{}", k));
-  }
+  AddReflectorRims(m, p);
   for (int side : {1, -1}) {
     // The yoke beam's two long top edges (what the camera sees from the approach side),
     // not its axis, which no image edge marks.
@@ -235,6 +242,7 @@ LineModel BuildSatelliteFarModel(const SatelliteParams& p) {
   LineModel m;
   AddBusBox(m, p);
   AddWingOutlines(m, p, false);
+  AddReflectorRims(m, p);
   return m;
 }
 

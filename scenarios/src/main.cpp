@@ -36,8 +36,8 @@ int RunPointApproach(const hs::PointApproachConfig& config, const std::string& o
   return all_reached ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
-int RunOpenLoop(const hs::OpenLoopConfig& config, const std::string& out_dir) {
-  auto run = hs::RunOpenLoop(config);
+int RunOpenLoop(const hs::OpenLoopConfig& config, const std::string& out_dir, bool video) {
+  auto run = hs::RunOpenLoop(config, video ? std::filesystem::path(out_dir) / "overlay.mp4" : std::filesystem::path());
   if (!run) {
     fmt::print(stderr, "homing: {}\n", run.error());
     return hs::kExitBadInput;
@@ -47,14 +47,14 @@ int RunOpenLoop(const hs::OpenLoopConfig& config, const std::string& out_dir) {
     return hs::kExitOutputFailed;
   }
   fmt::print("{}", hs::OpenLoopSummaryJson(*run));
-  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv\n", out_dir);
+  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv{}\n", out_dir, video ? ", overlay.mp4" : "");
   const bool all_tracked = std::all_of(run->frames.begin(), run->frames.end(), [](const auto& f) { return f.tracked; });
   return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
-int RunScenario(const hs::Scenario& scenario, const std::string& out_dir) {
+int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
   if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
-  return RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), out_dir);
+  return RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), out_dir, video);
 }
 
 }  // namespace
@@ -71,6 +71,8 @@ int main(int argc, char** argv) {
   CLI::App* run = app.add_subcommand("run", "Run a scenario file (or the built-in default) and write its results");
   run->add_option("file", run_file, "Scenario YAML (default: the built-in default scenario)");
   run->add_option("--out", out_dir, "Output directory")->capture_default_str();
+  bool run_video = false;
+  run->add_flag("--video", run_video, "Also write DIR/overlay.mp4: the tracked model drawn on every frame");
 
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
@@ -152,7 +154,7 @@ int main(int argc, char** argv) {
       }
       scenario = *loaded;
     }
-    return RunScenario(scenario, out_dir);
+    return RunScenario(scenario, out_dir, run_video);
   } catch (const std::exception& e) {
     fmt::print(stderr, "homing: internal error: {}\n", e.what());
     return hs::kExitInternal;

@@ -11,6 +11,7 @@
 #include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
+#include "homing/scenarios/overlay.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 
@@ -84,7 +85,7 @@ std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& c, doubl
   return std::nullopt;
 }
 
-std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
+std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
   models::SatelliteParams p;
   p.wing_angle_rad = c.wing_angle_deg * kDeg;
@@ -93,6 +94,7 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
   const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
+  ro.mli_roughness = static_cast<float>(c.mli_roughness);
   const sim::Renderer renderer(camera, 640, 480, ro);
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = c.configuration == "C1"
@@ -103,6 +105,12 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
   sim::LightingSchedule schedule = c.lighting;
   if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
 
+  std::optional<OverlayVideo> video;
+  if (!video_path.empty()) {
+    auto v = OverlayVideo::Open(video_path, c.rate_hz, cv::Size(renderer.width(), renderer.height()));
+    if (!v) return std::unexpected(v.error());
+    video.emplace(std::move(*v));
+  }
   OpenLoopRun run{c, {}, 0};
   sim::RenderOutput buffers;
   std::string last_model;
@@ -156,7 +164,19 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c) {
     f.track_ms = ms;
     if (!last_model.empty() && r.model != last_model) ++run.model_switches;
     last_model = r.model;
+    if (video) {
+      cv::Mat canvas = ToBgr8(buffers.image);
+      DrawEdgeModel(canvas, tracker->modality(r.level), camera, r.cMo, cv::Scalar(255, 200, 0));
+      DrawSites(canvas, tracker->modality(r.level).sites());
+      DrawCaption(canvas, fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f}% {:.3f}% {:.3f}% {:.2f} deg", t,
+                                      f.distance_m, f.phase, f.model, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2],
+                                      tu.norm()));
+      video->Write(canvas);
+    }
     run.frames.push_back(f);
+  }
+  if (video) {
+    if (auto ok = video->Close(); !ok) return std::unexpected(ok.error());
   }
   return run;
 }

@@ -109,10 +109,11 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(target->Read("wing_angle_deg", c.wing_angle_deg));
   auto render = root.Child("render");
   if (!render) return std::unexpected(render.error());
-  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
+  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise", "mli_roughness"}));
   HOMING_TRY(render->Read("supersampling", c.supersampling));
   HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
   HOMING_TRY(render->Read("shot_noise", c.shot_noise));
+  HOMING_TRY(render->Read("mli_roughness", c.mli_roughness));
   auto lights = root.Items("lighting");
   if (!lights) return std::unexpected(lights.error());
   for (const YamlFields& l : *lights) {

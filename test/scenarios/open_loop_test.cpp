@@ -1,10 +1,13 @@
-// A short version of scenarios/rendezvous/nominal.yaml against ground truth: every frame
-// tracked, and the errors (seed 004's measure, % of distance and degrees) at least as
-// good as the seed's own results (x, y < 0.08 %, z < 0.5 %, rotation < 5 deg). The
-// issue's tighter targets (half of those, and 1 deg) are tracked in the README.
+// Short versions of scenarios/rendezvous/nominal.yaml against ground truth: every frame
+// tracked, and the errors (seed 004's measure, % of distance and degrees) within issue 4's
+// targets, half the seed's own results: x, y < 0.04 %, z < 0.25 %, rotation < 1 deg.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
@@ -43,17 +46,65 @@ TEST(OpenLoop, TrajectoryFollowsTheThreePhases) {
   EXPECT_FALSE(OpenLoopTrajectory(c, t_end + 1.0));
 }
 
-TEST(OpenLoop, ShortNominalTracksEveryFrameWithTheSeedAccuracy) {
+// Issue 4's targets, half the seed's errors: x, y < 0.04 %, z < 0.25 % of the distance,
+// rotation < 1 deg on every axis, on every frame.
+TEST(OpenLoop, ShortNominalTracksEveryFrameWithinTheTargets) {
   const auto run = RunOpenLoop(ShortNominal());
   ASSERT_TRUE(run) << run.error();
   ASSERT_EQ(run->frames.size(), 45u);
   const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
   std::printf("%s\n", j["error"].dump().c_str());
   EXPECT_EQ(j["tracked_frames"], 45);
-  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.08);
-  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.08);
-  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.5);
-  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 5.0) << r;
+  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.04);
+  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.04);
+  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.25);
+  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
+}
+
+void ExpectWithinTargets(const OpenLoopRun& run) {
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(run));
+  std::printf("%s\n", j["error"].dump().c_str());
+  EXPECT_EQ(j["tracked_frames"], run.frames.size());
+  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.04);
+  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.04);
+  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.25);
+  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
+}
+
+// The final translation through C2's switch from the far to the near model (0.43 m, left
+// 0.02 m below it).
+TEST(OpenLoop, ShortFinalTranslationThroughTheModelSwitch) {
+  OpenLoopConfig c = ShortNominal();
+  c.start_distance_m = c.flyaround_distance_m = 0.45;
+  c.approach_angle_deg = 0.0;
+  c.final_distance_m = 0.39;
+  c.max_frames = 0;  // the whole 4 s
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error();
+  ASSERT_GE(run->frames.size(), 55u);
+  EXPECT_EQ(run->model_switches, 1);
+  EXPECT_EQ(run->frames.front().model, "far");
+  EXPECT_EQ(run->frames.back().model, "near");
+  ExpectWithinTargets(*run);
+}
+
+TEST(OpenLoop, WritesAnOverlayVideoOfEveryFrame) {
+  OpenLoopConfig c = ShortNominal();
+  c.max_frames = 12;
+  const auto dir = std::filesystem::temp_directory_path() / ("homing_overlay_" + std::to_string(::getpid()));
+  const auto video = dir / "overlay.mp4";
+  const auto run = RunOpenLoop(c, video);
+  ASSERT_TRUE(run) << run.error();
+  cv::VideoCapture in(video.string(), cv::CAP_FFMPEG);
+  ASSERT_TRUE(in.isOpened());
+  EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_WIDTH), 640);
+  EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_HEIGHT), 480);
+  int frames = 0;
+  cv::Mat f;
+  while (in.read(f)) ++frames;
+  EXPECT_EQ(frames, 12);
+  EXPECT_FALSE(std::filesystem::exists(dir / "overlay.partial.mp4"));
+  std::filesystem::remove_all(dir);
 }
 
 TEST(OpenLoop, BadConfigurationsAreRejected) {

@@ -54,6 +54,23 @@ TEST(MovingEdge, KeepsTheExpectedPolarityAndRange) {
   EXPECT_FALSE(SearchMovingEdge(cv::Mat(64, 100, CV_32F, cv::Scalar(7)), Vec2(47, 30), Vec2(1, 0), 6, 0.0, p));
 }
 
+TEST(MovingEdge, KeepsWeakerEdgesAsHypothesesStrongestFirst) {
+  EdgeTrackerParams p;
+  // A weak step at x = 50 (20 -> 60) and a strong one of the same sign at x = 54.5 (60 -> 220).
+  cv::Mat img = StepEdge(50.0, 20.0f, 60.0f);
+  const cv::Mat strong = StepEdge(54.5, 0.0f, 160.0f);
+  img += strong;
+  const auto all = SearchMovingEdges(img, Vec2(49.0, 30.0), Vec2(1, 0), 8, 0.0, p, 3);
+  ASSERT_EQ(all.size(), 2u);
+  EXPECT_NEAR(49.0 + all[0].offset_px, 54.5, 0.02);  // the strongest first: the seed's maximum-likelihood edge
+  EXPECT_NEAR(49.0 + all[1].offset_px, 50.0, 0.02);
+  EXPECT_GT(std::abs(all[0].contrast), 3.0 * std::abs(all[1].contrast));
+  // One hypothesis: the strongest alone, as SearchMovingEdge.
+  const auto one = SearchMovingEdges(img, Vec2(49.0, 30.0), Vec2(1, 0), 8, 0.0, p, 1);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_DOUBLE_EQ(one[0].offset_px, SearchMovingEdge(img, Vec2(49.0, 30.0), Vec2(1, 0), 8, 0.0, p)->offset_px);
+}
+
 core::PinholeCamera Camera() {
   core::PinholeCamera c;
   c.width_px = 640;

@@ -1,10 +1,9 @@
 #include "homing/tracker/edge/edge_modality.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <numbers>
-
-#include "homing/tracker/edge/moving_edge.hpp"
 
 namespace homing::tracker::edge {
 namespace {
@@ -14,6 +13,7 @@ constexpr double kNearPlaneM = 1e-3;  // sites closer to the camera plane are no
 struct Candidate {
   core::Vec3 a, b;
   int feature;
+  bool chord = false;  // a piece of a circle: no corner at its ends
 };
 
 }  // namespace
@@ -21,9 +21,9 @@ struct Candidate {
 EdgeModality::EdgeModality(models::LineModel model, EdgeTrackerParams params, const models::RayScene* scene, int object)
     : model_(std::move(model)), params_(std::move(params)), scene_(scene), object_(object) {}
 
-void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera,
-                                          const core::SE3& cMo) {
-  sites_.clear();
+std::vector<EdgeSite> EdgeModality::SampleVisibleEdges(const core::PinholeCamera& camera, const core::SE3& cMo,
+                                                       double step_px) const {
+  std::vector<EdgeSite> sites;
   const core::Vec3 eye_o = cMo.Inverse().translation();
   // Back-face test: a face edge is a candidate if one of its faces looks at the camera;
   // standalone lines and circles always are (the ray scene decides).
@@ -53,12 +53,13 @@ void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::Pinh
     for (int k = 0; k < 72; ++k) {
       const double a0 = 2 * std::numbers::pi * k / 72, a1 = 2 * std::numbers::pi * (k + 1) / 72;
       candidates.push_back({o + c.radius_m * (std::cos(a0) * u + std::sin(a0) * v),
-                            o + c.radius_m * (std::cos(a1) * u + std::sin(a1) * v), feature});
+                            o + c.radius_m * (std::cos(a1) * u + std::sin(a1) * v), feature, true});
     }
     ++feature;
   }
   const models::Vec3f eye_f = eye_o.cast<float>();
   const double border = params_.border_px;
+  const double end_margin_px = params_.mask_half_length_px + 3.0;
   // Sites of one circle are spread over its chords: keep the running arc length.
   std::map<int, double> carried;
   for (const Candidate& c : candidates) {
@@ -71,7 +72,11 @@ void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::Pinh
     if (!pa || !pb) continue;
     const double length = (*pb - *pa).norm();
     double& offset = carried[c.feature];
-    for (double s_px = params_.sample_step_px - offset; s_px < length; s_px += params_.sample_step_px) {
+    for (double s_px = step_px - offset; s_px < length; s_px += step_px) {
+      // Near a segment's end the mask and the subpixel window reach the adjoining edge
+      // of the corner and bias the match; sites come and go there as the projection
+      // grows, which would make the pose error jump with the sampling.
+      if (!c.chord && (s_px < end_margin_px || s_px > length - end_margin_px)) continue;
       const double s = s_px / length;
       const core::Vec3 X = c.a + s * (c.b - c.a);
       const core::Vec3 Xc = cMo * X;
@@ -92,21 +97,57 @@ void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::Pinh
       site.pixel = px;
       site.normal = core::Vec2(-tangent.y(), tangent.x());
       site.feature = c.feature;
-      sites_.push_back(site);
+      sites.push_back(site);
     }
-    offset = length > 0 ? std::fmod(offset + length, params_.sample_step_px) : offset;
+    offset = length > 0 ? std::fmod(offset + length, step_px) : offset;
   }
+  return sites;
+}
+
+void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera,
+                                          const core::SE3& cMo) {
+  sites_ = SampleVisibleEdges(camera, cMo, params_.sample_step_px);
   // Moving-edge search, with each feature's last contrast as the expectation.
-  std::map<int, std::vector<double>> contrasts;
   for (EdgeSite& site : sites_) {
     const auto it = feature_contrast_.find(site.feature);
-    const auto m = SearchMovingEdge(image, site.pixel, site.normal, params_.search_range_px,
-                                    it == feature_contrast_.end() ? 0.0 : it->second, params_);
-    if (!m) continue;
+    const auto matches =
+        SearchMovingEdges(image, site.pixel, site.normal, params_.search_range_px,
+                          it == feature_contrast_.end() ? 0.0 : it->second, params_, params_.hypotheses);
+    if (matches.empty()) continue;
     site.found = true;
-    site.match = site.pixel + m->offset_px * site.normal;
-    site.contrast = m->contrast;
-    contrasts[site.feature].push_back(m->contrast);
+    site.hypothesis_count = static_cast<int>(matches.size());
+    std::copy(matches.begin(), matches.end(), site.hypotheses.begin());
+    site.match = site.pixel + matches.front().offset_px * site.normal;
+    site.contrast = matches.front().contrast;
+  }
+}
+
+namespace {
+
+// The hypothesis of `s` nearest the edge projected at the current pose, as its residual.
+int NearestHypothesis(const EdgeSite& s, double projected_offset_px) {
+  int best = 0;
+  for (int h = 1; h < s.hypothesis_count; ++h) {
+    if (std::abs(projected_offset_px - s.hypotheses[h].offset_px) <
+        std::abs(projected_offset_px - s.hypotheses[best].offset_px)) {
+      best = h;
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+void EdgeModality::SelectMatches(const core::PinholeCamera& camera, const core::SE3& cMo) {
+  std::map<int, std::vector<double>> contrasts;
+  for (EdgeSite& s : sites_) {
+    if (!s.found) continue;
+    const auto proj = camera.ProjectPoint(cMo * s.point_o);
+    if (!proj) continue;
+    const int h = NearestHypothesis(s, s.normal.dot(*proj - s.pixel));
+    s.match = s.pixel + s.hypotheses[h].offset_px * s.normal;
+    s.contrast = s.hypotheses[h].contrast;
+    contrasts[s.feature].push_back(s.contrast);
   }
   for (auto& [f, list] : contrasts) {
     std::nth_element(list.begin(), list.begin() + list.size() / 2, list.end());
@@ -129,8 +170,10 @@ void EdgeModality::Linearize(const core::PinholeCamera& camera, const core::SE3&
       r[k] = 0.0;
       J.row(k).setZero();
     } else {
-      // Seed 004 eq. 1: the distance from the match to the projected edge, along its normal.
-      r[k] = s.normal.dot(proj->pixel - s.match);
+      // Seed 004 eq. 1: the distance from the match to the projected edge, along its
+      // normal; the match is the site's hypothesis nearest that projection.
+      const double projected = s.normal.dot(proj->pixel - s.pixel);
+      r[k] = projected - s.hypotheses[NearestHypothesis(s, projected)].offset_px;
       J.row(k) = s.normal.transpose() * proj->J_pixel_point * J_pc;
     }
     ++k;

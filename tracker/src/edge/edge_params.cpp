@@ -17,6 +17,12 @@ std::expected<void, std::string> EdgeTrackerParams::Validate() const {
   if (!(contrast_ratio_min > 0.0 && contrast_ratio_min < 1.0 && contrast_ratio_max > 1.0)) {
     return std::unexpected(std::string("need 0 < contrast_ratio_min < 1 < contrast_ratio_max"));
   }
+  if (hypotheses < 1 || hypotheses > kMaxEdgeHypotheses) {
+    return std::unexpected(fmt::format("hypotheses must be in [1, {}] (got {})", kMaxEdgeHypotheses, hypotheses));
+  }
+  if (mask_half_length_px < 0 || mask_half_length_px > 10) {
+    return std::unexpected(fmt::format("mask_half_length_px must be in [0, 10] (got {})", mask_half_length_px));
+  }
   if (!(min_valid_fraction >= 0.0 && min_valid_fraction <= 1.0)) {
     return std::unexpected(fmt::format("min_valid_fraction must be in [0, 1] (got {})", min_valid_fraction));
   }

@@ -95,6 +95,7 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
     sol = OptimizePose({&modality}, camera_, pose, p.max_iterations, p.convergence_px);
     pose = sol.cMo;
   }
+  modality.SelectMatches(camera_, pose);
   out.sites = static_cast<int>(modality.sites().size());
   out.found = modality.found_count();
   out.found_fraction = modality.FoundFraction();

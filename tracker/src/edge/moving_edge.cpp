@@ -1,7 +1,7 @@
 #include "homing/tracker/edge/moving_edge.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <vector>
 
 #include "homing/core/subpixel_peak.hpp"
 
@@ -16,26 +16,34 @@ float SampleBilinear(const cv::Mat& img, double x, double y) {
   return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
-std::optional<EdgeMatch> SearchMovingEdge(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,
-                                          int range_px, double expected_contrast, const EdgeTrackerParams& p) {
+std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,
+                                         int range_px, double expected_contrast, const EdgeTrackerParams& p,
+                                         int max_hypotheses) {
+  std::vector<EdgeMatch> out;
   const core::Vec2 t(-n.y(), n.x());
   const int half = range_px + 2;
-  // Profile along the normal, each sample the mean of three along the edge (an oriented
-  // 3 x 3 mask: it follows the edge direction instead of the image axes).
-  std::vector<float> profile(2 * half + 1);
+  // Profile along the normal, each sample the mean of 2 m + 1 along the edge (an oriented
+  // mask: it follows the edge direction instead of the image axes, and averages the
+  // sensor noise over the edge's length).
+  const int mask = p.mask_half_length_px;
+  float profile_buffer[2 * 104 + 1];  // range_px <= 100 (EdgeTrackerParams::Validate)
+  float* profile = profile_buffer + half;
   for (int k = -half; k <= half; ++k) {
     float sum = 0.0f;
-    for (int j = -1; j <= 1; ++j) {
+    for (int j = -mask; j <= mask; ++j) {
       const core::Vec2 q = site + k * n + j * t;
       const float v = SampleBilinear(image, q.x(), q.y());
-      if (!std::isfinite(v)) return std::nullopt;
+      if (!std::isfinite(v)) return out;
       sum += v;
     }
-    profile[k + half] = sum / 3.0f;
+    profile[k] = sum / static_cast<float>(2 * mask + 1);
   }
-  auto derivative = [&](int k) { return 0.5 * (profile[k + half + 1] - profile[k + half - 1]); };
-  int best = 0;
-  double best_abs = 0.0;
+  auto derivative = [&](int k) { return 0.5 * (profile[k + 1] - profile[k - 1]); };
+  struct Peak {
+    int k;
+    double d;
+  };
+  std::vector<Peak> peaks;
   for (int k = -range_px; k <= range_px; ++k) {
     const double d = derivative(k), a = std::abs(d);
     if (a < p.min_contrast || a < std::abs(derivative(k - 1)) || a < std::abs(derivative(k + 1))) continue;
@@ -43,31 +51,47 @@ std::optional<EdgeMatch> SearchMovingEdge(const cv::Mat& image, const core::Vec2
       const double ratio = d / expected_contrast;  // negative when the sign differs
       if (ratio < p.contrast_ratio_min || ratio > p.contrast_ratio_max) continue;
     }
-    if (a > best_abs) best_abs = a, best = k;
+    if (!peaks.empty() && peaks.back().k == k - 1 && std::abs(peaks.back().d) == a) continue;  // a plateau: once
+    peaks.push_back({k, d});
   }
-  if (best_abs == 0.0) return std::nullopt;
-  EdgeMatch m{static_cast<double>(best), derivative(best)};
-  // Subpixel by the area (first-moment) rule on the profile 2 px either side: with levels
-  // a and b at the window's ends, the edge sits at hi + 1/2 - sum (p_k - a) / (b - a).
-  // This is exact for a step edge whose blur (pixel area, bilinear sampling, optics)
-  // fits in the window, where a parabola through the derivative is biased by up to
-  // a tenth of a pixel.
-  const int lo = best - 2, hi = best + 2;  // within the profile, which has 2 px of margin
-  const double a = profile[lo + half], b = profile[hi + half];
-  if (std::abs(b - a) >= p.min_contrast) {
-    double bright = 0.0;
-    for (int k = lo; k <= hi; ++k) bright += (profile[k + half] - a) / (b - a);
-    const double edge = hi + 0.5 - bright;
-    if (std::abs(edge - best) <= 1.0) {
-      m.offset_px = edge;
-      return m;
+  std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return std::abs(a.d) > std::abs(b.d); });
+  if (static_cast<int>(peaks.size()) > max_hypotheses) peaks.resize(std::max(0, max_hypotheses));
+  for (const Peak& peak : peaks) {
+    const int best = peak.k;
+    EdgeMatch m{static_cast<double>(best), peak.d};
+    // Subpixel by the area (first-moment) rule on the profile 2 px either side: with
+    // levels a and b at the window's ends, the edge sits at hi + 1/2 - sum (p_k - a) / (b - a).
+    // This is exact for a step edge whose blur (pixel area, bilinear sampling, optics)
+    // fits in the window, where a parabola through the derivative is biased by up to a
+    // tenth of a pixel.
+    const int lo = best - 2, hi = best + 2;  // within the profile, which has 2 px of margin
+    const double a = profile[lo], b = profile[hi];
+    bool located = false;
+    if (std::abs(b - a) >= p.min_contrast) {
+      double bright = 0.0;
+      for (int k = lo; k <= hi; ++k) bright += (profile[k] - a) / (b - a);
+      const double edge = hi + 0.5 - bright;
+      if (std::abs(edge - best) <= 1.0) {
+        m.offset_px = edge;
+        located = true;
+      }
     }
+    if (!located) {
+      if (const auto off = core::ParabolaPeakOffset(std::abs(derivative(best - 1)), std::abs(peak.d),
+                                                    std::abs(derivative(best + 1)))) {
+        m.offset_px += *off;
+      }
+    }
+    out.push_back(m);
   }
-  if (const auto off =
-          core::ParabolaPeakOffset(std::abs(derivative(best - 1)), best_abs, std::abs(derivative(best + 1)))) {
-    m.offset_px += *off;
-  }
-  return m;
+  return out;
+}
+
+std::optional<EdgeMatch> SearchMovingEdge(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,
+                                          int range_px, double expected_contrast, const EdgeTrackerParams& p) {
+  const auto all = SearchMovingEdges(image, site, n, range_px, expected_contrast, p, 1);
+  if (all.empty()) return std::nullopt;
+  return all.front();
 }
 
 }  // namespace homing::tracker::edge

@@ -31,6 +31,7 @@ struct OpenLoopConfig {
   int supersampling = 2;
   double read_noise_electrons = 8.0;
   bool shot_noise = true;
+  double mli_roughness = 0.3;                  // crinkled insulating film on the bus (0: a smooth film)
   int max_frames = 0;                          // 0: the whole trajectory
   sim::LightingSchedule lighting;              // empty: the nominal sun
   bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
@@ -67,7 +68,9 @@ struct TrajectoryPoint {
 };
 std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& config, double t_s);
 
-std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& config);
+// video_path (optional): an overlay MP4 of the tracked model and its sites on every frame.
+std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& config,
+                                                    const std::filesystem::path& video_path = {});
 std::string OpenLoopSummaryJson(const OpenLoopRun& run);
 // summary.json and frames.csv, atomically.
 std::expected<void, std::string> WriteOpenLoopOutputs(const OpenLoopRun& run, const std::filesystem::path& out_dir);

@@ -5,6 +5,7 @@
 // the matches; each update iteration linearises the point-to-line distances (seed 004
 // eq. 1) about the current pose. Visibility is exact: an occlusion ray against the full
 // mesh per site (models::RayScene), after a back-face test for the model's faces.
+#include <array>
 #include <map>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "homing/models/line_model.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
+#include "homing/tracker/edge/moving_edge.hpp"
 
 namespace homing::tracker::edge {
 
@@ -22,8 +24,11 @@ struct EdgeSite {
   core::Vec3 point_o = core::Vec3::Zero();  // on the model, object frame
   core::Vec2 pixel = core::Vec2::Zero();    // projection at the pose the search was made from
   core::Vec2 normal = core::Vec2::Zero();   // unit image normal of the projected edge there
-  core::Vec2 match = core::Vec2::Zero();    // the moving edge found along the normal
+  core::Vec2 match = core::Vec2::Zero();    // the moving edge used: the strongest, then the nearest at the pose
   double contrast = 0.0;
+  // The candidate edges along the normal, strongest first (offsets from `pixel`).
+  std::array<EdgeMatch, kMaxEdgeHypotheses> hypotheses{};
+  int hypothesis_count = 0;
   int feature = 0;  // segment index, then circles
   bool found = false;
 };
@@ -34,9 +39,17 @@ class EdgeModality {
   EdgeModality(models::LineModel model, EdgeTrackerParams params, const models::RayScene* scene = nullptr,
                int object = 0);
 
+  // The visible model edges at cMo sampled every step_px (no search): the sites of a
+  // frame, or a dense polyline for drawing.
+  std::vector<EdgeSite> SampleVisibleEdges(const core::PinholeCamera& camera, const core::SE3& cMo,
+                                           double step_px) const;
   // Samples the visible edges at cMo and searches their moving edges in `image` (CV_32F).
   void ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera, const core::SE3& cMo);
-  // Residuals (px, signed distance of each match to the projected edge) and their
+  // After the pose update: each site keeps the hypothesis nearest its projection at cMo
+  // (as `match`), and each feature remembers the median contrast of those for the next
+  // frame's contrast test.
+  void SelectMatches(const core::PinholeCamera& camera, const core::SE3& cMo);
+  // Residuals (px, signed distance of each site's nearest hypothesis to the projected edge) and their
   // Jacobian with respect to a left perturbation of cMo (camera-frame twist (v, w)).
   void Linearize(const core::PinholeCamera& camera, const core::SE3& cMo, Eigen::VectorXd& residuals,
                  Eigen::Matrix<double, Eigen::Dynamic, 6>& jacobian) const;

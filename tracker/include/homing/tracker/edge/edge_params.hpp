@@ -12,6 +12,8 @@
 
 namespace homing::tracker::edge {
 
+inline constexpr int kMaxEdgeHypotheses = 4;
+
 struct EdgeTrackerParams {
   double sample_step_px = 10.0;  // S
   int search_range_px = 6;       // R, each side of the projected edge
@@ -22,6 +24,8 @@ struct EdgeTrackerParams {
   // mu1, mu2); the sign must be the same.
   double contrast_ratio_min = 0.4;
   double contrast_ratio_max = 2.5;
+  int hypotheses = 3;                // candidate edges kept per site (1: the strongest only, as in seed 004)
+  int mask_half_length_px = 1;       // the oriented mask averages 2 m + 1 samples along the edge
   int border_px = 8;                 // sites this close to the image border are discarded
   double min_valid_fraction = 0.25;  // below this fraction of found sites the frame is a loss
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.5};  // scale floor 0.5 px

@@ -1,9 +1,13 @@
 #pragma once
 // The moving-edge search of seed 004 Fig. 3: from a site on a projected model edge, search
-// +-R px along the edge normal for the image edge of maximum likelihood: the strongest
-// gradient along the normal whose sign and magnitude agree with the site's previous
-// match, located to subpixel precision.
+// +-R px along the edge normal for image edges whose gradient sign and magnitude agree
+// with the site's previous match, each located to subpixel precision. The strongest is
+// the maximum-likelihood edge of the seed; the next strongest are kept as hypotheses, and
+// the pose update uses whichever lies nearest the current projection (a weak true edge
+// next to a strong clutter edge, e.g. a low-contrast crease beside an antenna rim, then
+// still pulls the pose to the right place).
 #include <optional>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -18,7 +22,12 @@ struct EdgeMatch {
 };
 
 // image: CV_32F grey levels. expected_contrast: the site's last contrast, or 0 for the
-// first search (then only the threshold applies).
+// first search (then only the threshold applies). At most `max_hypotheses` matches,
+// strongest first; empty when none passes the tests.
+std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2& site, const core::Vec2& unit_normal,
+                                         int range_px, double expected_contrast, const EdgeTrackerParams& params,
+                                         int max_hypotheses);
+// The strongest match alone.
 std::optional<EdgeMatch> SearchMovingEdge(const cv::Mat& image, const core::Vec2& site, const core::Vec2& unit_normal,
                                           int range_px, double expected_contrast, const EdgeTrackerParams& params);
 

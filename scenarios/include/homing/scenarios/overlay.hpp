@@ -1,0 +1,51 @@
+#pragma once
+// Overlay drawing and video for the scenario runners: the tracked line model (its visible
+// edges, sampled densely at the estimated pose) and the frame's moving-edge sites drawn on
+// the camera image, written as an MP4 through OpenCV's FFmpeg backend. The video is
+// written under a temporary name and renamed when closed, so a crash leaves no truncated
+// file under the final name.
+#include <expected>
+#include <filesystem>
+#include <memory>
+#include <string>
+
+#include <opencv2/core.hpp>
+#include <opencv2/videoio.hpp>
+
+#include "homing/core/pinhole_camera.hpp"
+#include "homing/core/se3.hpp"
+#include "homing/tracker/edge/edge_modality.hpp"
+
+namespace homing::scenarios {
+
+// Grey (8U/16U/32F) or BGR image to an 8-bit BGR canvas.
+cv::Mat ToBgr8(const cv::Mat& image);
+
+// The model's visible edges at cMo (1 px samples, exact visibility) in `color`.
+void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, const core::PinholeCamera& camera,
+                   const core::SE3& cMo, const cv::Scalar& color);
+// Each site: its match in green when found, the site in red when not.
+void DrawSites(cv::Mat& bgr, const std::vector<tracker::edge::EdgeSite>& sites);
+// A line of text at the top left (frame time, model, state).
+void DrawCaption(cv::Mat& bgr, const std::string& text);
+
+class OverlayVideo {
+ public:
+  // Opens `path` (an .mp4) for frames of `size` at `fps`.
+  static std::expected<OverlayVideo, std::string> Open(const std::filesystem::path& path, double fps, cv::Size size);
+  OverlayVideo(OverlayVideo&&) = default;
+  OverlayVideo& operator=(OverlayVideo&&) = default;
+  ~OverlayVideo();
+
+  void Write(const cv::Mat& bgr);
+  // Finishes the file and moves it to its final name.
+  std::expected<void, std::string> Close();
+
+ private:
+  OverlayVideo() = default;
+  std::filesystem::path path_, temp_path_;
+  cv::Size size_;
+  std::unique_ptr<cv::VideoWriter> writer_;
+};
+
+}  // namespace homing::scenarios

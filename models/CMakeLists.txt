@@ -3,6 +3,7 @@ find_package(embree 3 REQUIRED)
 homing_library(NAME models
   SOURCES
     src/cao_io.cpp
+    src/face_mesh.cpp
     src/line_model.cpp
     src/mesh.cpp
     src/mesh_io.cpp

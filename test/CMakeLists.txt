@@ -54,6 +54,7 @@ if(HOMING_WITH_VISP)
   target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt)
   homing_test(NAME oracle_tests
     SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp oracle/cao_oracle_test.cpp
-    LIBS homing::core homing::models homing_visp_adapter)
+            oracle/mbt_cube_oracle_test.cpp
+    LIBS homing::core homing::models homing::tracker homing_visp_adapter homing_visp_peer opencv_imgcodecs)
   target_compile_definitions(oracle_tests PRIVATE VISP_IMAGES_DIR="/usr/share/visp-images-data/ViSP-images")
 endif()

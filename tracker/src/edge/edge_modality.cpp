@@ -23,15 +23,31 @@ EdgeModality::EdgeModality(models::LineModel model, EdgeTrackerParams params, co
 
 std::vector<EdgeSite> EdgeModality::SampleVisibleEdges(const core::PinholeCamera& camera, const core::SE3& cMo,
                                                        double step_px) const {
+  return Sample(camera, cMo, step_px, false);
+}
+
+std::vector<EdgeSite> EdgeModality::Sample(const core::PinholeCamera& camera, const core::SE3& cMo, double step_px,
+                                           bool update_face_state) const {
   std::vector<EdgeSite> sites;
   const core::Vec3 eye_o = cMo.Inverse().translation();
-  // Back-face test: a face edge is a candidate if one of its faces looks at the camera;
-  // standalone lines and circles always are (the ray scene decides).
+  // Back-face test with ViSP's angles of appearance and disappearance: a face gives
+  // edges once seen at less than face_appear_deg from its normal, and until seen at more
+  // than face_disappear_deg (the hysteresis keeps edges from flickering). A face seen
+  // edge-on puts its far edges onto its near ones, where they would match the wrong
+  // image edge. A face edge is a candidate if one of its faces is visible; standalone
+  // lines and circles always are (the ray scene decides).
+  const double cos_appear = std::cos(params_.face_appear_deg * std::numbers::pi / 180.0);
+  const double cos_disappear = std::cos(params_.face_disappear_deg * std::numbers::pi / 180.0);
+  face_visible_.resize(model_.faces.size(), false);
   std::map<std::pair<int, int>, bool> edge_front;
-  for (const auto& f : model_.faces) {
+  for (std::size_t fi = 0; fi < model_.faces.size(); ++fi) {
+    const auto& f = model_.faces[fi];
     const auto& P = model_.points;
     const core::Vec3 n = (P[f.points[1]] - P[f.points[0]]).cross(P[f.points[2]] - P[f.points[0]]);
-    const bool front = n.dot(eye_o - P[f.points[0]]) > 0.0;
+    const core::Vec3 view = eye_o - P[f.points[0]];
+    const double c = n.dot(view) / std::max(1e-300, n.norm() * view.norm());
+    const bool front = face_visible_[fi] ? c > cos_disappear : c > cos_appear;
+    if (update_face_state) face_visible_[fi] = front;
     for (std::size_t i = 0; i < f.points.size(); ++i) {
       const int a = f.points[i], b = f.points[(i + 1) % f.points.size()];
       auto& flag = edge_front[{std::min(a, b), std::max(a, b)}];
@@ -106,7 +122,7 @@ std::vector<EdgeSite> EdgeModality::SampleVisibleEdges(const core::PinholeCamera
 
 void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera,
                                           const core::SE3& cMo) {
-  sites_ = SampleVisibleEdges(camera, cMo, params_.sample_step_px);
+  sites_ = Sample(camera, cMo, params_.sample_step_px, true);
   // Moving-edge search, with each feature's last contrast as the expectation.
   for (EdgeSite& site : sites_) {
     const auto it = feature_contrast_.find(site.feature);

@@ -17,6 +17,10 @@ std::expected<void, std::string> EdgeTrackerParams::Validate() const {
   if (!(contrast_ratio_min > 0.0 && contrast_ratio_min < 1.0 && contrast_ratio_max > 1.0)) {
     return std::unexpected(std::string("need 0 < contrast_ratio_min < 1 < contrast_ratio_max"));
   }
+  if (!(face_appear_deg > 0.0 && face_appear_deg <= face_disappear_deg && face_disappear_deg <= 90.0)) {
+    return std::unexpected(fmt::format("need 0 < face_appear_deg ({}) <= face_disappear_deg ({}) <= 90",
+                                       face_appear_deg, face_disappear_deg));
+  }
   if (hypotheses < 1 || hypotheses > kMaxEdgeHypotheses) {
     return std::unexpected(fmt::format("hypotheses must be in [1, {}] (got {})", kMaxEdgeHypotheses, hypotheses));
   }

@@ -60,7 +60,10 @@ class EdgeModality {
   const EdgeTrackerParams& params() const { return params_; }
   const models::LineModel& model() const { return model_; }
   // Forgets the contrasts of previous matches (after a model switch or a re-initialisation).
-  void ResetContrasts() { feature_contrast_.clear(); }
+  void ResetContrasts() {
+    feature_contrast_.clear();
+    face_visible_.clear();
+  }
 
  private:
   models::LineModel model_;
@@ -69,6 +72,11 @@ class EdgeModality {
   int object_;
   std::vector<EdgeSite> sites_;
   std::map<int, double> feature_contrast_;  // median contrast of each feature's last matches
+  // Faces that give edges (the appear/disappear hysteresis); mutable so that drawing
+  // (SampleVisibleEdges) reads the state without changing it.
+  mutable std::vector<bool> face_visible_;
+  std::vector<EdgeSite> Sample(const core::PinholeCamera& camera, const core::SE3& cMo, double step_px,
+                               bool update_face_state) const;
 };
 
 }  // namespace homing::tracker::edge

@@ -24,8 +24,12 @@ struct EdgeTrackerParams {
   // mu1, mu2); the sign must be the same.
   double contrast_ratio_min = 0.4;
   double contrast_ratio_max = 2.5;
-  int hypotheses = 3;                // candidate edges kept per site (1: the strongest only, as in seed 004)
-  int mask_half_length_px = 1;       // the oriented mask averages 2 m + 1 samples along the edge
+  int hypotheses = 3;           // candidate edges kept per site (1: the strongest only, as in seed 004)
+  int mask_half_length_px = 1;  // the oriented mask averages 2 m + 1 samples along the edge
+  // A face gives edges from when it is seen within face_appear_deg of its normal until
+  // beyond face_disappear_deg (ViSP's angle_appear / angle_disappear).
+  double face_appear_deg = 65.0;
+  double face_disappear_deg = 75.0;
   int border_px = 8;                 // sites this close to the image border are discarded
   double min_valid_fraction = 0.25;  // below this fraction of found sites the frame is a loss
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.5};  // scale floor 0.5 px

@@ -13,3 +13,10 @@ if(HOMING_WITH_VISP)
   target_link_libraries(homing_visp_peer PUBLIC Eigen3::Eigen PRIVATE visp_core visp_me visp_mbt visp_klt
                         homing_warnings)
 endif()
+
+if(HOMING_WITH_VISP)
+  # The edge benchmark: homing's tracker against the ViSP peer on the same frames.
+  target_sources(homing_bench PRIVATE src/edge_bench.cpp)
+  target_link_libraries(homing_bench PRIVATE homing::scenarios homing::tracker homing_visp_peer fmt::fmt)
+  target_compile_definitions(homing_bench PUBLIC HOMING_HAVE_EDGE_BENCH=1)
+endif()

@@ -9,6 +9,9 @@
 #include <vector>
 
 #include "homing/bench/render_bench.hpp"
+#ifdef HOMING_HAVE_EDGE_BENCH
+#include "homing/bench/edge_bench.hpp"
+#endif
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/model_export.hpp"
@@ -82,6 +85,12 @@ int main(int argc, char** argv) {
   CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
   bench->add_option("name", bench_name, "render | edge | closedloop")->required();
   bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
+  int bench_frames = 0, bench_stride = 1;
+  double bench_peer_threshold = 2000.0;
+  bench->add_option("--peer-threshold", bench_peer_threshold, "edge: ViSP's vpMe likelihood threshold")
+      ->capture_default_str();
+  bench->add_option("--frames", bench_frames, "edge: at most this many frames (0: the whole approach)");
+  bench->add_option("--stride", bench_stride, "edge: every n-th frame of the approach (larger motion per frame)");
 
   std::string gallery_out = "docs/gallery";
   CLI::App* gallery =
@@ -126,11 +135,25 @@ int main(int argc, char** argv) {
         fmt::print("{}", *result);
         return hs::kExitOk;
       }
-      // The other benchmarks come with the components they measure (issues 4-5).
-      fmt::print(stderr,
-                 "homing: benchmark '{}' is not available in this build (available: render; to come: edge, "
-                 "closedloop)\n",
-                 bench_name);
+#ifdef HOMING_HAVE_EDGE_BENCH
+      if (bench_name == "edge") {
+        auto result = homing::bench::RunEdgeBench(bench_out, {bench_frames, bench_stride, bench_peer_threshold});
+        if (!result) {
+          fmt::print(stderr, "homing: {}\n", result.error());
+          return hs::kExitOutputFailed;
+        }
+        fmt::print("{}", *result);
+        return hs::kExitOk;
+      }
+#endif
+      // closedloop comes with issue 5; edge needs the ViSP peer (HOMING_WITH_VISP).
+      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render{})\n", bench_name,
+#ifdef HOMING_HAVE_EDGE_BENCH
+                 ", edge"
+#else
+                 ""
+#endif
+      );
       return hs::kExitUsage;
     }
     // Commands that write files: list them, or say why they could not be written.

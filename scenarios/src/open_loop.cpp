@@ -85,29 +85,51 @@ std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& c, doubl
   return std::nullopt;
 }
 
-std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
+std::expected<OpenLoopWorld, std::string> OpenLoopWorld::Create(const OpenLoopConfig& c) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
-  models::SatelliteParams p;
-  p.wing_angle_rad = c.wing_angle_deg * kDeg;
-  auto scene = models::BuildSatelliteScene(p);
+  OpenLoopWorld w;
+  w.config_ = c;
+  w.params_.wing_angle_rad = c.wing_angle_deg * kDeg;
+  auto scene = models::BuildSatelliteScene(w.params_);
   if (!scene) return std::unexpected(scene.error());
-  const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
+  w.scene_ = std::make_shared<const models::RayScene>(std::move(*scene));
+  w.camera_ = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
   ro.mli_roughness = static_cast<float>(c.mli_roughness);
-  const sim::Renderer renderer(camera, 640, 480, ro);
+  w.renderer_ = std::make_shared<const sim::Renderer>(w.camera_, 640, 480, ro);
+  w.schedule_ = c.lighting;
+  if (w.schedule_.entries.empty()) w.schedule_.entries.push_back({0.0, NominalSun()});
+  return w;
+}
+
+int OpenLoopWorld::Render(int k, const core::SE3& cMo, sim::RenderOutput& out) const {
+  const double t = k / config_.rate_hz;
+  const int light = schedule_.IndexAt(t);
+  sim::SensorModel sensor;
+  sensor.seed = config_.seed;
+  sensor.frame_index = static_cast<std::uint64_t>(k);
+  sensor.read_noise_electrons = config_.read_noise_electrons;
+  sensor.shot_noise = config_.shot_noise;
+  renderer_->Render(*scene_, cMo.Inverse(), schedule_.entries[light].lighting, sensor, out);
+  return light;
+}
+
+std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
+  auto world = OpenLoopWorld::Create(c);
+  if (!world) return std::unexpected(world.error());
+  const models::SatelliteParams& p = world->params();
+  const core::PinholeCamera& camera = world->camera();
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = c.configuration == "C1"
                   ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
                   : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &*scene);
+  auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &world->scene());
   if (!tracker) return std::unexpected(tracker.error());
-  sim::LightingSchedule schedule = c.lighting;
-  if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
-
+  const sim::LightingSchedule& schedule = world->lighting();
   std::optional<OverlayVideo> video;
   if (!video_path.empty()) {
-    auto v = OverlayVideo::Open(video_path, c.rate_hz, cv::Size(renderer.width(), renderer.height()));
+    auto v = OverlayVideo::Open(video_path, c.rate_hz, cv::Size(640, 480));
     if (!v) return std::unexpected(v.error());
     video.emplace(std::move(*v));
   }
@@ -136,12 +158,7 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
       }
     }
     last_light = light;
-    sim::SensorModel sensor;
-    sensor.seed = c.seed;
-    sensor.frame_index = static_cast<std::uint64_t>(k);
-    sensor.read_noise_electrons = c.read_noise_electrons;
-    sensor.shot_noise = c.shot_noise;
-    renderer.Render(*scene, point->cMo.Inverse(), schedule.entries[light].lighting, sensor, buffers);
+    world->Render(k, point->cMo, buffers);
     const auto t0 = std::chrono::steady_clock::now();
     const tracker::edge::EdgeTrackResult r = tracker->Track(buffers.image);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();

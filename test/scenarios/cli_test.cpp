@@ -100,6 +100,28 @@ TEST(Cli, RunWritesSummaryAndTables) {
   }
 }
 
+// A short `homing bench edge`: the keys issue 4 names, both trackers on the same frames,
+// and homing's tracker on every frame within its ground-truth tolerance.
+TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
+  const auto out = Temp("bench_edge");
+  const Result r = RunCli("bench edge --frames 24 --out " + out.string());
+  ASSERT_EQ(r.code, 0) << r.output;
+  std::ifstream in(out / "bench.json");
+  const auto j = nlohmann::json::parse(in);
+  EXPECT_EQ(j["frames"], 24);
+  for (const char* who : {"ours", "peer"}) {
+    for (const char* key : {"ms_per_frame", "err_t_mm_mean", "err_r_deg_mean", "tracked"}) {
+      EXPECT_TRUE(j[who].contains(key)) << who << "." << key;
+    }
+    EXPECT_GT(j[who]["ms_per_frame"].get<double>(), 0.0) << who;
+  }
+  EXPECT_EQ(j["ours"]["tracked"], 24);
+  EXPECT_LT(j["ours"]["err_t_mm_mean"].get<double>(), 1.0);  // 0.06 % of 1.5 m
+  EXPECT_NEAR(j["speed_ratio"].get<double>(),
+              j["peer"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
+  EXPECT_TRUE(std::filesystem::exists(out / "models" / "mockup_far.cao"));
+}
+
 }  // namespace
 
 namespace {

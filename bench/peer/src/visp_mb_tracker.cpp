@@ -11,6 +11,8 @@
 #include <cstring>
 #include <exception>
 #include <fstream>
+#include <iostream>
+#include <streambuf>
 
 #if defined(VISP_HAVE_MODULE_KLT) && defined(VISP_HAVE_OPENCV)
 #include <visp3/klt/vpKltOpencv.h>
@@ -18,6 +20,25 @@
 #endif
 
 namespace homing::peer {
+namespace {
+
+// ViSP 3.5's .cao loader prints its counts to std::cout whatever the verbose flag; the
+// benchmark's stdout is JSON, so the loader speaks into a null buffer.
+class QuietCout {
+ public:
+  QuietCout() : saved_(std::cout.rdbuf(&null_)) {}
+  ~QuietCout() { std::cout.rdbuf(saved_); }
+  QuietCout(const QuietCout&) = delete;
+  QuietCout& operator=(const QuietCout&) = delete;
+
+ private:
+  struct NullBuffer : std::streambuf {
+    int overflow(int c) override { return c; }
+  } null_;
+  std::streambuf* saved_;
+};
+
+}  // namespace
 
 struct VispMbTracker::Impl {
   std::unique_ptr<vpMbGenericTracker> tracker;
@@ -90,7 +111,8 @@ bool VispMbTracker::Configure(const VispMbSettings& s, const VispPinhole& camera
     impl_->camera.initPersProjWithoutDistortion(camera.px, camera.py, camera.u0, camera.v0);
     impl_->tracker->setCameraParameters(impl_->camera);
     impl_->Apply(s);
-    impl_->tracker->loadModel(cao_path);
+    const QuietCout quiet;
+    impl_->tracker->loadModel(cao_path, false);
     return true;
   } catch (const std::exception& e) {
     impl_->error = cao_path + ": " + e.what();
@@ -108,7 +130,8 @@ bool VispMbTracker::ConfigureFromXml(bool edge, bool klt, const std::string& xml
     impl_->tracker = std::make_unique<vpMbGenericTracker>(1, type);
     impl_->tracker->loadConfigFile(xml_path, false);
     impl_->tracker->getCameraParameters(impl_->camera);
-    impl_->tracker->loadModel(cao_path);
+    const QuietCout quiet;
+    impl_->tracker->loadModel(cao_path, false);
     return true;
   } catch (const std::exception& e) {
     impl_->error = xml_path + ": " + e.what();
@@ -141,7 +164,8 @@ bool VispMbTracker::Reload(const std::uint8_t* grey, int width, int height, int 
   try {
     impl_->Copy(grey, width, height, stride);
     impl_->Apply(s);
-    impl_->tracker->reInitModel(impl_->image, cao_path, impl_->cMo);
+    const QuietCout quiet;
+    impl_->tracker->reInitModel(impl_->image, cao_path, impl_->cMo, false);
     return true;
   } catch (const std::exception& e) {
     impl_->error = cao_path + ": " + e.what();

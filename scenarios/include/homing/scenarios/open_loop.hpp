@@ -8,12 +8,16 @@
 #include <cstdint>
 #include <expected>
 #include <filesystem>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "homing/core/se3.hpp"
+#include "homing/models/ray_scene.hpp"
+#include "homing/models/satellite.hpp"
 #include "homing/sim/lighting.hpp"
+#include "homing/sim/renderer.hpp"
 
 namespace homing::scenarios {
 
@@ -67,6 +71,31 @@ struct TrajectoryPoint {
   std::string phase;
 };
 std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& config, double t_s);
+
+// What an open-loop scenario renders: the mock-up scene, the lab camera, the renderer,
+// the lighting schedule and the sensor, frame by frame. The runner and the edge
+// benchmark (`homing bench edge`) render the same frames through it.
+class OpenLoopWorld {
+ public:
+  static std::expected<OpenLoopWorld, std::string> Create(const OpenLoopConfig& config);
+  // Frame k at the trajectory's pose cMo (image: 8-bit grey); the lighting index used.
+  int Render(int k, const core::SE3& cMo, sim::RenderOutput& out) const;
+
+  const OpenLoopConfig& config() const { return config_; }
+  const models::SatelliteParams& params() const { return params_; }
+  const models::RayScene& scene() const { return *scene_; }
+  const core::PinholeCamera& camera() const { return camera_; }
+  const sim::LightingSchedule& lighting() const { return schedule_; }
+
+ private:
+  OpenLoopWorld() = default;
+  OpenLoopConfig config_;
+  models::SatelliteParams params_;
+  std::shared_ptr<const models::RayScene> scene_;
+  core::PinholeCamera camera_;
+  std::shared_ptr<const sim::Renderer> renderer_;
+  sim::LightingSchedule schedule_;
+};
 
 // video_path (optional): an overlay MP4 of the tracked model and its sites on every frame.
 std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& config,

@@ -1,0 +1,24 @@
+#pragma once
+// `homing bench edge`: homing's edge tracker against ViSP's vpMbGenericTracker (EDGE
+// features, scan-line visibility) on the very same rendered frames of the nominal
+// open-loop approach (scenarios/rendezvous/nominal.yaml's trajectory), from the same
+// initial pose, with the same .cao models and C2's model switch at 0.43 m for both.
+#include <expected>
+#include <filesystem>
+#include <string>
+
+namespace homing::bench {
+
+struct EdgeBenchOptions {
+  int max_frames = 0;  // 0: the whole approach (1804 frames at 15 Hz)
+  int stride = 1;      // every stride-th frame (larger inter-frame motion)
+  // ViSP's moving-edge likelihood threshold (vpMe::setThreshold, not normalised in 3.5);
+  // the default is the best of a sweep on these frames (bench/README.md).
+  double peer_me_threshold = 2000.0;
+};
+
+// Writes out_dir/bench.json (and the .cao files given to ViSP) and returns the JSON text.
+std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path& out_dir,
+                                                     const EdgeBenchOptions& options = {});
+
+}  // namespace homing::bench

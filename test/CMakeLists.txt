@@ -41,6 +41,7 @@ homing_test(NAME tracker_tests
 
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
+          scenarios/translation_sweep_test.cpp
   LIBS homing::scenarios)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")

@@ -55,8 +55,26 @@ int RunOpenLoop(const hs::OpenLoopConfig& config, const std::string& out_dir, bo
   return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
+int RunTranslationSweep(const hs::TranslationSweepConfig& config, const std::string& out_dir) {
+  auto run = hs::RunTranslationSweep(config);
+  if (!run) {
+    fmt::print(stderr, "homing: {}\n", run.error());
+    return hs::kExitBadInput;
+  }
+  if (auto ok = hs::WriteTranslationSweepOutputs(*run, out_dir); !ok) {
+    fmt::print(stderr, "homing: {}\n", ok.error());
+    return hs::kExitOutputFailed;
+  }
+  fmt::print("{}", hs::TranslationSweepSummaryJson(*run));
+  fmt::print(stderr, "homing: wrote {}/summary.json, trials.csv\n", out_dir);
+  const bool all_2x = std::all_of(run->limits.begin(), run->limits.end(),
+                                  [](const auto& l) { return l.seed_px == 0.0 || l.limit_px >= 2.0 * l.seed_px; });
+  return all_2x ? hs::kExitOk : hs::kExitGoalNotMet;
+}
+
 int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
   if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
+  if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) return RunTranslationSweep(*p, out_dir);
   return RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), out_dir, video);
 }
 

@@ -63,6 +63,8 @@ std::expected<void, std::string> OpenLoopConfig::Validate() const {
   if (supersampling < 1 || supersampling > 8)
     return std::unexpected(fmt::format("supersampling must be 1..8 (got {})", supersampling));
   if (max_frames < 0) return std::unexpected(fmt::format("max_frames must be >= 0 (got {})", max_frames));
+  if (pyramid_levels < 0 || pyramid_levels > 4)
+    return std::unexpected(fmt::format("tracker.pyramid_levels must be 0..4 (got {})", pyramid_levels));
   return {};
 }
 
@@ -124,6 +126,8 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
   tc.levels = c.configuration == "C1"
                   ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
                   : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
+  tc.constant_velocity = c.constant_velocity;
+  tc.pyramid_levels = c.pyramid_levels;
   auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &world->scene());
   if (!tracker) return std::unexpected(tracker.error());
   const sim::LightingSchedule& schedule = world->lighting();

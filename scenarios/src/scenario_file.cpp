@@ -83,8 +83,9 @@ std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const Ya
 
 std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
   OpenLoopConfig c;
-  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target",
-                             "render", "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change"}));
+  HOMING_TRY(
+      root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target", "render",
+                      "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change", "tracker"}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = static_cast<int>(c.seed);
   HOMING_TRY(root.Read("seed", seed));
@@ -96,6 +97,11 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(root.Read("max_frames", c.max_frames));
   HOMING_TRY(root.Read("initial_error_m", c.initial_error_m));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
+  auto tracker = root.Child("tracker");
+  if (!tracker) return std::unexpected(tracker.error());
+  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+  HOMING_TRY(tracker->Read("constant_velocity", c.constant_velocity));
+  HOMING_TRY(tracker->Read("pyramid_levels", c.pyramid_levels));
   auto traj = root.Child("trajectory");
   if (!traj) return std::unexpected(traj.error());
   HOMING_TRY(traj->AllowOnly({"start_distance_m", "flyaround_distance_m", "final_distance_m", "approach_angle_deg"}));
@@ -138,6 +144,37 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   return c;
 }
 
+std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(const YamlFields& root) {
+  TranslationSweepConfig c;
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configurations", "distances_m", "axes", "rate_hz", "travel_px",
+                             "max_speed_px", "resolution_px", "tracker", "render"}));
+  HOMING_TRY(root.Read("name", c.name));
+  int seed = static_cast<int>(c.seed);
+  HOMING_TRY(root.Read("seed", seed));
+  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
+  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(root.Read("configurations", c.configurations));
+  HOMING_TRY(root.Read("distances_m", c.distances_m));
+  HOMING_TRY(root.Read("axes", c.axes));
+  HOMING_TRY(root.Read("rate_hz", c.rate_hz));
+  HOMING_TRY(root.Read("travel_px", c.travel_px));
+  HOMING_TRY(root.Read("max_speed_px", c.max_speed_px));
+  HOMING_TRY(root.Read("resolution_px", c.resolution_px));
+  auto tracker = root.Child("tracker");
+  if (!tracker) return std::unexpected(tracker.error());
+  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+  HOMING_TRY(tracker->Read("constant_velocity", c.constant_velocity));
+  HOMING_TRY(tracker->Read("pyramid_levels", c.pyramid_levels));
+  auto render = root.Child("render");
+  if (!render) return std::unexpected(render.error());
+  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
+  HOMING_TRY(render->Read("supersampling", c.supersampling));
+  HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
+  HOMING_TRY(render->Read("shot_noise", c.shot_noise));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
 #undef HOMING_TRY
 
 }  // namespace
@@ -147,9 +184,15 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   if (!root) return std::unexpected(root.error());
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
-  if (kind.empty()) return std::unexpected(root->ErrorAt("kind", "missing (one of: point_approach, open_loop)"));
+  if (kind.empty())
+    return std::unexpected(root->ErrorAt("kind", "missing (one of: open_loop, translation_sweep, point_approach)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
+  if (kind == "translation_sweep") {
+    auto c = ParseTranslationSweep(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
@@ -158,8 +201,8 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
-  return std::unexpected(
-      root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: point_approach, open_loop)", kind)));
+  return std::unexpected(root->ErrorAt(
+      "kind", fmt::format("unknown kind '{}' (one of: open_loop, translation_sweep, point_approach)", kind)));
 }
 
 Scenario DefaultScenario() {

@@ -66,6 +66,39 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, c
   return {};
 }
 
+template <typename T>
+static std::expected<void, core::InputError> ReadList(const YamlFields& f, const YAML::Node& node,
+                                                      const std::string& key, std::vector<T>& value,
+                                                      const char* type_name) {
+  if (!node.IsMap() || !node[key]) return {};
+  const YAML::Node n = node[key];
+  if (!n.IsSequence() || n.size() == 0) {
+    return std::unexpected(f.ErrorAt(key, fmt::format("must be a non-empty list of {}s", type_name)));
+  }
+  std::vector<T> out;
+  for (std::size_t i = 0; i < n.size(); ++i) {
+    try {
+      if (!n[i].IsScalar()) throw YAML::Exception(n[i].Mark(), "not a scalar");
+      out.push_back(n[i].as<T>());
+    } catch (const YAML::Exception&) {
+      return std::unexpected(f.ErrorAt(key, fmt::format("element {} is not a {}", i, type_name)));
+    }
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(out.back()))
+        return std::unexpected(f.ErrorAt(key, fmt::format("element {} is not finite", i)));
+    }
+  }
+  value = std::move(out);
+  return {};
+}
+
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::vector<double>& value) const {
+  return ReadList(*this, node_, key, value, "number");
+}
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::vector<std::string>& value) const {
+  return ReadList(*this, node_, key, value, "string");
+}
+
 std::expected<std::vector<YamlFields>, core::InputError> YamlFields::Items(const std::string& key) const {
   std::vector<YamlFields> out;
   if (!node_.IsMap() || !node_[key]) return out;

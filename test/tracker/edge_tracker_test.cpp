@@ -202,6 +202,49 @@ TEST(EdgeTracker, SwitchesModelsByDistanceWithHysteresis) {
   }
 }
 
+// Seed 004 Table II's situation: the target jumps 24 px in the image between two frames,
+// four times C2's far range R = 6. Full resolution alone cannot follow; the coarse-to-
+// fine search can, and the constant-velocity prediction then carries a steady motion.
+TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
+  const World w = MakeWorld();
+  const SE3 truth = CameraLookingAt(Vec3(0.0, 0.0, 0.9), Vec3(0, 0, 0));
+  const double m_per_px = 0.9 / Camera().fx;
+  auto shifted = [&](double px) { return SE3(truth.rotation(), truth.translation() + Vec3(px * m_per_px, 0, 0)); };
+  const cv::Mat image = Render(w, truth, 2);
+  for (const int levels : {0, 2}) {
+    EdgeTrackerConfig config;
+    config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+    config.pyramid_levels = levels;
+    auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+    ASSERT_TRUE(tracker);
+    tracker->Initialize(shifted(24.0));  // the previous frame's pose: 24 px to the side
+    const EdgeTrackResult r = tracker->Track(image);
+    const double err_px = (r.cMo.translation() - truth.translation()).head<2>().norm() / m_per_px;  // lateral
+    std::printf("pyramid levels %d: error after one frame %.2f px (found %d/%d)\n", levels, err_px, r.found, r.sites);
+    if (levels == 0) {
+      EXPECT_GT(err_px, 5.0);
+    } else {
+      EXPECT_TRUE(r.target_found);
+      EXPECT_LT(err_px, 0.5);
+    }
+  }
+  // Constant velocity: a 20 px first step, then a steady 30 px/frame (beyond what the
+  // pyramid alone covers) that the prediction carries.
+  EdgeTrackerConfig config;
+  config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+  config.pyramid_levels = 2;
+  config.constant_velocity = true;
+  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  ASSERT_TRUE(tracker);
+  tracker->Initialize(shifted(-50.0));
+  for (int k = -1; k <= 2; ++k) {
+    const SE3 pose = shifted(30.0 * k);
+    const EdgeTrackResult r = tracker->Track(Render(w, pose, 1));
+    EXPECT_TRUE(r.target_found) << k;
+    EXPECT_LT((r.cMo.translation() - pose.translation()).head<2>().norm() / m_per_px, 0.5) << k;
+  }
+}
+
 TEST(EdgeTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {
   const World w = MakeWorld();
   EdgeTrackerConfig config;

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include "homing/core/image_pyramid.hpp"
+
 namespace homing::tracker::edge {
 
 std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
@@ -19,12 +21,35 @@ std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
   if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(std::string("switch_hysteresis_m must be >= 0"));
   if (correspondence_iterations < 1) return std::unexpected(std::string("correspondence_iterations must be >= 1"));
   if (!(max_residual_px > 0.0)) return std::unexpected(std::string("max_residual_px must be > 0"));
+  if (pyramid_levels < 0 || pyramid_levels > 4) {
+    return std::unexpected(fmt::format("pyramid_levels must be in [0, 4] (got {})", pyramid_levels));
+  }
   return {};
 }
 
 EdgeTracker::EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, const models::RayScene* scene)
     : config_(std::move(config)), camera_(std::move(camera)) {
-  for (const ModelLevel& l : config_.levels) modalities_.emplace_back(l.model, l.params, scene, 0);
+  for (const ModelLevel& l : config_.levels) {
+    modalities_.emplace_back();
+    for (int p = 0; p <= config_.pyramid_levels; ++p) {
+      // A coarse level samples as densely along the model as full resolution does and
+      // keeps the same border in full-resolution pixels; R stays R (the point of it).
+      EdgeTrackerParams params = l.params;
+      params.sample_step_px = std::max(2.0, l.params.sample_step_px / double(1 << p));
+      params.border_px = std::max(2, l.params.border_px >> p);
+      modalities_.back().emplace_back(l.model, params, scene, 0);
+    }
+  }
+  // The camera of pyramid level p: x_p = x_0 / 2^p (core/image_pyramid.hpp); distortion
+  // acts on normalised coordinates and is unchanged.
+  for (int p = 0; p <= config_.pyramid_levels; ++p) {
+    core::PinholeCamera c = camera_;
+    const double s = 1.0 / double(1 << p);
+    c.fx *= s, c.fy *= s, c.cx *= s, c.cy *= s;
+    c.width_px = (camera_.width_px + (1 << p) - 1) >> p;
+    c.height_px = (camera_.height_px + (1 << p) - 1) >> p;
+    pyramid_cameras_.push_back(c);
+  }
 }
 
 std::expected<EdgeTracker, std::string> EdgeTracker::Create(EdgeTrackerConfig config, core::PinholeCamera camera,
@@ -39,7 +64,10 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
   status_ = core::ClearTrackerStatus();
   initialized_ = true;
   forced_level_ = -1;
-  for (auto& m : modalities_) m.ResetContrasts();
+  have_velocity_ = false;
+  velocity_.setZero();
+  for (auto& level : modalities_)
+    for (auto& m : level) m.ResetContrasts();
   level_ = LevelFor(cMo.translation().norm());
 }
 
@@ -81,14 +109,33 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   }
   if (next != level_) {
     level_ = next;
-    modalities_[level_].ResetContrasts();
+    for (auto& m : modalities_[level_]) m.ResetContrasts();
     out.switched = true;
   }
   out.level = level_;
   out.model = config_.levels[level_].name;
-  EdgeModality& modality = modalities_[level_];
   const EdgeTrackerParams& p = config_.levels[level_].params;
-  core::SE3 pose = cMo_;
+  // Constant-velocity prediction from the last two tracked poses.
+  core::SE3 pose = config_.constant_velocity && have_velocity_ ? core::SE3::Exp(velocity_) * cMo_ : cMo_;
+  // Coarse to fine: one search and update per pyramid level, coarsest first; a level
+  // that cannot solve leaves the pose to the next.
+  if (config_.pyramid_levels > 0) {
+    const std::vector<cv::Mat> pyramid = core::BuildPyramid(gray, config_.pyramid_levels + 1, 32);
+    for (int l = static_cast<int>(pyramid.size()) - 1; l >= 1; --l) {
+      EdgeModality& coarse = modalities_[level_][l];
+      coarse.ResetContrasts();  // contrasts differ between levels and frames' motion blur
+      coarse.ComputeCorrespondences(pyramid[l], pyramid_cameras_[l], pose);
+      // Image-plane motion only (v_x, v_y, w_z): what seed 004 Table II's lateral motion
+      // needs, and what a small image fixes; depth and out-of-plane rotation are left to
+      // full resolution, where a coarse level would only blur them.
+      Eigen::Matrix<bool, 6, 1> free_dof;
+      free_dof << true, true, false, false, false, true;
+      const PoseSolution s =
+          OptimizePose({&coarse}, pyramid_cameras_[l], pose, p.max_iterations, p.convergence_px, free_dof);
+      if (s.used_sites >= 12 && s.cMo.translation().allFinite() && s.cMo.translation().z() > 0.0) pose = s.cMo;
+    }
+  }
+  EdgeModality& modality = modalities_[level_].front();
   PoseSolution sol;
   for (int c = 0; c < config_.correspondence_iterations; ++c) {
     modality.ComputeCorrespondences(gray, camera_, pose);
@@ -107,8 +154,12 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
   out.status = status_;
   if (out.target_found) {
+    velocity_ = (pose * cMo_.Inverse()).Log();
+    have_velocity_ = true;
     cMo_ = pose;
     out.covariance = sol.covariance;
+  } else {
+    have_velocity_ = false;  // no prediction from a lost frame
   }
   out.cMo = cMo_;
   return out;

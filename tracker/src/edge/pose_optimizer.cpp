@@ -35,7 +35,8 @@ double WeightedCost(const Linearization& l, const std::vector<Eigen::VectorXd>& 
 }  // namespace
 
 PoseSolution OptimizePose(const std::vector<EdgeModality*>& modalities, const core::PinholeCamera& camera,
-                          const core::SE3& cMo, int max_iterations, double convergence_px) {
+                          const core::SE3& cMo, int max_iterations, double convergence_px,
+                          const Eigen::Matrix<bool, 6, 1>& free_dof) {
   PoseSolution out;
   out.cMo = cMo;
   core::Mat6 H = core::Mat6::Zero();
@@ -64,6 +65,13 @@ PoseSolution OptimizePose(const std::vector<EdgeModality*>& modalities, const co
     out.used_sites = used;
     out.iterations = it + 1;
     if (used < 6) return out;
+    for (int i = 0; i < 6; ++i) {
+      if (free_dof[i]) continue;
+      H.row(i).setZero();
+      H.col(i).setZero();
+      H(i, i) = 1.0;
+      g[i] = 0.0;
+    }
     // Levenberg-Marquardt: a step is taken only if it lowers the weighted cost (with this
     // iteration's weights); a direction the sites do not constrain (e.g. when the robust
     // weights leave only two parallel edges) gets damped instead of a wild Gauss-Newton step.

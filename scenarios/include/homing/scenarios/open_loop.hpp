@@ -40,6 +40,8 @@ struct OpenLoopConfig {
   sim::LightingSchedule lighting;              // empty: the nominal sun
   bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
   double initial_error_m = 0.0;                // perturbation of the first pose given to the tracker
+  bool constant_velocity = false;              // the tracker's large-motion options (off: seed 004)
+  int pyramid_levels = 0;
 
   std::expected<void, std::string> Validate() const;
 };

@@ -26,6 +26,9 @@ class YamlFields {
   std::expected<void, core::InputError> Read(const std::string& key, std::string& value) const;
   // A list of three numbers, e.g. [0.3, 0.2, 0.9].
   std::expected<void, core::InputError> Read(const std::string& key, core::Vec3& value) const;
+  // A list of numbers or of strings, e.g. [0.3, 0.5] or [C1, C2] (absent: unchanged).
+  std::expected<void, core::InputError> Read(const std::string& key, std::vector<double>& value) const;
+  std::expected<void, core::InputError> Read(const std::string& key, std::vector<std::string>& value) const;
   // The maps of a list of maps (absent: empty).
   std::expected<std::vector<YamlFields>, core::InputError> Items(const std::string& key) const;
   // A nested map; an absent key gives an empty map.

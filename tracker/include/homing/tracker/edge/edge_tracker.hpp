@@ -20,6 +20,14 @@ struct EdgeTrackerConfig {
   double switch_hysteresis_m = 0.02;  // a level is left only this far outside its band
   int correspondence_iterations = 2;  // moving-edge searches per frame, each followed by K updates
   double max_residual_px = 2.5;       // a robust residual above this is a loss
+  // Large inter-frame motion (seed 004 Table II): predict each frame's pose from the last
+  // two by constant velocity, and search coarse-to-fine on an image pyramid of this many
+  // extra levels (each halves the image, so R covers 2^l R full-resolution pixels) before
+  // the full-resolution search. Both off by default, as in the seed: on a smooth approach
+  // the prediction extrapolates the estimate's own jitter about weakly observed axes
+  // (nominal C2: rotation error max 1.3 deg with it, 1.05 without).
+  bool constant_velocity = false;
+  int pyramid_levels = 0;
   core::TrackerStateParams state;
 
   std::expected<void, std::string> Validate() const;
@@ -59,7 +67,7 @@ class EdgeTracker {
 
   const core::SE3& pose() const { return cMo_; }
   int level() const { return level_; }
-  const EdgeModality& modality(int level) const { return modalities_.at(level); }
+  const EdgeModality& modality(int level) const { return modalities_.at(level).front(); }
 
  private:
   EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, const models::RayScene* scene);
@@ -67,8 +75,13 @@ class EdgeTracker {
 
   EdgeTrackerConfig config_;
   core::PinholeCamera camera_;
-  std::vector<EdgeModality> modalities_;
+  // modalities_[level][p]: the level's line model searched at pyramid level p (each with
+  // its own contrast memory and face state); p = 0 is full resolution.
+  std::vector<std::vector<EdgeModality>> modalities_;
+  std::vector<core::PinholeCamera> pyramid_cameras_;
   core::SE3 cMo_;
+  core::Twist velocity_ = core::Twist::Zero();  // last frame's left increment, log(cMo_k cMo_{k-1}^-1)
+  bool have_velocity_ = false;
   core::TrackerStatus status_;
   int level_ = 0;
   int forced_level_ = -1;

@@ -19,8 +19,11 @@ struct PoseSolution {
   int used_sites = 0;
 };
 
-// Refines cMo from the modalities' frozen correspondences.
+// Refines cMo from the modalities' frozen correspondences. `free_dof` (v then w, camera
+// frame) selects the twist components solved for; the others stay fixed (the coarse
+// pyramid levels solve only the image-plane motion, which small images do determine).
 PoseSolution OptimizePose(const std::vector<EdgeModality*>& modalities, const core::PinholeCamera& camera,
-                          const core::SE3& cMo, int max_iterations, double convergence_px);
+                          const core::SE3& cMo, int max_iterations, double convergence_px,
+                          const Eigen::Matrix<bool, 6, 1>& free_dof = Eigen::Matrix<bool, 6, 1>::Constant(true));
 
 }  // namespace homing::tracker::edge

@@ -6,6 +6,7 @@ homing_library(NAME scenarios
     src/overlay.cpp
     src/point_approach.cpp
     src/scenario_file.cpp
+    src/sequence.cpp
     src/translation_sweep.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp

@@ -72,7 +72,24 @@ int RunTranslationSweep(const hs::TranslationSweepConfig& config, const std::str
   return all_2x ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
+int RunSequence(const hs::SequenceConfig& config, const std::string& out_dir, bool video) {
+  auto run = hs::RunSequence(config, video ? std::filesystem::path(out_dir) / "overlay.mp4" : std::filesystem::path());
+  if (!run) {
+    fmt::print(stderr, "homing: {}\n", run.error());
+    return hs::kExitBadInput;
+  }
+  if (auto ok = hs::WriteSequenceOutputs(*run, out_dir); !ok) {
+    fmt::print(stderr, "homing: {}\n", ok.error());
+    return hs::kExitOutputFailed;
+  }
+  fmt::print("{}", hs::SequenceSummaryJson(*run));
+  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv{}\n", out_dir, video ? ", overlay.mp4" : "");
+  const bool all_tracked = std::all_of(run->frames.begin(), run->frames.end(), [](const auto& f) { return f.tracked; });
+  return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
+}
+
 int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
+  if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) return RunSequence(*p, out_dir, video);
   if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) return RunTranslationSweep(*p, out_dir);
   return RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), out_dir, video);

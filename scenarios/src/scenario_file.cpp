@@ -175,6 +175,73 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
   return c;
 }
 
+// Paths in a scenario are relative to the scenario file's folder.
+std::filesystem::path Resolve(const YamlFields& f, const std::string& value) {
+  if (value.empty()) return {};
+  const std::filesystem::path p(value);
+  return p.is_absolute() ? p : f.file().parent_path() / p;
+}
+
+std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& root) {
+  SequenceConfig c;
+  HOMING_TRY(root.AllowOnly({"kind", "name", "images", "camera", "models", "initial_pose", "ground_truth", "mesh",
+                             "first_frame", "max_frames", "rate_hz", "tracker"}));
+  HOMING_TRY(root.Read("name", c.name));
+  std::string images, camera, initial_pose, ground_truth, mesh;
+  HOMING_TRY(root.Read("images", images));
+  HOMING_TRY(root.Read("camera", camera));
+  HOMING_TRY(root.Read("initial_pose", initial_pose));
+  HOMING_TRY(root.Read("ground_truth", ground_truth));
+  HOMING_TRY(root.Read("mesh", mesh));
+  HOMING_TRY(root.Read("first_frame", c.first_frame));
+  HOMING_TRY(root.Read("max_frames", c.max_frames));
+  HOMING_TRY(root.Read("rate_hz", c.rate_hz));
+  std::error_code ec;
+  auto require_file = [&](const char* key, const std::string& value,
+                          std::filesystem::path& out) -> std::expected<void, core::InputError> {
+    if (value.empty()) return std::unexpected(root.ErrorAt(key, "required", true));
+    out = Resolve(root, value);
+    if (!std::filesystem::is_regular_file(out, ec))
+      return std::unexpected(root.ErrorAt(key, fmt::format("'{}' does not exist", out.string())));
+    return {};
+  };
+  if (images.empty())
+    return std::unexpected(root.ErrorAt("images", "required (a printf pattern, a folder or a video)"));
+  c.images = Resolve(root, images).string();
+  HOMING_TRY(require_file("camera", camera, c.camera));
+  HOMING_TRY(require_file("initial_pose", initial_pose, c.initial_pose));
+  if (!mesh.empty()) HOMING_TRY(require_file("mesh", mesh, c.mesh));
+  if (!ground_truth.empty()) c.ground_truth = Resolve(root, ground_truth).string();
+  auto list = root.Items("models");
+  if (!list) return std::unexpected(list.error());
+  if (list->empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
+  for (const YamlFields& m : *list) {
+    HOMING_TRY(m.AllowOnly(
+        {"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px", "max_iterations"}));
+    SequenceModel model;
+    std::string cao;
+    HOMING_TRY(m.Read("cao", cao));
+    if (cao.empty()) return std::unexpected(m.ErrorAt("cao", "required", true));
+    model.cao = Resolve(m, cao);
+    if (!std::filesystem::is_regular_file(model.cao, ec))
+      return std::unexpected(m.ErrorAt("cao", fmt::format("'{}' does not exist", model.cao.string())));
+    HOMING_TRY(m.Read("name", model.name));
+    HOMING_TRY(m.Read("min_distance_m", model.min_distance_m));
+    HOMING_TRY(m.Read("max_distance_m", model.max_distance_m));
+    HOMING_TRY(m.Read("sample_step_px", model.sample_step_px));
+    HOMING_TRY(m.Read("search_range_px", model.search_range_px));
+    HOMING_TRY(m.Read("max_iterations", model.max_iterations));
+    c.models.push_back(model);
+  }
+  auto tracker = root.Child("tracker");
+  if (!tracker) return std::unexpected(tracker.error());
+  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+  HOMING_TRY(tracker->Read("constant_velocity", c.constant_velocity));
+  HOMING_TRY(tracker->Read("pyramid_levels", c.pyramid_levels));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
 #undef HOMING_TRY
 
 }  // namespace
@@ -185,9 +252,15 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
   if (kind.empty())
-    return std::unexpected(root->ErrorAt("kind", "missing (one of: open_loop, translation_sweep, point_approach)"));
+    return std::unexpected(
+        root->ErrorAt("kind", "missing (one of: open_loop, translation_sweep, sequence, point_approach)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
+  if (kind == "sequence") {
+    auto c = ParseSequence(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
@@ -202,7 +275,7 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     return Scenario{*c};
   }
   return std::unexpected(root->ErrorAt(
-      "kind", fmt::format("unknown kind '{}' (one of: open_loop, translation_sweep, point_approach)", kind)));
+      "kind", fmt::format("unknown kind '{}' (one of: open_loop, translation_sweep, sequence, point_approach)", kind)));
 }
 
 Scenario DefaultScenario() {

@@ -66,6 +66,7 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
   forced_level_ = -1;
   have_velocity_ = false;
   velocity_.setZero();
+  last_found_fraction_ = 0.0;
   for (auto& level : modalities_)
     for (auto& m : level) m.ResetContrasts();
   level_ = LevelFor(cMo.translation().norm());
@@ -74,6 +75,13 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
 void EdgeTracker::ForceLevel(int level) {
   if (level < 0 || level >= static_cast<int>(modalities_.size())) return;
   forced_level_ = level;
+  ResetContrasts();
+}
+
+void EdgeTracker::ResetContrasts() {
+  for (auto& level : modalities_)
+    for (auto& m : level) m.ResetContrasts();
+  last_found_fraction_ = 0.0;
 }
 
 int EdgeTracker::LevelFor(double d) const {
@@ -139,6 +147,15 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   PoseSolution sol;
   for (int c = 0; c < config_.correspondence_iterations; ++c) {
     modality.ComputeCorrespondences(gray, camera_, pose);
+    // An abrupt illumination change (seed 004 IV.C.3) breaks the contrast test of every
+    // site at once: when most sites that found an edge last frame find none now, the
+    // contrasts are learnt again from this frame.
+    if (c == 0 && last_found_fraction_ > 0.0 &&
+        modality.FoundFraction() < std::max(p.min_valid_fraction, 0.5 * last_found_fraction_)) {
+      modality.ResetContrasts();
+      modality.ComputeCorrespondences(gray, camera_, pose);
+      out.contrasts_relearnt = true;
+    }
     sol = OptimizePose({&modality}, camera_, pose, p.max_iterations, p.convergence_px);
     pose = sol.cMo;
   }
@@ -146,6 +163,7 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   out.sites = static_cast<int>(modality.sites().size());
   out.found = modality.found_count();
   out.found_fraction = modality.FoundFraction();
+  last_found_fraction_ = out.found_fraction;
   out.residual_rms_px = sol.residual_rms_px;
   out.iterations = sol.iterations;
   const bool finite = pose.translation().allFinite() && pose.rotation().allFinite() && sol.covariance.allFinite();

@@ -8,11 +8,12 @@
 #include "homing/core/input_error.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
+#include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
 
 namespace homing::scenarios {
 
-using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig>;
+using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

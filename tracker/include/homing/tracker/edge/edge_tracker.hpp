@@ -46,6 +46,7 @@ struct EdgeTrackResult {
   double residual_rms_px = 0.0;
   int iterations = 0;
   double distance_m = 0.0;
+  bool contrasts_relearnt = false;  // the sites' contrasts were learnt again this frame
 };
 
 class EdgeTracker {
@@ -64,6 +65,9 @@ class EdgeTracker {
   // distance decides again.
   void ForceLevel(int level);
   void ReleaseLevel() { forced_level_ = -1; }
+  // Forgets the moving edges' expected contrasts (an announced illumination change);
+  // the tracker also does this by itself when a frame's sites suddenly stop matching.
+  void ResetContrasts();
 
   const core::SE3& pose() const { return cMo_; }
   int level() const { return level_; }
@@ -82,6 +86,7 @@ class EdgeTracker {
   core::SE3 cMo_;
   core::Twist velocity_ = core::Twist::Zero();  // last frame's left increment, log(cMo_k cMo_{k-1}^-1)
   bool have_velocity_ = false;
+  double last_found_fraction_ = 0.0;
   core::TrackerStatus status_;
   int level_ = 0;
   int forced_level_ = -1;

@@ -1,0 +1,78 @@
+#pragma once
+// Tracking a recorded image sequence: the user's own lab footage. Frames from a printf
+// pattern (`images/frame%04d.png`), a folder (its image files in name order) or a video
+// file; a camera file (ViSP camera XML, OpenCV/ROS YAML, ...: core::ReadPinholeCamera);
+// one or more .cao line models with their distance bands and S, R, K; the initial pose
+// (a ViSP .pos pose vector or a 4x4 matrix file, core::ReadPoseFile); optionally the
+// ground truth per frame (a pattern or folder of pose files, or one CSV), and a mesh for
+// visibility (else the .cao faces). With ground truth the outputs carry the errors of
+// seed 004's measure; without, the same outputs without error columns.
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "homing/core/input_error.hpp"
+#include "homing/core/se3.hpp"
+
+namespace homing::scenarios {
+
+struct SequenceModel {
+  std::filesystem::path cao;
+  std::string name;  // default: the file's stem
+  double min_distance_m = 0.0, max_distance_m = 1e9;
+  double sample_step_px = 5.0;  // S
+  int search_range_px = 6;      // R
+  int max_iterations = 30;      // K
+};
+
+struct SequenceConfig {
+  std::string name = "sequence";
+  std::string images;  // pattern with a printf integer, a folder, or a video file
+  std::filesystem::path camera;
+  std::vector<SequenceModel> models;
+  std::filesystem::path initial_pose;
+  std::string ground_truth;    // optional: pattern/folder of pose files, or a .csv
+  std::filesystem::path mesh;  // optional: a mesh file (assimp) in the object frame
+  int first_frame = 0;         // first index of a pattern
+  int max_frames = 0;          // 0: all
+  double rate_hz = 30.0;       // for the time column
+  bool constant_velocity = false;
+  int pyramid_levels = 0;
+
+  std::expected<void, std::string> Validate() const;
+};
+
+struct SequenceFrame {
+  int index = 0;
+  double t_s = 0.0;
+  std::string model, state;
+  bool tracked = false;
+  int sites = 0, found = 0;
+  core::SE3 cMo_est;
+  std::optional<core::SE3> cMo_true;
+  double err_pct[3] = {0, 0, 0}, err_deg[3] = {0, 0, 0};
+  double cov_diag[6] = {0, 0, 0, 0, 0, 0};
+  double track_ms = 0.0;
+};
+
+struct SequenceRun {
+  SequenceConfig config;
+  std::vector<SequenceFrame> frames;
+  int model_switches = 0;
+  bool has_ground_truth = false;
+};
+
+// Ground-truth poses from a CSV: one row per frame, either 6 numbers (t, theta-u), 12 or
+// 16 (a matrix row by row), optionally after a leading frame-index column; a header line
+// and '#' comments are skipped.
+std::expected<std::vector<core::SE3>, core::InputError> ReadPoseCsv(const std::filesystem::path& path);
+
+std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& config,
+                                                    const std::filesystem::path& video_path = {});
+std::string SequenceSummaryJson(const SequenceRun& run);
+std::expected<void, std::string> WriteSequenceOutputs(const SequenceRun& run, const std::filesystem::path& out_dir);
+
+}  // namespace homing::scenarios

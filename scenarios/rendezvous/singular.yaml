@@ -1,0 +1,20 @@
+# Seed 004 IV.C.2: the singular orientation. The solar wings are turned 90 deg about their
+# axis, so that on the docking axis the panels are seen edge-on, as single edges (Fig. 7):
+# ambiguous contours during the first translation and the fly-around. Otherwise nominal.
+kind: open_loop
+name: singular
+seed: 1
+configuration: C2
+rate_hz: 15
+speed_m_s: 0.015
+trajectory:
+  start_distance_m: 1.56
+  flyaround_distance_m: 0.62
+  final_distance_m: 0.135
+  approach_angle_deg: 35
+target:
+  wing_angle_deg: 90
+render:
+  supersampling: 2
+  read_noise_electrons: 8
+  shot_noise: true

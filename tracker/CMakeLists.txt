@@ -5,5 +5,5 @@ homing_library(NAME tracker
     src/edge/edge_tracker.cpp
     src/edge/moving_edge.cpp
     src/edge/pose_optimizer.cpp
-  DEPS homing::models opencv_core opencv_imgproc
+  DEPS homing::models opencv_core opencv_imgproc opencv_calib3d
   PRIVATE_DEPS fmt::fmt)

@@ -4,7 +4,9 @@
 // that end in LOST/FAILED instead of a crash.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <limits>
 
 #include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
@@ -137,6 +139,54 @@ PoseRecovery Recover(const models::RayScene& scene, const models::LineModel& mod
   return {core::PoseDifference(r.cMo, truth), r};
 }
 
+// Exact visibility against the renderer's range image: sites the occlusion rays keep lie
+// on the visible surface (the rendered range at their pixel is theirs), and the front-
+// facing sites they drop lie behind something nearer.
+TEST(EdgeModality, VisibilityAgreesWithTheRenderedRangeImage) {
+  const World w = MakeWorld();
+  const SE3 truth = CameraLookingAt(Vec3(0.22, -0.1, 0.45), Vec3(0, 0, 0));  // antennas hide parts of the bus
+  sim::RenderOptions opt;
+  opt.supersampling = 1;
+  sim::Lighting light;
+  light.suns.push_back({Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
+  const auto render = sim::Renderer(Camera(), 640, 480, opt).Render(w.scene, truth.Inverse(), light, {});
+  const models::LineModel model = models::BuildSatelliteDetailedModel(w.params);
+  EdgeTrackerParams params;
+  const EdgeModality with_rays(model, params, &w.scene), faces_only(model, params, nullptr);
+  const auto visible = with_rays.SampleVisibleEdges(Camera(), truth, 3.0);
+  const auto candidates = faces_only.SampleVisibleEdges(Camera(), truth, 3.0);
+  ASSERT_GT(candidates.size(), visible.size() + 20) << "the view must have occluded edges";
+  // Nearest rendered range in the 3x3 neighbourhood (an edge pixel may show either side).
+  auto nearest_range = [&](const Vec2& px) {
+    float best = std::numeric_limits<float>::infinity();
+    for (int dy = -1; dy <= 1; ++dy)
+      for (int dx = -1; dx <= 1; ++dx) {
+        const int x = static_cast<int>(std::lround(px.x())) + dx, y = static_cast<int>(std::lround(px.y())) + dy;
+        if (x >= 0 && y >= 0 && x < 640 && y < 480) best = std::min(best, render.range.at<float>(y, x));
+      }
+    return best;
+  };
+  auto is_visible_site = [](const std::vector<EdgeSite>& set, const EdgeSite& s) {
+    return std::any_of(set.begin(), set.end(),
+                       [&](const EdgeSite& v) { return (v.point_o - s.point_o).norm() < 1e-9; });
+  };
+  int agree_visible = 0, agree_hidden = 0, hidden = 0;
+  for (const EdgeSite& s : candidates) {
+    const double r = (truth * s.point_o).norm();
+    const double rendered = nearest_range(s.pixel);
+    if (is_visible_site(visible, s)) {
+      agree_visible += std::abs(rendered - r) < 0.004;  // on the visible surface (4 mm: panel thickness, pixel size)
+    } else {
+      ++hidden;
+      agree_hidden += rendered < r - 0.0005;  // something nearer covers it (yokes and rings: 1-4 mm nearer)
+    }
+  }
+  std::printf("visible sites %zu (%d on the rendered surface), hidden %d (%d behind nearer surface)\n", visible.size(),
+              agree_visible, hidden, agree_hidden);
+  EXPECT_GE(agree_visible, 0.97 * visible.size());
+  EXPECT_GE(agree_hidden, 0.97 * hidden);
+}
+
 TEST(EdgeTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
   auto scene = models::RayScene::Create();
   ASSERT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildCubeMesh(0.084)), SE3()));
@@ -243,6 +293,47 @@ TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
     EXPECT_TRUE(r.target_found) << k;
     EXPECT_LT((r.cMo.translation() - pose.translation()).head<2>().norm() / m_per_px, 0.5) << k;
   }
+}
+
+// Re-initialisation from 2D-3D correspondences after a loss: eight mock-up corners
+// clicked with 0.5 px of noise give a start pose the edge tracker then refines.
+TEST(EdgeTracker, ReinitialisesFromCorrespondencesBySolvePnP) {
+  const World w = MakeWorld();
+  EdgeTrackerConfig config;
+  config.levels = PresetC1(models::BuildSatelliteDetailedModel(w.params));
+  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  ASSERT_TRUE(tracker);
+  const SE3 truth = CameraLookingAt(Vec3(0.1, -0.06, 0.55), Vec3(0, 0, 0));
+  const models::LineModel detailed = models::BuildSatelliteDetailedModel(w.params);
+  std::vector<Vec3> points;
+  std::vector<Vec2> pixels;
+  unsigned seed = 7;
+  auto noise = [&] { return 0.5 * (((seed = seed * 1103515245u + 12345u) >> 8) % 2001 / 1000.0 - 1.0); };
+  for (int i = 0; i < 8; ++i) {  // the bus box corners and wing tips
+    const Vec3 X = detailed.points[i];
+    const auto p = Camera().ProjectPoint(truth * X);
+    ASSERT_TRUE(p);
+    points.push_back(X);
+    pixels.push_back(*p + Vec2(noise(), noise()));
+  }
+  const auto start = tracker->InitializeFromCorrespondences(points, pixels);
+  ASSERT_TRUE(start) << start.error();
+  const auto e0 = core::PoseDifference(*start, truth);
+  std::printf("solvePnP start: %.2f mm, %.3f deg\n", e0.translation_m * 1e3, e0.rotation_rad * 180 / M_PI);
+  EXPECT_LT(e0.translation_m, 0.01);
+  const EdgeTrackResult r = tracker->Track(Render(w, truth));
+  ASSERT_TRUE(r.target_found);
+  const auto e1 = core::PoseDifference(r.cMo, truth);
+  std::printf("after one frame: %.3f mm, %.3f deg\n", e1.translation_m * 1e3, e1.rotation_rad * 180 / M_PI);
+  EXPECT_LT(e1.translation_m, 0.3e-3);
+  EXPECT_LT(e1.rotation_rad * 180 / M_PI, 0.1);
+  // Bad input is an error, not a pose.
+  EXPECT_FALSE(tracker->InitializeFromCorrespondences({points.begin(), points.begin() + 3},
+                                                      {pixels.begin(), pixels.begin() + 3}));
+  std::vector<Vec2> wrong = pixels;
+  std::swap(wrong[0], wrong[5]);
+  std::swap(wrong[2], wrong[7]);
+  EXPECT_FALSE(tracker->InitializeFromCorrespondences(points, wrong));  // mismatched clicks: large reprojection error
 }
 
 TEST(EdgeTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {

@@ -4,7 +4,10 @@
 
 #include <cmath>
 
+#include <opencv2/calib3d.hpp>
+
 #include "homing/core/image_pyramid.hpp"
+#include "homing/core/so3.hpp"
 
 namespace homing::tracker::edge {
 
@@ -70,6 +73,49 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
   for (auto& level : modalities_)
     for (auto& m : level) m.ResetContrasts();
   level_ = LevelFor(cMo.translation().norm());
+}
+
+std::expected<core::SE3, std::string> EdgeTracker::InitializeFromCorrespondences(
+    const std::vector<core::Vec3>& points_o, const std::vector<core::Vec2>& pixels, double max_rms_px) {
+  if (points_o.size() != pixels.size())
+    return std::unexpected(fmt::format("{} object points but {} pixels", points_o.size(), pixels.size()));
+  if (points_o.size() < 4)
+    return std::unexpected(fmt::format("need at least 4 correspondences (got {})", points_o.size()));
+  std::vector<cv::Point3d> object;
+  std::vector<cv::Point2d> image;
+  for (std::size_t i = 0; i < points_o.size(); ++i) {
+    if (!points_o[i].allFinite() || !pixels[i].allFinite())
+      return std::unexpected(fmt::format("correspondence {} is not finite", i));
+    object.emplace_back(points_o[i].x(), points_o[i].y(), points_o[i].z());
+    image.emplace_back(pixels[i].x(), pixels[i].y());
+  }
+  const cv::Matx33d K(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
+  const auto d = camera_.distortion.ToArray();
+  const std::vector<double> dist(d.begin(), d.end());
+  cv::Mat rvec, tvec;
+  bool ok = false;
+  try {
+    ok = cv::solvePnP(object, image, K, dist, rvec, tvec, false, cv::SOLVEPNP_SQPNP);
+    if (ok) cv::solvePnPRefineLM(object, image, K, dist, rvec, tvec);
+  } catch (const cv::Exception& e) {
+    return std::unexpected(std::string("solvePnP: ") + e.what());
+  }
+  if (!ok) return std::unexpected(std::string("solvePnP found no pose (degenerate correspondences?)"));
+  const core::Vec3 tu(rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2));
+  const core::SE3 cMo(core::ExpSO3(tu), core::Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)));
+  double ss = 0.0;
+  for (std::size_t i = 0; i < points_o.size(); ++i) {
+    const core::Vec3 Xc = cMo * points_o[i];
+    if (Xc.z() <= 0.0) return std::unexpected(fmt::format("the solution puts point {} behind the camera", i));
+    const auto p = camera_.ProjectPoint(Xc);
+    if (!p) return std::unexpected(fmt::format("point {} does not project", i));
+    ss += (*p - pixels[i]).squaredNorm();
+  }
+  const double rms = std::sqrt(ss / points_o.size());
+  if (!(rms <= max_rms_px))
+    return std::unexpected(fmt::format("reprojection error {:.2f} px rms is above {:.2f} px", rms, max_rms_px));
+  Initialize(cMo);
+  return cMo;
 }
 
 void EdgeTracker::ForceLevel(int level) {

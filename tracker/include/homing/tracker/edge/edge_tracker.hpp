@@ -58,6 +58,14 @@ class EdgeTracker {
 
   // (Re)starts tracking from a known pose; clears LOST/FAILED.
   void Initialize(const core::SE3& cMo);
+  // (Re)starts from 2D-3D correspondences (object points, their pixels; at least 4),
+  // e.g. a user's clicks on model corners or a detector's matches: OpenCV's solvePnP
+  // (SQPnP, then Levenberg-Marquardt refinement) with the camera's distortion. Returns
+  // the pose, or why none was found (too few points, degenerate, behind the camera,
+  // reprojection error above max_rms_px).
+  std::expected<core::SE3, std::string> InitializeFromCorrespondences(const std::vector<core::Vec3>& points_o,
+                                                                      const std::vector<core::Vec2>& pixels,
+                                                                      double max_rms_px = 3.0);
   // Tracks one grey image (CV_8U or CV_32F).
   EdgeTrackResult Track(const cv::Mat& image);
   // An external event (e.g. a sudden illumination change, seed 004 IV.C.3) selects a

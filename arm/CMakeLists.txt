@@ -1,2 +1,4 @@
-# Serial-chain kinematics (6-DOF arm, pan/tilt mast) land with issue 5.
-homing_library(NAME arm DEPS homing::models)
+homing_library(NAME arm
+  SOURCES src/serial_chain.cpp src/velocity_control.cpp src/viper850.cpp
+  DEPS homing::core
+  PRIVATE_DEPS fmt::fmt)

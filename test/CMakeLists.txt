@@ -39,6 +39,10 @@ homing_test(NAME tracker_tests
   SOURCES tracker/edge_tracker_test.cpp
   LIBS homing::tracker homing::sim)
 
+homing_test(NAME arm_tests
+  SOURCES arm/arm_test.cpp
+  LIBS homing::arm)
+
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
           scenarios/translation_sweep_test.cpp scenarios/sequence_test.cpp
@@ -52,10 +56,10 @@ if(HOMING_WITH_VISP)
   add_library(homing_visp_adapter STATIC oracle/visp_adapter.cpp)
   set_target_properties(homing_visp_adapter PROPERTIES CXX_STANDARD 17)
   target_include_directories(homing_visp_adapter PUBLIC oracle)
-  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt)
+  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt visp_robot)
   homing_test(NAME oracle_tests
     SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp oracle/cao_oracle_test.cpp
-            oracle/mbt_cube_oracle_test.cpp
-    LIBS homing::core homing::models homing::tracker homing_visp_adapter homing_visp_peer opencv_imgcodecs)
+            oracle/mbt_cube_oracle_test.cpp oracle/arm_oracle_test.cpp
+    LIBS homing::core homing::models homing::tracker homing::arm homing_visp_adapter homing_visp_peer opencv_imgcodecs)
   target_compile_definitions(oracle_tests PRIVATE VISP_IMAGES_DIR="/usr/share/visp-images-data/ViSP-images")
 endif()

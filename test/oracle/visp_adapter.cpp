@@ -6,6 +6,7 @@
 #include <visp3/core/vpRobust.h>
 #include <visp3/core/vpXmlParserCamera.h>
 #include <visp3/mbt/vpMbEdgeTracker.h>
+#include <visp3/robot/vpViper850.h>
 
 namespace homing::oracle {
 
@@ -84,6 +85,30 @@ VispCaoPolygons VispLoadCaoPolygons(const std::string& path) {
   } catch (const vpException& e) {
     out.error = e.getMessage();
   }
+  return out;
+}
+
+VispViperKinematics VispViper850(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix4d& eMc) {
+  vpViper850 robot;
+  vpHomogeneousMatrix M;
+  for (unsigned int r = 0; r < 4; ++r)
+    for (unsigned int c = 0; c < 4; ++c) M[r][c] = eMc(r, c);
+  robot.set_eMc(M);
+  vpColVector qv(6);
+  for (unsigned int i = 0; i < 6; ++i) qv[i] = q[i];
+  VispViperKinematics out;
+  const vpHomogeneousMatrix fMc = robot.get_fMc(qv);
+  vpHomogeneousMatrix fMe;
+  robot.get_fMe(qv, fMe);
+  vpMatrix eJe, fJe;
+  robot.get_eJe(qv, eJe);
+  robot.get_fJe(qv, fJe);
+  for (unsigned int r = 0; r < 4; ++r)
+    for (unsigned int c = 0; c < 4; ++c) out.fMc(r, c) = fMc[r][c], out.fMe(r, c) = fMe[r][c];
+  for (unsigned int r = 0; r < 6; ++r)
+    for (unsigned int c = 0; c < 6; ++c) out.eJe(r, c) = eJe[r][c], out.fJe(r, c) = fJe[r][c];
+  const vpColVector lo = robot.getJointMin(), hi = robot.getJointMax();
+  for (unsigned int i = 0; i < 6; ++i) out.q_min[i] = lo[i], out.q_max[i] = hi[i];
   return out;
 }
 

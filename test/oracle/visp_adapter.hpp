@@ -37,4 +37,12 @@ struct VispCaoPolygons {
 };
 VispCaoPolygons VispLoadCaoPolygons(const std::string& path);
 
+// vpViper850 with the camera at eMc: get_fMc(q), get_eJe(q), get_fJe(q).
+struct VispViperKinematics {
+  Eigen::Matrix4d fMc, fMe;
+  Eigen::Matrix<double, 6, 6> eJe, fJe;
+  Eigen::Matrix<double, 6, 1> q_min, q_max;
+};
+VispViperKinematics VispViper850(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix4d& eMc);
+
 }  // namespace homing::oracle

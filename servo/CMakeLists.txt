@@ -1,2 +1,3 @@
-# Visual-servo laws and the approach planner land with issue 5.
-homing_library(NAME servo DEPS homing::models)
+homing_library(NAME servo
+  SOURCES src/features.cpp src/servo_law.cpp
+  DEPS homing::core)

@@ -43,6 +43,10 @@ homing_test(NAME arm_tests
   SOURCES arm/arm_test.cpp
   LIBS homing::arm)
 
+homing_test(NAME servo_tests
+  SOURCES servo/servo_test.cpp
+  LIBS homing::servo)
+
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
           scenarios/translation_sweep_test.cpp scenarios/sequence_test.cpp
@@ -56,10 +60,11 @@ if(HOMING_WITH_VISP)
   add_library(homing_visp_adapter STATIC oracle/visp_adapter.cpp)
   set_target_properties(homing_visp_adapter PROPERTIES CXX_STANDARD 17)
   target_include_directories(homing_visp_adapter PUBLIC oracle)
-  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt visp_robot)
+  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt visp_robot visp_vs
+                      visp_visual_features)
   homing_test(NAME oracle_tests
     SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp oracle/cao_oracle_test.cpp
-            oracle/mbt_cube_oracle_test.cpp oracle/arm_oracle_test.cpp
-    LIBS homing::core homing::models homing::tracker homing::arm homing_visp_adapter homing_visp_peer opencv_imgcodecs)
+            oracle/mbt_cube_oracle_test.cpp oracle/arm_oracle_test.cpp oracle/servo_oracle_test.cpp
+    LIBS homing::core homing::models homing::tracker homing::arm homing::servo homing_visp_adapter homing_visp_peer opencv_imgcodecs)
   target_compile_definitions(oracle_tests PRIVATE VISP_IMAGES_DIR="/usr/share/visp-images-data/ViSP-images")
 endif()

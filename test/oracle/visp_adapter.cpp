@@ -7,6 +7,11 @@
 #include <visp3/core/vpXmlParserCamera.h>
 #include <visp3/mbt/vpMbEdgeTracker.h>
 #include <visp3/robot/vpViper850.h>
+#include <visp3/visual_features/vpFeatureBuilder.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+#include <visp3/visual_features/vpFeatureThetaU.h>
+#include <visp3/visual_features/vpFeatureTranslation.h>
+#include <visp3/vs/vpServo.h>
 
 namespace homing::oracle {
 
@@ -109,6 +114,58 @@ VispViperKinematics VispViper850(const Eigen::Matrix<double, 6, 1>& q, const Eig
     for (unsigned int c = 0; c < 6; ++c) out.eJe(r, c) = eJe[r][c], out.fJe(r, c) = fJe[r][c];
   const vpColVector lo = robot.getJointMin(), hi = robot.getJointMax();
   for (unsigned int i = 0; i < 6; ++i) out.q_min[i] = lo[i], out.q_max[i] = hi[i];
+  return out;
+}
+
+static vpHomogeneousMatrix ToVisp(const Eigen::Matrix4d& M) {
+  vpHomogeneousMatrix out;
+  for (unsigned int r = 0; r < 4; ++r)
+    for (unsigned int c = 0; c < 4; ++c) out[r][c] = M(r, c);
+  return out;
+}
+
+VispServoResult VispServo(int kind, const Eigen::Matrix4d& cMo_e, const Eigen::Matrix4d& cdMo_e,
+                          const std::vector<Eigen::Vector3d>& points_o, double lambda) {
+  const vpHomogeneousMatrix cMo = ToVisp(cMo_e), cdMo = ToVisp(cdMo_e);
+  const vpHomogeneousMatrix cdMc = cdMo * cMo.inverse();
+  vpServo task;
+  task.setServo(vpServo::EYEINHAND_CAMERA);
+  task.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
+  task.setLambda(lambda);
+  std::vector<vpFeaturePoint> p(points_o.size()), pd(points_o.size());
+  vpFeatureThetaU tu(vpFeatureThetaU::cdRc);
+  vpFeatureTranslation t(vpFeatureTranslation::cdMc);
+  tu.buildFrom(cdMc);
+  t.buildFrom(cdMc);
+  if (kind == 0 || kind == 2) {
+    for (std::size_t i = 0; i < points_o.size(); ++i) {
+      vpPoint P(points_o[i].x(), points_o[i].y(), points_o[i].z());
+      P.track(cMo);
+      vpFeatureBuilder::create(p[i], P);
+      vpPoint Pd(points_o[i].x(), points_o[i].y(), points_o[i].z());
+      Pd.track(cdMo);
+      vpFeatureBuilder::create(pd[i], Pd);
+      task.addFeature(p[i], pd[i]);
+    }
+  }
+  if (kind == 0) {
+    task.addFeature(tu, vpFeatureThetaU::selectTUz());
+    task.addFeature(t);
+  } else if (kind == 1) {
+    task.addFeature(t);
+    task.addFeature(tu);
+  }
+  const vpColVector v = task.computeControlLaw();
+  const vpMatrix L = task.getInteractionMatrix();
+  const vpColVector e = task.getError();
+  VispServoResult out;
+  out.L.resize(L.getRows(), L.getCols());
+  for (unsigned int r = 0; r < L.getRows(); ++r)
+    for (unsigned int c = 0; c < L.getCols(); ++c) out.L(r, c) = L[r][c];
+  out.error.resize(e.size());
+  for (unsigned int i = 0; i < e.size(); ++i) out.error[i] = e[i];
+  out.v.resize(v.size());
+  for (unsigned int i = 0; i < v.size(); ++i) out.v[i] = v[i];
   return out;
 }
 

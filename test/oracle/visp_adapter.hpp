@@ -45,4 +45,15 @@ struct VispViperKinematics {
 };
 VispViperKinematics VispViper850(const Eigen::Matrix<double, 6, 1>& q, const Eigen::Matrix4d& eMc);
 
+// vpServo (EYEINHAND_CAMERA, CURRENT interaction matrix, PSEUDO_INVERSE) with constant
+// gain lambda on seed 004's 2 1/2 D features: vpFeaturePoint of target_o (current and
+// desired), vpFeatureThetaU(cdRc) with selectTUz(), vpFeatureTranslation(cdMc).
+// kind: 0 = 2 1/2 D, 1 = PBVS (translation cdMc + full theta-u cdRc), 2 = IBVS on points_o.
+struct VispServoResult {
+  Eigen::MatrixXd L;
+  Eigen::VectorXd error, v;
+};
+VispServoResult VispServo(int kind, const Eigen::Matrix4d& cMo, const Eigen::Matrix4d& cdMo,
+                          const std::vector<Eigen::Vector3d>& points_o, double lambda);
+
 }  // namespace homing::oracle

@@ -15,9 +15,10 @@ core::SE3 T(double x, double z) { return core::SE3(core::Mat3::Identity(), core:
 
 // The transform from link i-1 to link i.
 core::SE3 JointTransform(DhConvention c, const DhJoint& j, double q) {
-  const double theta = q + j.theta_offset_rad;
-  if (c == DhConvention::kStandard) return Rz(theta) * T(0, j.d_m) * T(j.a_m, 0) * Rx(j.alpha_rad);
-  return Rx(j.alpha_rad) * T(j.a_m, 0) * Rz(theta) * T(0, j.d_m);
+  const double theta = j.prismatic ? j.theta_offset_rad : q + j.theta_offset_rad;
+  const double d = j.prismatic ? j.d_m + q : j.d_m;
+  if (c == DhConvention::kStandard) return Rz(theta) * T(0, d) * T(j.a_m, 0) * Rx(j.alpha_rad);
+  return Rx(j.alpha_rad) * T(j.a_m, 0) * Rz(theta) * T(0, d);
 }
 
 }  // namespace
@@ -72,8 +73,13 @@ Jacobian BaseJacobian(const SerialChain& chain, const JointVector& q) {
       axis_frame = frames[i];
     }
     const core::Vec3 z = axis_frame.rotation().col(2), o = axis_frame.translation();
-    J.block<3, 1>(0, i) = z.cross(p_e - o);
-    J.block<3, 1>(3, i) = z;
+    if (chain.joints[i].prismatic) {  // translation along z, no rotation
+      J.block<3, 1>(0, i) = z;
+      J.block<3, 1>(3, i).setZero();
+    } else {
+      J.block<3, 1>(0, i) = z.cross(p_e - o);
+      J.block<3, 1>(3, i) = z;
+    }
   }
   return J;
 }

@@ -30,6 +30,14 @@ SerialChain Viper850(const core::SE3& eMc, double velocity_scale) {
   return c;
 }
 
+SerialChain Viper850OnRail(double rail_length_m, const core::SE3& eMc, double velocity_scale) {
+  SerialChain c = Viper850(eMc, velocity_scale);
+  c.name = "viper850_on_rail";
+  DhJoint rail{0.0, 0.0, 0.0, -kPi / 2, 0.0, rail_length_m, 0.25 * velocity_scale, true};
+  c.joints.insert(c.joints.begin(), rail);
+  return c;
+}
+
 SerialChain PanTiltMast(double mast_height_m, double camera_offset_m) {
   SerialChain c;
   c.name = "pan_tilt_mast";

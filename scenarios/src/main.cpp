@@ -88,7 +88,23 @@ int RunSequence(const hs::SequenceConfig& config, const std::string& out_dir, bo
   return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
+int RunClosedLoop(const hs::ClosedLoopConfig& config, const std::string& out_dir) {
+  auto run = hs::RunClosedLoop(config);
+  if (!run) {
+    fmt::print(stderr, "homing: {}\n", run.error());
+    return hs::kExitBadInput;
+  }
+  if (auto ok = hs::WriteClosedLoopOutputs(*run, out_dir); !ok) {
+    fmt::print(stderr, "homing: {}\n", ok.error());
+    return hs::kExitOutputFailed;
+  }
+  fmt::print("{}", hs::ClosedLoopSummaryJson(*run));
+  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv\n", out_dir);
+  return run->converged ? hs::kExitOk : hs::kExitGoalNotMet;
+}
+
 int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
+  if (const auto* p = std::get_if<hs::ClosedLoopConfig>(&scenario)) return RunClosedLoop(*p, out_dir);
   if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) return RunSequence(*p, out_dir, video);
   if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) return RunTranslationSweep(*p, out_dir);

@@ -81,6 +81,30 @@ std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const Ya
   return c;
 }
 
+std::expected<void, core::InputError> ParseLighting(const YamlFields& root, sim::LightingSchedule& schedule) {
+  auto lights = root.Items("lighting");
+  if (!lights) return std::unexpected(lights.error());
+  for (const YamlFields& l : *lights) {
+    HOMING_TRY(l.AllowOnly({"at_s", "ambient", "sun_direction", "sun_irradiance"}));
+    sim::LightingSchedule::Entry e;
+    e.lighting.ambient = 0.03;
+    core::Vec3 dir(0.35, 0.25, 0.9);
+    double irradiance = 1.0;
+    HOMING_TRY(l.Read("at_s", e.start_s));
+    HOMING_TRY(l.Read("ambient", e.lighting.ambient));
+    HOMING_TRY(l.Read("sun_direction", dir));
+    HOMING_TRY(l.Read("sun_irradiance", irradiance));
+    if (!(dir.norm() > 0)) return std::unexpected(l.ErrorAt("sun_direction", "must not be zero"));
+    if (irradiance > 0) e.lighting.suns.push_back({dir.normalized(), irradiance, true});
+    if (auto ok = e.lighting.Validate(); !ok) return std::unexpected(l.ErrorAt("ambient", ok.error()));
+    if (!schedule.entries.empty() && e.start_s <= schedule.entries.back().start_s) {
+      return std::unexpected(l.ErrorAt("at_s", "lighting entries must be in increasing time"));
+    }
+    schedule.entries.push_back(e);
+  }
+  return {};
+}
+
 std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
   OpenLoopConfig c;
   HOMING_TRY(
@@ -120,26 +144,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
   HOMING_TRY(render->Read("shot_noise", c.shot_noise));
   HOMING_TRY(render->Read("mli_roughness", c.mli_roughness));
-  auto lights = root.Items("lighting");
-  if (!lights) return std::unexpected(lights.error());
-  for (const YamlFields& l : *lights) {
-    HOMING_TRY(l.AllowOnly({"at_s", "ambient", "sun_direction", "sun_irradiance"}));
-    sim::LightingSchedule::Entry e;
-    e.lighting.ambient = 0.03;
-    core::Vec3 dir(0.35, 0.25, 0.9);
-    double irradiance = 1.0;
-    HOMING_TRY(l.Read("at_s", e.start_s));
-    HOMING_TRY(l.Read("ambient", e.lighting.ambient));
-    HOMING_TRY(l.Read("sun_direction", dir));
-    HOMING_TRY(l.Read("sun_irradiance", irradiance));
-    if (!(dir.norm() > 0)) return std::unexpected(l.ErrorAt("sun_direction", "must not be zero"));
-    if (irradiance > 0) e.lighting.suns.push_back({dir.normalized(), irradiance, true});
-    if (auto ok = e.lighting.Validate(); !ok) return std::unexpected(l.ErrorAt("ambient", ok.error()));
-    if (!c.lighting.entries.empty() && e.start_s <= c.lighting.entries.back().start_s) {
-      return std::unexpected(l.ErrorAt("at_s", "lighting entries must be in increasing time"));
-    }
-    c.lighting.entries.push_back(e);
-  }
+  HOMING_TRY(ParseLighting(root, c.lighting));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
 }
@@ -242,6 +247,38 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
   return c;
 }
 
+std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFields& root) {
+  ClosedLoopConfig c;
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "law", "lambda", "rate_hz", "start_distance_m",
+                             "approach_angle_deg", "start_offset_deg", "flyaround_distance_m", "final_distance_m",
+                             "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "render", "lighting"}));
+  HOMING_TRY(root.Read("name", c.name));
+  int seed = static_cast<int>(c.seed);
+  HOMING_TRY(root.Read("seed", seed));
+  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
+  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(root.Read("law", c.law));
+  HOMING_TRY(root.Read("lambda", c.lambda));
+  HOMING_TRY(root.Read("rate_hz", c.rate_hz));
+  HOMING_TRY(root.Read("start_distance_m", c.start_distance_m));
+  HOMING_TRY(root.Read("approach_angle_deg", c.approach_angle_deg));
+  HOMING_TRY(root.Read("start_offset_deg", c.start_offset_deg));
+  HOMING_TRY(root.Read("flyaround_distance_m", c.flyaround_distance_m));
+  HOMING_TRY(root.Read("final_distance_m", c.final_distance_m));
+  HOMING_TRY(root.Read("max_speed_space_m_s", c.max_speed_space_m_s));
+  HOMING_TRY(root.Read("max_rotation_deg_s", c.max_rotation_deg_s));
+  HOMING_TRY(root.Read("max_time_s", c.max_time_s));
+  auto render = root.Child("render");
+  if (!render) return std::unexpected(render.error());
+  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
+  HOMING_TRY(render->Read("supersampling", c.supersampling));
+  HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
+  HOMING_TRY(render->Read("shot_noise", c.shot_noise));
+  HOMING_TRY(ParseLighting(root, c.lighting));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
 #undef HOMING_TRY
 
 }  // namespace
@@ -253,9 +290,14 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
   if (kind.empty())
     return std::unexpected(
-        root->ErrorAt("kind", "missing (one of: open_loop, translation_sweep, sequence, point_approach)"));
+        root->ErrorAt("kind", "missing (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
+  if (kind == "closed_loop") {
+    auto c = ParseClosedLoop(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
@@ -275,12 +317,14 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     return Scenario{*c};
   }
   return std::unexpected(root->ErrorAt(
-      "kind", fmt::format("unknown kind '{}' (one of: open_loop, translation_sweep, sequence, point_approach)", kind)));
+      "kind",
+      fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach)",
+                  kind)));
 }
 
 Scenario DefaultScenario() {
-  PointApproachConfig c;
-  c.name = "default_point_approach";
+  ClosedLoopConfig c;
+  c.name = "default_closed_loop_rendezvous";
   return Scenario{c};
 }
 

@@ -26,7 +26,7 @@ JointVector RandomJoints(const SerialChain& c, std::mt19937& rng, double inset =
 
 TEST(SerialChain, JacobiansEqualFiniteDifferences) {
   std::mt19937 rng(3);
-  for (const SerialChain& chain : {Viper850(kEmc), PanTiltMast()}) {
+  for (const SerialChain& chain : {Viper850(kEmc), Viper850OnRail(2.0, kEmc), PanTiltMast()}) {
     for (int trial = 0; trial < 50; ++trial) {
       const JointVector q = RandomJoints(chain, rng);
       const Jacobian Jt = ToolJacobian(chain, q), Jb = BaseJacobian(chain, q);

@@ -2,7 +2,7 @@
 // Serial-chain kinematics from Denavit-Hartenberg parameters, standard (Rz(theta) Tz(d)
 // Tx(a) Rx(alpha)) or modified (Craig: Rx(alpha) Tx(a) Rz(theta) Tz(d)), revolute joints:
 // forward kinematics, the base and end-effector Jacobians, a tool (camera) frame on the
-// flange, joint position and velocity limits. Frames: f the chain's base, e the last
+// flange, joint position and velocity limits; revolute or prismatic joints. Frames: f the chain's base, e the last
 // link's frame (the flange), t the tool, e.g. the camera (fMt = fMe * eMt).
 #include <expected>
 #include <string>
@@ -19,12 +19,13 @@ using Jacobian = Eigen::Matrix<double, 6, Eigen::Dynamic>;  // rows: (v, w)
 enum class DhConvention { kStandard, kModified };
 
 struct DhJoint {
-  double theta_offset_rad = 0.0;  // added to the joint variable
+  double theta_offset_rad = 0.0;  // added to the joint variable (revolute)
   double d_m = 0.0;
   double a_m = 0.0;
   double alpha_rad = 0.0;
   double min_rad = -3.14159265358979, max_rad = 3.14159265358979;
   double max_velocity_rad_s = 1.0;
+  bool prismatic = false;  // the joint variable adds to d (metres; limits and velocity in m, m/s)
 };
 
 struct SerialChain {

@@ -6,6 +6,7 @@
 #include <variant>
 
 #include "homing/core/input_error.hpp"
+#include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
 #include "homing/scenarios/sequence.hpp"
@@ -13,12 +14,13 @@
 
 namespace homing::scenarios {
 
-using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig>;
+using Scenario =
+    std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig, ClosedLoopConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 
-// The main job's built-in default (until the closed-loop rendezvous lands: the rover
-// point approach campaign).
+// The main job's built-in default: the closed-loop rendezvous under strong light
+// (scenarios/closed_loop/strong_light.yaml's values).
 Scenario DefaultScenario();
 
 }  // namespace homing::scenarios

@@ -1,4 +1,5 @@
-# Seed 004 IV.E, Fig. 9 (d)-(f): the closed-loop rendezvous under low light (the panels fade; Fig. 9 (d)-(f)). The camera
+# Seed 004 IV.E, Fig. 9 (d)-(f): the closed-loop rendezvous under low light, in which the
+# solar panels fade and the antennas carry the tracking. The camera
 # on the Viper 850 (on a 1.6 m rail) starts 1.2 m from the mock-up, 20 deg off the docking
 # axis with the target 2 deg off the image centre; the edge tracker (C2) feeds the
 # 2 1/2 D servo through the three phases to the docking distance (0.135 m, 56 m in space)

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/bench/closedloop_bench.hpp"
 #include "homing/bench/render_bench.hpp"
 #ifdef HOMING_HAVE_EDGE_BENCH
 #include "homing/bench/edge_bench.hpp"
@@ -186,6 +187,15 @@ int main(int argc, char** argv) {
         fmt::print("{}", *result);
         return hs::kExitOk;
       }
+      if (bench_name == "closedloop") {
+        auto result = homing::bench::RunClosedLoopBench(bench_out);
+        if (!result) {
+          fmt::print(stderr, "homing: {}\n", result.error());
+          return hs::kExitOutputFailed;
+        }
+        fmt::print("{}", *result);
+        return hs::kExitOk;
+      }
 #ifdef HOMING_HAVE_EDGE_BENCH
       if (bench_name == "edge") {
         auto result = homing::bench::RunEdgeBench(bench_out, {bench_frames, bench_stride, bench_peer_threshold});
@@ -197,8 +207,9 @@ int main(int argc, char** argv) {
         return hs::kExitOk;
       }
 #endif
-      // closedloop comes with issue 5; edge needs the ViSP peer (HOMING_WITH_VISP).
-      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render{})\n", bench_name,
+      // edge needs the ViSP peer (HOMING_WITH_VISP).
+      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render, closedloop{})\n",
+                 bench_name,
 #ifdef HOMING_HAVE_EDGE_BENCH
                  ", edge"
 #else

@@ -1,0 +1,60 @@
+// A short closed-loop rendezvous, every stage real (render, edge tracker C2, 2 1/2 D servo,
+// Viper 850 on its rail, DLS joint velocities at 15 Hz): it converges through the three
+// phases to within 1 mm and 0.5 deg of the docking pose of this short run (checked
+// against the ground truth, not the tracker), no joint limit hit, the target always in
+// view. The same with PBVS and IBVS.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "homing/scenarios/closed_loop.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+ClosedLoopConfig Short(const std::string& law) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/strong_light.yaml");
+  EXPECT_TRUE(loaded) << loaded.error().ToString();
+  ClosedLoopConfig c = std::get<ClosedLoopConfig>(*loaded);
+  c.law = law;
+  c.start_distance_m = 0.70;
+  c.approach_angle_deg = 8.0;
+  c.flyaround_distance_m = 0.62;
+  c.final_distance_m = 0.50;
+  c.max_speed_space_m_s = 1.0;  // 37.5 mm/s in the lab: a short test
+  c.max_rotation_deg_s = 10.0;
+  c.max_time_s = 60.0;
+  return c;
+}
+
+TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
+  for (const std::string law : {"2.5d", "pbvs", "ibvs"}) {
+    const auto run = RunClosedLoop(Short(law));
+    ASSERT_TRUE(run) << run.error();
+    const auto j = nlohmann::json::parse(ClosedLoopSummaryJson(*run));
+    std::printf("%s: %s\n", law.c_str(), j["final_error"].dump().c_str());
+    EXPECT_TRUE(run->converged) << law;
+    ASSERT_EQ(run->phases.size(), 3u) << law;
+    EXPECT_EQ(run->phases[1].name, "fly_around");
+    EXPECT_LT(run->final_t_m, 1e-3) << law;
+    EXPECT_LT(run->final_r_deg, 0.5) << law;
+    EXPECT_EQ(run->joint_limit_violations, 0) << law;
+    EXPECT_TRUE(run->target_always_in_view) << law;
+    EXPECT_EQ(j["tracked_frames"], j["frames"]) << law;
+    // The approach speed cap holds on every frame.
+    for (const auto& f : run->frames) ASSERT_LE(f.v.head<3>().norm(), Short(law).max_speed_lab_m_s() + 1e-12);
+  }
+}
+
+TEST(ClosedLoop, BadConfigurationsAreRejected) {
+  ClosedLoopConfig c = Short("2.5d");
+  c.law = "magic";
+  EXPECT_FALSE(RunClosedLoop(c));
+  c = Short("2.5d");
+  c.final_distance_m = 0.9;
+  EXPECT_FALSE(RunClosedLoop(c));
+}
+
+}  // namespace
+}  // namespace homing::scenarios

@@ -40,76 +40,55 @@ int RunPointApproach(const hs::PointApproachConfig& config, const std::string& o
   return all_reached ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
-int RunOpenLoop(const hs::OpenLoopConfig& config, const std::string& out_dir, bool video) {
-  auto run = hs::RunOpenLoop(config, video ? std::filesystem::path(out_dir) / "overlay.mp4" : std::filesystem::path());
+// A job's result: written atomically, its summary on stdout, the files on stderr, and the
+// exit code (1 when it ran but missed its goal).
+template <typename Run, typename Write, typename Summary, typename GoalMet>
+int Report(const std::expected<Run, std::string>& run, const std::string& out_dir, Write write, Summary summary,
+           const std::string& files, GoalMet goal_met) {
   if (!run) {
     fmt::print(stderr, "homing: {}\n", run.error());
     return hs::kExitBadInput;
   }
-  if (auto ok = hs::WriteOpenLoopOutputs(*run, out_dir); !ok) {
+  if (auto ok = write(*run, out_dir); !ok) {
     fmt::print(stderr, "homing: {}\n", ok.error());
     return hs::kExitOutputFailed;
   }
-  fmt::print("{}", hs::OpenLoopSummaryJson(*run));
-  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv{}\n", out_dir, video ? ", overlay.mp4" : "");
-  const bool all_tracked = std::all_of(run->frames.begin(), run->frames.end(), [](const auto& f) { return f.tracked; });
-  return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
+  fmt::print("{}", summary(*run));
+  fmt::print(stderr, "homing: wrote {}/{}\n", out_dir, files);
+  return goal_met(*run) ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
-int RunTranslationSweep(const hs::TranslationSweepConfig& config, const std::string& out_dir) {
-  auto run = hs::RunTranslationSweep(config);
-  if (!run) {
-    fmt::print(stderr, "homing: {}\n", run.error());
-    return hs::kExitBadInput;
-  }
-  if (auto ok = hs::WriteTranslationSweepOutputs(*run, out_dir); !ok) {
-    fmt::print(stderr, "homing: {}\n", ok.error());
-    return hs::kExitOutputFailed;
-  }
-  fmt::print("{}", hs::TranslationSweepSummaryJson(*run));
-  fmt::print(stderr, "homing: wrote {}/summary.json, trials.csv\n", out_dir);
-  const bool all_2x = std::all_of(run->limits.begin(), run->limits.end(),
-                                  [](const auto& l) { return l.seed_px == 0.0 || l.limit_px >= 2.0 * l.seed_px; });
-  return all_2x ? hs::kExitOk : hs::kExitGoalNotMet;
+std::filesystem::path VideoPath(const std::string& out_dir, bool video) {
+  return video ? std::filesystem::path(out_dir) / "overlay.mp4" : std::filesystem::path();
 }
 
-int RunSequence(const hs::SequenceConfig& config, const std::string& out_dir, bool video) {
-  auto run = hs::RunSequence(config, video ? std::filesystem::path(out_dir) / "overlay.mp4" : std::filesystem::path());
-  if (!run) {
-    fmt::print(stderr, "homing: {}\n", run.error());
-    return hs::kExitBadInput;
-  }
-  if (auto ok = hs::WriteSequenceOutputs(*run, out_dir); !ok) {
-    fmt::print(stderr, "homing: {}\n", ok.error());
-    return hs::kExitOutputFailed;
-  }
-  fmt::print("{}", hs::SequenceSummaryJson(*run));
-  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv{}\n", out_dir, video ? ", overlay.mp4" : "");
-  const bool all_tracked = std::all_of(run->frames.begin(), run->frames.end(), [](const auto& f) { return f.tracked; });
-  return all_tracked ? hs::kExitOk : hs::kExitGoalNotMet;
-}
-
-int RunClosedLoop(const hs::ClosedLoopConfig& config, const std::string& out_dir) {
-  auto run = hs::RunClosedLoop(config);
-  if (!run) {
-    fmt::print(stderr, "homing: {}\n", run.error());
-    return hs::kExitBadInput;
-  }
-  if (auto ok = hs::WriteClosedLoopOutputs(*run, out_dir); !ok) {
-    fmt::print(stderr, "homing: {}\n", ok.error());
-    return hs::kExitOutputFailed;
-  }
-  fmt::print("{}", hs::ClosedLoopSummaryJson(*run));
-  fmt::print(stderr, "homing: wrote {}/summary.json, frames.csv\n", out_dir);
-  return run->converged ? hs::kExitOk : hs::kExitGoalNotMet;
+template <typename Run>
+bool AllTracked(const Run& run) {
+  return std::all_of(run.frames.begin(), run.frames.end(), [](const auto& f) { return f.tracked; });
 }
 
 int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
-  if (const auto* p = std::get_if<hs::ClosedLoopConfig>(&scenario)) return RunClosedLoop(*p, out_dir);
-  if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) return RunSequence(*p, out_dir, video);
+  const std::string with_video = video ? ", overlay.mp4" : "";
   if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
-  if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) return RunTranslationSweep(*p, out_dir);
-  return RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), out_dir, video);
+  if (const auto* p = std::get_if<hs::ClosedLoopConfig>(&scenario)) {
+    return Report(hs::RunClosedLoop(*p), out_dir, hs::WriteClosedLoopOutputs, hs::ClosedLoopSummaryJson,
+                  "summary.json, frames.csv", [](const auto& r) { return r.converged; });
+  }
+  if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) {
+    return Report(hs::RunSequence(*p, VideoPath(out_dir, video)), out_dir, hs::WriteSequenceOutputs,
+                  hs::SequenceSummaryJson, "summary.json, frames.csv" + with_video,
+                  [](const auto& r) { return AllTracked(r); });
+  }
+  if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
+    return Report(hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs,
+                  hs::TranslationSweepSummaryJson, "summary.json, trials.csv", [](const auto& r) {
+                    return std::all_of(r.limits.begin(), r.limits.end(),
+                                       [](const auto& l) { return l.seed_px == 0.0 || l.limit_px >= 2.0 * l.seed_px; });
+                  });
+  }
+  return Report(hs::RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), VideoPath(out_dir, video)), out_dir,
+                hs::WriteOpenLoopOutputs, hs::OpenLoopSummaryJson, "summary.json, frames.csv" + with_video,
+                [](const auto& r) { return AllTracked(r); });
 }
 
 }  // namespace

@@ -12,15 +12,49 @@ namespace {
     if (auto _ok = (expr); !_ok) return std::unexpected(_ok.error()); \
   } while (0)
 
+// Fields several kinds share.
+std::expected<void, core::InputError> ReadSeed(const YamlFields& root, std::uint64_t& seed) {
+  int value = static_cast<int>(seed);
+  HOMING_TRY(root.Read("seed", value));
+  if (value < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
+  seed = static_cast<std::uint64_t>(value);
+  return {};
+}
+
+std::expected<void, core::InputError> ReadLargeMotionOptions(const YamlFields& root, bool& constant_velocity,
+                                                             int& pyramid_levels) {
+  auto tracker = root.Child("tracker");
+  if (!tracker) return std::unexpected(tracker.error());
+  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+  HOMING_TRY(tracker->Read("constant_velocity", constant_velocity));
+  HOMING_TRY(tracker->Read("pyramid_levels", pyramid_levels));
+  return {};
+}
+
+// render: {supersampling, read_noise_electrons, shot_noise[, mli_roughness]}.
+std::expected<void, core::InputError> ReadRender(const YamlFields& root, int& supersampling,
+                                                 double& read_noise_electrons, bool& shot_noise,
+                                                 double* mli_roughness) {
+  auto render = root.Child("render");
+  if (!render) return std::unexpected(render.error());
+  if (mli_roughness != nullptr) {
+    HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise", "mli_roughness"}));
+    HOMING_TRY(render->Read("mli_roughness", *mli_roughness));
+  } else {
+    HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
+  }
+  HOMING_TRY(render->Read("supersampling", supersampling));
+  HOMING_TRY(render->Read("read_noise_electrons", read_noise_electrons));
+  HOMING_TRY(render->Read("shot_noise", shot_noise));
+  return {};
+}
+
 std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const YamlFields& root) {
   PointApproachConfig c;
   HOMING_TRY(root.AllowOnly(
       {"kind", "name", "seed", "monte_carlo_runs", "camera", "target", "approach", "odometry", "tracker"}));
   HOMING_TRY(root.Read("name", c.name));
-  int seed = static_cast<int>(c.seed);
-  HOMING_TRY(root.Read("seed", seed));
-  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
-  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("monte_carlo_runs", c.monte_carlo_runs));
 
   auto camera = root.Child("camera");
@@ -111,21 +145,14 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
       root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target", "render",
                       "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change", "tracker"}));
   HOMING_TRY(root.Read("name", c.name));
-  int seed = static_cast<int>(c.seed);
-  HOMING_TRY(root.Read("seed", seed));
-  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
-  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("configuration", c.configuration));
   HOMING_TRY(root.Read("rate_hz", c.rate_hz));
   HOMING_TRY(root.Read("speed_m_s", c.speed_m_s));
   HOMING_TRY(root.Read("max_frames", c.max_frames));
   HOMING_TRY(root.Read("initial_error_m", c.initial_error_m));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
-  auto tracker = root.Child("tracker");
-  if (!tracker) return std::unexpected(tracker.error());
-  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
-  HOMING_TRY(tracker->Read("constant_velocity", c.constant_velocity));
-  HOMING_TRY(tracker->Read("pyramid_levels", c.pyramid_levels));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   auto traj = root.Child("trajectory");
   if (!traj) return std::unexpected(traj.error());
   HOMING_TRY(traj->AllowOnly({"start_distance_m", "flyaround_distance_m", "final_distance_m", "approach_angle_deg"}));
@@ -137,13 +164,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   if (!target) return std::unexpected(target.error());
   HOMING_TRY(target->AllowOnly({"wing_angle_deg"}));
   HOMING_TRY(target->Read("wing_angle_deg", c.wing_angle_deg));
-  auto render = root.Child("render");
-  if (!render) return std::unexpected(render.error());
-  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise", "mli_roughness"}));
-  HOMING_TRY(render->Read("supersampling", c.supersampling));
-  HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
-  HOMING_TRY(render->Read("shot_noise", c.shot_noise));
-  HOMING_TRY(render->Read("mli_roughness", c.mli_roughness));
+  HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness));
   HOMING_TRY(ParseLighting(root, c.lighting));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
@@ -154,10 +175,7 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configurations", "distances_m", "axes", "rate_hz", "travel_px",
                              "max_speed_px", "resolution_px", "tracker", "render"}));
   HOMING_TRY(root.Read("name", c.name));
-  int seed = static_cast<int>(c.seed);
-  HOMING_TRY(root.Read("seed", seed));
-  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
-  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("configurations", c.configurations));
   HOMING_TRY(root.Read("distances_m", c.distances_m));
   HOMING_TRY(root.Read("axes", c.axes));
@@ -165,17 +183,8 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
   HOMING_TRY(root.Read("travel_px", c.travel_px));
   HOMING_TRY(root.Read("max_speed_px", c.max_speed_px));
   HOMING_TRY(root.Read("resolution_px", c.resolution_px));
-  auto tracker = root.Child("tracker");
-  if (!tracker) return std::unexpected(tracker.error());
-  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
-  HOMING_TRY(tracker->Read("constant_velocity", c.constant_velocity));
-  HOMING_TRY(tracker->Read("pyramid_levels", c.pyramid_levels));
-  auto render = root.Child("render");
-  if (!render) return std::unexpected(render.error());
-  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
-  HOMING_TRY(render->Read("supersampling", c.supersampling));
-  HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
-  HOMING_TRY(render->Read("shot_noise", c.shot_noise));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
+  HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
 }
@@ -238,11 +247,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
     HOMING_TRY(m.Read("max_iterations", model.max_iterations));
     c.models.push_back(model);
   }
-  auto tracker = root.Child("tracker");
-  if (!tracker) return std::unexpected(tracker.error());
-  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
-  HOMING_TRY(tracker->Read("constant_velocity", c.constant_velocity));
-  HOMING_TRY(tracker->Read("pyramid_levels", c.pyramid_levels));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
 }
@@ -253,10 +258,7 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
                              "approach_angle_deg", "start_offset_deg", "flyaround_distance_m", "final_distance_m",
                              "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "render", "lighting"}));
   HOMING_TRY(root.Read("name", c.name));
-  int seed = static_cast<int>(c.seed);
-  HOMING_TRY(root.Read("seed", seed));
-  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
-  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("law", c.law));
   HOMING_TRY(root.Read("lambda", c.lambda));
   HOMING_TRY(root.Read("rate_hz", c.rate_hz));
@@ -268,12 +270,7 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
   HOMING_TRY(root.Read("max_speed_space_m_s", c.max_speed_space_m_s));
   HOMING_TRY(root.Read("max_rotation_deg_s", c.max_rotation_deg_s));
   HOMING_TRY(root.Read("max_time_s", c.max_time_s));
-  auto render = root.Child("render");
-  if (!render) return std::unexpected(render.error());
-  HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
-  HOMING_TRY(render->Read("supersampling", c.supersampling));
-  HOMING_TRY(render->Read("read_noise_electrons", c.read_noise_electrons));
-  HOMING_TRY(render->Read("shot_noise", c.shot_noise));
+  HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
   HOMING_TRY(ParseLighting(root, c.lighting));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;

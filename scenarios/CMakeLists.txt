@@ -1,6 +1,7 @@
 homing_library(NAME scenarios
   SOURCES
     src/gallery.cpp
+    src/arm_scene.cpp
     src/closed_loop.cpp
     src/model_export.cpp
     src/open_loop.cpp

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 
 #include "homing/arm/velocity_control.hpp"
 #include "homing/arm/viper850.hpp"
@@ -14,6 +15,8 @@
 #include "homing/core/so3.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
+#include "homing/scenarios/arm_scene.hpp"
+#include "homing/scenarios/overlay.hpp"
 #include "homing/servo/servo_law.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
@@ -62,7 +65,8 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
   return {};
 }
 
-std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& c) {
+std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& c,
+                                                        const std::filesystem::path& video_dir) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
   // The lab: a 1.6 m rail along +z_f (y_f up), the arm on its carriage, the mock-up at the
   // rail's far end with its docking axis pointing back along the rail.
@@ -74,6 +78,9 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   models::SatelliteParams params;
   auto render_scene = models::BuildSatelliteScene(params, wMo);
   if (!render_scene) return std::unexpected(render_scene.error());
+  // The arm in the lab scene: seen by the third-person camera, shadowing the mock-up.
+  auto arm_in_scene = ArmInScene::Add(*render_scene, chain, SE3());
+  if (!arm_in_scene) return std::unexpected(arm_in_scene.error());
   auto target_scene = models::BuildSatelliteScene(params);  // the tracker's, object frame
   if (!target_scene) return std::unexpected(target_scene.error());
   const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
@@ -117,6 +124,20 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   const servo::Gain gain = servo::Gain::Constant(c.lambda);
   const double dt = 1.0 / c.rate_hz, v_max = c.max_speed_lab_m_s(), w_max = c.max_rotation_deg_s * kDeg;
 
+  // Videos: the chaser's view with the tracked model, and a third-person lab camera.
+  constexpr int kVideoEvery = 5;
+  std::optional<OverlayVideo> chaser_video, lab_video;
+  const SE3 wMlab = core::LookAt(Vec3(2.6, 1.7, -0.4), Vec3(0.1, 0.55, 1.0), Vec3(0, 1, 0));
+  const sim::Renderer lab_renderer(camera, 640, 480, ro);
+  sim::RenderOutput lab_buffers;
+  if (!video_dir.empty()) {
+    auto a = OverlayVideo::Open(video_dir / "overlay.mp4", 15.0, cv::Size(640, 480));
+    if (!a) return std::unexpected(a.error());
+    chaser_video.emplace(std::move(*a));
+    auto b = OverlayVideo::Open(video_dir / "lab.mp4", 15.0, cv::Size(640, 480));
+    if (!b) return std::unexpected(b.error());
+    lab_video.emplace(std::move(*b));
+  }
   ClosedLoopRun run{c, {}, {}, false};
   std::size_t phase = 0;
   int phase_frames = 0, settled = 0;
@@ -125,6 +146,8 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   for (int k = 0; k * dt <= c.max_time_s; ++k) {
     const SE3 wMc = arm::ToolPose(chain, q);
     const SE3 cMo = wMc.Inverse() * wMo;
+    arm_in_scene->Pose(*render_scene, q);
+    render_scene->Commit();
     if (k == 0) tracker->Initialize(cMo);  // the seed's manual initialisation
     sim::SensorModel sensor;
     sensor.seed = c.seed;
@@ -174,6 +197,21 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     run.path_length_m += (cam - last_camera).norm();
     last_camera = cam;
     f.ms = ms;
+    if (chaser_video && k % kVideoEvery == 0) {
+      cv::Mat canvas = ToBgr8(buffers.image);
+      DrawEdgeModel(canvas, tracker->modality(r.level), camera, r.cMo, cv::Scalar(255, 200, 0));
+      DrawSites(canvas, tracker->modality(r.level).sites());
+      DrawCaption(canvas, fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.t_s, f.phase, f.model,
+                                      f.state, 1e3 * f.err_t_m, f.err_r_deg));
+      chaser_video->Write(canvas);
+      sensor.frame_index += 1000000;  // its own noise
+      sim::Lighting lab_light = schedule.entries[schedule.IndexAt(k * dt)].lighting;
+      lab_light.ambient = std::max(lab_light.ambient, 0.25);  // the lab's room light, for the viewer only
+      lab_renderer.Render(*render_scene, wMlab, lab_light, sensor, lab_buffers);
+      cv::Mat lab = ToBgr8(lab_buffers.image);
+      DrawCaption(lab, fmt::format("lab view  t {:.0f} s  {}", f.t_s, f.phase));
+      lab_video->Write(lab);
+    }
     run.frames.push_back(f);
     ++phase_frames;
 
@@ -190,6 +228,10 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
         break;
       }
     }
+  }
+  if (chaser_video) {
+    if (auto ok = chaser_video->Close(); !ok) return std::unexpected(ok.error());
+    if (auto ok = lab_video->Close(); !ok) return std::unexpected(ok.error());
   }
   if (!run.converged) {
     const auto& last = run.frames.back();

@@ -71,8 +71,10 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
   const std::string with_video = video ? ", overlay.mp4" : "";
   if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
   if (const auto* p = std::get_if<hs::ClosedLoopConfig>(&scenario)) {
-    return Report(hs::RunClosedLoop(*p), out_dir, hs::WriteClosedLoopOutputs, hs::ClosedLoopSummaryJson,
-                  "summary.json, frames.csv", [](const auto& r) { return r.converged; });
+    return Report(hs::RunClosedLoop(*p, video ? std::filesystem::path(out_dir) : std::filesystem::path()), out_dir,
+                  hs::WriteClosedLoopOutputs, hs::ClosedLoopSummaryJson,
+                  std::string("summary.json, frames.csv") + (video ? ", overlay.mp4, lab.mp4" : ""),
+                  [](const auto& r) { return r.converged; });
   }
   if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) {
     return Report(hs::RunSequence(*p, VideoPath(out_dir, video)), out_dir, hs::WriteSequenceOutputs,

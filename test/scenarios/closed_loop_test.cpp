@@ -5,7 +5,11 @@
 // view. The same with PBVS and IBVS.
 #include <gtest/gtest.h>
 
+#include <unistd.h>
+
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
@@ -45,6 +49,25 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
     // The approach speed cap holds on every frame.
     for (const auto& f : run->frames) ASSERT_LE(f.v.head<3>().norm(), Short(law).max_speed_lab_m_s() + 1e-12);
   }
+}
+
+// The arm is in the rendered lab scene; the run writes the chaser's overlay video and a
+// third-person view, every 5th frame.
+TEST(ClosedLoop, WritesTheChaserAndLabVideos) {
+  ClosedLoopConfig c = Short("2.5d");
+  c.max_time_s = 2.0;  // 31 frames
+  const auto dir = std::filesystem::temp_directory_path() / ("homing_cl_video_" + std::to_string(::getpid()));
+  const auto run = RunClosedLoop(c, dir);
+  ASSERT_TRUE(run) << run.error();
+  for (const char* name : {"overlay.mp4", "lab.mp4"}) {
+    cv::VideoCapture in((dir / name).string(), cv::CAP_FFMPEG);
+    ASSERT_TRUE(in.isOpened()) << name;
+    int frames = 0;
+    cv::Mat f;
+    while (in.read(f)) ++frames;
+    EXPECT_EQ(frames, (static_cast<int>(run->frames.size()) + 4) / 5) << name;
+  }
+  std::filesystem::remove_all(dir);
 }
 
 TEST(ClosedLoop, BadConfigurationsAreRejected) {

@@ -17,6 +17,7 @@
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/arm_scene.hpp"
 #include "homing/scenarios/overlay.hpp"
+#include "homing/servo/approach_planner.hpp"
 #include "homing/servo/servo_law.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
@@ -27,19 +28,6 @@ namespace {
 using core::SE3;
 using core::Vec3;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-// The camera at `distance` from the mock-up centre, `angle` off the docking axis (+z_o)
-// about y_o, looking at the centre, image y along -y_o.
-SE3 CameraOnApproach(double distance, double angle_rad) {
-  return core::LookAt(distance * Vec3(std::sin(angle_rad), 0, std::cos(angle_rad)), Vec3::Zero(), Vec3(0, 1, 0))
-      .Inverse();
-}
-
-struct Phase {
-  std::string name;
-  SE3 cdMo;
-  double tolerance_m, tolerance_rad;
-};
 
 sim::Lighting StrongSun() {
   sim::Lighting l;
@@ -101,20 +89,22 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   // Start: on the approach line, the target a little off the image centre.
   const double theta = c.approach_angle_deg * kDeg;
   const SE3 cMo0 = SE3(core::ExpSO3(Vec3(0, c.start_offset_deg * kDeg, 0)), Vec3::Zero()) *
-                   CameraOnApproach(c.start_distance_m, theta);
+                   servo::CameraOnApproachLine(c.start_distance_m, theta);
   arm::JointVector seed(7);
   seed << 0.2, -std::numbers::pi / 2, 0.0, 0.0, 0.0, std::numbers::pi / 2, 0.0;
   auto q0 = arm::InverseKinematics(chain, wMo * cMo0.Inverse(), seed);
   if (!q0) return std::unexpected("the start pose is out of the arm's reach: " + q0.error());
   arm::JointVector q = *q0;
 
-  const std::vector<Phase> phases = {
-      {"first_translation", CameraOnApproach(c.flyaround_distance_m, theta), c.waypoint_tolerance_m,
-       c.waypoint_tolerance_deg * kDeg},
-      {"fly_around", CameraOnApproach(c.flyaround_distance_m, 0.0), c.waypoint_tolerance_m,
-       c.waypoint_tolerance_deg * kDeg},
-      {"final_translation", CameraOnApproach(c.final_distance_m, 0.0), c.dock_tolerance_m, c.dock_tolerance_deg * kDeg},
-  };
+  servo::ApproachGeometry geometry;
+  geometry.flyaround_distance_m = c.flyaround_distance_m;
+  geometry.final_distance_m = c.final_distance_m;
+  geometry.approach_angle_rad = theta;
+  geometry.waypoint_tolerance_m = c.waypoint_tolerance_m;
+  geometry.waypoint_tolerance_rad = c.waypoint_tolerance_deg * kDeg;
+  geometry.dock_tolerance_m = c.dock_tolerance_m;
+  geometry.dock_tolerance_rad = c.dock_tolerance_deg * kDeg;
+  servo::ApproachPlanner planner(geometry);
   // IBVS: the bus box's corners.
   std::vector<Vec3> corners;
   for (int i = 0; i < 8; ++i) {
@@ -139,8 +129,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     lab_video.emplace(std::move(*b));
   }
   ClosedLoopRun run{c, {}, {}, false};
-  std::size_t phase = 0;
-  int phase_frames = 0, settled = 0;
+  int phase_frames = 0;
   sim::RenderOutput buffers;
   Vec3 last_camera = (wMo * cMo0.Inverse()).translation();
   for (int k = 0; k * dt <= c.max_time_s; ++k) {
@@ -157,7 +146,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     const auto t0 = std::chrono::steady_clock::now();
     renderer.Render(*render_scene, wMc, schedule.entries[schedule.IndexAt(k * dt)].lighting, sensor, buffers);
     const auto r = tracker->Track(buffers.image);
-    const Phase& ph = phases[phase];
+    const servo::ApproachPhase& ph = planner.phase();
     servo::ServoOutput s = c.law == "2.5d"   ? servo::TwoHalfDServo(r.cMo, ph.cdMo, Vec3::Zero(), gain)
                            : c.law == "pbvs" ? servo::PositionBasedServo(r.cMo, ph.cdMo, gain)
                                              : servo::ImageBasedServo(r.cMo, ph.cdMo, corners, gain);
@@ -216,14 +205,10 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     ++phase_frames;
 
     // Phase switching on the tracked pose (what the chaser knows).
-    const core::PoseError est = core::PoseDifference(r.cMo, ph.cdMo);
-    settled =
-        (r.target_found && est.translation_m < ph.tolerance_m && est.rotation_rad < ph.tolerance_rad) ? settled + 1 : 0;
-    if (settled >= 3) {
+    if (planner.Update(r.cMo, r.target_found)) {
       run.phases.push_back({ph.name, phase_frames, to_goal.translation_m, to_goal.rotation_rad / kDeg});
       phase_frames = 0;
-      settled = 0;
-      if (++phase == phases.size()) {
+      if (planner.done()) {
         run.converged = true;
         break;
       }
@@ -235,10 +220,10 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   }
   if (!run.converged) {
     const auto& last = run.frames.back();
-    run.phases.push_back({phases[phase].name, phase_frames, last.err_t_m, last.err_r_deg});
+    run.phases.push_back({planner.phase().name, phase_frames, last.err_t_m, last.err_r_deg});
   }
   const auto& last = run.frames.back();
-  const core::PoseError final_error = core::PoseDifference(last.cMo_true, phases.back().cdMo);
+  const core::PoseError final_error = core::PoseDifference(last.cMo_true, planner.phases().back().cdMo);
   run.final_t_m = final_error.translation_m;
   run.final_r_deg = final_error.rotation_rad / kDeg;
   return run;

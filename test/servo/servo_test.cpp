@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "homing/core/so3.hpp"
+#include "homing/servo/approach_planner.hpp"
 #include "homing/servo/servo_law.hpp"
 
 namespace homing::servo {
@@ -57,6 +58,50 @@ TEST(Gain, AdaptiveGainIsViSPsCurve) {
   EXPECT_NEAR(g.At(1e6), 0.4, 1e-12);
   EXPECT_NEAR(g.At(0.1), 3.6 * std::exp(-30.0 * 0.1 / 3.6) + 0.4, 1e-12);
   EXPECT_DOUBLE_EQ(Gain::Constant(0.7).At(123.0), 0.7);
+}
+
+}  // namespace
+}  // namespace homing::servo
+
+namespace homing::servo {
+namespace {
+
+TEST(ApproachPlanner, WalksThePhasesOnTheTrackedPose) {
+  ApproachGeometry g;
+  g.approach_angle_rad = 0.3;
+  g.settle_frames = 3;
+  ApproachPlanner planner(g);
+  ASSERT_EQ(planner.phases().size(), 3u);
+  EXPECT_EQ(planner.phase().name, "first_translation");
+  // The first goal is on the approach line at the fly-around distance, looking at the centre.
+  const core::SE3& goal = planner.phase().cdMo;
+  EXPECT_NEAR(goal.translation().norm(), g.flyaround_distance_m, 1e-12);
+  EXPECT_NEAR(goal.translation().x(), 0.0, 1e-12);  // the centre on the optical axis
+  // Two frames at the goal, one lost, then three: the phase ends on the third settled frame.
+  EXPECT_FALSE(planner.Update(goal, true));
+  EXPECT_FALSE(planner.Update(goal, true));
+  EXPECT_FALSE(planner.Update(goal, false));
+  EXPECT_FALSE(planner.Update(goal, true));
+  EXPECT_FALSE(planner.Update(goal, true));
+  EXPECT_TRUE(planner.Update(goal, true));
+  EXPECT_EQ(planner.phase().name, "fly_around");
+  for (int i = 0; i < 3; ++i) planner.Update(planner.phase().cdMo, true);
+  EXPECT_EQ(planner.phase().name, "final_translation");
+  // The dock: 0.3 mm tolerance; 0.5 mm off is not docked.
+  const core::SE3 near_dock(planner.phase().cdMo.rotation(),
+                            planner.phase().cdMo.translation() + core::Vec3(0.0005, 0, 0));
+  for (int i = 0; i < 5; ++i) EXPECT_FALSE(planner.Update(near_dock, true));
+  for (int i = 0; i < 3; ++i) planner.Update(planner.phase().cdMo, true);
+  EXPECT_TRUE(planner.done());
+}
+
+TEST(ApproachPlanner, LimitTwistKeepsTheDirection) {
+  core::Twist v;
+  v << 0.03, -0.04, 0.0, 0.0, 0.0, 0.2;
+  const core::Twist l = LimitTwist(v, 0.01, 1.0);
+  EXPECT_NEAR(l.head<3>().norm(), 0.01, 1e-15);
+  EXPECT_LT((l.normalized() - v.normalized()).norm(), 1e-15);
+  EXPECT_EQ(LimitTwist(v, 1.0, 1.0), v);
 }
 
 }  // namespace

@@ -32,6 +32,15 @@ constexpr double kDeg = std::numbers::pi / 180.0;
 
 bool IsPattern(const std::string& s) { return s.find('%') != std::string::npos; }
 
+// The pattern's file for frame k ("" if the pattern is not a printf integer pattern).
+std::string FrameFile(const std::string& pattern, int k) {
+  try {
+    return fmt::sprintf(pattern, k);
+  } catch (const fmt::format_error&) {
+    return {};
+  }
+}
+
 bool IsImageFile(const std::filesystem::path& p) {
   std::string e = p.extension().string();
   std::transform(e.begin(), e.end(), e.begin(), [](unsigned char c) { return std::tolower(c); });
@@ -50,9 +59,11 @@ class FrameSource {
     std::error_code ec;
     if (IsPattern(spec)) {
       s.kind_ = Kind::kPattern;
-      if (!std::filesystem::exists(fmt::sprintf(spec, first_frame), ec)) {
-        return std::unexpected(fmt::format("images: '{}' (the first frame of '{}') does not exist",
-                                           fmt::sprintf(spec, first_frame), spec));
+      const std::string first = FrameFile(spec, first_frame);
+      if (first.empty())
+        return std::unexpected(fmt::format("images: '{}' is not a printf pattern like img%04d.png", spec));
+      if (!std::filesystem::exists(first, ec)) {
+        return std::unexpected(fmt::format("images: '{}' (the first frame of '{}') does not exist", first, spec));
       }
     } else if (std::filesystem::is_directory(spec, ec)) {
       s.kind_ = Kind::kFolder;
@@ -79,7 +90,7 @@ class FrameSource {
     } else {
       std::filesystem::path p;
       if (kind_ == Kind::kPattern) {
-        p = fmt::sprintf(spec_, next_);
+        p = FrameFile(spec_, next_);
         std::error_code ec;
         if (!std::filesystem::exists(p, ec)) return false;
       } else {
@@ -140,7 +151,7 @@ class GroundTruth {
         return std::unexpected(fmt::format("{}: no ground-truth row for frame {}", spec_, position));
       return poses_[position];
     }
-    const std::filesystem::path p = kind_ == Kind::kPattern ? std::filesystem::path(fmt::sprintf(spec_, index))
+    const std::filesystem::path p = kind_ == Kind::kPattern ? std::filesystem::path(FrameFile(spec_, index))
                                     : position < static_cast<int>(files_.size()) ? files_[position]
                                                                                  : std::filesystem::path();
     if (p.empty()) return std::unexpected(fmt::format("{}: no ground-truth file for frame {}", spec_, position));

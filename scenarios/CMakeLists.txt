@@ -7,6 +7,7 @@ homing_library(NAME scenarios
     src/open_loop.cpp
     src/overlay.cpp
     src/point_approach.cpp
+    src/run_summary.cpp
     src/scenario_file.cpp
     src/sequence.cpp
     src/translation_sweep.cpp

@@ -21,6 +21,7 @@
 #include "homing/servo/servo_law.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "run_summary.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -28,13 +29,6 @@ namespace {
 using core::SE3;
 using core::Vec3;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-sim::Lighting StrongSun() {
-  sim::Lighting l;
-  l.ambient = 0.03;
-  l.suns.push_back({Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
-  return l;
-}
 
 }  // namespace
 
@@ -76,7 +70,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   ro.supersampling = c.supersampling;
   const sim::Renderer renderer(camera, 640, 480, ro);
   sim::LightingSchedule schedule = c.lighting;
-  if (schedule.entries.empty()) schedule.entries.push_back({0.0, StrongSun()});
+  if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
   // Sun directions are given in the mock-up's frame, as in the open-loop scenarios.
   for (auto& e : schedule.entries)
     for (auto& sun : e.lighting.suns) sun.direction_w = wMo.rotation() * sun.direction_w;

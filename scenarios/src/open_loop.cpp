@@ -14,6 +14,7 @@
 #include "homing/scenarios/overlay.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "run_summary.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -21,30 +22,6 @@ namespace {
 using core::SE3;
 using core::Vec3;
 constexpr double kDeg = std::numbers::pi / 180.0;
-
-sim::Lighting NominalSun() {
-  sim::Lighting l;
-  l.ambient = 0.03;
-  l.suns.push_back({Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
-  return l;
-}
-
-struct Stats {
-  double mean = 0, max = 0, sd = 0;
-};
-Stats Of(const std::vector<double>& v, bool absolute) {
-  Stats s;
-  if (v.empty()) return s;
-  for (double x : v) {
-    const double a = absolute ? std::abs(x) : x;
-    s.mean += a;
-    s.max = std::max(s.max, a);
-  }
-  s.mean /= v.size();
-  for (double x : v) s.sd += std::pow((absolute ? std::abs(x) : x) - s.mean, 2);
-  s.sd = std::sqrt(s.sd / v.size());
-  return s;
-}
 
 }  // namespace
 
@@ -217,13 +194,9 @@ std::string OpenLoopSummaryJson(const OpenLoopRun& run) {
   j["frames"] = run.frames.size();
   j["tracked_frames"] = tracked;
   j["model_switches"] = run.model_switches;
-  const char* names[6] = {"x_pct", "y_pct", "z_pct", "rot_x_deg", "rot_y_deg", "rot_z_deg"};
-  for (int i = 0; i < 6; ++i) {
-    const Stats s = Of(e[i], true);
-    j["error"][names[i]] = {{"mean", s.mean}, {"max", s.max}, {"sd", s.sd}};
-  }
-  const Stats m = Of(ms, false);
-  j["ms_per_frame"] = {{"mean", m.mean}, {"std", m.sd}};
+  j["error"] = PoseErrorJson(e);
+  const nlohmann::json m = StatsJson(ms, false);
+  j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
   j["error_note"] =
       "position: |error| in the camera frame as % of the camera-target distance; rotation: |theta-u| per axis";
   if (!run.frames.empty()) {

@@ -24,6 +24,7 @@
 #include "homing/models/ray_scene.hpp"
 #include "homing/scenarios/overlay.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "run_summary.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -167,19 +168,6 @@ class GroundTruth {
   std::vector<std::filesystem::path> files_;
   std::vector<core::SE3> poses_;
 };
-
-struct Stats {
-  double mean = 0, max = 0, sd = 0;
-};
-Stats AbsStats(const std::vector<double>& v) {
-  Stats s;
-  if (v.empty()) return s;
-  for (double x : v) s.mean += std::abs(x), s.max = std::max(s.max, std::abs(x));
-  s.mean /= v.size();
-  for (double x : v) s.sd += std::pow(std::abs(x) - s.mean, 2);
-  s.sd = std::sqrt(s.sd / v.size());
-  return s;
-}
 
 }  // namespace
 
@@ -351,16 +339,10 @@ std::string SequenceSummaryJson(const SequenceRun& run) {
   j["tracked_frames"] = tracked;
   j["model_switches"] = run.model_switches;
   if (run.has_ground_truth) {
-    const char* names[6] = {"x_pct", "y_pct", "z_pct", "rot_x_deg", "rot_y_deg", "rot_z_deg"};
-    for (int i = 0; i < 6; ++i) {
-      const Stats s = AbsStats(e[i]);
-      j["error"][names[i]] = {{"mean", s.mean}, {"max", s.max}, {"sd", s.sd}};
-    }
+    j["error"] = PoseErrorJson(e);
   }
-  double mean = 0, sd = 0;
-  for (double x : ms) mean += x / ms.size();
-  for (double x : ms) sd += (x - mean) * (x - mean) / ms.size();
-  j["ms_per_frame"] = {{"mean", mean}, {"std", std::sqrt(sd)}};
+  const nlohmann::json m = StatsJson(ms, false);
+  j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
   return j.dump(2) + "\n";
 }
 

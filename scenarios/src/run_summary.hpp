@@ -1,0 +1,19 @@
+#pragma once
+// Pieces the scenario runners share (private to scenarios/): seed 004's nominal sun (the
+// directions in the mock-up's frame) and the summary.json statistics of per-frame errors
+// and timings.
+#include <nlohmann/json.hpp>
+#include <vector>
+
+#include "homing/sim/lighting.hpp"
+
+namespace homing::scenarios {
+
+sim::Lighting NominalSun();
+
+// {"mean", "max", "sd"} of |x| (absolute) or x.
+nlohmann::json StatsJson(const std::vector<double>& values, bool absolute);
+// "error": x_pct, y_pct, z_pct, rot_x_deg, rot_y_deg, rot_z_deg from the six per-frame series.
+nlohmann::json PoseErrorJson(const std::vector<double> (&errors)[6]);
+
+}  // namespace homing::scenarios

@@ -55,6 +55,47 @@ void InArena(int threads, F&& f) {
   }
 }
 
+// The s x s sample positions of pixel (x, y), offsets from its centre in [-1/2, 1/2):
+// multi-jittered sampling (Chiu, Shirley and Wang 1994), shuffled per pixel. A regular
+// s x s grid quantises a straight edge's coverage of a pixel to steps of 1/s, the same
+// for every pixel along the edge: a rendered edge then sits up to 1/(2s) px from its true
+// position, coherently along its whole length, and the error saw-tooths as the edge
+// moves (at s = 2, a quarter pixel: the whole z error budget of the nominal approach at
+// 1 m). Multi-jittered samples are stratified in 2D and also fall in s^2 distinct
+// columns and rows, so coverage steps are 1/s^2, and the per-pixel shuffle and jitter
+// make what remains independent from pixel to pixel, as a real pixel's area integral
+// has no preferred positions at all. Deterministic (hashed), so renders are repeatable.
+// s = 1 keeps the pixel centre: a point sample, no antialiasing.
+std::vector<Eigen::Vector2d> MultiJitteredOffsets(int s, int x, int y) {
+  if (s == 1) return {Eigen::Vector2d::Zero()};
+  const int n = s * s;
+  std::vector<int> column_slot(n), row_slot(n);  // sub-slot of sample (i, j) in its column / row
+  for (int j = 0; j < s; ++j)
+    for (int i = 0; i < s; ++i) column_slot[j * s + i] = j, row_slot[j * s + i] = i;
+  std::uint32_t state = Hash(x, y, 0x6a09e667) | 1u;
+  auto next = [&state](std::uint32_t m) {  // xorshift32, then a value in [0, m)
+    state ^= state << 13, state ^= state >> 17, state ^= state << 5;
+    return state % m;
+  };
+  auto unit = [&next] { return (next(1u << 24) + 0.5) / double(1u << 24); };
+  // Shuffle the sub-column slots within each column and the sub-row slots within each row:
+  // each keeps the n-rooks property (one sample per 1/n column and per 1/n row).
+  for (int i = 0; i < s; ++i) {
+    for (int a = s - 1; a > 0; --a) std::swap(column_slot[a * s + i], column_slot[int(next(a + 1)) * s + i]);
+  }
+  for (int j = 0; j < s; ++j) {
+    for (int a = s - 1; a > 0; --a) std::swap(row_slot[j * s + a], row_slot[j * s + int(next(a + 1))]);
+  }
+  std::vector<Eigen::Vector2d> out(n);
+  for (int j = 0; j < s; ++j) {
+    for (int i = 0; i < s; ++i) {
+      const int k = j * s + i;
+      out[k] = Eigen::Vector2d((i * s + column_slot[k] + unit()) / n - 0.5, (j * s + row_slot[k] + unit()) / n - 0.5);
+    }
+  }
+  return out;
+}
+
 struct LaneHit {
   bool hit = false;
   float t = 0;
@@ -80,11 +121,9 @@ Renderer::Renderer(CameraModel camera, int width_px, int height_px, RenderOption
   tbb::parallel_for(0, height_, [&](int y) {
     for (int x = 0; x < width_; ++x) {
       centres_[std::size_t(y) * width_ + x] = ray(x, y);
-      for (int j = 0; j < s; ++j) {
-        for (int i = 0; i < s; ++i) {
-          samples_[((std::size_t(y) * width_ + x) * s + j) * s + i] =
-              ray(x + (i + 0.5) / s - 0.5, y + (j + 0.5) / s - 0.5);
-        }
+      const auto offsets = MultiJitteredOffsets(s, x, y);
+      for (int k = 0; k < s * s; ++k) {
+        samples_[(std::size_t(y) * width_ + x) * s * s + k] = ray(x + offsets[k].x(), y + offsets[k].y());
       }
     }
   });

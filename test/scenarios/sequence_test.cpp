@@ -53,7 +53,9 @@ std::filesystem::path WriteCubeSequence(const std::filesystem::path& dir) {
   EXPECT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildCubeMesh(0.084)), SE3()));
   scene->Commit();
   sim::RenderOptions opt;
-  opt.supersampling = 2;
+  // 3 x 3 multi-jittered samples: at 2 x 2 the coverage noise at edge pixels (sd up to
+  // 1/8 px) rather than the tracker sets this short sequence's error.
+  opt.supersampling = 3;
   const sim::Renderer renderer(Camera(), 640, 480, opt);
   sim::Lighting light;
   light.ambient = 0.1;

@@ -181,6 +181,61 @@ TEST(Renderer, SatelliteWingTipEdgesMatchTheProjection) {
   EXPECT_LT(sum / samples, 0.15);
 }
 
+// The mean position, along a whole axis-aligned edge, of the rendered edge minus its
+// projection, for an edge at subpixel phase `phase_px`: each row's edge is located by the
+// area rule (a pixel covers [i - 1/2, i + 1/2), so the edge sits at the window's end
+// minus the covered fraction summed over the window), exact for a pixel-area integral.
+// Returns the mean over rows and the spread (sd) from row to row.
+std::pair<double, double> AxisAlignedEdgeBias(int supersampling, double phase_px) {
+  core::PinholeCamera cam;
+  cam.width_px = 100, cam.height_px = 160;
+  cam.fx = cam.fy = 800.0, cam.cx = 50.0, cam.cy = 80.0;
+  const double edge_u = 40.0 + phase_px;
+  // The face z = 0 of a 0.2 m cube, 1 m in front of the camera (world = camera frame):
+  // its left edge projects to u = edge_u down the whole image.
+  auto scene = models::RayScene::Create();
+  EXPECT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildCubeMesh(0.2)),
+                               SE3::FromThetaU(Vec3((edge_u - cam.cx) / cam.fx, -0.1, 1.0), Vec3::Zero())));
+  scene->Commit();
+  RenderOptions opt;
+  opt.supersampling = supersampling;
+  const RenderOutput out = Renderer(cam, 100, 160, opt).Render(*scene, SE3(), AmbientOnly(), SensorModel{});
+  const float face = out.radiance.at<float>(80, 80);
+  std::vector<double> err;
+  const int lo = 40 - 4, hi = 40 + 5;
+  for (int y = 10; y < 150; ++y) {
+    double covered = 0.0;
+    for (int x = lo; x <= hi; ++x) covered += out.radiance.at<float>(y, x) / face;
+    err.push_back((hi + 0.5 - covered) - edge_u);
+  }
+  double mean = 0.0, var = 0.0;
+  for (double e : err) mean += e / err.size();
+  for (double e : err) var += (e - mean) * (e - mean) / err.size();
+  return {mean, std::sqrt(var)};
+}
+
+// A regular s x s sample grid puts every pixel's samples at the same positions, so an
+// axis-aligned edge renders up to 1/(2s) px off, coherently along its whole length (the
+// sawtooth that biased the nominal approach's range by 0.27 %). The multi-jittered
+// pattern must leave no coherent bias at any phase, only small independent per-row errors.
+TEST(Renderer, AxisAlignedEdgesCarryNoCoherentSamplingBias) {
+  for (int s : {2, 3}) {
+    double worst = 0.0, worst_sd = 0.0;
+    for (int k = 0; k < 10; ++k) {
+      const auto [mean, sd] = AxisAlignedEdgeBias(s, 0.05 + 0.1 * k);
+      worst = std::max(worst, std::abs(mean));
+      worst_sd = std::max(worst_sd, sd);
+    }
+    std::printf("s = %d: worst mean edge bias %.4f px, worst row-to-row sd %.4f px\n", s, worst, worst_sd);
+    EXPECT_LT(worst, 0.03) << "s = " << s;  // a regular grid: 0.24 px at s = 2, 0.15 at s = 3
+    // One of the s^2 column slots holds the edge: its sample's coverage error has an sd of
+    // at most 1 / (2 s^2) (Bernoulli); 20 % over it for the sd's estimate from 140 rows.
+    EXPECT_LT(worst_sd, 1.2 * 0.5 / (s * s)) << "s = " << s;
+  }
+  // s = 1 samples the pixel centre: the edge snaps to the nearest pixel boundary.
+  EXPECT_NEAR(AxisAlignedEdgeBias(1, 0.3).first, 0.2, 1e-6);
+}
+
 struct SatelliteShot {
   models::RayScene scene;
   SE3 wMc;

@@ -273,28 +273,28 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
       Vec3f dirs[16];
       float irr[16], dist[16];
       // Most packets of a space scene see only black sky: no lights to evaluate.
-      for (const DirectionalLight& sun : lighting.suns) {
-        if (!any_hit) break;
-        const Vec3f Ld = sun.direction_w.cast<float>();
-        for (int i = 0; i < 16; ++i)
-          dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
-        add_light(dirs, irr, dist, sun.shadows);
-      }
-      for (const SpotLight& spot : lighting.spots) {
-        if (!any_hit) break;
-        const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
-        const float c_out = std::cos(float(spot.outer_half_angle_rad)),
-                    c_in = std::cos(float(spot.inner_half_angle_rad));
-        for (int i = 0; i < 16; ++i) {
-          irr[i] = 0.0f;
-          if (!lane[i].hit) continue;
-          const Vec3f to = P - lane[i].p;
-          const float d2 = to.squaredNorm(), d = std::sqrt(d2);
-          dirs[i] = to / d;
-          dist[i] = d;
-          irr[i] = float(spot.intensity) * Smoothstep(c_out, c_in, -dirs[i].dot(axis)) / d2;
+      if (any_hit) {
+        for (const DirectionalLight& sun : lighting.suns) {
+          const Vec3f Ld = sun.direction_w.cast<float>();
+          for (int i = 0; i < 16; ++i)
+            dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
+          add_light(dirs, irr, dist, sun.shadows);
         }
-        add_light(dirs, irr, dist, spot.shadows);
+        for (const SpotLight& spot : lighting.spots) {
+          const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
+          const float c_out = std::cos(float(spot.outer_half_angle_rad)),
+                      c_in = std::cos(float(spot.inner_half_angle_rad));
+          for (int i = 0; i < 16; ++i) {
+            irr[i] = 0.0f;
+            if (!lane[i].hit) continue;
+            const Vec3f to = P - lane[i].p;
+            const float d2 = to.squaredNorm(), d = std::sqrt(d2);
+            dirs[i] = to / d;
+            dist[i] = d;
+            irr[i] = float(spot.intensity) * Smoothstep(c_out, c_in, -dirs[i].dot(axis)) / d2;
+          }
+          add_light(dirs, irr, dist, spot.shadows);
+        }
       }
       for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel] += radiance[i];
       if (per_pixel == 1) {  // the samples are the pixel centres: ground truth from the same hits

@@ -6,12 +6,13 @@
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/camera_io.hpp"
 
+#include "test_dir.hpp"
+
 namespace homing::core {
 namespace {
 
 std::filesystem::path Temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("homing_io_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const testutil::TestDir dir("io");  // removed when the test process exits
   return dir / name;
 }
 

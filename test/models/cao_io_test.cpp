@@ -9,12 +9,13 @@
 #include "homing/core/atomic_file.hpp"
 #include "homing/models/cao_io.hpp"
 
+#include "test_dir.hpp"
+
 namespace homing::models {
 namespace {
 
 std::filesystem::path Temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("homing_cao_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const testutil::TestDir dir("cao");  // removed when the test process exits
   return dir / name;
 }
 

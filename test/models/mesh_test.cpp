@@ -7,12 +7,13 @@
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/satellite.hpp"
 
+#include "test_dir.hpp"
+
 namespace homing::models {
 namespace {
 
 std::filesystem::path Temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("homing_mesh_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const testutil::TestDir dir("mesh");  // removed when the test process exits
   return dir / name;
 }
 

@@ -7,12 +7,15 @@
 #include "homing/core/camera_io.hpp"
 #include "visp_adapter.hpp"
 
+#include "test_dir.hpp"
+
 namespace {
 
 using homing::core::PinholeCamera;
 
 std::filesystem::path TempPath(const std::string& name) {
-  return std::filesystem::temp_directory_path() / ("homing_oracle_" + std::to_string(::getpid()) + "_" + name);
+  static const homing::testutil::TestDir dir("oracle");  // removed when the test process exits
+  return dir / name;
 }
 
 PinholeCamera Camera() {

@@ -8,6 +8,8 @@
 #include <nlohmann/json.hpp>
 #include <sstream>
 
+#include "test_dir.hpp"
+
 namespace {
 
 struct Result {
@@ -26,8 +28,7 @@ Result RunCli(const std::string& args) {
 }
 
 std::filesystem::path Temp(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("homing_cli_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(dir);
+  static const homing::testutil::TestDir dir("cli");  // removed when the test process exits
   return dir / name;
 }
 

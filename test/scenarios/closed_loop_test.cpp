@@ -5,14 +5,14 @@
 // view. The same with PBVS and IBVS.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+
+#include "test_dir.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -56,8 +56,8 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
 TEST(ClosedLoop, WritesTheChaserAndLabVideos) {
   ClosedLoopConfig c = Short("2.5d");
   c.max_time_s = 2.0;  // 31 frames
-  const auto dir = std::filesystem::temp_directory_path() / ("homing_cl_video_" + std::to_string(::getpid()));
-  const auto run = RunClosedLoop(c, dir);
+  const testutil::TestDir dir("cl_video");
+  const auto run = RunClosedLoop(c, dir.path());
   ASSERT_TRUE(run) << run.error();
   for (const char* name : {"overlay.mp4", "lab.mp4"}) {
     cv::VideoCapture in((dir / name).string(), cv::CAP_FFMPEG);
@@ -67,7 +67,6 @@ TEST(ClosedLoop, WritesTheChaserAndLabVideos) {
     while (in.read(f)) ++frames;
     EXPECT_EQ(frames, (static_cast<int>(run->frames.size()) + 4) / 5) << name;
   }
-  std::filesystem::remove_all(dir);
 }
 
 TEST(ClosedLoop, BadConfigurationsAreRejected) {

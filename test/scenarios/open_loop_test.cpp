@@ -3,14 +3,14 @@
 // targets, half the seed's own results: x, y < 0.04 %, z < 0.25 %, rotation < 1 deg.
 #include <gtest/gtest.h>
 
-#include <unistd.h>
-
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+
+#include "test_dir.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -91,7 +91,7 @@ TEST(OpenLoop, ShortFinalTranslationThroughTheModelSwitch) {
 TEST(OpenLoop, WritesAnOverlayVideoOfEveryFrame) {
   OpenLoopConfig c = ShortNominal();
   c.max_frames = 12;
-  const auto dir = std::filesystem::temp_directory_path() / ("homing_overlay_" + std::to_string(::getpid()));
+  const testutil::TestDir dir("overlay");
   const auto video = dir / "overlay.mp4";
   const auto run = RunOpenLoop(c, video);
   ASSERT_TRUE(run) << run.error();
@@ -104,7 +104,6 @@ TEST(OpenLoop, WritesAnOverlayVideoOfEveryFrame) {
   while (in.read(f)) ++frames;
   EXPECT_EQ(frames, 12);
   EXPECT_FALSE(std::filesystem::exists(dir / "overlay.partial.mp4"));
-  std::filesystem::remove_all(dir);
 }
 
 TEST(OpenLoop, BadConfigurationsAreRejected) {

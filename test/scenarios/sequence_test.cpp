@@ -4,7 +4,6 @@
 // user makes (missing files, a target behind the camera) reported with file and field.
 #include <fmt/format.h>
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <filesystem>
 #include <fstream>
@@ -19,17 +18,13 @@
 #include "homing/scenarios/sequence.hpp"
 #include "homing/sim/renderer.hpp"
 
+#include "test_dir.hpp"
+
 namespace homing::scenarios {
 namespace {
 
 using core::SE3;
 using core::Vec3;
-
-std::filesystem::path Dir() {
-  const auto d = std::filesystem::temp_directory_path() / ("homing_sequence_" + std::to_string(::getpid()));
-  std::filesystem::create_directories(d / "frames");
-  return d;
-}
 
 core::PinholeCamera Camera() {
   core::PinholeCamera c;
@@ -49,6 +44,7 @@ std::string MatrixText(const SE3& T) {
 // A 0.084 m cube (ViSP's mbt/cube size) turning and approaching, 20 frames, with its
 // truth: returns the scenario file.
 std::filesystem::path WriteCubeSequence(const std::filesystem::path& dir) {
+  std::filesystem::create_directories(dir / "frames");
   auto scene = models::RayScene::Create();
   EXPECT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildCubeMesh(0.084)), SE3()));
   scene->Commit();
@@ -89,8 +85,8 @@ std::filesystem::path WriteCubeSequence(const std::filesystem::path& dir) {
 }
 
 TEST(Sequence, TracksFramesOnDiskAgainstTheirGroundTruth) {
-  const auto dir = Dir();
-  const auto file = WriteCubeSequence(dir);
+  const testutil::TestDir dir("sequence");
+  const auto file = WriteCubeSequence(dir.path());
   auto loaded = LoadScenario(file);
   ASSERT_TRUE(loaded) << loaded.error().ToString();
   const auto run = RunSequence(std::get<SequenceConfig>(*loaded));
@@ -108,12 +104,11 @@ TEST(Sequence, TracksFramesOnDiskAgainstTheirGroundTruth) {
   std::string header;
   std::getline(csv, header);
   EXPECT_NE(header.find("err_z_pct"), std::string::npos);
-  std::filesystem::remove_all(dir);
 }
 
 TEST(Sequence, BadInputNamesTheFileAndField) {
-  const auto dir = Dir();
-  const auto file = WriteCubeSequence(dir);
+  const testutil::TestDir dir("sequence");
+  const auto file = WriteCubeSequence(dir.path());
   auto rewrite = [&](const std::string& from, const std::string& to) {
     std::ifstream in(file);
     std::string text((std::istreambuf_iterator<char>(in)), {});
@@ -138,7 +133,6 @@ TEST(Sequence, BadInputNamesTheFileAndField) {
   const auto bad = RunSequence(std::get<SequenceConfig>(*loaded));
   ASSERT_FALSE(bad);
   EXPECT_NE(bad.error().find("start.txt:1:5"), std::string::npos) << bad.error();
-  std::filesystem::remove_all(dir);
 }
 
 }  // namespace

@@ -25,7 +25,7 @@ struct EdgeTrackerConfig {
   // extra levels (each halves the image, so R covers 2^l R full-resolution pixels) before
   // the full-resolution search. Both off by default, as in the seed: on a smooth approach
   // the prediction extrapolates the estimate's own jitter about weakly observed axes
-  // (nominal C2: rotation error max 1.3 deg with it, 1.05 without).
+  // (nominal C2: rotation error max 1.19 deg with it, 0.79 without).
   bool constant_velocity = false;
   int pyramid_levels = 0;
   core::TrackerStateParams state;

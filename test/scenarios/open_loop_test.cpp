@@ -88,6 +88,19 @@ TEST(OpenLoop, ShortFinalTranslationThroughTheModelSwitch) {
   ExpectWithinTargets(*run);
 }
 
+// 1.0 to 0.96 m, where the wing tips have left the image and the range rests on the bus,
+// the antenna rims and the wings' width: the stretch whose frames reached z 0.27 % when the
+// renderer antialiased on a regular grid (coherent quarter-pixel edge errors).
+TEST(OpenLoop, ApproachAtOneMetreWithTheWingTipsOutOfViewStaysWithinTheTargets) {
+  OpenLoopConfig c = ShortNominal();
+  c.start_distance_m = 1.0;
+  c.max_frames = 45;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error();
+  EXPECT_EQ(run->frames.front().model, "far");
+  ExpectWithinTargets(*run);
+}
+
 TEST(OpenLoop, WritesAnOverlayVideoOfEveryFrame) {
   OpenLoopConfig c = ShortNominal();
   c.max_frames = 12;

@@ -1,13 +1,15 @@
 #!/usr/bin/python3
 """Plots a closed-loop run: the servo error and the distance to the phase's goal against time,
-and the camera's path in the mock-up's frame (3D), phases coloured.
+the joints within their limits, and the camera's path in the mock-up's frame (3D), phases
+coloured.
 
 usage: scripts/plot_closed_loop.py RUN_DIR [OUT.png]
 
-Reads RUN_DIR/frames.csv (written by `homing run` for kind: closed_loop). Runs with Debian's
-/usr/bin/python3 and python3-matplotlib.
+Reads RUN_DIR/frames.csv and RUN_DIR/summary.json (written by `homing run` for kind:
+closed_loop). Runs with Debian's /usr/bin/python3 and python3-matplotlib.
 """
 import csv
+import json
 import math
 import os
 import sys
@@ -47,22 +49,40 @@ def main(argv):
     if not rows:
         print(f"{path}: no frames", file=sys.stderr)
         return 3
+    try:
+        with open(os.path.join(run_dir, "summary.json")) as f:
+            limits = json.load(f).get("joint_limits", [])
+    except (OSError, ValueError):
+        limits = []
     t = [float(r["t_s"]) for r in rows]
-    fig = plt.figure(figsize=(13, 5))
-    ax1 = fig.add_subplot(1, 3, 1)
+    fig = plt.figure(figsize=(12, 9))
+    ax1 = fig.add_subplot(2, 2, 1)
     ax1.semilogy(t, [max(1e-9, float(r["servo_error"])) for r in rows], lw=0.8)
     ax1.set_xlabel("time (s)")
     ax1.set_ylabel("|s - s*|")
     ax1.set_title("servo error")
     ax1.grid(True, alpha=0.3)
-    ax2 = fig.add_subplot(1, 3, 2)
+    ax2 = fig.add_subplot(2, 2, 2)
     ax2.semilogy(t, [max(1e-7, float(r["goal_err_t_m"])) for r in rows], lw=0.8, label="translation (m)")
     ax2.semilogy(t, [max(1e-5, float(r["goal_err_r_deg"])) for r in rows], lw=0.8, label="rotation (deg)")
     ax2.set_xlabel("time (s)")
     ax2.set_title("true error to the phase's goal")
     ax2.legend(fontsize=8)
     ax2.grid(True, alpha=0.3)
-    ax3 = fig.add_subplot(1, 3, 3, projection="3d")
+    ax4 = fig.add_subplot(2, 2, 3)
+    # Each joint as a fraction of its range: 0 and 1 are its limits.
+    names = ["rail"] + [f"q{i}" for i in range(1, len(limits))]
+    for i, (lo, hi) in enumerate(limits):
+        ax4.plot(t, [(float(r[f"q{i + 1}"]) - lo) / (hi - lo) for r in rows], lw=0.9, label=names[i])
+    ax4.axhline(0.0, color="k", lw=0.8)
+    ax4.axhline(1.0, color="k", lw=0.8)
+    ax4.set_ylim(-0.05, 1.05)
+    ax4.set_xlabel("time (s)")
+    ax4.set_ylabel("position in the joint's range")
+    ax4.set_title("joints (0, 1: limits)" if limits else "joints (no summary.json: limits unknown)")
+    ax4.legend(fontsize=7, ncol=4)
+    ax4.grid(True, alpha=0.3)
+    ax3 = fig.add_subplot(2, 2, 4, projection="3d")
     colours = {"first_translation": "tab:blue", "fly_around": "tab:orange", "final_translation": "tab:green"}
     for phase, colour in colours.items():
         xs, ys, zs = [], [], []

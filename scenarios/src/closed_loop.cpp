@@ -122,7 +122,9 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     if (!b) return std::unexpected(b.error());
     lab_video.emplace(std::move(*b));
   }
-  ClosedLoopRun run{c, {}, {}, false};
+  ClosedLoopRun run;
+  run.config = c;
+  for (const arm::DhJoint& jl : chain.joints) run.joint_limits.emplace_back(jl.min_rad, jl.max_rad);
   int phase_frames = 0;
   sim::RenderOutput buffers;
   Vec3 last_camera = (wMo * cMo0.Inverse()).translation();
@@ -152,6 +154,11 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     std::vector<int> clamped;
     q = arm::IntegrateJoints(chain, q, cmd.qdot, dt, &clamped);
     run.joint_limit_violations += static_cast<int>(clamped.size());
+    for (int i = 0; i < chain.dof(); ++i) {
+      const arm::DhJoint& jl = chain.joints[i];
+      run.min_joint_margin =
+          std::min(run.min_joint_margin, std::min(q[i] - jl.min_rad, jl.max_rad - q[i]) / (jl.max_rad - jl.min_rad));
+    }
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     ClosedLoopFrame f;
@@ -234,6 +241,8 @@ std::string ClosedLoopSummaryJson(const ClosedLoopRun& run) {
         {{"name", p.name}, {"frames", p.frames}, {"end_error_m", p.end_error_m}, {"end_error_deg", p.end_error_deg}});
   j["final_error"] = {{"t_m", run.final_t_m}, {"r_deg", run.final_r_deg}};
   j["joint_limit_violations"] = run.joint_limit_violations;
+  j["joint_limits"] = run.joint_limits;
+  j["min_joint_margin"] = run.min_joint_margin;
   j["target_always_in_view"] = run.target_always_in_view;
   j["frames"] = run.frames.size();
   int tracked = 0;

@@ -44,6 +44,18 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
     EXPECT_LT(run->final_t_m, 1e-3) << law;
     EXPECT_LT(run->final_r_deg, 0.5) << law;
     EXPECT_EQ(run->joint_limit_violations, 0) << law;
+    // The reported joint margin is the closest any frame's joints came to the rail's and
+    // the arm's limits, and it is positive (no limit reached).
+    ASSERT_EQ(j["joint_limits"].size(), 7u) << law;
+    double margin = 0.5;
+    for (const auto& f : run->frames) {
+      for (int i = 0; i < 7; ++i) {
+        const double lo = j["joint_limits"][i][0], hi = j["joint_limits"][i][1];
+        margin = std::min(margin, std::min(f.q[i] - lo, hi - f.q[i]) / (hi - lo));
+      }
+    }
+    EXPECT_NEAR(j["min_joint_margin"].get<double>(), margin, 1e-12) << law;
+    EXPECT_GT(margin, 0.0) << law;
     EXPECT_TRUE(run->target_always_in_view) << law;
     EXPECT_EQ(j["tracked_frames"], j["frames"]) << law;
     // The approach speed cap holds on every frame.

@@ -71,6 +71,10 @@ struct ClosedLoopRun {
   bool converged = false;
   double final_t_m = 0.0, final_r_deg = 0.0;
   int joint_limit_violations = 0;
+  // The chain's joint limits (rail in m, arm joints in rad) and the smallest distance any
+  // joint came to one of them, as a fraction of that joint's range (0.5: never left the middle).
+  std::vector<std::pair<double, double>> joint_limits;
+  double min_joint_margin = 0.5;
   bool target_always_in_view = true;
   double path_length_m = 0.0, max_image_excursion_px = 0.0;
 };

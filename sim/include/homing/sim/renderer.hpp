@@ -21,7 +21,7 @@ namespace homing::sim {
 using CameraModel = std::variant<core::PinholeCamera, core::CahvorCamera, core::CahvoreCamera>;
 
 struct RenderOptions {
-  int supersampling = 2;       // s x s samples per pixel (antialiasing)
+  int supersampling = 2;       // s x s multi-jittered samples per pixel (antialiasing; 1: the pixel centre)
   bool star_field = false;     // sparse stars instead of black space
   int threads = 0;             // 0: all cores
   float mli_roughness = 0.3f;  // amplitude of the crinkled-film normal perturbation

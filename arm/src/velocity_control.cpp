@@ -90,4 +90,25 @@ std::expected<JointVector, std::string> InverseKinematics(const SerialChain& cha
   return std::unexpected(fmt::format("no solution within {} iterations (unreachable pose?)", p.max_iterations));
 }
 
+std::expected<JointVector, std::string> InverseKinematics(const SerialChain& chain, const core::SE3& goal,
+                                                          const std::vector<JointVector>& seeds,
+                                                          const InverseKinematicsParams& p) {
+  std::expected<JointVector, std::string> best = std::unexpected(std::string("no seed given"));
+  for (const JointVector& seed : seeds) {
+    auto q = InverseKinematics(chain, goal, seed, p);
+    if (q && (!best || JointLimitMargin(chain, *q) > JointLimitMargin(chain, *best))) best = std::move(q);
+    if (!q && !best) best = std::move(q);  // keep the last reason while nothing succeeded
+  }
+  return best;
+}
+
+double JointLimitMargin(const SerialChain& chain, const JointVector& q) {
+  double margin = 0.5;
+  for (int i = 0; i < chain.dof(); ++i) {
+    const DhJoint& j = chain.joints[i];
+    margin = std::min(margin, std::min(q[i] - j.min_rad, j.max_rad - q[i]) / (j.max_rad - j.min_rad));
+  }
+  return margin;
+}
+
 }  // namespace homing::arm

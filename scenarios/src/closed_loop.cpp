@@ -39,8 +39,11 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
   if (!(rate_hz > 0)) return std::unexpected(std::string("rate_hz must be positive"));
   if (!(start_distance_m > flyaround_distance_m && flyaround_distance_m > final_distance_m && final_distance_m > 0.08))
     return std::unexpected(std::string("need start_distance_m > flyaround_distance_m > final_distance_m > 0.08"));
-  if (!(std::abs(approach_angle_deg) <= 30.0))
-    return std::unexpected(std::string("approach_angle_deg must be within +-30 (the arm's reach on its rail)"));
+  if (!(std::abs(approach_angle_deg) <= 60.0))
+    return std::unexpected(std::string("approach_angle_deg must be within +-60"));
+  if (!(rail_length_m > 0 && rail_length_m <= 10.0))
+    return std::unexpected(std::string("lab.rail_length_m must be in (0, 10]"));
+  if (!mockup_position_m.allFinite()) return std::unexpected(std::string("lab.mockup_position_m must be finite"));
   if (!(max_speed_space_m_s > 0 && max_rotation_deg_s > 0)) return std::unexpected(std::string("speeds must be > 0"));
   if (!(max_time_s > 0)) return std::unexpected(std::string("max_time_s must be > 0"));
   if (supersampling < 1 || supersampling > 8) return std::unexpected(std::string("supersampling must be 1..8"));
@@ -50,13 +53,13 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
 std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& c,
                                                         const std::filesystem::path& video_dir) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
-  // The lab: a 1.6 m rail along +z_f (y_f up), the arm on its carriage, the mock-up at the
+  // The lab: a rail along +z_f (y_f up), the arm on its carriage, the mock-up beyond the
   // rail's far end with its docking axis pointing back along the rail.
   core::Mat3 eRc;
   eRc << 0, 1, 0, -1, 0, 0, 0, 0, 1;  // camera looking along the flange, image y = flange x
   const SE3 eMc(eRc, Vec3(0, 0, 0.05));
-  const arm::SerialChain chain = arm::Viper850OnRail(1.6, eMc);
-  const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), Vec3(0.2, 0.74, 1.83));
+  const arm::SerialChain chain = arm::Viper850OnRail(c.rail_length_m, eMc);
+  const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), c.mockup_position_m);
   models::SatelliteParams params;
   auto render_scene = models::BuildSatelliteScene(params, wMo);
   if (!render_scene) return std::unexpected(render_scene.error());
@@ -84,9 +87,15 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   const double theta = c.approach_angle_deg * kDeg;
   const SE3 cMo0 = SE3(core::ExpSO3(Vec3(0, c.start_offset_deg * kDeg, 0)), Vec3::Zero()) *
                    servo::CameraOnApproachLine(c.start_distance_m, theta);
-  arm::JointVector seed(7);
-  seed << 0.2, -std::numbers::pi / 2, 0.0, 0.0, 0.0, std::numbers::pi / 2, 0.0;
-  auto q0 = arm::InverseKinematics(chain, wMo * cMo0.Inverse(), seed);
+  // Seeds: the carriage 0.2 m along the rail, the arm's base turned every 45 deg; the
+  // start is the reachable configuration farthest from the joint limits.
+  std::vector<arm::JointVector> seeds;
+  for (int k = -3; k <= 3; ++k) {
+    arm::JointVector seed(7);
+    seed << 0.2, k * std::numbers::pi / 4, 0.0, 0.0, 0.0, std::numbers::pi / 2, 0.0;
+    seeds.push_back(seed);
+  }
+  auto q0 = arm::InverseKinematics(chain, wMo * cMo0.Inverse(), seeds);
   if (!q0) return std::unexpected("the start pose is out of the arm's reach: " + q0.error());
   arm::JointVector q = *q0;
 
@@ -154,11 +163,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     std::vector<int> clamped;
     q = arm::IntegrateJoints(chain, q, cmd.qdot, dt, &clamped);
     run.joint_limit_violations += static_cast<int>(clamped.size());
-    for (int i = 0; i < chain.dof(); ++i) {
-      const arm::DhJoint& jl = chain.joints[i];
-      run.min_joint_margin =
-          std::min(run.min_joint_margin, std::min(q[i] - jl.min_rad, jl.max_rad - q[i]) / (jl.max_rad - jl.min_rad));
-    }
+    run.min_joint_margin = std::min(run.min_joint_margin, arm::JointLimitMargin(chain, q));
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 
     ClosedLoopFrame f;

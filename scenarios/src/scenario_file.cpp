@@ -256,7 +256,7 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
   ClosedLoopConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "law", "lambda", "rate_hz", "start_distance_m",
                              "approach_angle_deg", "start_offset_deg", "flyaround_distance_m", "final_distance_m",
-                             "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "render", "lighting"}));
+                             "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "lab", "render", "lighting"}));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("law", c.law));
@@ -270,6 +270,15 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
   HOMING_TRY(root.Read("max_speed_space_m_s", c.max_speed_space_m_s));
   HOMING_TRY(root.Read("max_rotation_deg_s", c.max_rotation_deg_s));
   HOMING_TRY(root.Read("max_time_s", c.max_time_s));
+  auto lab = root.Child("lab");
+  if (!lab) return std::unexpected(lab.error());
+  HOMING_TRY(lab->AllowOnly({"rail_length_m", "mockup_position_m"}));
+  HOMING_TRY(lab->Read("rail_length_m", c.rail_length_m));
+  HOMING_TRY(lab->Read("mockup_position_m", c.mockup_position_m));
+  if (!(c.rail_length_m > 0 && c.rail_length_m <= 10.0))
+    return std::unexpected(lab->ErrorAt("rail_length_m", "must be in (0, 10] m"));
+  if (!c.mockup_position_m.allFinite())
+    return std::unexpected(lab->ErrorAt("mockup_position_m", "must be three finite numbers"));
   HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
   HOMING_TRY(ParseLighting(root, c.lighting));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));

@@ -116,6 +116,52 @@ TEST(InverseKinematics, RoundTripsRandomReachablePoses) {
   EXPECT_FALSE(InverseKinematics(chain, core::SE3(core::Mat3::Identity(), core::Vec3(3, 0, 0)), JointVector::Zero(6)));
 }
 
+TEST(JointLimitMargin, IsTheClosestJointsDistanceToALimitOverItsRange) {
+  const SerialChain chain = Viper850(kEmc);
+  JointVector q(6);
+  for (int i = 0; i < 6; ++i) q[i] = 0.5 * (chain.joints[i].min_rad + chain.joints[i].max_rad);
+  EXPECT_NEAR(JointLimitMargin(chain, q), 0.5, 1e-12);
+  const DhJoint& j2 = chain.joints[2];
+  q[2] = j2.max_rad - 0.1 * (j2.max_rad - j2.min_rad);
+  EXPECT_NEAR(JointLimitMargin(chain, q), 0.1, 1e-12);
+  q[2] = j2.min_rad - 0.05 * (j2.max_rad - j2.min_rad);
+  EXPECT_NEAR(JointLimitMargin(chain, q), -0.05, 1e-12);
+}
+
+// One pose, several arm configurations: from a set of seeds the solver keeps the solution
+// with the most room to the joint limits, and it still reaches the pose.
+TEST(InverseKinematics, OfSeveralSeedsKeepsTheSolutionFarthestFromTheLimits) {
+  const SerialChain chain = Viper850(kEmc);
+  std::mt19937 rng(5);
+  int choices_mattered = 0;  // trials where the first seed's solution was not the best
+  for (int trial = 0; trial < 10; ++trial) {
+    const core::SE3 goal = ToolPose(chain, RandomJoints(chain, rng, 0.2));
+    std::vector<JointVector> seeds;
+    double best_margin = -1.0, first_margin = -1.0;
+    for (int k = -3; k <= 3; ++k) {
+      JointVector seed(6);
+      seed << k * 0.785, -1.2, 0.3, 0.0, 0.8, 0.0;
+      seeds.push_back(seed);
+      if (const auto q = InverseKinematics(chain, goal, seed)) {
+        best_margin = std::max(best_margin, JointLimitMargin(chain, *q));
+        if (k == -3) first_margin = JointLimitMargin(chain, *q);
+      }
+    }
+    choices_mattered += first_margin < best_margin - 1e-6;
+    const auto q = InverseKinematics(chain, goal, seeds);
+    if (best_margin < 0) {
+      EXPECT_FALSE(q);
+      continue;
+    }
+    ASSERT_TRUE(q) << q.error();
+    EXPECT_TRUE(ToolPose(chain, *q).IsApprox(goal, 1e-8));
+    EXPECT_DOUBLE_EQ(JointLimitMargin(chain, *q), best_margin);
+  }
+  EXPECT_GE(choices_mattered, 3);
+  EXPECT_FALSE(InverseKinematics(chain, core::SE3(core::Mat3::Identity(), core::Vec3(3, 0, 0)),
+                                 std::vector<JointVector>{JointVector::Zero(6), JointVector::Constant(6, 0.5)}));
+}
+
 TEST(PanTiltMast, PointsAlongXAtZeroAndPansAndTilts) {
   const SerialChain mast = PanTiltMast(1.5, 0.1);
   const core::SE3 T = ToolPose(mast, JointVector::Zero(2));

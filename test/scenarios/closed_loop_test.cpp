@@ -5,7 +5,9 @@
 // view. The same with PBVS and IBVS.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -61,6 +63,43 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
     // The approach speed cap holds on every frame.
     for (const auto& f : run->frames) ASSERT_LE(f.v.head<3>().norm(), Short(law).max_speed_lab_m_s() + 1e-12);
   }
+}
+
+// Seed 004's own start (1.56 m, 35 deg off the docking axis) in seed_approach.yaml's lab:
+// the arm reaches it with room to move, tracks from the first frame and keeps the target
+// in view (the first 3 s; the whole run is `homing run`'s, 7162 frames). A mock-up moved
+// out of the arm's reach, or a bad lab field, is a clear error.
+TEST(ClosedLoop, SeedApproachStartsOnTheSeedsApproachLineWithinReach) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/seed_approach.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  ClosedLoopConfig c = std::get<ClosedLoopConfig>(*loaded);
+  EXPECT_TRUE(c.mockup_position_m.isApprox(core::Vec3(0.45, 0.6, 2.2)));
+  c.max_time_s = 3.0;
+  const auto run = RunClosedLoop(c);
+  ASSERT_TRUE(run) << run.error();
+  ASSERT_GE(run->frames.size(), 45u);
+  const core::SE3 oMc = run->frames.front().cMo_true.Inverse();
+  EXPECT_NEAR(oMc.translation().norm(), 1.56, 0.01);
+  EXPECT_NEAR(std::atan2(oMc.translation().x(), oMc.translation().z()) * 180 / M_PI, 35.0, 0.5);
+  for (const auto& f : run->frames) ASSERT_TRUE(f.tracked) << f.t_s;
+  EXPECT_TRUE(run->target_always_in_view);
+  EXPECT_EQ(run->joint_limit_violations, 0);
+  EXPECT_GT(run->min_joint_margin, 0.05);
+
+  c.mockup_position_m = core::Vec3(2.5, 0.6, 2.2);
+  const auto far = RunClosedLoop(c);
+  ASSERT_FALSE(far);
+  EXPECT_NE(far.error().find("out of the arm's reach"), std::string::npos) << far.error();
+
+  const testutil::TestDir dir("cl_lab");
+  std::ifstream in(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/seed_approach.yaml");
+  std::string text((std::istreambuf_iterator<char>(in)), {});
+  text.replace(text.find("rail_length_m: 1.6"), 18, "rail_length_m: -1");
+  std::ofstream(dir / "bad.yaml") << text;
+  const auto bad = LoadScenario(dir / "bad.yaml");
+  ASSERT_FALSE(bad);
+  EXPECT_EQ(bad.error().field, "lab.rail_length_m");
+  EXPECT_GT(bad.error().line, 0);
 }
 
 // The arm is in the rendered lab scene; the run writes the chaser's overlay video and a

@@ -5,6 +5,8 @@
 // term in the Jacobian's null space, plus cutting a joint's velocity toward a limit it is
 // about to cross), and uniform saturation to the joints' velocity limits (the direction
 // of motion is kept); then the integration at the control rate, clamped to the limits.
+#include <vector>
+
 #include "homing/arm/serial_chain.hpp"
 
 namespace homing::arm {
@@ -40,5 +42,15 @@ struct InverseKinematicsParams {
 std::expected<JointVector, std::string> InverseKinematics(const SerialChain& chain, const core::SE3& fMt_goal,
                                                           const JointVector& q_seed,
                                                           const InverseKinematicsParams& params = {});
+// The same from each seed; of the solutions, the one farthest from the joint limits
+// (JointLimitMargin): an arm reaches one pose in several configurations, and the one
+// chosen is where it starts moving. An error only if no seed leads to a solution.
+std::expected<JointVector, std::string> InverseKinematics(const SerialChain& chain, const core::SE3& fMt_goal,
+                                                          const std::vector<JointVector>& q_seeds,
+                                                          const InverseKinematicsParams& params = {});
+
+// The smallest distance of any joint of q to one of its limits, as a fraction of that
+// joint's range: 0.5 with every joint mid-range, 0 on a limit, negative beyond one.
+double JointLimitMargin(const SerialChain& chain, const JointVector& q);
 
 }  // namespace homing::arm

@@ -36,6 +36,10 @@ struct ClosedLoopConfig {
   double waypoint_tolerance_m = 0.004, waypoint_tolerance_deg = 1.0;  // end of phases 1 and 2
   double dock_tolerance_m = 0.0003, dock_tolerance_deg = 0.15;        // end of the final phase
   double max_time_s = 600.0;
+  // The lab (world frame f: the rail along +z, y up): the rail's length and where the
+  // mock-up's centre stands; its docking axis points back along the rail.
+  double rail_length_m = 1.6;
+  core::Vec3 mockup_position_m{0.2, 0.74, 1.83};
   int supersampling = 1;
   double read_noise_electrons = 8.0;
   bool shot_noise = true;

@@ -8,17 +8,17 @@ usage: scripts/plot_closed_loop.py RUN_DIR [OUT.png]
 Reads RUN_DIR/frames.csv and RUN_DIR/summary.json (written by `homing run` for kind:
 closed_loop). Runs with Debian's /usr/bin/python3 and python3-matplotlib.
 """
-import csv
 import json
 import math
 import os
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from plot_common import RunInputError, load_frames, save_figure  # noqa: E402
 
 
 def rot(tu):
@@ -39,15 +39,10 @@ def main(argv):
         return 2
     run_dir = argv[1]
     out = argv[2] if len(argv) > 2 else os.path.join(run_dir, "closed_loop.png")
-    path = os.path.join(run_dir, "frames.csv")
     try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        print(f"{path}: {e.strerror}", file=sys.stderr)
-        return 3
-    if not rows:
-        print(f"{path}: no frames", file=sys.stderr)
+        rows = load_frames(run_dir)
+    except RunInputError as e:
+        print(e, file=sys.stderr)
         return 3
     try:
         with open(os.path.join(run_dir, "summary.json")) as f:
@@ -105,11 +100,7 @@ def main(argv):
     ax3.legend(fontsize=7)
     fig.suptitle(f"{os.path.basename(os.path.normpath(run_dir))}: closed-loop rendezvous")
     fig.tight_layout()
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=os.path.dirname(os.path.abspath(out)) or ".")
-    os.close(fd)
-    fig.savefig(tmp, dpi=100)
-    os.replace(tmp, out)
-    print(out)
+    save_figure(fig, out, dpi=100)
     return 0
 
 

@@ -8,16 +8,16 @@ error component (x, y, z in % of the camera-target distance; rotation about x, y
 against time, with the mean and standard deviation in each legend, and the phases shaded.
 Runs with Debian's /usr/bin/python3 and python3-matplotlib.
 """
-import csv
 import math
 import os
 import sys
-import tempfile
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
+
+from plot_common import RunInputError, load_frames, save_figure  # noqa: E402
 
 
 def main(argv):
@@ -26,15 +26,10 @@ def main(argv):
         return 2
     run_dir = argv[1]
     out = argv[2] if len(argv) > 2 else os.path.join(run_dir, "errors.png")
-    path = os.path.join(run_dir, "frames.csv")
     try:
-        with open(path, newline="") as f:
-            rows = list(csv.DictReader(f))
-    except OSError as e:
-        print(f"{path}: {e.strerror}", file=sys.stderr)
-        return 3
-    if not rows:
-        print(f"{path}: no frames", file=sys.stderr)
+        rows = load_frames(run_dir)
+    except RunInputError as e:
+        print(e, file=sys.stderr)
         return 3
     t = [float(r["t_s"]) for r in rows]
     panels = [("err_x_pct", "x (% of distance)"), ("err_y_pct", "y (% of distance)"),
@@ -62,12 +57,7 @@ def main(argv):
         ax.set_xlabel("time (s)")
     fig.suptitle(f"{os.path.basename(os.path.abspath(run_dir))}: pose errors (fly-around shaded)")
     fig.tight_layout()
-    # Written atomically: a temporary file beside the target, then renamed.
-    fd, tmp = tempfile.mkstemp(suffix=".png", dir=os.path.dirname(os.path.abspath(out)))
-    os.close(fd)
-    fig.savefig(tmp, dpi=110)
-    os.replace(tmp, out)
-    print(out)
+    save_figure(fig, out, dpi=110)
     return 0
 
 

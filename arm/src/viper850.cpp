@@ -7,7 +7,7 @@
 namespace homing::arm {
 namespace {
 constexpr double kPi = std::numbers::pi;
-constexpr double kDeg = kPi / 180.0;
+using core::kDeg;
 }  // namespace
 
 SerialChain Viper850(const core::SE3& eMc, double velocity_scale) {

@@ -19,9 +19,9 @@
 namespace homing::scenarios {
 namespace {
 
+using core::kDeg;
 using core::SE3;
 using core::Vec3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 }  // namespace
 

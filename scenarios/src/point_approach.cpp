@@ -21,7 +21,7 @@ using core::SE3;
 using core::Vec2;
 using core::Vec3;
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kDeg;
 
 // Rover frame: x forward, y left, z up. Camera frame: x right, y down, z forward.
 Mat3 BodyToCamera() {

@@ -29,7 +29,7 @@
 namespace homing::scenarios {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kDeg;
 
 bool IsPattern(const std::string& s) { return s.find('%') != std::string::npos; }
 

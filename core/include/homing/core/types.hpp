@@ -1,5 +1,7 @@
 #pragma once
 // Fixed-size Eigen aliases used across homing. Eigen is the math type.
+#include <numbers>
+
 #include <Eigen/Dense>
 
 namespace homing::core {
@@ -18,5 +20,8 @@ using Mat26 = Eigen::Matrix<double, 2, 6>;
 // A twist (v, w): linear velocity first, then angular velocity, as in ViSP's
 // vpColVector velocity convention and vpExponentialMap.
 using Twist = Vec6;
+
+// One degree in radians: angle_rad = angle_deg * kDeg, angle_deg = angle_rad / kDeg.
+inline constexpr double kDeg = std::numbers::pi / 180.0;
 
 }  // namespace homing::core

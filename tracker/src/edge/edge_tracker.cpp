@@ -69,9 +69,7 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
   forced_level_ = -1;
   have_velocity_ = false;
   velocity_.setZero();
-  last_found_fraction_ = 0.0;
-  for (auto& level : modalities_)
-    for (auto& m : level) m.ResetContrasts();
+  ResetContrasts();
   level_ = LevelFor(cMo.translation().norm());
 }
 

@@ -159,34 +159,20 @@ int main(int argc, char** argv) {
       return rc;
     }
     if (*bench) {
-      if (bench_name == "render") {
-        auto result = homing::bench::RunRenderBench(bench_out);
+      // A benchmark's bench.json is on disk; its text goes to stdout.
+      auto report_bench = [](const std::expected<std::string, std::string>& result) {
         if (!result) {
           fmt::print(stderr, "homing: {}\n", result.error());
           return hs::kExitOutputFailed;
         }
         fmt::print("{}", *result);
         return hs::kExitOk;
-      }
-      if (bench_name == "closedloop") {
-        auto result = homing::bench::RunClosedLoopBench(bench_out);
-        if (!result) {
-          fmt::print(stderr, "homing: {}\n", result.error());
-          return hs::kExitOutputFailed;
-        }
-        fmt::print("{}", *result);
-        return hs::kExitOk;
-      }
+      };
+      if (bench_name == "render") return report_bench(homing::bench::RunRenderBench(bench_out));
+      if (bench_name == "closedloop") return report_bench(homing::bench::RunClosedLoopBench(bench_out));
 #ifdef HOMING_HAVE_EDGE_BENCH
-      if (bench_name == "edge") {
-        auto result = homing::bench::RunEdgeBench(bench_out, {bench_frames, bench_stride, bench_peer_threshold});
-        if (!result) {
-          fmt::print(stderr, "homing: {}\n", result.error());
-          return hs::kExitOutputFailed;
-        }
-        fmt::print("{}", *result);
-        return hs::kExitOk;
-      }
+      if (bench_name == "edge")
+        return report_bench(homing::bench::RunEdgeBench(bench_out, {bench_frames, bench_stride, bench_peer_threshold}));
 #endif
       // edge needs the ViSP peer (HOMING_WITH_VISP).
       fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render, closedloop{})\n",

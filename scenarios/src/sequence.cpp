@@ -50,6 +50,18 @@ bool IsImageFile(const std::filesystem::path& p) {
   return false;
 }
 
+// The regular files of a folder that `keep` accepts, in name order (frame order for
+// zero-padded numbering).
+template <typename Keep>
+std::vector<std::filesystem::path> FilesInNameOrder(const std::string& dir, Keep keep) {
+  std::vector<std::filesystem::path> files;
+  std::error_code ec;
+  for (const auto& e : std::filesystem::directory_iterator(dir, ec))
+    if (e.is_regular_file() && keep(e.path())) files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
 // The frames of a pattern, a folder or a video, as 8-bit grey images.
 class FrameSource {
  public:
@@ -68,9 +80,7 @@ class FrameSource {
       }
     } else if (std::filesystem::is_directory(spec, ec)) {
       s.kind_ = Kind::kFolder;
-      for (const auto& e : std::filesystem::directory_iterator(spec, ec))
-        if (e.is_regular_file() && IsImageFile(e.path())) s.files_.push_back(e.path());
-      std::sort(s.files_.begin(), s.files_.end());
+      s.files_ = FilesInNameOrder(spec, IsImageFile);
       if (s.files_.empty()) return std::unexpected(fmt::format("images: folder '{}' holds no image files", spec));
     } else if (std::filesystem::exists(spec, ec)) {
       s.kind_ = Kind::kVideo;
@@ -134,9 +144,7 @@ class GroundTruth {
       g.kind_ = Kind::kPattern;
     } else if (std::filesystem::is_directory(spec, ec)) {
       g.kind_ = Kind::kFolder;
-      for (const auto& e : std::filesystem::directory_iterator(spec, ec))
-        if (e.is_regular_file()) g.files_.push_back(e.path());
-      std::sort(g.files_.begin(), g.files_.end());
+      g.files_ = FilesInNameOrder(spec, [](const std::filesystem::path&) { return true; });
     } else {
       g.kind_ = Kind::kCsv;
       auto poses = ReadPoseCsv(spec);

@@ -4,7 +4,7 @@ project(homing VERSION 0.1.0 DESCRIPTION "Vision navigation and visual servoing 
 
 # ---- Dependencies (Debian bookworm packages; see README "Dependencies") ----
 find_package(Eigen3 3.4 REQUIRED NO_MODULE)
-find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d videoio)
+find_package(OpenCV 4.6 REQUIRED COMPONENTS core imgproc imgcodecs calib3d video videoio)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 REQUIRED)
 find_package(nlohmann_json 3.11 REQUIRED)

@@ -2,6 +2,7 @@ homing_library(NAME core
   SOURCES
     src/atomic_file.cpp
     src/cahv_camera.cpp
+    src/camera.cpp
     src/camera_conversion.cpp
     src/camera_io.cpp
     src/camera_ray.cpp

@@ -4,6 +4,7 @@ homing_library(NAME tracker
     src/edge/edge_params.cpp
     src/edge/edge_tracker.cpp
     src/edge/moving_edge.cpp
-    src/edge/pose_optimizer.cpp
-  DEPS homing::models opencv_core opencv_imgproc opencv_calib3d
+    src/klt/klt_modality.cpp
+    src/pose_optimizer.cpp
+  DEPS homing::models opencv_core opencv_imgproc opencv_calib3d opencv_video
   PRIVATE_DEPS fmt::fmt)

@@ -112,7 +112,10 @@ std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path
   }
 
   // ViSP, switching its model where homing's hysteresis does (far -> near below 0.41 m).
-  const core::PinholeCamera& cam = world->camera();
+  const auto* pinhole = world->camera().As<core::PinholeCamera>();
+  if (pinhole == nullptr || !pinhole->distortion.IsZero())
+    return std::unexpected(std::string("the ViSP peer needs a pinhole camera without distortion"));
+  const core::PinholeCamera& cam = *pinhole;
   const peer::VispPinhole vcam{cam.fx, cam.fy, cam.cx, cam.cy};
   peer::VispMbTracker visp;
   int level = 0;

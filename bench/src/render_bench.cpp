@@ -49,7 +49,7 @@ std::expected<std::string, std::string> RunRenderBench(const std::filesystem::pa
   sim::RenderOptions all, one;
   all.supersampling = one.supersampling = 1;
   one.threads = 1;
-  const sim::Renderer r_all(cam, 640, 480, all), r_one(cam, 640, 480, one);
+  const sim::Renderer r_all(cam, all), r_one(cam, one);
   sim::RenderOutput buffers;  // a frame loop reuses its buffers, as a simulation does
   auto frame = [&](const sim::Renderer& r) {
     return [&](int i) {
@@ -63,7 +63,7 @@ std::expected<std::string, std::string> RunRenderBench(const std::filesystem::pa
   const double primary_all = MedianMs(o.frames, [&](int) { r_all.TracePrimaryOnly(*scene, wMc); });
   sim::RenderOptions aa = all;
   aa.supersampling = 2;
-  const sim::Renderer r_aa(cam, 640, 480, aa);
+  const sim::Renderer r_aa(cam, aa);
   const double frame_aa = MedianMs(o.frames, frame(r_aa));
 
   // Hit coverage of the frame, for context.

@@ -450,4 +450,19 @@ std::expected<PinholeCamera, InputError> ReadPinholeCamera(const std::filesystem
   return ReadOpenCvCalibration(path);
 }
 
+std::expected<Camera, InputError> ReadCamera(const std::filesystem::path& path) {
+  const std::string ext = path.extension().string();
+  if (ext == ".cahv" || ext == ".cahvor" || ext == ".cahvore" || ext == ".cmod") {
+    auto model = ReadJplCameraModel(path);
+    if (!model) return std::unexpected(model.error());
+    auto camera = std::visit([](const auto& m) { return Camera(m); }, *model);
+    if (camera.width_px() <= 0 || camera.height_px() <= 0)
+      return std::unexpected(Error(path, 0, "Dimensions", "the image size (Dimensions = width height) is required"));
+    return camera;
+  }
+  auto pinhole = ReadPinholeCamera(path);
+  if (!pinhole) return std::unexpected(pinhole.error());
+  return Camera(*pinhole);
+}
+
 }  // namespace homing::core

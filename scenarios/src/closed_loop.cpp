@@ -71,7 +71,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
-  const sim::Renderer renderer(camera, 640, 480, ro);
+  const sim::Renderer renderer(camera, ro);
   sim::LightingSchedule schedule = c.lighting;
   if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
   // Sun directions are given in the mock-up's frame, as in the open-loop scenarios.
@@ -121,7 +121,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   constexpr int kVideoEvery = 5;
   std::optional<OverlayVideo> chaser_video, lab_video;
   const SE3 wMlab = core::LookAt(Vec3(2.6, 1.7, -0.4), Vec3(0.1, 0.55, 1.0), Vec3(0, 1, 0));
-  const sim::Renderer lab_renderer(camera, 640, 480, ro);
+  const sim::Renderer lab_renderer(camera, ro);
   sim::RenderOutput lab_buffers;
   if (!video_dir.empty()) {
     auto a = OverlayVideo::Open(video_dir / "overlay.mp4", 15.0, cv::Size(640, 480));
@@ -194,7 +194,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     f.ms = ms;
     if (chaser_video && k % kVideoEvery == 0) {
       cv::Mat canvas = ToBgr8(buffers.image);
-      DrawEdgeModel(canvas, tracker->modality(r.level), camera, r.cMo, cv::Scalar(255, 200, 0));
+      DrawEdgeModel(canvas, tracker->modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
       DrawSites(canvas, tracker->modality(r.level).sites());
       DrawCaption(canvas, fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.t_s, f.phase, f.model,
                                       f.state, 1e3 * f.err_t_m, f.err_r_deg));

@@ -31,7 +31,7 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
   sim::RenderOptions options;
   options.supersampling = 3;
   options.star_field = true;
-  const sim::Renderer renderer(cam, 640, 480, options);
+  const sim::Renderer renderer(cam, options);
 
   struct Shot {
     const char* name;
@@ -74,7 +74,7 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
                                                                      : models::BuildSatelliteDetailedModel(p);
     cv::Mat overlay;
     cv::cvtColor(out.image, overlay, cv::COLOR_GRAY2BGR);
-    for (const auto& e : sim::SampleModelEdges(*scene, 0, model, cam, wMc, 640, 480, 1.0)) {
+    for (const auto& e : sim::SampleModelEdges(*scene, 0, model, cam, wMc, 1.0)) {
       if (e.visible)
         cv::circle(overlay, cv::Point(int(std::lround(e.pixel.x())), int(std::lround(e.pixel.y()))), 0,
                    cv::Scalar(0, 220, 0), -1);

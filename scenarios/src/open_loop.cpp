@@ -8,6 +8,7 @@
 #include <numbers>
 
 #include "homing/core/atomic_file.hpp"
+#include "homing/core/camera_io.hpp"
 #include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
@@ -73,10 +74,15 @@ std::expected<OpenLoopWorld, std::string> OpenLoopWorld::Create(const OpenLoopCo
   if (!scene) return std::unexpected(scene.error());
   w.scene_ = std::make_shared<const models::RayScene>(std::move(*scene));
   w.camera_ = models::SpaceScaling{}.LabCamera();
+  if (!c.camera_file.empty()) {
+    auto camera = core::ReadCamera(c.camera_file);
+    if (!camera) return std::unexpected(camera.error().ToString());
+    w.camera_ = *camera;
+  }
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
   ro.mli_roughness = static_cast<float>(c.mli_roughness);
-  w.renderer_ = std::make_shared<const sim::Renderer>(w.camera_, 640, 480, ro);
+  w.renderer_ = std::make_shared<const sim::Renderer>(w.camera_, ro);
   w.schedule_ = c.lighting;
   if (w.schedule_.entries.empty()) w.schedule_.entries.push_back({0.0, NominalSun()});
   return w;
@@ -98,11 +104,12 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
   auto world = OpenLoopWorld::Create(c);
   if (!world) return std::unexpected(world.error());
   const models::SatelliteParams& p = world->params();
-  const core::PinholeCamera& camera = world->camera();
+  const core::Camera& camera = world->camera();
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = c.configuration == "C1"
                   ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
                   : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
+  for (auto& level : tc.levels) level.modalities = c.modalities;
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &world->scene());
@@ -157,6 +164,7 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
     for (int i = 0; i < 6; ++i) f.cov_diag[i] = r.covariance(i, i);
     f.sites = r.sites;
     f.found = r.found;
+    f.klt_points = r.klt_points;
     f.tracked = r.target_found;
     f.state = std::string(core::ToString(r.status.state));
     f.track_ms = ms;
@@ -164,7 +172,7 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
     last_model = r.model;
     if (video) {
       cv::Mat canvas = ToBgr8(buffers.image);
-      DrawEdgeModel(canvas, tracker->modality(r.level), camera, r.cMo, cv::Scalar(255, 200, 0));
+      DrawEdgeModel(canvas, tracker->modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
       DrawSites(canvas, tracker->modality(r.level).sites());
       DrawCaption(canvas, fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f}% {:.3f}% {:.3f}% {:.2f} deg", t,
                                       f.distance_m, f.phase, f.model, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2],

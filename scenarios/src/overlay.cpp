@@ -25,10 +25,10 @@ cv::Mat ToBgr8(const cv::Mat& image) {
   return bgr;
 }
 
-void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, const core::PinholeCamera& camera,
-                   const core::SE3& cMo, const cv::Scalar& color) {
+void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, const core::SE3& cMo,
+                   const cv::Scalar& color) {
   const cv::Vec3b c(static_cast<uchar>(color[0]), static_cast<uchar>(color[1]), static_cast<uchar>(color[2]));
-  for (const auto& s : modality.SampleVisibleEdges(camera, cMo, 1.0)) {
+  for (const auto& s : modality.SampleVisibleEdges(cMo, 1.0)) {
     const int x = static_cast<int>(std::lround(s.pixel.x())), y = static_cast<int>(std::lround(s.pixel.y()));
     if (x >= 0 && y >= 0 && x < bgr.cols && y < bgr.rows) bgr.at<cv::Vec3b>(y, x) = c;
   }

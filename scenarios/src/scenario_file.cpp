@@ -21,11 +21,42 @@ std::expected<void, core::InputError> ReadSeed(const YamlFields& root, std::uint
   return {};
 }
 
+std::filesystem::path Resolve(const YamlFields& f, const std::string& value) {
+  if (value.empty()) return {};
+  const std::filesystem::path p(value);
+  return p.is_absolute() ? p : f.file().parent_path() / p;
+}
+
+// modalities: [edge, klt] (either or both; absent: edges only).
+std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set) {
+  std::vector<std::string> names;
+  HOMING_TRY(f.Read("modalities", names));
+  if (names.empty()) return {};
+  set = {false, false};
+  for (const std::string& n : names) {
+    if (n == "edge") {
+      set.edge = true;
+    } else if (n == "klt") {
+      set.klt = true;
+    } else {
+      return std::unexpected(f.ErrorAt("modalities", fmt::format("unknown modality '{}' (edge, klt)", n)));
+    }
+  }
+  return {};
+}
+
+// tracker: {constant_velocity, pyramid_levels, modalities}.
 std::expected<void, core::InputError> ReadLargeMotionOptions(const YamlFields& root, bool& constant_velocity,
-                                                             int& pyramid_levels) {
+                                                             int& pyramid_levels,
+                                                             tracker::edge::ModalitySet* modalities = nullptr) {
   auto tracker = root.Child("tracker");
   if (!tracker) return std::unexpected(tracker.error());
-  HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+  if (modalities != nullptr) {
+    HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels", "modalities"}));
+    HOMING_TRY(ReadModalities(*tracker, *modalities));
+  } else {
+    HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+  }
   HOMING_TRY(tracker->Read("constant_velocity", constant_velocity));
   HOMING_TRY(tracker->Read("pyramid_levels", pyramid_levels));
   return {};
@@ -152,7 +183,14 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(root.Read("max_frames", c.max_frames));
   HOMING_TRY(root.Read("initial_error_m", c.initial_error_m));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
-  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities));
+  std::string camera;
+  HOMING_TRY(root.Read("camera", camera));
+  if (!camera.empty()) {
+    c.camera_file = Resolve(root, camera);
+    if (std::error_code ec; !std::filesystem::is_regular_file(c.camera_file, ec))
+      return std::unexpected(root.ErrorAt("camera", fmt::format("'{}' does not exist", c.camera_file.string())));
+  }
   auto traj = root.Child("trajectory");
   if (!traj) return std::unexpected(traj.error());
   HOMING_TRY(traj->AllowOnly({"start_distance_m", "flyaround_distance_m", "final_distance_m", "approach_angle_deg"}));
@@ -190,11 +228,6 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
 }
 
 // Paths in a scenario are relative to the scenario file's folder.
-std::filesystem::path Resolve(const YamlFields& f, const std::string& value) {
-  if (value.empty()) return {};
-  const std::filesystem::path p(value);
-  return p.is_absolute() ? p : f.file().parent_path() / p;
-}
 
 std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& root) {
   SequenceConfig c;
@@ -230,8 +263,8 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
   if (!list) return std::unexpected(list.error());
   if (list->empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
   for (const YamlFields& m : *list) {
-    HOMING_TRY(m.AllowOnly(
-        {"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px", "max_iterations"}));
+    HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
+                            "max_iterations", "modalities"}));
     SequenceModel model;
     std::string cao;
     HOMING_TRY(m.Read("cao", cao));
@@ -245,6 +278,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
     HOMING_TRY(m.Read("sample_step_px", model.sample_step_px));
     HOMING_TRY(m.Read("search_range_px", model.search_range_px));
     HOMING_TRY(m.Read("max_iterations", model.max_iterations));
+    HOMING_TRY(ReadModalities(m, model.modalities));
     c.models.push_back(model);
   }
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));

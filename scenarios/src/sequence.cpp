@@ -223,7 +223,7 @@ std::expected<std::vector<core::SE3>, core::InputError> ReadPoseCsv(const std::f
 
 std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, const std::filesystem::path& video_path) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
-  auto camera = core::ReadPinholeCamera(c.camera);
+  auto camera = core::ReadCamera(c.camera);
   if (!camera) return std::unexpected(camera.error().ToString());
   tracker::edge::EdgeTrackerConfig tc;
   tc.constant_velocity = c.constant_velocity;
@@ -232,8 +232,13 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
   for (const SequenceModel& m : c.models) {
     auto model = models::ReadCao(m.cao);
     if (!model) return std::unexpected(model.error().ToString());
-    tracker::edge::ModelLevel level{
-        m.name.empty() ? m.cao.stem().string() : m.name, std::move(*model), m.min_distance_m, m.max_distance_m, {}};
+    tracker::edge::ModelLevel level{m.name.empty() ? m.cao.stem().string() : m.name,
+                                    std::move(*model),
+                                    m.min_distance_m,
+                                    m.max_distance_m,
+                                    {},
+                                    m.modalities,
+                                    {}};
     level.params.sample_step_px = m.sample_step_px;
     level.params.search_range_px = m.search_range_px;
     level.params.max_iterations = m.max_iterations;
@@ -282,9 +287,9 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
     auto more = frames->Next(grey, index);
     if (!more) return std::unexpected(more.error());
     if (!*more) break;
-    if (grey.cols != camera->width_px || grey.rows != camera->height_px) {
+    if (grey.cols != camera->width_px() || grey.rows != camera->height_px()) {
       return std::unexpected(fmt::format("frame {}: {}x{} px, but the camera file says {}x{}", index, grey.cols,
-                                         grey.rows, camera->width_px, camera->height_px));
+                                         grey.rows, camera->width_px(), camera->height_px()));
     }
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = tracker->Track(grey);
@@ -318,7 +323,7 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
         video.emplace(std::move(*v));
       }
       cv::Mat canvas = ToBgr8(grey);
-      DrawEdgeModel(canvas, tracker->modality(r.level), *camera, r.cMo, cv::Scalar(255, 200, 0));
+      DrawEdgeModel(canvas, tracker->modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
       DrawSites(canvas, tracker->modality(r.level).sites());
       DrawCaption(canvas, fmt::format("frame {}  {}  {}  {}/{} sites", index, f.model, f.state, f.found, f.sites));
       video->Write(canvas);

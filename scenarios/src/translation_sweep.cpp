@@ -36,11 +36,19 @@ tracker::edge::EdgeTrackerConfig TrackerFor(const std::string& configuration, co
   return tc;
 }
 
+// Pixels per unit of normalised image coordinate along the axis at the image centre
+// (fx or fy for a pinhole; the local scale of any other camera model).
+double FocalPx(const core::Camera& camera, const std::string& axis) {
+  const core::Vec3 step = axis == "x" ? core::Vec3(1e-4, 0, 0) : core::Vec3(0, 1e-4, 0);
+  const auto a = camera.ProjectPoint(core::Vec3(0, 0, 1) - step), b = camera.ProjectPoint(core::Vec3(0, 0, 1) + step);
+  return a && b ? (*b - *a).norm() / 2e-4 : 1.0;
+}
+
 SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c, const std::string& configuration,
                     double d, const std::string& axis, double speed_px) {
   SweepTrial trial{configuration, axis, d, speed_px};
-  const core::PinholeCamera& cam = world.camera();
-  const double f = axis == "x" ? cam.fx : cam.fy;
+  const core::Camera& cam = world.camera();
+  const double f = FocalPx(cam, axis);
   // On the docking axis, looking at the mock-up centre, orientation aligned with it.
   const core::SE3 cMo0 = core::LookAt(core::Vec3(0, 0, d), core::Vec3::Zero(), core::Vec3(0, 1, 0)).Inverse();
   const core::Vec3 dir = axis == "x" ? core::Vec3::UnitX() : core::Vec3::UnitY();
@@ -139,7 +147,7 @@ std::expected<TranslationSweepRun, std::string> RunTranslationSweep(const Transl
           }
         }
         SweepLimit l{configuration, axis, d, good, SeedTableIiLimit(configuration, d, axis)};
-        const double f = axis == "x" ? world->camera().fx : world->camera().fy;
+        const double f = FocalPx(world->camera(), axis);
         l.real_cm_frame = 100.0 * good / f * scaling.ToSpaceDistance(d);
         run.limits.push_back(l);
       }

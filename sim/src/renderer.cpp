@@ -106,14 +106,14 @@ struct LaneHit {
 
 }  // namespace
 
-Renderer::Renderer(CameraModel camera, int width_px, int height_px, RenderOptions options)
-    : camera_(std::move(camera)), width_(width_px), height_(height_px), options_(options) {
+Renderer::Renderer(core::Camera camera, RenderOptions options)
+    : camera_(std::move(camera)), width_(camera_.width_px()), height_(camera_.height_px()), options_(options) {
   const int s = std::max(1, options_.supersampling);
   options_.supersampling = s;
   samples_.resize(static_cast<std::size_t>(width_) * height_ * s * s);
   centres_.resize(static_cast<std::size_t>(width_) * height_);
   auto ray = [&](double u, double v) -> Sample {
-    const auto r = std::visit([&](const auto& c) { return c.Unproject(core::Vec2(u, v)); }, camera_);
+    const auto r = camera_.Unproject(core::Vec2(u, v));
     if (!r) return Sample{0, 0, 0, 0, 0, 0};  // outside the lens model: never hits
     return Sample{float(r->origin.x()),    float(r->origin.y()),    float(r->origin.z()),
                   float(r->direction.x()), float(r->direction.y()), float(r->direction.z())};

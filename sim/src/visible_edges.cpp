@@ -6,21 +6,18 @@
 namespace homing::sim {
 
 std::vector<EdgeSample> SampleModelEdges(const models::RayScene& scene, int object, const models::LineModel& model,
-                                         const CameraModel& camera, const core::SE3& wMc, int width_px, int height_px,
-                                         double step_px) {
+                                         const core::Camera& camera, const core::SE3& wMc, double step_px) {
   std::vector<EdgeSample> out;
   const core::SE3 cMw = wMc.Inverse();
   const core::SE3& wMo = scene.pose(object);
   const models::Vec3f eye = wMc.translation().cast<float>();
-  auto project = [&](const core::Vec3& p_w) {
-    return std::visit([&](const auto& c) { return c.Project(cMw * p_w); }, camera);
-  };
+  auto project = [&](const core::Vec3& p_w) { return camera.Project(cMw * p_w); };
   auto add = [&](int index, const core::Vec3& p) {
     EdgeSample e{index, core::Vec2::Zero(), p, false};
     if (const auto proj = project(p)) {
       e.pixel = proj->pixel;
-      const bool in_image =
-          e.pixel.x() >= 0 && e.pixel.y() >= 0 && e.pixel.x() <= width_px - 1 && e.pixel.y() <= height_px - 1;
+      const bool in_image = e.pixel.x() >= 0 && e.pixel.y() >= 0 && e.pixel.x() <= camera.width_px() - 1 &&
+                            e.pixel.y() <= camera.height_px() - 1;
       e.visible = in_image && scene.Visible(eye, p.cast<float>());
     }
     out.push_back(e);

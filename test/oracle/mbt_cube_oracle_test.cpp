@@ -54,7 +54,7 @@ TEST(MbtCubeOracle, EdgeOnlyTrackerAgreesWithViSPEdgeKltOnEveryFrame) {
   camera.fx = vc.px, camera.fy = vc.py, camera.cx = vc.u0, camera.cy = vc.v0;
 
   tracker::edge::EdgeTrackerConfig config;
-  tracker::edge::ModelLevel level{"cube", *model, 0.0, 1e9, {}};
+  tracker::edge::ModelLevel level{"cube", *model, 0.0, 1e9, {}, {}, {}};
   level.params.sample_step_px = 4.0;  // cube.xml's vpMe settings: step 4, range 7
   level.params.search_range_px = 7;
   level.params.max_iterations = 30;

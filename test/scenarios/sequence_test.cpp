@@ -52,7 +52,7 @@ std::filesystem::path WriteCubeSequence(const std::filesystem::path& dir) {
   // 3 x 3 multi-jittered samples: at 2 x 2 the coverage noise at edge pixels (sd up to
   // 1/8 px) rather than the tracker sets this short sequence's error.
   opt.supersampling = 3;
-  const sim::Renderer renderer(Camera(), 640, 480, opt);
+  const sim::Renderer renderer(Camera(), opt);
   sim::Lighting light;
   light.ambient = 0.1;
   light.suns.push_back({Vec3(0.5, -0.3, 0.8).normalized(), 1.0, true});

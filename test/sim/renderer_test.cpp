@@ -44,9 +44,9 @@ float Bilinear(const cv::Mat& img, const Vec2& p) {
 
 // Signed distance (px, along the outward normal) from the projected model edge to the
 // 50 % level of the rendered radiance profile, at one sample of a silhouette edge.
-std::optional<double> EdgeOffset(const cv::Mat& radiance, const CameraModel& cam, const SE3& cMw, const Vec3& p,
+std::optional<double> EdgeOffset(const cv::Mat& radiance, const core::Camera& cam, const SE3& cMw, const Vec3& p,
                                  const Vec3& along, const Vec2& inside_px) {
-  auto project = [&](const Vec3& q) { return std::visit([&](const auto& c) { return c.Project(cMw * q); }, cam); };
+  auto project = [&](const Vec3& q) { return cam.Project(cMw * q); };
   const auto a = project(p), b = project(p + 1e-4 * along);
   if (!a || !b) return std::nullopt;
   const Vec2 t = (b->pixel - a->pixel).normalized();
@@ -76,7 +76,7 @@ Lighting AmbientOnly() {
   return l;
 }
 
-EdgeStats CubeSilhouetteError(const CameraModel& cam, int supersampling) {
+EdgeStats CubeSilhouetteError(const core::Camera& cam, int supersampling) {
   auto scene = models::RayScene::Create();
   const double side = 0.084;  // ViSP's mbt/cube
   const SE3 wMo = SE3::FromThetaU(Vec3(-0.042, -0.042, -0.042), Vec3::Zero());
@@ -85,7 +85,7 @@ EdgeStats CubeSilhouetteError(const CameraModel& cam, int supersampling) {
   const SE3 wMc = LookAt(Vec3(0.12, -0.09, 0.35), Vec3(0.005, 0.01, 0), Vec3(0, 0, 1));
   RenderOptions opt;
   opt.supersampling = supersampling;
-  const Renderer r(cam, 640, 480, opt);
+  const Renderer r(cam, opt);
   const RenderOutput out = r.Render(*scene, wMc, AmbientOnly(), SensorModel{});
   const SE3 cMw = wMc.Inverse();
   // Silhouette: cube edges with exactly one adjacent face towards the camera.
@@ -94,7 +94,7 @@ EdgeStats CubeSilhouetteError(const CameraModel& cam, int supersampling) {
   std::vector<Vec3> corners;
   for (int i = 0; i < 8; ++i) corners.push_back(wMo * Vec3(i & 1 ? side : 0, i & 2 ? side : 0, i & 4 ? side : 0));
   const Vec3 centre_w = wMo * Vec3::Constant(side / 2);
-  const auto centre_px = std::visit([&](const auto& c) { return c.Project(cMw * centre_w); }, cam);
+  const auto centre_px = cam.Project(cMw * centre_w);
   for (int a = 0; a < 8; ++a) {
     for (int bit = 0; bit < 3; ++bit) {
       const int b = a | (1 << bit);
@@ -154,12 +154,12 @@ TEST(Renderer, SatelliteWingTipEdgesMatchTheProjection) {
       p.bus_size_m.y() / 2 + p.yoke_length_m + p.panels_per_wing * (p.panel_length_m + p.panel_gap_m) - p.panel_gap_m;
   const Vec3 tip_centre(0, tip - p.panel_length_m / 2, p.panel_thickness_m / 2);
   const SE3 wMc = LookAt(Vec3(0, tip - 0.12, 0.25), tip_centre, Vec3(0, 1, 0));
-  const CameraModel cam = LabCamera(true);
+  const core::Camera cam = LabCamera(true);
   RenderOptions opt;
   opt.supersampling = 4;
-  const RenderOutput out = Renderer(cam, 640, 480, opt).Render(*scene, wMc, AmbientOnly(), SensorModel{});
+  const RenderOutput out = Renderer(cam, opt).Render(*scene, wMc, AmbientOnly(), SensorModel{});
   const SE3 cMw = wMc.Inverse();
-  const auto centre_px = std::get<core::PinholeCamera>(cam).Project(cMw * tip_centre);
+  const auto centre_px = cam.Project(cMw * tip_centre);
   ASSERT_TRUE(centre_px);
   const double z = p.panel_thickness_m / 2, w = p.panel_width_m / 2, y0 = tip - p.panel_length_m;
   const std::pair<Vec3, Vec3> edges[] = {
@@ -199,7 +199,7 @@ std::pair<double, double> AxisAlignedEdgeBias(int supersampling, double phase_px
   scene->Commit();
   RenderOptions opt;
   opt.supersampling = supersampling;
-  const RenderOutput out = Renderer(cam, 100, 160, opt).Render(*scene, SE3(), AmbientOnly(), SensorModel{});
+  const RenderOutput out = Renderer(cam, opt).Render(*scene, SE3(), AmbientOnly(), SensorModel{});
   const float face = out.radiance.at<float>(80, 80);
   std::vector<double> err;
   const int lo = 40 - 4, hi = 40 + 5;
@@ -254,7 +254,7 @@ TEST(Renderer, RangeAndIdMatchIndependentRayCasts) {
   const core::PinholeCamera cam = LabCamera(true);
   RenderOptions opt;
   opt.supersampling = 2;
-  const RenderOutput out = Renderer(cam, 640, 480, opt).Render(shot.scene, shot.wMc, AmbientOnly(), SensorModel{});
+  const RenderOutput out = Renderer(cam, opt).Render(shot.scene, shot.wMc, AmbientOnly(), SensorModel{});
   int checked = 0, hits = 0;
   for (int y = 3; y < 480; y += 7) {
     for (int x = 5; x < 640; x += 7) {
@@ -290,13 +290,13 @@ TEST(Renderer, SameSeedSameImageOtherSeedOtherNoise) {
   light.spots.push_back({Vec3(0.3, 0.3, 1.0), Vec3(-0.3, -0.3, -1.0).normalized(), 0.5, 0.2, 0.4, true});
   SensorModel sensor;
   sensor.seed = 7;
-  const Renderer r(LabCamera(true), 640, 480, RenderOptions{});
+  const Renderer r(LabCamera(true), RenderOptions{});
   const cv::Mat a = r.Render(shot.scene, shot.wMc, light, sensor).image;
   const cv::Mat b = r.Render(shot.scene, shot.wMc, light, sensor).image;
   EXPECT_EQ(cv::norm(a, b, cv::NORM_INF), 0.0);
   RenderOptions one_thread;
   one_thread.threads = 1;
-  const cv::Mat c = Renderer(LabCamera(true), 640, 480, one_thread).Render(shot.scene, shot.wMc, light, sensor).image;
+  const cv::Mat c = Renderer(LabCamera(true), one_thread).Render(shot.scene, shot.wMc, light, sensor).image;
   EXPECT_EQ(cv::norm(a, c, cv::NORM_INF), 0.0);  // independent of the thread count
   sensor.seed = 8;
   const cv::Mat d = r.Render(shot.scene, shot.wMc, light, sensor).image;
@@ -322,9 +322,9 @@ TEST(Renderer, ShadowsDarkenWhatTheSunCannotSee) {
   };
   RenderOptions opt;
   opt.supersampling = 1;
-  const RenderOutput with = Renderer(cam, 640, 480, opt).Render(*scene, wMc, light, SensorModel{});
+  const RenderOutput with = Renderer(cam, opt).Render(*scene, wMc, light, SensorModel{});
   light.suns[0].shadows = false;
-  const RenderOutput without = Renderer(cam, 640, 480, opt).Render(*scene, wMc, light, SensorModel{});
+  const RenderOutput without = Renderer(cam, opt).Render(*scene, wMc, light, SensorModel{});
   const float white = 0.85f / float(M_PI);
   // The shadow of the small cube (z 0.05..0.09) on z = 0 spans x in [-0.14, -0.02].
   const Vec3 in_shadow(-0.07, 0.0, 0.0), lit(0.07, 0.05, 0.0);
@@ -343,7 +343,7 @@ TEST(VisibleEdges, HiddenEdgesOfACubeAreNotVisible) {
   // Looking down the main diagonal from (1,1,1): the edges at corner 0 are hidden, those at corner 7 visible.
   cube.lines = {{0, 1, "hidden_x", {}}, {0, 2, "hidden_y", {}}, {7, 6, "front_x", {}}, {7, 3, "front_z", {}}};
   const SE3 wMc = LookAt(Vec3(0.5, 0.45, 0.55), Vec3(0.05, 0.05, 0.05), Vec3(0, 0, 1));
-  const auto samples = SampleModelEdges(*scene, 0, cube, LabCamera(false), wMc, 640, 480);
+  const auto samples = SampleModelEdges(*scene, 0, cube, LabCamera(false), wMc);
   int visible[4] = {0, 0, 0, 0}, total[4] = {0, 0, 0, 0};
   for (const auto& s : samples) {
     ++total[s.segment];
@@ -366,7 +366,7 @@ TEST(VisibleEdges, DockingRingSeenFromTheFrontIsVisibleAndItsBackIsNot) {
   auto ring_visibility = [&](const Vec3& eye) {
     const SE3 wMc = LookAt(eye, p.DockingPort(), Vec3(0, 1, 0));
     int visible = 0, total = 0;
-    for (const auto& e : SampleModelEdges(*scene, 0, near, LabCamera(false), wMc, 640, 480)) {
+    for (const auto& e : SampleModelEdges(*scene, 0, near, LabCamera(false), wMc)) {
       if (e.segment != static_cast<int>(n_segments)) continue;  // circle 0: the ring's outer rim
       ++total;
       visible += e.visible;

@@ -109,7 +109,7 @@ cv::Mat Render(const World& w, const SE3& cMo, int supersampling = 3, double noi
   sim::SensorModel sensor;
   sensor.shot_noise = noise_e > 0;
   sensor.read_noise_electrons = noise_e;
-  return sim::Renderer(Camera(), 640, 480, opt).Render(w.scene, cMo.Inverse(), light, sensor).image;
+  return sim::Renderer(Camera(), opt).Render(w.scene, cMo.Inverse(), light, sensor).image;
 }
 
 models::LineModel CubeModel(double side) {  // like ViSP's mbt/cube.cao
@@ -149,12 +149,12 @@ TEST(EdgeModality, VisibilityAgreesWithTheRenderedRangeImage) {
   opt.supersampling = 1;
   sim::Lighting light;
   light.suns.push_back({Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
-  const auto render = sim::Renderer(Camera(), 640, 480, opt).Render(w.scene, truth.Inverse(), light, {});
+  const auto render = sim::Renderer(Camera(), opt).Render(w.scene, truth.Inverse(), light, {});
   const models::LineModel model = models::BuildSatelliteDetailedModel(w.params);
   EdgeTrackerParams params;
-  const EdgeModality with_rays(model, params, &w.scene), faces_only(model, params, nullptr);
-  const auto visible = with_rays.SampleVisibleEdges(Camera(), truth, 3.0);
-  const auto candidates = faces_only.SampleVisibleEdges(Camera(), truth, 3.0);
+  const EdgeModality with_rays(model, params, Camera(), &w.scene), faces_only(model, params, Camera(), nullptr);
+  const auto visible = with_rays.SampleVisibleEdges(truth, 3.0);
+  const auto candidates = faces_only.SampleVisibleEdges(truth, 3.0);
   ASSERT_GT(candidates.size(), visible.size() + 20) << "the view must have occluded edges";
   // Nearest rendered range in the 3x3 neighbourhood (an edge pixel may show either side).
   auto nearest_range = [&](const Vec2& px) {
@@ -200,7 +200,7 @@ TEST(EdgeTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
   sim::SensorModel sensor;
   sensor.shot_noise = false;
   sensor.read_noise_electrons = 0.0;
-  const cv::Mat image = sim::Renderer(Camera(), 640, 480, opt).Render(*scene, truth.Inverse(), light, sensor).image;
+  const cv::Mat image = sim::Renderer(Camera(), opt).Render(*scene, truth.Inverse(), light, sensor).image;
   // Sites every 2 px: this checks the update itself, not C1's sampling density.
   const PoseRecovery p = Recover(*scene, CubeModel(0.084), truth, image, 2.0);
   std::printf("cube pose recovery: %.4f mm, %.4f deg, %d/%d sites, residual %.3f px\n", p.error.translation_m * 1e3,

@@ -18,16 +18,20 @@ struct Candidate {
 
 }  // namespace
 
-EdgeModality::EdgeModality(models::LineModel model, EdgeTrackerParams params, const models::RayScene* scene, int object)
-    : model_(std::move(model)), params_(std::move(params)), scene_(scene), object_(object) {}
+EdgeModality::EdgeModality(models::LineModel model, EdgeTrackerParams params, core::Camera camera,
+                           const models::RayScene* scene, int object)
+    : model_(std::move(model)),
+      params_(std::move(params)),
+      camera_(std::move(camera)),
+      scene_(scene),
+      object_(object) {}
 
-std::vector<EdgeSite> EdgeModality::SampleVisibleEdges(const core::PinholeCamera& camera, const core::SE3& cMo,
-                                                       double step_px) const {
-  return Sample(camera, cMo, step_px, false);
+std::vector<EdgeSite> EdgeModality::SampleVisibleEdges(const core::SE3& cMo, double step_px) const {
+  return Sample(cMo, step_px, false);
 }
 
-std::vector<EdgeSite> EdgeModality::Sample(const core::PinholeCamera& camera, const core::SE3& cMo, double step_px,
-                                           bool update_face_state) const {
+std::vector<EdgeSite> EdgeModality::Sample(const core::SE3& cMo, double step_px, bool update_face_state) const {
+  const core::Camera& camera = camera_;
   std::vector<EdgeSite> sites;
   const core::Vec3 eye_o = cMo.Inverse().translation();
   // Back-face test with ViSP's angles of appearance and disappearance: a face gives
@@ -100,8 +104,8 @@ std::vector<EdgeSite> EdgeModality::Sample(const core::PinholeCamera& camera, co
       const auto proj = camera.Project(Xc);
       if (!proj) continue;
       const core::Vec2 px = proj->pixel;
-      if (px.x() < border || px.y() < border || px.x() > camera.width_px - 1 - border ||
-          px.y() > camera.height_px - 1 - border) {
+      if (px.x() < border || px.y() < border || px.x() > camera.width_px() - 1 - border ||
+          px.y() > camera.height_px() - 1 - border) {
         continue;
       }
       // The image tangent from the projection Jacobian (exact under distortion).
@@ -120,9 +124,8 @@ std::vector<EdgeSite> EdgeModality::Sample(const core::PinholeCamera& camera, co
   return sites;
 }
 
-void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera,
-                                          const core::SE3& cMo) {
-  sites_ = Sample(camera, cMo, params_.sample_step_px, true);
+void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) {
+  sites_ = Sample(cMo, params_.sample_step_px, true);
   // Moving-edge search, with each feature's last contrast as the expectation.
   for (EdgeSite& site : sites_) {
     const auto it = feature_contrast_.find(site.feature);
@@ -154,11 +157,11 @@ int NearestHypothesis(const EdgeSite& s, double projected_offset_px) {
 
 }  // namespace
 
-void EdgeModality::SelectMatches(const core::PinholeCamera& camera, const core::SE3& cMo) {
+void EdgeModality::EndFrame(const cv::Mat& /*image*/, const core::SE3& cMo) {
   std::map<int, std::vector<double>> contrasts;
   for (EdgeSite& s : sites_) {
     if (!s.found) continue;
-    const auto proj = camera.ProjectPoint(cMo * s.point_o);
+    const auto proj = camera_.ProjectPoint(cMo * s.point_o);
     if (!proj) continue;
     const int h = NearestHypothesis(s, s.normal.dot(*proj - s.pixel));
     s.match = s.pixel + s.hypotheses[h].offset_px * s.normal;
@@ -171,8 +174,7 @@ void EdgeModality::SelectMatches(const core::PinholeCamera& camera, const core::
   }
 }
 
-void EdgeModality::Linearize(const core::PinholeCamera& camera, const core::SE3& cMo, Eigen::VectorXd& r,
-                             Eigen::Matrix<double, Eigen::Dynamic, 6>& J) const {
+void EdgeModality::Linearize(const core::SE3& cMo, Eigen::VectorXd& r, PoseJacobian& J) const {
   const int n = found_count();
   r.resize(n);
   J.resize(n, 6);
@@ -181,7 +183,7 @@ void EdgeModality::Linearize(const core::PinholeCamera& camera, const core::SE3&
     if (!s.found) continue;
     Eigen::Matrix<double, 3, 6> J_pc;
     const core::Vec3 Xc = cMo.Act(s.point_o, &J_pc);
-    const auto proj = camera.Project(Xc);
+    const auto proj = camera_.Project(Xc);
     if (!proj) {  // the point went behind the camera: no information, weight 0 in effect
       r[k] = 0.0;
       J.row(k).setZero();

@@ -8,6 +8,7 @@
 
 #include "homing/core/image_pyramid.hpp"
 #include "homing/core/so3.hpp"
+#include "homing/models/face_mesh.hpp"
 
 namespace homing::tracker::edge {
 
@@ -20,6 +21,10 @@ std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
       return std::unexpected(fmt::format("levels[{}]: min_distance_m must be below max_distance_m", i));
     }
     if (levels[i].model.points.empty()) return std::unexpected(fmt::format("levels[{}]: the line model is empty", i));
+    if (!levels[i].modalities.edge && !levels[i].modalities.klt)
+      return std::unexpected(fmt::format("levels[{}]: modalities: at least one of edge, klt", i));
+    if (auto ok = levels[i].klt.Validate(); levels[i].modalities.klt && !ok)
+      return std::unexpected(fmt::format("levels[{}]: klt: {}", i, ok.error()));
   }
   if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(std::string("switch_hysteresis_m must be >= 0"));
   if (correspondence_iterations < 1) return std::unexpected(std::string("correspondence_iterations must be >= 1"));
@@ -30,8 +35,27 @@ std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
   return {};
 }
 
-EdgeTracker::EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, const models::RayScene* scene)
+namespace {
+
+// The scene a level's KLT points are back-projected onto: the caller's mesh, or one made
+// from the level's own faces (kept alive by the modality).
+std::shared_ptr<const models::RayScene> KltScene(const models::RayScene* scene, const models::LineModel& model) {
+  if (scene != nullptr) return std::shared_ptr<const models::RayScene>(std::shared_ptr<void>(), scene);
+  auto own = models::RayScene::Create();
+  if (!own) return nullptr;
+  auto mesh = std::make_shared<const models::TriangleMesh>(models::MeshFromFaces(model));
+  if (!own->AddObject(mesh, core::SE3())) return nullptr;
+  own->Commit();
+  return std::make_shared<const models::RayScene>(std::move(*own));
+}
+
+}  // namespace
+
+EdgeTracker::EdgeTracker(EdgeTrackerConfig config, core::Camera camera, const models::RayScene* scene)
     : config_(std::move(config)), camera_(std::move(camera)) {
+  // The camera of pyramid level p: x_p = x_0 / 2^p (core/image_pyramid.hpp).
+  for (int p = 0; p <= config_.pyramid_levels; ++p)
+    pyramid_cameras_.push_back(camera_.ScaledImage(1.0 / double(1 << p)));
   for (const ModelLevel& l : config_.levels) {
     modalities_.emplace_back();
     for (int p = 0; p <= config_.pyramid_levels; ++p) {
@@ -40,26 +64,28 @@ EdgeTracker::EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, c
       EdgeTrackerParams params = l.params;
       params.sample_step_px = std::max(2.0, l.params.sample_step_px / double(1 << p));
       params.border_px = std::max(2, l.params.border_px >> p);
-      modalities_.back().emplace_back(l.model, params, scene, 0);
+      modalities_.back().emplace_back(l.model, params, pyramid_cameras_[p], scene, 0);
     }
-  }
-  // The camera of pyramid level p: x_p = x_0 / 2^p (core/image_pyramid.hpp); distortion
-  // acts on normalised coordinates and is unchanged.
-  for (int p = 0; p <= config_.pyramid_levels; ++p) {
-    core::PinholeCamera c = camera_;
-    const double s = 1.0 / double(1 << p);
-    c.fx *= s, c.fy *= s, c.cx *= s, c.cy *= s;
-    c.width_px = (camera_.width_px + (1 << p) - 1) >> p;
-    c.height_px = (camera_.height_px + (1 << p) - 1) >> p;
-    pyramid_cameras_.push_back(c);
+    klt_.emplace_back();
+    if (l.modalities.klt) klt_.back().emplace(l.klt, camera_, KltScene(scene, l.model));
   }
 }
 
-std::expected<EdgeTracker, std::string> EdgeTracker::Create(EdgeTrackerConfig config, core::PinholeCamera camera,
+const klt::KltModality* EdgeTracker::klt_modality(int level) const {
+  const auto& k = klt_.at(level);
+  return k ? &*k : nullptr;
+}
+
+std::expected<EdgeTracker, std::string> EdgeTracker::Create(EdgeTrackerConfig config, core::Camera camera,
                                                             const models::RayScene* scene) {
   if (auto ok = config.Validate(); !ok) return std::unexpected(ok.error());
   if (auto ok = camera.Validate(); !ok) return std::unexpected("camera: " + ok.error());
-  return EdgeTracker(std::move(config), std::move(camera), scene);
+  EdgeTracker tracker(std::move(config), std::move(camera), scene);
+  for (std::size_t i = 0; i < tracker.klt_.size(); ++i) {
+    if (tracker.config_.levels[i].modalities.klt && !tracker.klt_[i])
+      return std::unexpected(fmt::format("levels[{}]: klt: no ray scene for back-projection", i));
+  }
+  return tracker;
 }
 
 void EdgeTracker::Initialize(const core::SE3& cMo) {
@@ -80,21 +106,27 @@ std::expected<core::SE3, std::string> EdgeTracker::InitializeFromCorrespondences
   if (points_o.size() < 4)
     return std::unexpected(fmt::format("need at least 4 correspondences (got {})", points_o.size()));
   std::vector<cv::Point3d> object;
-  std::vector<cv::Point2d> image;
   for (std::size_t i = 0; i < points_o.size(); ++i) {
     if (!points_o[i].allFinite() || !pixels[i].allFinite())
       return std::unexpected(fmt::format("correspondence {} is not finite", i));
     object.emplace_back(points_o[i].x(), points_o[i].y(), points_o[i].z());
-    image.emplace_back(pixels[i].x(), pixels[i].y());
   }
-  const cv::Matx33d K(camera_.fx, 0, camera_.cx, 0, camera_.fy, camera_.cy, 0, 0, 1);
-  const auto d = camera_.distortion.ToArray();
-  const std::vector<double> dist(d.begin(), d.end());
+  // Any camera model: the pixels become rays, and solvePnP sees their normalised
+  // coordinates through an identity camera (a central model's rays all start at 0).
+  std::vector<cv::Point2d> normalised;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const auto ray = camera_.Unproject(pixels[i]);
+    if (!ray || !(ray->direction.z() > 1e-9))
+      return std::unexpected(fmt::format("pixel {} has no ray in front of the camera", i));
+    normalised.emplace_back(ray->direction.x() / ray->direction.z(), ray->direction.y() / ray->direction.z());
+  }
+  const cv::Matx33d K = cv::Matx33d::eye();
+  const std::vector<double> dist;
   cv::Mat rvec, tvec;
   bool ok = false;
   try {
-    ok = cv::solvePnP(object, image, K, dist, rvec, tvec, false, cv::SOLVEPNP_SQPNP);
-    if (ok) cv::solvePnPRefineLM(object, image, K, dist, rvec, tvec);
+    ok = cv::solvePnP(object, normalised, K, dist, rvec, tvec, false, cv::SOLVEPNP_SQPNP);
+    if (ok) cv::solvePnPRefineLM(object, normalised, K, dist, rvec, tvec);
   } catch (const cv::Exception& e) {
     return std::unexpected(std::string("solvePnP: ") + e.what());
   }
@@ -124,7 +156,9 @@ void EdgeTracker::ForceLevel(int level) {
 
 void EdgeTracker::ResetContrasts() {
   for (auto& level : modalities_)
-    for (auto& m : level) m.ResetContrasts();
+    for (auto& m : level) m.Reset();
+  for (auto& k : klt_)
+    if (k) k->Reset();
   last_found_fraction_ = 0.0;
 }
 
@@ -135,6 +169,83 @@ int EdgeTracker::LevelFor(double d) const {
   return 0;
 }
 
+bool EdgeTracker::SwitchLevel(double distance_m) {
+  const ModelLevel& current = config_.levels[level_];
+  int next = level_;
+  if (forced_level_ >= 0) {
+    next = forced_level_;
+  } else if (distance_m < current.min_distance_m - config_.switch_hysteresis_m ||
+             distance_m >= current.max_distance_m + config_.switch_hysteresis_m) {
+    next = LevelFor(distance_m);
+  }
+  if (next == level_) return false;
+  level_ = next;
+  for (auto& m : modalities_[level_]) m.Reset();
+  if (klt_[level_]) klt_[level_]->Reset();
+  return true;
+}
+
+core::SE3 EdgeTracker::SearchCoarse(const cv::Mat& gray, core::SE3 pose) {
+  const EdgeTrackerParams& p = config_.levels[level_].params;
+  const std::vector<cv::Mat> pyramid = core::BuildPyramid(gray, config_.pyramid_levels + 1, 32);
+  for (int l = static_cast<int>(pyramid.size()) - 1; l >= 1; --l) {
+    EdgeModality& coarse = modalities_[level_][l];
+    coarse.Reset();  // contrasts differ between levels and frames' motion blur
+    coarse.ComputeCorrespondences(pyramid[l], pose);
+    // Image-plane motion only (v_x, v_y, w_z): what seed 004 Table II's lateral motion
+    // needs, and what a small image fixes; depth and out-of-plane rotation are left to
+    // full resolution, where a coarse level would only blur them.
+    PoseOptimizerOptions options{p.max_iterations, p.convergence_px, {}};
+    options.free_dof << true, true, false, false, false, true;
+    Modality* const one[] = {&coarse};
+    const PoseSolution s = OptimizePose(one, pose, options);
+    if (s.used_residuals >= 12 && !s.diverged && s.cMo.translation().z() > 0.0) pose = s.cMo;
+  }
+  return pose;
+}
+
+PoseSolution EdgeTracker::Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out) {
+  const ModelLevel& level = config_.levels[level_];
+  const EdgeTrackerParams& p = level.params;
+  EdgeModality& edges = modalities_[level_].front();
+  std::vector<Modality*> active;
+  if (level.modalities.edge) active.push_back(&edges);
+  if (klt_[level_]) active.push_back(&*klt_[level_]);
+  PoseSolution sol;
+  for (int c = 0; c < config_.correspondence_iterations; ++c) {
+    for (Modality* m : active) m->ComputeCorrespondences(gray, pose);
+    // An abrupt illumination change (seed 004 IV.C.3) breaks the contrast test of every
+    // site at once: when most sites that found an edge last frame find none now, the
+    // contrasts are learnt again from this frame.
+    if (level.modalities.edge && c == 0 && last_found_fraction_ > 0.0 &&
+        edges.FoundFraction() < std::max(p.min_valid_fraction, 0.5 * last_found_fraction_)) {
+      edges.Reset();
+      edges.ComputeCorrespondences(gray, pose);
+      out.contrasts_relearnt = true;
+    }
+    sol = OptimizePose(active, pose, {p.max_iterations, p.convergence_px, {}});
+    pose = sol.cMo;
+  }
+  for (Modality* m : active) m->EndFrame(gray, pose);
+  if (level.modalities.edge) {
+    out.sites = static_cast<int>(edges.sites().size());
+    out.found = edges.found_count();
+    out.found_fraction = edges.FoundFraction();
+  }
+  if (klt_[level_]) out.klt_points = static_cast<int>(klt_[level_]->points().size());
+  return sol;
+}
+
+bool EdgeTracker::Found(const PoseSolution& sol, const core::SE3& pose, const EdgeTrackResult& out) const {
+  const ModelLevel& level = config_.levels[level_];
+  const bool finite = !sol.diverged && pose.translation().allFinite() && pose.rotation().allFinite() &&
+                      sol.covariance.allFinite() && pose.translation().z() > 0.0;
+  // Edges: enough sites matched (seed 004); KLT alone: enough points tracked.
+  const bool enough =
+      level.modalities.edge ? out.found_fraction >= level.params.min_valid_fraction : out.klt_points >= 6;
+  return finite && enough && sol.used_residuals >= 6 && sol.residual_rms <= config_.max_residual_px;
+}
+
 EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   EdgeTrackResult out;
   out.cMo = cMo_;
@@ -142,77 +253,27 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   out.model = config_.levels[level_].name;
   const bool pose_ok =
       initialized_ && cMo_.translation().allFinite() && cMo_.rotation().allFinite() && cMo_.translation().z() > 0.0;
-  cv::Mat gray;
   if (image.empty() || image.channels() != 1 || !pose_ok || status_.state == core::TrackerState::kFailed) {
     status_ = core::UpdateTrackerStatus(status_, false, config_.state);
     out.status = status_;
     return out;
   }
+  cv::Mat gray;
   image.convertTo(gray, CV_32F);
   // Distance-based model switching with hysteresis (seed 004 Table I, d_s).
   out.distance_m = cMo_.translation().norm();
-  const ModelLevel& current = config_.levels[level_];
-  int next = level_;
-  if (forced_level_ >= 0) {
-    next = forced_level_;
-  } else if (out.distance_m < current.min_distance_m - config_.switch_hysteresis_m ||
-             out.distance_m >= current.max_distance_m + config_.switch_hysteresis_m) {
-    next = LevelFor(out.distance_m);
-  }
-  if (next != level_) {
-    level_ = next;
-    for (auto& m : modalities_[level_]) m.ResetContrasts();
-    out.switched = true;
-  }
+  out.switched = SwitchLevel(out.distance_m);
   out.level = level_;
   out.model = config_.levels[level_].name;
-  const EdgeTrackerParams& p = config_.levels[level_].params;
   // Constant-velocity prediction from the last two tracked poses.
   core::SE3 pose = config_.constant_velocity && have_velocity_ ? core::SE3::Exp(velocity_) * cMo_ : cMo_;
-  // Coarse to fine: one search and update per pyramid level, coarsest first; a level
-  // that cannot solve leaves the pose to the next.
-  if (config_.pyramid_levels > 0) {
-    const std::vector<cv::Mat> pyramid = core::BuildPyramid(gray, config_.pyramid_levels + 1, 32);
-    for (int l = static_cast<int>(pyramid.size()) - 1; l >= 1; --l) {
-      EdgeModality& coarse = modalities_[level_][l];
-      coarse.ResetContrasts();  // contrasts differ between levels and frames' motion blur
-      coarse.ComputeCorrespondences(pyramid[l], pyramid_cameras_[l], pose);
-      // Image-plane motion only (v_x, v_y, w_z): what seed 004 Table II's lateral motion
-      // needs, and what a small image fixes; depth and out-of-plane rotation are left to
-      // full resolution, where a coarse level would only blur them.
-      Eigen::Matrix<bool, 6, 1> free_dof;
-      free_dof << true, true, false, false, false, true;
-      const PoseSolution s =
-          OptimizePose({&coarse}, pyramid_cameras_[l], pose, p.max_iterations, p.convergence_px, free_dof);
-      if (s.used_sites >= 12 && s.cMo.translation().allFinite() && s.cMo.translation().z() > 0.0) pose = s.cMo;
-    }
-  }
-  EdgeModality& modality = modalities_[level_].front();
-  PoseSolution sol;
-  for (int c = 0; c < config_.correspondence_iterations; ++c) {
-    modality.ComputeCorrespondences(gray, camera_, pose);
-    // An abrupt illumination change (seed 004 IV.C.3) breaks the contrast test of every
-    // site at once: when most sites that found an edge last frame find none now, the
-    // contrasts are learnt again from this frame.
-    if (c == 0 && last_found_fraction_ > 0.0 &&
-        modality.FoundFraction() < std::max(p.min_valid_fraction, 0.5 * last_found_fraction_)) {
-      modality.ResetContrasts();
-      modality.ComputeCorrespondences(gray, camera_, pose);
-      out.contrasts_relearnt = true;
-    }
-    sol = OptimizePose({&modality}, camera_, pose, p.max_iterations, p.convergence_px);
-    pose = sol.cMo;
-  }
-  modality.SelectMatches(camera_, pose);
-  out.sites = static_cast<int>(modality.sites().size());
-  out.found = modality.found_count();
-  out.found_fraction = modality.FoundFraction();
+  // Coarse to fine: one search and update per pyramid level, coarsest first.
+  if (config_.pyramid_levels > 0 && config_.levels[level_].modalities.edge) pose = SearchCoarse(gray, pose);
+  const PoseSolution sol = Refine(gray, pose, out);
   last_found_fraction_ = out.found_fraction;
-  out.residual_rms_px = sol.residual_rms_px;
+  out.residual_rms_px = sol.residual_rms;
   out.iterations = sol.iterations;
-  const bool finite = pose.translation().allFinite() && pose.rotation().allFinite() && sol.covariance.allFinite();
-  out.target_found = finite && sol.used_sites >= 6 && out.found_fraction >= p.min_valid_fraction &&
-                     out.residual_rms_px <= config_.max_residual_px && pose.translation().z() > 0.0;
+  out.target_found = Found(sol, pose, out);
   status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
   out.status = status_;
   if (out.target_found) {

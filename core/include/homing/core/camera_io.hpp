@@ -8,6 +8,7 @@
 #include <variant>
 
 #include "homing/core/cahv_camera.hpp"
+#include "homing/core/camera.hpp"
 #include "homing/core/input_error.hpp"
 #include "homing/core/pinhole_camera.hpp"
 
@@ -43,5 +44,9 @@ double FitVispKdu(const PinholeCamera& camera);
 // camera XML, or OpenCV FileStorage XML), .cahv/.cahvor/.cahvore/.cmod (JPL; only a
 // CAHV(OR) that converts exactly to a pinhole is accepted here).
 std::expected<PinholeCamera, InputError> ReadPinholeCamera(const std::filesystem::path& path);
+
+// Any camera file as the one camera type: a JPL model stays the CAHV, CAHVOR or CAHVORE
+// model it is (in its own frame: the trackers need no pinhole); the others are pinholes.
+std::expected<Camera, InputError> ReadCamera(const std::filesystem::path& path);
 
 }  // namespace homing::core

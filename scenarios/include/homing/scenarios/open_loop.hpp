@@ -18,6 +18,7 @@
 #include "homing/models/satellite.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/sim/renderer.hpp"
+#include "homing/tracker/edge/edge_params.hpp"
 
 namespace homing::scenarios {
 
@@ -42,6 +43,8 @@ struct OpenLoopConfig {
   double initial_error_m = 0.0;                // perturbation of the first pose given to the tracker
   bool constant_velocity = false;              // the tracker's large-motion options (off: seed 004)
   int pyramid_levels = 0;
+  tracker::edge::ModalitySet modalities;  // of every level: edges, KLT points or both
+  std::filesystem::path camera_file;      // any camera file (pinhole, CAHVOR, ...); empty: the lab pinhole
 
   std::expected<void, std::string> Validate() const;
 };
@@ -56,6 +59,7 @@ struct OpenLoopFrame {
   double err_deg[3] = {0, 0, 0};  // rotation error about x, y, z
   double cov_diag[6] = {0, 0, 0, 0, 0, 0};
   int sites = 0, found = 0;
+  int klt_points = 0;
   bool tracked = false;
   std::string state;
   double track_ms = 0.0;
@@ -86,7 +90,7 @@ class OpenLoopWorld {
   const OpenLoopConfig& config() const { return config_; }
   const models::SatelliteParams& params() const { return params_; }
   const models::RayScene& scene() const { return *scene_; }
-  const core::PinholeCamera& camera() const { return camera_; }
+  const core::Camera& camera() const { return camera_; }
   const sim::LightingSchedule& lighting() const { return schedule_; }
 
  private:
@@ -94,7 +98,7 @@ class OpenLoopWorld {
   OpenLoopConfig config_;
   models::SatelliteParams params_;
   std::shared_ptr<const models::RayScene> scene_;
-  core::PinholeCamera camera_;
+  core::Camera camera_;
   std::shared_ptr<const sim::Renderer> renderer_;
   sim::LightingSchedule schedule_;
 };

@@ -12,7 +12,6 @@
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
-#include "homing/core/pinhole_camera.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/tracker/edge/edge_modality.hpp"
 
@@ -22,8 +21,8 @@ namespace homing::scenarios {
 cv::Mat ToBgr8(const cv::Mat& image);
 
 // The model's visible edges at cMo (1 px samples, exact visibility) in `color`.
-void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, const core::PinholeCamera& camera,
-                   const core::SE3& cMo, const cv::Scalar& color);
+void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, const core::SE3& cMo,
+                   const cv::Scalar& color);
 // Each site: its match in green when found, the site in red when not.
 void DrawSites(cv::Mat& bgr, const std::vector<tracker::edge::EdgeSite>& sites);
 // A line of text at the top left (frame time, model, state).

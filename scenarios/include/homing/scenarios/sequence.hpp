@@ -16,6 +16,7 @@
 
 #include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
+#include "homing/tracker/edge/edge_params.hpp"
 
 namespace homing::scenarios {
 
@@ -23,9 +24,10 @@ struct SequenceModel {
   std::filesystem::path cao;
   std::string name;  // default: the file's stem
   double min_distance_m = 0.0, max_distance_m = 1e9;
-  double sample_step_px = 5.0;  // S
-  int search_range_px = 6;      // R
-  int max_iterations = 30;      // K
+  double sample_step_px = 5.0;            // S
+  int search_range_px = 6;                // R
+  int max_iterations = 30;                // K
+  tracker::edge::ModalitySet modalities;  // modalities: [edge, klt]
 };
 
 struct SequenceConfig {

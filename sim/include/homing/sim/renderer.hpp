@@ -5,20 +5,16 @@
 // CAHVORE) defined in its own camera frame, placed by wMc.
 #include <cstdint>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include <opencv2/core.hpp>
 
-#include "homing/core/cahv_camera.hpp"
-#include "homing/core/pinhole_camera.hpp"
+#include "homing/core/camera.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/sim/sensor.hpp"
 
 namespace homing::sim {
-
-using CameraModel = std::variant<core::PinholeCamera, core::CahvorCamera, core::CahvoreCamera>;
 
 struct RenderOptions {
   int supersampling = 2;       // s x s multi-jittered samples per pixel (antialiasing; 1: the pixel centre)
@@ -39,7 +35,8 @@ struct RenderOutput {
 // Precomputed rays of a camera (per sample), so a frame only transforms and traces them.
 class Renderer {
  public:
-  Renderer(CameraModel camera, int width_px, int height_px, RenderOptions options = {});
+  // The image is the camera's size.
+  explicit Renderer(core::Camera camera, RenderOptions options = {});
 
   // Renders the committed scene from camera pose wMc.
   RenderOutput Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
@@ -54,12 +51,13 @@ class Renderer {
   int width() const { return width_; }
   int height() const { return height_; }
   const RenderOptions& options() const { return options_; }
+  const core::Camera& camera() const { return camera_; }
 
  private:
   struct Sample {
     float ox, oy, oz, dx, dy, dz;  // camera frame
   };
-  CameraModel camera_;
+  core::Camera camera_;
   int width_, height_;
   RenderOptions options_;
   std::vector<Sample> samples_;  // width*height*s*s, grouped per pixel

@@ -20,7 +20,6 @@ struct EdgeSample {
 // Samples every segment and circle of `model` (attached to `object`, in its frame) every
 // step_px pixels of its projection.
 std::vector<EdgeSample> SampleModelEdges(const models::RayScene& scene, int object, const models::LineModel& model,
-                                         const CameraModel& camera, const core::SE3& wMc, int width_px, int height_px,
-                                         double step_px = 1.0);
+                                         const core::Camera& camera, const core::SE3& wMc, double step_px = 1.0);
 
 }  // namespace homing::sim

@@ -1,6 +1,6 @@
 #pragma once
 // The edge modality: one line model's moving edges as a source of residuals for the
-// pose optimiser (see pose_optimizer.hpp). Each iteration of correspondences samples
+// pose optimizer (tracker/modality.hpp, tracker/pose_optimizer.hpp). Each iteration of correspondences samples
 // the visible model edges at the current pose, searches their moving edges and freezes
 // the matches; each update iteration linearises the point-to-line distances (seed 004
 // eq. 1) about the current pose. Visibility is exact: an occlusion ray against the full
@@ -11,12 +11,13 @@
 
 #include <opencv2/core.hpp>
 
-#include "homing/core/pinhole_camera.hpp"
+#include "homing/core/camera.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/line_model.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
 #include "homing/tracker/edge/moving_edge.hpp"
+#include "homing/tracker/modality.hpp"
 
 namespace homing::tracker::edge {
 
@@ -33,41 +34,45 @@ struct EdgeSite {
   bool found = false;
 };
 
-class EdgeModality {
+class EdgeModality final : public Modality {
  public:
   // `scene`/`object` give the full mesh for visibility (nullptr: back-face test only).
-  EdgeModality(models::LineModel model, EdgeTrackerParams params, const models::RayScene* scene = nullptr,
-               int object = 0);
+  EdgeModality(models::LineModel model, EdgeTrackerParams params, core::Camera camera,
+               const models::RayScene* scene = nullptr, int object = 0);
 
-  // The visible model edges at cMo sampled every step_px (no search): the sites of a
-  // frame, or a dense polyline for drawing.
-  std::vector<EdgeSite> SampleVisibleEdges(const core::PinholeCamera& camera, const core::SE3& cMo,
-                                           double step_px) const;
+  std::string_view Name() const override { return "edge"; }
   // Samples the visible edges at cMo and searches their moving edges in `image` (CV_32F).
-  void ComputeCorrespondences(const cv::Mat& image, const core::PinholeCamera& camera, const core::SE3& cMo);
+  void ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) override;
+  // Residuals (px, signed distance of each found site's nearest hypothesis to the
+  // projected edge; seed 004 eq. 1) and their Jacobian (camera-frame twist (v, w)).
+  void Linearize(const core::SE3& cMo, Eigen::VectorXd& residuals, PoseJacobian& jacobian) const override;
+  const core::MEstimatorParams& Estimator() const override { return params_.estimator; }
   // After the pose update: each site keeps the hypothesis nearest its projection at cMo
   // (as `match`), and each feature remembers the median contrast of those for the next
   // frame's contrast test.
-  void SelectMatches(const core::PinholeCamera& camera, const core::SE3& cMo);
-  // Residuals (px, signed distance of each site's nearest hypothesis to the projected edge) and their
-  // Jacobian with respect to a left perturbation of cMo (camera-frame twist (v, w)).
-  void Linearize(const core::PinholeCamera& camera, const core::SE3& cMo, Eigen::VectorXd& residuals,
-                 Eigen::Matrix<double, Eigen::Dynamic, 6>& jacobian) const;
+  void EndFrame(const cv::Mat& image, const core::SE3& cMo) override;
+  // Forgets the contrasts of previous matches (after a model switch or a re-initialisation).
+  void Reset() override {
+    feature_contrast_.clear();
+    face_visible_.clear();
+  }
+  int CorrespondenceCount() const override { return found_count(); }
+
+  // The visible model edges at cMo sampled every step_px (no search): the sites of a
+  // frame, or a dense polyline for drawing.
+  std::vector<EdgeSite> SampleVisibleEdges(const core::SE3& cMo, double step_px) const;
 
   const std::vector<EdgeSite>& sites() const { return sites_; }
   int found_count() const;
   double FoundFraction() const;
   const EdgeTrackerParams& params() const { return params_; }
   const models::LineModel& model() const { return model_; }
-  // Forgets the contrasts of previous matches (after a model switch or a re-initialisation).
-  void ResetContrasts() {
-    feature_contrast_.clear();
-    face_visible_.clear();
-  }
+  const core::Camera& camera() const { return camera_; }
 
  private:
   models::LineModel model_;
   EdgeTrackerParams params_;
+  core::Camera camera_;
   const models::RayScene* scene_;
   int object_;
   std::vector<EdgeSite> sites_;
@@ -75,8 +80,7 @@ class EdgeModality {
   // Faces that give edges (the appear/disappear hysteresis); mutable so that drawing
   // (SampleVisibleEdges) reads the state without changing it.
   mutable std::vector<bool> face_visible_;
-  std::vector<EdgeSite> Sample(const core::PinholeCamera& camera, const core::SE3& cMo, double step_px,
-                               bool update_face_state) const;
+  std::vector<EdgeSite> Sample(const core::SE3& cMo, double step_px, bool update_face_state) const;
 };
 
 }  // namespace homing::tracker::edge

@@ -9,6 +9,7 @@
 
 #include "homing/core/robust_weights.hpp"
 #include "homing/models/line_model.hpp"
+#include "homing/tracker/klt/klt_modality.hpp"
 
 namespace homing::tracker::edge {
 
@@ -37,12 +38,21 @@ struct EdgeTrackerParams {
   std::expected<void, std::string> Validate() const;
 };
 
+// Which modalities a level's pose update uses (at least one): the moving edges, KLT
+// points on the model's surfaces, or both (ViSP's EDGE+KLT hybrid).
+struct ModalitySet {
+  bool edge = true;
+  bool klt = false;
+};
+
 struct ModelLevel {
   std::string name;
   models::LineModel model;
   double min_distance_m = 0.0;  // used while min <= camera-target distance < max
   double max_distance_m = 1e9;
   EdgeTrackerParams params;
+  ModalitySet modalities;
+  klt::KltParams klt;
 };
 
 // Seed 004 Table I. C1: one detailed model, R 6, S 5, K 30. C2: far model above 0.43 m

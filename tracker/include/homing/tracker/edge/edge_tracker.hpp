@@ -1,9 +1,12 @@
 #pragma once
-// The model-based edge tracker of seed 004: per frame, choose the line model for the
-// camera-target distance (with hysteresis), search moving edges, refine the pose by
-// robust virtual visual servoing, report its covariance and health, and feed core's
-// tracker state machine. Losing the target is a reported outcome, never an exception.
+// The model-based tracker of seed 004: per frame, choose the line model for the
+// camera-target distance (with hysteresis), let the level's modalities (moving edges,
+// and optionally KLT points on the model's faces) find their correspondences, refine the
+// pose with the one optimizer (robust virtual visual servoing), report its covariance
+// and health, and feed core's tracker state machine. Any core::Camera (pinhole, CAHV,
+// CAHVOR, CAHVORE). Losing the target is a reported outcome, never an exception.
 #include <expected>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -11,7 +14,8 @@
 
 #include "homing/core/tracker_state.hpp"
 #include "homing/tracker/edge/edge_modality.hpp"
-#include "homing/tracker/edge/pose_optimizer.hpp"
+#include "homing/tracker/klt/klt_modality.hpp"
+#include "homing/tracker/pose_optimizer.hpp"
 
 namespace homing::tracker::edge {
 
@@ -41,7 +45,8 @@ struct EdgeTrackResult {
   int level = 0;
   std::string model;
   bool switched = false;
-  int sites = 0, found = 0;
+  int sites = 0, found = 0;  // edge sites sampled and matched
+  int klt_points = 0;        // KLT points used in the update
   double found_fraction = 0.0;
   double residual_rms_px = 0.0;
   int iterations = 0;
@@ -53,7 +58,9 @@ class EdgeTracker {
  public:
   // scene: the target's full mesh in the object frame (identity pose), for visibility;
   // nullptr uses back-face tests only.
-  static std::expected<EdgeTracker, std::string> Create(EdgeTrackerConfig config, core::PinholeCamera camera,
+  // A level with KLT points back-projects them onto `scene`, or onto the level's .cao
+  // faces when there is none.
+  static std::expected<EdgeTracker, std::string> Create(EdgeTrackerConfig config, core::Camera camera,
                                                         const models::RayScene* scene = nullptr);
 
   // (Re)starts tracking from a known pose; clears LOST/FAILED.
@@ -80,17 +87,28 @@ class EdgeTracker {
   const core::SE3& pose() const { return cMo_; }
   int level() const { return level_; }
   const EdgeModality& modality(int level) const { return modalities_.at(level).front(); }
+  // The level's KLT modality, or nullptr where the level uses edges only.
+  const klt::KltModality* klt_modality(int level) const;
+  const core::Camera& camera() const { return camera_; }
 
  private:
-  EdgeTracker(EdgeTrackerConfig config, core::PinholeCamera camera, const models::RayScene* scene);
+  EdgeTracker(EdgeTrackerConfig config, core::Camera camera, const models::RayScene* scene);
   int LevelFor(double distance_m) const;
+  // The level for this frame (distance switch with hysteresis, or the forced one).
+  bool SwitchLevel(double distance_m);
+  // Coarse-to-fine: image-plane motion from the coarse pyramid levels (edges only).
+  core::SE3 SearchCoarse(const cv::Mat& gray, core::SE3 pose);
+  // The full-resolution correspondence and update iterations of the level's modalities.
+  PoseSolution Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out);
+  bool Found(const PoseSolution& sol, const core::SE3& pose, const EdgeTrackResult& out) const;
 
   EdgeTrackerConfig config_;
-  core::PinholeCamera camera_;
+  core::Camera camera_;
   // modalities_[level][p]: the level's line model searched at pyramid level p (each with
   // its own contrast memory and face state); p = 0 is full resolution.
   std::vector<std::vector<EdgeModality>> modalities_;
-  std::vector<core::PinholeCamera> pyramid_cameras_;
+  std::vector<std::optional<klt::KltModality>> klt_;  // per level, where it uses KLT points
+  std::vector<core::Camera> pyramid_cameras_;
   core::SE3 cMo_;
   core::Twist velocity_ = core::Twist::Zero();  // last frame's left increment, log(cMo_k cMo_{k-1}^-1)
   bool have_velocity_ = false;

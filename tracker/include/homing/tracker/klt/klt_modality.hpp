@@ -1,0 +1,73 @@
+#pragma once
+// The KLT modality (ViSP's EDGE+KLT hybrid, vpMbKltTracker): corner points detected on the
+// model's visible surfaces (Shi-Tomasi), each back-projected onto the model at the pose
+// of its detection (a ray cast into the target's mesh gives its object-frame point),
+// tracked from frame to frame by OpenCV's pyramidal Lucas-Kanade with the prediction
+// as the initial flow, and turned into reprojection residuals (px) for the optimizer.
+// Points whose residual stays large after the update are dropped; when too few remain,
+// new ones are detected at the refined pose.
+#include <expected>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/camera.hpp"
+#include "homing/models/ray_scene.hpp"
+#include "homing/tracker/modality.hpp"
+
+namespace homing::tracker::klt {
+
+struct KltParams {
+  int max_points = 300;              // detected at most (goodFeaturesToTrack maxCorners)
+  double quality = 0.01;             // Shi-Tomasi quality level
+  double min_distance_px = 8.0;      // between detected points
+  int window_px = 15;                // Lucas-Kanade window (odd)
+  int pyramid_levels = 3;            // Lucas-Kanade pyramid (0: full resolution only)
+  int mask_border_px = 5;            // a point this close to the model's silhouette is not kept (ViSP's maskBorder)
+  double redetect_fraction = 0.6;    // detect again when fewer than this fraction of the detected points remain
+  double max_residual_px = 3.0;      // after the update, a point farther from its projection is dropped
+  double forward_backward_px = 1.0;  // a track is dropped if tracking back misses its start by more
+  core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.3};
+
+  std::expected<void, std::string> Validate() const;
+};
+
+struct KltPoint {
+  core::Vec3 point_o;  // on the model, object frame
+  core::Vec2 pixel;    // tracked position in the current image
+};
+
+class KltModality final : public Modality {
+ public:
+  // `scene` holds the target's mesh in the object frame (identity pose); it is shared
+  // so that a tracker built on a line model's own faces keeps it alive.
+  KltModality(KltParams params, core::Camera camera, std::shared_ptr<const models::RayScene> scene);
+
+  std::string_view Name() const override { return "klt"; }
+  void ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) override;
+  void Linearize(const core::SE3& cMo, Eigen::VectorXd& residuals, PoseJacobian& jacobian) const override;
+  const core::MEstimatorParams& Estimator() const override { return params_.estimator; }
+  void EndFrame(const cv::Mat& image, const core::SE3& cMo) override;
+  void Reset() override;
+  int CorrespondenceCount() const override { return 2 * static_cast<int>(points_.size()); }
+
+  const std::vector<KltPoint>& points() const { return points_; }
+  int detected_count() const { return detected_; }
+
+ private:
+  void Detect(const cv::Mat& image8, const core::SE3& cMo);
+  // The object-frame point seen through `pixel` at cMo, if the ray hits the mesh away
+  // from a silhouette (its neighbours mask_border_px away hit the same surface).
+  std::optional<core::Vec3> BackProject(const core::Vec2& pixel, const core::SE3& oMc) const;
+
+  KltParams params_;
+  core::Camera camera_;
+  std::shared_ptr<const models::RayScene> scene_;
+  std::vector<KltPoint> points_;
+  cv::Mat previous_;  // last frame, CV_8U
+  int detected_ = 0;
+};
+
+}  // namespace homing::tracker::klt

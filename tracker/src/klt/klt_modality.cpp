@@ -1,0 +1,150 @@
+#include "homing/tracker/klt/klt_modality.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include <opencv2/imgproc.hpp>
+#include <opencv2/video/tracking.hpp>
+
+namespace homing::tracker::klt {
+namespace {
+
+cv::Mat To8Bit(const cv::Mat& image) {
+  if (image.depth() == CV_8U) return image;
+  cv::Mat out;
+  image.convertTo(out, CV_8U);
+  return out;
+}
+
+}  // namespace
+
+std::expected<void, std::string> KltParams::Validate() const {
+  if (max_points < 1) return std::unexpected(fmt::format("max_points must be >= 1 (got {})", max_points));
+  if (!(quality > 0.0 && quality < 1.0))
+    return std::unexpected(fmt::format("quality must be in (0, 1) (got {})", quality));
+  if (!(min_distance_px >= 1.0))
+    return std::unexpected(fmt::format("min_distance_px must be >= 1 (got {})", min_distance_px));
+  if (window_px < 3 || window_px % 2 == 0 || window_px > 101)
+    return std::unexpected(fmt::format("window_px must be odd, in [3, 101] (got {})", window_px));
+  if (pyramid_levels < 0 || pyramid_levels > 6)
+    return std::unexpected(fmt::format("pyramid_levels must be in [0, 6] (got {})", pyramid_levels));
+  if (mask_border_px < 0 || mask_border_px > 100)
+    return std::unexpected(fmt::format("mask_border_px must be in [0, 100] (got {})", mask_border_px));
+  if (!(redetect_fraction >= 0.0 && redetect_fraction <= 1.0))
+    return std::unexpected(fmt::format("redetect_fraction must be in [0, 1] (got {})", redetect_fraction));
+  if (!(max_residual_px > 0.0))
+    return std::unexpected(fmt::format("max_residual_px must be > 0 (got {})", max_residual_px));
+  if (!(forward_backward_px > 0.0))
+    return std::unexpected(fmt::format("forward_backward_px must be > 0 (got {})", forward_backward_px));
+  return estimator.Validate();
+}
+
+KltModality::KltModality(KltParams params, core::Camera camera, std::shared_ptr<const models::RayScene> scene)
+    : params_(std::move(params)), camera_(std::move(camera)), scene_(std::move(scene)) {}
+
+void KltModality::Reset() {
+  points_.clear();
+  previous_.release();
+  detected_ = 0;
+}
+
+void KltModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) {
+  if (previous_.empty() || points_.empty()) return;
+  const cv::Mat current = To8Bit(image);
+  // The prediction is the initial flow: each point's projection at the predicted pose.
+  std::vector<cv::Point2f> from, to;
+  for (const KltPoint& p : points_) {
+    from.emplace_back(float(p.pixel.x()), float(p.pixel.y()));
+    const auto predicted = camera_.ProjectPoint(cMo * p.point_o);
+    to.push_back(predicted ? cv::Point2f(float(predicted->x()), float(predicted->y())) : from.back());
+  }
+  std::vector<unsigned char> status, back_status;
+  std::vector<float> error;
+  const cv::Size window(params_.window_px, params_.window_px);
+  const cv::TermCriteria stop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);
+  cv::calcOpticalFlowPyrLK(previous_, current, from, to, status, error, window, params_.pyramid_levels, stop,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  // Forward-backward check: a good track, followed back, returns to where it started.
+  std::vector<cv::Point2f> back = from;
+  cv::calcOpticalFlowPyrLK(current, previous_, to, back, back_status, error, window, params_.pyramid_levels, stop,
+                           cv::OPTFLOW_USE_INITIAL_FLOW);
+  std::vector<KltPoint> kept;
+  const double fb2 = params_.forward_backward_px * params_.forward_backward_px;
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    const core::Vec2 pixel(to[i].x, to[i].y);
+    const double dx = back[i].x - from[i].x, dy = back[i].y - from[i].y;
+    if (!status[i] || !back_status[i] || dx * dx + dy * dy > fb2 || !camera_.InImage(pixel, 1.0)) continue;
+    kept.push_back({points_[i].point_o, pixel});
+  }
+  points_ = std::move(kept);
+}
+
+void KltModality::Linearize(const core::SE3& cMo, Eigen::VectorXd& r, PoseJacobian& J) const {
+  r.resize(2 * points_.size());
+  J.resize(2 * points_.size(), 6);
+  for (std::size_t i = 0; i < points_.size(); ++i) {
+    Eigen::Matrix<double, 3, 6> J_pc;
+    const core::Vec3 p_c = cMo.Act(points_[i].point_o, &J_pc);
+    const auto proj = camera_.Project(p_c);
+    if (!proj) {  // behind the camera: no information
+      r.segment<2>(2 * i).setZero();
+      J.middleRows<2>(2 * i).setZero();
+      continue;
+    }
+    r.segment<2>(2 * i) = proj->pixel - points_[i].pixel;
+    J.middleRows<2>(2 * i) = proj->J_pixel_point * J_pc;
+  }
+}
+
+void KltModality::EndFrame(const cv::Mat& image, const core::SE3& cMo) {
+  const cv::Mat current = To8Bit(image);
+  std::vector<KltPoint> kept;
+  for (const KltPoint& p : points_) {
+    const auto proj = camera_.ProjectPoint(cMo * p.point_o);
+    if (proj && (*proj - p.pixel).norm() <= params_.max_residual_px) kept.push_back(p);
+  }
+  points_ = std::move(kept);
+  if (points_.size() < params_.redetect_fraction * detected_ || detected_ == 0) Detect(current, cMo);
+  previous_ = current.clone();
+}
+
+std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, const core::SE3& oMc) const {
+  auto hit_at = [&](const core::Vec2& px) -> std::optional<models::RayHit> {
+    const auto ray = camera_.Unproject(px);
+    if (!ray) return std::nullopt;
+    const core::Vec3 origin_o = oMc * ray->origin;
+    const core::Vec3 dir_o = oMc.rotation() * ray->direction;
+    return scene_->Intersect(origin_o.cast<float>(), dir_o.normalized().cast<float>(), 0.0f, 1e6f);
+  };
+  const auto centre = hit_at(pixel);
+  if (!centre) return std::nullopt;
+  // Away from silhouettes and depth steps: the neighbours hit the same surface within
+  // a few per cent of the range (a point on a rim would track the background).
+  const double b = params_.mask_border_px;
+  for (const core::Vec2& offset : {core::Vec2(b, 0), core::Vec2(-b, 0), core::Vec2(0, b), core::Vec2(0, -b)}) {
+    const auto n = hit_at(pixel + offset);
+    if (!n || std::abs(n->t - centre->t) > 0.05f * centre->t) return std::nullopt;
+  }
+  return centre->point_o.cast<double>();
+}
+
+void KltModality::Detect(const cv::Mat& image8, const core::SE3& cMo) {
+  std::vector<cv::Point2f> corners;
+  cv::goodFeaturesToTrack(image8, corners, params_.max_points, params_.quality, params_.min_distance_px, cv::noArray(),
+                          3, false);
+  const core::SE3 oMc = cMo.Inverse();
+  std::vector<KltPoint> fresh = points_;
+  for (const cv::Point2f& c : corners) {
+    const core::Vec2 pixel(c.x, c.y);
+    bool near_existing = false;
+    for (const KltPoint& p : points_)
+      near_existing = near_existing || (p.pixel - pixel).norm() < params_.min_distance_px;
+    if (near_existing) continue;
+    if (const auto p_o = BackProject(pixel, oMc)) fresh.push_back({*p_o, pixel});
+  }
+  points_ = std::move(fresh);
+  detected_ = static_cast<int>(points_.size());
+}
+
+}  // namespace homing::tracker::klt

@@ -15,6 +15,3 @@ homing_library(NAME scenarios
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
        nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio)
 
-add_executable(homing src/main.cpp)
-target_compile_definitions(homing PRIVATE HOMING_VERSION="${PROJECT_VERSION}")
-target_link_libraries(homing PRIVATE homing::scenarios homing::bench CLI11::CLI11 homing_warnings)

@@ -37,7 +37,7 @@ homing_test(NAME sim_tests
   LIBS homing::sim)
 
 homing_test(NAME tracker_tests
-  SOURCES tracker/edge_tracker_test.cpp
+  SOURCES tracker/edge_tracker_test.cpp tracker/modality_test.cpp
   LIBS homing::tracker homing::sim)
 
 homing_test(NAME arm_tests
@@ -56,16 +56,16 @@ add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")
 
 if(HOMING_WITH_VISP)
-  # Oracle tests: homing compared with ViSP in the same process. Built as C++17 and
-  # passing only std and Eigen types across (see oracle/visp_adapter.hpp).
-  add_library(homing_visp_adapter STATIC oracle/visp_adapter.cpp)
-  set_target_properties(homing_visp_adapter PROPERTIES CXX_STANDARD 17)
-  target_include_directories(homing_visp_adapter PUBLIC oracle)
-  target_link_libraries(homing_visp_adapter PUBLIC Eigen3::Eigen PRIVATE visp_core visp_vision visp_mbt visp_robot visp_vs
-                      visp_visual_features)
+  # Oracle tests: homing compared with ViSP in the same process, through the one
+  # adapter (visp/, C++17; only std and Eigen types cross it).
   homing_test(NAME oracle_tests
     SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp oracle/cao_oracle_test.cpp
             oracle/mbt_cube_oracle_test.cpp oracle/arm_oracle_test.cpp oracle/servo_oracle_test.cpp
-    LIBS homing::core homing::models homing::tracker homing::arm homing::servo homing_visp_adapter homing_visp_peer opencv_imgcodecs)
+    LIBS homing::core homing::models homing::tracker homing::arm homing::servo homing::visp opencv_imgcodecs)
   target_compile_definitions(oracle_tests PRIVATE VISP_IMAGES_DIR="/usr/share/visp-images-data/ViSP-images")
 endif()
+
+# The installed package: a small outside program built with find_package(homing).
+add_test(NAME package.find_package_and_link
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 600)

@@ -10,9 +10,9 @@
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/models/cao_io.hpp"
-#include "homing/peer/visp_mb_tracker.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/visp/mb_tracker.hpp"
 
 namespace homing::bench {
 namespace {
@@ -49,8 +49,8 @@ struct Score {
 // tunes first, chosen by a sweep on these frames (bench/README.md): 3 x 3 masks (the
 // mock-up's thin panels and small dishes; 5 x 5 doubles ViSP's error) and the likelihood
 // threshold.
-peer::VispMbSettings VispLevel(const tracker::edge::EdgeTrackerParams& p, double threshold) {
-  peer::VispMbSettings s;
+visp::VispMbSettings VispLevel(const tracker::edge::EdgeTrackerParams& p, double threshold) {
+  visp::VispMbSettings s;
   s.me_range = p.search_range_px;
   s.me_sample_step = p.sample_step_px;
   s.me_threshold = threshold;
@@ -116,8 +116,8 @@ std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path
   if (pinhole == nullptr || !pinhole->distortion.IsZero())
     return std::unexpected(std::string("the ViSP peer needs a pinhole camera without distortion"));
   const core::PinholeCamera& cam = *pinhole;
-  const peer::VispPinhole vcam{cam.fx, cam.fy, cam.cx, cam.cy};
-  peer::VispMbTracker visp;
+  const visp::VispPinhole vcam{cam.fx, cam.fy, cam.cx, cam.cy};
+  visp::VispMbTracker visp;
   int level = 0;
   if (!visp.Configure(VispLevel(levels[0].params, o.peer_me_threshold), vcam, cao[0]))
     return std::unexpected("ViSP: " + visp.error());

@@ -109,7 +109,10 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
   tc.levels = c.configuration == "C1"
                   ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
                   : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
-  for (auto& level : tc.levels) level.modalities = c.modalities;
+  for (auto& level : tc.levels) {
+    level.modalities = c.modalities;
+    level.klt = c.klt;
+  }
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &world->scene());

@@ -45,15 +45,39 @@ std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracke
   return {};
 }
 
-// tracker: {constant_velocity, pyramid_levels, modalities}.
+// klt: {max_points, quality, min_distance_px, window_px, pyramid_levels, ...} (KltParams).
+std::expected<void, core::InputError> ReadKlt(const YamlFields& tracker, tracker::klt::KltParams& p) {
+  auto klt = tracker.Child("klt");
+  if (!klt) return std::unexpected(klt.error());
+  HOMING_TRY(klt->AllowOnly({"max_points", "quality", "min_distance_px", "window_px", "pyramid_levels",
+                             "mask_border_px", "redetect_fraction", "max_residual_px", "forward_backward_px",
+                             "sigma_px", "reproject_every_frame"}));
+  HOMING_TRY(klt->Read("max_points", p.max_points));
+  HOMING_TRY(klt->Read("quality", p.quality));
+  HOMING_TRY(klt->Read("min_distance_px", p.min_distance_px));
+  HOMING_TRY(klt->Read("window_px", p.window_px));
+  HOMING_TRY(klt->Read("pyramid_levels", p.pyramid_levels));
+  HOMING_TRY(klt->Read("mask_border_px", p.mask_border_px));
+  HOMING_TRY(klt->Read("redetect_fraction", p.redetect_fraction));
+  HOMING_TRY(klt->Read("max_residual_px", p.max_residual_px));
+  HOMING_TRY(klt->Read("forward_backward_px", p.forward_backward_px));
+  HOMING_TRY(klt->Read("sigma_px", p.sigma_px));
+  HOMING_TRY(klt->Read("reproject_every_frame", p.reproject_every_frame));
+  if (auto ok = p.Validate(); !ok) return std::unexpected(tracker.ErrorAt("klt", ok.error()));
+  return {};
+}
+
+// tracker: {constant_velocity, pyramid_levels, modalities, klt}.
 std::expected<void, core::InputError> ReadLargeMotionOptions(const YamlFields& root, bool& constant_velocity,
                                                              int& pyramid_levels,
-                                                             tracker::edge::ModalitySet* modalities = nullptr) {
+                                                             tracker::edge::ModalitySet* modalities = nullptr,
+                                                             tracker::klt::KltParams* klt = nullptr) {
   auto tracker = root.Child("tracker");
   if (!tracker) return std::unexpected(tracker.error());
   if (modalities != nullptr) {
-    HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels", "modalities"}));
+    HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels", "modalities", "klt"}));
     HOMING_TRY(ReadModalities(*tracker, *modalities));
+    HOMING_TRY(ReadKlt(*tracker, *klt));
   } else {
     HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
   }
@@ -172,9 +196,9 @@ std::expected<void, core::InputError> ParseLighting(const YamlFields& root, sim:
 
 std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
   OpenLoopConfig c;
-  HOMING_TRY(
-      root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target", "render",
-                      "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change", "tracker"}));
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target",
+                             "render", "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change",
+                             "tracker", "camera"}));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("configuration", c.configuration));
@@ -183,7 +207,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(root.Read("max_frames", c.max_frames));
   HOMING_TRY(root.Read("initial_error_m", c.initial_error_m));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
-  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.klt));
   std::string camera;
   HOMING_TRY(root.Read("camera", camera));
   if (!camera.empty()) {

@@ -8,7 +8,7 @@
 
 #include "homing/arm/viper850.hpp"
 #include "homing/core/so3.hpp"
-#include "visp_adapter.hpp"
+#include "homing/visp/oracle.hpp"
 
 namespace homing {
 namespace {
@@ -24,7 +24,7 @@ TEST(ArmOracle, Viper850KinematicsEqualViSP) {
       std::uniform_real_distribution<double> u(chain.joints[i].min_rad, chain.joints[i].max_rad);
       q[i] = u(rng);
     }
-    const auto visp = oracle::VispViper850(q, eMc.Matrix());
+    const auto visp = visp::VispViper850(q, eMc.Matrix());
     worst_pose = std::max(worst_pose, (arm::ForwardKinematics(chain, q).Matrix() - visp.fMe).cwiseAbs().maxCoeff());
     worst_pose = std::max(worst_pose, (arm::ToolPose(chain, q).Matrix() - visp.fMc).cwiseAbs().maxCoeff());
     worst_jac = std::max(worst_jac, (arm::EndEffectorJacobian(chain, q) - visp.eJe).cwiseAbs().maxCoeff());

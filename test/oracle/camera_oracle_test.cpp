@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "homing/core/camera_io.hpp"
-#include "visp_adapter.hpp"
+#include "homing/visp/oracle.hpp"
 
 #include "test_dir.hpp"
 
@@ -33,7 +33,7 @@ PinholeCamera Camera() {
 TEST(CameraOracle, OurXmlLoadsInViSPWithTheSameParameters) {
   const auto path = TempPath("ours.xml");
   ASSERT_TRUE(homing::core::WriteVispCameraXml(path, Camera(), "chaser"));
-  const auto v = homing::oracle::VispLoadCameraXml(path.string(), "chaser", true);
+  const auto v = homing::visp::VispLoadCameraXml(path.string(), "chaser", true);
   ASSERT_TRUE(v.ok) << v.error;
   EXPECT_EQ(v.width, 640);
   EXPECT_EQ(v.height, 480);
@@ -47,7 +47,7 @@ TEST(CameraOracle, OurXmlLoadsInViSPWithTheSameParameters) {
 }
 
 TEST(CameraOracle, ViSPXmlReadsBackAndProjectsLikeViSP) {
-  homing::oracle::VispCamera v;
+  homing::visp::VispCamera v;
   v.width = 800;
   v.height = 600;
   v.px = 750.5;
@@ -58,7 +58,7 @@ TEST(CameraOracle, ViSPXmlReadsBackAndProjectsLikeViSP) {
   v.kdu = -0.118;
   v.has_distortion = true;
   const auto path = TempPath("visp.xml");
-  ASSERT_TRUE(homing::oracle::VispSaveCameraXml(path.string(), "lab", v));
+  ASSERT_TRUE(homing::visp::VispSaveCameraXml(path.string(), "lab", v));
   const auto ours = homing::core::ReadVispCameraXml(path, "lab");
   ASSERT_TRUE(ours) << ours.error().ToString();
   EXPECT_EQ(ours->width_px, 800);
@@ -68,13 +68,13 @@ TEST(CameraOracle, ViSPXmlReadsBackAndProjectsLikeViSP) {
     for (double y = -0.3; y <= 0.3; y += 0.1) {
       const auto p = ours->ProjectPoint(homing::core::Vec3(x, y, 1.0));
       ASSERT_TRUE(p);
-      const Eigen::Vector2d q = homing::oracle::VispMeterToPixel(v, x, y);
+      const Eigen::Vector2d q = homing::visp::VispMeterToPixel(v, x, y);
       EXPECT_NEAR((*p - q).norm(), 0.0, 1e-9) << x << "," << y;
     }
   }
   // ViSP saved only the model with distortion: asking for the one without fails in
   // both readers, and ours says which element is missing.
-  EXPECT_FALSE(homing::oracle::VispLoadCameraXml(path.string(), "lab", false).ok);
+  EXPECT_FALSE(homing::visp::VispLoadCameraXml(path.string(), "lab", false).ok);
   const auto undistorted = homing::core::ReadVispCameraXml(path, "lab", false);
   ASSERT_FALSE(undistorted);
   EXPECT_EQ(undistorted.error().field, "model");

@@ -5,7 +5,7 @@
 #include <filesystem>
 
 #include "homing/models/cao_io.hpp"
-#include "visp_adapter.hpp"
+#include "homing/visp/oracle.hpp"
 
 namespace {
 
@@ -27,7 +27,7 @@ void ExpectSameFacesAsViSP(const std::string& relative, const std::string& root 
   ASSERT_TRUE(std::filesystem::exists(path)) << path;
   const auto ours = homing::models::ReadCao(path);
   ASSERT_TRUE(ours) << ours.error().ToString();
-  const auto visp = homing::oracle::VispLoadCaoPolygons(path);
+  const auto visp = homing::visp::VispLoadCaoPolygons(path);
   ASSERT_TRUE(visp.error.empty()) << visp.error;
   std::vector<std::vector<Eigen::Vector3d>> visp_faces;
   for (const auto& p : visp.polygons) {

@@ -13,8 +13,8 @@
 #include "homing/models/cao_io.hpp"
 #include "homing/models/face_mesh.hpp"
 #include "homing/models/ray_scene.hpp"
-#include "homing/peer/visp_mb_tracker.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/visp/mb_tracker.hpp"
 
 namespace homing {
 namespace {
@@ -28,16 +28,16 @@ TEST(MbtCubeOracle, PosFileReadsAsViSPReadsIt) {
   ASSERT_TRUE(ours) << ours.error().ToString();
   Eigen::Matrix4d visp;
   std::string error;
-  ASSERT_TRUE(peer::VispReadPosFile((kMbt / "cube.0.pos").string(), &visp, &error)) << error;
+  ASSERT_TRUE(visp::VispReadPosFile((kMbt / "cube.0.pos").string(), &visp, &error)) << error;
   EXPECT_LT((ours->Matrix() - visp).norm(), 1e-12);
 }
 
 TEST(MbtCubeOracle, EdgeOnlyTrackerAgreesWithViSPEdgeKltOnEveryFrame) {
   if (!std::filesystem::exists(kMbt / "cube" / "image0000.pgm")) GTEST_SKIP() << "visp-images-data not installed";
-  peer::VispMbTracker visp;
+  visp::VispMbTracker visp;
   ASSERT_TRUE(visp.ConfigureFromXml(true, true, (kMbt / "cube.xml").string(), (kMbt / "cube.cao").string()))
       << visp.error();
-  const peer::VispPinhole vc = visp.camera();
+  const visp::VispPinhole vc = visp.camera();
 
   auto model = models::ReadCao(kMbt / "cube.cao");
   ASSERT_TRUE(model) << model.error().ToString();

@@ -4,14 +4,14 @@
 #include <random>
 
 #include "homing/core/robust_weights.hpp"
-#include "visp_adapter.hpp"
+#include "homing/visp/oracle.hpp"
 
 namespace {
 
 using homing::core::ComputeRobustWeights;
 using homing::core::MEstimator;
 using homing::core::MEstimatorParams;
-using homing::oracle::VispEstimator;
+using homing::visp::VispEstimator;
 
 std::vector<double> Residuals(unsigned seed, int n, double outlier_fraction) {
   std::mt19937 rng(seed);
@@ -38,7 +38,7 @@ TEST(RobustOracle, WeightsAndScaleEqualVpRobust) {
       for (double floor : {0.0017, 1e-6, 0.5}) {
         const std::vector<double> r = Residuals(static_cast<unsigned>(n * 31 + int(floor * 1e6)), n, 0.3);
         double visp_mad = 0.0;
-        const std::vector<double> w_visp = homing::oracle::VispRobustWeights(r, c.visp, floor, &visp_mad);
+        const std::vector<double> w_visp = homing::visp::VispRobustWeights(r, c.visp, floor, &visp_mad);
         MEstimatorParams p;
         p.kind = c.ours;
         p.huber_c = c.huber_c;
@@ -55,7 +55,7 @@ TEST(RobustOracle, TukeyRejectsGrossOutliersLikeViSP) {
   std::vector<double> r = Residuals(7, 200, 0.0);
   r[10] = 5.0;
   r[20] = -3.0;
-  const std::vector<double> w_visp = homing::oracle::VispRobustWeights(r, VispEstimator::kTukey, 0.0017, nullptr);
+  const std::vector<double> w_visp = homing::visp::VispRobustWeights(r, VispEstimator::kTukey, 0.0017, nullptr);
   const auto ours = ComputeRobustWeights(Eigen::Map<const Eigen::VectorXd>(r.data(), 200), MEstimatorParams{});
   EXPECT_EQ(ours.weights[10], 0.0);
   EXPECT_EQ(ours.weights[20], 0.0);

@@ -8,7 +8,7 @@
 
 #include "homing/core/so3.hpp"
 #include "homing/servo/servo_law.hpp"
-#include "visp_adapter.hpp"
+#include "homing/visp/oracle.hpp"
 
 namespace homing {
 namespace {
@@ -34,7 +34,7 @@ TEST(ServoOracle, InteractionMatricesAndControlEqualViSP) {
                                                   : servo::ImageBasedServo(cMo, cdMo, square, g);
       std::vector<Eigen::Vector3d> pts =
           kind == 0 ? std::vector<Eigen::Vector3d>{centre} : std::vector<Eigen::Vector3d>(square.begin(), square.end());
-      const auto visp = oracle::VispServo(kind, cMo.Matrix(), cdMo.Matrix(), pts, lambda);
+      const auto visp = visp::VispServo(kind, cMo.Matrix(), cdMo.Matrix(), pts, lambda);
       ASSERT_EQ(ours.L.rows(), visp.L.rows()) << kind;
       worst_L = std::max(worst_L, (ours.L - visp.L).cwiseAbs().maxCoeff());
       worst_e = std::max(worst_e, (ours.error - visp.error).cwiseAbs().maxCoeff());

@@ -13,6 +13,7 @@
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 #include "homing/tracker/edge/moving_edge.hpp"
+#include "satellite_world.hpp"
 
 namespace homing::tracker::edge {
 namespace {
@@ -67,49 +68,18 @@ TEST(MovingEdge, KeepsWeakerEdgesAsHypothesesStrongestFirst) {
   EXPECT_NEAR(49.0 + all[0].offset_px, 54.5, 0.02);  // the strongest first: the seed's maximum-likelihood edge
   EXPECT_NEAR(49.0 + all[1].offset_px, 50.0, 0.02);
   EXPECT_GT(std::abs(all[0].contrast), 3.0 * std::abs(all[1].contrast));
-  // One hypothesis: the strongest alone, as SearchMovingEdge.
+  // One hypothesis: the strongest edge alone, at its true position (not the weak one nearer the site).
   const auto one = SearchMovingEdges(img, Vec2(49.0, 30.0), Vec2(1, 0), 8, 0.0, p, 1);
   ASSERT_EQ(one.size(), 1u);
-  EXPECT_DOUBLE_EQ(one[0].offset_px, SearchMovingEdge(img, Vec2(49.0, 30.0), Vec2(1, 0), 8, 0.0, p)->offset_px);
+  EXPECT_NEAR(49.0 + one[0].offset_px, 54.5, 0.02);
 }
 
-core::PinholeCamera Camera() {
-  core::PinholeCamera c;
-  c.width_px = 640;
-  c.height_px = 480;
-  c.fx = c.fy = 880.0;
-  c.cx = 319.5;
-  c.cy = 239.5;
-  c.distortion.k1 = -0.05;
-  return c;
-}
-
-// cMo for a camera at `eye` (object frame) looking at `target`.
-SE3 CameraLookingAt(const Vec3& eye, const Vec3& target) { return core::LookAt(eye, target, Vec3(0, 1, 0)).Inverse(); }
-
-struct World {
-  models::SatelliteParams params;
-  models::RayScene scene;
-};
-
-World MakeWorld() {
-  World w{models::SatelliteParams{}, std::move(*models::RayScene::Create())};
-  EXPECT_TRUE(
-      w.scene.AddObject(std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(w.params)), SE3()));
-  w.scene.Commit();
-  return w;
-}
-
+core::PinholeCamera Camera() { return test::LabCameraWithDistortion(); }
+using test::CameraLookingAt;
+using World = test::SatelliteWorld;
+World MakeWorld() { return test::MakeSatelliteWorld(); }
 cv::Mat Render(const World& w, const SE3& cMo, int supersampling = 3, double noise_e = 0.0) {
-  sim::RenderOptions opt;
-  opt.supersampling = supersampling;
-  sim::Lighting light;
-  light.ambient = 0.05;
-  light.suns.push_back({Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
-  sim::SensorModel sensor;
-  sensor.shot_noise = noise_e > 0;
-  sensor.read_noise_electrons = noise_e;
-  return sim::Renderer(Camera(), opt).Render(w.scene, cMo.Inverse(), light, sensor).image;
+  return test::RenderSatellite(w, Camera(), cMo, supersampling, noise_e);
 }
 
 models::LineModel CubeModel(double side) {  // like ViSP's mbt/cube.cao

@@ -43,7 +43,9 @@ struct PoseProblem {
     for (const Modality* m : modalities) {
       const Eigen::Index n = std::min<Eigen::Index>(m->CorrespondenceCount(), r.size() - at);
       if (n <= 0) continue;
-      out.weights.segment(at, n) = core::ComputeRobustWeights(r.segment(at, n), m->Estimator()).weights;
+      const double sigma = m->StandardDeviation();
+      out.weights.segment(at, n) =
+          core::ComputeRobustWeights(r.segment(at, n), m->Estimator()).weights / (sigma * sigma);
       at += n;
     }
     return out;
@@ -70,7 +72,7 @@ PoseSolution OptimizePose(std::span<Modality* const> modalities, const core::SE3
   out.cMo = sol.x;
   out.iterations = sol.iterations;
   out.converged = sol.converged;
-  out.diverged = sol.diverged;
+  out.failed = sol.failed;
   core::Mat6 H = sol.normal_matrix;
   for (int k = 0; k < 6; ++k) {
     if (options.free_dof[k]) continue;

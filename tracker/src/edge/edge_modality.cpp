@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <map>
 #include <numbers>
 
@@ -184,8 +185,8 @@ void EdgeModality::Linearize(const core::SE3& cMo, Eigen::VectorXd& r, PoseJacob
     Eigen::Matrix<double, 3, 6> J_pc;
     const core::Vec3 Xc = cMo.Act(s.point_o, &J_pc);
     const auto proj = camera_.Project(Xc);
-    if (!proj) {  // the point went behind the camera: no information, weight 0 in effect
-      r[k] = 0.0;
+    if (!proj) {  // the point went behind the camera: no value here (see Modality::Linearize)
+      r[k] = std::numeric_limits<double>::quiet_NaN();
       J.row(k).setZero();
     } else {
       // Seed 004 eq. 1: the distance from the match to the projected edge, along its

@@ -12,6 +12,7 @@ std::expected<void, std::string> EdgeTrackerParams::Validate() const {
   if (search_range_px < 1 || search_range_px > 100) {
     return std::unexpected(fmt::format("search_range_px must be in [1, 100] (got {})", search_range_px));
   }
+  if (!(sigma_px > 0.0)) return std::unexpected(fmt::format("sigma_px must be > 0 (got {})", sigma_px));
   if (max_iterations < 1) return std::unexpected(fmt::format("max_iterations must be >= 1 (got {})", max_iterations));
   if (!(min_contrast > 0.0)) return std::unexpected(fmt::format("min_contrast must be > 0 (got {})", min_contrast));
   if (!(contrast_ratio_min > 0.0 && contrast_ratio_min < 1.0 && contrast_ratio_max > 1.0)) {

@@ -195,11 +195,11 @@ core::SE3 EdgeTracker::SearchCoarse(const cv::Mat& gray, core::SE3 pose) {
     // Image-plane motion only (v_x, v_y, w_z): what seed 004 Table II's lateral motion
     // needs, and what a small image fixes; depth and out-of-plane rotation are left to
     // full resolution, where a coarse level would only blur them.
-    PoseOptimizerOptions options{p.max_iterations, p.convergence_px, {}};
+    PoseOptimizerOptions options{.max_iterations = p.max_iterations, .convergence_px = p.convergence_px};
     options.free_dof << true, true, false, false, false, true;
     Modality* const one[] = {&coarse};
     const PoseSolution s = OptimizePose(one, pose, options);
-    if (s.used_residuals >= 12 && !s.diverged && s.cMo.translation().z() > 0.0) pose = s.cMo;
+    if (s.used_residuals >= 12 && !s.failed && s.cMo.translation().z() > 0.0) pose = s.cMo;
   }
   return pose;
 }
@@ -223,7 +223,7 @@ PoseSolution EdgeTracker::Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrack
       edges.ComputeCorrespondences(gray, pose);
       out.contrasts_relearnt = true;
     }
-    sol = OptimizePose(active, pose, {p.max_iterations, p.convergence_px, {}});
+    sol = OptimizePose(active, pose, {.max_iterations = p.max_iterations, .convergence_px = p.convergence_px});
     pose = sol.cMo;
   }
   for (Modality* m : active) m->EndFrame(gray, pose);
@@ -238,7 +238,7 @@ PoseSolution EdgeTracker::Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrack
 
 bool EdgeTracker::Found(const PoseSolution& sol, const core::SE3& pose, const EdgeTrackResult& out) const {
   const ModelLevel& level = config_.levels[level_];
-  const bool finite = !sol.diverged && pose.translation().allFinite() && pose.rotation().allFinite() &&
+  const bool finite = !sol.failed && pose.translation().allFinite() && pose.rotation().allFinite() &&
                       sol.covariance.allFinite() && pose.translation().z() > 0.0;
   // Edges: enough sites matched (seed 004); KLT alone: enough points tracked.
   const bool enough =

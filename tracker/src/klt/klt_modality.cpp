@@ -3,6 +3,8 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
@@ -37,6 +39,7 @@ std::expected<void, std::string> KltParams::Validate() const {
     return std::unexpected(fmt::format("max_residual_px must be > 0 (got {})", max_residual_px));
   if (!(forward_backward_px > 0.0))
     return std::unexpected(fmt::format("forward_backward_px must be > 0 (got {})", forward_backward_px));
+  if (!(sigma_px > 0.0)) return std::unexpected(fmt::format("sigma_px must be > 0 (got {})", sigma_px));
   return estimator.Validate();
 }
 
@@ -45,11 +48,15 @@ KltModality::KltModality(KltParams params, core::Camera camera, std::shared_ptr<
 
 void KltModality::Reset() {
   points_.clear();
+  tracked_.clear();
   previous_.release();
   detected_ = 0;
 }
 
 void KltModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) {
+  // Always from the last frame: a second call in the same frame (another correspondence
+  // iteration, from a better pose) tracks again rather than from its own output.
+  tracked_.clear();
   if (previous_.empty() || points_.empty()) return;
   const cv::Mat current = To8Bit(image);
   // The prediction is the initial flow: each point's projection at the predicted pose.
@@ -69,56 +76,65 @@ void KltModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& 
   std::vector<cv::Point2f> back = from;
   cv::calcOpticalFlowPyrLK(current, previous_, to, back, back_status, error, window, params_.pyramid_levels, stop,
                            cv::OPTFLOW_USE_INITIAL_FLOW);
-  std::vector<KltPoint> kept;
   const double fb2 = params_.forward_backward_px * params_.forward_backward_px;
   for (std::size_t i = 0; i < points_.size(); ++i) {
     const core::Vec2 pixel(to[i].x, to[i].y);
     const double dx = back[i].x - from[i].x, dy = back[i].y - from[i].y;
     if (!status[i] || !back_status[i] || dx * dx + dy * dy > fb2 || !camera_.InImage(pixel, 1.0)) continue;
-    kept.push_back({points_[i].point_o, pixel});
+    tracked_.push_back({points_[i].point_o, pixel});
   }
-  points_ = std::move(kept);
 }
 
 void KltModality::Linearize(const core::SE3& cMo, Eigen::VectorXd& r, PoseJacobian& J) const {
-  r.resize(2 * points_.size());
-  J.resize(2 * points_.size(), 6);
-  for (std::size_t i = 0; i < points_.size(); ++i) {
+  r.resize(2 * tracked_.size());
+  J.resize(2 * tracked_.size(), 6);
+  for (std::size_t i = 0; i < tracked_.size(); ++i) {
     Eigen::Matrix<double, 3, 6> J_pc;
-    const core::Vec3 p_c = cMo.Act(points_[i].point_o, &J_pc);
+    const core::Vec3 p_c = cMo.Act(tracked_[i].point_o, &J_pc);
     const auto proj = camera_.Project(p_c);
-    if (!proj) {  // behind the camera: no information
-      r.segment<2>(2 * i).setZero();
+    if (!proj) {  // behind the camera: no value here
+      r.segment<2>(2 * i).setConstant(std::numeric_limits<double>::quiet_NaN());
       J.middleRows<2>(2 * i).setZero();
       continue;
     }
-    r.segment<2>(2 * i) = proj->pixel - points_[i].pixel;
+    r.segment<2>(2 * i) = proj->pixel - tracked_[i].pixel;
     J.middleRows<2>(2 * i) = proj->J_pixel_point * J_pc;
   }
 }
 
 void KltModality::EndFrame(const cv::Mat& image, const core::SE3& cMo) {
   const cv::Mat current = To8Bit(image);
-  std::vector<KltPoint> kept;
-  for (const KltPoint& p : points_) {
+  points_.clear();
+  const core::SE3 oMc = cMo.Inverse();
+  for (const KltPoint& p : tracked_) {
     const auto proj = camera_.ProjectPoint(cMo * p.point_o);
-    if (proj && (*proj - p.pixel).norm() <= params_.max_residual_px) kept.push_back(p);
+    if (!proj || (*proj - p.pixel).norm() > params_.max_residual_px) continue;
+    if (!params_.reproject_every_frame) {
+      points_.push_back(p);
+    } else if (const auto p_o = BackProject(p.pixel, oMc)) {
+      points_.push_back({*p_o, p.pixel});
+    }
   }
-  points_ = std::move(kept);
   if (points_.size() < params_.redetect_fraction * detected_ || detected_ == 0) Detect(current, cMo);
   previous_ = current.clone();
 }
 
 std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, const core::SE3& oMc) const {
+  // The scene is the target in its object frame (its parts may be objects of their own,
+  // so the hit point is taken along the ray, not from the part's frame).
+  core::Vec3 point_o = core::Vec3::Zero();
   auto hit_at = [&](const core::Vec2& px) -> std::optional<models::RayHit> {
     const auto ray = camera_.Unproject(px);
     if (!ray) return std::nullopt;
     const core::Vec3 origin_o = oMc * ray->origin;
-    const core::Vec3 dir_o = oMc.rotation() * ray->direction;
-    return scene_->Intersect(origin_o.cast<float>(), dir_o.normalized().cast<float>(), 0.0f, 1e6f);
+    const core::Vec3 dir_o = (oMc.rotation() * ray->direction).normalized();
+    auto hit = scene_->Intersect(origin_o.cast<float>(), dir_o.cast<float>(), 0.0f, 1e6f);
+    if (hit) point_o = origin_o + double(hit->t) * dir_o;
+    return hit;
   };
   const auto centre = hit_at(pixel);
   if (!centre) return std::nullopt;
+  const core::Vec3 centre_o = point_o;
   // Away from silhouettes and depth steps: the neighbours hit the same surface within
   // a few per cent of the range (a point on a rim would track the background).
   const double b = params_.mask_border_px;
@@ -126,7 +142,7 @@ std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, cons
     const auto n = hit_at(pixel + offset);
     if (!n || std::abs(n->t - centre->t) > 0.05f * centre->t) return std::nullopt;
   }
-  return centre->point_o.cast<double>();
+  return centre_o;
 }
 
 void KltModality::Detect(const cv::Mat& image8, const core::SE3& cMo) {

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <concepts>
 #include <expected>
+#include <limits>
 #include <optional>
 #include <string>
 
@@ -68,7 +69,9 @@ struct IrlsResult {
   State x;
   int iterations = 0;
   bool converged = false;
-  bool diverged = false;          // a step or the normal equations were not finite: a failure
+  // A failure, never converged: a step or the normal equations were not finite, or fewer
+  // usable (finite, weighted) residuals remain than there are unknowns.
+  bool failed = false;
   double cost = 0.0;              // 1/2 sum w r^2 at the last linearisation
   Eigen::VectorXd residuals;      // at the last linearisation (sanitised: 0 where not finite)
   Eigen::VectorXd weights;        // the last robust weights
@@ -99,6 +102,16 @@ inline double WeightedCost(const Eigen::VectorXd& r, const Eigen::VectorXd& w) {
     if (w[i] > 0.0 && std::isfinite(r[i])) c += w[i] * r[i] * r[i];
   }
   return 0.5 * c;
+}
+// The cost of a trial state: a weighted residual that stopped being finite there (a
+// point pushed behind the camera) makes the trial worse than any finite cost, so a step
+// never wins by losing its measurements.
+inline double TrialCost(const Eigen::VectorXd& r, const Eigen::VectorXd& w) {
+  if (r.size() != w.size()) return std::numeric_limits<double>::infinity();
+  for (Eigen::Index i = 0; i < r.size(); ++i) {
+    if (w[i] > 0.0 && !std::isfinite(r[i])) return std::numeric_limits<double>::infinity();
+  }
+  return WeightedCost(r, w);
 }
 
 template <LeastSquaresProblem P>
@@ -131,12 +144,12 @@ std::optional<Step> DampedStep(const P& problem, IrlsResult<typename P::State>& 
     A.diagonal() += lambda * H.diagonal() + Eigen::VectorXd::Constant(H.rows(), 1e-12);
     Eigen::VectorXd delta = -A.ldlt().solve(g);
     if (!delta.allFinite()) {
-      out.diverged = true;
+      out.failed = true;
       return std::nullopt;
     }
     auto x_try = problem.Retract(out.x, delta);
     problem.Evaluate(x_try, r_try, J_try);
-    const double cost_try = WeightedCost(r_try, out.weights);
+    const double cost_try = TrialCost(r_try, out.weights);
     if (cost_try <= out.cost) {
       out.x = std::move(x_try);
       lambda = std::max(lambda / 10.0, options.min_damping);
@@ -165,23 +178,23 @@ IrlsResult<typename P::State> SolveIrls(const P& problem, typename P::State x0, 
     out.cost = irls_detail::WeightedCost(out.residuals, out.weights);
     out.normal_matrix = H;
     out.iterations = it + 1;
-    if (!H.allFinite() || !g.allFinite()) {
-      out.diverged = true;
+    if (!H.allFinite() || !g.allFinite() || (out.weights.array() > 0.0).count() < J.cols()) {
+      out.failed = true;
       return out;
     }
     Eigen::VectorXd delta;
     if (!options.levenberg_marquardt) {
       delta = -H.ldlt().solve(g);
       if (!delta.allFinite()) {
-        out.diverged = true;
+        out.failed = true;
         return out;
       }
       out.x = problem.Retract(out.x, delta);
     } else {
       auto step = irls_detail::DampedStep(problem, out, H, g, lambda, options);
-      // No step lowers the cost: at a minimum to numerical precision (unless it diverged).
+      // No step lowers the cost: at a minimum to numerical precision (unless it failed).
       if (!step) {
-        out.converged = !out.diverged;
+        out.converged = !out.failed;
         return out;
       }
       delta = std::move(step->delta);

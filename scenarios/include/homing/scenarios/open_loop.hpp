@@ -44,7 +44,8 @@ struct OpenLoopConfig {
   bool constant_velocity = false;              // the tracker's large-motion options (off: seed 004)
   int pyramid_levels = 0;
   tracker::edge::ModalitySet modalities;  // of every level: edges, KLT points or both
-  std::filesystem::path camera_file;      // any camera file (pinhole, CAHVOR, ...); empty: the lab pinhole
+  tracker::klt::KltParams klt;
+  std::filesystem::path camera_file;  // any camera file (pinhole, CAHVOR, ...); empty: the lab pinhole
 
   std::expected<void, std::string> Validate() const;
 };

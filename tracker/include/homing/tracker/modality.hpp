@@ -27,11 +27,17 @@ class Modality {
   // and freezes them for the update iterations that follow.
   virtual void ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) = 0;
   // Residuals at cMo and their Jacobian with respect to a left perturbation of cMo,
-  // cMo' = exp(delta) cMo with delta = (v, w) in the camera frame. A row without
-  // information (a point gone behind the camera) is 0 with a zero Jacobian row.
+  // cMo' = exp(delta) cMo with delta = (v, w) in the camera frame. The rows are the same
+  // correspondences at any pose (CorrespondenceCount() of them); a row that has no
+  // value there (a point gone behind the camera) is NaN with a zero Jacobian row: the
+  // optimizer gives it no weight, and rejects a step that would lose a weighted row.
   virtual void Linearize(const core::SE3& cMo, Eigen::VectorXd& residuals, PoseJacobian& jacobian) const = 0;
   // The robust estimator of this modality's residuals (its own units and scale).
   virtual const core::MEstimatorParams& Estimator() const = 0;
+  // The standard deviation of one residual (its units; model error included): the
+  // optimizer weights this block by 1 / sigma^2 (M3T's standard deviations), so
+  // modalities of different units and reliability combine as a maximum likelihood.
+  virtual double StandardDeviation() const = 0;
   // After the pose update: what the modality keeps for the next frame.
   virtual void EndFrame(const cv::Mat& image, const core::SE3& cMo) = 0;
   // Forgets what it learnt from past frames (a re-initialisation or a model switch).

@@ -17,10 +17,12 @@ struct PoseSolution {
   double residual_rms = 0.0;                   // weighted, at the last linearisation (px for image modalities)
   int iterations = 0;
   bool converged = false;
-  bool diverged = false;  // a non-finite step: a failure, the pose is the last finite one
+  bool failed = false;  // a non-finite step or no usable residuals: the pose is the last finite one
   int used_residuals = 0;
 };
 
+// Set fields by name (designated initializers): a bare {} would value-initialise
+// free_dof to all-false rather than take its default.
 struct PoseOptimizerOptions {
   int max_iterations = 5;        // K
   double convergence_px = 1e-3;  // converged when a step moves the residuals by less (rms)

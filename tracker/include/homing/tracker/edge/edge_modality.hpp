@@ -47,6 +47,7 @@ class EdgeModality final : public Modality {
   // projected edge; seed 004 eq. 1) and their Jacobian (camera-frame twist (v, w)).
   void Linearize(const core::SE3& cMo, Eigen::VectorXd& residuals, PoseJacobian& jacobian) const override;
   const core::MEstimatorParams& Estimator() const override { return params_.estimator; }
+  double StandardDeviation() const override { return params_.sigma_px; }
   // After the pose update: each site keeps the hypothesis nearest its projection at cMo
   // (as `match`), and each feature remembers the median contrast of those for the next
   // frame's contrast test.

@@ -33,6 +33,7 @@ struct EdgeTrackerParams {
   double face_disappear_deg = 75.0;
   int border_px = 8;                 // sites this close to the image border are discarded
   double min_valid_fraction = 0.25;  // below this fraction of found sites the frame is a loss
+  double sigma_px = 1.0;             // a site's residual standard deviation, for combining modalities
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.5};  // scale floor 0.5 px
 
   std::expected<void, std::string> Validate() const;

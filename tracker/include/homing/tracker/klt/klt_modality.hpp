@@ -21,14 +21,20 @@ namespace homing::tracker::klt {
 
 struct KltParams {
   int max_points = 300;              // detected at most (goodFeaturesToTrack maxCorners)
-  double quality = 0.01;             // Shi-Tomasi quality level
-  double min_distance_px = 8.0;      // between detected points
+  double quality = 0.002;            // Shi-Tomasi quality level (MLI glints set the maximum)
+  double min_distance_px = 5.0;      // between detected points
   int window_px = 15;                // Lucas-Kanade window (odd)
   int pyramid_levels = 3;            // Lucas-Kanade pyramid (0: full resolution only)
   int mask_border_px = 5;            // a point this close to the model's silhouette is not kept (ViSP's maskBorder)
   double redetect_fraction = 0.6;    // detect again when fewer than this fraction of the detected points remain
   double max_residual_px = 3.0;      // after the update, a point farther from its projection is dropped
   double forward_backward_px = 1.0;  // a track is dropped if tracking back misses its start by more
+  // A point's residual standard deviation, against an edge site's 1 px: the same trust
+  // (on the nominal approach 1 px did better about y than 2 or 4; tracker/README.md).
+  double sigma_px = 1.0;
+  // Back-project the tracked points onto the model at every frame's refined pose (frame
+  // to frame motion); false: keep each point's position from its detection.
+  bool reproject_every_frame = true;
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.3};
 
   std::expected<void, std::string> Validate() const;
@@ -49,11 +55,13 @@ class KltModality final : public Modality {
   void ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) override;
   void Linearize(const core::SE3& cMo, Eigen::VectorXd& residuals, PoseJacobian& jacobian) const override;
   const core::MEstimatorParams& Estimator() const override { return params_.estimator; }
+  double StandardDeviation() const override { return params_.sigma_px; }
   void EndFrame(const cv::Mat& image, const core::SE3& cMo) override;
   void Reset() override;
-  int CorrespondenceCount() const override { return 2 * static_cast<int>(points_.size()); }
+  int CorrespondenceCount() const override { return 2 * static_cast<int>(tracked_.size()); }
 
-  const std::vector<KltPoint>& points() const { return points_; }
+  // The points tracked into this frame (their pixels in it).
+  const std::vector<KltPoint>& points() const { return tracked_; }
   int detected_count() const { return detected_; }
 
  private:
@@ -65,8 +73,9 @@ class KltModality final : public Modality {
   KltParams params_;
   core::Camera camera_;
   std::shared_ptr<const models::RayScene> scene_;
-  std::vector<KltPoint> points_;
-  cv::Mat previous_;  // last frame, CV_8U
+  std::vector<KltPoint> points_;   // kept at the end of the last frame (pixels in previous_)
+  std::vector<KltPoint> tracked_;  // tracked into the current frame
+  cv::Mat previous_;               // last frame, CV_8U
   int detected_ = 0;
 };
 

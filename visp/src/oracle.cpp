@@ -1,4 +1,4 @@
-#include "visp_adapter.hpp"
+#include "homing/visp/oracle.hpp"
 
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpColVector.h>
@@ -13,7 +13,7 @@
 #include <visp3/visual_features/vpFeatureTranslation.h>
 #include <visp3/vs/vpServo.h>
 
-namespace homing::oracle {
+namespace homing::visp {
 
 std::vector<double> VispRobustWeights(const std::vector<double>& residuals, VispEstimator estimator, double mad_min,
                                       double* mad_out) {
@@ -169,4 +169,4 @@ VispServoResult VispServo(int kind, const Eigen::Matrix4d& cMo_e, const Eigen::M
   return out;
 }
 
-}  // namespace homing::oracle
+}  // namespace homing::visp

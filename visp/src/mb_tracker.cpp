@@ -1,4 +1,4 @@
-#include "homing/peer/visp_mb_tracker.hpp"
+#include "homing/visp/mb_tracker.hpp"
 
 #include <visp3/core/vpCameraParameters.h>
 #include <visp3/core/vpExponentialMap.h>
@@ -19,7 +19,7 @@
 #define HOMING_VISP_KLT 1
 #endif
 
-namespace homing::peer {
+namespace homing::visp {
 namespace {
 
 // ViSP 3.5's .cao loader prints its counts to std::cout whatever the verbose flag; the
@@ -217,4 +217,4 @@ bool VispReadPosFile(const std::string& path, Eigen::Matrix4d* cMo, std::string*
   return true;
 }
 
-}  // namespace homing::peer
+}  // namespace homing::visp

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-namespace homing::oracle {
+namespace homing::visp {
 
 enum class VispEstimator { kTukey, kHuber, kCauchy };
 
@@ -56,4 +56,4 @@ struct VispServoResult {
 VispServoResult VispServo(int kind, const Eigen::Matrix4d& cMo, const Eigen::Matrix4d& cdMo,
                           const std::vector<Eigen::Vector3d>& points_o, double lambda);
 
-}  // namespace homing::oracle
+}  // namespace homing::visp

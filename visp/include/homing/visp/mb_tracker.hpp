@@ -8,7 +8,7 @@
 #include <memory>
 #include <string>
 
-namespace homing::peer {
+namespace homing::visp {
 
 // Moving-edge and KLT settings, ViSP's names and units (vpMe, vpKltOpencv).
 struct VispMbSettings {
@@ -73,4 +73,4 @@ class VispMbTracker {
 // A ViSP .pos file (vpPoseVector: t then theta-u, one value per line) as cMo; false if unreadable.
 bool VispReadPosFile(const std::string& path, Eigen::Matrix4d* cMo, std::string* error);
 
-}  // namespace homing::peer
+}  // namespace homing::visp

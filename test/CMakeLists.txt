@@ -45,7 +45,7 @@ homing_test(NAME arm_tests
   LIBS homing::arm)
 
 homing_test(NAME servo_tests
-  SOURCES servo/servo_test.cpp
+  SOURCES servo/servo_test.cpp servo/feature_jacobian_test.cpp
   LIBS homing::servo)
 
 homing_test(NAME scenario_tests

@@ -42,9 +42,10 @@ TEST(ServoOracle, InteractionMatricesAndControlEqualViSP) {
     }
   }
   std::printf("vs vpServo over 100 pose pairs x 3 laws: L %.2e, e %.2e, v %.2e\n", worst_L, worst_e, worst_v);
-  EXPECT_LT(worst_L, 1e-9);
-  EXPECT_LT(worst_e, 1e-9);
-  EXPECT_LT(worst_v, 1e-9);
+  // The precision servo/README.md states: L and e to rounding, v through the pseudo-inverse.
+  EXPECT_LT(worst_L, 1e-14);
+  EXPECT_LT(worst_e, 1e-14);
+  EXPECT_LT(worst_v, 1e-11);
 }
 
 }  // namespace

@@ -111,7 +111,7 @@ void KltModality::EndFrame(const cv::Mat& image, const core::SE3& cMo) {
     if (!proj || (*proj - p.pixel).norm() > params_.max_residual_px) continue;
     if (!params_.reproject_every_frame) {
       points_.push_back(p);
-    } else if (const auto p_o = BackProject(p.pixel, oMc)) {
+    } else if (const auto p_o = BackProject(p.pixel, oMc, false)) {
       points_.push_back({*p_o, p.pixel});
     }
   }
@@ -119,7 +119,8 @@ void KltModality::EndFrame(const cv::Mat& image, const core::SE3& cMo) {
   previous_ = current.clone();
 }
 
-std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, const core::SE3& oMc) const {
+std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, const core::SE3& oMc,
+                                                   bool check_border) const {
   // The scene is the target in its object frame (its parts may be objects of their own,
   // so the hit point is taken along the ray, not from the part's frame).
   core::Vec3 point_o = core::Vec3::Zero();
@@ -135,6 +136,7 @@ std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, cons
   const auto centre = hit_at(pixel);
   if (!centre) return std::nullopt;
   const core::Vec3 centre_o = point_o;
+  if (!check_border) return centre_o;
   // Away from silhouettes and depth steps: the neighbours hit the same surface within
   // a few per cent of the range (a point on a rim would track the background).
   const double b = params_.mask_border_px;
@@ -157,7 +159,7 @@ void KltModality::Detect(const cv::Mat& image8, const core::SE3& cMo) {
     for (const KltPoint& p : points_)
       near_existing = near_existing || (p.pixel - pixel).norm() < params_.min_distance_px;
     if (near_existing) continue;
-    if (const auto p_o = BackProject(pixel, oMc)) fresh.push_back({*p_o, pixel});
+    if (const auto p_o = BackProject(pixel, oMc, true)) fresh.push_back({*p_o, pixel});
   }
   points_ = std::move(fresh);
   detected_ = static_cast<int>(points_.size());

@@ -66,9 +66,10 @@ class KltModality final : public Modality {
 
  private:
   void Detect(const cv::Mat& image8, const core::SE3& cMo);
-  // The object-frame point seen through `pixel` at cMo, if the ray hits the mesh away
-  // from a silhouette (its neighbours mask_border_px away hit the same surface).
-  std::optional<core::Vec3> BackProject(const core::Vec2& pixel, const core::SE3& oMc) const;
+  // The object-frame point seen through `pixel` at cMo, if the ray hits the mesh (and,
+  // with check_border, away from a silhouette: its neighbours mask_border_px away hit the
+  // same surface; a tracked point was checked when it was detected).
+  std::optional<core::Vec3> BackProject(const core::Vec2& pixel, const core::SE3& oMc, bool check_border) const;
 
   KltParams params_;
   core::Camera camera_;

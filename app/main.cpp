@@ -26,12 +26,21 @@ namespace hs = homing::scenarios;
 
 namespace {
 
+// An error on stderr, with its kind unless it is bad input (whose message names the file),
+// and its exit code from the one map (exit_codes.hpp).
+int Fail(const homing::core::Error& e) {
+  if (e.kind == homing::core::ErrorKind::kBadInput) {
+    // file:line:column: field: message, as compilers print (or the message alone).
+    fmt::print(stderr, "{}{}\n", e.where.file.empty() ? "homing: " : "", e.ToString());
+  } else {
+    fmt::print(stderr, "homing: {}: {}\n", homing::core::ToString(e.kind), e.ToString());
+  }
+  return hs::ExitCodeFor(e.kind);
+}
+
 int RunPointApproach(const hs::PointApproachConfig& config, const std::string& out_dir) {
   const hs::PointApproachCampaign campaign = hs::RunPointApproachCampaign(config);
-  if (auto ok = hs::WritePointApproachOutputs(campaign, out_dir); !ok) {
-    fmt::print(stderr, "homing: {}\n", ok.error());
-    return hs::kExitOutputFailed;
-  }
+  if (auto ok = hs::WritePointApproachOutputs(campaign, out_dir); !ok) return Fail(homing::core::Error::Io(ok.error()));
   fmt::print("{}", hs::PointApproachSummaryJson(campaign));
   fmt::print(stderr, "homing: wrote {}/summary.json, runs.csv, cycles.csv\n", out_dir);
   const bool all_reached = std::all_of(campaign.tracked.begin(), campaign.tracked.end(), [](const auto& r) {
@@ -43,16 +52,10 @@ int RunPointApproach(const hs::PointApproachConfig& config, const std::string& o
 // A job's result: written atomically, its summary on stdout, the files on stderr, and the
 // exit code (1 when it ran but missed its goal).
 template <typename Run, typename Write, typename Summary, typename GoalMet>
-int Report(const std::expected<Run, std::string>& run, const std::string& out_dir, Write write, Summary summary,
+int Report(const std::expected<Run, homing::core::Error>& run, const std::string& out_dir, Write write, Summary summary,
            const std::string& files, GoalMet goal_met) {
-  if (!run) {
-    fmt::print(stderr, "homing: {}\n", run.error());
-    return hs::kExitBadInput;
-  }
-  if (auto ok = write(*run, out_dir); !ok) {
-    fmt::print(stderr, "homing: {}\n", ok.error());
-    return hs::kExitOutputFailed;
-  }
+  if (!run) return Fail(run.error());
+  if (auto ok = write(*run, out_dir); !ok) return Fail(homing::core::Error::Io(ok.error()));
   fmt::print("{}", summary(*run));
   fmt::print(stderr, "homing: wrote {}/{}\n", out_dir, files);
   return goal_met(*run) ? hs::kExitOk : hs::kExitGoalNotMet;
@@ -150,8 +153,7 @@ int main(int argc, char** argv) {
       int rc = hs::kExitOk;
       for (const auto& f : validate_files) {
         if (auto s = hs::LoadScenario(f); !s) {
-          fmt::print(stderr, "{}\n", s.error().ToString());
-          rc = hs::kExitBadInput;
+          rc = Fail(homing::core::Error::BadInput(s.error()));
         } else {
           fmt::print("{}: ok\n", f);
         }
@@ -160,13 +162,10 @@ int main(int argc, char** argv) {
     }
     if (*bench) {
       // A benchmark's bench.json is on disk; its text goes to stdout.
-      auto report_bench = [](const std::expected<std::string, std::string>& result) {
-        if (!result) {
-          fmt::print(stderr, "homing: {}\n", result.error());
-          return hs::kExitOutputFailed;
-        }
+      auto report_bench = [](const std::expected<std::string, homing::core::Error>& result) {
+        if (!result) return Fail(result.error());
         fmt::print("{}", *result);
-        return hs::kExitOk;
+        return int{hs::kExitOk};
       };
       if (bench_name == "render") return report_bench(homing::bench::RunRenderBench(bench_out));
       if (bench_name == "closedloop") return report_bench(homing::bench::RunClosedLoopBench(bench_out));
@@ -187,10 +186,7 @@ int main(int argc, char** argv) {
     }
     // Commands that write files: list them, or say why they could not be written.
     auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
-      if (!written) {
-        fmt::print(stderr, "homing: {}\n", written.error());
-        return int{hs::kExitOutputFailed};
-      }
+      if (!written) return Fail(homing::core::Error::Io(written.error()));
       for (const auto& f : *written) fmt::print("{}\n", f.string());
       return int{hs::kExitOk};
     };
@@ -200,15 +196,11 @@ int main(int argc, char** argv) {
     hs::Scenario scenario = hs::DefaultScenario();
     if (!run_file.empty()) {
       auto loaded = hs::LoadScenario(run_file);
-      if (!loaded) {
-        fmt::print(stderr, "{}\n", loaded.error().ToString());
-        return hs::kExitBadInput;
-      }
+      if (!loaded) return Fail(homing::core::Error::BadInput(loaded.error()));
       scenario = *loaded;
     }
     return RunScenario(scenario, out_dir, run_video);
   } catch (const std::exception& e) {
-    fmt::print(stderr, "homing: internal error: {}\n", e.what());
-    return hs::kExitInternal;
+    return Fail(homing::core::Error::Internal(e.what()));
   }
 }

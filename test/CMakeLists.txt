@@ -54,6 +54,9 @@ homing_test(NAME scenario_tests
   LIBS homing::scenarios opencv_imgcodecs)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")
+if(HOMING_WITH_VISP)
+  target_compile_definitions(scenario_tests PRIVATE HOMING_HAVE_EDGE_BENCH=1)
+endif()
 
 if(HOMING_WITH_VISP)
   # Oracle tests: homing compared with ViSP in the same process, through the one

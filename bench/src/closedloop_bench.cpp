@@ -8,7 +8,7 @@
 
 namespace homing::bench {
 
-std::expected<std::string, std::string> RunClosedLoopBench(const std::filesystem::path& out_dir, double seconds) {
+std::expected<std::string, core::Error> RunClosedLoopBench(const std::filesystem::path& out_dir, double seconds) {
   scenarios::ClosedLoopConfig c;  // the built-in default: strong light, 2 1/2 D
   c.max_time_s = seconds;
   const auto t0 = std::chrono::steady_clock::now();
@@ -28,7 +28,8 @@ std::expected<std::string, std::string> RunClosedLoopBench(const std::filesystem
   j["real_time_ratio"] = fps / c.rate_hz;
   j["note"] = "the default closed-loop run's first seconds, all stages, on this machine's cores";
   const std::string text = j.dump(2) + "\n";
-  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok) return std::unexpected(ok.error());
+  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
+    return std::unexpected(core::Error::Io(ok.error()));
   return text;
 }
 

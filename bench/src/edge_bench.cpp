@@ -62,10 +62,87 @@ visp::VispMbSettings VispLevel(const tracker::edge::EdgeTrackerParams& p, double
   return s;
 }
 
+struct Frames {
+  std::vector<cv::Mat> images;  // 8-bit grey
+  std::vector<core::SE3> truth;
+};
+
+// homing's tracker with the given modalities on every frame, from the true first pose;
+// Track() timed alone (the same scope as the peer's).
+std::expected<Score, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld& world,
+                                                  std::vector<tracker::edge::ModelLevel> levels, const Frames& f,
+                                                  tracker::edge::ModalitySet modalities, int& target_found) {
+  tracker::edge::EdgeTrackerConfig tc;
+  for (auto& l : levels) l.modalities = modalities;
+  tc.levels = std::move(levels);
+  auto ours = tracker::edge::EdgeTracker::Create(tc, world.camera(), &world.scene());
+  if (!ours) return std::unexpected(core::Error::BadInput(ours.error()));
+  ours->Initialize(f.truth.front());
+  Score score;
+  target_found = 0;
+  for (std::size_t k = 0; k < f.images.size(); ++k) {
+    const auto t0 = Clock::now();
+    const auto r = ours->Track(f.images[k]);
+    score.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), r.cMo, f.truth[k]);
+    target_found += r.target_found;
+  }
+  return score;
+}
+
+// ViSP's vpMbGenericTracker on the same frames from the same pose, switching its model
+// where homing's hysteresis does (far -> near below 0.41 m); peer_failures counts the
+// frames where it threw and kept its last pose.
+std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& world,
+                                                const std::vector<tracker::edge::ModelLevel>& levels,
+                                                const std::vector<std::string>& cao, const Frames& f,
+                                                double me_threshold, int& peer_failures) {
+  const auto* pinhole = world.camera().As<core::PinholeCamera>();
+  if (pinhole == nullptr || !pinhole->distortion.IsZero())
+    return std::unexpected(
+        core::Error::BadInput(std::string("the ViSP peer needs a pinhole camera without distortion")));
+  const core::PinholeCamera& cam = *pinhole;
+  const visp::VispPinhole vcam{cam.fx, cam.fy, cam.cx, cam.cy};
+  visp::VispMbTracker visp;
+  int level = 0;
+  if (!visp.Configure(VispLevel(levels[0].params, me_threshold), vcam, cao[0]))
+    return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
+  const std::vector<cv::Mat>& frames = f.images;
+  const std::vector<core::SE3>& truth = f.truth;
+  const double switch_hysteresis_m = tracker::edge::EdgeTrackerConfig{}.switch_hysteresis_m;
+  const cv::Mat& f0 = frames.front();
+  if (!visp.Initialize(f0.data, f0.cols, f0.rows, static_cast<int>(f0.step), truth.front().Matrix())) {
+    return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
+  }
+  Score peer_score;
+  peer_failures = 0;
+  core::SE3 peer_pose = truth.front();
+  for (std::size_t k = 0; k < frames.size(); ++k) {
+    const cv::Mat& image = frames[k];
+    const auto t0 = Clock::now();
+    const double d = peer_pose.translation().norm();
+    if (level == 0 && d < levels[0].min_distance_m - switch_hysteresis_m) {
+      level = 1;
+      if (!visp.Reload(image.data, image.cols, image.rows, static_cast<int>(image.step),
+                       VispLevel(levels[1].params, me_threshold), cao[1])) {
+        return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
+      }
+    }
+    if (visp.Track(image.data, image.cols, image.rows, static_cast<int>(image.step))) {
+      const Eigen::Matrix4d M = visp.pose();
+      peer_pose = core::SE3(M.topLeftCorner<3, 3>(), M.topRightCorner<3, 1>());
+    } else {
+      ++peer_failures;  // ViSP threw (e.g. no features left): the frame keeps the last pose
+    }
+    peer_score.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), peer_pose, truth[k]);
+  }
+
+  return peer_score;
+}
+
 }  // namespace
 
-std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path& out_dir, const EdgeBenchOptions& o) {
-  if (o.stride < 1) return std::unexpected(std::string("stride must be >= 1"));
+std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path& out_dir, const EdgeBenchOptions& o) {
+  if (o.stride < 1) return std::unexpected(core::Error::BadInput(std::string("stride must be >= 1")));
   scenarios::OpenLoopConfig config;  // the built-in values are nominal.yaml's
   config.configuration = "C2";
   auto world = scenarios::OpenLoopWorld::Create(config);
@@ -79,13 +156,14 @@ std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path
   std::vector<std::string> cao;
   for (const auto& l : levels) {
     const auto path = out_dir / "models" / ("mockup_" + l.name + ".cao");
-    if (auto ok = models::WriteCao(path, l.model); !ok) return std::unexpected(ok.error());
+    if (auto ok = models::WriteCao(path, l.model); !ok) return std::unexpected(core::Error::Io(ok.error()));
     cao.push_back(path.string());
   }
 
   // Render every frame once (8-bit grey), with its ground truth.
-  std::vector<cv::Mat> frames;
-  std::vector<core::SE3> truth;
+  Frames rendered;
+  std::vector<cv::Mat>& frames = rendered.images;
+  std::vector<core::SE3>& truth = rendered.truth;
   sim::RenderOutput buffers;
   for (int k = 0;; k += o.stride) {
     const auto point = scenarios::OpenLoopTrajectory(config, k / config.rate_hz);
@@ -94,79 +172,45 @@ std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path
     frames.push_back(buffers.image.clone());
     truth.push_back(point->cMo);
   }
-  if (frames.empty()) return std::unexpected(std::string("no frames"));
+  if (frames.empty()) return std::unexpected(core::Error::BadInput(std::string("no frames")));
 
-  // homing.
-  tracker::edge::EdgeTrackerConfig tc;
-  tc.levels = levels;
-  auto ours = tracker::edge::EdgeTracker::Create(tc, world->camera(), &world->scene());
-  if (!ours) return std::unexpected(ours.error());
-  ours->Initialize(truth.front());
-  Score ours_score;
-  int ours_flagged = 0;
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const auto t0 = Clock::now();
-    const auto r = ours->Track(frames[k]);
-    ours_score.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), r.cMo, truth[k]);
-    ours_flagged += r.target_found;
-  }
-
-  // ViSP, switching its model where homing's hysteresis does (far -> near below 0.41 m).
-  const auto* pinhole = world->camera().As<core::PinholeCamera>();
-  if (pinhole == nullptr || !pinhole->distortion.IsZero())
-    return std::unexpected(std::string("the ViSP peer needs a pinhole camera without distortion"));
-  const core::PinholeCamera& cam = *pinhole;
-  const visp::VispPinhole vcam{cam.fx, cam.fy, cam.cx, cam.cy};
-  visp::VispMbTracker visp;
-  int level = 0;
-  if (!visp.Configure(VispLevel(levels[0].params, o.peer_me_threshold), vcam, cao[0]))
-    return std::unexpected("ViSP: " + visp.error());
-  const cv::Mat& f0 = frames.front();
-  if (!visp.Initialize(f0.data, f0.cols, f0.rows, static_cast<int>(f0.step), truth.front().Matrix())) {
-    return std::unexpected("ViSP: " + visp.error());
-  }
-  Score peer_score;
+  // homing: edges alone (the configuration compared with the peer), then edges + KLT.
+  int ours_flagged = 0, hybrid_flagged = 0;
+  const auto ours_score = TrackWithHoming(*world, levels, rendered, {true, false}, ours_flagged);
+  if (!ours_score) return std::unexpected(ours_score.error());
+  const auto hybrid_score = TrackWithHoming(*world, levels, rendered, {true, true}, hybrid_flagged);
+  if (!hybrid_score) return std::unexpected(hybrid_score.error());
   int peer_failures = 0;
-  core::SE3 peer_pose = truth.front();
-  for (std::size_t k = 0; k < frames.size(); ++k) {
-    const cv::Mat& f = frames[k];
-    const auto t0 = Clock::now();
-    const double d = peer_pose.translation().norm();
-    if (level == 0 && d < levels[0].min_distance_m - tc.switch_hysteresis_m) {
-      level = 1;
-      if (!visp.Reload(f.data, f.cols, f.rows, static_cast<int>(f.step),
-                       VispLevel(levels[1].params, o.peer_me_threshold), cao[1])) {
-        return std::unexpected("ViSP: " + visp.error());
-      }
-    }
-    if (visp.Track(f.data, f.cols, f.rows, static_cast<int>(f.step))) {
-      const Eigen::Matrix4d M = visp.pose();
-      peer_pose = core::SE3(M.topLeftCorner<3, 3>(), M.topRightCorner<3, 1>());
-    } else {
-      ++peer_failures;  // ViSP threw (e.g. no features left): the frame keeps the last pose
-    }
-    peer_score.Add(std::chrono::duration<double, std::milli>(Clock::now() - t0).count(), peer_pose, truth[k]);
-  }
+  const auto peer = TrackWithVisp(*world, levels, cao, rendered, o.peer_me_threshold, peer_failures);
+  if (!peer) return std::unexpected(peer.error());
+  const Score& peer_score = *peer;
 
   nlohmann::json j;
   j["frames"] = frames.size();
   j["stride"] = o.stride;
   j["scenario"] = "rendezvous/nominal (C2, 15 Hz)";
-  j["ours"] = ours_score.Json();
+  j["ours"] = ours_score->Json();
   j["ours"]["target_found"] = ours_flagged;
+  j["ours"]["modalities"] = "edge";
+  j["ours_edge_klt"] = hybrid_score->Json();
+  j["ours_edge_klt"]["target_found"] = hybrid_flagged;
+  j["ours_edge_klt"]["modalities"] = "edge+klt";
   j["peer"] = peer_score.Json();
   j["peer"]["name"] = "ViSP 3.5 vpMbGenericTracker (EDGE_TRACKER, scan-line visibility)";
   j["peer"]["exceptions"] = peer_failures;
   j["peer"]["me_threshold"] = o.peer_me_threshold;
-  const double ours_ms = Score::Mean(ours_score.ms), peer_ms = Score::Mean(peer_score.ms);
+  const double ours_ms = Score::Mean(ours_score->ms), peer_ms = Score::Mean(peer_score.ms);
+  j["edge_klt_cost_ratio"] = ours_ms > 0 ? Score::Mean(hybrid_score->ms) / ours_ms : 0.0;
   j["speed_ratio"] = ours_ms > 0 ? peer_ms / ours_ms : 0.0;
-  const double ours_t = Score::Mean(ours_score.err_t_mm), peer_t = Score::Mean(peer_score.err_t_mm);
+  const double ours_t = Score::Mean(ours_score->err_t_mm), peer_t = Score::Mean(peer_score.err_t_mm);
   j["accuracy_ratio"] = ours_t > 0 ? peer_t / ours_t : 0.0;
   j["note"] =
       "tracked: frames within 1 % of the distance and 2 deg of the truth; ms: Track() only, single thread; "
-      "accuracy_ratio = peer err_t / ours err_t";
+      "accuracy_ratio = peer err_t / ours err_t (edges alone, as the peer); edge_klt_cost_ratio = hybrid ms / "
+      "edge-only ms";
   const std::string text = j.dump(2) + "\n";
-  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok) return std::unexpected(ok.error());
+  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
+    return std::unexpected(core::Error::Io(ok.error()));
   return text;
 }
 

@@ -29,11 +29,11 @@ double MedianMs(int frames, F&& f) {
 
 }  // namespace
 
-std::expected<std::string, std::string> RunRenderBench(const std::filesystem::path& out_dir,
+std::expected<std::string, core::Error> RunRenderBench(const std::filesystem::path& out_dir,
                                                        const RenderBenchOptions& o) {
   auto scene = models::BuildSatelliteScene(models::SatelliteParams{},
                                            core::SE3::FromThetaU(core::Vec3::Zero(), core::Vec3(0.15, -0.2, 0.05)));
-  if (!scene) return std::unexpected(scene.error());
+  if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
   core::PinholeCamera cam = models::SpaceScaling{}.LabCamera();
   cam.distortion.k1 = -0.05;
   core::Mat3 R;  // on the +z axis looking back at the approach face
@@ -85,7 +85,8 @@ std::expected<std::string, std::string> RunRenderBench(const std::filesystem::pa
   j["mrays_per_s"] = 640.0 * 480.0 / (primary_all * 1e3);
   j["cost_ratio"] = frame_all / primary_all;
   const std::string text = j.dump(2) + "\n";
-  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok) return std::unexpected(ok.error());
+  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
+    return std::unexpected(core::Error::Io(ok.error()));
   return text;
 }
 

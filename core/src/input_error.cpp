@@ -1,4 +1,5 @@
 #include "homing/core/input_error.hpp"
+#include "homing/core/error.hpp"
 
 #include <fmt/format.h>
 
@@ -14,6 +15,29 @@ std::string InputError::ToString() const {
   if (!field.empty()) out += field + ": ";
   out += message;
   return out;
+}
+
+}  // namespace homing::core
+
+namespace homing::core {
+
+std::string_view ToString(ErrorKind kind) {
+  switch (kind) {
+    case ErrorKind::kBadInput:
+      return "bad input";
+    case ErrorKind::kUnreachable:
+      return "unreachable goal";
+    case ErrorKind::kIo:
+      return "input/output";
+    case ErrorKind::kInternal:
+      break;
+  }
+  return "internal";
+}
+
+std::string Error::ToString() const {
+  if (where.file.empty() && where.line == 0 && where.field.empty()) return where.message;
+  return where.ToString();
 }
 
 }  // namespace homing::core

@@ -50,9 +50,9 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
   return {};
 }
 
-std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& c,
+std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& c,
                                                         const std::filesystem::path& video_dir) {
-  if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   // The lab: a rail along +z_f (y_f up), the arm on its carriage, the mock-up beyond the
   // rail's far end with its docking axis pointing back along the rail.
   core::Mat3 eRc;
@@ -62,12 +62,12 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), c.mockup_position_m);
   models::SatelliteParams params;
   auto render_scene = models::BuildSatelliteScene(params, wMo);
-  if (!render_scene) return std::unexpected(render_scene.error());
+  if (!render_scene) return std::unexpected(core::Error::Internal(render_scene.error()));
   // The arm in the lab scene: seen by the third-person camera, shadowing the mock-up.
   auto arm_in_scene = ArmInScene::Add(*render_scene, chain, SE3());
-  if (!arm_in_scene) return std::unexpected(arm_in_scene.error());
+  if (!arm_in_scene) return std::unexpected(core::Error::Internal(arm_in_scene.error()));
   auto target_scene = models::BuildSatelliteScene(params);  // the tracker's, object frame
-  if (!target_scene) return std::unexpected(target_scene.error());
+  if (!target_scene) return std::unexpected(core::Error::Internal(target_scene.error()));
   const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
@@ -81,7 +81,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = tracker::edge::PresetC2(models::BuildSatelliteFarModel(params), models::BuildSatelliteNearModel(params));
   auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &*target_scene);
-  if (!tracker) return std::unexpected(tracker.error());
+  if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
 
   // Start: on the approach line, the target a little off the image centre.
   const double theta = c.approach_angle_deg * kDeg;
@@ -96,7 +96,7 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     seeds.push_back(seed);
   }
   auto q0 = arm::InverseKinematics(chain, wMo * cMo0.Inverse(), seeds);
-  if (!q0) return std::unexpected("the start pose is out of the arm's reach: " + q0.error());
+  if (!q0) return std::unexpected(core::Error::Unreachable("the start pose is out of the arm's reach: " + q0.error()));
   arm::JointVector q = *q0;
 
   servo::ApproachGeometry geometry;
@@ -125,10 +125,10 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
   sim::RenderOutput lab_buffers;
   if (!video_dir.empty()) {
     auto a = OverlayVideo::Open(video_dir / "overlay.mp4", 15.0, cv::Size(640, 480));
-    if (!a) return std::unexpected(a.error());
+    if (!a) return std::unexpected(core::Error::Io(a.error()));
     chaser_video.emplace(std::move(*a));
     auto b = OverlayVideo::Open(video_dir / "lab.mp4", 15.0, cv::Size(640, 480));
-    if (!b) return std::unexpected(b.error());
+    if (!b) return std::unexpected(core::Error::Io(b.error()));
     lab_video.emplace(std::move(*b));
   }
   ClosedLoopRun run;
@@ -221,8 +221,8 @@ std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& 
     }
   }
   if (chaser_video) {
-    if (auto ok = chaser_video->Close(); !ok) return std::unexpected(ok.error());
-    if (auto ok = lab_video->Close(); !ok) return std::unexpected(ok.error());
+    if (auto ok = chaser_video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
+    if (auto ok = lab_video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
   }
   if (!run.converged) {
     const auto& last = run.frames.back();

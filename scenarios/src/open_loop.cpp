@@ -65,18 +65,18 @@ std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& c, doubl
   return std::nullopt;
 }
 
-std::expected<OpenLoopWorld, std::string> OpenLoopWorld::Create(const OpenLoopConfig& c) {
-  if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
+std::expected<OpenLoopWorld, core::Error> OpenLoopWorld::Create(const OpenLoopConfig& c) {
+  if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   OpenLoopWorld w;
   w.config_ = c;
   w.params_.wing_angle_rad = c.wing_angle_deg * kDeg;
   auto scene = models::BuildSatelliteScene(w.params_);
-  if (!scene) return std::unexpected(scene.error());
+  if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
   w.scene_ = std::make_shared<const models::RayScene>(std::move(*scene));
   w.camera_ = models::SpaceScaling{}.LabCamera();
   if (!c.camera_file.empty()) {
     auto camera = core::ReadCamera(c.camera_file);
-    if (!camera) return std::unexpected(camera.error().ToString());
+    if (!camera) return std::unexpected(core::Error::BadInput(camera.error()));
     w.camera_ = *camera;
   }
   sim::RenderOptions ro;
@@ -100,7 +100,7 @@ int OpenLoopWorld::Render(int k, const core::SE3& cMo, sim::RenderOutput& out) c
   return light;
 }
 
-std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
+std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
   auto world = OpenLoopWorld::Create(c);
   if (!world) return std::unexpected(world.error());
   const models::SatelliteParams& p = world->params();
@@ -116,12 +116,12 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &world->scene());
-  if (!tracker) return std::unexpected(tracker.error());
+  if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   const sim::LightingSchedule& schedule = world->lighting();
   std::optional<OverlayVideo> video;
   if (!video_path.empty()) {
     auto v = OverlayVideo::Open(video_path, c.rate_hz, cv::Size(640, 480));
-    if (!v) return std::unexpected(v.error());
+    if (!v) return std::unexpected(core::Error::Io(v.error()));
     video.emplace(std::move(*v));
   }
   OpenLoopRun run{c, {}, 0};
@@ -185,7 +185,7 @@ std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& c, con
     run.frames.push_back(f);
   }
   if (video) {
-    if (auto ok = video->Close(); !ok) return std::unexpected(ok.error());
+    if (auto ok = video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
   }
   return run;
 }

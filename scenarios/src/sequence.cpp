@@ -221,17 +221,17 @@ std::expected<std::vector<core::SE3>, core::InputError> ReadPoseCsv(const std::f
   return out;
 }
 
-std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, const std::filesystem::path& video_path) {
-  if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
+std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, const std::filesystem::path& video_path) {
+  if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   auto camera = core::ReadCamera(c.camera);
-  if (!camera) return std::unexpected(camera.error().ToString());
+  if (!camera) return std::unexpected(core::Error::BadInput(camera.error()));
   tracker::edge::EdgeTrackerConfig tc;
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   const models::LineModel* most_faces = nullptr;
   for (const SequenceModel& m : c.models) {
     auto model = models::ReadCao(m.cao);
-    if (!model) return std::unexpected(model.error().ToString());
+    if (!model) return std::unexpected(core::Error::BadInput(model.error()));
     tracker::edge::ModelLevel level{m.name.empty() ? m.cao.stem().string() : m.name,
                                     std::move(*model),
                                     m.min_distance_m,
@@ -248,34 +248,35 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
     if (most_faces == nullptr || l.model.faces.size() > most_faces->faces.size()) most_faces = &l.model;
   // Visibility: the mesh if given, else the faces of the most detailed .cao.
   auto scene = models::RayScene::Create();
-  if (!scene) return std::unexpected(scene.error());
+  if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
   bool have_scene = false;
   if (!c.mesh.empty()) {
     auto mesh = models::LoadMesh(c.mesh);
-    if (!mesh) return std::unexpected(mesh.error().ToString());
+    if (!mesh) return std::unexpected(core::Error::BadInput(mesh.error()));
     if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(std::move(*mesh)), core::SE3()); !ok)
-      return std::unexpected(ok.error());
+      return std::unexpected(core::Error::BadInput(ok.error()));
     have_scene = true;
   } else if (most_faces != nullptr && !most_faces->faces.empty()) {
     if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(models::MeshFromFaces(*most_faces)),
                                    core::SE3());
         !ok)
-      return std::unexpected(ok.error());
+      return std::unexpected(core::Error::BadInput(ok.error()));
     have_scene = true;
   }
   scene->Commit();
   auto tracker = tracker::edge::EdgeTracker::Create(tc, *camera, have_scene ? &*scene : nullptr);
-  if (!tracker) return std::unexpected(tracker.error());
+  if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto start = core::ReadPoseFile(c.initial_pose);
-  if (!start) return std::unexpected(start.error().ToString());
+  if (!start) return std::unexpected(core::Error::BadInput(start.error()));
   if (!(start->translation().z() > 0)) {
-    return std::unexpected(fmt::format("{}: initial_pose: the target is behind the camera (z = {:.4f} m)",
-                                       c.initial_pose.string(), start->translation().z()));
+    return std::unexpected(
+        core::Error::BadInput(fmt::format("{}: initial_pose: the target is behind the camera (z = {:.4f} m)",
+                                          c.initial_pose.string(), start->translation().z())));
   }
   auto frames = FrameSource::Open(c.images, c.first_frame);
-  if (!frames) return std::unexpected(frames.error());
+  if (!frames) return std::unexpected(core::Error::BadInput(frames.error()));
   auto truth = GroundTruth::Open(c.ground_truth);
-  if (!truth) return std::unexpected(truth.error());
+  if (!truth) return std::unexpected(core::Error::BadInput(truth.error()));
 
   SequenceRun run{c, {}, 0, truth->given()};
   tracker->Initialize(*start);
@@ -285,11 +286,12 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
   std::string last_model;
   for (int position = 0; c.max_frames == 0 || position < c.max_frames; ++position) {
     auto more = frames->Next(grey, index);
-    if (!more) return std::unexpected(more.error());
+    if (!more) return std::unexpected(core::Error::BadInput(more.error()));
     if (!*more) break;
     if (grey.cols != camera->width_px() || grey.rows != camera->height_px()) {
-      return std::unexpected(fmt::format("frame {}: {}x{} px, but the camera file says {}x{}", index, grey.cols,
-                                         grey.rows, camera->width_px(), camera->height_px()));
+      return std::unexpected(
+          core::Error::BadInput(fmt::format("frame {}: {}x{} px, but the camera file says {}x{}", index, grey.cols,
+                                            grey.rows, camera->width_px(), camera->height_px())));
     }
     const auto t0 = std::chrono::steady_clock::now();
     const auto r = tracker->Track(grey);
@@ -306,7 +308,7 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
     for (int i = 0; i < 6; ++i) f.cov_diag[i] = r.covariance(i, i);
     if (truth->given()) {
       auto gt = truth->At(index, position);
-      if (!gt) return std::unexpected(gt.error());
+      if (!gt) return std::unexpected(core::Error::BadInput(gt.error()));
       f.cMo_true = *gt;
       const double d = gt->translation().norm();
       const core::Vec3 dt = r.cMo.translation() - gt->translation();
@@ -319,7 +321,7 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
     if (!video_path.empty()) {
       if (!video) {
         auto v = OverlayVideo::Open(video_path, c.rate_hz, grey.size());
-        if (!v) return std::unexpected(v.error());
+        if (!v) return std::unexpected(core::Error::Io(v.error()));
         video.emplace(std::move(*v));
       }
       cv::Mat canvas = ToBgr8(grey);
@@ -331,9 +333,10 @@ std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& c, con
     run.frames.push_back(f);
   }
   if (video) {
-    if (auto ok = video->Close(); !ok) return std::unexpected(ok.error());
+    if (auto ok = video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
   }
-  if (run.frames.empty()) return std::unexpected(fmt::format("images: '{}' gave no frames", c.images));
+  if (run.frames.empty())
+    return std::unexpected(core::Error::BadInput(fmt::format("images: '{}' gave no frames", c.images)));
   return run;
 }
 

@@ -112,8 +112,8 @@ double SeedTableIiLimit(const std::string& configuration, double distance_m, con
   return 0.0;
 }
 
-std::expected<TranslationSweepRun, std::string> RunTranslationSweep(const TranslationSweepConfig& c) {
-  if (auto ok = c.Validate(); !ok) return std::unexpected(ok.error());
+std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const TranslationSweepConfig& c) {
+  if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   OpenLoopConfig render;
   render.seed = c.seed;
   render.rate_hz = c.rate_hz;

@@ -104,6 +104,9 @@ TEST(Cli, RunWritesSummaryAndTables) {
 // A short `homing bench edge`: the keys issue 4 names, both trackers on the same frames,
 // and homing's tracker on every frame within its ground-truth tolerance.
 TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
+#ifndef HOMING_HAVE_EDGE_BENCH
+  GTEST_SKIP() << "homing bench edge needs the ViSP peer: this build has HOMING_WITH_VISP=OFF";
+#endif
   const auto out = Temp("bench_edge");
   const Result r = RunCli("bench edge --frames 24 --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;

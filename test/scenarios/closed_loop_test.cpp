@@ -37,7 +37,7 @@ ClosedLoopConfig Short(const std::string& law) {
 TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
   for (const std::string law : {"2.5d", "pbvs", "ibvs"}) {
     const auto run = RunClosedLoop(Short(law));
-    ASSERT_TRUE(run) << run.error();
+    ASSERT_TRUE(run) << run.error().ToString();
     const auto j = nlohmann::json::parse(ClosedLoopSummaryJson(*run));
     std::printf("%s: %s\n", law.c_str(), j["final_error"].dump().c_str());
     EXPECT_TRUE(run->converged) << law;
@@ -76,7 +76,7 @@ TEST(ClosedLoop, SeedApproachStartsOnTheSeedsApproachLineWithinReach) {
   EXPECT_TRUE(c.mockup_position_m.isApprox(core::Vec3(0.45, 0.6, 2.2)));
   c.max_time_s = 3.0;
   const auto run = RunClosedLoop(c);
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_GE(run->frames.size(), 45u);
   const core::SE3 oMc = run->frames.front().cMo_true.Inverse();
   EXPECT_NEAR(oMc.translation().norm(), 1.56, 0.01);
@@ -89,7 +89,9 @@ TEST(ClosedLoop, SeedApproachStartsOnTheSeedsApproachLineWithinReach) {
   c.mockup_position_m = core::Vec3(2.5, 0.6, 2.2);
   const auto far = RunClosedLoop(c);
   ASSERT_FALSE(far);
-  EXPECT_NE(far.error().find("out of the arm's reach"), std::string::npos) << far.error();
+  // Well-formed inputs with an unreachable goal: not "bad input" (exit 1, not 3).
+  EXPECT_EQ(far.error().kind, core::ErrorKind::kUnreachable);
+  EXPECT_NE(far.error().message().find("out of the arm's reach"), std::string::npos) << far.error().ToString();
 
   const testutil::TestDir dir("cl_lab");
   std::ifstream in(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/seed_approach.yaml");
@@ -109,7 +111,7 @@ TEST(ClosedLoop, WritesTheChaserAndLabVideos) {
   c.max_time_s = 2.0;  // 31 frames
   const testutil::TestDir dir("cl_video");
   const auto run = RunClosedLoop(c, dir.path());
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   for (const char* name : {"overlay.mp4", "lab.mp4"}) {
     cv::VideoCapture in((dir / name).string(), cv::CAP_FFMPEG);
     ASSERT_TRUE(in.isOpened()) << name;

@@ -50,7 +50,7 @@ TEST(OpenLoop, TrajectoryFollowsTheThreePhases) {
 // rotation < 1 deg on every axis, on every frame.
 TEST(OpenLoop, ShortNominalTracksEveryFrameWithinTheTargets) {
   const auto run = RunOpenLoop(ShortNominal());
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->frames.size(), 45u);
   const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
   std::printf("%s\n", j["error"].dump().c_str());
@@ -80,7 +80,7 @@ TEST(OpenLoop, ShortFinalTranslationThroughTheModelSwitch) {
   c.final_distance_m = 0.39;
   c.max_frames = 0;  // the whole 4 s
   const auto run = RunOpenLoop(c);
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_GE(run->frames.size(), 55u);
   EXPECT_EQ(run->model_switches, 1);
   EXPECT_EQ(run->frames.front().model, "far");
@@ -96,7 +96,7 @@ TEST(OpenLoop, ApproachAtOneMetreWithTheWingTipsOutOfViewStaysWithinTheTargets) 
   c.start_distance_m = 1.0;
   c.max_frames = 45;
   const auto run = RunOpenLoop(c);
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_EQ(run->frames.front().model, "far");
   ExpectWithinTargets(*run);
 }
@@ -107,7 +107,7 @@ TEST(OpenLoop, WritesAnOverlayVideoOfEveryFrame) {
   const testutil::TestDir dir("overlay");
   const auto video = dir / "overlay.mp4";
   const auto run = RunOpenLoop(c, video);
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   cv::VideoCapture in(video.string(), cv::CAP_FFMPEG);
   ASSERT_TRUE(in.isOpened());
   EXPECT_EQ(in.get(cv::CAP_PROP_FRAME_WIDTH), 640);

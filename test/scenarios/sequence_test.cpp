@@ -90,7 +90,7 @@ TEST(Sequence, TracksFramesOnDiskAgainstTheirGroundTruth) {
   auto loaded = LoadScenario(file);
   ASSERT_TRUE(loaded) << loaded.error().ToString();
   const auto run = RunSequence(std::get<SequenceConfig>(*loaded));
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->frames.size(), 20u);
   EXPECT_TRUE(run->has_ground_truth);
   const auto j = nlohmann::json::parse(SequenceSummaryJson(*run));
@@ -127,12 +127,14 @@ TEST(Sequence, BadInputNamesTheFileAndField) {
   ASSERT_TRUE(loaded) << loaded.error().ToString();
   const auto run = RunSequence(std::get<SequenceConfig>(*loaded));
   ASSERT_FALSE(run);
-  EXPECT_NE(run.error().find("behind the camera"), std::string::npos) << run.error();
+  EXPECT_EQ(run.error().kind, core::ErrorKind::kBadInput);
+  EXPECT_NE(run.error().message().find("behind the camera"), std::string::npos) << run.error().ToString();
   // A pose file that is not a pose.
   std::ofstream(dir / "start.txt") << "1 2 three\n";
   const auto bad = RunSequence(std::get<SequenceConfig>(*loaded));
   ASSERT_FALSE(bad);
-  EXPECT_NE(bad.error().find("start.txt:1:5"), std::string::npos) << bad.error();
+  EXPECT_EQ(bad.error().kind, core::ErrorKind::kBadInput);
+  EXPECT_NE(bad.error().ToString().find("start.txt:1:5"), std::string::npos) << bad.error().ToString();
 }
 
 }  // namespace

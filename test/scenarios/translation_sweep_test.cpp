@@ -21,7 +21,7 @@ TEST(TranslationSweep, ShortSweepFollowsTwiceTheSeedsLimit) {
   c.travel_px = 48.0;  // short trials; the limit is set by the first, sudden step
   c.resolution_px = 1.0;
   const auto run = RunTranslationSweep(c);
-  ASSERT_TRUE(run) << run.error();
+  ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->limits.size(), 1u);
   const SweepLimit& l = run->limits.front();
   std::printf("C2 0.5 m x: %.2f px/frame (seed %.1f)\n", l.limit_px, l.seed_px);

@@ -7,8 +7,10 @@
 #include <filesystem>
 #include <string>
 
+#include "homing/core/error.hpp"
+
 namespace homing::bench {
 
-std::expected<std::string, std::string> RunClosedLoopBench(const std::filesystem::path& out_dir, double seconds = 60.0);
+std::expected<std::string, core::Error> RunClosedLoopBench(const std::filesystem::path& out_dir, double seconds = 60.0);
 
 }  // namespace homing::bench

@@ -7,6 +7,8 @@
 #include <filesystem>
 #include <string>
 
+#include "homing/core/error.hpp"
+
 namespace homing::bench {
 
 struct EdgeBenchOptions {
@@ -18,7 +20,7 @@ struct EdgeBenchOptions {
 };
 
 // Writes out_dir/bench.json (and the .cao files given to ViSP) and returns the JSON text.
-std::expected<std::string, std::string> RunEdgeBench(const std::filesystem::path& out_dir,
+std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path& out_dir,
                                                      const EdgeBenchOptions& options = {});
 
 }  // namespace homing::bench

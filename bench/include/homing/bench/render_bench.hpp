@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <string>
 
+#include "homing/core/error.hpp"
+
 namespace homing::bench {
 
 struct RenderBenchOptions {
@@ -13,7 +15,7 @@ struct RenderBenchOptions {
 };
 
 // Writes out_dir/bench.json and returns its text.
-std::expected<std::string, std::string> RunRenderBench(const std::filesystem::path& out_dir,
+std::expected<std::string, core::Error> RunRenderBench(const std::filesystem::path& out_dir,
                                                        const RenderBenchOptions& options = {});
 
 }  // namespace homing::bench

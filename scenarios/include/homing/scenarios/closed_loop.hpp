@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/sim/lighting.hpp"
 
@@ -86,7 +87,7 @@ struct ClosedLoopRun {
 // video_dir (optional): writes overlay.mp4 (the chaser camera with the tracked model) and
 // lab.mp4 (a third-person view of the arm, its rail and the mock-up), every 5th frame of
 // the run at 15 frames/s (a 5x time-lapse).
-std::expected<ClosedLoopRun, std::string> RunClosedLoop(const ClosedLoopConfig& config,
+std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& config,
                                                         const std::filesystem::path& video_dir = {});
 std::string ClosedLoopSummaryJson(const ClosedLoopRun& run);
 std::expected<void, std::string> WriteClosedLoopOutputs(const ClosedLoopRun& run, const std::filesystem::path& out_dir);

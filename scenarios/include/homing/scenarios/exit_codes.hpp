@@ -1,5 +1,8 @@
 #pragma once
-// The `homing` tool's exit codes (documented in the README).
+// The `homing` tool's exit codes (documented in the README), and the one map from an
+// error's kind to its code.
+#include "homing/core/error.hpp"
+
 namespace homing::scenarios {
 
 enum ExitCode : int {
@@ -10,5 +13,19 @@ enum ExitCode : int {
   kExitOutputFailed = 4,  // results could not be written
   kExitInternal = 5,      // a bug: an unexpected exception
 };
+
+constexpr ExitCode ExitCodeFor(core::ErrorKind kind) {
+  switch (kind) {
+    case core::ErrorKind::kBadInput:
+      return kExitBadInput;
+    case core::ErrorKind::kUnreachable:
+      return kExitGoalNotMet;
+    case core::ErrorKind::kIo:
+      return kExitOutputFailed;
+    case core::ErrorKind::kInternal:
+      break;
+  }
+  return kExitInternal;
+}
 
 }  // namespace homing::scenarios

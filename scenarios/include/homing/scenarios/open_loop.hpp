@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/models/satellite.hpp"
@@ -84,7 +85,7 @@ std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& config, 
 // benchmark (`homing bench edge`) render the same frames through it.
 class OpenLoopWorld {
  public:
-  static std::expected<OpenLoopWorld, std::string> Create(const OpenLoopConfig& config);
+  static std::expected<OpenLoopWorld, core::Error> Create(const OpenLoopConfig& config);
   // Frame k at the trajectory's pose cMo (image: 8-bit grey); the lighting index used.
   int Render(int k, const core::SE3& cMo, sim::RenderOutput& out) const;
 
@@ -105,7 +106,7 @@ class OpenLoopWorld {
 };
 
 // video_path (optional): an overlay MP4 of the tracked model and its sites on every frame.
-std::expected<OpenLoopRun, std::string> RunOpenLoop(const OpenLoopConfig& config,
+std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& config,
                                                     const std::filesystem::path& video_path = {});
 std::string OpenLoopSummaryJson(const OpenLoopRun& run);
 // summary.json and frames.csv, atomically.

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/error.hpp"
 #include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
@@ -72,7 +73,7 @@ struct SequenceRun {
 // and '#' comments are skipped.
 std::expected<std::vector<core::SE3>, core::InputError> ReadPoseCsv(const std::filesystem::path& path);
 
-std::expected<SequenceRun, std::string> RunSequence(const SequenceConfig& config,
+std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& config,
                                                     const std::filesystem::path& video_path = {});
 std::string SequenceSummaryJson(const SequenceRun& run);
 std::expected<void, std::string> WriteSequenceOutputs(const SequenceRun& run, const std::filesystem::path& out_dir);

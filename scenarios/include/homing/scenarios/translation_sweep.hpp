@@ -13,6 +13,8 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/error.hpp"
+
 namespace homing::scenarios {
 
 struct TranslationSweepConfig {
@@ -61,7 +63,7 @@ struct TranslationSweepRun {
 // Seed 004 Table II's limit (px/frame), or 0 for a distance/axis the table lacks.
 double SeedTableIiLimit(const std::string& configuration, double distance_m, const std::string& axis);
 
-std::expected<TranslationSweepRun, std::string> RunTranslationSweep(const TranslationSweepConfig& config);
+std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const TranslationSweepConfig& config);
 std::string TranslationSweepSummaryJson(const TranslationSweepRun& run);
 // summary.json and trials.csv, atomically.
 std::expected<void, std::string> WriteTranslationSweepOutputs(const TranslationSweepRun& run,

@@ -10,6 +10,7 @@ homing_library(NAME scenarios
     src/run_summary.cpp
     src/scenario_file.cpp
     src/sequence.cpp
+    src/tracking_loop.cpp
     src/translation_sweep.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp

@@ -16,7 +16,7 @@ std::expected<std::string, core::Error> RunClosedLoopBench(const std::filesystem
   const double wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
   if (!run) return std::unexpected(run.error());
   double loop_ms = 0.0;
-  for (const auto& f : run->frames) loop_ms += f.ms;
+  for (const auto& f : run->frames) loop_ms += f.loop_ms;
   const double fps = run->frames.size() / wall;
   nlohmann::json j;
   j["frames"] = run->frames.size();

@@ -17,6 +17,7 @@
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/arm_scene.hpp"
 #include "homing/scenarios/overlay.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/servo/approach_planner.hpp"
 #include "homing/servo/servo_law.hpp"
 #include "homing/sim/renderer.hpp"
@@ -50,45 +51,22 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
   return {};
 }
 
-std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& c,
-                                                        const std::filesystem::path& video_dir) {
-  if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
-  // The lab: a rail along +z_f (y_f up), the arm on its carriage, the mock-up beyond the
-  // rail's far end with its docking axis pointing back along the rail.
+namespace {
+
+// The lab: a rail along +z_f (y_f up), the arm on its carriage, the camera on its flange.
+arm::SerialChain LabArm(const ClosedLoopConfig& c) {
   core::Mat3 eRc;
   eRc << 0, 1, 0, -1, 0, 0, 0, 0, 1;  // camera looking along the flange, image y = flange x
-  const SE3 eMc(eRc, Vec3(0, 0, 0.05));
-  const arm::SerialChain chain = arm::Viper850OnRail(c.rail_length_m, eMc);
-  const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), c.mockup_position_m);
-  models::SatelliteParams params;
-  auto render_scene = models::BuildSatelliteScene(params, wMo);
-  if (!render_scene) return std::unexpected(core::Error::Internal(render_scene.error()));
-  // The arm in the lab scene: seen by the third-person camera, shadowing the mock-up.
-  auto arm_in_scene = ArmInScene::Add(*render_scene, chain, SE3());
-  if (!arm_in_scene) return std::unexpected(core::Error::Internal(arm_in_scene.error()));
-  auto target_scene = models::BuildSatelliteScene(params);  // the tracker's, object frame
-  if (!target_scene) return std::unexpected(core::Error::Internal(target_scene.error()));
-  const core::PinholeCamera camera = models::SpaceScaling{}.LabCamera();
-  sim::RenderOptions ro;
-  ro.supersampling = c.supersampling;
-  const sim::Renderer renderer(camera, ro);
-  sim::LightingSchedule schedule = c.lighting;
-  if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
-  // Sun directions are given in the mock-up's frame, as in the open-loop scenarios.
-  for (auto& e : schedule.entries)
-    for (auto& sun : e.lighting.suns) sun.direction_w = wMo.rotation() * sun.direction_w;
+  return arm::Viper850OnRail(c.rail_length_m, SE3(eRc, Vec3(0, 0, 0.05)));
+}
 
-  tracker::edge::EdgeTrackerConfig tc;
-  tc.levels = tracker::edge::PresetC2(models::BuildSatelliteFarModel(params), models::BuildSatelliteNearModel(params));
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, camera, &*target_scene);
-  if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
-
-  // Start: on the approach line, the target a little off the image centre.
-  const double theta = c.approach_angle_deg * kDeg;
+// Start: on the approach line, the target a little off the image centre; from seeds (the
+// carriage 0.2 m along the rail, the base turned every 45 deg) the reachable
+// configuration farthest from the joint limits.
+std::expected<arm::JointVector, core::Error> StartJoints(const ClosedLoopConfig& c, const arm::SerialChain& chain,
+                                                         const SE3& wMo) {
   const SE3 cMo0 = SE3(core::ExpSO3(Vec3(0, c.start_offset_deg * kDeg, 0)), Vec3::Zero()) *
-                   servo::CameraOnApproachLine(c.start_distance_m, theta);
-  // Seeds: the carriage 0.2 m along the rail, the arm's base turned every 45 deg; the
-  // start is the reachable configuration farthest from the joint limits.
+                   servo::CameraOnApproachLine(c.start_distance_m, c.approach_angle_deg * kDeg);
   std::vector<arm::JointVector> seeds;
   for (int k = -3; k <= 3; ++k) {
     arm::JointVector seed(7);
@@ -97,146 +75,247 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   }
   auto q0 = arm::InverseKinematics(chain, wMo * cMo0.Inverse(), seeds);
   if (!q0) return std::unexpected(core::Error::Unreachable("the start pose is out of the arm's reach: " + q0.error()));
-  arm::JointVector q = *q0;
+  return *q0;
+}
 
+servo::ApproachPlanner Planner(const ClosedLoopConfig& c) {
   servo::ApproachGeometry geometry;
   geometry.flyaround_distance_m = c.flyaround_distance_m;
   geometry.final_distance_m = c.final_distance_m;
-  geometry.approach_angle_rad = theta;
+  geometry.approach_angle_rad = c.approach_angle_deg * kDeg;
   geometry.waypoint_tolerance_m = c.waypoint_tolerance_m;
   geometry.waypoint_tolerance_rad = c.waypoint_tolerance_deg * kDeg;
   geometry.dock_tolerance_m = c.dock_tolerance_m;
   geometry.dock_tolerance_rad = c.dock_tolerance_deg * kDeg;
-  servo::ApproachPlanner planner(geometry);
-  // IBVS: the bus box's corners.
-  std::vector<Vec3> corners;
-  for (int i = 0; i < 8; ++i) {
-    const Vec3 h = params.bus_size_m / 2;
-    corners.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
-  }
-  const servo::Gain gain = servo::Gain::Constant(c.lambda);
-  const double dt = 1.0 / c.rate_hz, v_max = c.max_speed_lab_m_s(), w_max = c.max_rotation_deg_s * kDeg;
+  return servo::ApproachPlanner(geometry);
+}
 
-  // Videos: the chaser's view with the tracked model, and a third-person lab camera.
-  constexpr int kVideoEvery = 5;
-  std::optional<OverlayVideo> chaser_video, lab_video;
-  const SE3 wMlab = core::LookAt(Vec3(2.6, 1.7, -0.4), Vec3(0.1, 0.55, 1.0), Vec3(0, 1, 0));
-  const sim::Renderer lab_renderer(camera, ro);
-  sim::RenderOutput lab_buffers;
-  if (!video_dir.empty()) {
-    auto a = OverlayVideo::Open(video_dir / "overlay.mp4", 15.0, cv::Size(640, 480));
-    if (!a) return std::unexpected(core::Error::Io(a.error()));
-    chaser_video.emplace(std::move(*a));
-    auto b = OverlayVideo::Open(video_dir / "lab.mp4", 15.0, cv::Size(640, 480));
-    if (!b) return std::unexpected(core::Error::Io(b.error()));
-    lab_video.emplace(std::move(*b));
+// The rendered lab: the mock-up at wMo with the arm's links in the scene (seen by the
+// third-person camera, shadowing the mock-up); sun directions given in the mock-up's frame.
+struct Lab {
+  models::RayScene scene;
+  ArmInScene arm;
+  sim::LightingSchedule lighting;
+};
+
+std::expected<Lab, core::Error> BuildLab(const ClosedLoopConfig& c, const arm::SerialChain& chain, const SE3& wMo) {
+  auto scene = models::BuildSatelliteScene(models::SatelliteParams{}, wMo);
+  if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
+  auto arm_in_scene = ArmInScene::Add(*scene, chain, SE3());
+  if (!arm_in_scene) return std::unexpected(core::Error::Internal(arm_in_scene.error()));
+  sim::LightingSchedule schedule = c.lighting;
+  if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
+  for (auto& e : schedule.entries)
+    for (auto& sun : e.lighting.suns) sun.direction_w = wMo.rotation() * sun.direction_w;
+  return Lab{std::move(*scene), std::move(*arm_in_scene), std::move(schedule)};
+}
+
+}  // namespace
+
+// The closed-loop kind on the one frame loop: each frame rendered from the arm's camera
+// pose, then the servo law on the tracked pose, the arm's joints integrated, the phase
+// switched on the tracked pose (what the chaser knows).
+class ClosedLoopKind {
+ public:
+  ClosedLoopKind(const ClosedLoopConfig& c, arm::SerialChain chain, Lab lab, arm::JointVector q0, const SE3& wMo)
+      : c_(c),
+        chain_(std::move(chain)),
+        lab_(std::move(lab)),
+        q_(std::move(q0)),
+        wMo_(wMo),
+        planner_(Planner(c)),
+        camera_(models::SpaceScaling{}.LabCamera()),
+        renderer_(camera_, RenderOptions(c)),
+        lab_renderer_(camera_, RenderOptions(c)),
+        gain_(servo::Gain::Constant(c.lambda)) {
+    run_.config = c;
+    for (const arm::DhJoint& jl : chain_.joints) run_.joint_limits.emplace_back(jl.min_rad, jl.max_rad);
+    const Vec3 h = models::SatelliteParams{}.bus_size_m / 2;  // IBVS: the bus box's corners
+    for (int i = 0; i < 8; ++i)
+      corners_.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
+    last_camera_ = arm::ToolPose(chain_, q_).translation();
   }
-  ClosedLoopRun run;
-  run.config = c;
-  for (const arm::DhJoint& jl : chain.joints) run.joint_limits.emplace_back(jl.min_rad, jl.max_rad);
-  int phase_frames = 0;
-  sim::RenderOutput buffers;
-  Vec3 last_camera = (wMo * cMo0.Inverse()).translation();
-  for (int k = 0; k * dt <= c.max_time_s; ++k) {
-    const SE3 wMc = arm::ToolPose(chain, q);
-    const SE3 cMo = wMc.Inverse() * wMo;
-    arm_in_scene->Pose(*render_scene, q);
-    render_scene->Commit();
-    if (k == 0) tracker->Initialize(cMo);  // the seed's manual initialisation
+
+  std::expected<void, core::Error> OpenVideos(const std::filesystem::path& dir);
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker& tracker);
+  std::expected<bool, core::Error> Act(int k, const tracker::edge::EdgeTracker& tracker,
+                                       const tracker::edge::EdgeTrackResult& r, const FrameRecord& record);
+  // The run: per-frame records with the loop's own columns, phases, final error.
+  std::expected<ClosedLoopRun, core::Error> Finish();
+
+ private:
+  static sim::RenderOptions RenderOptions(const ClosedLoopConfig& c) {
+    sim::RenderOptions ro;
+    ro.supersampling = c.supersampling;
+    return ro;
+  }
+  sim::SensorModel Sensor(int k) const {
     sim::SensorModel sensor;
-    sensor.seed = c.seed;
+    sensor.seed = c_.seed;
     sensor.frame_index = static_cast<std::uint64_t>(k);
-    sensor.read_noise_electrons = c.read_noise_electrons;
-    sensor.shot_noise = c.shot_noise;
-    const auto t0 = std::chrono::steady_clock::now();
-    renderer.Render(*render_scene, wMc, schedule.entries[schedule.IndexAt(k * dt)].lighting, sensor, buffers);
-    const auto r = tracker->Track(buffers.image);
-    const servo::ApproachPhase& ph = planner.phase();
-    servo::ServoOutput s = c.law == "2.5d"   ? servo::TwoHalfDServo(r.cMo, ph.cdMo, Vec3::Zero(), gain)
-                           : c.law == "pbvs" ? servo::PositionBasedServo(r.cMo, ph.cdMo, gain)
-                                             : servo::ImageBasedServo(r.cMo, ph.cdMo, corners, gain);
-    core::Twist v = r.target_found ? s.v : core::Twist::Zero();  // a lost frame: stop and wait
-    const double scale =
-        std::min({1.0, v_max / std::max(1e-12, v.head<3>().norm()), w_max / std::max(1e-12, v.tail<3>().norm())});
-    v *= scale;
-    const arm::JointCommand cmd = arm::ToolTwistToJointVelocities(chain, q, v);
-    std::vector<int> clamped;
-    q = arm::IntegrateJoints(chain, q, cmd.qdot, dt, &clamped);
-    run.joint_limit_violations += static_cast<int>(clamped.size());
-    run.min_joint_margin = std::min(run.min_joint_margin, arm::JointLimitMargin(chain, q));
-    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    sensor.read_noise_electrons = c_.read_noise_electrons;
+    sensor.shot_noise = c_.shot_noise;
+    return sensor;
+  }
+  core::Twist ServoTwist(const tracker::edge::EdgeTrackResult& r, ClosedLoopFrame& f) const;
+  void WriteVideoFrames(int k, const tracker::edge::EdgeTracker& tracker, const tracker::edge::EdgeTrackResult& r,
+                        const ClosedLoopFrame& f);
 
-    ClosedLoopFrame f;
-    f.t_s = k * dt;
-    f.phase = ph.name;
-    f.model = r.model;
-    f.state = std::string(core::ToString(r.status.state));
-    f.tracked = r.target_found;
-    f.cMo_true = cMo;
-    f.cMo_est = r.cMo;
-    f.servo_error = s.error.norm();
-    const core::PoseError to_goal = core::PoseDifference(cMo, ph.cdMo);
-    f.err_t_m = to_goal.translation_m;
-    f.err_r_deg = to_goal.rotation_rad / kDeg;
-    f.v = v;
-    f.q = q;
-    const auto centre = camera.ProjectPoint(cMo.translation());
-    f.in_view = centre && camera.InImage(*centre);
-    if (centre) f.image_x_px = centre->x(), f.image_y_px = centre->y();
-    run.target_always_in_view = run.target_always_in_view && f.in_view;
-    if (centre) {
-      run.max_image_excursion_px =
-          std::max(run.max_image_excursion_px, (*centre - core::Vec2(camera.cx, camera.cy)).norm());
-    }
-    const Vec3 cam = wMc.translation();
-    run.path_length_m += (cam - last_camera).norm();
-    last_camera = cam;
-    f.ms = ms;
-    if (chaser_video && k % kVideoEvery == 0) {
-      cv::Mat canvas = ToBgr8(buffers.image);
-      DrawEdgeModel(canvas, tracker->modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
-      DrawSites(canvas, tracker->modality(r.level).sites());
-      DrawCaption(canvas, fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.t_s, f.phase, f.model,
-                                      f.state, 1e3 * f.err_t_m, f.err_r_deg));
-      chaser_video->Write(canvas);
-      sensor.frame_index += 1000000;  // its own noise
-      sim::Lighting lab_light = schedule.entries[schedule.IndexAt(k * dt)].lighting;
-      lab_light.ambient = std::max(lab_light.ambient, 0.25);  // the lab's room light, for the viewer only
-      lab_renderer.Render(*render_scene, wMlab, lab_light, sensor, lab_buffers);
-      cv::Mat lab = ToBgr8(lab_buffers.image);
-      DrawCaption(lab, fmt::format("lab view  t {:.0f} s  {}", f.t_s, f.phase));
-      lab_video->Write(lab);
-    }
-    run.frames.push_back(f);
-    ++phase_frames;
+  static constexpr int kVideoEvery = 5;
+  const ClosedLoopConfig& c_;
+  arm::SerialChain chain_;
+  Lab lab_;
+  arm::JointVector q_;
+  SE3 wMo_, wMc_, cMo_;
+  servo::ApproachPlanner planner_;
+  core::Camera camera_;
+  sim::Renderer renderer_, lab_renderer_;
+  servo::Gain gain_;
+  std::vector<Vec3> corners_;
+  sim::RenderOutput buffers_, lab_buffers_;
+  std::optional<OverlayVideo> chaser_video_, lab_video_;
+  std::chrono::steady_clock::time_point frame_start_;
+  Vec3 last_camera_;
+  int phase_frames_ = 0;
+  ClosedLoopRun run_;
+};
 
-    // Phase switching on the tracked pose (what the chaser knows).
-    if (planner.Update(r.cMo, r.target_found)) {
-      run.phases.push_back({ph.name, phase_frames, to_goal.translation_m, to_goal.rotation_rad / kDeg});
-      phase_frames = 0;
-      if (planner.done()) {
-        run.converged = true;
-        break;
-      }
-    }
+std::expected<void, core::Error> ClosedLoopKind::OpenVideos(const std::filesystem::path& dir) {
+  auto a = OverlayVideo::Open(dir / "overlay.mp4", 15.0, cv::Size(camera_.width_px(), camera_.height_px()));
+  if (!a) return std::unexpected(core::Error::Io(a.error()));
+  chaser_video_.emplace(std::move(*a));
+  auto b = OverlayVideo::Open(dir / "lab.mp4", 15.0, cv::Size(camera_.width_px(), camera_.height_px()));
+  if (!b) return std::unexpected(core::Error::Io(b.error()));
+  lab_video_.emplace(std::move(*b));
+  return {};
+}
+
+std::expected<std::optional<AcquiredFrame>, core::Error> ClosedLoopKind::Acquire(int k,
+                                                                                 tracker::edge::EdgeTracker& tracker) {
+  const double t = k / c_.rate_hz;
+  if (t > c_.max_time_s) return std::nullopt;
+  frame_start_ = std::chrono::steady_clock::now();
+  wMc_ = arm::ToolPose(chain_, q_);
+  cMo_ = wMc_.Inverse() * wMo_;
+  lab_.arm.Pose(lab_.scene, q_);
+  lab_.scene.Commit();
+  if (k == 0) tracker.Initialize(cMo_);  // the seed's manual initialisation
+  renderer_.Render(lab_.scene, wMc_, lab_.lighting.entries[lab_.lighting.IndexAt(t)].lighting, Sensor(k), buffers_);
+  return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, cMo_};
+}
+
+core::Twist ClosedLoopKind::ServoTwist(const tracker::edge::EdgeTrackResult& r, ClosedLoopFrame& f) const {
+  const servo::ApproachPhase& ph = planner_.phase();
+  const servo::ServoOutput s = c_.law == "2.5d"   ? servo::TwoHalfDServo(r.cMo, ph.cdMo, Vec3::Zero(), gain_)
+                               : c_.law == "pbvs" ? servo::PositionBasedServo(r.cMo, ph.cdMo, gain_)
+                                                  : servo::ImageBasedServo(r.cMo, ph.cdMo, corners_, gain_);
+  f.servo_error = s.error.norm();
+  core::Twist v = r.target_found ? s.v : core::Twist::Zero();  // a lost frame: stop and wait
+  const double v_max = c_.max_speed_lab_m_s(), w_max = c_.max_rotation_deg_s * kDeg;
+  v *= std::min({1.0, v_max / std::max(1e-12, v.head<3>().norm()), w_max / std::max(1e-12, v.tail<3>().norm())});
+  return v;
+}
+
+std::expected<bool, core::Error> ClosedLoopKind::Act(int k, const tracker::edge::EdgeTracker& tracker,
+                                                     const tracker::edge::EdgeTrackResult& r,
+                                                     const FrameRecord& record) {
+  ClosedLoopFrame f;
+  f.record = record;
+  f.v = ServoTwist(r, f);
+  const arm::JointCommand cmd = arm::ToolTwistToJointVelocities(chain_, q_, f.v);
+  std::vector<int> clamped;
+  q_ = arm::IntegrateJoints(chain_, q_, cmd.qdot, 1.0 / c_.rate_hz, &clamped);
+  run_.joint_limit_violations += static_cast<int>(clamped.size());
+  run_.min_joint_margin = std::min(run_.min_joint_margin, arm::JointLimitMargin(chain_, q_));
+  f.loop_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - frame_start_).count();
+  const core::PoseError to_goal = core::PoseDifference(cMo_, planner_.phase().cdMo);
+  f.err_t_m = to_goal.translation_m;
+  f.err_r_deg = to_goal.rotation_rad / kDeg;
+  f.q = q_;
+  const auto centre = camera_.ProjectPoint(cMo_.translation());
+  f.in_view = centre && camera_.InImage(*centre);
+  run_.target_always_in_view = run_.target_always_in_view && f.in_view;
+  if (centre) {
+    f.image_x_px = centre->x(), f.image_y_px = centre->y();
+    const core::Vec2 image_centre(0.5 * (camera_.width_px() - 1), 0.5 * (camera_.height_px() - 1));
+    run_.max_image_excursion_px = std::max(run_.max_image_excursion_px, (*centre - image_centre).norm());
   }
-  if (chaser_video) {
-    if (auto ok = chaser_video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
-    if (auto ok = lab_video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
+  run_.path_length_m += (wMc_.translation() - last_camera_).norm();
+  last_camera_ = wMc_.translation();
+  if (chaser_video_ && k % kVideoEvery == 0) WriteVideoFrames(k, tracker, r, f);
+  run_.frames.push_back(f);
+  ++phase_frames_;
+  if (!planner_.Update(r.cMo, r.target_found)) return true;  // phase switching on the tracked pose
+  run_.phases.push_back({record.phase, phase_frames_, to_goal.translation_m, to_goal.rotation_rad / kDeg});
+  phase_frames_ = 0;
+  run_.converged = planner_.done();
+  return !run_.converged;
+}
+
+void ClosedLoopKind::WriteVideoFrames(int k, const tracker::edge::EdgeTracker& tracker,
+                                      const tracker::edge::EdgeTrackResult& r, const ClosedLoopFrame& f) {
+  cv::Mat canvas = ToBgr8(buffers_.image);
+  DrawEdgeModel(canvas, tracker.modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
+  DrawSites(canvas, tracker.modality(r.level).sites());
+  DrawCaption(canvas, fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.record.t_s, f.record.phase,
+                                  f.record.model, f.record.state, 1e3 * f.err_t_m, f.err_r_deg));
+  chaser_video_->Write(canvas);
+  sim::SensorModel sensor = Sensor(k);
+  sensor.frame_index += 1000000;  // its own noise
+  sim::Lighting lab_light = lab_.lighting.entries[lab_.lighting.IndexAt(f.record.t_s)].lighting;
+  lab_light.ambient = std::max(lab_light.ambient, 0.25);  // the lab's room light, for the viewer only
+  const SE3 wMlab = core::LookAt(Vec3(2.6, 1.7, -0.4), Vec3(0.1, 0.55, 1.0), Vec3(0, 1, 0));
+  lab_renderer_.Render(lab_.scene, wMlab, lab_light, sensor, lab_buffers_);
+  cv::Mat lab = ToBgr8(lab_buffers_.image);
+  DrawCaption(lab, fmt::format("lab view  t {:.0f} s  {}", f.record.t_s, f.record.phase));
+  lab_video_->Write(lab);
+}
+
+std::expected<ClosedLoopRun, core::Error> ClosedLoopKind::Finish() {
+  if (chaser_video_) {
+    if (auto ok = chaser_video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
+    if (auto ok = lab_video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
   }
-  if (!run.converged) {
-    const auto& last = run.frames.back();
-    run.phases.push_back({planner.phase().name, phase_frames, last.err_t_m, last.err_r_deg});
+  if (run_.frames.empty()) return std::unexpected(core::Error::Internal("the closed loop ran no frame"));
+  const ClosedLoopFrame& last = run_.frames.back();
+  if (!run_.converged) run_.phases.push_back({planner_.phase().name, phase_frames_, last.err_t_m, last.err_r_deg});
+  const core::PoseError final_error = core::PoseDifference(*last.record.cMo_true, planner_.phases().back().cdMo);
+  run_.final_t_m = final_error.translation_m;
+  run_.final_r_deg = final_error.rotation_rad / kDeg;
+  return std::move(run_);
+}
+
+std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& c,
+                                                        const std::filesystem::path& video_dir) {
+  if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
+  // The mock-up beyond the rail's far end, its docking axis pointing back along the rail.
+  const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), c.mockup_position_m);
+  arm::SerialChain chain = LabArm(c);
+  auto lab = BuildLab(c, chain, wMo);
+  if (!lab) return std::unexpected(lab.error());
+  const models::SatelliteParams params;
+  auto target_scene = models::BuildSatelliteScene(params);  // the tracker's, object frame
+  if (!target_scene) return std::unexpected(core::Error::Internal(target_scene.error()));
+  tracker::edge::EdgeTrackerConfig tc;
+  tc.levels = tracker::edge::PresetC2(models::BuildSatelliteFarModel(params), models::BuildSatelliteNearModel(params));
+  auto tracker = tracker::edge::EdgeTracker::Create(tc, models::SpaceScaling{}.LabCamera(), &*target_scene);
+  if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
+  auto q0 = StartJoints(c, chain, wMo);
+  if (!q0) return std::unexpected(q0.error());
+  ClosedLoopKind kind(c, std::move(chain), std::move(*lab), std::move(*q0), wMo);
+  if (!video_dir.empty()) {
+    if (auto ok = kind.OpenVideos(video_dir); !ok) return std::unexpected(ok.error());
   }
-  const auto& last = run.frames.back();
-  const core::PoseError final_error = core::PoseDifference(last.cMo_true, planner.phases().back().cdMo);
-  run.final_t_m = final_error.translation_m;
-  run.final_r_deg = final_error.rotation_rad / kDeg;
-  return run;
+  // Each FrameRecord is kept in its ClosedLoopFrame by Act.
+  if (auto records = RunTrackingLoop(kind, *tracker); !records) return std::unexpected(records.error());
+  return kind.Finish();
 }
 
 std::string ClosedLoopSummaryJson(const ClosedLoopRun& run) {
-  nlohmann::json j;
+  std::vector<FrameRecord> records;
+  double loop_ms = 0.0;
+  for (const auto& f : run.frames) records.push_back(f.record), loop_ms += f.loop_ms;
+  nlohmann::json j = TrackingSummaryJson(records);  // frames, tracked_frames, model_switches, ms_per_frame, error
   j["kind"] = "closed_loop";
   j["name"] = run.config.name;
   j["law"] = run.config.law;
@@ -249,34 +328,25 @@ std::string ClosedLoopSummaryJson(const ClosedLoopRun& run) {
   j["joint_limits"] = run.joint_limits;
   j["min_joint_margin"] = run.min_joint_margin;
   j["target_always_in_view"] = run.target_always_in_view;
-  j["frames"] = run.frames.size();
-  int tracked = 0;
-  double ms = 0.0;
-  for (const auto& f : run.frames) tracked += f.tracked, ms += f.ms;
-  j["tracked_frames"] = tracked;
   j["path_length_m"] = run.path_length_m;
   j["max_image_excursion_px"] = run.max_image_excursion_px;
-  j["ms_per_frame"] = run.frames.empty() ? 0.0 : ms / run.frames.size();
+  j["loop_ms_per_frame"] = run.frames.empty() ? 0.0 : loop_ms / run.frames.size();  // render, track, servo, arm
   j["max_speed_lab_m_s"] = run.config.max_speed_lab_m_s();
   return j.dump(2) + "\n";
 }
 
 std::expected<void, std::string> WriteClosedLoopOutputs(const ClosedLoopRun& run,
                                                         const std::filesystem::path& out_dir) {
-  std::string csv =
-      "t_s,phase,model,tracked,state,gt_tx,gt_ty,gt_tz,gt_tux,gt_tuy,gt_tuz,est_tx,est_ty,est_tz,est_tux,est_tuy,"
-      "est_tuz,servo_error,goal_err_t_m,goal_err_r_deg,vx,vy,vz,wx,wy,wz,q1,q2,q3,q4,q5,q6,q7,image_x_px,image_y_px,"
-      "ms\n";
+  // The one recorder's columns, then the closed loop's own.
+  std::string csv = FrameCsvHeader() +
+                    ",servo_error,goal_err_t_m,goal_err_r_deg,vx,vy,vz,wx,wy,wz,q1,q2,q3,q4,q5,q6,q7,in_view,"
+                    "image_x_px,image_y_px,loop_ms\n";
   for (const auto& f : run.frames) {
-    const Vec3 g = f.cMo_true.translation(), gu = f.cMo_true.ThetaU();
-    const Vec3 e = f.cMo_est.translation(), eu = f.cMo_est.ThetaU();
-    csv += fmt::format("{:.4f},{},{},{},{},", f.t_s, f.phase, f.model, f.tracked ? 1 : 0, f.state);
-    csv += fmt::format("{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},", g.x(), g.y(), g.z(), gu.x(), gu.y(), gu.z());
-    csv += fmt::format("{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},", e.x(), e.y(), e.z(), eu.x(), eu.y(), eu.z());
-    csv += fmt::format("{:.6e},{:.6e},{:.5f},", f.servo_error, f.err_t_m, f.err_r_deg);
-    for (int i = 0; i < 6; ++i) csv += fmt::format("{:.6e},", f.v[i]);
-    for (int i = 0; i < 7; ++i) csv += fmt::format("{:.6f},", i < f.q.size() ? f.q[i] : 0.0);
-    csv += fmt::format("{:.2f},{:.2f},{:.3f}\n", f.image_x_px, f.image_y_px, f.ms);
+    csv += FrameCsvColumns(f.record);
+    csv += fmt::format(",{:.6e},{:.6e},{:.5f}", f.servo_error, f.err_t_m, f.err_r_deg);
+    for (int i = 0; i < 6; ++i) csv += fmt::format(",{:.6e}", f.v[i]);
+    for (int i = 0; i < 7; ++i) csv += fmt::format(",{:.6f}", i < f.q.size() ? f.q[i] : 0.0);
+    csv += fmt::format(",{},{:.2f},{:.2f},{:.3f}\n", f.in_view ? 1 : 0, f.image_x_px, f.image_y_px, f.loop_ms);
   }
   if (auto ok = core::WriteFileAtomically(out_dir / "frames.csv", csv); !ok) return ok;
   return core::WriteFileAtomically(out_dir / "summary.json", ClosedLoopSummaryJson(run));

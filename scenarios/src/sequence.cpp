@@ -23,6 +23,7 @@
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/scenarios/overlay.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 #include "run_summary.hpp"
 
@@ -177,6 +178,72 @@ class GroundTruth {
   std::vector<core::SE3> poses_;
 };
 
+// The sequence kind on the one frame loop: frames read from the user's files, their
+// ground truth where given, the tracked model drawn into the overlay video.
+class SequenceKind {
+ public:
+  SequenceKind(const SequenceConfig& c, FrameSource& frames, GroundTruth& truth, int width_px, int height_px,
+               std::filesystem::path video_path)
+      : c_(c),
+        frames_(frames),
+        truth_(truth),
+        width_px_(width_px),
+        height_px_(height_px),
+        video_path_(std::move(video_path)) {}
+
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker&) {
+    cv::Mat grey;
+    int index = 0;
+    auto more = frames_.Next(grey, index);
+    if (!more) return std::unexpected(core::Error::BadInput(more.error()));
+    if (!*more) return std::nullopt;
+    if (grey.cols != width_px_ || grey.rows != height_px_) {
+      return std::unexpected(core::Error::BadInput(fmt::format("frame {}: {}x{} px, but the camera file says {}x{}",
+                                                               index, grey.cols, grey.rows, width_px_, height_px_)));
+    }
+    AcquiredFrame frame{grey, k / c_.rate_hz, index, "", std::nullopt};
+    if (truth_.given()) {
+      auto gt = truth_.At(index, k);
+      if (!gt) return std::unexpected(core::Error::BadInput(gt.error()));
+      frame.cMo_true = *gt;
+    }
+    image_ = grey;
+    return frame;
+  }
+
+  std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker& tracker,
+                                       const tracker::edge::EdgeTrackResult& r, const FrameRecord& f) {
+    if (video_path_.empty()) return true;
+    if (!video_) {
+      auto v = OverlayVideo::Open(video_path_, c_.rate_hz, image_.size());
+      if (!v) return std::unexpected(core::Error::Io(v.error()));
+      video_.emplace(std::move(*v));
+    }
+    cv::Mat canvas = ToBgr8(image_);
+    DrawEdgeModel(canvas, tracker.modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
+    DrawSites(canvas, tracker.modality(r.level).sites());
+    DrawCaption(canvas, fmt::format("frame {}  {}  {}  {}/{} sites", f.index, f.model, f.state, f.found, f.sites));
+    video_->Write(canvas);
+    return true;
+  }
+
+  std::expected<void, core::Error> Finish() {
+    if (video_) {
+      if (auto ok = video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
+    }
+    return {};
+  }
+
+ private:
+  const SequenceConfig& c_;
+  FrameSource& frames_;
+  GroundTruth& truth_;
+  int width_px_, height_px_;
+  std::filesystem::path video_path_;
+  std::optional<OverlayVideo> video_;
+  cv::Mat image_;
+};
+
 }  // namespace
 
 std::expected<void, std::string> SequenceConfig::Validate() const {
@@ -278,109 +345,27 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   auto truth = GroundTruth::Open(c.ground_truth);
   if (!truth) return std::unexpected(core::Error::BadInput(truth.error()));
 
-  SequenceRun run{c, {}, 0, truth->given()};
   tracker->Initialize(*start);
-  std::optional<OverlayVideo> video;
-  cv::Mat grey;
-  int index = 0;
-  std::string last_model;
-  for (int position = 0; c.max_frames == 0 || position < c.max_frames; ++position) {
-    auto more = frames->Next(grey, index);
-    if (!more) return std::unexpected(core::Error::BadInput(more.error()));
-    if (!*more) break;
-    if (grey.cols != camera->width_px() || grey.rows != camera->height_px()) {
-      return std::unexpected(
-          core::Error::BadInput(fmt::format("frame {}: {}x{} px, but the camera file says {}x{}", index, grey.cols,
-                                            grey.rows, camera->width_px(), camera->height_px())));
-    }
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto r = tracker->Track(grey);
-    SequenceFrame f;
-    f.track_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    f.index = index;
-    f.t_s = position / c.rate_hz;
-    f.model = r.model;
-    f.state = std::string(core::ToString(r.status.state));
-    f.tracked = r.target_found;
-    f.sites = r.sites;
-    f.found = r.found;
-    f.cMo_est = r.cMo;
-    for (int i = 0; i < 6; ++i) f.cov_diag[i] = r.covariance(i, i);
-    if (truth->given()) {
-      auto gt = truth->At(index, position);
-      if (!gt) return std::unexpected(core::Error::BadInput(gt.error()));
-      f.cMo_true = *gt;
-      const double d = gt->translation().norm();
-      const core::Vec3 dt = r.cMo.translation() - gt->translation();
-      for (int i = 0; i < 3; ++i) f.err_pct[i] = 100.0 * dt[i] / d;
-      const core::Vec3 tu = core::LogSO3(r.cMo.rotation() * gt->rotation().transpose()) / kDeg;
-      for (int i = 0; i < 3; ++i) f.err_deg[i] = tu[i];
-    }
-    if (!last_model.empty() && r.model != last_model) ++run.model_switches;
-    last_model = r.model;
-    if (!video_path.empty()) {
-      if (!video) {
-        auto v = OverlayVideo::Open(video_path, c.rate_hz, grey.size());
-        if (!v) return std::unexpected(core::Error::Io(v.error()));
-        video.emplace(std::move(*v));
-      }
-      cv::Mat canvas = ToBgr8(grey);
-      DrawEdgeModel(canvas, tracker->modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
-      DrawSites(canvas, tracker->modality(r.level).sites());
-      DrawCaption(canvas, fmt::format("frame {}  {}  {}  {}/{} sites", index, f.model, f.state, f.found, f.sites));
-      video->Write(canvas);
-    }
-    run.frames.push_back(f);
-  }
-  if (video) {
-    if (auto ok = video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
-  }
-  if (run.frames.empty())
+  SequenceKind kind(c, *frames, *truth, camera->width_px(), camera->height_px(), video_path);
+  auto records = RunTrackingLoop(kind, *tracker, c.max_frames);
+  if (!records) return std::unexpected(records.error());
+  if (auto ok = kind.Finish(); !ok) return std::unexpected(ok.error());
+  if (records->empty())
     return std::unexpected(core::Error::BadInput(fmt::format("images: '{}' gave no frames", c.images)));
+  SequenceRun run{c, std::move(*records), 0, truth->given()};
+  run.model_switches = ModelSwitches(run.frames);
   return run;
 }
 
 std::string SequenceSummaryJson(const SequenceRun& run) {
-  nlohmann::json j;
+  nlohmann::json j = TrackingSummaryJson(run.frames);
   j["kind"] = "sequence";
   j["name"] = run.config.name;
-  j["frames"] = run.frames.size();
-  int tracked = 0;
-  std::vector<double> e[6], ms;
-  for (const auto& f : run.frames) {
-    tracked += f.tracked;
-    ms.push_back(f.track_ms);
-    for (int i = 0; i < 3; ++i) e[i].push_back(f.err_pct[i]), e[3 + i].push_back(f.err_deg[i]);
-  }
-  j["tracked_frames"] = tracked;
-  j["model_switches"] = run.model_switches;
-  if (run.has_ground_truth) {
-    j["error"] = PoseErrorJson(e);
-  }
-  const nlohmann::json m = StatsJson(ms, false);
-  j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
   return j.dump(2) + "\n";
 }
 
 std::expected<void, std::string> WriteSequenceOutputs(const SequenceRun& run, const std::filesystem::path& out_dir) {
-  std::string csv = "frame,t_s,model,tracked,state,sites,found,est_tx,est_ty,est_tz,est_tux,est_tuy,est_tuz";
-  if (run.has_ground_truth)
-    csv += ",gt_tx,gt_ty,gt_tz,gt_tux,gt_tuy,gt_tuz,err_x_pct,err_y_pct,err_z_pct,err_rx_deg,err_ry_deg,err_rz_deg";
-  csv += ",var_vx,var_vy,var_vz,var_wx,var_wy,var_wz,ms\n";
-  for (const auto& f : run.frames) {
-    const core::Vec3 t = f.cMo_est.translation(), tu = f.cMo_est.ThetaU();
-    csv += fmt::format("{},{:.4f},{},{},{},{},{},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f}", f.index, f.t_s, f.model,
-                       f.tracked ? 1 : 0, f.state, f.sites, f.found, t.x(), t.y(), t.z(), tu.x(), tu.y(), tu.z());
-    if (run.has_ground_truth && f.cMo_true) {
-      const core::Vec3 g = f.cMo_true->translation(), gu = f.cMo_true->ThetaU();
-      csv += fmt::format(",{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f}", g.x(),
-                         g.y(), g.z(), gu.x(), gu.y(), gu.z(), f.err_pct[0], f.err_pct[1], f.err_pct[2], f.err_deg[0],
-                         f.err_deg[1], f.err_deg[2]);
-    }
-    csv += fmt::format(",{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}\n", f.cov_diag[0], f.cov_diag[1],
-                       f.cov_diag[2], f.cov_diag[3], f.cov_diag[4], f.cov_diag[5], f.track_ms);
-  }
-  if (auto ok = core::WriteFileAtomically(out_dir / "frames.csv", csv); !ok) return ok;
+  if (auto ok = core::WriteFileAtomically(out_dir / "frames.csv", FramesCsv(run.frames)); !ok) return ok;
   return core::WriteFileAtomically(out_dir / "summary.json", SequenceSummaryJson(run));
 }
 

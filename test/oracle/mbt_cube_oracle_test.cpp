@@ -1,13 +1,17 @@
 // ViSP's real mbt/cube sequence (visp-images-data: 218 frames of a hand-held cube, its
-// cube.0.pos start pose): homing's edge-only tracker follows every frame, and agrees with
-// ViSP's vpMbGenericTracker in EDGE+KLT mode, run in the same test as the oracle, within
-// 3 px RMS over the cube's 8 projected vertices on every frame.
+// cube.0.pos start pose): homing's tracker with edges, KLT points and both, against ViSP's
+// vpMbGenericTracker in EDGE+KLT mode run in the same test as the oracle. Edges alone and
+// the hybrid follow every frame within 3 px RMS over the cube's 8 projected vertices;
+// KLT alone, and KLT points back-projected at every frame, are reported (they drift).
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <opencv2/imgcodecs.hpp>
+#include <optional>
+#include <vector>
 
 #include "homing/core/pose_io.hpp"
 #include "homing/models/cao_io.hpp"
@@ -32,13 +36,34 @@ TEST(MbtCubeOracle, PosFileReadsAsViSPReadsIt) {
   EXPECT_LT((ours->Matrix() - visp).norm(), 1e-12);
 }
 
-TEST(MbtCubeOracle, EdgeOnlyTrackerAgreesWithViSPEdgeKltOnEveryFrame) {
+// One of homing's configurations on the cube, scored against the oracle frame by frame.
+struct CubeRun {
+  const char* name;
+  tracker::edge::ModalitySet modalities;
+  bool reproject = false;  // KLT points back-projected at every frame (not the default)
+  std::optional<tracker::edge::EdgeTracker> tracker{};
+  int tracked = 0;
+  double worst_rms = 0.0, sum_rms = 0.0;
+  std::vector<double> rms{};
+};
+
+// RMS distance (px) between the cube's 8 vertices projected at two poses.
+double VertexRms(const core::Camera& camera, const models::LineModel& model, const core::SE3& a, const core::SE3& b) {
+  double ss = 0.0;
+  for (const core::Vec3& X : model.points) {
+    const auto pa = camera.ProjectPoint(a * X), pb = camera.ProjectPoint(b * X);
+    if (!pa || !pb) return std::numeric_limits<double>::infinity();
+    ss += (*pa - *pb).squaredNorm();
+  }
+  return std::sqrt(ss / model.points.size());
+}
+
+TEST(MbtCubeOracle, EdgeAndHybridTrackersAgreeWithViSPEdgeKltOnEveryFrame) {
   if (!std::filesystem::exists(kMbt / "cube" / "image0000.pgm")) GTEST_SKIP() << "visp-images-data not installed";
   visp::VispMbTracker visp;
   ASSERT_TRUE(visp.ConfigureFromXml(true, true, (kMbt / "cube.xml").string(), (kMbt / "cube.cao").string()))
       << visp.error();
   const visp::VispPinhole vc = visp.camera();
-
   auto model = models::ReadCao(kMbt / "cube.cao");
   ASSERT_TRUE(model) << model.error().ToString();
   auto scene = models::RayScene::Create();
@@ -52,24 +77,29 @@ TEST(MbtCubeOracle, EdgeOnlyTrackerAgreesWithViSPEdgeKltOnEveryFrame) {
   camera.width_px = first.cols;
   camera.height_px = first.rows;
   camera.fx = vc.px, camera.fy = vc.py, camera.cx = vc.u0, camera.cy = vc.v0;
-
-  tracker::edge::EdgeTrackerConfig config;
-  tracker::edge::ModelLevel level{"cube", *model, 0.0, 1e9, {}, {}, {}};
-  level.params.sample_step_px = 4.0;  // cube.xml's vpMe settings: step 4, range 7
-  level.params.search_range_px = 7;
-  level.params.max_iterations = 30;
-  config.levels = {level};
-  auto ours = tracker::edge::EdgeTracker::Create(config, camera, &*scene);
-  ASSERT_TRUE(ours) << ours.error();
-
   const auto start = core::ReadPoseFile(kMbt / "cube.0.pos");
   ASSERT_TRUE(start) << start.error().ToString();
-  ours->Initialize(*start);
+
+  CubeRun runs[] = {{.name = "edge", .modalities = {true, false}},
+                    {.name = "klt", .modalities = {false, true}},
+                    {.name = "edge+klt", .modalities = {true, true}},
+                    {.name = "edge+klt re-projected every frame", .modalities = {true, true}, .reproject = true}};
+  for (CubeRun& run : runs) {
+    tracker::edge::EdgeTrackerConfig config;
+    tracker::edge::ModelLevel level{"cube", *model, 0.0, 1e9, {}, run.modalities, {}};
+    level.params.sample_step_px = 4.0;  // cube.xml's vpMe settings: step 4, range 7
+    level.params.search_range_px = 7;
+    level.params.max_iterations = 30;
+    level.klt.reproject_every_frame = run.reproject;
+    config.levels = {level};
+    auto t = tracker::edge::EdgeTracker::Create(config, camera, &*scene);
+    ASSERT_TRUE(t) << t.error();
+    t->Initialize(*start);
+    run.tracker.emplace(std::move(*t));
+  }
   ASSERT_TRUE(visp.Initialize(first.data, first.cols, first.rows, static_cast<int>(first.step), start->Matrix()))
       << visp.error();
-
-  int frames = 0, tracked = 0;
-  double worst_rms = 0.0, sum_rms = 0.0;
+  int frames = 0;
   for (int k = 0;; ++k) {
     char name[32];
     std::snprintf(name, sizeof name, "image%04d.pgm", k);
@@ -77,25 +107,27 @@ TEST(MbtCubeOracle, EdgeOnlyTrackerAgreesWithViSPEdgeKltOnEveryFrame) {
     if (image.empty()) break;
     ++frames;
     ASSERT_TRUE(visp.Track(image.data, image.cols, image.rows, static_cast<int>(image.step))) << visp.error();
-    const auto r = ours->Track(image);
-    tracked += r.target_found;
     const core::SE3 oracle = PoseOf(visp.pose());
-    double ss = 0.0;
-    for (const core::Vec3& X : model->points) {
-      const auto a = camera.ProjectPoint(r.cMo * X);
-      const auto b = camera.ProjectPoint(oracle * X);
-      ASSERT_TRUE(a && b) << "frame " << k;
-      ss += (*a - *b).squaredNorm();
+    for (CubeRun& run : runs) {
+      const auto r = run.tracker->Track(image);
+      run.tracked += r.target_found;
+      run.rms.push_back(VertexRms(camera, *model, r.cMo, oracle));
+      run.worst_rms = std::max(run.worst_rms, run.rms.back());
+      run.sum_rms += run.rms.back();
     }
-    const double rms = std::sqrt(ss / model->points.size());
-    EXPECT_LT(rms, 3.0) << "frame " << k;
-    worst_rms = std::max(worst_rms, rms);
-    sum_rms += rms;
   }
-  std::printf("cube: %d frames, %d tracked; vertex RMS vs ViSP EDGE+KLT: mean %.2f px, max %.2f px\n", frames, tracked,
-              sum_rms / std::max(1, frames), worst_rms);
+  for (const CubeRun& run : runs) {
+    std::printf("cube, %s: %d frames, %d tracked; vertex RMS vs ViSP EDGE+KLT: mean %.2f px, max %.2f px\n", run.name,
+                frames, run.tracked, run.sum_rms / std::max(1, frames), run.worst_rms);
+  }
   EXPECT_EQ(frames, 218);
-  EXPECT_EQ(tracked, frames);
+  // Edges, alone or with KLT points, on every frame within 3 px of the oracle (README).
+  for (const CubeRun* run : {&runs[0], &runs[2]}) {
+    EXPECT_EQ(run->tracked, frames) << run->name;
+    for (int k = 0; k < frames; ++k) EXPECT_LT(run->rms[k], 3.0) << run->name << " frame " << k;
+  }
+  // The hybrid, ViSP's own design, comes closer to ViSP's hybrid than edges alone.
+  EXPECT_LT(runs[2].sum_rms, runs[0].sum_rms);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "homing/core/cahv_camera.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 
@@ -98,6 +99,41 @@ TEST(OpenLoop, ApproachAtOneMetreWithTheWingTipsOutOfViewStaysWithinTheTargets) 
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_EQ(run->frames.front().model, "far");
+  ExpectWithinTargets(*run);
+}
+
+// nominal_cahvor.yaml: rendered and tracked through a CAHVOR camera whose decentred barrel
+// distortion moves the image corners by more than 10 px; the same targets as the pinhole.
+TEST(OpenLoop, ShortNominalThroughACahvorCameraMeetsTheSameTargets) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/nominal_cahvor.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  c.start_distance_m = 0.70;
+  c.max_frames = 45;
+  const auto world = OpenLoopWorld::Create(c);
+  ASSERT_TRUE(world) << world.error().ToString();
+  ASSERT_NE(world->camera().As<core::CahvorCamera>(), nullptr);
+  // The corner ray of the ideal pinhole lands well inside the corner through this lens.
+  const core::Vec3 corner_ray((0.0 - 319.5) / 879.5045970597581, (0.0 - 239.5) / 879.5045970597581, 1.0);
+  const auto corner = world->camera().ProjectPoint(corner_ray);
+  ASSERT_TRUE(corner);
+  EXPECT_GT(corner->norm(), 10.0);
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_EQ(run->frames.size(), 45u);
+  ExpectWithinTargets(*run);
+}
+
+// Edges and KLT points on the model's faces (ViSP's EDGE+KLT hybrid): every frame within
+// the targets, with the points in the update.
+TEST(OpenLoop, ShortNominalWithEdgesAndKltPointsMeetsTheTargets) {
+  OpenLoopConfig c = ShortNominal();
+  c.modalities = {true, true};
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  int with_points = 0;
+  for (const FrameRecord& f : run->frames) with_points += f.klt_points >= 20;
+  EXPECT_GE(with_points, 40);  // all but the first frames (points are detected after frame 0)
   ExpectWithinTargets(*run);
 }
 

@@ -15,6 +15,7 @@
 
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 
 namespace homing::scenarios {
@@ -50,17 +51,17 @@ struct ClosedLoopConfig {
   double max_speed_lab_m_s() const { return max_speed_space_m_s * 0.015 / 0.40; }
 };
 
+// One frame: the one recorder's FrameRecord (truth, estimate, errors, tracker state),
+// then what the closed loop adds.
 struct ClosedLoopFrame {
-  double t_s = 0.0;
-  std::string phase, model, state;
-  bool tracked = false, in_view = true;
-  core::SE3 cMo_true, cMo_est;
+  FrameRecord record;
+  bool in_view = true;
   double servo_error = 0.0;               // |s - s*|
   double err_t_m = 0.0, err_r_deg = 0.0;  // true pose to the phase goal
   core::Twist v = core::Twist::Zero();
   Eigen::VectorXd q;
   double image_x_px = 0.0, image_y_px = 0.0;  // the target centre's projection
-  double ms = 0.0;
+  double loop_ms = 0.0;                       // render, track, servo and arm
 };
 
 struct ClosedLoopPhase {

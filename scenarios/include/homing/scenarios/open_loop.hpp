@@ -17,6 +17,7 @@
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/models/satellite.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
@@ -51,25 +52,9 @@ struct OpenLoopConfig {
   std::expected<void, std::string> Validate() const;
 };
 
-struct OpenLoopFrame {
-  double t_s = 0.0;
-  std::string phase;
-  double distance_m = 0.0;
-  std::string model;
-  core::SE3 cMo_true, cMo_est;
-  double err_pct[3] = {0, 0, 0};  // x, y, z position error, % of distance
-  double err_deg[3] = {0, 0, 0};  // rotation error about x, y, z
-  double cov_diag[6] = {0, 0, 0, 0, 0, 0};
-  int sites = 0, found = 0;
-  int klt_points = 0;
-  bool tracked = false;
-  std::string state;
-  double track_ms = 0.0;
-};
-
 struct OpenLoopRun {
   OpenLoopConfig config;
-  std::vector<OpenLoopFrame> frames;
+  std::vector<FrameRecord> frames;
   int model_switches = 0;
 };
 

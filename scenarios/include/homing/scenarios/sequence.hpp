@@ -17,6 +17,7 @@
 #include "homing/core/error.hpp"
 #include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
 
 namespace homing::scenarios {
@@ -48,22 +49,9 @@ struct SequenceConfig {
   std::expected<void, std::string> Validate() const;
 };
 
-struct SequenceFrame {
-  int index = 0;
-  double t_s = 0.0;
-  std::string model, state;
-  bool tracked = false;
-  int sites = 0, found = 0;
-  core::SE3 cMo_est;
-  std::optional<core::SE3> cMo_true;
-  double err_pct[3] = {0, 0, 0}, err_deg[3] = {0, 0, 0};
-  double cov_diag[6] = {0, 0, 0, 0, 0, 0};
-  double track_ms = 0.0;
-};
-
 struct SequenceRun {
   SequenceConfig config;
-  std::vector<SequenceFrame> frames;
+  std::vector<FrameRecord> frames;
   int model_switches = 0;
   bool has_ground_truth = false;
 };

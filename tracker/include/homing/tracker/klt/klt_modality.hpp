@@ -29,12 +29,12 @@ struct KltParams {
   double redetect_fraction = 0.6;    // detect again when fewer than this fraction of the detected points remain
   double max_residual_px = 3.0;      // after the update, a point farther from its projection is dropped
   double forward_backward_px = 1.0;  // a track is dropped if tracking back misses its start by more
-  // A point's residual standard deviation, against an edge site's 1 px: the same trust
-  // (on the nominal approach 1 px did better about y than 2 or 4; tracker/README.md).
+  // A point's residual standard deviation, against an edge site's 1 px: the same trust.
   double sigma_px = 1.0;
-  // Back-project the tracked points onto the model at every frame's refined pose (frame
-  // to frame motion); false: keep each point's position from its detection.
-  bool reproject_every_frame = true;
+  // false (ViSP's design): a point keeps the model point it was detected on, until too
+  // few remain and all are detected again. true: back-project every frame at the refined
+  // pose (frame-to-frame motion only; on ViSP's mbt/cube it drifts, tracker/README.md).
+  bool reproject_every_frame = false;
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.3};
 
   std::expected<void, std::string> Validate() const;

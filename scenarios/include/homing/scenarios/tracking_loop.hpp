@@ -1,0 +1,93 @@
+#pragma once
+// The one frame loop of every tracking run (open loop, sequence, closed loop), and its
+// one per-frame record. A run kind supplies only what is new (the stop-and-track design
+// of both halves, seed 000 section 5 / seed 004 IV): Acquire a frame (render it, read
+// it; its time, phase and ground truth where there is one), the loop tracks it and
+// records it, then Act on the estimate (log, servo the arm, write a video frame) and
+// say whether to go on. The rover's stop-and-track missions run core::RunStopAndTrack,
+// the same acquire-track-act cycle with its step policy and exit criterion.
+#include <chrono>
+#include <concepts>
+#include <expected>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+
+#include "homing/core/error.hpp"
+#include "homing/core/se3.hpp"
+#include "homing/tracker/edge/edge_tracker.hpp"
+
+namespace homing::scenarios {
+
+// One frame of any run: the same fields, frames.csv columns and summary keys for all.
+struct FrameRecord {
+  int index = 0;
+  double t_s = 0.0;
+  std::string phase;        // the run's phase ("" where a kind has none)
+  double distance_m = 0.0;  // camera-target distance: the truth's where known, else the estimate's
+  std::string model, state;
+  int level = 0;
+  bool tracked = false;
+  int sites = 0, found = 0, klt_points = 0;
+  core::SE3 cMo_est;
+  std::optional<core::SE3> cMo_true;
+  double err_pct[3] = {0, 0, 0};  // position error in the camera frame, % of the distance
+  double err_deg[3] = {0, 0, 0};  // rotation error (theta-u of est * true^-1) per axis
+  double cov_diag[6] = {0, 0, 0, 0, 0, 0};
+  double track_ms = 0.0;  // Track() alone
+};
+
+// What a run kind hands the loop for frame k.
+struct AcquiredFrame {
+  cv::Mat image;  // grey
+  double t_s = 0.0;
+  int source_index = -1;  // the frame's own number (a file's), when it is not the loop's k
+  std::string phase;
+  std::optional<core::SE3> cMo_true;
+};
+
+template <typename R>
+concept TrackingRunKind = requires(R& run, int k, tracker::edge::EdgeTracker& tracker,
+                                   const tracker::edge::EdgeTrackResult& result, const FrameRecord& record) {
+  // Frame k, or nothing when the run has no more frames.
+  { run.Acquire(k, tracker) } -> std::same_as<std::expected<std::optional<AcquiredFrame>, core::Error>>;
+  // After tracking: true to go on to the next frame.
+  { run.Act(k, tracker, result, record) } -> std::same_as<std::expected<bool, core::Error>>;
+};
+
+// The record of one tracked frame (errors against the truth where there is one).
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::EdgeTrackResult& result,
+                        double track_ms);
+
+template <TrackingRunKind R>
+std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, tracker::edge::EdgeTracker& tracker,
+                                                                     int max_frames = 0) {
+  std::vector<FrameRecord> records;
+  for (int k = 0; max_frames <= 0 || k < max_frames; ++k) {
+    auto frame = run.Acquire(k, tracker);
+    if (!frame) return std::unexpected(frame.error());
+    if (!*frame) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    const tracker::edge::EdgeTrackResult result = tracker.Track((*frame)->image);
+    const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    records.push_back(RecordFrame(k, **frame, result, ms));
+    auto go_on = run.Act(k, tracker, result, records.back());
+    if (!go_on) return std::unexpected(go_on.error());
+    if (!*go_on) break;
+  }
+  return records;
+}
+
+// The one recorder: frames.csv's common columns (each kind may append its own), and the
+// summary keys every run has (frames, tracked_frames, model_switches, ms_per_frame, and
+// error where there is ground truth).
+std::string FrameCsvHeader();
+std::string FrameCsvColumns(const FrameRecord& f);  // no line end: a kind appends its own
+std::string FramesCsv(const std::vector<FrameRecord>& frames);
+nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames);
+int ModelSwitches(const std::vector<FrameRecord>& frames);
+
+}  // namespace homing::scenarios

@@ -1,0 +1,100 @@
+#include "homing/scenarios/tracking_loop.hpp"
+
+#include <fmt/format.h>
+
+#include "homing/core/so3.hpp"
+#include "homing/core/types.hpp"
+#include "run_summary.hpp"
+
+namespace homing::scenarios {
+
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::EdgeTrackResult& r, double track_ms) {
+  FrameRecord f;
+  f.index = frame.source_index >= 0 ? frame.source_index : k;
+  f.t_s = frame.t_s;
+  f.phase = frame.phase;
+  f.model = r.model;
+  f.level = r.level;
+  f.state = std::string(core::ToString(r.status.state));
+  f.tracked = r.target_found;
+  f.sites = r.sites;
+  f.found = r.found;
+  f.klt_points = r.klt_points;
+  f.cMo_est = r.cMo;
+  f.cMo_true = frame.cMo_true;
+  f.track_ms = track_ms;
+  for (int i = 0; i < 6; ++i) f.cov_diag[i] = r.covariance(i, i);
+  f.distance_m = (frame.cMo_true ? *frame.cMo_true : r.cMo).translation().norm();
+  if (frame.cMo_true) {  // seed 004's measure: % of the distance, degrees per axis
+    const core::Vec3 dt = r.cMo.translation() - frame.cMo_true->translation();
+    const core::Vec3 tu = core::LogSO3(r.cMo.rotation() * frame.cMo_true->rotation().transpose()) / core::kDeg;
+    for (int i = 0; i < 3; ++i) f.err_pct[i] = 100.0 * dt[i] / f.distance_m, f.err_deg[i] = tu[i];
+  }
+  return f;
+}
+
+std::string FrameCsvHeader() {
+  return "frame,t_s,phase,distance_m,model,level,tracked,state,sites,found,klt_points,gt_tx,gt_ty,gt_tz,gt_tux,gt_tuy,"
+         "gt_tuz,est_tx,est_ty,est_tz,est_tux,est_tuy,est_tuz,err_x_pct,err_y_pct,err_z_pct,err_rx_deg,err_ry_deg,"
+         "err_rz_deg,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz,ms";
+}
+
+std::string FrameCsvColumns(const FrameRecord& f) {
+  std::string row = fmt::format("{},{:.4f},{},{:.6f},{},{},{},{},{},{},{},", f.index, f.t_s, f.phase, f.distance_m,
+                                f.model, f.level, f.tracked ? 1 : 0, f.state, f.sites, f.found, f.klt_points);
+  if (f.cMo_true) {
+    const core::Vec3 g = f.cMo_true->translation(), gu = f.cMo_true->ThetaU();
+    row += fmt::format("{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},", g.x(), g.y(), g.z(), gu.x(), gu.y(), gu.z());
+  } else {
+    row += ",,,,,,";  // no ground truth: empty cells, never zeros
+  }
+  const core::Vec3 e = f.cMo_est.translation(), eu = f.cMo_est.ThetaU();
+  row += fmt::format("{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},{:.7f},", e.x(), e.y(), e.z(), eu.x(), eu.y(), eu.z());
+  if (f.cMo_true) {
+    row += fmt::format("{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},{:.5f},", f.err_pct[0], f.err_pct[1], f.err_pct[2],
+                       f.err_deg[0], f.err_deg[1], f.err_deg[2]);
+  } else {
+    row += ",,,,,,";
+  }
+  row += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}", f.cov_diag[0], f.cov_diag[1], f.cov_diag[2],
+                     f.cov_diag[3], f.cov_diag[4], f.cov_diag[5], f.track_ms);
+  return row;
+}
+
+std::string FramesCsv(const std::vector<FrameRecord>& frames) {
+  std::string csv = FrameCsvHeader() + "\n";
+  for (const FrameRecord& f : frames) csv += FrameCsvColumns(f) + "\n";
+  return csv;
+}
+
+int ModelSwitches(const std::vector<FrameRecord>& frames) {
+  int switches = 0;
+  for (std::size_t i = 1; i < frames.size(); ++i) switches += frames[i].model != frames[i - 1].model;
+  return switches;
+}
+
+nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
+  std::vector<double> e[6], ms;
+  int tracked = 0;
+  bool truth = !frames.empty();
+  for (const FrameRecord& f : frames) {
+    for (int i = 0; i < 3; ++i) e[i].push_back(f.err_pct[i]), e[3 + i].push_back(f.err_deg[i]);
+    ms.push_back(f.track_ms);
+    tracked += f.tracked;
+    truth = truth && f.cMo_true.has_value();
+  }
+  nlohmann::json j;
+  j["frames"] = frames.size();
+  j["tracked_frames"] = tracked;
+  j["model_switches"] = ModelSwitches(frames);
+  const nlohmann::json m = StatsJson(ms, false);
+  j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
+  if (truth) {
+    j["error"] = PoseErrorJson(e);
+    j["error_note"] =
+        "position: |error| in the camera frame as % of the camera-target distance; rotation: |theta-u| per axis";
+  }
+  return j;
+}
+
+}  // namespace homing::scenarios

@@ -67,7 +67,7 @@ class EdgeTracker {
   void Initialize(const core::SE3& cMo);
   // (Re)starts from 2D-3D correspondences (object points, their pixels; at least 4),
   // e.g. a user's clicks on model corners or a detector's matches: OpenCV's solvePnP
-  // (SQPnP, then Levenberg-Marquardt refinement) with the camera's distortion. Returns
+  // (SQPnP, then Levenberg-Marquardt refinement) on the pixels' rays, so any camera model. Returns
   // the pose, or why none was found (too few points, degenerate, behind the camera,
   // reprojection error above max_rms_px).
   std::expected<core::SE3, std::string> InitializeFromCorrespondences(const std::vector<core::Vec3>& points_o,

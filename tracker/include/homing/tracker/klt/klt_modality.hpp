@@ -31,10 +31,11 @@ struct KltParams {
   double forward_backward_px = 1.0;  // a track is dropped if tracking back misses its start by more
   // A point's residual standard deviation, against an edge site's 1 px: the same trust.
   double sigma_px = 1.0;
-  // false (ViSP's design): a point keeps the model point it was detected on, until too
-  // few remain and all are detected again. true: back-project every frame at the refined
-  // pose (frame-to-frame motion only; on ViSP's mbt/cube it drifts, tracker/README.md).
-  bool reproject_every_frame = false;
+  // true: back-project the tracked points at every frame's refined pose, so a point's
+  // model position never carries an old frame's pose error (against the ground truth of
+  // the nominal approach, better than anchoring: tracker/README.md). false (ViSP's
+  // design): a point keeps the model point it was detected on until it is dropped.
+  bool reproject_every_frame = true;
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.3};
 
   std::expected<void, std::string> Validate() const;

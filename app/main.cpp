@@ -9,10 +9,8 @@
 #include <vector>
 
 #include "homing/bench/closedloop_bench.hpp"
+#include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/render_bench.hpp"
-#ifdef HOMING_HAVE_EDGE_BENCH
-#include "homing/bench/edge_bench.hpp"
-#endif
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/model_export.hpp"
@@ -96,6 +94,38 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
                 [](const auto& r) { return AllTracked(r); });
 }
 
+int ValidateFiles(const std::vector<std::string>& files) {
+  int rc = hs::kExitOk;
+  for (const auto& f : files) {
+    if (auto s = hs::LoadScenario(f); !s) {
+      rc = Fail(homing::core::Error::BadInput(s.error()));
+    } else {
+      fmt::print("{}: ok\n", f);
+    }
+  }
+  return rc;
+}
+
+// A benchmark's bench.json is on disk; its text goes to stdout.
+int RunBench(const std::string& name, const std::string& out_dir, const homing::bench::EdgeBenchOptions& edge) {
+  auto report = [](const std::expected<std::string, homing::core::Error>& result) {
+    if (!result) return Fail(result.error());
+    fmt::print("{}", *result);
+    return int{hs::kExitOk};
+  };
+  if (name == "render") return report(homing::bench::RunRenderBench(out_dir));
+  if (name == "closedloop") return report(homing::bench::RunClosedLoopBench(out_dir));
+#ifdef HOMING_HAVE_EDGE_BENCH
+  if (name == "edge") return report(homing::bench::RunEdgeBench(out_dir, edge));
+  constexpr const char* kAvailable = "render, closedloop, edge";
+#else
+  (void)edge;  // edge needs the ViSP peer (HOMING_WITH_VISP)
+  constexpr const char* kAvailable = "render, closedloop";
+#endif
+  fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: {})\n", name, kAvailable);
+  return hs::kExitUsage;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -103,7 +133,8 @@ int main(int argc, char** argv) {
   app.set_version_flag("--version", std::string("homing ") + HOMING_VERSION);
   app.require_subcommand(0, 1);
   app.footer(
-      "Exit codes: 0 ok, 1 goal not met (outputs written), 2 usage, 3 bad input file, 4 output not written, "
+      "Exit codes: 0 ok, 1 goal not met (outputs written) or unreachable, 2 usage, 3 bad input file, 4 output not "
+      "written, "
       "5 internal error.");
 
   std::string run_file, out_dir = "out/default";
@@ -149,41 +180,8 @@ int main(int argc, char** argv) {
   }
 
   try {
-    if (*validate) {
-      int rc = hs::kExitOk;
-      for (const auto& f : validate_files) {
-        if (auto s = hs::LoadScenario(f); !s) {
-          rc = Fail(homing::core::Error::BadInput(s.error()));
-        } else {
-          fmt::print("{}: ok\n", f);
-        }
-      }
-      return rc;
-    }
-    if (*bench) {
-      // A benchmark's bench.json is on disk; its text goes to stdout.
-      auto report_bench = [](const std::expected<std::string, homing::core::Error>& result) {
-        if (!result) return Fail(result.error());
-        fmt::print("{}", *result);
-        return int{hs::kExitOk};
-      };
-      if (bench_name == "render") return report_bench(homing::bench::RunRenderBench(bench_out));
-      if (bench_name == "closedloop") return report_bench(homing::bench::RunClosedLoopBench(bench_out));
-#ifdef HOMING_HAVE_EDGE_BENCH
-      if (bench_name == "edge")
-        return report_bench(homing::bench::RunEdgeBench(bench_out, {bench_frames, bench_stride, bench_peer_threshold}));
-#endif
-      // edge needs the ViSP peer (HOMING_WITH_VISP).
-      fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: render, closedloop{})\n",
-                 bench_name,
-#ifdef HOMING_HAVE_EDGE_BENCH
-                 ", edge"
-#else
-                 ""
-#endif
-      );
-      return hs::kExitUsage;
-    }
+    if (*validate) return ValidateFiles(validate_files);
+    if (*bench) return RunBench(bench_name, bench_out, {bench_frames, bench_stride, bench_peer_threshold});
     // Commands that write files: list them, or say why they could not be written.
     auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
       if (!written) return Fail(homing::core::Error::Io(written.error()));

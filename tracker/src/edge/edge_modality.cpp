@@ -31,45 +31,52 @@ std::vector<EdgeSite> EdgeModality::SampleVisibleEdges(const core::SE3& cMo, dou
   return Sample(cMo, step_px, false);
 }
 
-std::vector<EdgeSite> EdgeModality::Sample(const core::SE3& cMo, double step_px, bool update_face_state) const {
-  const core::Camera& camera = camera_;
-  std::vector<EdgeSite> sites;
-  const core::Vec3 eye_o = cMo.Inverse().translation();
-  // Back-face test with ViSP's angles of appearance and disappearance: a face gives
-  // edges once seen at less than face_appear_deg from its normal, and until seen at more
-  // than face_disappear_deg (the hysteresis keeps edges from flickering). A face seen
-  // edge-on puts its far edges onto its near ones, where they would match the wrong
-  // image edge. A face edge is a candidate if one of its faces is visible; standalone
-  // lines and circles always are (the ray scene decides).
-  const double cos_appear = std::cos(params_.face_appear_deg * std::numbers::pi / 180.0);
-  const double cos_disappear = std::cos(params_.face_disappear_deg * std::numbers::pi / 180.0);
-  face_visible_.resize(model_.faces.size(), false);
+namespace {
+
+// Back-face test with ViSP's angles of appearance and disappearance: a face gives edges
+// once seen at less than face_appear_deg from its normal, and until seen at more than
+// face_disappear_deg (the hysteresis keeps edges from flickering). A face seen edge-on
+// puts its far edges onto its near ones, where they would match the wrong image edge. A
+// face edge (a point pair) is a candidate if one of its faces is visible.
+std::map<std::pair<int, int>, bool> FaceEdgesInFront(const models::LineModel& model, const core::Vec3& eye_o,
+                                                     const EdgeTrackerParams& params, std::vector<bool>& face_visible,
+                                                     bool update_face_state) {
+  const double cos_appear = std::cos(params.face_appear_deg * std::numbers::pi / 180.0);
+  const double cos_disappear = std::cos(params.face_disappear_deg * std::numbers::pi / 180.0);
+  face_visible.resize(model.faces.size(), false);
   std::map<std::pair<int, int>, bool> edge_front;
-  for (std::size_t fi = 0; fi < model_.faces.size(); ++fi) {
-    const auto& f = model_.faces[fi];
-    const auto& P = model_.points;
+  const auto& P = model.points;
+  for (std::size_t fi = 0; fi < model.faces.size(); ++fi) {
+    const auto& f = model.faces[fi];
     const core::Vec3 n = (P[f.points[1]] - P[f.points[0]]).cross(P[f.points[2]] - P[f.points[0]]);
     const core::Vec3 view = eye_o - P[f.points[0]];
     const double c = n.dot(view) / std::max(1e-300, n.norm() * view.norm());
-    const bool front = face_visible_[fi] ? c > cos_disappear : c > cos_appear;
-    if (update_face_state) face_visible_[fi] = front;
+    const bool front = face_visible[fi] ? c > cos_disappear : c > cos_appear;
+    if (update_face_state) face_visible[fi] = front;
     for (std::size_t i = 0; i < f.points.size(); ++i) {
       const int a = f.points[i], b = f.points[(i + 1) % f.points.size()];
       auto& flag = edge_front[{std::min(a, b), std::max(a, b)}];
       flag = flag || front;
     }
   }
+  return edge_front;
+}
+
+// Standalone lines and circles (chords of 5 deg) always are candidates (the ray scene
+// decides); face edges when in front. Features are numbered lines, face edges, circles.
+std::vector<Candidate> EdgeCandidates(const models::LineModel& model,
+                                      const std::map<std::pair<int, int>, bool>& edge_front) {
   std::vector<Candidate> candidates;
   int feature = 0;
-  for (const auto& l : model_.lines) candidates.push_back({model_.points[l.p1], model_.points[l.p2], feature++});
+  for (const auto& l : model.lines) candidates.push_back({model.points[l.p1], model.points[l.p2], feature++});
   for (const auto& [key, front] : edge_front) {
-    if (front) candidates.push_back({model_.points[key.first], model_.points[key.second], feature});
+    if (front) candidates.push_back({model.points[key.first], model.points[key.second], feature});
     ++feature;
   }
-  for (const auto& c : model_.circles) {  // chords of 5 deg
-    const core::Vec3 o = model_.points[c.center];
-    const core::Vec3 u = (model_.points[c.p1] - o).normalized();
-    core::Vec3 v = model_.points[c.p2] - o;
+  for (const auto& c : model.circles) {
+    const core::Vec3 o = model.points[c.center];
+    const core::Vec3 u = (model.points[c.p1] - o).normalized();
+    core::Vec3 v = model.points[c.p2] - o;
     v = (v - v.dot(u) * u).normalized();
     for (int k = 0; k < 72; ++k) {
       const double a0 = 2 * std::numbers::pi * k / 72, a1 = 2 * std::numbers::pi * (k + 1) / 72;
@@ -78,51 +85,66 @@ std::vector<EdgeSite> EdgeModality::Sample(const core::SE3& cMo, double step_px,
     }
     ++feature;
   }
-  const models::Vec3f eye_f = eye_o.cast<float>();
-  const double border = params_.border_px;
-  const double end_margin_px = params_.mask_half_length_px + 3.0;
+  return candidates;
+}
+
+}  // namespace
+
+std::vector<EdgeSite> EdgeModality::Sample(const core::SE3& cMo, double step_px, bool update_face_state) const {
+  const core::Vec3 eye_o = cMo.Inverse().translation();
+  const auto candidates =
+      EdgeCandidates(model_, FaceEdgesInFront(model_, eye_o, params_, face_visible_, update_face_state));
+  std::vector<EdgeSite> sites;
   // Sites of one circle are spread over its chords: keep the running arc length.
   std::map<int, double> carried;
   for (const Candidate& c : candidates) {
     const core::Vec3 ca = cMo * c.a, cb = cMo * c.b;
     if (ca.z() < kNearPlaneM && cb.z() < kNearPlaneM) continue;
     const auto pa =
-        camera.ProjectPoint(ca.z() < kNearPlaneM ? ca + (cb - ca) * ((kNearPlaneM - ca.z()) / (cb.z() - ca.z())) : ca);
+        camera_.ProjectPoint(ca.z() < kNearPlaneM ? ca + (cb - ca) * ((kNearPlaneM - ca.z()) / (cb.z() - ca.z())) : ca);
     const auto pb =
-        camera.ProjectPoint(cb.z() < kNearPlaneM ? cb + (ca - cb) * ((kNearPlaneM - cb.z()) / (ca.z() - cb.z())) : cb);
+        camera_.ProjectPoint(cb.z() < kNearPlaneM ? cb + (ca - cb) * ((kNearPlaneM - cb.z()) / (ca.z() - cb.z())) : cb);
     if (!pa || !pb) continue;
     const double length = (*pb - *pa).norm();
     double& offset = carried[c.feature];
-    for (double s_px = step_px - offset; s_px < length; s_px += step_px) {
-      // Near a segment's end the mask and the subpixel window reach the adjoining edge
-      // of the corner and bias the match; sites come and go there as the projection
-      // grows, which would make the pose error jump with the sampling.
-      if (!c.chord && (s_px < end_margin_px || s_px > length - end_margin_px)) continue;
-      const double s = s_px / length;
-      const core::Vec3 X = c.a + s * (c.b - c.a);
-      const core::Vec3 Xc = cMo * X;
-      if (Xc.z() < kNearPlaneM) continue;
-      const auto proj = camera.Project(Xc);
-      if (!proj) continue;
-      const core::Vec2 px = proj->pixel;
-      if (px.x() < border || px.y() < border || px.x() > camera.width_px() - 1 - border ||
-          px.y() > camera.height_px() - 1 - border) {
-        continue;
-      }
-      // The image tangent from the projection Jacobian (exact under distortion).
-      const core::Vec2 tangent = (proj->J_pixel_point * (cMo.rotation() * (c.b - c.a))).normalized();
-      if (!tangent.allFinite()) continue;
-      if (scene_ != nullptr && !scene_->Visible(eye_f, X.cast<float>())) continue;
-      EdgeSite site;
-      site.point_o = X;
-      site.pixel = px;
-      site.normal = core::Vec2(-tangent.y(), tangent.x());
-      site.feature = c.feature;
-      sites.push_back(site);
-    }
+    AddSites(c.a, c.b, c.feature, c.chord, length, step_px - offset, step_px, cMo, eye_o, sites);
     offset = length > 0 ? std::fmod(offset + length, step_px) : offset;
   }
   return sites;
+}
+
+void EdgeModality::AddSites(const core::Vec3& a, const core::Vec3& b, int feature, bool chord, double length_px,
+                            double first_px, double step_px, const core::SE3& cMo, const core::Vec3& eye_o,
+                            std::vector<EdgeSite>& sites) const {
+  const models::Vec3f eye_f = eye_o.cast<float>();
+  const double border = params_.border_px;
+  const double end_margin_px = params_.mask_half_length_px + 3.0;
+  for (double s_px = first_px; s_px < length_px; s_px += step_px) {
+    // Near a segment's end the mask and the subpixel window reach the adjoining edge of
+    // the corner and bias the match; sites come and go there as the projection grows,
+    // which would make the pose error jump with the sampling.
+    if (!chord && (s_px < end_margin_px || s_px > length_px - end_margin_px)) continue;
+    const core::Vec3 X = a + s_px / length_px * (b - a);
+    const core::Vec3 Xc = cMo * X;
+    if (Xc.z() < kNearPlaneM) continue;
+    const auto proj = camera_.Project(Xc);
+    if (!proj) continue;
+    const core::Vec2 px = proj->pixel;
+    if (px.x() < border || px.y() < border || px.x() > camera_.width_px() - 1 - border ||
+        px.y() > camera_.height_px() - 1 - border) {
+      continue;
+    }
+    // The image tangent from the projection Jacobian (exact under distortion).
+    const core::Vec2 tangent = (proj->J_pixel_point * (cMo.rotation() * (b - a))).normalized();
+    if (!tangent.allFinite()) continue;
+    if (scene_ != nullptr && !scene_->Visible(eye_f, X.cast<float>())) continue;
+    EdgeSite site;
+    site.point_o = X;
+    site.pixel = px;
+    site.normal = core::Vec2(-tangent.y(), tangent.x());
+    site.feature = feature;
+    sites.push_back(site);
+  }
 }
 
 void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) {

@@ -82,6 +82,10 @@ class EdgeModality final : public Modality {
   // (SampleVisibleEdges) reads the state without changing it.
   mutable std::vector<bool> face_visible_;
   std::vector<EdgeSite> Sample(const core::SE3& cMo, double step_px, bool update_face_state) const;
+  // The sites along one model edge a-b (projected length_px, the first at first_px, then
+  // every step_px) that are in the image and, with a scene, not occluded.
+  void AddSites(const core::Vec3& a, const core::Vec3& b, int feature, bool chord, double length_px, double first_px,
+                double step_px, const core::SE3& cMo, const core::Vec3& eye_o, std::vector<EdgeSite>& sites) const;
 };
 
 }  // namespace homing::tracker::edge

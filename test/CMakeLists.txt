@@ -20,6 +20,7 @@ homing_test(NAME core_tests
   SOURCES
     core/se3_test.cpp
     core/pinhole_camera_test.cpp
+    core/camera_test.cpp
     core/cahv_camera_test.cpp
     core/camera_io_test.cpp
     core/stereo_test.cpp

@@ -49,13 +49,17 @@ KltModality::KltModality(KltParams params, core::Camera camera, std::shared_ptr<
 void KltModality::Reset() {
   points_.clear();
   tracked_.clear();
+  tracked_this_frame_ = false;
   previous_.release();
   detected_ = 0;
 }
 
 void KltModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) {
-  // Always from the last frame: a second call in the same frame (another correspondence
-  // iteration, from a better pose) tracks again rather than from its own output.
+  // Once per frame, from the last frame: a second correspondence iteration (from a better
+  // pose) keeps these tracks; Lucas-Kanade on a pyramid hardly depends on its initial flow,
+  // and tracking again would double the modality's cost.
+  if (tracked_this_frame_) return;
+  tracked_this_frame_ = true;
   tracked_.clear();
   if (previous_.empty() || points_.empty()) return;
   const cv::Mat current = To8Bit(image);
@@ -103,6 +107,7 @@ void KltModality::Linearize(const core::SE3& cMo, Eigen::VectorXd& r, PoseJacobi
 }
 
 void KltModality::EndFrame(const cv::Mat& image, const core::SE3& cMo) {
+  tracked_this_frame_ = false;
   const cv::Mat current = To8Bit(image);
   points_.clear();
   const core::SE3 oMc = cMo.Inverse();

@@ -75,9 +75,10 @@ class KltModality final : public Modality {
   KltParams params_;
   core::Camera camera_;
   std::shared_ptr<const models::RayScene> scene_;
-  std::vector<KltPoint> points_;   // kept at the end of the last frame (pixels in previous_)
-  std::vector<KltPoint> tracked_;  // tracked into the current frame
-  cv::Mat previous_;               // last frame, CV_8U
+  std::vector<KltPoint> points_;     // kept at the end of the last frame (pixels in previous_)
+  std::vector<KltPoint> tracked_;    // tracked into the current frame
+  cv::Mat previous_;                 // last frame, CV_8U
+  bool tracked_this_frame_ = false;  // ComputeCorrespondences tracks once per frame
   int detected_ = 0;
 };
 

@@ -123,6 +123,11 @@ TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
   EXPECT_LT(j["ours"]["err_t_mm_mean"].get<double>(), 1.0);  // 0.06 % of 1.5 m
   EXPECT_NEAR(j["speed_ratio"].get<double>(),
               j["peer"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
+  // Edges + KLT on the same frames, its cost beside edge-only.
+  EXPECT_EQ(j["ours_edge_klt"]["tracked"], 24);
+  EXPECT_EQ(j["ours_edge_klt"]["modalities"], "edge+klt");
+  EXPECT_NEAR(j["edge_klt_cost_ratio"].get<double>(),
+              j["ours_edge_klt"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
   EXPECT_TRUE(std::filesystem::exists(out / "models" / "mockup_far.cao"));
 }
 

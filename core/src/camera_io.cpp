@@ -166,8 +166,14 @@ std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::p
   }
 }
 
-std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, const std::filesystem::path& name) {
-  std::map<std::string, std::pair<std::vector<double>, int>> values;  // key -> numbers, line
+namespace {
+
+// A JPL model file's numeric entries: key -> (numbers, first line). Text entries (Model,
+// Serial, Camera, Name) are skipped; a line without '=' continues the previous key.
+using JplValues = std::map<std::string, std::pair<std::vector<double>, int>>;
+
+std::expected<JplValues, InputError> ReadJplValues(std::string_view text, const std::filesystem::path& name) {
+  JplValues values;
   std::string last_key;
   int line_no = 0;
   std::size_t pos = 0;
@@ -201,16 +207,11 @@ std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, 
     vals.insert(vals.end(), numbers->begin(), numbers->end());
     if (eol >= text.size()) break;
   }
-  auto vec3 = [&](const char* key, Vec3& out) -> std::expected<bool, InputError> {
-    const auto it = values.find(key);
-    if (it == values.end()) return false;
-    if (it->second.first.size() != 3) {
-      return std::unexpected(
-          Error(name, it->second.second, key, fmt::format("needs 3 numbers (got {})", it->second.first.size())));
-    }
-    out = Vec3(it->second.first[0], it->second.first[1], it->second.first[2]);
-    return true;
-  };
+  return values;
+}
+
+// C, A, H, V (required) and the image Dimensions.
+std::expected<CahvCamera, InputError> JplCahv(JplValues& values, const std::filesystem::path& name, auto& vec3) {
   CahvCamera cahv;
   for (auto [key, dst] : {std::pair{"C", &cahv.C}, {"A", &cahv.A}, {"H", &cahv.H}, {"V", &cahv.V}}) {
     auto got = vec3(key, *dst);
@@ -225,25 +226,12 @@ std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, 
     cahv.width_px = static_cast<int>(d[0]);
     cahv.height_px = static_cast<int>(d[1]);
   }
-  const int a_line = values["A"].second;
-  if (auto ok = cahv.Validate(); !ok) return std::unexpected(Error(name, a_line, "", ok.error()));
-  CahvorCamera cahvor{cahv, cahv.A, Vec3::Zero()};
-  auto has_o = vec3("O", cahvor.O);
-  if (!has_o) return std::unexpected(has_o.error());
-  auto has_r = vec3("R", cahvor.R);
-  if (!has_r) return std::unexpected(has_r.error());
-  if (*has_o != *has_r) {
-    return std::unexpected(Error(name, 0, *has_o ? "R" : "O", "CAHVOR needs both O and R"));
-  }
-  Vec3 E;
-  auto has_e = vec3("E", E);
-  if (!has_e) return std::unexpected(has_e.error());
-  if (!*has_o) {
-    if (*has_e) return std::unexpected(Error(name, values["E"].second, "E", "CAHVORE needs O and R too"));
-    return CahvModel{cahv};
-  }
-  if (auto ok = cahvor.Validate(); !ok) return std::unexpected(Error(name, values["O"].second, "", ok.error()));
-  if (!*has_e) return CahvModel{cahvor};
+  if (auto ok = cahv.Validate(); !ok) return std::unexpected(Error(name, values["A"].second, "", ok.error()));
+  return cahv;
+}
+
+// CAHVORE's model type T and linearity P.
+std::expected<double, InputError> JplLinearity(JplValues& values, const std::filesystem::path& name) {
   int type = 1;
   double param = 0.0;
   if (const auto it = values.find("T"); it != values.end()) {
@@ -258,6 +246,46 @@ std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, 
   }
   auto lin = CahvoreLinearity(type, param);
   if (!lin) return std::unexpected(Error(name, values["T"].second, "T", lin.error()));
+  return *lin;
+}
+
+}  // namespace
+
+std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, const std::filesystem::path& name) {
+  auto read = ReadJplValues(text, name);
+  if (!read) return std::unexpected(read.error());
+  JplValues& values = *read;
+  auto vec3 = [&](const char* key, Vec3& out) -> std::expected<bool, InputError> {
+    const auto it = values.find(key);
+    if (it == values.end()) return false;
+    if (it->second.first.size() != 3) {
+      return std::unexpected(
+          Error(name, it->second.second, key, fmt::format("needs 3 numbers (got {})", it->second.first.size())));
+    }
+    out = Vec3(it->second.first[0], it->second.first[1], it->second.first[2]);
+    return true;
+  };
+  auto cahv = JplCahv(values, name, vec3);
+  if (!cahv) return std::unexpected(cahv.error());
+  CahvorCamera cahvor{*cahv, cahv->A, Vec3::Zero()};
+  auto has_o = vec3("O", cahvor.O);
+  if (!has_o) return std::unexpected(has_o.error());
+  auto has_r = vec3("R", cahvor.R);
+  if (!has_r) return std::unexpected(has_r.error());
+  if (*has_o != *has_r) {
+    return std::unexpected(Error(name, 0, *has_o ? "R" : "O", "CAHVOR needs both O and R"));
+  }
+  Vec3 E;
+  auto has_e = vec3("E", E);
+  if (!has_e) return std::unexpected(has_e.error());
+  if (!*has_o) {
+    if (*has_e) return std::unexpected(Error(name, values["E"].second, "E", "CAHVORE needs O and R too"));
+    return CahvModel{*cahv};
+  }
+  if (auto ok = cahvor.Validate(); !ok) return std::unexpected(Error(name, values["O"].second, "", ok.error()));
+  if (!*has_e) return CahvModel{cahvor};
+  auto lin = JplLinearity(values, name);
+  if (!lin) return std::unexpected(lin.error());
   return CahvModel{CahvoreCamera{cahvor, E, *lin}};
 }
 

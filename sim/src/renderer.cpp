@@ -165,168 +165,225 @@ RenderOutput Renderer::Render(const models::RayScene& scene, const core::SE3& wM
   return out;
 }
 
+namespace {
+
+// One frame's shading: the camera's samples traced in 16-ray packets, each hit shaded by
+// the ambient term and every light (hard shadows by occlusion packets), averaged per
+// pixel, with the range and part id of the pixel-centre rays as ground truth.
+class FrameShader {
+ public:
+  FrameShader(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
+              const RenderOptions& options, const void* samples, const void* centres, int width, RenderOutput& out)
+      : scene_(scene),
+        lighting_(lighting),
+        options_(options),
+        samples_(samples),
+        centres_(centres),
+        width_(width),
+        per_pixel_(options.supersampling * options.supersampling),
+        R_(wMc.rotation().cast<float>()),
+        T_(wMc.translation().cast<float>()),
+        mli_freq_(1.0f / options.mli_cell_m),
+        out_(out) {
+    part_offset_.assign(scene.object_count() + 1, 0);
+    out.part_labels.clear();
+    for (int o = 0; o < scene.object_count(); ++o) {
+      part_offset_[o + 1] = part_offset_[o] + static_cast<int>(scene.mesh(o).part_names.size());
+      for (const auto& name : scene.mesh(o).part_names) out.part_labels.push_back(fmt::format("{}/{}", o, name));
+    }
+    // World -> object transforms for the MLI texture, once per frame rather than per hit.
+    oMw_.resize(scene.object_count());
+    for (int o = 0; o < scene.object_count(); ++o) {
+      const core::SE3 inv = scene.pose(o).Inverse();
+      oMw_[o] = {inv.rotation().cast<float>(), inv.translation().cast<float>()};
+    }
+  }
+
+  void ShadeRow(int y) const;
+
+ private:
+  // The primary hits of a packet: lanes with their surface, the sky (stars) and the
+  // ambient term in radiance.
+  void ShadePrimary(const models::RayPacket16& rays, const models::HitPacket16& hits, LaneHit (&lane)[16],
+                    float (&radiance)[16]) const;
+  // One light's direct term for every lit lane (a shadow packet where it casts shadows).
+  void AddLight(const LaneHit (&lane)[16], const Vec3f* dir_to_light, const float* irradiance, const float* dist,
+                bool shadows, float (&radiance)[16]) const;
+  void ShadeLights(const LaneHit (&lane)[16], float (&radiance)[16]) const;
+  std::uint16_t PartId(int object, int triangle) const {
+    return std::uint16_t(1 + part_offset_[object] + scene_.mesh(object).triangle_part[triangle]);
+  }
+  // Range and id of the row's pixel-centre rays (when the samples are not the centres).
+  void TraceCentres(int y) const;
+
+  const models::RayScene& scene_;
+  const Lighting& lighting_;
+  const RenderOptions& options_;
+  const void* samples_;
+  const void* centres_;
+  int width_, per_pixel_;
+  Eigen::Matrix3f R_;
+  Vec3f T_;
+  float mli_freq_;
+  std::vector<int> part_offset_;
+  std::vector<std::pair<Eigen::Matrix3f, Vec3f>> oMw_;
+  RenderOutput& out_;
+};
+
+void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::HitPacket16& hits, LaneHit (&lane)[16],
+                               float (&radiance)[16]) const {
+  for (int i = 0; i < 16; ++i) {
+    if (!rays.valid[i]) continue;
+    const Vec3f d(rays.dx[i], rays.dy[i], rays.dz[i]);
+    if (hits.object[i] < 0) {
+      if (options_.star_field) {  // sparse fixed stars: a hash of the direction cell
+        const int cx = int(std::floor(d.x() / d.norm() * 900)), cy = int(std::floor(d.y() / d.norm() * 900)),
+                  cz = int(std::floor(d.z() / d.norm() * 900));
+        const std::uint32_t h = Hash(cx, cy, cz);
+        if ((h & 1023u) == 0) radiance[i] = 0.3f * ((h >> 10) & 255u) / 255.0f;
+      }
+      continue;
+    }
+    LaneHit& L = lane[i];
+    L.hit = true;
+    L.t = hits.t[i];
+    L.object = hits.object[i];
+    L.triangle = hits.triangle[i];
+    L.p = Vec3f(rays.ox[i], rays.oy[i], rays.oz[i]) + L.t * d;
+    L.n_geo = Vec3f(hits.nx[i], hits.ny[i], hits.nz[i]);
+    if (L.n_geo.dot(d) > 0) L.n_geo = -L.n_geo;
+    L.n = L.n_geo;
+    L.v = -d.normalized();
+    const models::TriangleMesh& mesh = scene_.mesh(L.object);
+    L.material = &mesh.materials[mesh.triangle_material[L.triangle]];
+    if (L.material->material_class == MaterialClass::kMli) {
+      // Crinkled film: perturb the normal by smooth noise fixed to the object.
+      const Vec3f po = (oMw_[L.object].first * L.p + oMw_[L.object].second) * mli_freq_;
+      Vec3f g(ValueNoise(po, 0), ValueNoise(po, 1), ValueNoise(po, 2));
+      g -= g.dot(L.n) * L.n;
+      L.n = (L.n + options_.mli_roughness * g).normalized();
+    }
+    radiance[i] = L.material->albedo * kInvPi * float(lighting_.ambient);
+  }
+}
+
+void FrameShader::AddLight(const LaneHit (&lane)[16], const Vec3f* dir_to_light, const float* irradiance,
+                           const float* dist, bool shadows, float (&radiance)[16]) const {
+  models::RayPacket16 shadow;
+  bool any = false;
+  for (int i = 0; i < 16; ++i) {
+    shadow.valid[i] = 0;
+    if (!lane[i].hit || irradiance[i] <= 0.0f) continue;
+    if (lane[i].n_geo.dot(dir_to_light[i]) <= 0.0f || lane[i].n.dot(dir_to_light[i]) <= 0.0f) continue;
+    const Vec3f o = lane[i].p + 1e-5f * lane[i].n_geo;
+    shadow.valid[i] = -1;
+    shadow.ox[i] = o.x(), shadow.oy[i] = o.y(), shadow.oz[i] = o.z();
+    shadow.dx[i] = dir_to_light[i].x(), shadow.dy[i] = dir_to_light[i].y(), shadow.dz[i] = dir_to_light[i].z();
+    shadow.tnear[i] = 0.0f, shadow.tfar[i] = dist[i];
+    any = true;
+  }
+  if (!any) return;
+  std::array<int, 16> blocked{};
+  if (shadows) scene_.Occluded16(shadow, blocked);
+  for (int i = 0; i < 16; ++i) {
+    if (!shadow.valid[i] || blocked[i]) continue;
+    const LaneHit& L = lane[i];
+    const models::Material& m = *L.material;
+    const float cos_i = L.n.dot(dir_to_light[i]);
+    float f = m.albedo * kInvPi;
+    if (m.specular > 0.0f) {  // normalised Blinn-Phong
+      const Vec3f h = (dir_to_light[i] + L.v).normalized();
+      f += m.specular * (m.shininess + 8.0f) * (kInvPi / 8.0f) * std::pow(std::max(0.0f, L.n.dot(h)), m.shininess);
+    }
+    radiance[i] += f * irradiance[i] * cos_i;
+  }
+}
+
+void FrameShader::ShadeLights(const LaneHit (&lane)[16], float (&radiance)[16]) const {
+  Vec3f dirs[16];
+  float irr[16], dist[16];
+  for (const DirectionalLight& sun : lighting_.suns) {
+    const Vec3f Ld = sun.direction_w.cast<float>();
+    for (int i = 0; i < 16; ++i)
+      dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
+    AddLight(lane, dirs, irr, dist, sun.shadows, radiance);
+  }
+  for (const SpotLight& spot : lighting_.spots) {
+    const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
+    const float c_out = std::cos(float(spot.outer_half_angle_rad)), c_in = std::cos(float(spot.inner_half_angle_rad));
+    for (int i = 0; i < 16; ++i) {
+      irr[i] = 0.0f;
+      if (!lane[i].hit) continue;
+      const Vec3f to = P - lane[i].p;
+      const float d2 = to.squaredNorm(), d = std::sqrt(d2);
+      dirs[i] = to / d;
+      dist[i] = d;
+      irr[i] = float(spot.intensity) * Smoothstep(c_out, c_in, -dirs[i].dot(axis)) / d2;
+    }
+    AddLight(lane, dirs, irr, dist, spot.shadows, radiance);
+  }
+}
+
+void FrameShader::ShadeRow(int y) const {
+  float* rad = out_.radiance.ptr<float>(y);
+  std::fill_n(out_.range.ptr<float>(y), width_, std::numeric_limits<float>::infinity());
+  std::fill_n(out_.id.ptr<std::uint16_t>(y), width_, std::uint16_t{0});
+  const std::size_t row_first = std::size_t(y) * width_ * per_pixel_;
+  const std::size_t row_count = std::size_t(width_) * per_pixel_;
+  std::vector<float> acc(width_, 0.0f);
+  for (std::size_t c = 0; c < row_count; c += 16) {
+    models::RayPacket16 rays;
+    const std::size_t count = std::min<std::size_t>(16, row_count - c);
+    if (FillPacket(samples_, row_first + c, count, R_, T_, rays) == 0) continue;
+    models::HitPacket16 hits;
+    scene_.Intersect16(rays, hits);
+    LaneHit lane[16];
+    float radiance[16] = {};
+    ShadePrimary(rays, hits, lane, radiance);
+    bool any_hit = false;
+    for (int i = 0; i < 16; ++i) any_hit = any_hit || lane[i].hit;
+    if (any_hit) ShadeLights(lane, radiance);  // most packets of a space scene see only black sky
+    for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel_] += radiance[i];
+    if (per_pixel_ == 1) {  // the samples are the pixel centres: ground truth from the same hits
+      for (std::size_t i = 0; i < count; ++i) {
+        if (!lane[i].hit) continue;
+        const int x = int((c + i));
+        out_.range.ptr<float>(y)[x] = lane[i].t * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
+        out_.id.ptr<std::uint16_t>(y)[x] = PartId(lane[i].object, lane[i].triangle);
+      }
+    }
+  }
+  for (int x = 0; x < width_; ++x) rad[x] = acc[x] / per_pixel_;
+  if (per_pixel_ > 1) TraceCentres(y);
+}
+
+void FrameShader::TraceCentres(int y) const {
+  for (int x0 = 0; x0 < width_; x0 += 16) {
+    models::RayPacket16 rays;
+    const std::size_t count = std::min(16, width_ - x0);
+    if (FillPacket(centres_, std::size_t(y) * width_ + x0, count, R_, T_, rays) == 0) continue;
+    models::HitPacket16 hits;
+    scene_.Intersect16(rays, hits);
+    for (std::size_t i = 0; i < count; ++i) {
+      if (!rays.valid[i] || hits.object[i] < 0) continue;
+      out_.range.ptr<float>(y)[x0 + i] = hits.t[i] * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
+      out_.id.ptr<std::uint16_t>(y)[x0 + i] = PartId(hits.object[i], hits.triangle[i]);
+    }
+  }
+}
+
+}  // namespace
+
 void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
                       const SensorModel& sensor, RenderOutput& out) const {
-  const int s = options_.supersampling;
-  const int per_pixel = s * s;
-  const Eigen::Matrix3f R = wMc.rotation().cast<float>();
-  const Vec3f T = wMc.translation().cast<float>();
-  // Every radiance pixel is written below; range and id only where a ray hits.
+  // Every radiance pixel is written by the shader; range and id only where a ray hits.
   out.radiance.create(height_, width_, CV_32F);
   out.range.create(height_, width_, CV_32F);
   out.id.create(height_, width_, CV_16U);
-  out.part_labels.clear();
-  std::vector<int> part_offset(scene.object_count() + 1, 0);
-  for (int o = 0; o < scene.object_count(); ++o) {
-    part_offset[o + 1] = part_offset[o] + static_cast<int>(scene.mesh(o).part_names.size());
-    for (const auto& name : scene.mesh(o).part_names) out.part_labels.push_back(fmt::format("{}/{}", o, name));
-  }
-  const float mli_freq = 1.0f / options_.mli_cell_m;
-  // World -> object transforms for the MLI texture, once per frame rather than per hit.
-  std::vector<std::pair<Eigen::Matrix3f, Vec3f>> oMw(scene.object_count());
-  for (int o = 0; o < scene.object_count(); ++o) {
-    const core::SE3 inv = scene.pose(o).Inverse();
-    oMw[o] = {inv.rotation().cast<float>(), inv.translation().cast<float>()};
-  }
-
-  auto shade_row = [&](int y) {
-    float* rad = out.radiance.ptr<float>(y);
-    std::fill_n(out.range.ptr<float>(y), width_, std::numeric_limits<float>::infinity());
-    std::fill_n(out.id.ptr<std::uint16_t>(y), width_, std::uint16_t{0});
-    const std::size_t row_first = std::size_t(y) * width_ * per_pixel;
-    const std::size_t row_count = std::size_t(width_) * per_pixel;
-    std::vector<float> acc(width_, 0.0f);
-    for (std::size_t c = 0; c < row_count; c += 16) {
-      models::RayPacket16 rays;
-      const std::size_t count = std::min<std::size_t>(16, row_count - c);
-      if (FillPacket(samples_.data(), row_first + c, count, R, T, rays) == 0) continue;
-      models::HitPacket16 hits;
-      scene.Intersect16(rays, hits);
-      LaneHit lane[16];
-      float radiance[16] = {};
-      for (int i = 0; i < 16; ++i) {
-        if (!rays.valid[i]) continue;
-        const Vec3f d(rays.dx[i], rays.dy[i], rays.dz[i]);
-        if (hits.object[i] < 0) {
-          if (options_.star_field) {  // sparse fixed stars: a hash of the direction cell
-            const int cx = int(std::floor(d.x() / d.norm() * 900)), cy = int(std::floor(d.y() / d.norm() * 900)),
-                      cz = int(std::floor(d.z() / d.norm() * 900));
-            const std::uint32_t h = Hash(cx, cy, cz);
-            if ((h & 1023u) == 0) radiance[i] = 0.3f * ((h >> 10) & 255u) / 255.0f;
-          }
-          continue;
-        }
-        LaneHit& L = lane[i];
-        L.hit = true;
-        L.t = hits.t[i];
-        L.object = hits.object[i];
-        L.triangle = hits.triangle[i];
-        L.p = Vec3f(rays.ox[i], rays.oy[i], rays.oz[i]) + L.t * d;
-        L.n_geo = Vec3f(hits.nx[i], hits.ny[i], hits.nz[i]);
-        if (L.n_geo.dot(d) > 0) L.n_geo = -L.n_geo;
-        L.n = L.n_geo;
-        L.v = -d.normalized();
-        const models::TriangleMesh& mesh = scene.mesh(L.object);
-        L.material = &mesh.materials[mesh.triangle_material[L.triangle]];
-        if (L.material->material_class == MaterialClass::kMli) {
-          // Crinkled film: perturb the normal by smooth noise fixed to the object.
-          const Vec3f po = (oMw[L.object].first * L.p + oMw[L.object].second) * mli_freq;
-          Vec3f g(ValueNoise(po, 0), ValueNoise(po, 1), ValueNoise(po, 2));
-          g -= g.dot(L.n) * L.n;
-          L.n = (L.n + options_.mli_roughness * g).normalized();
-        }
-        radiance[i] = L.material->albedo * kInvPi * float(lighting.ambient);
-      }
-      bool any_hit = false;
-      for (int i = 0; i < 16; ++i) any_hit = any_hit || lane[i].hit;
-      auto add_light = [&](const Vec3f* dir_to_light, const float* irradiance, const float* dist, bool shadows) {
-        models::RayPacket16 shadow;
-        bool any = false;
-        for (int i = 0; i < 16; ++i) {
-          shadow.valid[i] = 0;
-          if (!lane[i].hit || irradiance[i] <= 0.0f) continue;
-          if (lane[i].n_geo.dot(dir_to_light[i]) <= 0.0f || lane[i].n.dot(dir_to_light[i]) <= 0.0f) continue;
-          const Vec3f o = lane[i].p + 1e-5f * lane[i].n_geo;
-          shadow.valid[i] = -1;
-          shadow.ox[i] = o.x(), shadow.oy[i] = o.y(), shadow.oz[i] = o.z();
-          shadow.dx[i] = dir_to_light[i].x(), shadow.dy[i] = dir_to_light[i].y(), shadow.dz[i] = dir_to_light[i].z();
-          shadow.tnear[i] = 0.0f, shadow.tfar[i] = dist[i];
-          any = true;
-        }
-        if (!any) return;
-        std::array<int, 16> blocked{};
-        if (shadows) scene.Occluded16(shadow, blocked);
-        for (int i = 0; i < 16; ++i) {
-          if (!shadow.valid[i] || blocked[i]) continue;
-          const LaneHit& L = lane[i];
-          const models::Material& m = *L.material;
-          const float cos_i = L.n.dot(dir_to_light[i]);
-          float f = m.albedo * kInvPi;
-          if (m.specular > 0.0f) {  // normalised Blinn-Phong
-            const Vec3f h = (dir_to_light[i] + L.v).normalized();
-            f +=
-                m.specular * (m.shininess + 8.0f) * (kInvPi / 8.0f) * std::pow(std::max(0.0f, L.n.dot(h)), m.shininess);
-          }
-          radiance[i] += f * irradiance[i] * cos_i;
-        }
-      };
-      Vec3f dirs[16];
-      float irr[16], dist[16];
-      // Most packets of a space scene see only black sky: no lights to evaluate.
-      if (any_hit) {
-        for (const DirectionalLight& sun : lighting.suns) {
-          const Vec3f Ld = sun.direction_w.cast<float>();
-          for (int i = 0; i < 16; ++i)
-            dirs[i] = Ld, irr[i] = float(sun.irradiance), dist[i] = std::numeric_limits<float>::infinity();
-          add_light(dirs, irr, dist, sun.shadows);
-        }
-        for (const SpotLight& spot : lighting.spots) {
-          const Vec3f P = spot.position_w.cast<float>(), axis = spot.axis_w.cast<float>();
-          const float c_out = std::cos(float(spot.outer_half_angle_rad)),
-                      c_in = std::cos(float(spot.inner_half_angle_rad));
-          for (int i = 0; i < 16; ++i) {
-            irr[i] = 0.0f;
-            if (!lane[i].hit) continue;
-            const Vec3f to = P - lane[i].p;
-            const float d2 = to.squaredNorm(), d = std::sqrt(d2);
-            dirs[i] = to / d;
-            dist[i] = d;
-            irr[i] = float(spot.intensity) * Smoothstep(c_out, c_in, -dirs[i].dot(axis)) / d2;
-          }
-          add_light(dirs, irr, dist, spot.shadows);
-        }
-      }
-      for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel] += radiance[i];
-      if (per_pixel == 1) {  // the samples are the pixel centres: ground truth from the same hits
-        for (std::size_t i = 0; i < count; ++i) {
-          if (!lane[i].hit) continue;
-          const int x = int((c + i));
-          out.range.ptr<float>(y)[x] = lane[i].t * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
-          out.id.ptr<std::uint16_t>(y)[x] = std::uint16_t(1 + part_offset[lane[i].object] +
-                                                          scene.mesh(lane[i].object).triangle_part[lane[i].triangle]);
-        }
-      }
-    }
-    for (int x = 0; x < width_; ++x) rad[x] = acc[x] / per_pixel;
-    if (per_pixel > 1) {
-      for (int x0 = 0; x0 < width_; x0 += 16) {
-        models::RayPacket16 rays;
-        const std::size_t count = std::min(16, width_ - x0);
-        if (FillPacket(centres_.data(), std::size_t(y) * width_ + x0, count, R, T, rays) == 0) continue;
-        models::HitPacket16 hits;
-        scene.Intersect16(rays, hits);
-        for (std::size_t i = 0; i < count; ++i) {
-          if (!rays.valid[i] || hits.object[i] < 0) continue;
-          out.range.ptr<float>(y)[x0 + i] = hits.t[i] * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
-          out.id.ptr<std::uint16_t>(y)[x0 + i] = std::uint16_t(
-              1 + part_offset[hits.object[i]] + scene.mesh(hits.object[i]).triangle_part[hits.triangle[i]]);
-        }
-      }
-    }
-  };
+  const FrameShader shader(scene, wMc, lighting, options_, samples_.data(), centres_.data(), width_, out);
   InArena(options_.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
-      for (int y = r.begin(); y < r.end(); ++y) shade_row(y);
+      for (int y = r.begin(); y < r.end(); ++y) shader.ShadeRow(y);
     });
     ApplySensor(out.radiance, sensor, out.image);
   });

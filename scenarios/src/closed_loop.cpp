@@ -254,12 +254,10 @@ std::expected<bool, core::Error> ClosedLoopKind::Act(int k, const tracker::edge:
 
 void ClosedLoopKind::WriteVideoFrames(int k, const tracker::edge::EdgeTracker& tracker,
                                       const tracker::edge::EdgeTrackResult& r, const ClosedLoopFrame& f) {
-  cv::Mat canvas = ToBgr8(buffers_.image);
-  DrawEdgeModel(canvas, tracker.modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
-  DrawSites(canvas, tracker.modality(r.level).sites());
-  DrawCaption(canvas, fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.record.t_s, f.record.phase,
-                                  f.record.model, f.record.state, 1e3 * f.err_t_m, f.err_r_deg));
-  chaser_video_->Write(canvas);
+  chaser_video_->Write(
+      DrawTrackedFrame(buffers_.image, tracker.modality(r.level), r.cMo,
+                       fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.record.t_s, f.record.phase,
+                                   f.record.model, f.record.state, 1e3 * f.err_t_m, f.err_r_deg)));
   sim::SensorModel sensor = Sensor(k);
   sensor.frame_index += 1000000;  // its own noise
   sim::Lighting lab_light = lab_.lighting.entries[lab_.lighting.IndexAt(f.record.t_s)].lighting;
@@ -272,10 +270,8 @@ void ClosedLoopKind::WriteVideoFrames(int k, const tracker::edge::EdgeTracker& t
 }
 
 std::expected<ClosedLoopRun, core::Error> ClosedLoopKind::Finish() {
-  if (chaser_video_) {
-    if (auto ok = chaser_video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
-    if (auto ok = lab_video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
-  }
+  if (auto ok = OverlayVideo::CloseIfOpen(chaser_video_); !ok) return std::unexpected(ok.error());
+  if (auto ok = OverlayVideo::CloseIfOpen(lab_video_); !ok) return std::unexpected(ok.error());
   if (run_.frames.empty()) return std::unexpected(core::Error::Internal("the closed loop ran no frame"));
   const ClosedLoopFrame& last = run_.frames.back();
   if (!run_.converged) run_.phases.push_back({planner_.phase().name, phase_frames_, last.err_t_m, last.err_r_deg});

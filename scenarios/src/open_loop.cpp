@@ -127,22 +127,14 @@ class OpenLoopKind {
   std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker& tracker,
                                        const tracker::edge::EdgeTrackResult& r, const FrameRecord& f) {
     if (!video_) return true;
-    cv::Mat canvas = ToBgr8(buffers_.image);
-    DrawEdgeModel(canvas, tracker.modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
-    DrawSites(canvas, tracker.modality(r.level).sites());
-    DrawCaption(canvas, fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f}% {:.3f}% {:.3f}% {:.2f} deg", f.t_s,
-                                    f.distance_m, f.phase, f.model, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2],
-                                    std::abs(f.err_deg[1])));
-    video_->Write(canvas);
+    video_->Write(DrawTrackedFrame(
+        buffers_.image, tracker.modality(r.level), r.cMo,
+        fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f}% {:.3f}% {:.3f}% {:.2f} deg", f.t_s, f.distance_m,
+                    f.phase, f.model, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2], std::abs(f.err_deg[1]))));
     return true;
   }
 
-  std::expected<void, core::Error> Finish() {
-    if (video_) {
-      if (auto ok = video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
-    }
-    return {};
-  }
+  std::expected<void, core::Error> Finish() { return OverlayVideo::CloseIfOpen(video_); }
 
  private:
   // Seed 004 IV.C.3: in low light the panels vanish and the antennas carry the tracking,

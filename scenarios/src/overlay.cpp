@@ -47,6 +47,21 @@ void DrawCaption(cv::Mat& bgr, const std::string& text) {
   cv::putText(bgr, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
+cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::edge::EdgeModality& modality, const core::SE3& cMo,
+                         const std::string& caption) {
+  cv::Mat canvas = ToBgr8(image);
+  DrawEdgeModel(canvas, modality, cMo, cv::Scalar(255, 200, 0));
+  DrawSites(canvas, modality.sites());
+  DrawCaption(canvas, caption);
+  return canvas;
+}
+
+std::expected<void, core::Error> OverlayVideo::CloseIfOpen(std::optional<OverlayVideo>& video) {
+  if (!video) return {};
+  if (auto ok = video->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
+  return {};
+}
+
 std::expected<OverlayVideo, std::string> OverlayVideo::Open(const std::filesystem::path& path, double fps,
                                                             cv::Size size) {
   OverlayVideo v;

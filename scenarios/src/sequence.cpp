@@ -219,20 +219,13 @@ class SequenceKind {
       if (!v) return std::unexpected(core::Error::Io(v.error()));
       video_.emplace(std::move(*v));
     }
-    cv::Mat canvas = ToBgr8(image_);
-    DrawEdgeModel(canvas, tracker.modality(r.level), r.cMo, cv::Scalar(255, 200, 0));
-    DrawSites(canvas, tracker.modality(r.level).sites());
-    DrawCaption(canvas, fmt::format("frame {}  {}  {}  {}/{} sites", f.index, f.model, f.state, f.found, f.sites));
-    video_->Write(canvas);
+    video_->Write(
+        DrawTrackedFrame(image_, tracker.modality(r.level), r.cMo,
+                         fmt::format("frame {}  {}  {}  {}/{} sites", f.index, f.model, f.state, f.found, f.sites)));
     return true;
   }
 
-  std::expected<void, core::Error> Finish() {
-    if (video_) {
-      if (auto ok = video_->Close(); !ok) return std::unexpected(core::Error::Io(ok.error()));
-    }
-    return {};
-  }
+  std::expected<void, core::Error> Finish() { return OverlayVideo::CloseIfOpen(video_); }
 
  private:
   const SequenceConfig& c_;

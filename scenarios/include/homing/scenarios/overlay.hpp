@@ -7,11 +7,13 @@
 #include <expected>
 #include <filesystem>
 #include <memory>
+#include <optional>
 #include <string>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
 
+#include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/tracker/edge/edge_modality.hpp"
 
@@ -27,6 +29,9 @@ void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, co
 void DrawSites(cv::Mat& bgr, const std::vector<tracker::edge::EdgeSite>& sites);
 // A line of text at the top left (frame time, model, state).
 void DrawCaption(cv::Mat& bgr, const std::string& text);
+// The camera image with the tracked model at the result's pose, its sites and a caption.
+cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::edge::EdgeModality& modality, const core::SE3& cMo,
+                         const std::string& caption);
 
 class OverlayVideo {
  public:
@@ -39,6 +44,8 @@ class OverlayVideo {
   void Write(const cv::Mat& bgr);
   // Finishes the file and moves it to its final name.
   std::expected<void, std::string> Close();
+  // Close() for an optional video, as a run's I/O error.
+  static std::expected<void, core::Error> CloseIfOpen(std::optional<OverlayVideo>& video);
 
  private:
   OverlayVideo() = default;

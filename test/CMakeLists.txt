@@ -70,6 +70,8 @@ if(HOMING_WITH_VISP)
 endif()
 
 # The installed package: a small outside program built with find_package(homing).
+# The consumer gets this build's compiler and linker flags (the sanitizers in the asan preset).
 add_test(NAME package.find_package_and_link
-         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR})
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
+                 "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" ${CMAKE_BUILD_TYPE})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 600)

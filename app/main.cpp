@@ -40,7 +40,7 @@ int RunPointApproach(const hs::PointApproachConfig& config, const std::string& o
   const hs::PointApproachCampaign campaign = hs::RunPointApproachCampaign(config);
   if (auto ok = hs::WritePointApproachOutputs(campaign, out_dir); !ok) return Fail(homing::core::Error::Io(ok.error()));
   fmt::print("{}", hs::PointApproachSummaryJson(campaign));
-  fmt::print(stderr, "homing: wrote {}/summary.json, runs.csv, cycles.csv\n", out_dir);
+  fmt::print(stderr, "homing: wrote {}/summary.json, runs.csv, frames.csv\n", out_dir);
   const bool all_reached = std::all_of(campaign.tracked.begin(), campaign.tracked.end(), [](const auto& r) {
     return r.outcome == homing::core::MissionOutcome::kReachedGoal;
   });
@@ -81,6 +81,14 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
     return Report(hs::RunSequence(*p, VideoPath(out_dir, video)), out_dir, hs::WriteSequenceOutputs,
                   hs::SequenceSummaryJson, "summary.json, frames.csv" + with_video,
                   [](const auto& r) { return AllTracked(r); });
+  }
+  if (const auto* p = std::get_if<hs::RoverCampaignConfig>(&scenario)) {
+    return Report(hs::RunRoverCampaign(*p), out_dir, hs::WriteRoverCampaignOutputs, hs::RoverCampaignSummaryJson,
+                  "summary.json, targets.csv, frames.csv", [](const auto& r) {
+                    return std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
+                      return row.tracker != "flown" || row.tracked == row.targets;
+                    });
+                  });
   }
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
     return Report(hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs,

@@ -10,5 +10,6 @@ homing_library(NAME models
     src/ray_scene.cpp
     src/satellite.cpp
     src/space_scaling.cpp
+    src/terrain.cpp
   DEPS homing::core
   PRIVATE_DEPS assimp::assimp embree fmt::fmt)

@@ -7,6 +7,9 @@ homing_library(NAME scenarios
     src/open_loop.cpp
     src/overlay.cpp
     src/point_approach.cpp
+    src/rover_campaign.cpp
+    src/rover_rig.cpp
+    src/rover_scenario_file.cpp
     src/run_summary.cpp
     src/scenario_file.cpp
     src/sequence.cpp

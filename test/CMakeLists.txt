@@ -34,11 +34,11 @@ homing_test(NAME models_tests
   LIBS homing::models)
 
 homing_test(NAME sim_tests
-  SOURCES sim/renderer_test.cpp sim/sensor_test.cpp
+  SOURCES sim/renderer_test.cpp sim/rover_world_test.cpp sim/sensor_test.cpp
   LIBS homing::sim)
 
 homing_test(NAME tracker_tests
-  SOURCES tracker/edge_tracker_test.cpp tracker/modality_test.cpp
+  SOURCES tracker/edge_tracker_test.cpp tracker/modality_test.cpp tracker/target_test.cpp
   LIBS homing::tracker homing::sim)
 
 homing_test(NAME arm_tests
@@ -52,6 +52,7 @@ homing_test(NAME servo_tests
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
           scenarios/translation_sweep_test.cpp scenarios/sequence_test.cpp scenarios/closed_loop_test.cpp
+          scenarios/rover_campaign_test.cpp
   LIBS homing::scenarios opencv_imgcodecs)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")

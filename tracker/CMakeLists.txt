@@ -6,5 +6,10 @@ homing_library(NAME tracker
     src/edge/moving_edge.cpp
     src/klt/klt_modality.cpp
     src/pose_optimizer.cpp
+    src/target/ncc.cpp
+    src/target/point_stereo_match.cpp
+    src/target/point_stereo_tracker.cpp
+    src/target/template_warp.cpp
+    src/target/visual_target_tracker.cpp
   DEPS homing::models opencv_core opencv_imgproc opencv_calib3d opencv_video
   PRIVATE_DEPS fmt::fmt)

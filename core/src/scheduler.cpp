@@ -102,6 +102,14 @@ std::string_view ToString(MissionOutcome outcome) {
   return "unknown";
 }
 
+StopDecision DecideAtStop(const StopAndTrackParams& params, const TrackerStatus& status, const TrackReport& report) {
+  if (status.state == TrackerState::kFailed) return {MissionOutcome::kTrackerFailed, {}};
+  if (status.state == TrackerState::kNormal && params.exit.Reached(report.distance_to_target_m)) {
+    return {MissionOutcome::kReachedGoal, {}};
+  }
+  return {std::nullopt, NextStep(params.step, report.distance_to_target_m, params.exit.goal_distance_m)};
+}
+
 std::expected<void, std::string> StopAndTrackParams::Validate() const {
   if (auto ok = step.Validate(); !ok) return std::unexpected("step: " + ok.error());
   if (auto ok = exit.Validate(); !ok) return std::unexpected("exit: " + ok.error());

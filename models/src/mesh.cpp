@@ -15,6 +15,7 @@ MaterialClass ClassifyMaterialName(const std::string& name) {
   if (starts("metal")) return MaterialClass::kMetal;
   if (starts("white")) return MaterialClass::kWhitePaint;
   if (starts("black")) return MaterialClass::kBlack;
+  if (starts("regolith") || starts("rock")) return MaterialClass::kRegolith;
   return MaterialClass::kDiffuse;
 }
 
@@ -38,6 +39,9 @@ Material DefaultMaterial(const std::string& name) {
       break;
     case MaterialClass::kBlack:
       m.albedo = 0.04f;
+      break;
+    case MaterialClass::kRegolith:  // Mars-like: dark, matte, natural low-contrast texture
+      m.albedo = 0.25f, m.texture_contrast = 0.45f, m.texture_relief = 0.35f, m.texture_cell_m = 0.16f;
       break;
   }
   return m;

@@ -62,6 +62,7 @@ std::expected<int, std::string> RayScene::AddObject(std::shared_ptr<const Triang
   Impl& s = *impl_;
   RTCScene blas = rtcNewScene(s.device);
   rtcSetSceneBuildQuality(blas, RTC_BUILD_QUALITY_HIGH);
+  rtcSetSceneFlags(blas, RTC_SCENE_FLAG_ROBUST);  // watertight: no rays through shared edges (terrain grids)
   RTCGeometry g = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
   auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
                                                         3 * sizeof(float), mesh->vertices.size()));

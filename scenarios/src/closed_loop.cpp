@@ -201,7 +201,7 @@ std::expected<std::optional<AcquiredFrame>, core::Error> ClosedLoopKind::Acquire
   lab_.scene.Commit();
   if (k == 0) tracker.Initialize(cMo_);  // the seed's manual initialisation
   renderer_.Render(lab_.scene, wMc_, lab_.lighting.entries[lab_.lighting.IndexAt(t)].lighting, Sensor(k), buffers_);
-  return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, cMo_};
+  return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, cMo_, std::nullopt};
 }
 
 core::Twist ClosedLoopKind::ServoTwist(const tracker::edge::EdgeTrackResult& r, ClosedLoopFrame& f) const {

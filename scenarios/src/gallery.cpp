@@ -12,17 +12,13 @@
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/visible_edges.hpp"
 
+#include "run_summary.hpp"
+
 namespace homing::scenarios {
 namespace {
 
 using core::SE3;
 using core::Vec3;
-
-std::expected<void, std::string> WritePng(const std::filesystem::path& path, const cv::Mat& image) {
-  std::vector<std::uint8_t> png;
-  if (!cv::imencode(".png", image, png)) return std::unexpected(fmt::format("{}: PNG encoding failed", path.string()));
-  return core::WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
-}
 
 }  // namespace
 
@@ -66,7 +62,7 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
     sensor.seed = 11;
     const sim::RenderOutput out = renderer.Render(*scene, wMc, light, sensor);
     const auto path = out_dir / fmt::format("{}.png", s.name);
-    if (auto ok = WritePng(path, out.image); !ok) return std::unexpected(ok.error());
+    if (auto ok = WritePngAtomically(path, out.image); !ok) return std::unexpected(ok.error());
     written.push_back(path);
     // The same frame with the visible edges of the line model drawn in green.
     const models::LineModel model = std::string(s.model) == "far"    ? models::BuildSatelliteFarModel(p)
@@ -80,7 +76,7 @@ std::expected<std::vector<std::filesystem::path>, std::string> WriteGallery(cons
                    cv::Scalar(0, 220, 0), -1);
     }
     const auto overlay_path = out_dir / fmt::format("{}_{}_model.png", s.name, s.model);
-    if (auto ok = WritePng(overlay_path, overlay); !ok) return std::unexpected(ok.error());
+    if (auto ok = WritePngAtomically(overlay_path, overlay); !ok) return std::unexpected(ok.error());
     written.push_back(overlay_path);
   }
   return written;

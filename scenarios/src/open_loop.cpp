@@ -121,7 +121,7 @@ class OpenLoopKind {
     }
     ApplyLightingEvent(t, tracker);
     world_.Render(k, point->cMo, buffers_);
-    return AcquiredFrame{buffers_.image, t, -1, point->phase, point->cMo};
+    return AcquiredFrame{buffers_.image, t, -1, point->phase, point->cMo, std::nullopt};
   }
 
   std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker& tracker,

@@ -6,12 +6,16 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 #include <random>
+#include <utility>
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/core/stereo.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
+#include "homing/tracker/target/point_stereo_tracker.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -40,9 +44,13 @@ struct Mast {
   double pan_rad = 0.0, tilt_rad = 0.0;
 };
 
-class PointApproachMission {
+// The rover point approach as a kind of the one frame loop: at each stop point the mast
+// at the predicted target, measure (pixels simulated from the truth, named so), update
+// the point-stereo tracker, then decide (core::DecideAtStop), drive with slip and dead
+// reckon. Without tracking the target is only predicted from the designation.
+class PointApproachKind {
  public:
-  PointApproachMission(const PointApproachConfig& c, std::uint64_t seed, bool tracking)
+  PointApproachKind(const PointApproachConfig& c, std::uint64_t seed, bool tracking)
       : c_(c), rng_(seed), tracking_(tracking) {
     camera_.width_px = c.width_px;
     camera_.height_px = c.height_px;
@@ -52,41 +60,88 @@ class PointApproachMission {
     camera_.distortion.k1 = c.radial_k1;
     const double b = c.target_bearing_deg * kDeg;
     target_W_ = Vec3(c.target_range_m * std::cos(b), c.target_range_m * std::sin(b), c.target_height_m);
+    params_.step = {c.step_fraction, c.navigator_max_step_m, c.pose_estimator_max_step_m};
+    params_.exit = {c.goal_distance_m, c.goal_tolerance_m};
+    params_.tracker.max_lost_updates = c.max_lost_updates;
     // Designation: the operator's pixel is the true one; stereo gives the first estimate.
     PointAt(target_W_);
-    const auto first = MeasureTarget();
-    target_W_est_ = first ? wMr_est_ * first->point : target_W_;
-    last_fix_range_m_ = first ? first->range_m : c.target_range_m;
+    const auto first = SimulatedPixels();
+    std::expected<core::Triangulation, std::string> fix = std::unexpected(std::string("camera model"));
+    if (first && cams_)
+      fix = core::TriangulatePixels(cams_->first, first->left_px, cams_->second, first->right_px, 0.0);
+    target_W_est_ = fix ? wMr_est_ * fix->point : target_W_;
+    designation_range_m_ = fix ? fix->range_m : c.target_range_m;
     designation_error_m_ = (target_W_est_ - target_W_).norm();
   }
 
-  void Acquire() { PointAt(wMr_est_.Inverse() * target_W_est_); }
+  tracker::target::PointStereoParams TrackerParams() const {
+    tracker::target::PointStereoParams p;
+    p.baseline_m = c_.baseline_m;
+    p.focal_px = c_.FocalPx();
+    p.pixel_sigma_px = c_.pixel_noise_px;
+    p.distance_tolerance_sigma = c_.distance_tolerance_sigma;
+    p.slip_mean = c_.slip_mean;
+    p.slip_sigma = c_.slip_sigma;
+    p.state = params_.tracker;
+    return p;
+  }
+  double designation_range_m() const { return designation_range_m_; }
+  double designation_error_m() const { return designation_error_m_; }
+  const core::StopAndTrackParams& params() const { return params_; }
 
-  core::TrackReport Track() {
-    const Vec3 predicted_R = wMr_est_.Inverse() * target_W_est_;
-    const double predicted = predicted_R.head<2>().norm();
-    if (!tracking_) return {true, predicted};
-    const auto measured = MeasureTarget();
-    if (!measured) return {false, predicted};
-    // Seed 001 loss criterion 3, tolerance recomputed at every update (its Fig. 5):
-    // the 3-sigma stereo range errors of this and of the last accepted measurement
-    // (eq. 1 with 1 px is 3 sigma) and the slip the wheel odometry cannot see since
-    // that measurement, bounded by its mean plus three sigma.
-    const double stereo_now = core::StereoRangeError(measured->range_m, c_.baseline_m, c_.FocalPx(), 1.0);
-    const double stereo_prev = core::StereoRangeError(last_fix_range_m_, c_.baseline_m, c_.FocalPx(), 1.0);
-    const double k = c_.distance_tolerance_sigma / 3.0;
-    const double odometry_bound = (c_.slip_mean + 3.0 * c_.slip_sigma) * driven_since_fix_m_;
-    const double tolerance = std::hypot(k * stereo_now, k * stereo_prev, odometry_bound);
-    const double distance = measured->point.head<2>().norm();
-    if (std::abs(distance - predicted) > tolerance) return {false, predicted};
-    last_fix_range_m_ = measured->range_m;
-    driven_since_fix_m_ = 0.0;
-    target_W_est_ = wMr_est_ * measured->point;
-    return {true, distance};
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::target::PointStereoTracker&) {
+    PointAt(wMr_est_.Inverse() * target_W_est_);
+    AcquiredFrame frame;
+    frame.t_s = k;  // one stop per second of mission time
+    frame.phase = "approach";
+    frame.cMo_true = SE3(Mat3::Identity(), wMr_true_.Inverse() * target_W_);
+    if (tracking_) frame.stereo_px_simulated_from_truth = SimulatedPixels();
+    return frame;
   }
 
-  void Act(double step_m) {
-    // Turn to face the estimated target, then drive. Truth slips; odometry does not know.
+  tracker::target::PointStereoUpdate Track(tracker::target::PointStereoTracker& tracker, const AcquiredFrame& frame) {
+    const Vec3 predicted_R = wMr_est_.Inverse() * target_W_est_;
+    if (!tracking_) {  // dead reckoning from the designation: the prediction is all there is
+      tracker::target::PointStereoUpdate u;
+      u.target_found = true;
+      u.p_r = predicted_R;
+      u.distance_m = predicted_R.head<2>().norm();
+      return u;
+    }
+    std::optional<tracker::target::StereoObservation> observed;
+    if (cams_ && frame.stereo_px_simulated_from_truth) {
+      observed = tracker::target::StereoObservation{cams_->first, cams_->second, *frame.stereo_px_simulated_from_truth};
+    }
+    auto u = tracker.Update(observed, predicted_R);
+    if (u.target_found) target_W_est_ = wMr_est_ * u.p_r;
+    return u;
+  }
+
+  std::expected<bool, core::Error> Act(int, tracker::target::PointStereoTracker& tracker,
+                                       const tracker::target::PointStereoUpdate& u, const FrameRecord& record) {
+    const core::StopDecision d = core::DecideAtStop(params_, u.status, {u.target_found, u.distance_m});
+    stops_.push_back({record, TrueDistance(), TargetError(), d.step});
+    if (d.outcome) {
+      outcome_ = *d.outcome;
+      return false;
+    }
+    Drive(d.step.step_m);
+    tracker.Drove(d.step.step_m);
+    wMr_est_ = wMr_est_ * odometry_increment_;  // the pose estimate: odometry alone
+    return true;
+  }
+
+  core::MissionOutcome outcome() const { return outcome_; }
+  std::vector<PointApproachCycle>& stops() { return stops_; }
+  double TrueDistance() const { return (wMr_true_.Inverse() * target_W_).head<2>().norm(); }
+  // Target position error in the rover frame: what the arm or the goal would miss by.
+  double TargetError() const {
+    return ((wMr_est_.Inverse() * target_W_est_) - (wMr_true_.Inverse() * target_W_)).norm();
+  }
+
+ private:
+  // Turn to face the estimated target, then drive. Truth slips; odometry does not know.
+  void Drive(double step_m) {
     const Vec3 p = wMr_est_.Inverse() * target_W_est_;
     const double turn = std::atan2(p.y(), p.x());
     std::normal_distribution<double> slip(c_.slip_mean, c_.slip_sigma);
@@ -95,23 +150,16 @@ class PointApproachMission {
     const double actual_turn = turn + heading(rng_);
     wMr_true_ = wMr_true_ * PlanarPose(0, 0, actual_turn) * PlanarPose(actual, 0, 0);
     odometry_increment_ = PlanarPose(0, 0, turn) * PlanarPose(step_m, 0, 0);
-    driven_since_fix_m_ += step_m;
   }
 
-  void EstimatePose() { wMr_est_ = wMr_est_ * odometry_increment_; }
-
-  double TrueDistance() const { return (wMr_true_.Inverse() * target_W_).head<2>().norm(); }
-  // Target position error in the rover frame: what the arm or the goal would miss by.
-  double TargetError() const {
-    return ((wMr_est_.Inverse() * target_W_est_) - (wMr_true_.Inverse() * target_W_)).norm();
-  }
-  double designation_error_m() const { return designation_error_m_; }
-
- private:
-  // Simple (aligned) pointing: the mast head looks at the point.
+  // Simple (aligned) pointing: the mast head looks at the point; the stop's CAHVOR pair.
   void PointAt(const Vec3& p_R) {
     mast_.pan_rad = std::atan2(p_R.y(), p_R.x());
     mast_.tilt_rad = std::atan2(c_.mast_height_m - p_R.z(), p_R.head<2>().norm());
+    auto left = core::PinholeToCahvor(camera_, RoverToCamera(+1.0));
+    auto right = core::PinholeToCahvor(camera_, RoverToCamera(-1.0));
+    cams_.reset();
+    if (left && right) cams_.emplace(std::move(*left), std::move(*right));
   }
 
   SE3 RoverToCamera(double side) const {
@@ -120,48 +168,36 @@ class PointApproachMission {
     return rMhead * SE3(BodyToCamera(), Vec3(0, side * c_.baseline_m / 2.0, 0));
   }
 
-  // Point stereo through CAHVOR models expressed in the rover frame.
-  std::expected<core::Triangulation, std::string> MeasureTarget() {
-    const auto left = core::PinholeToCahvor(camera_, RoverToCamera(+1.0));
-    const auto right = core::PinholeToCahvor(camera_, RoverToCamera(-1.0));
-    if (!left || !right) return std::unexpected(std::string("camera model"));
+  // Simulated from the truth: the true target projected through the exact cameras, plus
+  // pixel noise; nothing when it leaves either image.
+  std::optional<tracker::target::StereoPixels> SimulatedPixels() {
+    if (!cams_) return std::nullopt;
     const Vec3 target_R = wMr_true_.Inverse() * target_W_;
     std::normal_distribution<double> noise(0.0, c_.pixel_noise_px);
     Vec2 px[2];
-    const core::CahvorCamera* cams[2] = {&*left, &*right};
+    const core::CahvorCamera* cams[2] = {&cams_->first, &cams_->second};
     for (int i = 0; i < 2; ++i) {
       const auto proj = cams[i]->Project(target_R);
-      if (!proj) return std::unexpected(std::string(core::ToString(proj.error())));
+      if (!proj) return std::nullopt;
       px[i] = proj->pixel + Vec2(noise(rng_), noise(rng_));
-      if (!camera_.InImage(px[i])) return std::unexpected(std::string("target out of the image"));
+      if (!camera_.InImage(px[i])) return std::nullopt;
     }
-    return core::TriangulatePixels(*left, px[0], *right, px[1], c_.pixel_noise_px);
+    return tracker::target::StereoPixels{px[0], px[1]};
   }
 
   PointApproachConfig c_;
+  core::StopAndTrackParams params_;
   std::mt19937_64 rng_;
   bool tracking_;
   core::PinholeCamera camera_;
+  std::optional<std::pair<core::CahvorCamera, core::CahvorCamera>> cams_;  // this stop's stereo pair
   Vec3 target_W_, target_W_est_;
   SE3 wMr_true_, wMr_est_, odometry_increment_;
   Mast mast_;
-  double last_fix_range_m_ = 0.0;    // range of the last accepted stereo measurement
-  double driven_since_fix_m_ = 0.0;  // commanded travel since then
+  double designation_range_m_ = 0.0;
   double designation_error_m_ = 0.0;
-};
-
-// A mission that records ground truth per stop around the real one.
-struct RecordingMission {
-  PointApproachMission& mission;
-  std::vector<std::pair<double, double>> truth;  // true distance, target error per stop
-  void Acquire() { mission.Acquire(); }
-  core::TrackReport Track() {
-    const core::TrackReport r = mission.Track();
-    truth.emplace_back(mission.TrueDistance(), mission.TargetError());
-    return r;
-  }
-  void Act(double step_m) { mission.Act(step_m); }
-  void EstimatePose() { mission.EstimatePose(); }
+  core::MissionOutcome outcome_ = core::MissionOutcome::kCycleLimit;
+  std::vector<PointApproachCycle> stops_;
 };
 
 struct Stats {
@@ -226,24 +262,19 @@ std::expected<void, std::string> PointApproachConfig::Validate() const {
 }
 
 PointApproachRun RunPointApproach(const PointApproachConfig& config, std::uint64_t seed, bool tracking) {
-  PointApproachMission mission(config, seed, tracking);
-  RecordingMission recorder{mission, {}};
-  core::StopAndTrackParams params;
-  params.step = {config.step_fraction, config.navigator_max_step_m, config.pose_estimator_max_step_m};
-  params.exit = {config.goal_distance_m, config.goal_tolerance_m};
-  params.tracker.max_lost_updates = config.max_lost_updates;
-  const core::StopAndTrackLog log = core::RunStopAndTrack(recorder, params);
+  PointApproachKind kind(config, seed, tracking);
+  tracker::target::PointStereoTracker tracker(kind.TrackerParams(), kind.designation_range_m());
+  // The kind never fails (its measurements are simulated); a loop error would be internal.
+  const auto records = RunTrackingLoop(kind, tracker, kind.params().max_cycles);
   PointApproachRun run;
   run.seed = seed;
   run.tracking = tracking;
-  run.outcome = log.outcome;
-  run.stops = static_cast<int>(log.cycles.size());
-  run.designation_error_m = mission.designation_error_m();
-  run.final_distance_m = mission.TrueDistance();
-  run.final_target_error_m = mission.TargetError();
-  for (std::size_t i = 0; i < log.cycles.size(); ++i) {
-    run.cycles.push_back({log.cycles[i], recorder.truth[i].first, recorder.truth[i].second});
-  }
+  run.outcome = records ? kind.outcome() : core::MissionOutcome::kCycleLimit;
+  run.stops = static_cast<int>(kind.stops().size());
+  run.designation_error_m = kind.designation_error_m();
+  run.final_distance_m = kind.TrueDistance();
+  run.final_target_error_m = kind.TargetError();
+  run.cycles = std::move(kind.stops());
   return run;
 }
 
@@ -306,17 +337,15 @@ std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCa
     }
   }
   if (auto ok = core::WriteFileAtomically(out_dir / "runs.csv", runs); !ok) return ok;
-  std::string cycles =
-      "stop,state,target_found,estimated_distance_m,true_distance_m,target_error_m,step_m,step_limited_by\n";
+  std::string frames = FrameCsvHeader() + ",true_distance_m,target_error_m,step_m,step_limited_by\n";
   if (!campaign.tracked.empty()) {
     for (const auto& cy : campaign.tracked.front().cycles) {
-      cycles += fmt::format("{},{},{},{:.6f},{:.6f},{:.6f},{:.6f},{}\n", cy.record.cycle,
-                            core::ToString(cy.record.status.state), cy.record.report.target_found ? 1 : 0,
-                            cy.record.report.distance_to_target_m, cy.true_distance_m, cy.target_error_m,
-                            cy.record.step.step_m, core::ToString(cy.record.step.limited_by));
+      frames +=
+          FrameCsvColumns(cy.record) + fmt::format(",{:.6f},{:.6f},{:.6f},{}\n", cy.true_distance_m, cy.target_error_m,
+                                                   cy.step.step_m, core::ToString(cy.step.limited_by));
     }
   }
-  return core::WriteFileAtomically(out_dir / "cycles.csv", cycles);
+  return core::WriteFileAtomically(out_dir / "frames.csv", frames);
 }
 
 }  // namespace homing::scenarios

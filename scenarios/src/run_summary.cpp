@@ -1,7 +1,13 @@
 #include "run_summary.hpp"
 
+#include <fmt/format.h>
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <opencv2/imgcodecs.hpp>
+#include <vector>
+
+#include "homing/core/atomic_file.hpp"
 
 namespace homing::scenarios {
 
@@ -32,6 +38,12 @@ nlohmann::json PoseErrorJson(const std::vector<double> (&e)[6]) {
   const char* names[6] = {"x_pct", "y_pct", "z_pct", "rot_x_deg", "rot_y_deg", "rot_z_deg"};
   for (int i = 0; i < 6; ++i) j[names[i]] = StatsJson(e[i], true);
   return j;
+}
+
+std::expected<void, std::string> WritePngAtomically(const std::filesystem::path& path, const cv::Mat& image) {
+  std::vector<std::uint8_t> png;
+  if (!cv::imencode(".png", image, png)) return std::unexpected(fmt::format("{}: PNG encoding failed", path.string()));
+  return core::WriteFileAtomically(path, std::string_view(reinterpret_cast<const char*>(png.data()), png.size()));
 }
 
 }  // namespace homing::scenarios

@@ -2,7 +2,11 @@
 // Pieces the scenario runners share (private to scenarios/): seed 004's nominal sun (the
 // directions in the mock-up's frame) and the summary.json statistics of per-frame errors
 // and timings.
+#include <expected>
+#include <filesystem>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
+#include <string>
 #include <vector>
 
 #include "homing/sim/lighting.hpp"
@@ -15,5 +19,7 @@ sim::Lighting NominalSun();
 nlohmann::json StatsJson(const std::vector<double>& values, bool absolute);
 // "error": x_pct, y_pct, z_pct, rot_x_deg, rot_y_deg, rot_z_deg from the six per-frame series.
 nlohmann::json PoseErrorJson(const std::vector<double> (&errors)[6]);
+// An image as PNG, written atomically.
+std::expected<void, std::string> WritePngAtomically(const std::filesystem::path& path, const cv::Mat& image);
 
 }  // namespace homing::scenarios

@@ -1,16 +1,14 @@
 #include "homing/scenarios/scenario_file.hpp"
 
+#include "homing_try.hpp"
+
 #include <fmt/format.h>
 
 #include "homing/scenarios/yaml_fields.hpp"
+#include "rover_scenario_file.hpp"
 
 namespace homing::scenarios {
 namespace {
-
-#define HOMING_TRY(expr)                                              \
-  do {                                                                \
-    if (auto _ok = (expr); !_ok) return std::unexpected(_ok.error()); \
-  } while (0)
 
 // Fields several kinds share.
 std::expected<void, core::InputError> ReadSeed(const YamlFields& root, std::uint64_t& seed) {
@@ -343,8 +341,6 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
   return c;
 }
 
-#undef HOMING_TRY
-
 }  // namespace
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file) {
@@ -353,8 +349,8 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
   if (kind.empty())
-    return std::unexpected(
-        root->ErrorAt("kind", "missing (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach)"));
+    return std::unexpected(root->ErrorAt(
+        "kind", "missing (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach, rover)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
     if (!c) return std::unexpected(c.error());
@@ -375,6 +371,11 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
+  if (kind == "rover") {
+    auto c = ParseRoverCampaign(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
@@ -382,8 +383,9 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   }
   return std::unexpected(root->ErrorAt(
       "kind",
-      fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach)",
-                  kind)));
+      fmt::format(
+          "unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach, rover)",
+          kind)));
 }
 
 Scenario DefaultScenario() {

@@ -201,7 +201,7 @@ class SequenceKind {
       return std::unexpected(core::Error::BadInput(fmt::format("frame {}: {}x{} px, but the camera file says {}x{}",
                                                                index, grey.cols, grey.rows, width_px_, height_px_)));
     }
-    AcquiredFrame frame{grey, k / c_.rate_hz, index, "", std::nullopt};
+    AcquiredFrame frame{grey, k / c_.rate_hz, index, "", std::nullopt, std::nullopt};
     if (truth_.given()) {
       auto gt = truth_.At(index, k);
       if (!gt) return std::unexpected(core::Error::BadInput(gt.error()));

@@ -5,11 +5,15 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <optional>
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/look_at.hpp"
+#include "homing/core/so3.hpp"
+#include "homing/core/types.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/open_loop.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 
 namespace homing::scenarios {
@@ -44,6 +48,40 @@ double FocalPx(const core::Camera& camera, const std::string& axis) {
   return a && b ? (*b - *a).norm() / 2e-4 : 1.0;
 }
 
+// One trial as a kind of the one frame loop: render the scripted pose, score the
+// estimate, stop at the first frame not followed.
+template <typename PoseAt>
+struct TrialKind {
+  const OpenLoopWorld& world;
+  SweepTrial& trial;
+  double distance_m;
+  int moving_frames;
+  PoseAt pose_at;
+  sim::RenderOutput buffers;
+
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker&) {
+    if (k > moving_frames) return std::nullopt;
+    const core::SE3 truth = pose_at(k);
+    world.Render(k, truth, buffers);
+    return AcquiredFrame{buffers.image, 0.0, -1, "", truth, std::nullopt};
+  }
+  std::expected<bool, core::Error> Act(int k, tracker::edge::EdgeTracker&, const tracker::edge::EdgeTrackResult& r,
+                                       const FrameRecord& f) {
+    const core::SE3& truth = *f.cMo_true;
+    const double err_pct = 100.0 * (r.cMo.translation() - truth.translation()).norm() / distance_m;
+    const double err_deg = core::LogSO3(r.cMo.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
+    trial.frames = k + 1;
+    trial.max_err_pct = std::max(trial.max_err_pct, std::isfinite(err_pct) ? err_pct : 1e9);
+    trial.max_err_deg = std::max(trial.max_err_deg, std::isfinite(err_deg) ? err_deg : 1e9);
+    if (!r.target_found || !(err_pct < 1.0) || !(err_deg < 5.0)) {
+      trial.followed = false;
+      trial.first_failure = k;
+      return false;
+    }
+    return true;
+  }
+};
+
 SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c, const std::string& configuration,
                     double d, const std::string& axis, double speed_px) {
   SweepTrial trial{configuration, axis, d, speed_px};
@@ -61,24 +99,9 @@ SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c,
   auto tracker = tracker::edge::EdgeTracker::Create(TrackerFor(configuration, world.params(), c), cam, &world.scene());
   if (!tracker) return trial;
   tracker->Initialize(pose_at(0));
-  sim::RenderOutput buffers;
   trial.followed = true;
-  for (int k = 0; k <= moving_frames; ++k) {
-    const core::SE3 truth = pose_at(k);
-    world.Render(k, truth, buffers);
-    const auto r = tracker->Track(buffers.image);
-    const double err_pct = 100.0 * (r.cMo.translation() - truth.translation()).norm() / d;
-    const double err_deg =
-        core::LogSO3(r.cMo.rotation() * truth.rotation().transpose()).norm() * 180.0 / std::numbers::pi;
-    trial.frames = k + 1;
-    trial.max_err_pct = std::max(trial.max_err_pct, std::isfinite(err_pct) ? err_pct : 1e9);
-    trial.max_err_deg = std::max(trial.max_err_deg, std::isfinite(err_deg) ? err_deg : 1e9);
-    if (!r.target_found || !(err_pct < 1.0) || !(err_deg < 5.0)) {
-      trial.followed = false;
-      trial.first_failure = k;
-      break;
-    }
-  }
+  TrialKind kind{world, trial, d, moving_frames, pose_at, {}};
+  (void)RunTrackingLoop(kind, *tracker);  // the kind never fails: it renders and scores
   return trial;
 }
 

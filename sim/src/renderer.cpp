@@ -1,5 +1,7 @@
 #include "homing/sim/renderer.hpp"
 
+#include "procedural_texture.hpp"
+
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_arena.h>
@@ -15,35 +17,6 @@ using models::MaterialClass;
 using models::Vec3f;
 
 constexpr float kInvPi = static_cast<float>(1.0 / std::numbers::pi);
-
-inline std::uint32_t Hash(int x, int y, int z) {
-  std::uint32_t h = static_cast<std::uint32_t>(x) * 73856093u ^ static_cast<std::uint32_t>(y) * 19349663u ^
-                    static_cast<std::uint32_t>(z) * 83492791u;
-  h ^= h >> 13;
-  h *= 0x5bd1e995u;
-  return h ^ (h >> 15);
-}
-inline float HashUnit(int x, int y, int z) { return (Hash(x, y, z) & 0xFFFFFF) / float(0x800000) - 1.0f; }
-
-// Smooth value noise in [-1, 1] on an integer lattice.
-float ValueNoise(const Vec3f& p, int channel) {
-  const Eigen::Vector3f f = p.array().floor();
-  const Eigen::Vector3f t = p - f;
-  const Eigen::Vector3f s = t.array() * t.array() * (3.0f - 2.0f * t.array());
-  const int x = int(f.x()), y = int(f.y()), z = int(f.z()) + 1013 * channel;
-  float v = 0.0f;
-  for (int k = 0; k < 8; ++k) {
-    const int dx = k & 1, dy = (k >> 1) & 1, dz = (k >> 2) & 1;
-    const float w = (dx ? s.x() : 1 - s.x()) * (dy ? s.y() : 1 - s.y()) * (dz ? s.z() : 1 - s.z());
-    v += w * HashUnit(x + dx, y + dy, z + dz);
-  }
-  return v;
-}
-
-float Smoothstep(float e0, float e1, float x) {
-  const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);
-  return t * t * (3.0f - 2.0f * t);
-}
 
 template <typename F>
 void InArena(int threads, F&& f) {
@@ -102,6 +75,8 @@ struct LaneHit {
   int object = -1, triangle = -1;
   Vec3f p, n_geo, n, v;  // point, geometric normal facing the ray, shading normal, to-camera
   const models::Material* material = nullptr;
+  float albedo = 0;   // the material's, textured where it has a texture
+  float range_m = 0;  // from the camera
 };
 
 }  // namespace
@@ -111,6 +86,12 @@ Renderer::Renderer(core::Camera camera, RenderOptions options)
   const int s = std::max(1, options_.supersampling);
   options_.supersampling = s;
   samples_.resize(static_cast<std::size_t>(width_) * height_ * s * s);
+  // The angle one pixel subtends at the image centre: a textured surface's footprint.
+  const auto c0 = camera_.Unproject(core::Vec2(width_ / 2.0, height_ / 2.0));
+  const auto c1 = camera_.Unproject(core::Vec2(width_ / 2.0 + 1.0, height_ / 2.0));
+  pixel_angle_rad_ =
+      c0 && c1 ? float(std::acos(std::clamp(c0->direction.normalized().dot(c1->direction.normalized()), -1.0, 1.0)))
+               : 1e-3f;
   centres_.resize(static_cast<std::size_t>(width_) * height_);
   auto ray = [&](double u, double v) -> Sample {
     const auto r = camera_.Unproject(core::Vec2(u, v));
@@ -173,7 +154,8 @@ namespace {
 class FrameShader {
  public:
   FrameShader(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
-              const RenderOptions& options, const void* samples, const void* centres, int width, RenderOutput& out)
+              const RenderOptions& options, const void* samples, const void* centres, int width, float pixel_angle_rad,
+              RenderOutput& out)
       : scene_(scene),
         lighting_(lighting),
         options_(options),
@@ -184,6 +166,7 @@ class FrameShader {
         R_(wMc.rotation().cast<float>()),
         T_(wMc.translation().cast<float>()),
         mli_freq_(1.0f / options.mli_cell_m),
+        pixel_angle_rad_(pixel_angle_rad),
         out_(out) {
     part_offset_.assign(scene.object_count() + 1, 0);
     out.part_labels.clear();
@@ -210,6 +193,20 @@ class FrameShader {
   void AddLight(const LaneHit (&lane)[16], const Vec3f* dir_to_light, const float* irradiance, const float* dist,
                 bool shadows, float (&radiance)[16]) const;
   void ShadeLights(const LaneHit (&lane)[16], float (&radiance)[16]) const;
+  // A textured material's albedo and relief at the hit, prefiltered by its footprint.
+  void ApplyTexture(LaneHit& L) const {
+    const models::Material& m = *L.material;
+    const Vec3f po = oMw_[L.object].first * L.p + oMw_[L.object].second;
+    const float footprint_m = L.range_m * pixel_angle_rad_;
+    const int seed = 97 * m.texture_seed;
+    L.albedo = std::max(0.0f, m.albedo * (1.0f + m.texture_contrast * Fbm(po, m.texture_cell_m, 7, footprint_m, seed)));
+    if (m.texture_relief <= 0.0f) return;
+    const float relief_cell = 0.25f * m.texture_cell_m;
+    Vec3f g(Fbm(po, relief_cell, 3, footprint_m, seed + 1), Fbm(po, relief_cell, 3, footprint_m, seed + 2),
+            Fbm(po, relief_cell, 3, footprint_m, seed + 3));
+    g -= g.dot(L.n) * L.n;
+    L.n = (L.n + m.texture_relief * g).normalized();
+  }
   std::uint16_t PartId(int object, int triangle) const {
     return std::uint16_t(1 + part_offset_[object] + scene_.mesh(object).triangle_part[triangle]);
   }
@@ -225,6 +222,7 @@ class FrameShader {
   Eigen::Matrix3f R_;
   Vec3f T_;
   float mli_freq_;
+  float pixel_angle_rad_;
   std::vector<int> part_offset_;
   std::vector<std::pair<Eigen::Matrix3f, Vec3f>> oMw_;
   RenderOutput& out_;
@@ -250,6 +248,7 @@ void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::Hi
     L.object = hits.object[i];
     L.triangle = hits.triangle[i];
     L.p = Vec3f(rays.ox[i], rays.oy[i], rays.oz[i]) + L.t * d;
+    L.range_m = L.t * d.norm();
     L.n_geo = Vec3f(hits.nx[i], hits.ny[i], hits.nz[i]);
     if (L.n_geo.dot(d) > 0) L.n_geo = -L.n_geo;
     L.n = L.n_geo;
@@ -263,7 +262,9 @@ void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::Hi
       g -= g.dot(L.n) * L.n;
       L.n = (L.n + options_.mli_roughness * g).normalized();
     }
-    radiance[i] = L.material->albedo * kInvPi * float(lighting_.ambient);
+    L.albedo = L.material->albedo;
+    if (L.material->texture_contrast > 0.0f) ApplyTexture(L);
+    radiance[i] = L.albedo * kInvPi * float(lighting_.ambient);
   }
 }
 
@@ -290,7 +291,7 @@ void FrameShader::AddLight(const LaneHit (&lane)[16], const Vec3f* dir_to_light,
     const LaneHit& L = lane[i];
     const models::Material& m = *L.material;
     const float cos_i = L.n.dot(dir_to_light[i]);
-    float f = m.albedo * kInvPi;
+    float f = L.albedo * kInvPi;
     if (m.specular > 0.0f) {  // normalised Blinn-Phong
       const Vec3f h = (dir_to_light[i] + L.v).normalized();
       f += m.specular * (m.shininess + 8.0f) * (kInvPi / 8.0f) * std::pow(std::max(0.0f, L.n.dot(h)), m.shininess);
@@ -380,7 +381,8 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
   out.radiance.create(height_, width_, CV_32F);
   out.range.create(height_, width_, CV_32F);
   out.id.create(height_, width_, CV_16U);
-  const FrameShader shader(scene, wMc, lighting, options_, samples_.data(), centres_.data(), width_, out);
+  const FrameShader shader(scene, wMc, lighting, options_, samples_.data(), centres_.data(), width_, pixel_angle_rad_,
+                           out);
   InArena(options_.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
       for (int y = r.begin(); y < r.end(); ++y) shader.ShadeRow(y);

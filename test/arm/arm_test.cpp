@@ -5,6 +5,7 @@
 
 #include <random>
 
+#include "homing/arm/mast_pointing.hpp"
 #include "homing/arm/velocity_control.hpp"
 #include "homing/arm/viper850.hpp"
 #include "homing/core/so3.hpp"
@@ -173,6 +174,31 @@ TEST(PanTiltMast, PointsAlongXAtZeroAndPansAndTilts) {
   const core::Vec3 axis = ToolPose(mast, q).rotation().col(2);
   EXPECT_NEAR(std::atan2(axis.y(), axis.x()), 0.5, 1e-12);
   EXPECT_NEAR(std::asin(-axis.z()), 0.3, 1e-12);
+}
+
+// Seed 000 "Point Mast": with a misaligned, offset camera the precise solution puts the
+// target on the optical axis (the principal point of a navcam), the simple one misses by
+// about the misalignment.
+TEST(MastPointing, PreciseSolutionCentresTheTargetDespiteMisalignment) {
+  MastRig rig{PanTiltMast(1.5, 0.1),
+              core::SE3(core::ExpSO3(core::Vec3(0.4, -0.8, 0.3) * core::kDeg), core::Vec3(-0.1, 0.02, 0.03))};
+  const double f_px = 0.006 / 4.65e-6;
+  for (const core::Vec3& target : {core::Vec3(10, 1.7, 0.1), core::Vec3(2.2, -0.5, 0.0), core::Vec3(5, 3, 0.4)}) {
+    const auto precise = PointMastPrecise(rig, target, 1.5);
+    ASSERT_TRUE(precise) << precise.error();
+    const core::Vec3 p_c = rig.rMc(*precise).Inverse() * target;
+    EXPECT_LT(f_px * p_c.head<2>().norm() / p_c.z(), 1e-6);  // pixels off the principal point
+    const core::Vec3 q_c = rig.rMc(PointMastSimple(target, 1.5)).Inverse() * target;
+    const double simple_px = f_px * q_c.head<2>().norm() / q_c.z();
+    EXPECT_GT(simple_px, 10.0);  // the misalignment alone is ~0.9 deg = 20 px
+  }
+  // An aligned camera on the axes: the two agree.
+  const MastRig aligned{PanTiltMast(1.5, 0.0), core::SE3()};
+  const auto a = PointMastPrecise(aligned, core::Vec3(6, 2, 0.2), 1.5);
+  ASSERT_TRUE(a);
+  const MastAngles s = PointMastSimple(core::Vec3(6, 2, 0.2), 1.5);
+  EXPECT_NEAR(a->pan_rad, s.pan_rad, 1e-9);
+  EXPECT_NEAR(a->tilt_rad, s.tilt_rad, 1e-9);
 }
 
 }  // namespace

@@ -1,6 +1,8 @@
 // The stop-and-track scheduler: step policy (seed 000 section 5.1, seed 001 section
 // 5.4), the tracker state machine (seed 001 section 4.6) and the loop itself.
 #include <gtest/gtest.h>
+#include <algorithm>
+#include <vector>
 
 #include "homing/core/stop_and_track.hpp"
 
@@ -68,69 +70,69 @@ TEST(TrackerState, RecoveryWithinNReturnsToNormal) {
   EXPECT_EQ(UpdateTrackerStatus(s, false, {4}).state, TrackerState::kFailed);
 }
 
-// A 1-D approach with a scripted tracker: found except at the listed stops.
-struct ScriptedMission {
+// A 1-D approach with a scripted tracker, found except at the listed stops, run the
+// way a stop-and-track kind runs it: track, update the status, decide, act.
+struct ScriptedApproach {
   double distance_m = 10.0;
   std::vector<int> lost_at;
-  int stop = -1;
   std::vector<double> steps;
-  void Acquire() { ++stop; }
-  TrackReport Track() {
-    const bool lost = std::find(lost_at.begin(), lost_at.end(), stop) != lost_at.end();
-    return {!lost, distance_m};
+  std::vector<TrackerStatus> statuses;
+
+  MissionOutcome Run(const StopAndTrackParams& p) {
+    TrackerStatus status;
+    for (int stop = 0; stop < p.max_cycles; ++stop) {
+      const bool lost = std::find(lost_at.begin(), lost_at.end(), stop) != lost_at.end();
+      status = UpdateTrackerStatus(status, !lost, p.tracker);
+      statuses.push_back(status);
+      const StopDecision d = DecideAtStop(p, status, {!lost, distance_m});
+      if (d.outcome) {
+        EXPECT_EQ(d.step.step_m, 0.0);
+        return *d.outcome;
+      }
+      steps.push_back(d.step.step_m);
+      distance_m -= d.step.step_m;
+    }
+    return MissionOutcome::kCycleLimit;
   }
-  void Act(double step_m) {
-    steps.push_back(step_m);
-    distance_m -= step_m;
-  }
-  void EstimatePose() {}
 };
 
 TEST(StopAndTrack, ReachesTheGoalInGeometricSteps) {
-  ScriptedMission m;
-  StopAndTrackParams p;
-  const StopAndTrackLog log = RunStopAndTrack(m, p);
-  EXPECT_EQ(log.outcome, MissionOutcome::kReachedGoal);
+  ScriptedApproach m;
+  EXPECT_EQ(m.Run({}), MissionOutcome::kReachedGoal);
   // 10 m * 0.9^k reaches 2 m after ceil(log(0.2)/log(0.9)) = 16 steps, the last one cut at the goal.
   EXPECT_EQ(m.steps.size(), 16u);
   EXPECT_NEAR(m.distance_m, 2.0, 1e-12);
   EXPECT_DOUBLE_EQ(m.steps.front(), 1.0);
-  EXPECT_EQ(log.cycles.back().step.step_m, 0.0);
 }
 
 TEST(StopAndTrack, KeepsDrivingWhileLostAndAbortsOnFailure) {
-  ScriptedMission m;
+  ScriptedApproach m;
   m.lost_at = {3, 4};
-  StopAndTrackParams p;
-  StopAndTrackLog log = RunStopAndTrack(m, p);
-  EXPECT_EQ(log.outcome, MissionOutcome::kReachedGoal);
-  EXPECT_EQ(log.cycles[3].status.state, TrackerState::kLost);
-  EXPECT_EQ(log.cycles[5].status.state, TrackerState::kNormal);
+  EXPECT_EQ(m.Run({}), MissionOutcome::kReachedGoal);
+  EXPECT_EQ(m.statuses[3].state, TrackerState::kLost);
+  EXPECT_EQ(m.statuses[5].state, TrackerState::kNormal);
 
-  ScriptedMission failing;
+  ScriptedApproach failing;
   failing.lost_at = {5, 6, 7};
-  log = RunStopAndTrack(failing, p);
-  EXPECT_EQ(log.outcome, MissionOutcome::kTrackerFailed);
-  EXPECT_EQ(log.cycles.size(), 8u);
+  EXPECT_EQ(failing.Run({}), MissionOutcome::kTrackerFailed);
+  EXPECT_EQ(failing.statuses.size(), 8u);
   EXPECT_EQ(failing.steps.size(), 7u);  // no step after the failure
 }
 
 TEST(StopAndTrack, APredictedDistanceNeverEndsTheApproach) {
-  ScriptedMission m;
+  ScriptedApproach m;
   m.distance_m = 2.2;
   m.lost_at = {1};  // at stop 1 the distance 2.0 would satisfy the exit, but it is predicted
-  StopAndTrackParams p;
-  const StopAndTrackLog log = RunStopAndTrack(m, p);
-  EXPECT_EQ(log.outcome, MissionOutcome::kReachedGoal);
-  EXPECT_EQ(log.cycles.size(), 3u);
-  EXPECT_EQ(log.cycles[1].status.state, TrackerState::kLost);
+  EXPECT_EQ(m.Run({}), MissionOutcome::kReachedGoal);
+  EXPECT_EQ(m.statuses.size(), 3u);
+  EXPECT_EQ(m.statuses[1].state, TrackerState::kLost);
 }
 
 TEST(StopAndTrack, CycleLimit) {
-  ScriptedMission m;
+  ScriptedApproach m;
   StopAndTrackParams p;
   p.max_cycles = 3;
-  EXPECT_EQ(RunStopAndTrack(m, p).outcome, MissionOutcome::kCycleLimit);
+  EXPECT_EQ(m.Run(p), MissionOutcome::kCycleLimit);
   p.max_cycles = 0;
   EXPECT_FALSE(p.Validate());
 }

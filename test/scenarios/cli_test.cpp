@@ -95,7 +95,7 @@ TEST(Cli, RunWritesSummaryAndTables) {
   EXPECT_EQ(j["runs"], 3);
   EXPECT_EQ(j["tracking"]["reached_goal"], 3);
   EXPECT_TRUE(std::filesystem::exists(out / "runs.csv"));
-  EXPECT_TRUE(std::filesystem::exists(out / "cycles.csv"));
+  EXPECT_TRUE(std::filesystem::exists(out / "frames.csv"));
   for (const auto& e : std::filesystem::directory_iterator(out)) {
     EXPECT_EQ(e.path().string().find(".tmp."), std::string::npos) << "left a temporary file";
   }

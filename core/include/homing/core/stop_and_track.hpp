@@ -1,12 +1,13 @@
 #pragma once
-// The stop-and-track loop that the rover and the chaser both run (seed 000 section 5,
-// seed 001 section 4.1): at each stop acquire images, track the target, then, unless
-// the goal is reached or the tracker has failed, choose a step, act, and estimate the
-// new pose (which predicts the target for the next stop).
-#include <concepts>
+// The stop-and-track decision that the rover and the chaser both make (seed 000 section 5,
+// seed 001 section 4.1): at each stop the images are acquired and the target tracked;
+// then, unless the goal is reached or the tracker has failed, a step is chosen, the
+// vehicle acts, and the pose estimate predicts the target for the next stop. The frame
+// loop itself is scenarios::RunTrackingLoop, shared by every run kind; a stop-and-track
+// kind calls DecideAtStop from its Act.
 #include <expected>
+#include <optional>
 #include <string>
-#include <vector>
 
 #include "homing/core/step_policy.hpp"
 #include "homing/core/tracker_state.hpp"
@@ -21,14 +22,6 @@ struct TrackReport {
   double distance_to_target_m = 0.0;
 };
 
-template <typename M>
-concept StopAndTrackMission = requires(M& m, double step_m) {
-  { m.Acquire() } -> std::same_as<void>;
-  { m.Track() } -> std::same_as<TrackReport>;
-  { m.Act(step_m) } -> std::same_as<void>;
-  { m.EstimatePose() } -> std::same_as<void>;
-};
-
 struct StopAndTrackParams {
   StepPolicy step;
   ExitCriterion exit;
@@ -38,48 +31,17 @@ struct StopAndTrackParams {
   std::expected<void, std::string> Validate() const;
 };
 
-struct CycleRecord {
-  int cycle = 0;
-  TrackReport report;
-  TrackerStatus status;
-  StepDecision step;  // zero on the last cycle
-};
-
 enum class MissionOutcome { kReachedGoal, kTrackerFailed, kCycleLimit };
 std::string_view ToString(MissionOutcome outcome);
 
-struct StopAndTrackLog {
-  MissionOutcome outcome = MissionOutcome::kCycleLimit;
-  std::vector<CycleRecord> cycles;
+struct StopDecision {
+  std::optional<MissionOutcome> outcome;  // the approach ends at this stop
+  StepDecision step;                      // otherwise the step to take (zero when it ends)
 };
 
-template <StopAndTrackMission M>
-StopAndTrackLog RunStopAndTrack(M& mission, const StopAndTrackParams& params) {
-  StopAndTrackLog log;
-  TrackerStatus status;
-  for (int cycle = 0; cycle < params.max_cycles; ++cycle) {
-    mission.Acquire();
-    CycleRecord record{cycle, mission.Track(), {}, {}};
-    status = UpdateTrackerStatus(status, record.report.target_found, params.tracker);
-    record.status = status;
-    if (status.state == TrackerState::kFailed) {
-      log.cycles.push_back(record);
-      log.outcome = MissionOutcome::kTrackerFailed;
-      return log;
-    }
-    // Only a measured distance may end the approach, never a predicted one.
-    if (status.state == TrackerState::kNormal && params.exit.Reached(record.report.distance_to_target_m)) {
-      log.cycles.push_back(record);
-      log.outcome = MissionOutcome::kReachedGoal;
-      return log;
-    }
-    record.step = NextStep(params.step, record.report.distance_to_target_m, params.exit.goal_distance_m);
-    log.cycles.push_back(record);
-    mission.Act(record.step.step_m);
-    mission.EstimatePose();
-  }
-  log.outcome = MissionOutcome::kCycleLimit;
-  return log;
-}
+// The decision after tracking at a stop, given the tracker's updated fault-protection
+// status (seed 001 Fig. 6): FAILED ends the approach; only a measured distance (NORMAL)
+// may end it at the goal, never a predicted one; otherwise the step of seed 000 5.1.
+StopDecision DecideAtStop(const StopAndTrackParams& params, const TrackerStatus& status, const TrackReport& report);
 
 }  // namespace homing::core

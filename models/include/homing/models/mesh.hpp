@@ -23,9 +23,11 @@ enum class MaterialClass {
   kSolarCell,   // dark and glossy
   kMetal,       // bare metal (rings, booms): specular
   kBlack,       // black paint, baffles
+  kRegolith,    // terrain and rock: low-contrast procedural albedo and relief (rover world)
 };
 
-// Class from a material name's prefix: mli*, solar*, metal*, white*, black*, else diffuse.
+// Class from a material name's prefix: mli*, solar*, metal*, white*, black*, regolith* or
+// rock*, else diffuse.
 MaterialClass ClassifyMaterialName(const std::string& name);
 
 struct Material {
@@ -34,6 +36,13 @@ struct Material {
   float albedo = 0.6f;      // diffuse reflectance in [0, 1]
   float specular = 0.0f;    // specular reflectance in [0, 1]
   float shininess = 20.0f;  // Blinn-Phong exponent
+  // Procedural texture fixed to the object (multi-octave value noise): the albedo varies
+  // by +-texture_contrast (relative), the shading normal by texture_relief; the coarsest
+  // octave's cell is texture_cell_m, each next one half of it. 0 contrast: untextured.
+  float texture_contrast = 0.0f;
+  float texture_relief = 0.0f;
+  float texture_cell_m = 0.16f;
+  int texture_seed = 0;  // decorrelates the pattern of two materials
 };
 // Default optical properties of a class (used when a mesh file gives only a name).
 Material DefaultMaterial(const std::string& name);

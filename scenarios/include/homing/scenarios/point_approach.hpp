@@ -13,6 +13,7 @@
 
 #include "homing/core/input_error.hpp"
 #include "homing/core/stop_and_track.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 
 namespace homing::scenarios {
 
@@ -51,10 +52,13 @@ struct PointApproachConfig {
   double FocalPx() const { return focal_length_m / pixel_size_m; }
 };
 
+// One stop: the loop's record (target in the rover frame, truth, state) and what this
+// kind adds.
 struct PointApproachCycle {
-  core::CycleRecord record;
+  FrameRecord record;
   double true_distance_m = 0.0;
   double target_error_m = 0.0;  // |estimated - true| target position in the rover frame
+  core::StepDecision step;      // zero on the last stop
 };
 
 struct PointApproachRun {
@@ -77,7 +81,8 @@ struct PointApproachCampaign {
 };
 PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config);
 
-// summary.json, runs.csv and cycles.csv (first tracked run) in out_dir, each atomically.
+// summary.json, runs.csv and frames.csv (every stop of the first tracked run: the common
+// frame columns plus true_distance_m, target_error_m, step_m, step_limited_by) in out_dir, each atomically.
 std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCampaign& campaign,
                                                            const std::filesystem::path& out_dir);
 // The summary as JSON text (also printed by the CLI).

@@ -1,16 +1,18 @@
 #pragma once
-// The one frame loop of every tracking run (open loop, sequence, closed loop), and its
-// one per-frame record. A run kind supplies only what is new (the stop-and-track design
-// of both halves, seed 000 section 5 / seed 004 IV): Acquire a frame (render it, read
-// it; its time, phase and ground truth where there is one), the loop tracks it and
-// records it, then Act on the estimate (log, servo the arm, write a video frame) and
-// say whether to go on. The rover's stop-and-track missions run core::RunStopAndTrack,
-// the same acquire-track-act cycle with its step policy and exit criterion.
+// The one frame loop of every tracking run (open loop, sequence, closed loop, the rover's
+// stop-and-track approach), and its one per-frame record. A run kind supplies only what
+// is new (the stop-and-track design of both halves, seed 000 section 5 / seed 004 IV):
+// Acquire a frame (render it, read it; its time, phase and ground truth where there is
+// one), the loop tracks it (tracker.Track(image), or the kind's Track(tracker, frame)
+// when its tracker needs more than one image) and records it, then Act on the estimate
+// (log, servo the arm, drive the rover by core::DecideAtStop, write a video frame) and
+// say whether to go on.
 #include <chrono>
 #include <concepts>
 #include <expected>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -19,6 +21,8 @@
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/target/point_stereo_tracker.hpp"
+#include "homing/tracker/target/visual_target_tracker.hpp"
 
 namespace homing::scenarios {
 
@@ -32,8 +36,11 @@ struct FrameRecord {
   int level = 0;
   bool tracked = false;
   int sites = 0, found = 0, klt_points = 0;
+  // The target in the tracking frame: the camera's for a pose tracker; for a point target
+  // tracked in the vehicle frame, a translation-only pose (oriented = false: no rotation).
   core::SE3 cMo_est;
   std::optional<core::SE3> cMo_true;
+  bool oriented = true;
   double err_pct[3] = {0, 0, 0};  // position error in the camera frame, % of the distance
   double err_deg[3] = {0, 0, 0};  // rotation error (theta-u of est * true^-1) per axis
   double cov_diag[6] = {0, 0, 0, 0, 0, 0};
@@ -47,31 +54,52 @@ struct AcquiredFrame {
   int source_index = -1;  // the frame's own number (a file's), when it is not the loop's k
   std::string phase;
   std::optional<core::SE3> cMo_true;
+  // The rover approach without rendered images: the target's pixels in the stereo pair,
+  // projected from the true target through the exact cameras plus noise (issue 11
+  // replaces them with image tracking).
+  std::optional<tracker::target::StereoPixels> stereo_px_simulated_from_truth;
 };
 
-template <typename R>
-concept TrackingRunKind = requires(R& run, int k, tracker::edge::EdgeTracker& tracker,
-                                   const tracker::edge::EdgeTrackResult& result, const FrameRecord& record) {
+// Tracking frame k: the kind's own Track when it has one, else the tracker's on the image.
+template <typename R, typename T>
+auto TrackAcquired(R& run, T& tracker, const AcquiredFrame& frame) {
+  if constexpr (requires { run.Track(tracker, frame); }) {
+    return run.Track(tracker, frame);
+  } else {
+    return tracker.Track(frame.image);
+  }
+}
+template <typename R, typename T>
+using TrackResultOf =
+    decltype(TrackAcquired(std::declval<R&>(), std::declval<T&>(), std::declval<const AcquiredFrame&>()));
+
+template <typename R, typename T>
+concept TrackingRunKind = requires(R& run, int k, T& tracker, const TrackResultOf<R, T>& result,
+                                   const FrameRecord& record) {
   // Frame k, or nothing when the run has no more frames.
   { run.Acquire(k, tracker) } -> std::same_as<std::expected<std::optional<AcquiredFrame>, core::Error>>;
   // After tracking: true to go on to the next frame.
   { run.Act(k, tracker, result, record) } -> std::same_as<std::expected<bool, core::Error>>;
 };
 
-// The record of one tracked frame (errors against the truth where there is one).
+// The record of one tracked frame (errors against the truth where there is one), one
+// overload per tracker result.
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::EdgeTrackResult& result,
                         double track_ms);
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::PointStereoUpdate& result,
+                        double track_ms);
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& result,
+                        double track_ms);
 
-template <TrackingRunKind R>
-std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, tracker::edge::EdgeTracker& tracker,
-                                                                     int max_frames = 0) {
+template <typename T, TrackingRunKind<T> R>
+std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, T& tracker, int max_frames = 0) {
   std::vector<FrameRecord> records;
   for (int k = 0; max_frames <= 0 || k < max_frames; ++k) {
     auto frame = run.Acquire(k, tracker);
     if (!frame) return std::unexpected(frame.error());
     if (!*frame) break;
     const auto t0 = std::chrono::steady_clock::now();
-    const tracker::edge::EdgeTrackResult result = tracker.Track((*frame)->image);
+    const auto result = TrackAcquired(run, tracker, **frame);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     records.push_back(RecordFrame(k, **frame, result, ms));
     auto go_on = run.Act(k, tracker, result, records.back());

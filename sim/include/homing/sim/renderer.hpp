@@ -60,8 +60,9 @@ class Renderer {
   core::Camera camera_;
   int width_, height_;
   RenderOptions options_;
-  std::vector<Sample> samples_;  // width*height*s*s, grouped per pixel
-  std::vector<Sample> centres_;  // one per pixel (the ground-truth ray)
+  float pixel_angle_rad_ = 1e-3f;  // at the image centre
+  std::vector<Sample> samples_;    // width*height*s*s, grouped per pixel
+  std::vector<Sample> centres_;    // one per pixel (the ground-truth ray)
 };
 
 }  // namespace homing::sim

@@ -1,0 +1,112 @@
+#pragma once
+// Rover targeted-driving campaigns on rendered images (seed 001 section 5). The straight
+// campaign is seed 001 5.1's data set: the rover drives straight at a large rock from
+// start_distance_m to end_distance_m in steps of step_fraction of the remaining
+// distance, stopping to take a navcam stereo pair with the mast pointed at the rock;
+// then every tracker configuration tracks every target (points on the rock in two
+// lines) through the same images, every skip N giving the larger step
+// 1 - (1 - step_fraction)^(N + 1). A target counts as tracked if it never reached
+// FAILED and its final 2-D estimate lies within 1 cm, on the target surface, of the
+// true projection (seed 000 section 3).
+#include <cstdint>
+#include <expected>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/error.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
+#include "homing/sim/rover_world.hpp"
+#include "homing/tracker/target/visual_target_tracker.hpp"
+
+namespace homing::scenarios {
+
+struct NavcamConfig {  // seed 000 / 001: Rocky 8 navcams on the mast
+  int width_px = 1024, height_px = 768;
+  double focal_length_m = 0.006, pixel_size_m = 4.65e-6;
+  double radial_k1 = -0.02;
+  double baseline_m = 0.20;
+  double mast_height_m = 1.5;
+  double head_offset_m = 0.10;    // tilt axis to the cameras
+  double misalignment_deg = 0.5;  // of each camera on the head (known by calibration)
+  int supersampling = 1;
+  double read_noise_electrons = 8.0;
+
+  double FocalPx() const { return focal_length_m / pixel_size_m; }
+};
+
+// A tracker configuration of the campaign's table.
+struct RoverTrackerConfig {
+  std::string name;  // e.g. "ncc", "ncc_scale", "flown"
+  tracker::target::VisualTargetTrackerParams params;
+};
+
+struct RoverCampaignConfig {
+  std::string name = "straight";
+  std::uint64_t seed = 1;
+  sim::RoverWorldParams world;
+  int target_rock = 0;  // the rock the targets are on
+  NavcamConfig navcam;
+  double start_distance_m = 10.0;  // rover to rock centre
+  double end_distance_m = 2.3;
+  double step_fraction = 0.05;
+  std::vector<int> skips{0, 1, 2, 3, 4};
+  int targets = 20;                          // in two lines on the rock
+  double slip_sigma = 0.01;                  // along-track slip, 1 sigma (flat: no mean slip)
+  double heading_sigma_deg = 0.2;            // per step, the gyro's error
+  std::vector<RoverTrackerConfig> trackers;  // empty: the seed's set (ncc, ncc_scale, flown)
+
+  std::expected<void, std::string> Validate() const;
+};
+
+// The seed's comparison: pure NCC, NCC with template scale, and the flown tracker.
+std::vector<RoverTrackerConfig> DefaultRoverTrackers();
+
+struct RoverTargetRun {
+  std::string tracker;
+  int skip = 0;
+  int target = 0;
+  double step_pct = 0.0;
+  core::Vec2 designated_px = core::Vec2::Zero();
+  bool tracked = false;                               // the seed 000 criterion
+  bool failed = false;                                // reached FAILED (or the designation failed)
+  std::string designation_error;                      // why the designation failed ("" when it did not)
+  double final_error_px = 0.0, final_error_cm = 0.0;  // 2-D error, and on the surface
+  double final_3d_error_cm = 0.0;
+  std::vector<FrameRecord> frames;
+  std::vector<tracker::target::VisualTargetUpdate> updates;
+};
+
+struct RoverTableRow {
+  std::string tracker;
+  double step_pct = 0.0;
+  int targets = 0, tracked = 0;
+  double final_error_cm_mean = 0.0, final_error_cm_max = 0.0;  // over tracked targets
+};
+
+struct RoverCampaignRun {
+  RoverCampaignConfig config;
+  int stops = 0;
+  double render_ms_per_pair = 0.0;
+  std::vector<RoverTargetRun> runs;
+  std::vector<RoverTableRow> table;
+  double ms_per_update_mean = 0.0, ms_per_update_std = 0.0;
+  // Engineering data products (seed 000 section 5.6): the data set's first and last left
+  // images (grey CV_32F) and a strip of the 161x161 subframes around target 0 as the
+  // last tracker configuration followed it without skips (seed 001 Fig. 15/17).
+  cv::Mat first_left, final_left, subframe_strip;
+};
+
+std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaignConfig& config);
+std::string RoverCampaignSummaryJson(const RoverCampaignRun& run);
+// summary.json, targets.csv (one row per target run), frames.csv (every update of every
+// run: the common frame columns plus the tracker's own), designation.png (the first
+// image, a cross at each designated target), final_<tracker>.png (the last image, a
+// cross at each target's final estimate without skips: green tracked, red not) and
+// subframes.png, each atomically.
+std::expected<void, std::string> WriteRoverCampaignOutputs(const RoverCampaignRun& run,
+                                                           const std::filesystem::path& out_dir);
+
+}  // namespace homing::scenarios

@@ -1,0 +1,33 @@
+# Seed 001 section 5.1: a straight traverse at a large rock from 10 m to about 2.3 m in
+# steps of 5 % of the remaining distance, a navcam stereo pair at every stop; 20 targets
+# on the rock in two lines; every tracker configuration on the same images, with images
+# skipped for larger steps (skip N: 1 - 0.95^(N+1), up to 23 % at N = 4).
+kind: rover
+name: straight
+seed: 1
+world:
+  terrain: flat
+  size_m: 30
+  cell_m: 0.1
+  undulation_m: 0.04
+  sun_elevation_deg: 40
+  sun_azimuth_deg: 150
+  rocks:
+    - {x_m: 0.0, y_m: 0.0, radii_m: [0.45, 0.65, 0.42], bumpiness: 0.15, seed: 3}
+    - {x_m: 2.5, y_m: 2.0, radii_m: [0.25, 0.3, 0.2], seed: 4}
+    - {x_m: -3.0, y_m: -1.6, radii_m: [0.15, 0.2, 0.12], seed: 5}
+navcam:
+  supersampling: 1
+motion:
+  type: straight
+  start_distance_m: 10.0
+  end_distance_m: 2.3
+  step_fraction: 0.05
+  skips: [0, 1, 2, 3, 4]
+targets:
+  rock: 0
+  count: 20
+trackers:
+  - {name: ncc, warp: none}
+  - {name: ncc_scale, warp: scale}
+  - {name: flown, warp: scale_roll}

@@ -1,0 +1,145 @@
+#include "rover_scenario_file.hpp"
+
+#include "homing_try.hpp"
+
+#include <fmt/format.h>
+
+namespace homing::scenarios {
+namespace {
+
+std::expected<void, core::InputError> ReadRock(const YamlFields& f, sim::RockPlacement& r) {
+  HOMING_TRY(f.AllowOnly({"x_m", "y_m", "yaw_deg", "radii_m", "bumpiness", "sink_fraction", "seed"}));
+  double yaw_deg = 0.0;
+  int seed = 1;
+  HOMING_TRY(f.Read("x_m", r.x_m));
+  HOMING_TRY(f.Read("y_m", r.y_m));
+  HOMING_TRY(f.Read("yaw_deg", yaw_deg));
+  HOMING_TRY(f.Read("radii_m", r.rock.radii_m));
+  HOMING_TRY(f.Read("bumpiness", r.rock.bumpiness));
+  HOMING_TRY(f.Read("sink_fraction", r.sink_fraction));
+  HOMING_TRY(f.Read("seed", seed));
+  r.yaw_rad = yaw_deg * core::kDeg;
+  r.rock.seed = static_cast<std::uint64_t>(std::max(seed, 0));
+  return {};
+}
+
+std::expected<void, core::InputError> ReadWorld(const YamlFields& root, sim::RoverWorldParams& w) {
+  auto world = root.Child("world");
+  if (!world) return std::unexpected(world.error());
+  HOMING_TRY(world->AllowOnly({"terrain", "size_m", "cell_m", "slope_deg", "undulation_m", "terrain_seed",
+                               "sun_elevation_deg", "sun_azimuth_deg", "ambient", "rocks"}));
+  std::string terrain = std::string(models::ToString(w.terrain.type));
+  HOMING_TRY(world->Read("terrain", terrain));
+  auto type = models::ParseTerrainType(terrain);
+  if (!type) return std::unexpected(world->ErrorAt("terrain", type.error()));
+  w.terrain.type = *type;
+  int seed = static_cast<int>(w.terrain.seed);
+  HOMING_TRY(world->Read("size_m", w.terrain.size_m));
+  HOMING_TRY(world->Read("cell_m", w.terrain.cell_m));
+  HOMING_TRY(world->Read("slope_deg", w.terrain.slope_deg));
+  HOMING_TRY(world->Read("undulation_m", w.terrain.undulation_m));
+  HOMING_TRY(world->Read("terrain_seed", seed));
+  w.terrain.seed = static_cast<std::uint64_t>(std::max(seed, 0));
+  HOMING_TRY(world->Read("sun_elevation_deg", w.sun_elevation_deg));
+  HOMING_TRY(world->Read("sun_azimuth_deg", w.sun_azimuth_deg));
+  HOMING_TRY(world->Read("ambient", w.ambient));
+  auto rocks = world->Items("rocks");
+  if (!rocks) return std::unexpected(rocks.error());
+  if (!rocks->empty()) w.rocks.clear();
+  for (const auto& r : *rocks) {
+    sim::RockPlacement p;
+    HOMING_TRY(ReadRock(r, p));
+    w.rocks.push_back(p);
+  }
+  if (auto ok = w.Validate(); !ok) return std::unexpected(world->ErrorAt("terrain", ok.error(), true));
+  return {};
+}
+
+std::expected<void, core::InputError> ReadNavcam(const YamlFields& root, NavcamConfig& n) {
+  auto cam = root.Child("navcam");
+  if (!cam) return std::unexpected(cam.error());
+  HOMING_TRY(cam->AllowOnly({"width_px", "height_px", "focal_length_m", "pixel_size_m", "radial_k1", "baseline_m",
+                             "mast_height_m", "misalignment_deg", "supersampling", "read_noise_electrons"}));
+  HOMING_TRY(cam->Read("width_px", n.width_px));
+  HOMING_TRY(cam->Read("height_px", n.height_px));
+  HOMING_TRY(cam->Read("focal_length_m", n.focal_length_m));
+  HOMING_TRY(cam->Read("pixel_size_m", n.pixel_size_m));
+  HOMING_TRY(cam->Read("radial_k1", n.radial_k1));
+  HOMING_TRY(cam->Read("baseline_m", n.baseline_m));
+  HOMING_TRY(cam->Read("mast_height_m", n.mast_height_m));
+  HOMING_TRY(cam->Read("misalignment_deg", n.misalignment_deg));
+  HOMING_TRY(cam->Read("supersampling", n.supersampling));
+  HOMING_TRY(cam->Read("read_noise_electrons", n.read_noise_electrons));
+  return {};
+}
+
+// trackers: [{name, warp, template_px, search_px, levels, min_ncc_score, min_stereo_score, max_lost_updates}]
+std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out) {
+  auto items = root.Items("trackers");
+  if (!items) return std::unexpected(items.error());
+  for (const auto& t : *items) {
+    HOMING_TRY(t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
+                            "max_lost_updates"}));
+    RoverTrackerConfig c;
+    std::string warp = "scale_roll";
+    HOMING_TRY(t.Read("name", c.name));
+    HOMING_TRY(t.Read("warp", warp));
+    auto mode = tracker::target::ParseTemplateWarpMode(warp);
+    if (!mode) return std::unexpected(t.ErrorAt("warp", mode.error()));
+    c.params.warp = *mode;
+    HOMING_TRY(t.Read("template_px", c.params.template_px));
+    HOMING_TRY(t.Read("search_px", c.params.ncc.search_px));
+    HOMING_TRY(t.Read("levels", c.params.ncc.levels));
+    HOMING_TRY(t.Read("min_ncc_score", c.params.min_ncc_score));
+    HOMING_TRY(t.Read("min_stereo_score", c.params.min_stereo_score));
+    HOMING_TRY(t.Read("max_lost_updates", c.params.point.state.max_lost_updates));
+    if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
+    if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAt("name", ok.error(), true));
+    out.push_back(c);
+  }
+  return {};
+}
+
+}  // namespace
+
+std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
+  RoverCampaignConfig c;
+  c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers"}));
+  HOMING_TRY(root.Read("name", c.name));
+  int seed = 1;
+  HOMING_TRY(root.Read("seed", seed));
+  if (seed < 0) return std::unexpected(root.ErrorAt("seed", "must be >= 0"));
+  c.seed = static_cast<std::uint64_t>(seed);
+  HOMING_TRY(ReadWorld(root, c.world));
+  HOMING_TRY(ReadNavcam(root, c.navcam));
+  auto motion = root.Child("motion");
+  if (!motion) return std::unexpected(motion.error());
+  HOMING_TRY(motion->AllowOnly(
+      {"type", "start_distance_m", "end_distance_m", "step_fraction", "skips", "slip_sigma", "heading_sigma_deg"}));
+  std::string type = "straight";
+  HOMING_TRY(motion->Read("type", type));
+  if (type != "straight")
+    return std::unexpected(motion->ErrorAt("type", fmt::format("unknown motion '{}' (one of: straight)", type)));
+  HOMING_TRY(motion->Read("start_distance_m", c.start_distance_m));
+  HOMING_TRY(motion->Read("end_distance_m", c.end_distance_m));
+  HOMING_TRY(motion->Read("step_fraction", c.step_fraction));
+  std::vector<double> skips;
+  HOMING_TRY(motion->Read("skips", skips));
+  if (!skips.empty()) c.skips.assign(skips.begin(), skips.end());
+  for (double s : skips)
+    if (s != std::floor(s)) return std::unexpected(motion->ErrorAt("skips", "must be whole numbers"));
+  HOMING_TRY(motion->Read("slip_sigma", c.slip_sigma));
+  HOMING_TRY(motion->Read("heading_sigma_deg", c.heading_sigma_deg));
+  auto targets = root.Child("targets");
+  if (!targets) return std::unexpected(targets.error());
+  HOMING_TRY(targets->AllowOnly({"rock", "count"}));
+  HOMING_TRY(targets->Read("rock", c.target_rock));
+  HOMING_TRY(targets->Read("count", c.targets));
+  HOMING_TRY(ReadTrackers(root, c.trackers));
+  if (c.trackers.empty()) c.trackers = DefaultRoverTrackers();
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
+}  // namespace homing::scenarios

@@ -1,0 +1,66 @@
+// The rover campaign end to end on rendered images: a short straight traverse at the
+// large rock (6 m to 3.5 m), the flown tracker (template scale and roll) against pure
+// NCC on the same images, scored against the true projection of each target.
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include "homing/scenarios/rover_campaign.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+RoverCampaignConfig ShortStraight() {
+  RoverCampaignConfig c;
+  c.world.terrain.size_m = 20.0;
+  sim::RockPlacement rock;
+  rock.rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
+  rock.rock.seed = 3;
+  c.world.rocks = {rock};
+  c.start_distance_m = 6.0;
+  c.end_distance_m = 3.5;
+  c.step_fraction = 0.10;
+  c.skips = {0};
+  c.targets = 4;
+  c.trackers = DefaultRoverTrackers();
+  return c;
+}
+
+TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
+  const auto run = RunRoverCampaign(ShortStraight());
+  ASSERT_TRUE(run) << run.error().ToString();
+  EXPECT_GE(run->stops, 6);
+  int flown = 0;
+  for (const auto& r : run->runs) {
+    if (r.tracker != "flown") continue;
+    ++flown;
+    EXPECT_TRUE(r.tracked) << "target " << r.target << ": " << r.final_error_cm << " cm " << r.designation_error;
+    EXPECT_FALSE(r.failed);
+    EXPECT_LT(r.final_error_cm, 1.0);
+    EXPECT_LT(r.final_3d_error_cm, 3.0);  // eq. 1 at 3.5 m is 4.7 cm (3 sigma)
+    ASSERT_FALSE(r.updates.empty());
+    EXPECT_NEAR(r.updates.front().scale, 1.0 / 0.9, 0.03);  // eq. 6 for 10 % steps
+  }
+  EXPECT_EQ(flown, 4);
+  const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
+  EXPECT_EQ(j["kind"], "rover");
+  ASSERT_EQ(j["table"].size(), 3u);
+  for (const auto& row : j["table"]) {
+    for (const char* key : {"tracker", "step_pct", "targets", "tracked", "final_error_cm_mean", "final_error_cm_max"})
+      EXPECT_TRUE(row.contains(key)) << key;
+  }
+  EXPECT_TRUE(j["ms_per_update"].contains("mean"));
+  EXPECT_FALSE(run->subframe_strip.empty());
+}
+
+TEST(RoverCampaign, BadConfigurationsAreRejected) {
+  RoverCampaignConfig c = ShortStraight();
+  c.target_rock = 3;
+  EXPECT_EQ(RunRoverCampaign(c).error().kind, core::ErrorKind::kBadInput);
+  c = ShortStraight();
+  c.end_distance_m = 7.0;
+  EXPECT_EQ(RunRoverCampaign(c).error().kind, core::ErrorKind::kBadInput);
+}
+
+}  // namespace
+}  // namespace homing::scenarios

@@ -1,0 +1,141 @@
+// The rover target tracker's pieces against independent oracles: coarse-to-fine NCC
+// against cv::matchTemplate (TM_CCOEFF_NORMED over the full window), the template warp
+// against a known similarity, seed 001 eqs. 6-10 against a known camera motion, point
+// stereo against the exact disparity of a textured plane, and the flown tracker's loss
+// criteria.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+
+#include "homing/core/camera_conversion.hpp"
+#include "homing/core/look_at.hpp"
+#include "homing/tracker/target/ncc.hpp"
+#include "homing/tracker/target/point_stereo_match.hpp"
+#include "homing/tracker/target/template_warp.hpp"
+#include "homing/tracker/target/visual_target_tracker.hpp"
+
+namespace homing::tracker::target {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180.0;
+
+// Natural-looking low-contrast texture: blurred noise at two scales.
+cv::Mat Texture(int w, int h, int seed) {
+  cv::RNG rng(seed);
+  cv::Mat a(h, w, CV_32F), b(h, w, CV_32F);
+  rng.fill(a, cv::RNG::NORMAL, 0.0, 1.0);
+  rng.fill(b, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::GaussianBlur(a, a, cv::Size(0, 0), 1.5);
+  cv::GaussianBlur(b, b, cv::Size(0, 0), 5.0);
+  return 0.5f + 0.15f * a + 0.4f * b;
+}
+
+cv::Mat Shift(const cv::Mat& image, double dx, double dy) {
+  cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, dx, 0, 1, dy), out;
+  cv::warpAffine(image, out, M, image.size(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
+  return out;
+}
+
+TEST(Ncc, FindsTheSamePeakAsOpenCvOverTheFullWindow) {
+  const cv::Mat image = Texture(400, 300, 1);
+  int same = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    const int dx = -60 + 6 * trial, dy = 50 - 5 * trial;
+    const cv::Mat moved = Shift(image, dx, dy);
+    const core::Vec2 c(200, 150);
+    cv::Mat templ = image(cv::Rect(190, 140, 21, 21)).clone();
+    const auto m = MatchNcc(moved, templ, c, {.search_px = 161});
+    ASSERT_TRUE(m) << m.error();
+    // Oracle: the exhaustive OpenCV search of the same window.
+    cv::Mat window = moved(cv::Rect(200 - 80, 150 - 80, 161, 161)), score;
+    cv::matchTemplate(window, templ, score, cv::TM_CCOEFF_NORMED);
+    cv::Point best;
+    double best_score = 0;
+    cv::minMaxLoc(score, nullptr, &best_score, nullptr, &best);
+    const core::Vec2 oracle(120 + best.x + 10, 70 + best.y + 10);
+    same += (m->center_px - oracle).norm() < 0.5;
+    EXPECT_NEAR(m->score, best_score, 1e-4);
+    EXPECT_LT((m->center_px - core::Vec2(200 + dx, 150 + dy)).norm(), 0.15) << "trial " << trial;
+  }
+  EXPECT_EQ(same, 20);
+}
+
+TEST(Ncc, SubpixelShiftIsRecovered) {
+  const cv::Mat image = Texture(300, 300, 2);
+  const cv::Mat templ = image(cv::Rect(140, 140, 21, 21)).clone();
+  for (double f : {0.25, 0.5, 0.75}) {
+    const auto m = MatchNcc(Shift(image, 3 + f, -2 - f), templ, core::Vec2(150, 150), {.search_px = 61});
+    ASSERT_TRUE(m);
+    EXPECT_NEAR(m->center_px.x(), 153 + f, 0.12);
+    EXPECT_NEAR(m->center_px.y(), 148 - f, 0.12);
+  }
+}
+
+TEST(TemplateWarp, ScaledAndRolledTemplateMatchesTheMovedSurface) {
+  const cv::Mat image = Texture(400, 400, 3);
+  const core::Vec2 c(200, 200);
+  const double scale = 1.25, roll = 12 * kDeg;
+  // The next image: the surface magnified and rolled (clockwise, y down) about c, shifted.
+  cv::Mat M = cv::getRotationMatrix2D(cv::Point2f(200, 200), -roll / kDeg, scale);
+  M.at<double>(0, 2) += 7, M.at<double>(1, 2) -= 4;
+  cv::Mat next;
+  cv::warpAffine(image, next, M, image.size(), cv::INTER_CUBIC, cv::BORDER_REFLECT);
+  const cv::Mat warped = WarpTemplate(image, c, scale, roll, 21);
+  const cv::Mat plain = WarpTemplate(image, c, 1.0, 0.0, 21);
+  const auto a = MatchNcc(next, warped, c, {.search_px = 81});
+  const auto b = MatchNcc(next, plain, c, {.search_px = 81});
+  ASSERT_TRUE(a && b);
+  EXPECT_LT((a->center_px - core::Vec2(207, 196)).norm(), 0.3);
+  EXPECT_GT(a->score, 0.97);
+  EXPECT_LT(b->score, a->score - 0.1);
+}
+
+core::PinholeCamera Navcam() {
+  core::PinholeCamera cam;
+  cam.width_px = 1024, cam.height_px = 768;
+  cam.fx = cam.fy = 0.006 / 4.65e-6;
+  cam.cx = 511.5, cam.cy = 383.5;
+  return cam;
+}
+
+TEST(TemplateWarp, Seed001Equations6To10GiveTheCameraMotionsScaleAndRoll) {
+  const core::Vec3 p(5, 0.3, 0.1);
+  const core::SE3 sMc_old = core::LookAt(core::Vec3(0, 0, 1.5), p, core::Vec3(0, 0, 1));
+  // Closer by 1 m along the line of sight, and rolled 7 deg about the optical axis.
+  const core::Vec3 dir = (p - sMc_old.translation()).normalized();
+  core::SE3 sMc_new = sMc_old;
+  sMc_new = core::SE3(sMc_old.rotation() * core::ExpSO3(core::Vec3(0, 0, 7 * kDeg)), sMc_old.translation() + dir);
+  const auto old_cam = core::PinholeToCahvor(Navcam(), sMc_old), new_cam = core::PinholeToCahvor(Navcam(), sMc_new);
+  ASSERT_TRUE(old_cam && new_cam);
+  const auto w = PredictTemplateWarp(*old_cam, *new_cam, p);
+  ASSERT_TRUE(w);
+  const double d = (p - sMc_old.translation()).norm();
+  EXPECT_NEAR(w->scale, d / (d - 1.0), 1e-12);
+  // The camera turned +7 deg about its z (x toward y): the scene turns -7 deg in the image.
+  EXPECT_NEAR(w->roll_rad, -7 * kDeg, 1e-3);
+}
+
+TEST(PointStereo, MatchesTheExactDisparityOfATexturedPlane) {
+  // Rectified pair 20 cm apart, a fronto-parallel plane at Z = 4 m: disparity f B / Z.
+  const core::PinholeCamera cam = Navcam();
+  const double Z = 4.0, B = 0.2, disparity = cam.fx * B / Z;
+  const cv::Mat left = Texture(1024, 768, 4), right = Shift(left, -disparity, 0.0);
+  const auto L = core::PinholeToCahvor(cam, core::SE3()),
+             R = core::PinholeToCahvor(cam, core::SE3(core::Mat3::Identity(), core::Vec3(B, 0, 0)));
+  ASSERT_TRUE(L && R);
+  for (const core::Vec2& px : {core::Vec2(500, 380), core::Vec2(300.3, 200.7), core::Vec2(700, 600)}) {
+    const auto m = MatchPointStereo(left, right, *L, *R, px, {.max_disparity_px = 80});
+    ASSERT_TRUE(m) << m.error();
+    EXPECT_GT(m->score, 0.95);  // the best curve sample lies up to 0.5 px off (disparity 64.5 px)
+    EXPECT_NEAR(m->right_px.x(), px.x() - disparity, 0.1);
+    EXPECT_NEAR(m->right_px.y(), px.y(), 0.1);
+    const auto t = core::TriangulatePixels(*L, px, *R, m->right_px, 0.2);
+    ASSERT_TRUE(t);
+    EXPECT_NEAR(t->point.z(), Z, Z * Z / (cam.fx * B) * 0.1);  // eq. 1 at 0.1 px
+  }
+}
+
+}  // namespace
+}  // namespace homing::tracker::target

@@ -1,0 +1,42 @@
+#pragma once
+// Normalized cross-correlation template matching (seed 001 eq. 11), coarse to fine (its
+// section 4.3.2): an exhaustive search of the window at the coarsest pyramid level, the
+// best few local peaks refined level by level in a small neighbourhood, the winner's
+// score taken at full resolution and its location refined to subpixel. Images are
+// single-channel CV_32F; the template is square with an odd side.
+#include <expected>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/types.hpp"
+
+namespace homing::tracker::target {
+
+struct NccParams {
+  int search_px = 161;  // side of the square search window (seed 001: 161x161)
+  int levels = 3;       // pyramid levels (1: exhaustive at full resolution)
+  int candidates = 4;   // coarse peaks carried to the next level
+  int refine_px = 2;    // +- neighbourhood searched at each finer level
+};
+
+struct NccMatch {
+  core::Vec2 center_px = core::Vec2::Zero();  // the template centre's best match, subpixel
+  double score = -1.0;                        // eq. 11 at the integer peak, full resolution
+};
+
+// eq. 11 for the template placed with its top-left corner at (x, y) in image.
+double NccAt(const cv::Mat& image, const cv::Mat& templ, int x, int y);
+
+// Best match of `templ` centred within the search window centred at predicted_px.
+// Fails when the window leaves too little image to place the template.
+std::expected<NccMatch, std::string> MatchNcc(const cv::Mat& image, const cv::Mat& templ,
+                                              const core::Vec2& predicted_px, const NccParams& params = {});
+
+// The template of `size` px (odd) centred at center_px, resampled with bilinear
+// interpolation so that it shows the surface magnified by `scale` and rolled by
+// roll_rad (clockwise in the image, y down) about its centre: how it will look in the
+// next image (seed 001 section 4.3.1). Empty if the sampled area leaves the image.
+cv::Mat WarpTemplate(const cv::Mat& image, const core::Vec2& center_px, double scale, double roll_rad, int size);
+
+}  // namespace homing::tracker::target

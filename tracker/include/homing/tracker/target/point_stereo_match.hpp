@@ -1,0 +1,39 @@
+#pragma once
+// Point stereo (seed 001 section 4.4): the right-image match of one left-image point,
+// searched only along its epipolar curve (the left pixel's ray projected through the
+// right model, so CAHVOR distortion bends it) within +-vertical_tolerance_px across it,
+// over a disparity range of half the NCC search width (centred on the disparity of the
+// predicted range when there is one, else starting at infinity); NCC of the left template
+// (score: the seed's stereo match score, loss criterion 2 below 0.7), refined to
+// subpixel along the curve.
+#include <expected>
+#include <optional>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/cahv_camera.hpp"
+
+namespace homing::tracker::target {
+
+struct PointStereoMatchParams {
+  int template_px = 21;
+  int vertical_tolerance_px = 2;   // seed 001: 2 px
+  double max_disparity_px = 80.0;  // half the 161 px search window
+  double min_range_m = 0.3;        // nearest point searched along the ray
+};
+
+struct PointStereoMatch {
+  core::Vec2 right_px = core::Vec2::Zero();
+  double score = -1.0;
+  double disparity_px = 0.0;  // distance along the curve from the point at infinity
+};
+
+std::expected<PointStereoMatch, std::string> MatchPointStereo(const cv::Mat& left, const cv::Mat& right,
+                                                              const core::CahvorCamera& left_cam,
+                                                              const core::CahvorCamera& right_cam,
+                                                              const core::Vec2& left_px,
+                                                              const PointStereoMatchParams& params = {},
+                                                              std::optional<double> predicted_range_m = std::nullopt);
+
+}  // namespace homing::tracker::target

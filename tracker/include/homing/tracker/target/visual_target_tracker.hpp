@@ -1,0 +1,97 @@
+#pragma once
+// The flown visual target tracker of MER (seed 001 section 4, Fig. 2) at one stop:
+// predict the target's pixel from its 3D estimate and the stop's camera models (the
+// pose estimate is in them), scale and roll the previous template (eqs. 6-10), find it
+// by coarse-to-fine NCC in the search window, replace the template, point stereo along
+// the epipolar curve, and update the target's 3D position, with the four loss criteria
+// and the LOST/FAILED state machine (4.6). The configurations the seeds compare differ
+// in the template warp: none (pure NCC), scale, scale and roll (flown).
+#include <expected>
+#include <string>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/cahv_camera.hpp"
+#include "homing/tracker/target/ncc.hpp"
+#include "homing/tracker/target/point_stereo_match.hpp"
+#include "homing/tracker/target/point_stereo_tracker.hpp"
+
+namespace homing::tracker::target {
+
+enum class TemplateWarpMode { kNone, kScale, kScaleRoll };
+std::expected<TemplateWarpMode, std::string> ParseTemplateWarpMode(const std::string& name);
+std::string_view ToString(TemplateWarpMode mode);
+
+struct VisualTargetTrackerParams {
+  TemplateWarpMode warp = TemplateWarpMode::kScaleRoll;
+  int template_px = 21;  // seed 001 5: 21x21 best on natural rock
+  NccParams ncc;         // 161x161 search
+  PointStereoMatchParams stereo;
+  double min_ncc_score = 0.7;     // loss criterion 1
+  double min_stereo_score = 0.7;  // loss criterion 2
+  PointStereoParams point;        // criteria 3 and 4, the state machine
+
+  std::expected<void, std::string> Validate() const;
+};
+
+// One stop's stereo pair, grey CV_32F, and its CAHVOR models in the site frame as the
+// pose estimate places them.
+struct StereoStop {
+  cv::Mat left, right;
+  core::CahvorCamera left_s, right_s;
+};
+
+struct VisualTargetUpdate {
+  bool target_found = false;
+  core::TrackerStatus status;
+  core::Vec2 predicted_px = core::Vec2::Zero();  // where the pose estimate put the target
+  core::Vec2 left_px = core::Vec2::Zero();       // tracked (the prediction when NCC failed)
+  core::Vec2 right_px = core::Vec2::Zero();
+  core::Vec3 p_s = core::Vec3::Zero();  // the target's estimate after this update
+  // The same in this stop's left camera frame (x along H', y along V', z along A): what
+  // an arm or the goal needs, free of the pose estimate's drift.
+  core::Vec3 p_c = core::Vec3::Zero();
+  core::Mat3 covariance_c = core::Mat3::Zero();
+  core::Mat3 covariance = core::Mat3::Zero();
+  double ncc_score = -1.0, stereo_score = -1.0;
+  double scale = 1.0, roll_rad = 0.0;  // the template warp applied
+  double distance_m = 0.0;             // horizontal distance from the left camera
+  std::string loss;                    // the criterion that fired ("" when found)
+};
+
+// A site-frame point in a CAHV(OR) model's camera frame (x along H', y along V', z along A).
+core::Vec3 PointInCamera(const core::CahvorCamera& camera, const core::Vec3& p_s);
+
+class VisualTargetTracker {
+ public:
+  // Designation from a 2-D pixel in the left image (seed 001 section 3, way 1): the
+  // first 3-D position by point stereo.
+  static std::expected<VisualTargetTracker, std::string> Designate(const StereoStop& stop, const core::Vec2& left_px,
+                                                                   const VisualTargetTrackerParams& params);
+  VisualTargetUpdate Update(const StereoStop& stop);
+  // The rover drove commanded_m (odometry) since the last update: the tolerances grow.
+  void Drove(double commanded_m) { point_.Drove(commanded_m); }
+
+  const core::Vec3& target_s() const { return p_s_; }
+  const core::Vec2& designated_px() const { return designated_px_; }
+  const VisualTargetTrackerParams& params() const { return params_; }
+  const core::TrackerStatus& status() const { return point_.status(); }
+
+ private:
+  VisualTargetTracker(const VisualTargetTrackerParams& params, const StereoStop& stop, const core::Vec2& px,
+                      const core::Triangulation& fix);
+  // The 2-D stage: warp the template and match it; the match or the loss reason.
+  std::expected<NccMatch, std::string> Match2d(const StereoStop& stop, VisualTargetUpdate& u) const;
+
+  VisualTargetTrackerParams params_;
+  PointStereoTracker point_;
+  core::Vec3 p_s_;
+  core::Vec2 designated_px_;
+  // The template's source: the last image where the target was matched, its pixel, and
+  // that stop's left model (for eqs. 6-10).
+  cv::Mat template_image_;
+  core::Vec2 template_px_;
+  core::CahvorCamera template_cam_;
+};
+
+}  // namespace homing::tracker::target

@@ -1,0 +1,162 @@
+#include "homing/tracker/target/ncc.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <vector>
+
+#include "homing/core/subpixel_peak.hpp"
+
+namespace homing::tracker::target {
+namespace {
+
+struct Candidate {
+  int x = 0, y = 0;  // top-left corner at this level
+  double score = -2.0;
+};
+
+// The template's mean-removed values and their norm, for eq. 11.
+struct PreparedTemplate {
+  cv::Mat zero_mean;
+  double norm = 0.0;
+};
+PreparedTemplate Prepare(const cv::Mat& templ) {
+  PreparedTemplate p;
+  p.zero_mean = templ - cv::mean(templ)[0];
+  p.norm = std::sqrt(p.zero_mean.dot(p.zero_mean));
+  return p;
+}
+
+double NccPrepared(const cv::Mat& image, const PreparedTemplate& t, int x, int y) {
+  const int n = t.zero_mean.rows;
+  double s = 0, s2 = 0, cross = 0;
+  for (int r = 0; r < n; ++r) {
+    const float* I = image.ptr<float>(y + r) + x;
+    const float* T = t.zero_mean.ptr<float>(r);
+    for (int c = 0; c < n; ++c) {
+      s += I[c], s2 += double(I[c]) * I[c], cross += double(I[c]) * T[c];
+    }
+  }
+  const double var = s2 - s * s / (n * n);  // sum (I - mean)^2; cross already removes T's mean
+  if (!(var > 1e-12) || !(t.norm > 1e-12)) return -1.0;
+  return cross / (std::sqrt(var) * t.norm);
+}
+
+// The best `keep` local maxima of an exhaustive search over [x0, x1] x [y0, y1].
+std::vector<Candidate> Exhaustive(const cv::Mat& image, const PreparedTemplate& t, int x0, int y0, int x1, int y1,
+                                  int keep) {
+  const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+  cv::Mat score(h, w, CV_64F);
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) score.at<double>(y, x) = NccPrepared(image, t, x0 + x, y0 + y);
+  std::vector<Candidate> peaks;
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      const double v = score.at<double>(y, x);
+      bool is_max = true;
+      for (int dy = -1; dy <= 1 && is_max; ++dy)
+        for (int dx = -1; dx <= 1 && is_max; ++dx) {
+          const int yy = y + dy, xx = x + dx;
+          if ((dx || dy) && yy >= 0 && yy < h && xx >= 0 && xx < w && score.at<double>(yy, xx) > v) is_max = false;
+        }
+      if (is_max) peaks.push_back({x0 + x, y0 + y, v});
+    }
+  }
+  std::sort(peaks.begin(), peaks.end(), [](const Candidate& a, const Candidate& b) { return a.score > b.score; });
+  if (static_cast<int>(peaks.size()) > keep) peaks.resize(keep);
+  return peaks;
+}
+
+// The search bounds (top-left corners) of a window centred at c at one level.
+struct Bounds {
+  int x0, y0, x1, y1;
+  bool empty() const { return x1 < x0 || y1 < y0; }
+};
+Bounds SearchBounds(const cv::Mat& image, int n, const core::Vec2& c, double half_window) {
+  const double half = 0.5 * (n - 1);
+  Bounds b{int(std::ceil(c.x() - half_window - half)), int(std::ceil(c.y() - half_window - half)),
+           int(std::floor(c.x() + half_window - half)), int(std::floor(c.y() + half_window - half))};
+  b.x0 = std::max(b.x0, 0), b.y0 = std::max(b.y0, 0);
+  b.x1 = std::min(b.x1, image.cols - n), b.y1 = std::min(b.y1, image.rows - n);
+  return b;
+}
+
+}  // namespace
+
+double NccAt(const cv::Mat& image, const cv::Mat& templ, int x, int y) {
+  return NccPrepared(image, Prepare(templ), x, y);
+}
+
+std::expected<NccMatch, std::string> MatchNcc(const cv::Mat& image, const cv::Mat& templ,
+                                              const core::Vec2& predicted_px, const NccParams& params) {
+  if (image.type() != CV_32F || templ.type() != CV_32F || templ.rows != templ.cols || templ.rows % 2 == 0) {
+    return std::unexpected(std::string("MatchNcc: CV_32F image and an odd square CV_32F template"));
+  }
+  // Pyramids: level l halves the image and the template l times (the template's side
+  // kept odd and at least 5 px).
+  std::vector<cv::Mat> I{image}, T{templ};
+  for (int l = 1; l < params.levels; ++l) {
+    const int side = (T.back().rows / 2) | 1;
+    if (side < 5) break;
+    cv::Mat i, t;
+    cv::pyrDown(I.back(), i);
+    cv::resize(T.back(), t, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+    I.push_back(i), T.push_back(t);
+  }
+  const int top = static_cast<int>(I.size()) - 1;
+  const double scale = std::ldexp(1.0, -top);
+  const int n_top = T[top].rows;
+  const Bounds b = SearchBounds(I[top], n_top, predicted_px * scale, 0.5 * (params.search_px - templ.rows) * scale);
+  if (b.empty()) return std::unexpected(std::string("the search window leaves the image"));
+  std::vector<Candidate> cands = Exhaustive(I[top], Prepare(T[top]), b.x0, b.y0, b.x1, b.y1, params.candidates);
+  for (int l = top - 1; l >= 0; --l) {
+    const PreparedTemplate t = Prepare(T[l]);
+    const double half_top = 0.5 * (T[l + 1].rows - 1);
+    for (Candidate& c : cands) {  // corner at l+1 -> centre -> centre at l -> corner at l
+      const core::Vec2 centre = 2.0 * core::Vec2(c.x + half_top, c.y + half_top);
+      const Bounds r = SearchBounds(I[l], T[l].rows, centre, params.refine_px);
+      if (r.empty()) {
+        c.score = -2.0;
+        continue;
+      }
+      const auto best = Exhaustive(I[l], t, r.x0, r.y0, r.x1, r.y1, 1);
+      c = best.empty() ? Candidate{} : best.front();
+    }
+  }
+  const auto best = std::max_element(cands.begin(), cands.end(),
+                                     [](const Candidate& a, const Candidate& b) { return a.score < b.score; });
+  if (best == cands.end() || best->score < -1.0) return std::unexpected(std::string("no NCC peak"));
+  // Subpixel: the biquadratic peak of the 3x3 scores around the integer maximum.
+  const PreparedTemplate t = Prepare(templ);
+  core::Mat3 nb;
+  bool inside = best->x > 0 && best->y > 0 && best->x + templ.cols < image.cols && best->y + templ.rows < image.rows;
+  for (int dy = -1; dy <= 1 && inside; ++dy)
+    for (int dx = -1; dx <= 1; ++dx) nb(dy + 1, dx + 1) = NccPrepared(image, t, best->x + dx, best->y + dy);
+  const double half = 0.5 * (templ.rows - 1);
+  NccMatch m{core::Vec2(best->x + half, best->y + half), best->score};
+  if (inside) {
+    if (auto p = core::BiquadraticPeak(nb); p) m.center_px += p->offset;
+  }
+  return m;
+}
+
+cv::Mat WarpTemplate(const cv::Mat& image, const core::Vec2& center_px, double scale, double roll_rad, int size) {
+  // Template pixel u (from its centre) shows the old image at c + R(-roll) u / scale.
+  const double c = std::cos(roll_rad) / scale, s = std::sin(roll_rad) / scale;
+  const double half = 0.5 * (size - 1);
+  const double reach = std::sqrt(2.0) * half / scale + 2.0;
+  if (center_px.x() - reach < 0 || center_px.y() - reach < 0 || center_px.x() + reach > image.cols - 1 ||
+      center_px.y() + reach > image.rows - 1) {
+    return {};
+  }
+  // dst(u) = src(M u): M maps template coordinates to image coordinates.
+  cv::Mat M =
+      (cv::Mat_<double>(2, 3) << c, s, center_px.x() - c * half - s * half, -s, c, center_px.y() + s * half - c * half);
+  cv::Mat out;
+  cv::warpAffine(image, out, M, cv::Size(size, size), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  return out;
+}
+
+}  // namespace homing::tracker::target

@@ -1,0 +1,120 @@
+#include "homing/tracker/target/point_stereo_match.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+#include <optional>
+#include <vector>
+
+#include "homing/core/subpixel_peak.hpp"
+#include "homing/tracker/target/ncc.hpp"
+
+namespace homing::tracker::target {
+namespace {
+
+// The left template, mean removed, and its norm: eq. 11's fixed half.
+struct ZeroMeanTemplate {
+  std::vector<float> values;
+  double norm = 0.0;
+};
+ZeroMeanTemplate Prepare(const cv::Mat& patch) {
+  ZeroMeanTemplate t;
+  t.values.assign(patch.begin<float>(), patch.end<float>());
+  double mean = 0.0;
+  for (float v : t.values) mean += v;
+  mean /= t.values.size();
+  for (float& v : t.values) v = float(v - mean), t.norm += double(v) * v;
+  t.norm = std::sqrt(t.norm);
+  return t;
+}
+
+// eq. 11 of the template against the right image's n x n window centred at c, sampled
+// bilinearly (all pixels share the same fractional weights), without allocating.
+double NccBilinear(const cv::Mat& image, const ZeroMeanTemplate& t, const core::Vec2& c, int n) {
+  const double x0 = c.x() - 0.5 * (n - 1), y0 = c.y() - 0.5 * (n - 1);
+  const int ix = static_cast<int>(std::floor(x0)), iy = static_cast<int>(std::floor(y0));
+  const float fx = float(x0 - ix), fy = float(y0 - iy);
+  const float w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
+  double s = 0, s2 = 0, cross = 0;
+  for (int r = 0; r < n; ++r) {
+    const float* a = image.ptr<float>(iy + r) + ix;
+    const float* b = image.ptr<float>(iy + r + 1) + ix;
+    const float* T = t.values.data() + r * n;
+    for (int k = 0; k < n; ++k) {
+      const float v = w00 * a[k] + w01 * a[k + 1] + w10 * b[k] + w11 * b[k + 1];
+      s += v, s2 += double(v) * v, cross += double(v) * T[k];
+    }
+  }
+  const double var = s2 - s * s / (n * n);
+  if (!(var > 1e-12) || !(t.norm > 1e-12)) return -1.0;
+  return cross / (std::sqrt(var) * t.norm);
+}
+
+bool PatchInside(const cv::Mat& image, const core::Vec2& c, int n) {
+  const double h = 0.5 * (n - 1) + 1.0;
+  return c.x() - h >= 0 && c.y() - h >= 0 && c.x() + h <= image.cols - 1 && c.y() + h <= image.rows - 1;
+}
+
+cv::Mat Patch(const cv::Mat& image, const core::Vec2& c, int n) {
+  cv::Mat p;
+  cv::getRectSubPix(image, cv::Size(n, n), cv::Point2f(float(c.x()), float(c.y())), p, CV_32F);
+  return p;
+}
+
+}  // namespace
+
+std::expected<PointStereoMatch, std::string> MatchPointStereo(
+    const cv::Mat& left, const cv::Mat& right, const core::CahvorCamera& left_cam, const core::CahvorCamera& right_cam,
+    const core::Vec2& left_px, const PointStereoMatchParams& params, std::optional<double> predicted_range_m) {
+  const int n = params.template_px;
+  if (!PatchInside(left, left_px, n)) return std::unexpected(std::string("the left template leaves the image"));
+  const auto ray = left_cam.Unproject(left_px);
+  if (!ray) return std::unexpected(std::string("the left pixel has no ray"));
+  const core::Vec3 dir = ray->direction.normalized();
+  auto curve = [&](double inverse_range) -> std::optional<core::Vec2> {
+    const double range = inverse_range > 0 ? 1.0 / inverse_range : 1e7;
+    const auto p = right_cam.Project(ray->origin + range * dir);
+    if (!p) return std::nullopt;
+    return p->pixel;
+  };
+  const auto at_infinity = curve(0.0), nearest = curve(1.0 / params.min_range_m);
+  if (!at_infinity || !nearest) return std::unexpected(std::string("the epipolar curve leaves the right model"));
+  // Disparity grows about linearly with inverse range: sample the curve at ~1 px steps
+  // over [inverse_lo, inverse_hi], a span of max_disparity_px.
+  const double px_per_inverse_m = (*nearest - *at_infinity).norm() * params.min_range_m;
+  if (!(px_per_inverse_m > 1e-9)) return std::unexpected(std::string("the cameras have no baseline"));
+  const double span_inverse = params.max_disparity_px / px_per_inverse_m;
+  double inverse_lo = 0.0;
+  if (predicted_range_m && *predicted_range_m > params.min_range_m) {
+    inverse_lo = std::max(0.0, 1.0 / *predicted_range_m - 0.5 * span_inverse);
+  }
+  const double inverse_hi = std::min(1.0 / params.min_range_m, inverse_lo + span_inverse);
+  const int steps = std::max(2, static_cast<int>(std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m)));
+  const ZeroMeanTemplate templ = Prepare(Patch(left, left_px, n));
+  std::vector<double> best_along(steps + 1, -2.0);
+  std::vector<core::Vec2> where(steps + 1, core::Vec2::Zero());
+  for (int k = 0; k <= steps; ++k) {
+    const auto c = curve(inverse_lo + (inverse_hi - inverse_lo) * k / steps);
+    if (!c) continue;
+    for (int dv = -params.vertical_tolerance_px; dv <= params.vertical_tolerance_px; ++dv) {
+      const core::Vec2 q = *c + core::Vec2(0.0, dv);
+      if (!PatchInside(right, q, n)) continue;
+      const double s = NccBilinear(right, templ, q, n);
+      if (s > best_along[k]) best_along[k] = s, where[k] = q;
+    }
+  }
+  const auto best = std::max_element(best_along.begin(), best_along.end());
+  if (*best < -1.0) return std::unexpected(std::string("the epipolar search leaves the right image"));
+  const int k = static_cast<int>(best - best_along.begin());
+  PointStereoMatch m{where[k], *best, (where[k] - *at_infinity).norm()};
+  if (k > 0 && k < steps && best_along[k - 1] > -1.0 && best_along[k + 1] > -1.0) {
+    if (auto off = core::ParabolaPeakOffset(best_along[k - 1], best_along[k], best_along[k + 1]); off) {
+      const core::Vec2 next = *off > 0 ? where[k + 1] : where[k - 1];
+      m.right_px = where[k] + std::abs(*off) * (next - where[k]);
+      m.disparity_px = (m.right_px - *at_infinity).norm();
+    }
+  }
+  return m;
+}
+
+}  // namespace homing::tracker::target

@@ -1,0 +1,148 @@
+#include "homing/tracker/target/visual_target_tracker.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "homing/core/stereo.hpp"
+#include "homing/tracker/target/template_warp.hpp"
+
+namespace homing::tracker::target {
+
+namespace {
+core::Mat3 CameraRows(const core::CahvorCamera& camera) {
+  core::Mat3 R;
+  R.row(0) = camera.cahv.HorizontalAxis().transpose();
+  R.row(1) = camera.cahv.VerticalAxis().transpose();
+  R.row(2) = camera.cahv.A.transpose();
+  return R;
+}
+}  // namespace
+
+core::Vec3 PointInCamera(const core::CahvorCamera& camera, const core::Vec3& p_s) {
+  return CameraRows(camera) * (p_s - camera.cahv.C);
+}
+
+std::expected<TemplateWarpMode, std::string> ParseTemplateWarpMode(const std::string& name) {
+  if (name == "none") return TemplateWarpMode::kNone;
+  if (name == "scale") return TemplateWarpMode::kScale;
+  if (name == "scale_roll") return TemplateWarpMode::kScaleRoll;
+  return std::unexpected(fmt::format("unknown template warp '{}' (one of: none, scale, scale_roll)", name));
+}
+
+std::string_view ToString(TemplateWarpMode mode) {
+  switch (mode) {
+    case TemplateWarpMode::kNone:
+      return "none";
+    case TemplateWarpMode::kScale:
+      return "scale";
+    case TemplateWarpMode::kScaleRoll:
+      return "scale_roll";
+  }
+  return "unknown";
+}
+
+std::expected<void, std::string> VisualTargetTrackerParams::Validate() const {
+  if (template_px < 5 || template_px % 2 == 0 || template_px > 201) {
+    return std::unexpected(fmt::format("template_px must be odd and in [5, 201] (got {})", template_px));
+  }
+  if (ncc.search_px <= template_px || ncc.search_px > 2001) {
+    return std::unexpected(fmt::format("search_px must exceed template_px and be <= 2001 (got {})", ncc.search_px));
+  }
+  if (ncc.levels < 1 || ncc.levels > 6)
+    return std::unexpected(fmt::format("levels must be in [1, 6] (got {})", ncc.levels));
+  if (ncc.candidates < 1 || ncc.refine_px < 1)
+    return std::unexpected(std::string("candidates and refine_px must be >= 1"));
+  if (!(min_ncc_score >= -1.0 && min_ncc_score <= 1.0) || !(min_stereo_score >= -1.0 && min_stereo_score <= 1.0)) {
+    return std::unexpected(std::string("min_ncc_score and min_stereo_score must be in [-1, 1]"));
+  }
+  if (point.state.max_lost_updates < 0) return std::unexpected(std::string("max_lost_updates must be >= 0"));
+  return {};
+}
+
+VisualTargetTracker::VisualTargetTracker(const VisualTargetTrackerParams& params, const StereoStop& stop,
+                                         const core::Vec2& px, const core::Triangulation& fix)
+    : params_(params),
+      point_(params.point, fix.range_m, fix.point),
+      p_s_(fix.point),
+      designated_px_(px),
+      template_image_(stop.left),
+      template_px_(px),
+      template_cam_(stop.left_s) {}
+
+std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
+    const StereoStop& stop, const core::Vec2& left_px, const VisualTargetTrackerParams& params) {
+  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error());
+  PointStereoMatchParams sp = params.stereo;
+  sp.template_px = params.template_px;
+  const auto right = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, left_px, sp);
+  if (!right) return std::unexpected("designation: point stereo: " + right.error());
+  if (right->score < params.min_stereo_score) {
+    return std::unexpected(
+        fmt::format("designation: stereo score {:.2f} < {:.2f}", right->score, params.min_stereo_score));
+  }
+  const auto fix =
+      core::TriangulatePixels(stop.left_s, left_px, stop.right_s, right->right_px, params.point.pixel_sigma_px);
+  if (!fix) return std::unexpected("designation: " + fix.error());
+  return VisualTargetTracker(params, stop, left_px, *fix);
+}
+
+std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoStop& stop, VisualTargetUpdate& u) const {
+  if (params_.warp != TemplateWarpMode::kNone) {
+    const auto w = PredictTemplateWarp(template_cam_, stop.left_s, p_s_);
+    if (!w) return std::unexpected("template warp: " + w.error());
+    u.scale = w->scale;
+    if (params_.warp == TemplateWarpMode::kScaleRoll) u.roll_rad = w->roll_rad;
+  }
+  const cv::Mat templ = WarpTemplate(template_image_, template_px_, u.scale, u.roll_rad, params_.template_px);
+  if (templ.empty()) return std::unexpected(std::string("the template leaves its image"));
+  auto m = MatchNcc(stop.left, templ, u.predicted_px, params_.ncc);
+  if (!m) return std::unexpected("ncc: " + m.error());
+  u.ncc_score = m->score;
+  if (m->score < params_.min_ncc_score) {  // criterion 1
+    return std::unexpected(fmt::format("ncc score {:.2f} < {:.2f}", m->score, params_.min_ncc_score));
+  }
+  return m;
+}
+
+VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
+  VisualTargetUpdate u;
+  const auto predicted = stop.left_s.Project(p_s_);
+  u.predicted_px = predicted ? predicted->pixel : core::Vec2(-1, -1);
+  u.left_px = u.predicted_px;
+  auto finish = [&](PointStereoUpdate p) {
+    u.target_found = p.target_found;
+    u.status = p.status;
+    u.loss = p.loss;
+    if (p.target_found) p_s_ = p.p_r, u.covariance = p.covariance;
+    u.p_s = p_s_;
+    u.p_c = PointInCamera(stop.left_s, p_s_);
+    const core::Mat3 R = CameraRows(stop.left_s);
+    u.covariance_c = R * u.covariance * R.transpose();
+    u.distance_m = (p_s_ - stop.left_s.cahv.C).head<2>().norm();
+    return u;
+  };
+  // Seed 000's fault table: NCC fails -> rely on the pose estimate (the 3-D point stands).
+  if (!predicted) return finish(point_.Update(std::nullopt, p_s_, "the target does not project"));
+  const auto m = Match2d(stop, u);
+  if (!m) return finish(point_.Update(std::nullopt, p_s_, m.error()));
+  u.left_px = m->center_px;
+  template_image_ = stop.left;  // seed 001 4.3.3: the template is replaced at every update
+  template_px_ = m->center_px;
+  template_cam_ = stop.left_s;
+  PointStereoMatchParams sp = params_.stereo;
+  sp.template_px = params_.template_px;
+  const auto r = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, m->center_px, sp,
+                                  (p_s_ - stop.left_s.cahv.C).norm());
+  // No stereo -> keep the previous 3-D point (seed 000); the 2-D track goes on.
+  if (!r) return finish(point_.Update(std::nullopt, p_s_, "point stereo: " + r.error()));
+  u.right_px = r->right_px;
+  u.stereo_score = r->score;
+  if (r->score < params_.min_stereo_score) {  // criterion 2
+    return finish(point_.Update(std::nullopt, p_s_,
+                                fmt::format("stereo score {:.2f} < {:.2f}", r->score, params_.min_stereo_score)));
+  }
+  return finish(point_.Update(StereoObservation{stop.left_s, stop.right_s, {m->center_px, r->right_px}}, p_s_));
+}
+
+}  // namespace homing::tracker::target

@@ -6,6 +6,7 @@ homing_library(NAME tracker
     src/edge/moving_edge.cpp
     src/klt/klt_modality.cpp
     src/pose_optimizer.cpp
+    src/target/affine_refiner.cpp
     src/target/ncc.cpp
     src/target/point_stereo_match.cpp
     src/target/point_stereo_tracker.cpp

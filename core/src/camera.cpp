@@ -22,24 +22,14 @@ std::expected<Vec2, ProjectionError> PixelOf(const M& m, const Vec3& p_c) {
 
 }  // namespace
 
-int Camera::width_px() const {
+// The image size of any model: the pinhole's own, or its CAHV core's.
+std::pair<int, int> Camera::SizePx() const {
   return std::visit(
       [](const auto& m) {
         if constexpr (std::is_same_v<std::decay_t<decltype(m)>, PinholeCamera>)
-          return m.width_px;
+          return std::pair{m.width_px, m.height_px};
         else
-          return CahvOf(m).width_px;
-      },
-      model_);
-}
-
-int Camera::height_px() const {
-  return std::visit(
-      [](const auto& m) {
-        if constexpr (std::is_same_v<std::decay_t<decltype(m)>, PinholeCamera>)
-          return m.height_px;
-        else
-          return CahvOf(m).height_px;
+          return std::pair{CahvOf(m).width_px, CahvOf(m).height_px};
       },
       model_);
 }

@@ -178,6 +178,10 @@ RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, cons
   auto frames = RunTrackingLoop(kind, *tracker);
   if (frames) run.frames = std::move(*frames);
   if (run.updates.empty()) return run;
+  for (std::size_t i = 0; i < run.updates.size(); ++i) {
+    const auto px = data.stops[order[i + 1]].left_true.Project(target.p_s);
+    run.truth_px.push_back(px ? px->pixel : core::Vec2(-1, -1));
+  }
   const auto& last = run.updates.back();
   run.failed = last.status.state == core::TrackerState::kFailed;
   const DataStop& final_stop = data.stops[order[run.updates.size()]];
@@ -249,6 +253,19 @@ std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
     t.params.warp = warp;
     out.push_back(t);
   }
+  // Seed 000 5.4: NCC with the previous 20x20 template over 100x100 at pyramid level 1
+  // (201 px at full resolution; homing's NCC needs an odd side: 21), then the affine stage.
+  RoverTrackerConfig fdd;
+  fdd.name = "fdd";
+  fdd.params.warp = TemplateWarpMode::kNone;
+  fdd.params.ncc.search_px = 201;
+  fdd.params.affine_refinement = true;
+  out.push_back(fdd);
+  // homing's best: the flown tracker plus the affine stage against the original templates.
+  RoverTrackerConfig best = out[2];
+  best.name = "flown_affine";
+  best.params.affine_refinement = true;
+  out.push_back(best);
   return out;
 }
 
@@ -383,17 +400,20 @@ std::expected<void, std::string> WriteRoverCampaignOutputs(const RoverCampaignRu
       "tracker,step_pct,target,tracked,failed,updates,final_error_px,final_error_cm,final_3d_error_cm\n";
   std::string frames =
       "tracker,step_pct,target," + FrameCsvHeader() +
-      ",left_px_x,left_px_y,predicted_px_x,predicted_px_y,ncc_score,stereo_score,scale,roll_deg,loss\n";
+      ",left_px_x,left_px_y,true_px_x,true_px_y,predicted_px_x,predicted_px_y,ncc_score,stereo_score,scale,roll_deg,"
+      "loss\n";
   for (const auto& r : run.runs) {
     targets +=
         fmt::format("{},{:.2f},{},{},{},{},{:.3f},{:.3f},{:.3f}\n", r.tracker, r.step_pct, r.target, r.tracked ? 1 : 0,
                     r.failed ? 1 : 0, r.updates.size(), r.final_error_px, r.final_error_cm, r.final_3d_error_cm);
     for (std::size_t i = 0; i < r.frames.size() && i < r.updates.size(); ++i) {
       const auto& u = r.updates[i];
-      frames += fmt::format("{},{:.2f},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.3f},\"{}\"\n",
-                            r.tracker, r.step_pct, r.target, FrameCsvColumns(r.frames[i]), u.left_px.x(), u.left_px.y(),
-                            u.predicted_px.x(), u.predicted_px.y(), u.ncc_score, u.stereo_score, u.scale,
-                            u.roll_rad / core::kDeg, u.loss);
+      const core::Vec2 t = i < r.truth_px.size() ? r.truth_px[i] : core::Vec2(-1, -1);
+      frames +=
+          fmt::format("{},{:.2f},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.3f},\"{}\"\n",
+                      r.tracker, r.step_pct, r.target, FrameCsvColumns(r.frames[i]), u.left_px.x(), u.left_px.y(),
+                      t.x(), t.y(), u.predicted_px.x(), u.predicted_px.y(), u.ncc_score, u.stereo_score, u.scale,
+                      u.roll_rad / core::kDeg, u.loss);
     }
   }
   if (auto ok = core::WriteFileAtomically(out_dir / "targets.csv", targets); !ok) return ok;

@@ -79,7 +79,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
   if (!items) return std::unexpected(items.error());
   for (const auto& t : *items) {
     HOMING_TRY(t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
-                            "max_lost_updates"}));
+                            "max_lost_updates", "affine_refinement"}));
     RoverTrackerConfig c;
     std::string warp = "scale_roll";
     HOMING_TRY(t.Read("name", c.name));
@@ -93,6 +93,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
     HOMING_TRY(t.Read("min_ncc_score", c.params.min_ncc_score));
     HOMING_TRY(t.Read("min_stereo_score", c.params.min_stereo_score));
     HOMING_TRY(t.Read("max_lost_updates", c.params.point.state.max_lost_updates));
+    HOMING_TRY(t.Read("affine_refinement", c.params.affine_refinement));
     if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
     if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAt("name", ok.error(), true));
     out.push_back(c);

@@ -39,20 +39,55 @@ inline float Smoothstep(float e0, float e1, float x) {
   return t * t * (3.0f - 2.0f * t);
 }
 
+// Value noise and its gradient (per lattice unit) from the same 8 corners: bump
+// mapping costs no extra lookups.
+struct NoiseSample {
+  float value = 0.0f;
+  Eigen::Vector3f gradient = Eigen::Vector3f::Zero();
+};
+inline NoiseSample ValueNoiseWithGradient(const Eigen::Vector3f& p, int channel) {
+  const Eigen::Vector3f f = p.array().floor();
+  const Eigen::Vector3f t = p - f;
+  const Eigen::Vector3f s = t.array() * t.array() * (3.0f - 2.0f * t.array());
+  const Eigen::Vector3f ds = 6.0f * t.array() * (1.0f - t.array());
+  const int x = int(f.x()), y = int(f.y()), z = int(f.z()) + 1013 * channel;
+  float c[8];
+  for (int k = 0; k < 8; ++k) c[k] = HashUnit(x + (k & 1), y + ((k >> 1) & 1), z + ((k >> 2) & 1));
+  auto lerp = [](float a, float b, float u) { return a + (b - a) * u; };
+  const float x00 = lerp(c[0], c[1], s.x()), x10 = lerp(c[2], c[3], s.x());
+  const float x01 = lerp(c[4], c[5], s.x()), x11 = lerp(c[6], c[7], s.x());
+  const float y0 = lerp(x00, x10, s.y()), y1 = lerp(x01, x11, s.y());
+  NoiseSample n;
+  n.value = lerp(y0, y1, s.z());
+  const float dx0 = lerp(c[1] - c[0], c[3] - c[2], s.y()), dx1 = lerp(c[5] - c[4], c[7] - c[6], s.y());
+  n.gradient.x() = ds.x() * lerp(dx0, dx1, s.z());
+  n.gradient.y() = ds.y() * lerp(x10 - x00, x11 - x01, s.z());
+  n.gradient.z() = ds.z() * (y1 - y0);
+  return n;
+}
+
 // Sum of `octaves` value-noise octaves in about [-1, 1]: the coarsest of cell cell_m,
-// each next one half the cell and 0.6 the amplitude. Octaves finer than twice the
-// pixel footprint (the surface size one pixel sees) fade out, so a distant surface
-// shows the average of its fine texture instead of aliasing sparkle.
-inline float Fbm(const Eigen::Vector3f& p, float cell_m, int octaves, float footprint_m, int channel) {
-  float sum = 0.0f, amp = 1.0f, norm = 0.0f, cell = cell_m;
+// each next one half the cell and 0.6 the amplitude; and the slope of the height field
+// sum(amp cell noise(p / cell)), for relief. Octaves finer than twice the pixel
+// footprint (the surface size one pixel sees) fade out, so a distant surface shows the
+// average of its fine texture instead of aliasing sparkle.
+inline NoiseSample Fbm(const Eigen::Vector3f& p, float cell_m, int octaves, float footprint_m, int channel) {
+  NoiseSample sum;
+  float amp = 1.0f, cell = cell_m, full = 0.0f;
+  for (int k = 0; k < octaves; ++k) full += amp, amp *= 0.6f;  // every octave's amplitude, faded or not
+  amp = 1.0f;
   for (int k = 0; k < octaves; ++k) {
-    norm += amp;
     const float fade = Smoothstep(1.0f, 2.0f, cell / std::max(footprint_m, 1e-9f));
-    if (fade > 0.0f) sum += amp * fade * ValueNoise(p / cell, channel + 31 * k);
+    if (fade <= 0.0f) break;  // every finer octave fades too
+    const NoiseSample n = ValueNoiseWithGradient(p / cell, channel + 31 * k);
+    sum.value += amp * fade * n.value;
+    sum.gradient += amp * fade * n.gradient;
     amp *= 0.6f;
     cell *= 0.5f;
   }
-  return sum / norm;
+  sum.value /= full;
+  sum.gradient /= full;
+  return sum;
 }
 
 }  // namespace homing::sim

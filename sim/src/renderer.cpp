@@ -199,13 +199,14 @@ class FrameShader {
     const Vec3f po = oMw_[L.object].first * L.p + oMw_[L.object].second;
     const float footprint_m = L.range_m * pixel_angle_rad_;
     const int seed = 97 * m.texture_seed;
-    L.albedo = std::max(0.0f, m.albedo * (1.0f + m.texture_contrast * Fbm(po, m.texture_cell_m, 7, footprint_m, seed)));
+    const NoiseSample t = Fbm(po, m.texture_cell_m, 7, footprint_m, seed);
+    L.albedo = std::max(0.0f, m.albedo * (1.0f + m.texture_contrast * t.value));
     if (m.texture_relief <= 0.0f) return;
-    const float relief_cell = 0.25f * m.texture_cell_m;
-    Vec3f g(Fbm(po, relief_cell, 3, footprint_m, seed + 1), Fbm(po, relief_cell, 3, footprint_m, seed + 2),
-            Fbm(po, relief_cell, 3, footprint_m, seed + 3));
+    // Bump mapping: the normal tilts against the height field's slope (object frame to
+    // world by the object's rotation, the transpose of oMw's).
+    Vec3f g = oMw_[L.object].first.transpose() * t.gradient;
     g -= g.dot(L.n) * L.n;
-    L.n = (L.n + m.texture_relief * g).normalized();
+    L.n = (L.n - m.texture_relief * g).normalized();
   }
   std::uint16_t PartId(int object, int triangle) const {
     return std::uint16_t(1 + part_offset_[object] + scene_.mesh(object).triangle_part[triangle]);

@@ -11,6 +11,7 @@
 
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/look_at.hpp"
+#include "homing/tracker/target/affine_refiner.hpp"
 #include "homing/tracker/target/ncc.hpp"
 #include "homing/tracker/target/point_stereo_match.hpp"
 #include "homing/tracker/target/template_warp.hpp"
@@ -55,7 +56,7 @@ TEST(Ncc, FindsTheSamePeakAsOpenCvOverTheFullWindow) {
     double best_score = 0;
     cv::minMaxLoc(score, nullptr, &best_score, nullptr, &best);
     const core::Vec2 oracle(120 + best.x + 10, 70 + best.y + 10);
-    same += (m->center_px - oracle).norm() < 0.5;
+    same += (m->integer_px - oracle).norm() < 1e-9;
     EXPECT_NEAR(m->score, best_score, 1e-4);
     EXPECT_LT((m->center_px - core::Vec2(200 + dx, 150 + dy)).norm(), 0.15) << "trial " << trial;
   }
@@ -90,6 +91,33 @@ TEST(TemplateWarp, ScaledAndRolledTemplateMatchesTheMovedSurface) {
   EXPECT_LT((a->center_px - core::Vec2(207, 196)).norm(), 0.3);
   EXPECT_GT(a->score, 0.97);
   EXPECT_LT(b->score, a->score - 0.1);
+}
+
+// Seed 000's affine stage: the original templates, cut at designation, find the target
+// after a 2.2x magnification with roll and shear from a seed 3 px off, to a fraction of a
+// pixel; a seed it cannot confirm (a blank image) leaves the seed standing.
+TEST(AffineRefiner, RecoversAMagnifiedShearedTargetFromTheOriginalTemplates) {
+  const cv::Mat image = Texture(400, 400, 5);
+  const core::Vec2 c(200, 200);
+  const OriginalTemplates originals = CutOriginalTemplates(image, c, {});
+  Eigen::Matrix2d A;
+  A << 2.2 * std::cos(0.2), -2.0 * std::sin(0.2) + 0.15, 2.2 * std::sin(0.2), 2.0 * std::cos(0.2);
+  const core::Vec2 t(310.0, 290.0);  // the target in the next image
+  cv::Mat M = (cv::Mat_<double>(2, 3) << A(0, 0), A(0, 1), t.x() - A(0, 0) * c.x() - A(0, 1) * c.y(), A(1, 0), A(1, 1),
+               t.y() - A(1, 0) * c.x() - A(1, 1) * c.y());
+  cv::Mat next;
+  cv::warpAffine(image, next, M, cv::Size(600, 600), cv::INTER_CUBIC, cv::BORDER_REFLECT);
+  Eigen::Matrix2d A0;  // the prediction: scale and roll only
+  A0 << 2.1 * std::cos(0.2), -2.1 * std::sin(0.2), 2.1 * std::sin(0.2), 2.1 * std::cos(0.2);
+  const AffineRefinement r = RefineAffine(next, originals, t + core::Vec2(3.0, -2.0), A0);
+  EXPECT_EQ(r.stages_passed, 3);
+  EXPECT_LT((r.center_px - t).norm(), 0.15);
+  EXPECT_LT((r.A - A).norm(), 0.05);
+  EXPECT_GT(r.ncc, 0.95);
+  const cv::Mat blank(600, 600, CV_32F, cv::Scalar(0.5));
+  const AffineRefinement none = RefineAffine(blank, originals, t, A0);
+  EXPECT_EQ(none.stages_passed, 0);
+  EXPECT_EQ(none.center_px, t);
 }
 
 core::PinholeCamera Navcam() {

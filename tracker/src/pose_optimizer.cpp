@@ -13,13 +13,18 @@ struct PoseProblem {
   using State = core::SE3;
   std::span<Modality* const> modalities;
   Eigen::Matrix<bool, 6, 1> free_dof;
+  // Each modality's row count in the last Evaluate: the weights follow the rows the
+  // modalities really returned, not what CorrespondenceCount() promised.
+  mutable std::vector<Eigen::Index> block_rows;
 
   void Evaluate(const State& cMo, Eigen::VectorXd& r, Eigen::MatrixXd& J) const {
     std::vector<Eigen::VectorXd> rs(modalities.size());
     std::vector<PoseJacobian> Js(modalities.size());
     Eigen::Index rows = 0;
+    block_rows.assign(modalities.size(), 0);
     for (std::size_t i = 0; i < modalities.size(); ++i) {
       modalities[i]->Linearize(cMo, rs[i], Js[i]);
+      block_rows[i] = rs[i].size();
       rows += rs[i].size();
     }
     r.resize(rows);
@@ -40,12 +45,12 @@ struct PoseProblem {
   core::RobustWeights ComputeWeights(const Eigen::VectorXd& r) const {
     core::RobustWeights out{Eigen::VectorXd::Zero(r.size()), 0.0};
     Eigen::Index at = 0;
-    for (const Modality* m : modalities) {
-      const Eigen::Index n = std::min<Eigen::Index>(m->CorrespondenceCount(), r.size() - at);
+    for (std::size_t i = 0; i < modalities.size() && i < block_rows.size(); ++i) {
+      const Eigen::Index n = std::min<Eigen::Index>(block_rows[i], r.size() - at);
       if (n <= 0) continue;
-      const double sigma = m->StandardDeviation();
+      const double sigma = modalities[i]->StandardDeviation();
       out.weights.segment(at, n) =
-          core::ComputeRobustWeights(r.segment(at, n), m->Estimator()).weights / (sigma * sigma);
+          core::ComputeRobustWeights(r.segment(at, n), modalities[i]->Estimator()).weights / (sigma * sigma);
       at += n;
     }
     return out;
@@ -67,7 +72,7 @@ PoseSolution OptimizePose(std::span<Modality* const> modalities, const core::SE3
   irls.cost_tolerance = 0.0;
   irls.max_damping_attempts = 8;
   irls.min_damping = 1e-7;
-  const PoseProblem problem{modalities, options.free_dof};
+  const PoseProblem problem{modalities, options.free_dof, {}};
   const auto sol = core::SolveIrls(problem, cMo, irls);
   out.cMo = sol.x;
   out.iterations = sol.iterations;

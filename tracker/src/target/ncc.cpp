@@ -83,6 +83,9 @@ Bounds SearchBounds(const cv::Mat& image, int n, const core::Vec2& c, double hal
   return b;
 }
 
+std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv::Mat& templ,
+                                                 const core::Vec2& predicted_px, const NccParams& params);
+
 }  // namespace
 
 double NccAt(const cv::Mat& image, const cv::Mat& templ, int x, int y) {
@@ -94,6 +97,24 @@ std::expected<NccMatch, std::string> MatchNcc(const cv::Mat& image, const cv::Ma
   if (image.type() != CV_32F || templ.type() != CV_32F || templ.rows != templ.cols || templ.rows % 2 == 0) {
     return std::unexpected(std::string("MatchNcc: CV_32F image and an odd square CV_32F template"));
   }
+  // Only the search window and the template's reach around it, so the pyramid costs
+  // the window, not the image; coordinates below are the crop's (origin added back).
+  const int reach = (params.search_px + templ.rows) / 2 + 2 * params.refine_px + 4;
+  const cv::Rect roi = cv::Rect(int(std::floor(predicted_px.x())) - reach, int(std::floor(predicted_px.y())) - reach,
+                                2 * reach + 1, 2 * reach + 1) &
+                       cv::Rect(0, 0, image.cols, image.rows);
+  if (roi.width < templ.cols + 2 || roi.height < templ.rows + 2) {
+    return std::unexpected(std::string("the search window leaves the image"));
+  }
+  const core::Vec2 origin(roi.x, roi.y);
+  auto m = MatchInCrop(image(roi), templ, predicted_px - origin, params);
+  if (m) m->center_px += origin, m->integer_px += origin;
+  return m;
+}
+
+namespace {
+std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv::Mat& templ,
+                                                 const core::Vec2& predicted_px, const NccParams& params) {
   // Pyramids: level l halves the image and the template l times (the template's side
   // kept odd and at least 5 px).
   std::vector<cv::Mat> I{image}, T{templ};
@@ -135,12 +156,14 @@ std::expected<NccMatch, std::string> MatchNcc(const cv::Mat& image, const cv::Ma
   for (int dy = -1; dy <= 1 && inside; ++dy)
     for (int dx = -1; dx <= 1; ++dx) nb(dy + 1, dx + 1) = NccPrepared(image, t, best->x + dx, best->y + dy);
   const double half = 0.5 * (templ.rows - 1);
-  NccMatch m{core::Vec2(best->x + half, best->y + half), best->score};
+  NccMatch m{core::Vec2(best->x + half, best->y + half), core::Vec2(best->x + half, best->y + half), best->score};
   if (inside) {
     if (auto p = core::BiquadraticPeak(nb); p) m.center_px += p->offset;
   }
   return m;
 }
+
+}  // namespace
 
 cv::Mat WarpTemplate(const cv::Mat& image, const core::Vec2& center_px, double scale, double roll_rad, int size) {
   // Template pixel u (from its centre) shows the old image at c + R(-roll) u / scale.

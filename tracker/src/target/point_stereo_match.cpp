@@ -35,18 +35,18 @@ double NccBilinear(const cv::Mat& image, const ZeroMeanTemplate& t, const core::
   const int ix = static_cast<int>(std::floor(x0)), iy = static_cast<int>(std::floor(y0));
   const float fx = float(x0 - ix), fy = float(y0 - iy);
   const float w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
-  double s = 0, s2 = 0, cross = 0;
+  float s = 0, s2 = 0, cross = 0;  // 441 terms of O(1): float keeps ~6 digits and vectorises
   for (int r = 0; r < n; ++r) {
     const float* a = image.ptr<float>(iy + r) + ix;
     const float* b = image.ptr<float>(iy + r + 1) + ix;
     const float* T = t.values.data() + r * n;
     for (int k = 0; k < n; ++k) {
       const float v = w00 * a[k] + w01 * a[k + 1] + w10 * b[k] + w11 * b[k + 1];
-      s += v, s2 += double(v) * v, cross += double(v) * T[k];
+      s += v, s2 += v * v, cross += v * T[k];
     }
   }
-  const double var = s2 - s * s / (n * n);
-  if (!(var > 1e-12) || !(t.norm > 1e-12)) return -1.0;
+  const double var = double(s2) - double(s) * s / (n * n);
+  if (!(var > 1e-9) || !(t.norm > 1e-9)) return -1.0;
   return cross / (std::sqrt(var) * t.norm);
 }
 
@@ -92,16 +92,34 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
   const int steps = std::max(2, static_cast<int>(std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m)));
   const ZeroMeanTemplate templ = Prepare(Patch(left, left_px, n));
   std::vector<double> best_along(steps + 1, -2.0);
-  std::vector<core::Vec2> where(steps + 1, core::Vec2::Zero());
+  std::vector<core::Vec2> where(steps + 1, core::Vec2::Zero()), on_curve(steps + 1, core::Vec2::Zero());
+  std::vector<bool> valid(steps + 1, false);
   for (int k = 0; k <= steps; ++k) {
     const auto c = curve(inverse_lo + (inverse_hi - inverse_lo) * k / steps);
-    if (!c) continue;
-    for (int dv = -params.vertical_tolerance_px; dv <= params.vertical_tolerance_px; ++dv) {
-      const core::Vec2 q = *c + core::Vec2(0.0, dv);
-      if (!PatchInside(right, q, n)) continue;
-      const double s = NccBilinear(right, templ, q, n);
-      if (s > best_along[k]) best_along[k] = s, where[k] = q;
-    }
+    if (c) on_curve[k] = *c, valid[k] = true;
+  }
+  auto evaluate = [&](int k, int dv) {
+    if (k < 0 || k > steps || !valid[k]) return;
+    const core::Vec2 q = on_curve[k] + core::Vec2(0.0, dv);
+    if (!PatchInside(right, q, n)) return;
+    const double s = NccBilinear(right, templ, q, n);
+    if (s > best_along[k]) best_along[k] = s, where[k] = q;
+  };
+  // Coarse: every other sample at the tolerance's ends and middle (the texture stays
+  // correlated over a pixel or two); then every offset around the three best.
+  const int tol = params.vertical_tolerance_px;
+  for (int k = 0; k <= steps; k += 2) {
+    for (int dv = -tol; dv <= tol; dv += std::max(1, tol)) evaluate(k, dv);
+  }
+  std::vector<int> order(steps + 1);
+  for (int k = 0; k <= steps; ++k) order[k] = k;
+  std::partial_sort(order.begin(), order.begin() + std::min(3, steps + 1), order.end(),
+                    [&](int a, int b) { return best_along[a] > best_along[b]; });
+  for (int i = 0; i < std::min(3, steps + 1); ++i) {
+    const int centre = order[i];
+    if (best_along[centre] < -1.0) break;
+    for (int k = centre - 2; k <= centre + 2; ++k)
+      for (int dv = -tol; dv <= tol; ++dv) evaluate(k, dv);
   }
   const auto best = std::max_element(best_along.begin(), best_along.end());
   if (*best < -1.0) return std::unexpected(std::string("the epipolar search leaves the right image"));

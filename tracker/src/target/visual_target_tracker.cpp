@@ -68,7 +68,10 @@ VisualTargetTracker::VisualTargetTracker(const VisualTargetTrackerParams& params
       designated_px_(px),
       template_image_(stop.left),
       template_px_(px),
-      template_cam_(stop.left_s) {}
+      template_cam_(stop.left_s),
+      designation_cam_(stop.left_s) {
+  if (params.affine_refinement) originals_ = CutOriginalTemplates(stop.left, px, params.affine);
+}
 
 std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
     const StereoStop& stop, const core::Vec2& left_px, const VisualTargetTrackerParams& params) {
@@ -105,6 +108,17 @@ std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoSt
   return m;
 }
 
+core::Vec2 VisualTargetTracker::Refine(const StereoStop& stop, VisualTargetUpdate& u) const {
+  // The warp from the designation image to this one: eqs. 6-10 between those models.
+  const auto w = PredictTemplateWarp(designation_cam_, stop.left_s, p_s_);
+  if (!w) return u.left_px;
+  const double c = std::cos(w->roll_rad), s = std::sin(w->roll_rad);
+  const Eigen::Matrix2d A0 = w->scale * (Eigen::Matrix2d() << c, -s, s, c).finished();
+  const AffineRefinement a = RefineAffine(stop.left, originals_, u.left_px, A0, params_.affine);
+  u.affine_stages = a.stages_passed;
+  return a.stages_passed > 0 ? a.center_px : u.left_px;
+}
+
 VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
   VisualTargetUpdate u;
   const auto predicted = stop.left_s.Project(p_s_);
@@ -127,12 +141,13 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
   const auto m = Match2d(stop, u);
   if (!m) return finish(point_.Update(std::nullopt, p_s_, m.error()));
   u.left_px = m->center_px;
+  if (params_.affine_refinement) u.left_px = Refine(stop, u);
   template_image_ = stop.left;  // seed 001 4.3.3: the template is replaced at every update
-  template_px_ = m->center_px;
+  template_px_ = u.left_px;
   template_cam_ = stop.left_s;
   PointStereoMatchParams sp = params_.stereo;
   sp.template_px = params_.template_px;
-  const auto r = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, m->center_px, sp,
+  const auto r = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, u.left_px, sp,
                                   (p_s_ - stop.left_s.cahv.C).norm());
   // No stereo -> keep the previous 3-D point (seed 000); the 2-D track goes on.
   if (!r) return finish(point_.Update(std::nullopt, p_s_, "point stereo: " + r.error()));
@@ -142,7 +157,7 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
     return finish(point_.Update(std::nullopt, p_s_,
                                 fmt::format("stereo score {:.2f} < {:.2f}", r->score, params_.min_stereo_score)));
   }
-  return finish(point_.Update(StereoObservation{stop.left_s, stop.right_s, {m->center_px, r->right_px}}, p_s_));
+  return finish(point_.Update(StereoObservation{stop.left_s, stop.right_s, {u.left_px, r->right_px}}, p_s_));
 }
 
 }  // namespace homing::tracker::target

@@ -6,6 +6,7 @@
 // rover's CAHVOR navcam is tracked the same way as the chaser's pinhole.
 #include <expected>
 #include <string>
+#include <utility>
 #include <variant>
 
 #include "homing/core/cahv_camera.hpp"
@@ -24,8 +25,8 @@ class Camera {
   Camera(CahvorCamera model) : model_(std::move(model)) {}   // NOLINT
   Camera(CahvoreCamera model) : model_(std::move(model)) {}  // NOLINT
 
-  int width_px() const;
-  int height_px() const;
+  int width_px() const { return SizePx().first; }
+  int height_px() const { return SizePx().second; }
   std::expected<void, std::string> Validate() const;
   // The model's name: "pinhole", "CAHV", "CAHVOR", "CAHVORE".
   std::string_view Name() const;
@@ -49,6 +50,7 @@ class Camera {
   }
 
  private:
+  std::pair<int, int> SizePx() const;
   Model model_;
 };
 

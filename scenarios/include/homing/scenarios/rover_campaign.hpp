@@ -77,6 +77,7 @@ struct RoverTargetRun {
   double final_3d_error_cm = 0.0;
   std::vector<FrameRecord> frames;
   std::vector<tracker::target::VisualTargetUpdate> updates;
+  std::vector<core::Vec2> truth_px;  // the target's true projection at each update (scoring only)
 };
 
 struct RoverTableRow {

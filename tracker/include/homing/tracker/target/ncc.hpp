@@ -21,8 +21,9 @@ struct NccParams {
 };
 
 struct NccMatch {
-  core::Vec2 center_px = core::Vec2::Zero();  // the template centre's best match, subpixel
-  double score = -1.0;                        // eq. 11 at the integer peak, full resolution
+  core::Vec2 center_px = core::Vec2::Zero();   // the template centre's best match, subpixel
+  core::Vec2 integer_px = core::Vec2::Zero();  // the same at the integer maximum
+  double score = -1.0;                         // eq. 11 at the integer peak, full resolution
 };
 
 // eq. 11 for the template placed with its top-left corner at (x, y) in image.

@@ -5,13 +5,16 @@
 // by coarse-to-fine NCC in the search window, replace the template, point stereo along
 // the epipolar curve, and update the target's 3D position, with the four loss criteria
 // and the LOST/FAILED state machine (4.6). The configurations the seeds compare differ
-// in the template warp: none (pure NCC), scale, scale and roll (flown).
+// in the template warp: none (pure NCC), scale, scale and roll (flown); the FDD design
+// (seed 000 5.4) and homing's best add the affine refinement against the original
+// templates after NCC.
 #include <expected>
 #include <string>
 
 #include <opencv2/core.hpp>
 
 #include "homing/core/cahv_camera.hpp"
+#include "homing/tracker/target/affine_refiner.hpp"
 #include "homing/tracker/target/ncc.hpp"
 #include "homing/tracker/target/point_stereo_match.hpp"
 #include "homing/tracker/target/point_stereo_tracker.hpp"
@@ -27,9 +30,11 @@ struct VisualTargetTrackerParams {
   int template_px = 21;  // seed 001 5: 21x21 best on natural rock
   NccParams ncc;         // 161x161 search
   PointStereoMatchParams stereo;
-  double min_ncc_score = 0.7;     // loss criterion 1
-  double min_stereo_score = 0.7;  // loss criterion 2
-  PointStereoParams point;        // criteria 3 and 4, the state machine
+  double min_ncc_score = 0.7;      // loss criterion 1
+  double min_stereo_score = 0.7;   // loss criterion 2
+  PointStereoParams point;         // criteria 3 and 4, the state machine
+  bool affine_refinement = false;  // seed 000's second stage
+  AffineRefinerParams affine;
 
   std::expected<void, std::string> Validate() const;
 };
@@ -55,6 +60,7 @@ struct VisualTargetUpdate {
   core::Mat3 covariance = core::Mat3::Zero();
   double ncc_score = -1.0, stereo_score = -1.0;
   double scale = 1.0, roll_rad = 0.0;  // the template warp applied
+  int affine_stages = 0;               // refinement stages that passed (0: the NCC point)
   double distance_m = 0.0;             // horizontal distance from the left camera
   std::string loss;                    // the criterion that fired ("" when found)
 };
@@ -82,6 +88,8 @@ class VisualTargetTracker {
                       const core::Triangulation& fix);
   // The 2-D stage: warp the template and match it; the match or the loss reason.
   std::expected<NccMatch, std::string> Match2d(const StereoStop& stop, VisualTargetUpdate& u) const;
+  // The affine stage from the NCC point u.left_px: the refined point, or the NCC one.
+  core::Vec2 Refine(const StereoStop& stop, VisualTargetUpdate& u) const;
 
   VisualTargetTrackerParams params_;
   PointStereoTracker point_;
@@ -92,6 +100,9 @@ class VisualTargetTracker {
   cv::Mat template_image_;
   core::Vec2 template_px_;
   core::CahvorCamera template_cam_;
+  // The designation's fixed templates and model, for the affine refinement.
+  OriginalTemplates originals_;
+  core::CahvorCamera designation_cam_;
 };
 
 }  // namespace homing::tracker::target

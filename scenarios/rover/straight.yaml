@@ -31,3 +31,5 @@ trackers:
   - {name: ncc, warp: none}
   - {name: ncc_scale, warp: scale}
   - {name: flown, warp: scale_roll}
+  - {name: fdd, warp: none, search_px: 201, affine_refinement: true}
+  - {name: flown_affine, warp: scale_roll, affine_refinement: true}

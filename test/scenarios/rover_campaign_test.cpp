@@ -3,9 +3,12 @@
 // NCC on the same images, scored against the true projection of each target.
 #include <gtest/gtest.h>
 
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+#include "test_dir.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -60,6 +63,33 @@ TEST(RoverCampaign, BadConfigurationsAreRejected) {
   c = ShortStraight();
   c.end_distance_m = 7.0;
   EXPECT_EQ(RunRoverCampaign(c).error().kind, core::ErrorKind::kBadInput);
+}
+
+TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
+  const testutil::TestDir dir("rover_yaml");
+  auto load = [&](const std::string& text) {
+    std::ofstream(dir / "s.yaml") << text;
+    return LoadScenario(dir / "s.yaml");
+  };
+  auto ok =
+      load("kind: rover\nmotion:\n  step_fraction: 0.08\n  skips: [0, 2]\ntrackers:\n  - {name: f, warp: scale}\n");
+  ASSERT_TRUE(ok) << ok.error().ToString();
+  const auto& c = std::get<RoverCampaignConfig>(*ok);
+  EXPECT_EQ(c.step_fraction, 0.08);
+  EXPECT_EQ(c.skips, (std::vector<int>{0, 2}));
+  ASSERT_EQ(c.trackers.size(), 1u);
+  EXPECT_EQ(c.trackers[0].params.warp, tracker::target::TemplateWarpMode::kScale);
+  auto typo = load("kind: rover\nmotion:\n  step_fractio: 0.1\n");
+  ASSERT_FALSE(typo);
+  EXPECT_EQ(typo.error().line, 3);
+  EXPECT_EQ(typo.error().field, "motion.step_fractio");
+  auto warp = load("kind: rover\ntrackers:\n  - {name: x, warp: affine}\n");
+  ASSERT_FALSE(warp);
+  EXPECT_EQ(warp.error().field, "trackers[0].warp");
+  auto terrain = load("kind: rover\nworld:\n  terrain: swamp\n");
+  ASSERT_FALSE(terrain);
+  EXPECT_EQ(terrain.error().field, "world.terrain");
+  EXPECT_FALSE(load("kind: rover\nmotion:\n  skips: [0.5]\n"));
 }
 
 }  // namespace

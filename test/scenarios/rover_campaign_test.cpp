@@ -47,7 +47,7 @@ TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
   EXPECT_EQ(flown, 4);
   const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
   EXPECT_EQ(j["kind"], "rover");
-  ASSERT_EQ(j["table"].size(), 3u);
+  ASSERT_EQ(j["table"].size(), 5u);  // ncc, ncc_scale, flown, fdd, flown_affine
   for (const auto& row : j["table"]) {
     for (const char* key : {"tracker", "step_pct", "targets", "tracked", "final_error_cm_mean", "final_error_cm_max"})
       EXPECT_TRUE(row.contains(key)) << key;

@@ -70,14 +70,20 @@ TEST(RoverWorld, RegolithTexturePrefilterKeepsTheMeanAtRange) {
   const Renderer renderer(core::Camera(cam), {.supersampling = 4});
   SensorModel sensor;
   sensor.format = PixelFormat::kF32, sensor.shot_noise = false, sensor.read_noise_electrons = 0.0;
-  auto view = [&](double range_m) {  // looking straight down from range_m
-    const core::SE3 wMc = core::LookAt(core::Vec3(0.3, 0.2, range_m), core::Vec3(0.3, 0.2, 0), core::Vec3(1, 0, 0));
+  auto view = [&](double range_m, double x = 0.3, double y = 0.2) {  // looking straight down from range_m
+    const core::SE3 wMc = core::LookAt(core::Vec3(x, y, range_m), core::Vec3(x, y, 0), core::Vec3(1, 0, 0));
     const RenderOutput out = renderer.Render(world->scene(), wMc, world->lighting(), sensor);
     cv::Scalar mean, sd;
     cv::meanStdDev(out.radiance, mean, sd);
     return std::pair{mean[0], sd[0] / mean[0]};
   };
-  const auto [near_mean, near_contrast] = view(1.5);
+  // One near view sees about one cell of the coarsest octave: average nine of them over
+  // the far view's footprint (1.1 m) for the region's mean.
+  double near_mean = 0.0, near_contrast = 0.0;
+  for (int i = 0; i < 9; ++i) {
+    const auto [m, c] = view(1.5, 0.3 + 0.35 * (i % 3 - 1), 0.2 + 0.35 * (i / 3 - 1));
+    near_mean += m / 9.0, near_contrast += c / 9.0;
+  }
   const auto [far_mean, far_contrast] = view(12.0);
   EXPECT_NEAR(far_mean / near_mean, 1.0, 0.1);
   EXPECT_GT(near_contrast, 0.05);  // low-contrast but textured

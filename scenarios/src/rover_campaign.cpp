@@ -37,8 +37,11 @@ struct DataSet {
 };
 
 // Seed 001 5.1's drive: straight at the rock in steps of step_fraction of the remaining
-// (estimated) distance, a stereo pair at each stop with the mast aimed at the rock's
-// centre through the pose estimate (the data set's script; no tracker steers it).
+// (estimated) distance, a stereo pair at each stop with the mast aimed through the pose
+// estimate at the rock's centre, which the script is given as a 3-D site-frame
+// designation (the data set is collected once for every configuration; no tracker steers
+// it). The pose estimate: odometry, with pitch and roll from the IMU simulated from the
+// truth (gravity is observable at a stop).
 std::expected<DataSet, core::Error> CollectStraight(const RoverCampaignConfig& c, const sim::RoverWorld& world,
                                                     const NavcamRig& rig) {
   const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});

@@ -62,7 +62,7 @@ TEST(RoverWorld, RegolithTexturePrefilterKeepsTheMeanAtRange) {
   RoverWorldParams p = Params(models::TerrainType::kFlat);
   p.rocks.clear();
   p.terrain.undulation_m = 0.0;
-  p.terrain.size_m = 60.0;
+  p.terrain.size_m = 20.0;  // the far view sees 1.1 m of it
   auto world = RoverWorld::Create(p);
   ASSERT_TRUE(world);
   core::PinholeCamera cam;

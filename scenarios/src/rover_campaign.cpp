@@ -53,6 +53,7 @@ std::expected<DataSet, core::Error> CollectStraight(const RoverCampaignConfig& c
   SE3 sMr_est = world.SettledPose(x, y, psi);                         // the pose estimate starts exact
   DataSet data;
   double commanded = 0.0, render_ms = 0.0;
+  sim::RenderOutput buffers;
   for (int k = 0; k < 200; ++k) {
     const SE3 sMr_true = world.SettledPose(x, y, psi);
     const auto angles = rig.Point(sMr_est, rock);
@@ -61,7 +62,7 @@ std::expected<DataSet, core::Error> CollectStraight(const RoverCampaignConfig& c
     auto truth = rig.Models(sMr_true, *angles);
     if (!models || !truth) return std::unexpected(core::Error::Internal("camera models"));
     const auto t0 = std::chrono::steady_clock::now();
-    auto [left, right] = rig.Render(renderer, world, sMr_true, *angles, c.seed, k);
+    auto [left, right] = rig.Render(renderer, world, sMr_true, *angles, c.seed, k, buffers);
     render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double distance = (rock - sMr_true.translation()).head<2>().norm();
     DataStop stop;

@@ -33,10 +33,11 @@ class NavcamRig {
                                                                                        const arm::MastAngles& a) const;
   // The mast angles that put target_s on the left optical axis, from the rover pose sMr.
   std::expected<arm::MastAngles, std::string> Point(const core::SE3& sMr, const core::Vec3& target_s) const;
-  // The pair rendered from the true rover pose, grey CV_32F in [0, 1].
+  // The pair rendered from the true rover pose, grey CV_32F in [0, 1]; `buffers` is the
+  // renderer's output reused from stop to stop (a frame loop allocates nothing).
   std::pair<cv::Mat, cv::Mat> Render(const sim::Renderer& renderer, const sim::RoverWorld& world,
                                      const core::SE3& sMr_true, const arm::MastAngles& a, std::uint64_t seed,
-                                     std::uint64_t frame) const;
+                                     std::uint64_t frame, sim::RenderOutput& buffers) const;
 
  private:
   NavcamConfig config_;

@@ -159,6 +159,11 @@ struct TargetRunKind {
   }
 };
 
+// Seed 001 5.1: skipping N images makes the step 1 - (1 - f)^(N + 1) of the distance.
+double StepPct(const RoverCampaignConfig& c, int skip) {
+  return 100.0 * (1.0 - std::pow(1.0 - c.step_fraction, skip + 1));
+}
+
 std::vector<int> StopOrder(int stops, int skip) {
   std::vector<int> order;
   for (int i = 0; i < stops; i += skip + 1) order.push_back(i);
@@ -170,7 +175,7 @@ RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, cons
                          int index, const Target& target) {
   RoverTargetRun run;
   run.tracker = cfg.name, run.skip = skip, run.target = index, run.designated_px = target.designated_px;
-  run.step_pct = 100.0 * (1.0 - std::pow(1.0 - c.step_fraction, skip + 1));
+  run.step_pct = StepPct(c, skip);
   const std::vector<int> order = StopOrder(static_cast<int>(data.stops.size()), skip);
   auto tracker = tracker::target::VisualTargetTracker::Designate(data.stops[0].stop, target.designated_px, cfg.params);
   if (!tracker) {
@@ -204,7 +209,7 @@ std::vector<RoverTableRow> Table(const RoverCampaignConfig& c, const std::vector
   for (const auto& t : c.trackers) {
     for (int skip : c.skips) {
       RoverTableRow row;
-      row.tracker = t.name, row.step_pct = 100.0 * (1.0 - std::pow(1.0 - c.step_fraction, skip + 1));
+      row.tracker = t.name, row.step_pct = StepPct(c, skip);
       for (const auto& r : runs) {
         if (r.tracker != t.name || r.skip != skip) continue;
         ++row.targets;

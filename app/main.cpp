@@ -87,7 +87,9 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
     return Report(hs::RunRoverCampaign(*p), out_dir, hs::WriteRoverCampaignOutputs, hs::RoverCampaignSummaryJson,
                   "summary.json, targets.csv, frames.csv", [](const auto& r) {
                     return std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
-                      return row.tracker != "flown" || row.tracked == row.targets;
+                      // every target of the flown rows, but those picked on an occluding boundary
+                      return row.tracker != "flown" ||
+                             row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
                     });
                   });
   }

@@ -8,6 +8,9 @@ homing_library(NAME scenarios
     src/overlay.cpp
     src/point_approach.cpp
     src/rover_campaign.cpp
+    src/rover_campaign_config.cpp
+    src/rover_data_set.cpp
+    src/rover_peers.cpp
     src/rover_rig.cpp
     src/rover_scenario_file.cpp
     src/run_summary.cpp
@@ -17,5 +20,5 @@ homing_library(NAME scenarios
     src/translation_sweep.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
-       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio)
+       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking)
 

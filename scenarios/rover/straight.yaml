@@ -33,3 +33,10 @@ trackers:
   - {name: flown, warp: scale_roll}
   - {name: fdd, warp: none, search_px: 201, affine_refinement: true}
   - {name: flown_affine, warp: scale_roll, affine_refinement: true}
+# OpenCV contrib's trackers on the same left images (2-D only: no prediction, no stereo),
+# a 21-px box like homing's template; defaults, and a setting for grey texture.
+peers:
+  - {name: csrt, type: csrt, box_px: 21}
+  - {name: csrt_tuned, type: csrt, box_px: 41, tuned: true}
+  - {name: kcf, type: kcf, box_px: 21}
+  - {name: kcf_tuned, type: kcf, box_px: 41, tuned: true}

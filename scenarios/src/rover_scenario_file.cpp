@@ -101,12 +101,63 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
   return {};
 }
 
+// peers: [{name, type: csrt | kcf, box_px, tuned}]
+std::expected<void, core::InputError> ReadPeers(const YamlFields& root, std::vector<RoverPeerConfig>& out) {
+  auto items = root.Items("peers");
+  if (!items) return std::unexpected(items.error());
+  for (const auto& t : *items) {
+    HOMING_TRY(t.AllowOnly({"name", "type", "box_px", "tuned"}));
+    RoverPeerConfig p;
+    HOMING_TRY(t.Read("name", p.name));
+    HOMING_TRY(t.Read("type", p.type));
+    HOMING_TRY(t.Read("box_px", p.box_px));
+    HOMING_TRY(t.Read("tuned", p.tuned));
+    if (p.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
+    if (p.type != "csrt" && p.type != "kcf")
+      return std::unexpected(t.ErrorAt("type", fmt::format("unknown peer '{}' (one of: csrt, kcf)", p.type)));
+    if (p.box_px < 5 || p.box_px > 201) return std::unexpected(t.ErrorAt("box_px", "must be in [5, 201]"));
+    out.push_back(p);
+  }
+  return {};
+}
+
+std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCampaignConfig& c) {
+  auto motion = root.Child("motion");
+  if (!motion) return std::unexpected(motion.error());
+  HOMING_TRY(motion->AllowOnly({"type", "start_distance_m", "end_distance_m", "step_fraction", "arc_deg", "step_deg",
+                                "skips", "slip_mean", "slip_sigma", "heading_sigma_deg"}));
+  std::string type = "straight";
+  HOMING_TRY(motion->Read("type", type));
+  if (type == "crab") {
+    c.motion = RoverMotion::kCrab;
+  } else if (type == "turn_in_place") {
+    c.motion = RoverMotion::kTurnInPlace;
+  } else if (type != "straight") {
+    return std::unexpected(
+        motion->ErrorAt("type", fmt::format("unknown motion '{}' (one of: straight, crab, turn_in_place)", type)));
+  }
+  HOMING_TRY(motion->Read("start_distance_m", c.start_distance_m));
+  HOMING_TRY(motion->Read("end_distance_m", c.end_distance_m));
+  HOMING_TRY(motion->Read("step_fraction", c.step_fraction));
+  HOMING_TRY(motion->Read("arc_deg", c.arc_deg));
+  HOMING_TRY(motion->Read("step_deg", c.step_deg));
+  std::vector<double> skips;
+  HOMING_TRY(motion->Read("skips", skips));
+  if (!skips.empty()) c.skips.assign(skips.begin(), skips.end());
+  for (double s : skips)
+    if (s != std::floor(s)) return std::unexpected(motion->ErrorAt("skips", "must be whole numbers"));
+  HOMING_TRY(motion->Read("slip_mean", c.slip_mean));
+  HOMING_TRY(motion->Read("slip_sigma", c.slip_sigma));
+  HOMING_TRY(motion->Read("heading_sigma_deg", c.heading_sigma_deg));
+  return {};
+}
+
 }  // namespace
 
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
   RoverCampaignConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
-  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers"}));
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers"}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -114,30 +165,15 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const Ya
   c.seed = static_cast<std::uint64_t>(seed);
   HOMING_TRY(ReadWorld(root, c.world));
   HOMING_TRY(ReadNavcam(root, c.navcam));
-  auto motion = root.Child("motion");
-  if (!motion) return std::unexpected(motion.error());
-  HOMING_TRY(motion->AllowOnly(
-      {"type", "start_distance_m", "end_distance_m", "step_fraction", "skips", "slip_sigma", "heading_sigma_deg"}));
-  std::string type = "straight";
-  HOMING_TRY(motion->Read("type", type));
-  if (type != "straight")
-    return std::unexpected(motion->ErrorAt("type", fmt::format("unknown motion '{}' (one of: straight)", type)));
-  HOMING_TRY(motion->Read("start_distance_m", c.start_distance_m));
-  HOMING_TRY(motion->Read("end_distance_m", c.end_distance_m));
-  HOMING_TRY(motion->Read("step_fraction", c.step_fraction));
-  std::vector<double> skips;
-  HOMING_TRY(motion->Read("skips", skips));
-  if (!skips.empty()) c.skips.assign(skips.begin(), skips.end());
-  for (double s : skips)
-    if (s != std::floor(s)) return std::unexpected(motion->ErrorAt("skips", "must be whole numbers"));
-  HOMING_TRY(motion->Read("slip_sigma", c.slip_sigma));
-  HOMING_TRY(motion->Read("heading_sigma_deg", c.heading_sigma_deg));
+  HOMING_TRY(ReadMotion(root, c));
   auto targets = root.Child("targets");
   if (!targets) return std::unexpected(targets.error());
-  HOMING_TRY(targets->AllowOnly({"rock", "count"}));
+  HOMING_TRY(targets->AllowOnly({"rock", "count", "boundary"}));
   HOMING_TRY(targets->Read("rock", c.target_rock));
   HOMING_TRY(targets->Read("count", c.targets));
+  HOMING_TRY(targets->Read("boundary", c.boundary_targets));
   HOMING_TRY(ReadTrackers(root, c.trackers));
+  HOMING_TRY(ReadPeers(root, c.peers));
   if (c.trackers.empty()) c.trackers = DefaultRoverTrackers();
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;

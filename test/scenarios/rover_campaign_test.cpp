@@ -3,6 +3,7 @@
 // NCC on the same images, scored against the true projection of each target.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
 
@@ -56,6 +57,66 @@ TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
   EXPECT_FALSE(run->subframe_strip.empty());
 }
 
+// Seed 001 5.2 in short: a crab arc of 20 deg at 5 m in 10 deg steps, facing the rock;
+// four face targets and one on the occluding boundary; CSRT as the peer on the same images.
+TEST(RoverCampaign, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
+  RoverCampaignConfig c = ShortStraight();
+  c.motion = RoverMotion::kCrab;
+  c.start_distance_m = 5.0;
+  c.arc_deg = 20.0, c.step_deg = 10.0;
+  c.boundary_targets = 1;
+  c.trackers = {DefaultRoverTrackers()[2]};  // flown
+  c.peers = {RoverPeerConfig{.name = "csrt", .type = "csrt", .box_px = 21, .tuned = false}};
+  const auto run = RunRoverCampaign(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  EXPECT_EQ(run->stops, 3);
+  int boundary = 0, peer = 0;
+  for (const auto& r : run->runs) {
+    EXPECT_NEAR(r.step_deg, 10.0, 1e-12);
+    EXPECT_NEAR(r.step_pct, 100.0 * 2.0 * std::sin(5.0 * core::kDeg), 1e-9);  // the chord over the radius
+    if (r.peer) {
+      ++peer;
+      ASSERT_FALSE(r.updates.empty());
+      EXPECT_TRUE(std::isfinite(r.final_error_cm));
+      EXPECT_TRUE(std::isnan(r.updates.back().p_c.x()));  // 2-D only: no 3-D claimed
+      continue;
+    }
+    if (r.boundary) {
+      ++boundary;
+      continue;
+    }
+    EXPECT_TRUE(r.tracked) << "target " << r.target << ": " << r.final_error_cm << " cm";
+  }
+  EXPECT_EQ(boundary, 1);
+  EXPECT_EQ(peer, 5);
+  const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
+  EXPECT_EQ(j["motion"], "crab");
+  ASSERT_EQ(j["table"].size(), 2u);
+  EXPECT_EQ(j["table"][0]["boundary_targets"], 1);
+  EXPECT_EQ(j["table"][1]["peer"], true);
+}
+
+// Seed 001 5.3 in short: turning in place 30 deg in 15 deg steps, the mast's pan
+// compensating, the image barely changes: every target tracked, its template roll small.
+TEST(RoverCampaign, TurnInPlaceIsCompensatedByThePan) {
+  RoverCampaignConfig c = ShortStraight();
+  c.motion = RoverMotion::kTurnInPlace;
+  c.start_distance_m = 5.0;
+  c.arc_deg = 30.0, c.step_deg = 15.0;
+  c.trackers = {DefaultRoverTrackers()[2]};
+  const auto run = RunRoverCampaign(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  EXPECT_EQ(run->stops, 3);
+  for (const auto& r : run->runs) {
+    EXPECT_TRUE(r.tracked) << "target " << r.target << ": " << r.final_error_cm << " cm";
+    EXPECT_NEAR(r.step_pct, 0.0, 1e-12);
+    for (const auto& u : r.updates) {
+      EXPECT_NEAR(u.scale, 1.0, 0.01);  // the distance does not change
+      EXPECT_LT((u.left_px - u.predicted_px).norm(), 20.0);
+    }
+  }
+}
+
 TEST(RoverCampaign, BadConfigurationsAreRejected) {
   RoverCampaignConfig c = ShortStraight();
   c.target_rock = 3;
@@ -90,6 +151,25 @@ TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
   ASSERT_FALSE(terrain);
   EXPECT_EQ(terrain.error().field, "world.terrain");
   EXPECT_FALSE(load("kind: rover\nmotion:\n  skips: [0.5]\n"));
+  auto crab = load(
+      "kind: rover\nmotion:\n  type: crab\n  start_distance_m: 7\n  arc_deg: 70\n  step_deg: 5\n"
+      "targets:\n  count: 11\n  boundary: 1\npeers:\n  - {name: k, type: kcf, box_px: 31, tuned: true}\n");
+  ASSERT_TRUE(crab) << crab.error().ToString();
+  const auto& cc = std::get<RoverCampaignConfig>(*crab);
+  EXPECT_EQ(cc.motion, RoverMotion::kCrab);
+  EXPECT_EQ(cc.boundary_targets, 1);
+  ASSERT_EQ(cc.peers.size(), 1u);
+  EXPECT_EQ(cc.peers[0].box_px, 31);
+  EXPECT_TRUE(cc.peers[0].tuned);
+  auto peer = load("kind: rover\npeers:\n  - {name: m, type: mosse}\n");
+  ASSERT_FALSE(peer);
+  EXPECT_EQ(peer.error().field, "peers[0].type");
+  EXPECT_EQ(peer.error().line, 3);
+  auto motion = load("kind: rover\nmotion:\n  type: spiral\n");
+  ASSERT_FALSE(motion);
+  EXPECT_EQ(motion.error().field, "motion.type");
+  auto twice = load("kind: rover\ntrackers:\n  - {name: a, warp: scale}\npeers:\n  - {name: a, type: kcf}\n");
+  EXPECT_FALSE(twice);
 }
 
 }  // namespace

@@ -69,9 +69,52 @@ TEST(Ncc, SubpixelShiftIsRecovered) {
   for (double f : {0.25, 0.5, 0.75}) {
     const auto m = MatchNcc(Shift(image, 3 + f, -2 - f), templ, core::Vec2(150, 150), {.search_px = 61});
     ASSERT_TRUE(m);
-    EXPECT_NEAR(m->center_px.x(), 153 + f, 0.12);
-    EXPECT_NEAR(m->center_px.y(), 148 - f, 0.12);
+    // The gradient fit (the default); its bilinear resampling leaves ~0.05 px on fine texture.
+    EXPECT_NEAR(m->center_px.x(), 153 + f, 0.06);
+    EXPECT_NEAR(m->center_px.y(), 148 - f, 0.06);
   }
+}
+
+// The flown tracker's template is magnified (eq. 6) and matched at every step, so a
+// subpixel bias adds up over a traverse. On a broad-peaked texture magnified 5 % about
+// the target and shifted by fractions of a pixel (an exact warp), the gradient fit lands
+// within a few hundredths of a pixel; the biquadratic fit of the 3x3 scores does not.
+TEST(Ncc, GradientSubpixelRemovesTheBiquadraticPeakBias) {
+  cv::RNG rng(7);
+  cv::Mat a(400, 400, CV_32F), b(400, 400, CV_32F);
+  rng.fill(a, cv::RNG::NORMAL, 0.0, 1.0);
+  rng.fill(b, cv::RNG::NORMAL, 0.0, 1.0);
+  cv::GaussianBlur(a, a, cv::Size(0, 0), 2.5);
+  cv::GaussianBlur(b, b, cv::Size(0, 0), 6.0);
+  const cv::Mat image = 0.5f + 0.05f * a + 0.5f * b;  // broad blobs, weak fine detail
+  const double scale = 1.05;
+  double gradient_err = 0.0, biquadratic_err = 0.0, gradient_max = 0.0;
+  int n = 0;
+  for (const core::Vec2& c : {core::Vec2(150, 160), core::Vec2(230, 210), core::Vec2(190, 250)}) {
+    const cv::Mat templ = WarpTemplate(image, c, scale, 0.0, 21);
+    for (double dx : {0.0, 0.2, 0.4, 0.6, 0.8})
+      for (double dy : {0.1, 0.45, 0.7}) {
+        const core::Vec2 truth = c + core::Vec2(dx, dy);
+        // next(x) = image(c + (x - truth) / scale): magnified about c, then shifted.
+        cv::Mat M = (cv::Mat_<double>(2, 3) << 1 / scale, 0, c.x() - truth.x() / scale, 0, 1 / scale,
+                     c.y() - truth.y() / scale);
+        cv::Mat next;
+        cv::warpAffine(image, next, M, image.size(), cv::INTER_CUBIC | cv::WARP_INVERSE_MAP, cv::BORDER_REFLECT);
+        NccParams p{.search_px = 61};
+        const auto g = MatchNcc(next, templ, c, p);
+        p.subpixel = NccParams::Subpixel::kBiquadratic;
+        const auto q = MatchNcc(next, templ, c, p);
+        ASSERT_TRUE(g && q);
+        EXPECT_TRUE(g->gradient_refined);
+        EXPECT_FALSE(q->gradient_refined);
+        EXPECT_EQ(g->integer_px, q->integer_px);
+        gradient_err += (g->center_px - truth).norm(), biquadratic_err += (q->center_px - truth).norm(), ++n;
+        gradient_max = std::max(gradient_max, (g->center_px - truth).norm());
+      }
+  }
+  EXPECT_LT(gradient_err / n, 0.03);
+  EXPECT_LT(gradient_max, 0.08);
+  EXPECT_LT(gradient_err, 0.5 * biquadratic_err);
 }
 
 TEST(TemplateWarp, ScaledAndRolledTemplateMatchesTheMovedSurface) {

@@ -4,9 +4,12 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 #include <vector>
 
+#include "homing/core/irls.hpp"
 #include "homing/core/subpixel_peak.hpp"
 
 namespace homing::tracker::target {
@@ -86,6 +89,55 @@ Bounds SearchBounds(const cv::Mat& image, int n, const core::Vec2& c, double hal
 std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv::Mat& templ,
                                                  const core::Vec2& predicted_px, const NccParams& params);
 
+float Bilinear(const cv::Mat& m, double x, double y) {
+  const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
+  if (ix < 0 || iy < 0 || ix + 1 >= m.cols || iy + 1 >= m.rows) return std::numeric_limits<float>::quiet_NaN();
+  const float fx = float(x - ix), fy = float(y - iy);
+  const float* a = m.ptr<float>(iy) + ix;
+  const float* b = m.ptr<float>(iy + 1) + ix;
+  return (1 - fy) * ((1 - fx) * a[0] + fx * a[1]) + fy * ((1 - fx) * b[0] + fx * b[1]);
+}
+
+// r_i = gain I(c + u_i) + offset - T(u_i) over the template's pixels (offsets u_i from
+// its centre); state (cx, cy, gain, offset).
+struct TranslationProblem {
+  using State = Eigen::Vector4d;
+  const cv::Mat &image, &gx, &gy, &templ;
+
+  void Evaluate(const State& p, Eigen::VectorXd& r, Eigen::MatrixXd& J) const {
+    const int n = templ.rows;
+    const double half = 0.5 * (n - 1);
+    r.resize(n * n);
+    J.resize(n * n, 4);
+    for (int v = 0, i = 0; v < n; ++v) {
+      for (int u = 0; u < n; ++u, ++i) {
+        const double x = p[0] + u - half, y = p[1] + v - half;
+        const float I = Bilinear(image, x, y);
+        r[i] = p[2] * I + p[3] - templ.at<float>(v, u);  // NaN outside: IRLS drops it
+        J.row(i) << p[2] * Bilinear(gx, x, y), p[2] * Bilinear(gy, x, y), I, 1.0;
+      }
+    }
+  }
+  State Retract(const State& p, const Eigen::VectorXd& d) const { return p + d; }
+};
+
+// The translation fit from the biquadratic point `start` (crop coordinates).
+std::optional<core::Vec2> RefineByGradient(const cv::Mat& image, const cv::Mat& templ, const core::Vec2& start) {
+  cv::Mat gx, gy;
+  cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
+  cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
+  core::IrlsOptions o;
+  o.max_iterations = 20;
+  o.step_tolerance = 1e-5;
+  o.estimator.kind = core::MEstimator::kHuber;
+  const auto sol =
+      core::SolveIrls(TranslationProblem{image, gx, gy, templ}, Eigen::Vector4d(start.x(), start.y(), 1, 0), o);
+  if (sol.failed || !sol.x.allFinite() || !(sol.x[2] > 0.2 && sol.x[2] < 5.0)) return std::nullopt;
+  const core::Vec2 c = sol.x.head<2>();
+  if ((c - start).norm() > 1.0) return std::nullopt;
+  return c;
+}
+
 }  // namespace
 
 double NccAt(const cv::Mat& image, const cv::Mat& templ, int x, int y) {
@@ -159,6 +211,18 @@ std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv:
   NccMatch m{core::Vec2(best->x + half, best->y + half), core::Vec2(best->x + half, best->y + half), best->score};
   if (inside) {
     if (auto p = core::BiquadraticPeak(nb); p) m.center_px += p->offset;
+  }
+  if (params.subpixel == NccParams::Subpixel::kGradient) {
+    // Only the template's reach around the peak (plus the fit's pixel of travel).
+    const int reach = templ.rows / 2 + 4;
+    const cv::Rect roi = cv::Rect(int(std::floor(m.center_px.x())) - reach, int(std::floor(m.center_px.y())) - reach,
+                                  2 * reach + 2, 2 * reach + 2) &
+                         cv::Rect(0, 0, image.cols, image.rows);
+    const core::Vec2 origin(roi.x, roi.y);
+    if (auto c = RefineByGradient(image(roi).clone(), templ, m.center_px - origin)) {
+      m.center_px = *c + origin;
+      m.gradient_refined = true;
+    }
   }
   return m;
 }

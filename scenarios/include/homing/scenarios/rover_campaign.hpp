@@ -1,17 +1,20 @@
 #pragma once
-// Rover targeted-driving campaigns on rendered images (seed 001 section 5). The straight
-// campaign is seed 001 5.1's data set: the rover drives straight at a large rock from
+// Rover targeted-driving campaigns on rendered images (seed 001 section 5). A campaign
+// collects one data set: the rover drives (straight at a large rock from
 // start_distance_m to end_distance_m in steps of step_fraction of the remaining
-// distance, stopping to take a navcam stereo pair with the mast pointed at the rock;
-// then every tracker configuration tracks every target (points on the rock in two
-// lines) through the same images, every skip N giving the larger step
-// 1 - (1 - step_fraction)^(N + 1). A target counts as tracked if it never reached
+// distance, 5.1; crab around it at start_distance_m over arc_deg in steps of step_deg,
+// facing it, 5.2; or turns in place beside it over arc_deg, 5.3), stopping to take a
+// navcam stereo pair with the mast pointed at the rock; then every tracker
+// configuration, and every peer, tracks every target (points on the rock in two lines)
+// through the same images, a skip N giving the larger step 1 - (1 - f)^(N + 1) straight
+// or (N + 1) step_deg crab and turn. A target counts as tracked if it never reached
 // FAILED and its final 2-D estimate lies within 1 cm, on the target surface, of the
 // true projection (seed 000 section 3).
 #include <cstdint>
 #include <expected>
 #include <filesystem>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include <opencv2/core.hpp>
@@ -43,20 +46,39 @@ struct RoverTrackerConfig {
   tracker::target::VisualTargetTrackerParams params;
 };
 
+enum class RoverMotion { kStraight, kCrab, kTurnInPlace };
+std::string_view ToString(RoverMotion motion);
+
+// A peer from OpenCV contrib on the same images: "csrt" or "kcf", a box of box_px
+// centred on the designated pixel, the library's defaults or a setting tuned for grey
+// natural texture.
+struct RoverPeerConfig {
+  std::string name;
+  std::string type = "csrt";
+  int box_px = 21;
+  bool tuned = false;
+};
+
 struct RoverCampaignConfig {
   std::string name = "straight";
   std::uint64_t seed = 1;
   sim::RoverWorldParams world;
   int target_rock = 0;  // the rock the targets are on
   NavcamConfig navcam;
-  double start_distance_m = 10.0;  // rover to rock centre
-  double end_distance_m = 2.3;
-  double step_fraction = 0.05;
+  RoverMotion motion = RoverMotion::kStraight;
+  double start_distance_m = 10.0;  // rover to rock centre (crab: the circle's radius)
+  double end_distance_m = 2.3;     // straight
+  double step_fraction = 0.05;     // straight
+  double arc_deg = 70.0;           // crab and turn in place: the total heading change
+  double step_deg = 5.0;           // crab and turn in place: one step
   std::vector<int> skips{0, 1, 2, 3, 4};
   int targets = 20;                          // in two lines on the rock
-  double slip_sigma = 0.01;                  // along-track slip, 1 sigma (flat: no mean slip)
+  int boundary_targets = 0;                  // more, on the rock's occluding boundary
+  double slip_mean = 0.0;                    // along the motion (a slope's mean slip)
+  double slip_sigma = 0.01;                  // 1 sigma
   double heading_sigma_deg = 0.2;            // per step, the gyro's error
-  std::vector<RoverTrackerConfig> trackers;  // empty: the seed's set (ncc, ncc_scale, flown)
+  std::vector<RoverTrackerConfig> trackers;  // empty: DefaultRoverTrackers()
+  std::vector<RoverPeerConfig> peers;
 
   std::expected<void, std::string> Validate() const;
 };
@@ -66,9 +88,11 @@ std::vector<RoverTrackerConfig> DefaultRoverTrackers();
 
 struct RoverTargetRun {
   std::string tracker;
+  bool peer = false;
   int skip = 0;
   int target = 0;
-  double step_pct = 0.0;
+  bool boundary = false;  // picked on the occluding boundary
+  double step_pct = 0.0, step_deg = 0.0;
   core::Vec2 designated_px = core::Vec2::Zero();
   bool tracked = false;                               // the seed 000 criterion
   bool failed = false;                                // reached FAILED (or the designation failed)
@@ -82,9 +106,12 @@ struct RoverTargetRun {
 
 struct RoverTableRow {
   std::string tracker;
-  double step_pct = 0.0;
+  bool peer = false;
+  double step_pct = 0.0, step_deg = 0.0;
   int targets = 0, tracked = 0;
+  int boundary_targets = 0, boundary_tracked = 0;              // of those, on the occluding boundary
   double final_error_cm_mean = 0.0, final_error_cm_max = 0.0;  // over tracked targets
+  double ms_per_update_mean = 0.0;
 };
 
 struct RoverCampaignRun {
@@ -93,7 +120,7 @@ struct RoverCampaignRun {
   double render_ms_per_pair = 0.0;
   std::vector<RoverTargetRun> runs;
   std::vector<RoverTableRow> table;
-  double ms_per_update_mean = 0.0, ms_per_update_std = 0.0;
+  double ms_per_update_mean = 0.0, ms_per_update_std = 0.0;  // homing's configurations
   // Engineering data products (seed 000 section 5.6): the data set's first and last left
   // images (grey CV_32F) and a strip of the 161x161 subframes around target 0 as the
   // last tracker configuration followed it without skips (seed 001 Fig. 15/17).

@@ -4,6 +4,14 @@
 // best few local peaks refined level by level in a small neighbourhood, the winner's
 // score taken at full resolution and its location refined to subpixel. Images are
 // single-channel CV_32F; the template is square with an odd side.
+//
+// Subpixel: the biquadratic fit of the 3x3 scores is biased on the broad, flat peaks of
+// low-contrast natural texture (0.03-0.3 px on the rendered rock, measured against an
+// exact synthetic warp), and the flown tracker replaces its template at every update,
+// so that bias adds up over a traverse. kGradient continues from it with a Gauss-Newton
+// translation (and brightness gain and offset) fit of the template on core's IRLS,
+// which has no such bias; it falls back to the biquadratic point when the fit moves
+// more than a pixel or fails.
 #include <expected>
 #include <string>
 
@@ -18,12 +26,14 @@ struct NccParams {
   int levels = 3;       // pyramid levels (1: exhaustive at full resolution)
   int candidates = 4;   // coarse peaks carried to the next level
   int refine_px = 2;    // +- neighbourhood searched at each finer level
+  enum class Subpixel { kBiquadratic, kGradient } subpixel = Subpixel::kGradient;
 };
 
 struct NccMatch {
   core::Vec2 center_px = core::Vec2::Zero();   // the template centre's best match, subpixel
   core::Vec2 integer_px = core::Vec2::Zero();  // the same at the integer maximum
   double score = -1.0;                         // eq. 11 at the integer peak, full resolution
+  bool gradient_refined = false;               // kGradient's fit was used
 };
 
 // eq. 11 for the template placed with its top-left corner at (x, y) in image.

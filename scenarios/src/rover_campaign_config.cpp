@@ -1,0 +1,115 @@
+#include <fmt/format.h>
+
+#include <set>
+
+#include "homing/scenarios/rover_campaign.hpp"
+
+namespace homing::scenarios {
+
+std::string_view ToString(RoverMotion motion) {
+  switch (motion) {
+    case RoverMotion::kStraight:
+      return "straight";
+    case RoverMotion::kCrab:
+      return "crab";
+    case RoverMotion::kTurnInPlace:
+      return "turn_in_place";
+  }
+  return "?";
+}
+
+std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
+  using tracker::target::TemplateWarpMode;
+  std::vector<RoverTrackerConfig> out;
+  for (auto [name, warp] : {std::pair{"ncc", TemplateWarpMode::kNone},
+                            {"ncc_scale", TemplateWarpMode::kScale},
+                            {"flown", TemplateWarpMode::kScaleRoll}}) {
+    RoverTrackerConfig t;
+    t.name = name;
+    t.params.warp = warp;
+    out.push_back(t);
+  }
+  // Seed 000 5.4: NCC with the previous 20x20 template over 100x100 at pyramid level 1
+  // (201 px at full resolution; homing's NCC needs an odd side: 21), then the affine stage.
+  RoverTrackerConfig fdd;
+  fdd.name = "fdd";
+  fdd.params.warp = TemplateWarpMode::kNone;
+  fdd.params.ncc.search_px = 201;
+  fdd.params.affine_refinement = true;
+  out.push_back(fdd);
+  // homing's best: the flown tracker plus the affine stage against the original templates.
+  RoverTrackerConfig best = out[2];
+  best.name = "flown_affine";
+  best.params.affine_refinement = true;
+  out.push_back(best);
+  return out;
+}
+
+namespace {
+
+std::expected<void, std::string> ValidateMotion(const RoverCampaignConfig& c) {
+  const double limit_m = 0.45 * c.world.terrain.size_m;
+  if (c.motion == RoverMotion::kStraight) {
+    if (!(c.end_distance_m > 0.5 && c.start_distance_m > c.end_distance_m && c.start_distance_m < limit_m)) {
+      return std::unexpected(
+          fmt::format("motion: need 0.5 < end_distance_m < start_distance_m < 0.45 terrain size (got {}, {})",
+                      c.end_distance_m, c.start_distance_m));
+    }
+    if (!(c.step_fraction > 0.005 && c.step_fraction < 0.5))
+      return std::unexpected(fmt::format("motion.step_fraction must be in (0.005, 0.5) (got {})", c.step_fraction));
+  } else {
+    if (!(c.start_distance_m > 1.0 && c.start_distance_m < limit_m))
+      return std::unexpected(fmt::format("motion.start_distance_m must be in (1, {:.1f}) m", limit_m));
+    if (!(c.step_deg > 0.1 && c.step_deg <= 90.0) || !(c.arc_deg >= c.step_deg && c.arc_deg <= 180.0))
+      return std::unexpected(std::string("motion: need 0.1 < step_deg <= 90 and step_deg <= arc_deg <= 180"));
+  }
+  if (c.skips.empty()) return std::unexpected(std::string("motion.skips must not be empty"));
+  for (int s : c.skips)
+    if (s < 0 || s > 20) return std::unexpected(fmt::format("motion.skips must be in [0, 20] (got {})", s));
+  if (!(c.slip_mean >= 0.0 && c.slip_mean <= 1.0) || !(c.slip_sigma >= 0.0 && c.slip_sigma < 0.5) ||
+      !(c.heading_sigma_deg >= 0.0 && c.heading_sigma_deg < 10.0)) {
+    return std::unexpected(
+        std::string("motion: slip_mean must be in [0, 1], slip_sigma in [0, 0.5), heading_sigma_deg in [0, 10)"));
+  }
+  return {};
+}
+
+std::expected<void, std::string> ValidateTrackers(const RoverCampaignConfig& c) {
+  std::set<std::string> names;
+  for (const auto& t : c.trackers) {
+    if (auto ok = t.params.Validate(); !ok) return std::unexpected(fmt::format("trackers.{}: {}", t.name, ok.error()));
+    if (!names.insert(t.name).second) return std::unexpected(fmt::format("trackers: '{}' named twice", t.name));
+  }
+  for (const auto& p : c.peers) {
+    if (p.type != "csrt" && p.type != "kcf")
+      return std::unexpected(fmt::format("peers.{}: unknown type '{}' (one of: csrt, kcf)", p.name, p.type));
+    if (p.box_px < 5 || p.box_px > 201)
+      return std::unexpected(fmt::format("peers.{}: box_px must be in [5, 201] (got {})", p.name, p.box_px));
+    if (!names.insert(p.name).second) return std::unexpected(fmt::format("peers: '{}' named twice", p.name));
+  }
+  return {};
+}
+
+}  // namespace
+
+std::expected<void, std::string> RoverCampaignConfig::Validate() const {
+  if (auto ok = world.Validate(); !ok) return std::unexpected("world." + ok.error());
+  if (target_rock < 0 || target_rock >= static_cast<int>(world.rocks.size())) {
+    return std::unexpected(
+        fmt::format("targets.rock must index world.rocks (got {} of {})", target_rock, world.rocks.size()));
+  }
+  if (auto ok = ValidateMotion(*this); !ok) return ok;
+  if (targets < 1 || targets > 100)
+    return std::unexpected(fmt::format("targets.count must be in [1, 100] (got {})", targets));
+  if (boundary_targets < 0 || boundary_targets > 4)
+    return std::unexpected(fmt::format("targets.boundary must be in [0, 4] (got {})", boundary_targets));
+  if (navcam.width_px < 64 || navcam.height_px < 64 || navcam.width_px > 8192 || navcam.height_px > 8192 ||
+      !(navcam.FocalPx() > 10.0) || !(navcam.baseline_m > 0.0) || navcam.supersampling < 1 ||
+      navcam.supersampling > 4) {
+    return std::unexpected(
+        std::string("navcam: size in [64, 8192] px, focal length > 10 px, baseline > 0, supersampling in [1, 4]"));
+  }
+  return ValidateTrackers(*this);
+}
+
+}  // namespace homing::scenarios

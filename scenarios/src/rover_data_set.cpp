@@ -1,0 +1,209 @@
+#include "rover_data_set.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <optional>
+#include <random>
+
+#include "homing/core/so3.hpp"
+#include "homing/core/types.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+using core::SE3;
+using core::Vec2;
+using core::Vec3;
+
+// A commanded rover motion in its own frame (x forward, y left).
+struct RoverCommand {
+  double forward_m = 0.0, left_m = 0.0, turn_rad = 0.0;
+};
+
+struct PlanarPose {
+  double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
+};
+
+// Where the traverse starts (truth and estimate alike): straight and turn in place at
+// start_distance_m in front of (turn: beside, the rock at +arc/2 off the heading) the
+// rock; crab on the circle of that radius at azimuth -arc/2, facing the rock.
+PlanarPose StartPose(const RoverCampaignConfig& c, const Vec3& rock) {
+  const double half_arc = 0.5 * c.arc_deg * core::kDeg;
+  switch (c.motion) {
+    case RoverMotion::kStraight:
+      return {rock.x() - c.start_distance_m, rock.y(), 0.0};
+    case RoverMotion::kCrab:
+      return {rock.x() - c.start_distance_m * std::cos(-half_arc), rock.y() - c.start_distance_m * std::sin(-half_arc),
+              -half_arc};
+    case RoverMotion::kTurnInPlace:
+      return {rock.x() - c.start_distance_m, rock.y(), -half_arc};
+  }
+  return {};
+}
+
+// The next command from the pose estimate, or none when the traverse is over: straight
+// steps of step_fraction of the estimated distance down to end_distance_m; crab steps of
+// step_deg around the rock at the estimated distance, turning to keep facing it (seed
+// 001 5.2); turns in place of step_deg (5.3).
+std::optional<RoverCommand> NextCommand(const RoverCampaignConfig& c, const SE3& sMr_est, const Vec3& rock, int k) {
+  const double estimated = (rock - sMr_est.translation()).head<2>().norm();
+  const int arc_steps = static_cast<int>(std::lround(c.arc_deg / c.step_deg));
+  const double d = c.step_deg * core::kDeg;
+  switch (c.motion) {
+    case RoverMotion::kStraight: {
+      if (estimated <= c.end_distance_m + 1e-9) return std::nullopt;
+      return RoverCommand{std::min(c.step_fraction * estimated, estimated - c.end_distance_m), 0.0, 0.0};
+    }
+    case RoverMotion::kCrab:  // rock ahead at R: the circle's next point is R (1 - cos d, -sin d)
+      if (k >= arc_steps) return std::nullopt;
+      return RoverCommand{estimated * (1.0 - std::cos(d)), -estimated * std::sin(d), d};
+    case RoverMotion::kTurnInPlace:
+      if (k >= arc_steps) return std::nullopt;
+      return RoverCommand{0.0, 0.0, d};
+  }
+  return std::nullopt;
+}
+
+double Heading(const SE3& sMr) {
+  const Vec3 x = sMr.rotation().col(0);
+  return std::atan2(x.y(), x.x());
+}
+
+}  // namespace
+
+std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
+                                                   const NavcamRig& rig) {
+  const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});
+  const Vec3 rock = world.RockCentre(c.target_rock);
+  std::mt19937_64 rng(c.seed);
+  std::normal_distribution<double> slip(c.slip_mean, c.slip_sigma), heading(0.0, c.heading_sigma_deg * core::kDeg);
+  PlanarPose truth = StartPose(c, rock);
+  double heading_est = truth.heading_rad;
+  SE3 sMr_est = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);  // the estimate starts exact
+  DataSet data;
+  double commanded_m = 0.0, render_ms = 0.0;
+  sim::RenderOutput buffers;
+  for (int k = 0; k < 400; ++k) {
+    const SE3 sMr_true = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);
+    const auto angles = rig.Point(sMr_est, rock);
+    if (!angles) return std::unexpected(core::Error::Internal("mast pointing: " + angles.error()));
+    auto models = rig.Models(sMr_est, *angles);
+    auto true_models = rig.Models(sMr_true, *angles);
+    if (!models || !true_models) return std::unexpected(core::Error::Internal("camera models"));
+    const auto t0 = std::chrono::steady_clock::now();
+    auto [left, right] = rig.Render(renderer, world, sMr_true, *angles, c.seed, k, buffers);
+    render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    DataStop stop;
+    stop.stop = {left, right, models->first, models->second};
+    stop.left_true = true_models->first, stop.commanded_since_last_m = commanded_m;
+    stop.distance_m = (rock - sMr_true.translation()).head<2>().norm();
+    data.stops.push_back(std::move(stop));
+    const auto command = NextCommand(c, sMr_est, rock, k);
+    if (!command) break;
+    // Truth: the command with slip along the motion (clamped to [0, 1]: 100 % slip goes
+    // nowhere) and a heading error; the estimate: the command (odometry) with the IMU's
+    // pitch and roll.
+    const double turn_error = heading(rng);
+    const double moved = 1.0 - std::clamp(slip(rng), 0.0, 1.0);
+    const double psi = truth.heading_rad + turn_error;
+    truth.x_m += moved * (command->forward_m * std::cos(psi) - command->left_m * std::sin(psi));
+    truth.y_m += moved * (command->forward_m * std::sin(psi) + command->left_m * std::cos(psi));
+    truth.heading_rad += command->turn_rad + turn_error;
+    const Vec3 t_est = sMr_est.translation() + sMr_est.rotation() * Vec3(command->forward_m, command->left_m, 0);
+    heading_est += command->turn_rad;
+    const SE3 next_true = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);
+    sMr_est = SE3(next_true.rotation() * core::ExpSO3(Vec3(0, 0, heading_est - Heading(next_true))), t_est);
+    commanded_m = std::hypot(command->forward_m, command->left_m);
+  }
+  data.render_ms_per_pair = render_ms / data.stops.size();
+  return data;
+}
+
+StepSize StepOf(const RoverCampaignConfig& c, int skip) {
+  const double n = skip + 1;
+  switch (c.motion) {
+    case RoverMotion::kStraight:
+      return {100.0 * (1.0 - std::pow(1.0 - c.step_fraction, n)), 0.0};
+    case RoverMotion::kCrab:  // the chord of n steps over the radius
+      return {100.0 * 2.0 * std::sin(0.5 * n * c.step_deg * core::kDeg), n * c.step_deg};
+    case RoverMotion::kTurnInPlace:
+      return {0.0, n * c.step_deg};
+  }
+  return {};
+}
+
+namespace {
+
+// The rock surface point a first-image pixel sees, if the rock (not the terrain or
+// another rock) is there.
+std::optional<Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock, const Vec2& px) {
+  const auto ray = cam.Unproject(px);
+  if (!ray) return std::nullopt;
+  const auto hit = world.Intersect(ray->origin, ray->direction);
+  if (!hit || hit->rock != rock) return std::nullopt;
+  return hit->p_s;
+}
+
+// p_s seen, unoccluded and inside the image, from the camera (a crab arc turns faces away).
+bool VisibleFrom(const sim::RoverWorld& world, const core::CahvorCamera& cam, const Vec3& p_s, int margin_px) {
+  const auto px = cam.Project(p_s);
+  if (!px || px->pixel.x() < margin_px || px->pixel.y() < margin_px ||
+      px->pixel.x() > cam.cahv.width_px - 1 - margin_px || px->pixel.y() > cam.cahv.height_px - 1 - margin_px) {
+    return false;
+  }
+  const Vec3 dir = (p_s - cam.cahv.C).normalized();
+  const auto hit = world.Intersect(cam.cahv.C, dir);
+  return hit && (hit->p_s - p_s).norm() < 5e-3;
+}
+
+// The boundary target: straight above the rock's image centre, the first row whose
+// template's upper half leaves the rock (the template straddles the silhouette).
+std::optional<Target> BoundaryTarget(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
+                                     const Vec2& centre_px, double radius_px, double half_px) {
+  for (double dv = 0.0; dv < 1.5 * radius_px; dv += 1.0) {
+    const Vec2 px = centre_px - Vec2(0.0, dv);
+    const auto p = OnRock(world, cam, rock, px);
+    if (!p) return std::nullopt;  // left the rock before the template reached its edge
+    if (!OnRock(world, cam, rock, px - Vec2(0.0, half_px))) return Target{px, *p, true};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
+std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
+                                int template_px) {
+  const DataStop& first = data.stops.front();
+  const core::CahvorCamera& cam = first.left_true;
+  const auto centre = cam.Project(world.RockCentre(c.target_rock));
+  if (!centre) return {};
+  const double radius_px = c.navcam.FocalPx() * c.world.rocks[c.target_rock].rock.radii_m.y() / first.distance_m;
+  const double h = 0.5 * template_px + 2.0;
+  const bool view_changes = c.motion == RoverMotion::kCrab;
+  std::vector<Target> out;
+  for (int line = 0; line < 2; ++line) {
+    const int wanted = line == 0 ? (c.targets + 1) / 2 : c.targets / 2;
+    const double v = centre->pixel.y() + (line == 0 ? -0.12 : 0.18) * radius_px;
+    std::vector<Target> valid;  // a fine sweep across the face, then evenly spaced picks
+    for (int i = 0; i <= 200; ++i) {
+      const Vec2 px(centre->pixel.x() + radius_px * (-0.9 + 1.8 * i / 200.0), v);
+      auto p = OnRock(world, cam, c.target_rock, px);
+      for (const Vec2& d : {Vec2(h, h), Vec2(-h, h), Vec2(h, -h), Vec2(-h, -h)})
+        p = p && OnRock(world, cam, c.target_rock, px + d) ? p : std::nullopt;
+      if (p && view_changes && !VisibleFrom(world, data.stops.back().left_true, *p, template_px)) p = std::nullopt;
+      if (p) valid.push_back({px, *p, false});
+    }
+    for (int j = 0; j < wanted && !valid.empty(); ++j) {  // the central 70 % of the face, evenly
+      const double f = wanted == 1 ? 0.5 : 0.15 + 0.7 * j / (wanted - 1);
+      out.push_back(valid[static_cast<std::size_t>(std::lround(f * (valid.size() - 1)))]);
+    }
+  }
+  for (int b = 0; b < c.boundary_targets; ++b) {
+    const Vec2 shifted = centre->pixel + Vec2((b - 0.5 * (c.boundary_targets - 1)) * 2.0 * h, 0.0);
+    if (auto t = BoundaryTarget(world, cam, c.target_rock, shifted, radius_px, 0.5 * template_px)) out.push_back(*t);
+  }
+  return out;
+}
+
+}  // namespace homing::scenarios

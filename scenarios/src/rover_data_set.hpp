@@ -1,0 +1,61 @@
+#pragma once
+// A rover campaign's data set (private to scenarios/): the stereo pairs of one traverse
+// (straight at the rock, crab around it, or turn in place beside it, seed 001 5.1-5.3),
+// what the tracker gets at each stop (images, models placed by the pose estimate) and,
+// for scoring only, the truth; and the targets picked in the first image.
+#include <expected>
+#include <vector>
+
+#include "homing/core/error.hpp"
+#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/sim/rover_world.hpp"
+#include "rover_rig.hpp"
+
+namespace homing::scenarios {
+
+struct DataStop {
+  tracker::target::StereoStop stop;
+  core::CahvorCamera left_true;       // scoring only
+  double commanded_since_last_m = 0;  // the odometry's distance since the previous stop
+  double distance_m = 0.0;            // true rover-rock distance (scoring and target picking)
+};
+
+struct DataSet {
+  std::vector<DataStop> stops;
+  double render_ms_per_pair = 0.0;
+};
+
+// The traverse of c.motion, a stereo pair at each stop with the mast aimed through the
+// pose estimate at the rock's centre, which the collection script is given as a 3-D
+// site-frame designation (the data set is collected once for every configuration; no
+// tracker steers it). The pose estimate: odometry (commanded motion), with pitch and
+// roll from the IMU simulated from the truth (gravity is observable at a stop); the
+// truth: the command with slip along the motion and a heading error per step.
+std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
+                                                   const NavcamRig& rig);
+
+// A target the scientist picks in the first left image. Picking uses the simulator's ray
+// casts (scenario input, like the seed's hand-picked targets): each target's 3-D point is
+// the truth it is scored against.
+struct Target {
+  core::Vec2 designated_px = core::Vec2::Zero();
+  core::Vec3 p_s = core::Vec3::Zero();
+  bool boundary = false;  // deliberately on the rock's occluding boundary (seed 001 5.2)
+};
+
+// Seed 001 Fig. 7: c.targets points on the rock's face in two lines of equal spacing, each
+// with its whole template on the rock and (for motions that change the view) visible from
+// the last stop too; then c.boundary_targets points whose template straddles the rock's
+// top silhouette (the badly selected target of seed 001 Fig. 9).
+std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
+                                int template_px);
+
+// The step a skip gives (seed 001 5.1: skipping N images makes a straight step
+// 1 - (1 - f)^(N + 1) of the distance; a crab or turn step is N + 1 base steps).
+struct StepSize {
+  double pct = 0.0;  // of the target distance (straight: along track; crab: the chord)
+  double deg = 0.0;  // heading change (crab, turn in place)
+};
+StepSize StepOf(const RoverCampaignConfig& c, int skip);
+
+}  // namespace homing::scenarios

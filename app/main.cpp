@@ -93,6 +93,13 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
                     });
                   });
   }
+  if (const auto* p = std::get_if<hs::RoverSlopesConfig>(&scenario)) {
+    return Report(hs::RunRoverSlopes(*p), out_dir, hs::WriteRoverSlopesOutputs, hs::RoverSlopesSummaryJson,
+                  "summary.json, trials.csv", [](const auto& r) {
+                    return std::all_of(r.table.begin(), r.table.end(),
+                                       [](const auto& row) { return row.tracker != "flown" || row.failures == 0; });
+                  });
+  }
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
     return Report(hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs,
                   hs::TranslationSweepSummaryJson, "summary.json, trials.csv", [](const auto& r) {

@@ -1,3 +1,5 @@
+find_package(TBB REQUIRED)
+
 homing_library(NAME scenarios
   SOURCES
     src/gallery.cpp
@@ -13,6 +15,7 @@ homing_library(NAME scenarios
     src/rover_peers.cpp
     src/rover_rig.cpp
     src/rover_scenario_file.cpp
+    src/rover_slopes.cpp
     src/run_summary.cpp
     src/scenario_file.cpp
     src/sequence.cpp
@@ -20,5 +23,6 @@ homing_library(NAME scenarios
     src/translation_sweep.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
-       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking)
+       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking
+  PRIVATE_DEPS TBB::tbb)
 

@@ -71,7 +71,7 @@ std::expected<std::string, core::Error> RunVttBench(const std::filesystem::path&
   auto a = RenderPair(*world, renderer, cam, 6.0), b = RenderPair(*world, renderer, cam, 5.4);
   if (!a || !b) return std::unexpected(a ? b.error() : a.error());
   cv::setNumThreads(1);  // one core for both
-  double update_ms = 0, ncc_ms = 0, peer_ms = 0;
+  double update_ms = 0, ncc_ms = 0, ncc_gradient_ms = 0, peer_ms = 0;
   int same = 0, measured = 0;
   double worst_gap = 0.0;  // the peer's best score minus homing's, worst over the targets
   const tracker::target::VisualTargetTrackerParams params;
@@ -84,8 +84,14 @@ std::expected<std::string, core::Error> RunVttBench(const std::filesystem::path&
       (void)copy.Update(b->stop);
     });
     const cv::Mat templ = tracker::target::WarpTemplate(a->stop.left, px, 1.0, 0.0, params.template_px);
+    // The same scope as the peer: the peak search (its 3x3 biquadratic fit costs nothing);
+    // the gradient subpixel fit the tracker adds is timed on its own.
     tracker::target::NccMatch ours;
-    ncc_ms += MedianMs(o.repetitions, [&] { ours = *tracker::target::MatchNcc(b->stop.left, templ, px, params.ncc); });
+    tracker::target::NccParams search = params.ncc;
+    search.subpixel = tracker::target::NccParams::Subpixel::kBiquadratic;
+    ncc_ms += MedianMs(o.repetitions, [&] { ours = *tracker::target::MatchNcc(b->stop.left, templ, px, search); });
+    ncc_gradient_ms +=
+        MedianMs(o.repetitions, [&] { (void)tracker::target::MatchNcc(b->stop.left, templ, px, params.ncc); });
     // The peer: the whole 161x161 window, exhaustively.
     const int half = params.ncc.search_px / 2;
     const cv::Rect window(int(px.x()) - half, int(px.y()) - half, params.ncc.search_px, params.ncc.search_px);
@@ -108,6 +114,7 @@ std::expected<std::string, core::Error> RunVttBench(const std::filesystem::path&
   j["targets"] = measured;
   j["update_ms"] = update_ms / measured;
   j["ncc_ms"] = ncc_ms / measured;
+  j["ncc_with_gradient_subpixel_ms"] = ncc_gradient_ms / measured;
   j["peer"] = "cv::matchTemplate TM_CCOEFF_NORMED over the full 161x161 window, one thread";
   j["peer_ms"] = peer_ms / measured;
   j["speed_ratio"] = peer_ms / ncc_ms;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <tbb/parallel_for.h>
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -130,6 +131,29 @@ RoverTargetRun RunPeerTarget(const RoverCampaignConfig& c, const DataSet& data, 
   return run;
 }
 
+// Every (configuration or peer, skip, target) run: independent, so they run in parallel
+// (each on one core: the per-update times stay single-threaded), in a fixed order.
+std::vector<RoverTargetRun> RunAllTargets(const RoverCampaignConfig& c, const DataSet& data,
+                                          const std::vector<Target>& targets) {
+  struct Job {
+    int tracker = -1, peer = -1, skip = 0, target = 0;
+  };
+  std::vector<Job> jobs;
+  for (int t = 0; t < static_cast<int>(c.trackers.size()); ++t)
+    for (int skip : c.skips)
+      for (int i = 0; i < static_cast<int>(targets.size()); ++i) jobs.push_back({t, -1, skip, i});
+  for (int p = 0; p < static_cast<int>(c.peers.size()); ++p)
+    for (int skip : c.skips)
+      for (int i = 0; i < static_cast<int>(targets.size()); ++i) jobs.push_back({-1, p, skip, i});
+  std::vector<RoverTargetRun> runs(jobs.size());
+  tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    const Job& job = jobs[j];
+    runs[j] = job.tracker >= 0 ? RunTarget(c, data, c.trackers[job.tracker], job.skip, job.target, targets[job.target])
+                               : RunPeerTarget(c, data, c.peers[job.peer], job.skip, job.target, targets[job.target]);
+  });
+  return runs;
+}
+
 RoverTableRow Row(const RoverCampaignConfig& c, const std::string& name, bool peer, int skip,
                   const std::vector<RoverTargetRun>& runs) {
   RoverTableRow row;
@@ -204,17 +228,17 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
         core::Error::BadInput(fmt::format("only {} of {} targets fit on rock {} in the first image", targets.size(),
                                           c.targets + c.boundary_targets, c.target_rock)));
   }
+  out.runs = RunAllTargets(c, *data, targets);
+  if (!data->slip_pct.empty()) {
+    out.slip_pct_max = *std::max_element(data->slip_pct.begin(), data->slip_pct.end());
+    for (double v : data->slip_pct) out.slip_pct_mean += v / data->slip_pct.size();
+  }
+  out.travelled_m = data->travelled_m;
+  out.odometry_drift_pct = data->travelled_m > 0 ? 100.0 * data->odometry_error_m / data->travelled_m : 0.0;
   std::vector<double> ms;
-  for (const auto& t : c.trackers)
-    for (int skip : c.skips)
-      for (std::size_t i = 0; i < targets.size(); ++i) {
-        out.runs.push_back(RunTarget(c, *data, t, skip, static_cast<int>(i), targets[i]));
-        for (const auto& f : out.runs.back().frames) ms.push_back(f.track_ms);
-      }
-  for (const auto& p : c.peers)
-    for (int skip : c.skips)
-      for (std::size_t i = 0; i < targets.size(); ++i)
-        out.runs.push_back(RunPeerTarget(c, *data, p, skip, static_cast<int>(i), targets[i]));
+  for (const auto& r : out.runs)
+    for (const auto& f : r.frames)
+      if (!r.peer) ms.push_back(f.track_ms);
   out.table = Table(c, out.runs);
   out.first_left = data->stops.front().stop.left, out.final_left = data->stops.back().stop.left;
   out.subframe_strip = SubframeStrip(*data, out.runs, c.trackers.back().name);
@@ -269,6 +293,11 @@ std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
   j["motion"] = ToString(run.config.motion);
   j["stops"] = run.stops;
   j["render_ms_per_stereo_pair"] = run.render_ms_per_pair;
+  j["slip_pct"] = {{"mean", run.slip_pct_mean}, {"max", run.slip_pct_max}};
+  j["wheel"] = {{"travelled_m", run.travelled_m}, {"drift_pct", run.odometry_drift_pct}};
+  j["faults"] = nlohmann::json::array();
+  for (const auto& f : run.config.faults)
+    j["faults"].push_back({{"kind", ToString(f.kind)}, {"first_stop", f.first_stop}, {"last_stop", f.last_stop}});
   j["tracked_note"] =
       "never FAILED and the final 2-D estimate within 1 cm, on the target surface, of the true projection";
   j["table"] = nlohmann::json::array();

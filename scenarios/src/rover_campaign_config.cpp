@@ -18,6 +18,20 @@ std::string_view ToString(RoverMotion motion) {
   return "?";
 }
 
+std::string_view ToString(RoverFault::Kind kind) {
+  switch (kind) {
+    case RoverFault::Kind::kLeftDropout:
+      return "left_dropout";
+    case RoverFault::Kind::kRightDropout:
+      return "right_dropout";
+    case RoverFault::Kind::kOcclusion:
+      return "occlusion";
+    case RoverFault::Kind::kCloud:
+      return "cloud";
+  }
+  return "?";
+}
+
 std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
   using tracker::target::TemplateWarpMode;
   std::vector<RoverTrackerConfig> out;
@@ -37,11 +51,20 @@ std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
   fdd.params.ncc.search_px = 201;
   fdd.params.affine_refinement = true;
   out.push_back(fdd);
-  // homing's best: the flown tracker plus the affine stage against the original templates.
-  RoverTrackerConfig best = out[2];
-  best.name = "flown_affine";
-  best.params.affine_refinement = true;
-  out.push_back(best);
+  // The flown tracker plus the affine stage against the original templates.
+  RoverTrackerConfig anchored = out[2];
+  anchored.name = "flown_affine";
+  anchored.params.affine_refinement = true;
+  out.push_back(anchored);
+  // The flown tracker whose subpixel step fits an affine distortion to the previous
+  // template (foreshortening the similarity warp leaves), and that plus the affine stage.
+  RoverTrackerConfig fit = out[2];
+  fit.name = "flown_fit";
+  fit.params.ncc.subpixel = tracker::target::NccParams::Subpixel::kGradientAffine;
+  out.push_back(fit);
+  fit.name = "flown_fit_affine";
+  fit.params.affine_refinement = true;
+  out.push_back(fit);
   return out;
 }
 
@@ -108,6 +131,12 @@ std::expected<void, std::string> RoverCampaignConfig::Validate() const {
       navcam.supersampling > 4) {
     return std::unexpected(
         std::string("navcam: size in [64, 8192] px, focal length > 10 px, baseline > 0, supersampling in [1, 4]"));
+  }
+  for (const auto& f : faults) {
+    if (f.first_stop < 0 || f.last_stop < f.first_stop || f.last_stop > 400 ||
+        !(f.sun_fraction >= 0.0 && f.sun_fraction <= 1.0)) {
+      return std::unexpected(std::string("faults: need 0 <= first_stop <= last_stop <= 400, sun_fraction in [0, 1]"));
+    }
   }
   return ValidateTrackers(*this);
 }

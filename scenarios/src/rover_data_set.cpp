@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
 
@@ -65,6 +66,37 @@ std::optional<RoverCommand> NextCommand(const RoverCampaignConfig& c, const SE3&
   return std::nullopt;
 }
 
+// The faults active at stop k, applied to its pair after rendering (a cloud is applied
+// before: it changes the lighting the pair is rendered under).
+sim::Lighting LightingAt(const RoverCampaignConfig& c, const sim::RoverWorld& world, int k) {
+  sim::Lighting l = world.lighting();
+  for (const auto& f : c.faults)
+    if (f.kind == RoverFault::Kind::kCloud && k >= f.first_stop && k <= f.last_stop)
+      for (auto& sun : l.suns) sun.irradiance *= f.sun_fraction;
+  return l;
+}
+
+void ApplyImageFaults(const RoverCampaignConfig& c, const sim::RoverWorld& world, const core::CahvorCamera& left_true,
+                      const core::CahvorCamera& right_true, double distance_m, int k, cv::Mat& left, cv::Mat& right) {
+  for (const auto& f : c.faults) {
+    if (k < f.first_stop || k > f.last_stop) continue;
+    if (f.kind == RoverFault::Kind::kLeftDropout) left.setTo(0.0f);
+    if (f.kind == RoverFault::Kind::kRightDropout) right.setTo(0.0f);
+    if (f.kind != RoverFault::Kind::kOcclusion) continue;
+    const double radius_px =
+        1.2 * c.navcam.FocalPx() * c.world.rocks[c.target_rock].rock.radii_m.y() / std::max(distance_m, 0.5);
+    cv::RNG rng(static_cast<std::uint64_t>(1000 + k));
+    for (auto [image, cam] : {std::pair{&left, &left_true}, std::pair{&right, &right_true}}) {
+      const auto centre = cam->Project(world.RockCentre(c.target_rock));
+      if (!centre) continue;
+      cv::Mat texture(image->size(), CV_32F), mask = cv::Mat::zeros(image->size(), CV_8U);
+      rng.fill(texture, cv::RNG::UNIFORM, 0.05, 0.25);  // a dark, grainy occluder (dust, the arm)
+      cv::circle(mask, cv::Point(int(centre->pixel.x()), int(centre->pixel.y())), int(radius_px), 255, cv::FILLED);
+      texture.copyTo(*image, mask);
+    }
+  }
+}
+
 double Heading(const SE3& sMr) {
   const Vec3 x = sMr.rotation().col(0);
   return std::atan2(x.y(), x.x());
@@ -92,13 +124,16 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     auto true_models = rig.Models(sMr_true, *angles);
     if (!models || !true_models) return std::unexpected(core::Error::Internal("camera models"));
     const auto t0 = std::chrono::steady_clock::now();
-    auto [left, right] = rig.Render(renderer, world, sMr_true, *angles, c.seed, k, buffers);
+    auto [left, right] = rig.Render(renderer, world, LightingAt(c, world, k), sMr_true, *angles, c.seed, k, buffers);
     render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    const double distance_m = (rock - sMr_true.translation()).head<2>().norm();
+    ApplyImageFaults(c, world, true_models->first, true_models->second, distance_m, k, left, right);
     DataStop stop;
     stop.stop = {left, right, models->first, models->second};
     stop.left_true = true_models->first, stop.commanded_since_last_m = commanded_m;
-    stop.distance_m = (rock - sMr_true.translation()).head<2>().norm();
+    stop.distance_m = distance_m;
     data.stops.push_back(std::move(stop));
+    data.odometry_error_m = (sMr_est.translation() - sMr_true.translation()).norm();
     const auto command = NextCommand(c, sMr_est, rock, k);
     if (!command) break;
     // Truth: the command with slip along the motion (clamped to [0, 1]: 100 % slip goes
@@ -110,6 +145,9 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     truth.x_m += moved * (command->forward_m * std::cos(psi) - command->left_m * std::sin(psi));
     truth.y_m += moved * (command->forward_m * std::sin(psi) + command->left_m * std::cos(psi));
     truth.heading_rad += command->turn_rad + turn_error;
+    const double commanded_step_m = std::hypot(command->forward_m, command->left_m);
+    if (commanded_step_m > 1e-9)
+      data.slip_pct.push_back(100.0 * (1.0 - moved)), data.travelled_m += moved * commanded_step_m;
     const Vec3 t_est = sMr_est.translation() + sMr_est.rotation() * Vec3(command->forward_m, command->left_m, 0);
     heading_est += command->turn_rad;
     const SE3 next_true = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);
@@ -157,6 +195,19 @@ bool VisibleFrom(const sim::RoverWorld& world, const core::CahvorCamera& cam, co
   return hit && (hit->p_s - p_s).norm() < 5e-3;
 }
 
+// The operating guideline (seed 001 5.2) at the traverse's end too: p_s visible from the
+// last stop's camera with its whole template on the rock there (a face that turns to a
+// ledge or a silhouette as the view steepens is no place for a target).
+bool OnFaceAtTheEnd(const sim::RoverWorld& world, const core::CahvorCamera& last, int rock, const Vec3& p_s,
+                    double half_px) {
+  if (!VisibleFrom(world, last, p_s, static_cast<int>(half_px) + 2)) return false;
+  const auto px = last.Project(p_s);
+  for (const Vec2& d :
+       {Vec2(half_px, half_px), Vec2(-half_px, half_px), Vec2(half_px, -half_px), Vec2(-half_px, -half_px)})
+    if (!OnRock(world, last, rock, px->pixel + d)) return false;
+  return true;
+}
+
 // The boundary target: straight above the rock's image centre, the first row whose
 // template's upper half leaves the rock (the template straddles the silhouette).
 std::optional<Target> BoundaryTarget(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
@@ -180,7 +231,7 @@ std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWo
   if (!centre) return {};
   const double radius_px = c.navcam.FocalPx() * c.world.rocks[c.target_rock].rock.radii_m.y() / first.distance_m;
   const double h = 0.5 * template_px + 2.0;
-  const bool view_changes = c.motion == RoverMotion::kCrab;
+  const DataStop& last = data.stops.back();  // the template keeps its pixel size: h there too
   std::vector<Target> out;
   for (int line = 0; line < 2; ++line) {
     const int wanted = line == 0 ? (c.targets + 1) / 2 : c.targets / 2;
@@ -191,7 +242,7 @@ std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWo
       auto p = OnRock(world, cam, c.target_rock, px);
       for (const Vec2& d : {Vec2(h, h), Vec2(-h, h), Vec2(h, -h), Vec2(-h, -h)})
         p = p && OnRock(world, cam, c.target_rock, px + d) ? p : std::nullopt;
-      if (p && view_changes && !VisibleFrom(world, data.stops.back().left_true, *p, template_px)) p = std::nullopt;
+      if (p && !OnFaceAtTheEnd(world, last.left_true, c.target_rock, *p, h)) p = std::nullopt;
       if (p) valid.push_back({px, *p, false});
     }
     for (int j = 0; j < wanted && !valid.empty(); ++j) {  // the central 70 % of the face, evenly

@@ -23,6 +23,9 @@ struct DataStop {
 struct DataSet {
   std::vector<DataStop> stops;
   double render_ms_per_pair = 0.0;
+  std::vector<double> slip_pct;   // per translating step: 1 - true / commanded distance
+  double travelled_m = 0.0;       // true
+  double odometry_error_m = 0.0;  // the pose estimate's final position error
 };
 
 // The traverse of c.motion, a stereo pair at each stop with the mast aimed through the
@@ -44,8 +47,9 @@ struct Target {
 };
 
 // Seed 001 Fig. 7: c.targets points on the rock's face in two lines of equal spacing, each
-// with its whole template on the rock and (for motions that change the view) visible from
-// the last stop too; then c.boundary_targets points whose template straddles the rock's
+// with its whole template on the rock, in the first image and in the last (the operating
+// guideline applied to the whole traverse: a ledge that turns into a silhouette as the
+// view steepens is no place for a target); then c.boundary_targets points whose template straddles the rock's
 // top silhouette (the badly selected target of seed 001 Fig. 9).
 std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
                                 int template_px);

@@ -34,8 +34,9 @@ std::expected<arm::MastAngles, std::string> NavcamRig::Point(const core::SE3& sM
 }
 
 std::pair<cv::Mat, cv::Mat> NavcamRig::Render(const sim::Renderer& renderer, const sim::RoverWorld& world,
-                                              const core::SE3& sMr_true, const arm::MastAngles& a, std::uint64_t seed,
-                                              std::uint64_t frame, sim::RenderOutput& buffers) const {
+                                              const sim::Lighting& lighting, const core::SE3& sMr_true,
+                                              const arm::MastAngles& a, std::uint64_t seed, std::uint64_t frame,
+                                              sim::RenderOutput& buffers) const {
   sim::SensorModel sensor;
   sensor.seed = seed;
   sensor.read_noise_electrons = config_.read_noise_electrons;
@@ -43,7 +44,7 @@ std::pair<cv::Mat, cv::Mat> NavcamRig::Render(const sim::Renderer& renderer, con
   cv::Mat out[2];
   for (int side = 0; side < 2; ++side) {
     sensor.frame_index = 2 * frame + side;
-    renderer.Render(world.scene(), sMc(sMr_true, a, side), world.lighting(), sensor, buffers);
+    renderer.Render(world.scene(), sMc(sMr_true, a, side), lighting, sensor, buffers);
     buffers.image.convertTo(out[side], CV_32F, 1.0 / 255.0);
   }
   return {out[0], out[1]};

@@ -36,8 +36,8 @@ class NavcamRig {
   // The pair rendered from the true rover pose, grey CV_32F in [0, 1]; `buffers` is the
   // renderer's output reused from stop to stop (a frame loop allocates nothing).
   std::pair<cv::Mat, cv::Mat> Render(const sim::Renderer& renderer, const sim::RoverWorld& world,
-                                     const core::SE3& sMr_true, const arm::MastAngles& a, std::uint64_t seed,
-                                     std::uint64_t frame, sim::RenderOutput& buffers) const;
+                                     const sim::Lighting& lighting, const core::SE3& sMr_true, const arm::MastAngles& a,
+                                     std::uint64_t seed, std::uint64_t frame, sim::RenderOutput& buffers) const;
 
  private:
   NavcamConfig config_;

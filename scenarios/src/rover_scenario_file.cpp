@@ -79,7 +79,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
   if (!items) return std::unexpected(items.error());
   for (const auto& t : *items) {
     HOMING_TRY(t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
-                            "max_lost_updates", "affine_refinement"}));
+                            "max_lost_updates", "affine_refinement", "subpixel"}));
     RoverTrackerConfig c;
     std::string warp = "scale_roll";
     HOMING_TRY(t.Read("name", c.name));
@@ -94,6 +94,11 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
     HOMING_TRY(t.Read("min_stereo_score", c.params.min_stereo_score));
     HOMING_TRY(t.Read("max_lost_updates", c.params.point.state.max_lost_updates));
     HOMING_TRY(t.Read("affine_refinement", c.params.affine_refinement));
+    std::string subpixel(tracker::target::ToString(c.params.ncc.subpixel));
+    HOMING_TRY(t.Read("subpixel", subpixel));
+    auto method = tracker::target::ParseSubpixel(subpixel);
+    if (!method) return std::unexpected(t.ErrorAt("subpixel", method.error()));
+    c.params.ncc.subpixel = *method;
     if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
     if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAt("name", ok.error(), true));
     out.push_back(c);
@@ -117,6 +122,39 @@ std::expected<void, core::InputError> ReadPeers(const YamlFields& root, std::vec
       return std::unexpected(t.ErrorAt("type", fmt::format("unknown peer '{}' (one of: csrt, kcf)", p.type)));
     if (p.box_px < 5 || p.box_px > 201) return std::unexpected(t.ErrorAt("box_px", "must be in [5, 201]"));
     out.push_back(p);
+  }
+  return {};
+}
+
+// faults: [{kind: left_dropout | right_dropout | occlusion | cloud, stops: [first, last], sun_fraction}]
+std::expected<void, core::InputError> ReadFaults(const YamlFields& root, std::vector<RoverFault>& out) {
+  auto items = root.Items("faults");
+  if (!items) return std::unexpected(items.error());
+  for (const auto& t : *items) {
+    HOMING_TRY(t.AllowOnly({"kind", "stops", "sun_fraction"}));
+    RoverFault f;
+    std::string kind;
+    HOMING_TRY(t.Read("kind", kind));
+    bool known = false;
+    for (auto k : {RoverFault::Kind::kLeftDropout, RoverFault::Kind::kRightDropout, RoverFault::Kind::kOcclusion,
+                   RoverFault::Kind::kCloud})
+      if (kind == ToString(k)) f.kind = k, known = true;
+    if (!known) {
+      return std::unexpected(t.ErrorAt(
+          "kind", fmt::format("unknown fault '{}' (one of: left_dropout, right_dropout, occlusion, cloud)", kind),
+          kind.empty()));
+    }
+    std::vector<double> stops;
+    HOMING_TRY(t.Read("stops", stops));
+    if (stops.size() != 2 || stops[0] != std::floor(stops[0]) || stops[1] != std::floor(stops[1]) || stops[0] < 0 ||
+        stops[1] < stops[0] || stops[1] > 400) {
+      return std::unexpected(t.ErrorAt("stops", "must be [first, last], whole stops with 0 <= first <= last <= 400"));
+    }
+    f.first_stop = static_cast<int>(stops[0]), f.last_stop = static_cast<int>(stops[1]);
+    HOMING_TRY(t.Read("sun_fraction", f.sun_fraction));
+    if (!(f.sun_fraction >= 0.0 && f.sun_fraction <= 1.0))
+      return std::unexpected(t.ErrorAt("sun_fraction", "must be in [0, 1]"));
+    out.push_back(f);
   }
   return {};
 }
@@ -154,10 +192,19 @@ std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCa
 
 }  // namespace
 
-std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
+namespace {
+
+// The fields every rover kind shares (the slopes campaign adds its terrains).
+std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, bool slopes) {
   RoverCampaignConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
-  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers"}));
+  if (slopes) {
+    HOMING_TRY(root.AllowOnly(
+        {"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers", "faults", "terrains"}));
+  } else {
+    HOMING_TRY(root.AllowOnly(
+        {"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers", "faults"}));
+  }
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -174,7 +221,51 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const Ya
   HOMING_TRY(targets->Read("boundary", c.boundary_targets));
   HOMING_TRY(ReadTrackers(root, c.trackers));
   HOMING_TRY(ReadPeers(root, c.peers));
+  HOMING_TRY(ReadFaults(root, c.faults));
   if (c.trackers.empty()) c.trackers = DefaultRoverTrackers();
+  return c;
+}
+
+std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::vector<SlopeTerrain>& out) {
+  auto items = root.Items("terrains");
+  if (!items) return std::unexpected(items.error());
+  for (const auto& t : *items) {
+    HOMING_TRY(t.AllowOnly({"terrain", "slope_deg", "trials", "slip_mean", "slip_sigma"}));
+    SlopeTerrain s;
+    std::string name;
+    HOMING_TRY(t.Read("terrain", name));
+    auto type = models::ParseTerrainType(name);
+    if (!type) return std::unexpected(t.ErrorAt("terrain", type.error(), name.empty()));
+    s.type = *type;
+    HOMING_TRY(t.Read("slope_deg", s.slope_deg));
+    HOMING_TRY(t.Read("trials", s.trials));
+    HOMING_TRY(t.Read("slip_mean", s.slip_mean));
+    HOMING_TRY(t.Read("slip_sigma", s.slip_sigma));
+    if (s.trials < 1 || s.trials > 50) return std::unexpected(t.ErrorAt("trials", "must be in [1, 50]"));
+    if (!(s.slip_mean >= 0.0 && s.slip_mean <= 1.0))
+      return std::unexpected(t.ErrorAt("slip_mean", "must be in [0, 1]"));
+    if (!(s.slip_sigma >= 0.0 && s.slip_sigma < 0.5))
+      return std::unexpected(t.ErrorAt("slip_sigma", "must be in [0, 0.5)"));
+    out.push_back(s);
+  }
+  return {};
+}
+
+}  // namespace
+
+std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
+  auto c = ParseRoverFields(root, false);
+  if (!c) return c;
+  if (auto ok = c->Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
+std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFields& root) {
+  auto base = ParseRoverFields(root, true);
+  if (!base) return std::unexpected(base.error());
+  RoverSlopesConfig c;
+  c.name = base->name, c.base = *base;
+  HOMING_TRY(ReadTerrains(root, c.terrains));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
 }

@@ -350,7 +350,8 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
   if (kind.empty())
     return std::unexpected(root->ErrorAt(
-        "kind", "missing (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach, rover)"));
+        "kind",
+        "missing (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach, rover, rover_slopes)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
     if (!c) return std::unexpected(c.error());
@@ -376,16 +377,20 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
+  if (kind == "rover_slopes") {
+    auto c = ParseRoverSlopes(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
-  return std::unexpected(root->ErrorAt(
-      "kind",
-      fmt::format(
-          "unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach, rover)",
-          kind)));
+  return std::unexpected(
+      root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
+                                        "sequence, point_approach, rover, rover_slopes)",
+                                        kind)));
 }
 
 Scenario DefaultScenario() {

@@ -68,26 +68,20 @@ inline NoiseSample ValueNoiseWithGradient(const Eigen::Vector3f& p, int channel)
 
 // Sum of `octaves` value-noise octaves in about [-1, 1]: the coarsest of cell cell_m,
 // each next one half the cell and 0.6 the amplitude; and the slope of the height field
-// sum(amp cell noise(p / cell)), for relief. Each octave is attenuated as the pixel's
-// box footprint w attenuates it: a box of width w is close to a Gaussian of sigma
-// w / sqrt(12), and an octave of cell c has its energy near the frequency 1 / (2c), so
-// its gain is exp(-2 pi^2 sigma^2 f^2) = exp(-0.411 (w / c)^2) (0.66 at c = w, 0.19 at
-// c = w / 2). The image then keeps the same content as the camera approaches (a
-// cut-off fade would make an octave appear over a factor of two in range, a change of
-// content that a correlation tracker reads as motion); octaves below a 1 % gain are
-// skipped.
+// sum(amp cell noise(p / cell)), for relief. Octaves finer than twice the pixel
+// footprint (the surface size one pixel sees) fade out, so a distant surface shows the
+// average of its fine texture instead of aliasing sparkle.
 inline NoiseSample Fbm(const Eigen::Vector3f& p, float cell_m, int octaves, float footprint_m, int channel) {
   NoiseSample sum;
   float amp = 1.0f, cell = cell_m, full = 0.0f;
-  for (int k = 0; k < octaves; ++k) full += amp, amp *= 0.6f;  // every octave's amplitude, attenuated or not
+  for (int k = 0; k < octaves; ++k) full += amp, amp *= 0.6f;  // every octave's amplitude, faded or not
   amp = 1.0f;
   for (int k = 0; k < octaves; ++k) {
-    const float ratio = footprint_m / cell;
-    const float gain = std::exp(-0.411f * ratio * ratio);
-    if (gain < 0.01f) break;  // every finer octave is weaker still
+    const float fade = Smoothstep(1.0f, 2.0f, cell / std::max(footprint_m, 1e-9f));
+    if (fade <= 0.0f) break;  // every finer octave fades too
     const NoiseSample n = ValueNoiseWithGradient(p / cell, channel + 31 * k);
-    sum.value += amp * gain * n.value;
-    sum.gradient += amp * gain * n.gradient;
+    sum.value += amp * fade * n.value;
+    sum.gradient += amp * fade * n.gradient;
     amp *= 0.6f;
     cell *= 0.5f;
   }

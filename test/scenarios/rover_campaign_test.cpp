@@ -117,6 +117,43 @@ TEST(RoverCampaign, TurnInPlaceIsCompensatedByThePan) {
   }
 }
 
+// Seed 000's fault table on one short traverse (7 m to 3.5 m, stops 0-8; update k is
+// stop k + 1): each fault ends in its documented state, and never in a false success.
+TEST(RoverCampaign, FaultsEndInTheirDocumentedStates) {
+  RoverCampaignConfig c = ShortStraight();
+  c.start_distance_m = 7.0;
+  c.targets = 2;
+  c.trackers = {DefaultRoverTrackers()[2]};  // flown
+  c.faults = {{.kind = RoverFault::Kind::kRightDropout, .first_stop = 1, .last_stop = 1},
+              {.kind = RoverFault::Kind::kLeftDropout, .first_stop = 3, .last_stop = 3},
+              {.kind = RoverFault::Kind::kOcclusion, .first_stop = 5, .last_stop = 7}};
+  const auto run = RunRoverCampaign(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_EQ(run->stops, 9);
+  ASSERT_EQ(run->runs.size(), 2u);
+  for (const auto& r : run->runs) {
+    ASSERT_EQ(r.updates.size(), 7u);  // the last one FAILED: the run ends there
+    // Right image lost: no stereo (criterion 2), LOST, the 3-D point kept, the 2-D track on.
+    EXPECT_EQ(r.updates[0].status.state, core::TrackerState::kLost) << r.updates[0].loss;
+    EXPECT_NE(r.updates[0].loss.find("stereo"), std::string::npos) << r.updates[0].loss;
+    EXPECT_LT((r.updates[0].left_px - r.truth_px[0]).norm(), 3.0);
+    EXPECT_EQ(r.updates[1].status.state, core::TrackerState::kNormal);
+    // Left image lost: NCC fails (criterion 1), the pose estimate carries the target.
+    EXPECT_EQ(r.updates[2].status.state, core::TrackerState::kLost);
+    EXPECT_NE(r.updates[2].loss.find("ncc"), std::string::npos) << r.updates[2].loss;
+    EXPECT_EQ(r.updates[2].left_px, r.updates[2].predicted_px);
+    EXPECT_EQ(r.updates[2].p_s, r.updates[1].p_s);
+    EXPECT_EQ(r.updates[3].status.state, core::TrackerState::kNormal);
+    EXPECT_LT((r.updates[3].left_px - r.truth_px[3]).norm(), 3.0);  // found again
+    // The rock occluded for three stops: LOST, LOST, FAILED (N = 2), never tracked.
+    EXPECT_EQ(r.updates[4].status.state, core::TrackerState::kLost);
+    EXPECT_EQ(r.updates[5].status.state, core::TrackerState::kLost);
+    EXPECT_EQ(r.updates[6].status.state, core::TrackerState::kFailed);
+    EXPECT_TRUE(r.failed);
+    EXPECT_FALSE(r.tracked);
+  }
+}
+
 TEST(RoverCampaign, BadConfigurationsAreRejected) {
   RoverCampaignConfig c = ShortStraight();
   c.target_rock = 3;

@@ -98,47 +98,81 @@ float Bilinear(const cv::Mat& m, double x, double y) {
   return (1 - fy) * ((1 - fx) * a[0] + fx * a[1]) + fy * ((1 - fx) * b[0] + fx * b[1]);
 }
 
-// r_i = gain I(c + u_i) + offset - T(u_i) over the template's pixels (offsets u_i from
-// its centre); state (cx, cy, gain, offset).
-struct TranslationProblem {
-  using State = Eigen::Vector4d;
+// r_i = gain I(c + (1 + D) u_i) + offset - T(u_i) over the template's pixels (offsets
+// u_i from its centre); state (cx, cy, gain, offset, d11, d12, d21, d22), the last four
+// only when the fit is affine (the residual distortion the similarity warp of eqs. 6-10
+// leaves: foreshortening that changes as the view of a rock face does).
+template <int N>
+struct GradientProblem {
+  using State = Eigen::Matrix<double, N, 1>;
   const cv::Mat &image, &gx, &gy, &templ;
 
   void Evaluate(const State& p, Eigen::VectorXd& r, Eigen::MatrixXd& J) const {
     const int n = templ.rows;
     const double half = 0.5 * (n - 1);
     r.resize(n * n);
-    J.resize(n * n, 4);
+    J.resize(n * n, N);
     for (int v = 0, i = 0; v < n; ++v) {
       for (int u = 0; u < n; ++u, ++i) {
-        const double x = p[0] + u - half, y = p[1] + v - half;
+        const double du = u - half, dv = v - half;
+        double x = p[0] + du, y = p[1] + dv;
+        if constexpr (N == 8) x += p[4] * du + p[5] * dv, y += p[6] * du + p[7] * dv;
         const float I = Bilinear(image, x, y);
+        const double ix = p[2] * Bilinear(gx, x, y), iy = p[2] * Bilinear(gy, x, y);
         r[i] = p[2] * I + p[3] - templ.at<float>(v, u);  // NaN outside: IRLS drops it
-        J.row(i) << p[2] * Bilinear(gx, x, y), p[2] * Bilinear(gy, x, y), I, 1.0;
+        J(i, 0) = ix, J(i, 1) = iy, J(i, 2) = I, J(i, 3) = 1.0;
+        if constexpr (N == 8) J(i, 4) = ix * du, J(i, 5) = ix * dv, J(i, 6) = iy * du, J(i, 7) = iy * dv;
       }
     }
   }
   State Retract(const State& p, const Eigen::VectorXd& d) const { return p + d; }
 };
 
-// The translation fit from the biquadratic point `start` (crop coordinates).
+// The fit from the biquadratic point `start` (crop coordinates): the template centre's
+// position, if the fit converged within a pixel (and, affine, a distortion under 25 %).
+template <int N>
 std::optional<core::Vec2> RefineByGradient(const cv::Mat& image, const cv::Mat& templ, const core::Vec2& start) {
   cv::Mat gx, gy;
   cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-  core::IrlsOptions o;
-  o.max_iterations = 20;
-  o.step_tolerance = 1e-5;
+  core::IrlsOptions o;  // Gauss-Newton from within a pixel converges in a few steps
+  o.levenberg_marquardt = false;
+  o.max_iterations = 10;
+  o.step_tolerance = 1e-4;
   o.estimator.kind = core::MEstimator::kHuber;
-  const auto sol =
-      core::SolveIrls(TranslationProblem{image, gx, gy, templ}, Eigen::Vector4d(start.x(), start.y(), 1, 0), o);
+  typename GradientProblem<N>::State x0 = GradientProblem<N>::State::Zero();
+  x0[0] = start.x(), x0[1] = start.y(), x0[2] = 1.0;
+  const auto sol = core::SolveIrls(GradientProblem<N>{image, gx, gy, templ}, x0, o);
   if (sol.failed || !sol.x.allFinite() || !(sol.x[2] > 0.2 && sol.x[2] < 5.0)) return std::nullopt;
-  const core::Vec2 c = sol.x.head<2>();
+  if constexpr (N == 8) {
+    if (sol.x.template tail<4>().cwiseAbs().maxCoeff() > 0.25) return std::nullopt;
+  }
+  const core::Vec2 c = sol.x.template head<2>();
   if ((c - start).norm() > 1.0) return std::nullopt;
   return c;
 }
 
 }  // namespace
+
+std::expected<NccParams::Subpixel, std::string> ParseSubpixel(const std::string& name) {
+  if (name == "biquadratic") return NccParams::Subpixel::kBiquadratic;
+  if (name == "gradient") return NccParams::Subpixel::kGradient;
+  if (name == "gradient_affine") return NccParams::Subpixel::kGradientAffine;
+  return std::unexpected(
+      fmt::format("unknown subpixel method '{}' (one of: biquadratic, gradient, gradient_affine)", name));
+}
+
+std::string_view ToString(NccParams::Subpixel subpixel) {
+  switch (subpixel) {
+    case NccParams::Subpixel::kBiquadratic:
+      return "biquadratic";
+    case NccParams::Subpixel::kGradient:
+      return "gradient";
+    case NccParams::Subpixel::kGradientAffine:
+      return "gradient_affine";
+  }
+  return "?";
+}
 
 double NccAt(const cv::Mat& image, const cv::Mat& templ, int x, int y) {
   return NccPrepared(image, Prepare(templ), x, y);
@@ -212,14 +246,18 @@ std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv:
   if (inside) {
     if (auto p = core::BiquadraticPeak(nb); p) m.center_px += p->offset;
   }
-  if (params.subpixel == NccParams::Subpixel::kGradient) {
+  if (params.subpixel != NccParams::Subpixel::kBiquadratic) {
     // Only the template's reach around the peak (plus the fit's pixel of travel).
     const int reach = templ.rows / 2 + 4;
     const cv::Rect roi = cv::Rect(int(std::floor(m.center_px.x())) - reach, int(std::floor(m.center_px.y())) - reach,
                                   2 * reach + 2, 2 * reach + 2) &
                          cv::Rect(0, 0, image.cols, image.rows);
     const core::Vec2 origin(roi.x, roi.y);
-    if (auto c = RefineByGradient(image(roi).clone(), templ, m.center_px - origin)) {
+    const cv::Mat crop = image(roi).clone();
+    const core::Vec2 start = m.center_px - origin;
+    const auto c = params.subpixel == NccParams::Subpixel::kGradientAffine ? RefineByGradient<8>(crop, templ, start)
+                                                                           : RefineByGradient<4>(crop, templ, start);
+    if (c) {
       m.center_px = *c + origin;
       m.gradient_refined = true;
     }

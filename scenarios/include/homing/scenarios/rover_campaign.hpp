@@ -59,6 +59,18 @@ struct RoverPeerConfig {
   bool tuned = false;
 };
 
+// A fault injected into the data set at stops [first_stop, last_stop] (seed 000's fault
+// table, seed 001 5.5): a lost left or right image (a black frame), an occluder passing
+// in front of the rock (an image-space disc of other texture over the rock's true
+// image, 1.2 times its radius: fault injection, placed from the truth), or a cloud over
+// the sun (its irradiance scaled by sun_fraction: shadows fade, the face darkens).
+struct RoverFault {
+  enum class Kind { kLeftDropout, kRightDropout, kOcclusion, kCloud } kind = Kind::kOcclusion;
+  int first_stop = 1, last_stop = 1;
+  double sun_fraction = 0.15;
+};
+std::string_view ToString(RoverFault::Kind kind);
+
 struct RoverCampaignConfig {
   std::string name = "straight";
   std::uint64_t seed = 1;
@@ -79,6 +91,7 @@ struct RoverCampaignConfig {
   double heading_sigma_deg = 0.2;            // per step, the gyro's error
   std::vector<RoverTrackerConfig> trackers;  // empty: DefaultRoverTrackers()
   std::vector<RoverPeerConfig> peers;
+  std::vector<RoverFault> faults;
 
   std::expected<void, std::string> Validate() const;
 };
@@ -118,6 +131,11 @@ struct RoverCampaignRun {
   RoverCampaignConfig config;
   int stops = 0;
   double render_ms_per_pair = 0.0;
+  // The traverse's truth against its odometry: slip per step (1 - true / commanded
+  // distance, in %) and the pose estimate's final position error over the distance
+  // travelled (wheel odometry and IMU; no visual odometry yet).
+  double slip_pct_mean = 0.0, slip_pct_max = 0.0;
+  double travelled_m = 0.0, odometry_drift_pct = 0.0;
   std::vector<RoverTargetRun> runs;
   std::vector<RoverTableRow> table;
   double ms_per_update_mean = 0.0, ms_per_update_std = 0.0;  // homing's configurations

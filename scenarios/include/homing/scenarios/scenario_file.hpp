@@ -10,13 +10,14 @@
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover_slopes.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
 
 namespace homing::scenarios {
 
 using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig,
-                              ClosedLoopConfig, RoverCampaignConfig>;
+                              ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

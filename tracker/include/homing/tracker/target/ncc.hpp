@@ -10,10 +10,13 @@
 // exact synthetic warp), and the flown tracker replaces its template at every update,
 // so that bias adds up over a traverse. kGradient continues from it with a Gauss-Newton
 // translation (and brightness gain and offset) fit of the template on core's IRLS,
-// which has no such bias; it falls back to the biquadratic point when the fit moves
-// more than a pixel or fails.
+// which has no such bias; kGradientAffine fits an affine distortion of the template as
+// well (what the similarity warp of eqs. 6-10 leaves when the view of a rock face turns
+// or steepens: foreshortening). Both fall back to the biquadratic point when the fit
+// moves more than a pixel or fails.
 #include <expected>
 #include <string>
+#include <string_view>
 
 #include <opencv2/core.hpp>
 
@@ -26,8 +29,11 @@ struct NccParams {
   int levels = 3;       // pyramid levels (1: exhaustive at full resolution)
   int candidates = 4;   // coarse peaks carried to the next level
   int refine_px = 2;    // +- neighbourhood searched at each finer level
-  enum class Subpixel { kBiquadratic, kGradient } subpixel = Subpixel::kGradient;
+  enum class Subpixel { kBiquadratic, kGradient, kGradientAffine } subpixel = Subpixel::kGradient;
 };
+
+std::expected<NccParams::Subpixel, std::string> ParseSubpixel(const std::string& name);
+std::string_view ToString(NccParams::Subpixel subpixel);
 
 struct NccMatch {
   core::Vec2 center_px = core::Vec2::Zero();   // the template centre's best match, subpixel

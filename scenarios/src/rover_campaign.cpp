@@ -105,10 +105,10 @@ void TrackAndScore(const RoverCampaignConfig& c, const DataSet& data, const std:
   run.tracked = !run.failed && run.final_error_cm <= 1.0;  // seed 000 section 3
 }
 
-RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverTrackerConfig& cfg, int skip,
-                         int index, const Target& target) {
-  RoverTargetRun run = NewRun(c, cfg.name, false, skip, index, target);
-  auto tracker = tracker::target::VisualTargetTracker::Designate(data.stops[0].stop, target.designated_px, cfg.params);
+// A designated tracker's run, or the designation's failure.
+template <typename Tracker>
+RoverTargetRun StartedRun(const RoverCampaignConfig& c, const DataSet& data, int skip, const Target& target,
+                          std::expected<Tracker, std::string>& tracker, RoverTargetRun run) {
   if (!tracker) {
     run.failed = true;
     run.designation_error = tracker.error();
@@ -118,17 +118,22 @@ RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, cons
   return run;
 }
 
+RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverTrackerConfig& cfg, int skip,
+                         int index, const Target& target) {
+  RoverTargetRun run = NewRun(c, cfg.name, false, skip, index, target);
+  auto tracker =
+      c.designation == RoverCampaignConfig::Designation::kPixel
+          ? tracker::target::VisualTargetTracker::Designate(data.stops[0].stop, target.designated_px, cfg.params)
+          : tracker::target::VisualTargetTracker::DesignatePoint(data.stops[0].stop, target.designated_s,
+                                                                 c.designation_sigma_m, cfg.params);
+  return StartedRun(c, data, skip, target, tracker, std::move(run));
+}
+
 RoverTargetRun RunPeerTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverPeerConfig& cfg, int skip,
                              int index, const Target& target) {
   RoverTargetRun run = NewRun(c, cfg.name, true, skip, index, target);
   auto tracker = PeerTracker::Create(cfg, data.stops[0].stop.left, target.designated_px);
-  if (!tracker) {
-    run.failed = true;
-    run.designation_error = tracker.error();
-    return run;
-  }
-  TrackAndScore(c, data, StopOrder(static_cast<int>(data.stops.size()), skip), target, *tracker, run);
-  return run;
+  return StartedRun(c, data, skip, target, tracker, std::move(run));
 }
 
 // Every (configuration or peer, skip, target) run: independent, so they run in parallel

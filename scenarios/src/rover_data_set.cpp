@@ -216,7 +216,8 @@ std::optional<Target> BoundaryTarget(const sim::RoverWorld& world, const core::C
     const Vec2 px = centre_px - Vec2(0.0, dv);
     const auto p = OnRock(world, cam, rock, px);
     if (!p) return std::nullopt;  // left the rock before the template reached its edge
-    if (!OnRock(world, cam, rock, px - Vec2(0.0, half_px))) return Target{px, *p, true};
+    if (!OnRock(world, cam, rock, px - Vec2(0.0, half_px)))
+      return Target{.designated_px = px, .p_s = *p, .designated_s = *p, .boundary = true};
   }
   return std::nullopt;
 }
@@ -243,7 +244,7 @@ std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWo
       for (const Vec2& d : {Vec2(h, h), Vec2(-h, h), Vec2(h, -h), Vec2(-h, -h)})
         p = p && OnRock(world, cam, c.target_rock, px + d) ? p : std::nullopt;
       if (p && !OnFaceAtTheEnd(world, last.left_true, c.target_rock, *p, h)) p = std::nullopt;
-      if (p) valid.push_back({px, *p, false});
+      if (p) valid.push_back({.designated_px = px, .p_s = *p, .designated_s = *p, .boundary = false});
     }
     for (int j = 0; j < wanted && !valid.empty(); ++j) {  // the central 70 % of the face, evenly
       const double f = wanted == 1 ? 0.5 : 0.15 + 0.7 * j / (wanted - 1);
@@ -253,6 +254,19 @@ std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWo
   for (int b = 0; b < c.boundary_targets; ++b) {
     const Vec2 shifted = centre->pixel + Vec2((b - 0.5 * (c.boundary_targets - 1)) * 2.0 * h, 0.0);
     if (auto t = BoundaryTarget(world, cam, c.target_rock, shifted, radius_px, 0.5 * template_px)) out.push_back(*t);
+  }
+  for (std::size_t i = 0; i < out.size(); ++i) {
+    Target& t = out[i];
+    t.designated_s = t.p_s;
+    if (c.designation != RoverCampaignConfig::Designation::kSitePoint) continue;
+    // The given point is off by the map's error; what the tracker then follows is the
+    // surface point where it projects (the scored truth).
+    std::mt19937_64 rng(c.seed * 7919 + i);
+    std::normal_distribution<double> n(0.0, c.designation_sigma_m);
+    t.designated_s = t.p_s + Vec3(n(rng), n(rng), n(rng));
+    const auto px = cam.Project(t.designated_s);
+    const auto hit = px ? OnRock(world, cam, c.target_rock, px->pixel) : std::nullopt;
+    if (hit) t.designated_px = px->pixel, t.p_s = *hit;
   }
   return out;
 }

@@ -42,7 +42,10 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
 // the truth it is scored against.
 struct Target {
   core::Vec2 designated_px = core::Vec2::Zero();
-  core::Vec3 p_s = core::Vec3::Zero();
+  core::Vec3 p_s = core::Vec3::Zero();  // the surface point seen at designated_px (scoring)
+  // A site-point designation's given point: p_s plus the map's error, drawn once per
+  // target; the tracker projects it, so designated_px and p_s follow from it.
+  core::Vec3 designated_s = core::Vec3::Zero();
   bool boundary = false;  // deliberately on the rock's occluding boundary (seed 001 5.2)
 };
 

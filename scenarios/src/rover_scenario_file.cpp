@@ -215,7 +215,18 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const Yaml
   HOMING_TRY(ReadMotion(root, c));
   auto targets = root.Child("targets");
   if (!targets) return std::unexpected(targets.error());
-  HOMING_TRY(targets->AllowOnly({"rock", "count", "boundary"}));
+  HOMING_TRY(targets->AllowOnly({"rock", "count", "boundary", "designation", "designation_sigma_m"}));
+  std::string designation = "pixel";
+  HOMING_TRY(targets->Read("designation", designation));
+  if (designation == "site_point") {
+    c.designation = RoverCampaignConfig::Designation::kSitePoint;
+  } else if (designation != "pixel") {
+    return std::unexpected(targets->ErrorAt(
+        "designation", fmt::format("unknown designation '{}' (one of: pixel, site_point)", designation)));
+  }
+  HOMING_TRY(targets->Read("designation_sigma_m", c.designation_sigma_m));
+  if (!(c.designation_sigma_m > 0.0 && c.designation_sigma_m < 1.0))
+    return std::unexpected(targets->ErrorAt("designation_sigma_m", "must be in (0, 1) m"));
   HOMING_TRY(targets->Read("rock", c.target_rock));
   HOMING_TRY(targets->Read("count", c.targets));
   HOMING_TRY(targets->Read("boundary", c.boundary_targets));

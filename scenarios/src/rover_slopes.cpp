@@ -47,6 +47,11 @@ std::vector<SlopeRow> Table(const RoverSlopesRun& run) {
       row.terrain = t.type, row.tracker = cfg.name;
       for (const auto& trial : run.trials) {
         if (trial.terrain != t.type) continue;
+        if (!trial.not_run.empty()) {
+          ++row.not_run;
+          row.reasons.push_back(fmt::format("trial {} not run: {}", trial.trial, trial.not_run));
+          continue;
+        }
         ++row.trials;
         row.slip_pct_mean += trial.slip_pct_mean;
         row.slip_pct_max = std::max(row.slip_pct_max, trial.slip_pct_max);
@@ -94,7 +99,13 @@ std::expected<RoverSlopesRun, core::Error> RunRoverSlopes(const RoverSlopesConfi
       c.slip_mean = t.slip_mean, c.slip_sigma = t.slip_sigma;
       c.skips = {c.skips.front()};
       auto run = RunRoverCampaign(c);
-      if (!run) return std::unexpected(run.error());
+      if (!run && run.error().kind != core::ErrorKind::kBadInput) return std::unexpected(run.error());
+      if (!run) {  // e.g. the targets do not fit on this terrain's view: the others still run
+        SlopeTrialResult skipped;
+        skipped.terrain = t.type, skipped.trial = trial, skipped.not_run = run.error().ToString();
+        out.trials.push_back(skipped);
+        continue;
+      }
       out.trials.push_back(Score(t, trial, *run));
     }
   }
@@ -114,12 +125,15 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
                           {"tracker", r.tracker},
                           {"trials", r.trials},
                           {"failures", r.failures},
+                          {"not_run", r.not_run},
                           {"reasons", r.reasons},
                           {"slip_pct_mean", r.slip_pct_mean},
                           {"slip_pct_max", r.slip_pct_max}});
   }
   double drift = 0.0;
-  for (const auto& t : run.trials) drift += t.wheel_drift_pct / std::max<std::size_t>(1, run.trials.size());
+  int ran = 0;
+  for (const auto& t : run.trials) drift += t.not_run.empty() ? t.wheel_drift_pct : 0.0, ran += t.not_run.empty();
+  drift /= std::max(ran, 1);
   j["wheel"] = {{"drift_pct_mean", drift}};
   return j.dump(2) + "\n";
 }
@@ -128,10 +142,13 @@ std::expected<void, std::string> WriteRoverSlopesOutputs(const RoverSlopesRun& r
                                                          const std::filesystem::path& out_dir) {
   if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", RoverSlopesSummaryJson(run)); !ok) return ok;
   std::string csv = "terrain,trial,slip_pct_mean,slip_pct_max,wheel_drift_pct,tracker,targets,tracked,reason\n";
-  for (const auto& t : run.trials)
+  for (const auto& t : run.trials) {
+    if (!t.not_run.empty())
+      csv += fmt::format("{},{},,,,,,,\"not run: {}\"\n", models::ToString(t.terrain), t.trial, t.not_run);
     for (const auto& p : t.trackers)
       csv += fmt::format("{},{},{:.2f},{:.2f},{:.2f},{},{},{},\"{}\"\n", models::ToString(t.terrain), t.trial,
                          t.slip_pct_mean, t.slip_pct_max, t.wheel_drift_pct, p.tracker, p.targets, p.tracked, p.reason);
+  }
   return core::WriteFileAtomically(out_dir / "trials.csv", csv);
 }
 

@@ -31,7 +31,9 @@ RoverCampaignConfig ShortStraight() {
 }
 
 TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
-  const auto run = RunRoverCampaign(ShortStraight());
+  RoverCampaignConfig c = ShortStraight();
+  c.peers = {RoverPeerConfig{.name = "kcf", .type = "kcf", .box_px = 21, .tuned = false}};  // the peer's path
+  const auto run = RunRoverCampaign(c);
   ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_GE(run->stops, 6);
   int flown = 0;
@@ -48,7 +50,10 @@ TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
   EXPECT_EQ(flown, 4);
   const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
   EXPECT_EQ(j["kind"], "rover");
-  ASSERT_EQ(j["table"].size(), 5u);  // ncc, ncc_scale, flown, fdd, flown_affine
+  // ncc, ncc_scale, flown, fdd, flown_affine, flown_fit, flown_fit_affine, then the peer
+  ASSERT_EQ(j["table"].size(), 8u);
+  EXPECT_EQ(j["table"][7]["tracker"], "kcf");
+  EXPECT_EQ(j["table"][7]["peer"], true);
   for (const auto& row : j["table"]) {
     for (const char* key : {"tracker", "step_pct", "targets", "tracked", "final_error_cm_mean", "final_error_cm_max"})
       EXPECT_TRUE(row.contains(key)) << key;
@@ -151,6 +156,25 @@ TEST(RoverCampaign, FaultsEndInTheirDocumentedStates) {
     EXPECT_EQ(r.updates[6].status.state, core::TrackerState::kFailed);
     EXPECT_TRUE(r.failed);
     EXPECT_FALSE(r.tracked);
+  }
+}
+
+// Seed 001 section 3's 3-D designation: a site-frame point from a map 2 cm off; the
+// tracker projects it, cuts its template there and follows that surface point.
+TEST(RoverCampaign, SitePointDesignationTracksWhereThePointProjects) {
+  RoverCampaignConfig c = ShortStraight();
+  c.trackers = {DefaultRoverTrackers()[2]};  // flown
+  const auto by_pixel = RunRoverCampaign(c);
+  c.designation = RoverCampaignConfig::Designation::kSitePoint;
+  c.designation_sigma_m = 0.02;
+  const auto by_point = RunRoverCampaign(c);
+  ASSERT_TRUE(by_pixel && by_point);
+  ASSERT_EQ(by_point->runs.size(), by_pixel->runs.size());
+  for (std::size_t i = 0; i < by_point->runs.size(); ++i) {
+    const auto& r = by_point->runs[i];
+    EXPECT_TRUE(r.tracked) << "target " << r.target << ": " << r.final_error_cm << " cm " << r.designation_error;
+    // 2 cm at 6 m is about 4 px per axis: the designated pixels moved.
+    EXPECT_GT((r.designated_px - by_pixel->runs[i].designated_px).norm(), 0.5);
   }
 }
 

@@ -89,13 +89,22 @@ Bounds SearchBounds(const cv::Mat& image, int n, const core::Vec2& c, double hal
 std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv::Mat& templ,
                                                  const core::Vec2& predicted_px, const NccParams& params);
 
-float Bilinear(const cv::Mat& m, double x, double y) {
+// The image and its two gradients at one point, one set of weights (NaN outside).
+void Bilinear3(const cv::Mat& a, const cv::Mat& b, const cv::Mat& c, double x, double y, float& va, float& vb,
+               float& vc) {
   const int ix = static_cast<int>(std::floor(x)), iy = static_cast<int>(std::floor(y));
-  if (ix < 0 || iy < 0 || ix + 1 >= m.cols || iy + 1 >= m.rows) return std::numeric_limits<float>::quiet_NaN();
+  if (ix < 0 || iy < 0 || ix + 1 >= a.cols || iy + 1 >= a.rows) {
+    va = vb = vc = std::numeric_limits<float>::quiet_NaN();
+    return;
+  }
   const float fx = float(x - ix), fy = float(y - iy);
-  const float* a = m.ptr<float>(iy) + ix;
-  const float* b = m.ptr<float>(iy + 1) + ix;
-  return (1 - fy) * ((1 - fx) * a[0] + fx * a[1]) + fy * ((1 - fx) * b[0] + fx * b[1]);
+  const float w00 = (1 - fx) * (1 - fy), w01 = fx * (1 - fy), w10 = (1 - fx) * fy, w11 = fx * fy;
+  auto at = [&](const cv::Mat& m) {
+    const float* r0 = m.ptr<float>(iy) + ix;
+    const float* r1 = m.ptr<float>(iy + 1) + ix;
+    return w00 * r0[0] + w01 * r0[1] + w10 * r1[0] + w11 * r1[1];
+  };
+  va = at(a), vb = at(b), vc = at(c);
 }
 
 // r_i = gain I(c + (1 + D) u_i) + offset - T(u_i) over the template's pixels (offsets
@@ -117,8 +126,9 @@ struct GradientProblem {
         const double du = u - half, dv = v - half;
         double x = p[0] + du, y = p[1] + dv;
         if constexpr (N == 8) x += p[4] * du + p[5] * dv, y += p[6] * du + p[7] * dv;
-        const float I = Bilinear(image, x, y);
-        const double ix = p[2] * Bilinear(gx, x, y), iy = p[2] * Bilinear(gy, x, y);
+        float I, Gx, Gy;
+        Bilinear3(image, gx, gy, x, y, I, Gx, Gy);
+        const double ix = p[2] * Gx, iy = p[2] * Gy;
         r[i] = p[2] * I + p[3] - templ.at<float>(v, u);  // NaN outside: IRLS drops it
         J(i, 0) = ix, J(i, 1) = iy, J(i, 2) = I, J(i, 3) = 1.0;
         if constexpr (N == 8) J(i, 4) = ix * du, J(i, 5) = ix * dv, J(i, 6) = iy * du, J(i, 7) = iy * dv;
@@ -135,11 +145,13 @@ std::optional<core::Vec2> RefineByGradient(const cv::Mat& image, const cv::Mat& 
   cv::Mat gx, gy;
   cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
-  core::IrlsOptions o;  // Gauss-Newton from within a pixel converges in a few steps
+  // Gauss-Newton from within a pixel converges in a few steps; plain least squares (the
+  // NCC score has already vetted the match, and a robust scale costs a median per step).
+  core::IrlsOptions o;
   o.levenberg_marquardt = false;
-  o.max_iterations = 10;
+  o.robust = false;
+  o.max_iterations = 8;
   o.step_tolerance = 1e-4;
-  o.estimator.kind = core::MEstimator::kHuber;
   typename GradientProblem<N>::State x0 = GradientProblem<N>::State::Zero();
   x0[0] = start.x(), x0[1] = start.y(), x0[2] = 1.0;
   const auto sol = core::SolveIrls(GradientProblem<N>{image, gx, gy, templ}, x0, o);

@@ -90,6 +90,24 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
   return VisualTargetTracker(params, stop, left_px, *fix);
 }
 
+std::expected<VisualTargetTracker, std::string> VisualTargetTracker::DesignatePoint(
+    const StereoStop& stop, const core::Vec3& p_s, double sigma_m, const VisualTargetTrackerParams& params) {
+  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error());
+  if (!(sigma_m > 0.0)) return std::unexpected(std::string("designation: sigma_m must be > 0"));
+  const auto px = stop.left_s.Project(p_s);
+  if (!px) return std::unexpected(std::string("designation: the point does not project into the left image"));
+  const double half = 0.5 * params.template_px + 2.0;
+  if (px->pixel.x() < half || px->pixel.y() < half || px->pixel.x() > stop.left.cols - 1 - half ||
+      px->pixel.y() > stop.left.rows - 1 - half) {
+    return std::unexpected(std::string("designation: the point's template leaves the left image"));
+  }
+  if (auto stereo = Designate(stop, px->pixel, params)) return stereo;  // stereo matched there: its fix
+  core::Triangulation fix;
+  fix.point = p_s, fix.range_m = (p_s - stop.left_s.cahv.C).norm();
+  fix.covariance = sigma_m * sigma_m * core::Mat3::Identity();
+  return VisualTargetTracker(params, stop, px->pixel, fix);
+}
+
 std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoStop& stop, VisualTargetUpdate& u) const {
   if (params_.warp != TemplateWarpMode::kNone) {
     const auto w = PredictTemplateWarp(template_cam_, stop.left_s, p_s_);

@@ -84,8 +84,13 @@ struct RoverCampaignConfig {
   double arc_deg = 70.0;           // crab and turn in place: the total heading change
   double step_deg = 5.0;           // crab and turn in place: one step
   std::vector<int> skips{0, 1, 2, 3, 4};
-  int targets = 20;                          // in two lines on the rock
-  int boundary_targets = 0;                  // more, on the rock's occluding boundary
+  int targets = 20;          // in two lines on the rock
+  int boundary_targets = 0;  // more, on the rock's occluding boundary
+  // How the targets are designated (seed 001 section 3): a pixel in the first left image,
+  // or a 3-D site-frame point known to designation_sigma_m (drawn around the truth: a
+  // point from an earlier stereo map), projected there by the tracker.
+  enum class Designation { kPixel, kSitePoint } designation = Designation::kPixel;
+  double designation_sigma_m = 0.02;
   double slip_mean = 0.0;                    // along the motion (a slope's mean slip)
   double slip_sigma = 0.01;                  // 1 sigma
   double heading_sigma_deg = 0.2;            // per step, the gyro's error

@@ -36,6 +36,7 @@ struct SlopeTrialResult {
   models::TerrainType terrain = models::TerrainType::kFlat;
   int trial = 0;
   double slip_pct_mean = 0.0, slip_pct_max = 0.0, wheel_drift_pct = 0.0;
+  std::string not_run;  // why the trial could not run (e.g. too few targets fit): counted apart
   struct PerTracker {
     std::string tracker;
     int targets = 0, tracked = 0;
@@ -49,6 +50,7 @@ struct SlopeRow {
   models::TerrainType terrain = models::TerrainType::kFlat;
   std::string tracker;
   int trials = 0, failures = 0;
+  int not_run = 0;  // trials that could not run (their reasons listed too)
   std::vector<std::string> reasons;
   double slip_pct_mean = 0.0, slip_pct_max = 0.0, wheel_drift_pct_mean = 0.0;
 };

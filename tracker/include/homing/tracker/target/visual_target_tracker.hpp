@@ -74,6 +74,14 @@ class VisualTargetTracker {
   // first 3-D position by point stereo.
   static std::expected<VisualTargetTracker, std::string> Designate(const StereoStop& stop, const core::Vec2& left_px,
                                                                    const VisualTargetTrackerParams& params);
+  // Designation from a 3-D point (seed 001 section 3, ways 2-4): p_s in this stop's site
+  // frame (a point from an earlier stereo map, or a rover-frame point already placed by
+  // the pose estimate: rMs * p_r), known to sigma_m. The template is cut where p_s
+  // projects in the left image; point stereo there refines the 3-D position when it
+  // matches (score >= the criterion-2 minimum), else the given point stands.
+  static std::expected<VisualTargetTracker, std::string> DesignatePoint(const StereoStop& stop, const core::Vec3& p_s,
+                                                                        double sigma_m,
+                                                                        const VisualTargetTrackerParams& params);
   VisualTargetUpdate Update(const StereoStop& stop);
   // The rover drove commanded_m (odometry) since the last update: the tolerances grow.
   void Drove(double commanded_m) { point_.Drove(commanded_m); }

@@ -100,6 +100,18 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
                                        [](const auto& row) { return row.tracker != "flown" || row.failures == 0; });
                   });
   }
+  if (const auto* p = std::get_if<hs::RoverDriveConfig>(&scenario)) {
+    return Report(
+        hs::RunRoverDrive(*p), out_dir, hs::WriteRoverDriveOutputs, hs::RoverDriveSummaryJson,
+        "summary.json, runs.csv, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
+          // seed 001 Table I: every flown run reaches the goal, tracked, and beats dead reckoning
+          const auto none =
+              std::find_if(r.table.begin(), r.table.end(), [](const auto& row) { return row.tracker == "none"; });
+          return std::all_of(r.table.begin(), r.table.end(), [&](const auto& row) {
+            return row.tracker != "flown" || (row.tracked == row.runs && row.error_cm_3sigma < none->error_cm_3sigma);
+          });
+        });
+  }
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
     return Report(hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs,
                   hs::TranslationSweepSummaryJson, "summary.json, trials.csv", [](const auto& r) {

@@ -12,7 +12,10 @@ homing_library(NAME scenarios
     src/rover_campaign.cpp
     src/rover_campaign_config.cpp
     src/rover_data_set.cpp
+    src/rover_drive.cpp
+    src/rover_drive_outputs.cpp
     src/rover_peers.cpp
+    src/rover_products.cpp
     src/rover_rig.cpp
     src/rover_scenario_file.cpp
     src/rover_slopes.cpp

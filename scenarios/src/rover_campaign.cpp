@@ -15,6 +15,7 @@
 #include "homing/core/types.hpp"
 #include "rover_data_set.hpp"
 #include "rover_peers.hpp"
+#include "rover_products.hpp"
 #include "rover_rig.hpp"
 #include "run_summary.hpp"
 
@@ -192,26 +193,15 @@ std::vector<RoverTableRow> Table(const RoverCampaignConfig& c, const std::vector
 
 // Seed 001 Fig. 15/17: the 161x161 subframe around the tracked point at every update of
 // one run, side by side, the 21x21 window drawn.
-cv::Mat SubframeStrip(const DataSet& data, const std::vector<RoverTargetRun>& runs, const std::string& tracker) {
+cv::Mat CampaignStrip(const DataSet& data, const std::vector<RoverTargetRun>& runs, const std::string& tracker) {
   const auto run = std::find_if(runs.begin(), runs.end(), [&](const RoverTargetRun& r) {
     return r.tracker == tracker && r.skip == 0 && r.target == 0;
   });
-  if (run == runs.end() || run->updates.empty()) return {};
-  constexpr int kSide = 161, kMax = 12;
-  const int n = std::min<int>(kMax, static_cast<int>(run->updates.size()));
-  cv::Mat strip(kSide, n * (kSide + 4), CV_8UC3, cv::Scalar(0, 0, 0));
-  for (int i = 0; i < n; ++i) {
-    const std::size_t u = i * (run->updates.size() - 1) / std::max(1, n - 1);
-    const cv::Mat& image = data.stops[u + 1].stop.left;
-    const core::Vec2& px = run->updates[u].left_px;
-    cv::Mat sub, grey, colour;
-    cv::getRectSubPix(image, cv::Size(kSide, kSide), cv::Point2f(float(px.x()), float(px.y())), sub);
-    sub.convertTo(grey, CV_8U, 255.0);
-    cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
-    cv::rectangle(colour, cv::Rect(kSide / 2 - 10, kSide / 2 - 10, 21, 21), cv::Scalar(0, 255, 0));
-    colour.copyTo(strip(cv::Rect(i * (kSide + 4), 0, kSide, kSide)));
-  }
-  return strip;
+  if (run == runs.end()) return {};
+  std::vector<cv::Mat> subframes;
+  for (std::size_t u = 0; u < run->updates.size(); ++u)
+    subframes.push_back(Subframe(data.stops[u + 1].stop.left, run->updates[u].left_px));
+  return SubframeStrip(subframes);
 }
 
 }  // namespace
@@ -246,24 +236,13 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
       if (!r.peer) ms.push_back(f.track_ms);
   out.table = Table(c, out.runs);
   out.first_left = data->stops.front().stop.left, out.final_left = data->stops.back().stop.left;
-  out.subframe_strip = SubframeStrip(*data, out.runs, c.trackers.back().name);
+  out.subframe_strip = CampaignStrip(*data, out.runs, c.trackers.back().name);
   const nlohmann::json stats = StatsJson(ms, false);
   out.ms_per_update_mean = stats["mean"], out.ms_per_update_std = stats["sd"];
   return out;
 }
 
 namespace {
-
-cv::Mat WithCrosses(const cv::Mat& grey32, const std::vector<std::pair<core::Vec2, cv::Scalar>>& crosses) {
-  cv::Mat grey, colour;
-  grey32.convertTo(grey, CV_8U, 255.0);
-  cv::cvtColor(grey, colour, cv::COLOR_GRAY2BGR);
-  for (const auto& [px, colour_bgr] : crosses) {
-    cv::drawMarker(colour, cv::Point(int(std::lround(px.x())), int(std::lround(px.y()))), colour_bgr, cv::MARKER_CROSS,
-                   9, 1);
-  }
-  return colour;
-}
 
 std::expected<void, std::string> WriteRoverImages(const RoverCampaignRun& run, const std::filesystem::path& out_dir) {
   if (run.first_left.empty()) return {};

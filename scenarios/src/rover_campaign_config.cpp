@@ -32,6 +32,13 @@ std::string_view ToString(RoverFault::Kind kind) {
   return "?";
 }
 
+RoverTrackerConfig FlownTracker() {
+  RoverTrackerConfig t;
+  t.name = "flown";
+  t.params.warp = tracker::target::TemplateWarpMode::kScaleRoll;
+  return t;
+}
+
 std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
   using tracker::target::TemplateWarpMode;
   std::vector<RoverTrackerConfig> out;

@@ -17,15 +17,6 @@ using core::SE3;
 using core::Vec2;
 using core::Vec3;
 
-// A commanded rover motion in its own frame (x forward, y left).
-struct RoverCommand {
-  double forward_m = 0.0, left_m = 0.0, turn_rad = 0.0;
-};
-
-struct PlanarPose {
-  double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
-};
-
 // Where the traverse starts (truth and estimate alike): straight and turn in place at
 // start_distance_m in front of (turn: beside, the rock at +arc/2 off the heading) the
 // rock; crab on the circle of that radius at azimuth -arc/2, facing the rock.
@@ -104,20 +95,50 @@ double Heading(const SE3& sMr) {
 
 }  // namespace
 
+RoverPoses RoverPoses::Start(const sim::RoverWorld& world, const PlanarPose& start) {
+  return {start, start.heading_rad, world.SettledPose(start.x_m, start.y_m, start.heading_rad)};
+}
+
+double ExecuteCommand(const sim::RoverWorld& world, const RoverCommand& command, double slip, double turn_error_rad,
+                      RoverPoses& poses) {
+  // Truth: the command with slip along the motion (clamped to [0, 1]: 100 % slip goes
+  // nowhere) and a heading error; the estimate: the command (odometry) with the IMU's
+  // pitch and roll.
+  PlanarPose& truth = poses.truth;
+  const double moved = 1.0 - std::clamp(slip, 0.0, 1.0);
+  const double psi = truth.heading_rad + turn_error_rad;
+  truth.x_m += moved * (command.forward_m * std::cos(psi) - command.left_m * std::sin(psi));
+  truth.y_m += moved * (command.forward_m * std::sin(psi) + command.left_m * std::cos(psi));
+  truth.heading_rad += command.turn_rad + turn_error_rad;
+  const Vec3 t_est =
+      poses.sMr_est.translation() + poses.sMr_est.rotation() * Vec3(command.forward_m, command.left_m, 0);
+  poses.heading_est += command.turn_rad;
+  const SE3 next_true = poses.TrueSMr(world);
+  poses.sMr_est = SE3(next_true.rotation() * core::ExpSO3(Vec3(0, 0, poses.heading_est - Heading(next_true))), t_est);
+  return moved;
+}
+
+std::optional<Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock, const Vec2& px) {
+  const auto ray = cam.Unproject(px);
+  if (!ray) return std::nullopt;
+  const auto hit = world.Intersect(ray->origin, ray->direction);
+  if (!hit || hit->rock != rock) return std::nullopt;
+  return hit->p_s;
+}
+
 std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
                                                    const NavcamRig& rig) {
   const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});
   const Vec3 rock = world.RockCentre(c.target_rock);
   std::mt19937_64 rng(c.seed);
   std::normal_distribution<double> slip(c.slip_mean, c.slip_sigma), heading(0.0, c.heading_sigma_deg * core::kDeg);
-  PlanarPose truth = StartPose(c, rock);
-  double heading_est = truth.heading_rad;
-  SE3 sMr_est = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);  // the estimate starts exact
+  RoverPoses poses = RoverPoses::Start(world, StartPose(c, rock));  // the estimate starts exact
+  const SE3& sMr_est = poses.sMr_est;
   DataSet data;
   double commanded_m = 0.0, render_ms = 0.0;
   sim::RenderOutput buffers;
   for (int k = 0; k < 400; ++k) {
-    const SE3 sMr_true = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);
+    const SE3 sMr_true = poses.TrueSMr(world);
     const auto angles = rig.Point(sMr_est, rock);
     if (!angles) return std::unexpected(core::Error::Internal("mast pointing: " + angles.error()));
     auto models = rig.Models(sMr_est, *angles);
@@ -136,22 +157,11 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     data.odometry_error_m = (sMr_est.translation() - sMr_true.translation()).norm();
     const auto command = NextCommand(c, sMr_est, rock, k);
     if (!command) break;
-    // Truth: the command with slip along the motion (clamped to [0, 1]: 100 % slip goes
-    // nowhere) and a heading error; the estimate: the command (odometry) with the IMU's
-    // pitch and roll.
     const double turn_error = heading(rng);
-    const double moved = 1.0 - std::clamp(slip(rng), 0.0, 1.0);
-    const double psi = truth.heading_rad + turn_error;
-    truth.x_m += moved * (command->forward_m * std::cos(psi) - command->left_m * std::sin(psi));
-    truth.y_m += moved * (command->forward_m * std::sin(psi) + command->left_m * std::cos(psi));
-    truth.heading_rad += command->turn_rad + turn_error;
+    const double moved = ExecuteCommand(world, *command, slip(rng), turn_error, poses);
     const double commanded_step_m = std::hypot(command->forward_m, command->left_m);
     if (commanded_step_m > 1e-9)
       data.slip_pct.push_back(100.0 * (1.0 - moved)), data.travelled_m += moved * commanded_step_m;
-    const Vec3 t_est = sMr_est.translation() + sMr_est.rotation() * Vec3(command->forward_m, command->left_m, 0);
-    heading_est += command->turn_rad;
-    const SE3 next_true = world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);
-    sMr_est = SE3(next_true.rotation() * core::ExpSO3(Vec3(0, 0, heading_est - Heading(next_true))), t_est);
     commanded_m = std::hypot(command->forward_m, command->left_m);
   }
   data.render_ms_per_pair = render_ms / data.stops.size();
@@ -172,16 +182,6 @@ StepSize StepOf(const RoverCampaignConfig& c, int skip) {
 }
 
 namespace {
-
-// The rock surface point a first-image pixel sees, if the rock (not the terrain or
-// another rock) is there.
-std::optional<Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock, const Vec2& px) {
-  const auto ray = cam.Unproject(px);
-  if (!ray) return std::nullopt;
-  const auto hit = world.Intersect(ray->origin, ray->direction);
-  if (!hit || hit->rock != rock) return std::nullopt;
-  return hit->p_s;
-}
 
 // p_s seen, unoccluded and inside the image, from the camera (a crab arc turns faces away).
 bool VisibleFrom(const sim::RoverWorld& world, const core::CahvorCamera& cam, const Vec3& p_s, int margin_px) {

@@ -4,6 +4,7 @@
 // what the tracker gets at each stop (images, models placed by the pose estimate) and,
 // for scoring only, the truth; and the targets picked in the first image.
 #include <expected>
+#include <optional>
 #include <vector>
 
 #include "homing/core/error.hpp"
@@ -12,6 +13,39 @@
 #include "rover_rig.hpp"
 
 namespace homing::scenarios {
+
+// A commanded rover motion in its own frame (x forward, y left), the translation before
+// the turn.
+struct RoverCommand {
+  double forward_m = 0.0, left_m = 0.0, turn_rad = 0.0;
+};
+
+struct PlanarPose {
+  double x_m = 0.0, y_m = 0.0, heading_rad = 0.0;
+};
+
+// The rover's true planar pose (settled on the terrain) and the pose estimate: wheel
+// odometry for position and heading, pitch and roll from the IMU (simulated from the
+// truth: gravity is observable at a stop).
+struct RoverPoses {
+  PlanarPose truth;
+  double heading_est = 0.0;
+  core::SE3 sMr_est;
+  static RoverPoses Start(const sim::RoverWorld& world, const PlanarPose& start);  // the estimate exact
+  core::SE3 TrueSMr(const sim::RoverWorld& world) const {
+    return world.SettledPose(truth.x_m, truth.y_m, truth.heading_rad);
+  }
+};
+
+// Executes the command: the truth with the slip fraction (clamped to [0, 1]) along the
+// motion and a heading error, the estimate as commanded. Returns the fraction moved.
+double ExecuteCommand(const sim::RoverWorld& world, const RoverCommand& command, double slip, double turn_error_rad,
+                      RoverPoses& poses);
+
+// The rock surface point a pixel sees through cam, if rock (not the terrain or another
+// rock) is there (the simulator's ray cast: target picking and scoring only).
+std::optional<core::Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
+                                 const core::Vec2& px);
 
 struct DataStop {
   tracker::target::StereoStop stop;

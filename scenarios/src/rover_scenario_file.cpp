@@ -195,16 +195,12 @@ std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCa
 namespace {
 
 // The fields every rover kind shares (the slopes campaign adds its terrains).
-std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, bool slopes) {
+// extra: the kind's own top-level key.
+std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
   RoverCampaignConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
-  if (slopes) {
-    HOMING_TRY(root.AllowOnly(
-        {"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers", "faults", "terrains"}));
-  } else {
-    HOMING_TRY(root.AllowOnly(
-        {"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers", "faults"}));
-  }
+  HOMING_TRY(root.AllowOnly(
+      {"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers", "faults", extra}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -265,19 +261,49 @@ std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::
 }  // namespace
 
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
-  auto c = ParseRoverFields(root, false);
+  auto c = ParseRoverFields(root, "kind");
   if (!c) return c;
   if (auto ok = c->Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
 }
 
 std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFields& root) {
-  auto base = ParseRoverFields(root, true);
+  auto base = ParseRoverFields(root, "terrains");
   if (!base) return std::unexpected(base.error());
   RoverSlopesConfig c;
   c.name = base->name, c.base = *base;
   HOMING_TRY(ReadTerrains(root, c.terrains));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
+// drive: {runs, start_bearing_deg, goal_distance_m, goal_tolerance_m, step_fraction, navigator_max_step_m, max_stops}
+std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFields& root) {
+  auto base = ParseRoverFields(root, "drive");
+  if (!base) return std::unexpected(base.error());
+  RoverDriveConfig c;
+  c.name = base->name, c.base = *base;
+  auto listed = root.Items("trackers");
+  if (listed && listed->empty()) c.base.trackers = {FlownTracker()};
+  auto drive = root.Child("drive");
+  if (!drive) return std::unexpected(drive.error());
+  HOMING_TRY(drive->AllowOnly({"runs", "start_bearing_deg", "goal_distance_m", "goal_tolerance_m", "step_fraction",
+                               "navigator_max_step_m", "max_stops"}));
+  HOMING_TRY(drive->Read("runs", c.runs));
+  HOMING_TRY(drive->Read("start_bearing_deg", c.start_bearing_deg));
+  HOMING_TRY(drive->Read("goal_distance_m", c.goal_distance_m));
+  HOMING_TRY(drive->Read("goal_tolerance_m", c.goal_tolerance_m));
+  HOMING_TRY(drive->Read("step_fraction", c.step_fraction));
+  HOMING_TRY(drive->Read("navigator_max_step_m", c.navigator_max_step_m));
+  HOMING_TRY(drive->Read("max_stops", c.max_stops));
+  if (!c.base.peers.empty() || !c.base.faults.empty())
+    return std::unexpected(root.ErrorAt(c.base.peers.empty() ? "faults" : "peers", "not used by rover_drive"));
+  if (auto ok = c.Validate(); !ok) {
+    // Validate names the field first ("drive.runs must be ..."): point at it.
+    const std::string& m = ok.error();
+    if (m.starts_with("drive.")) return std::unexpected(drive->ErrorAt(m.substr(6, m.find(' ') - 6), m));
+    return std::unexpected(root.ErrorAt("kind", m));
+  }
   return c;
 }
 

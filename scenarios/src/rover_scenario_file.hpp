@@ -1,9 +1,11 @@
 #pragma once
-// `kind: rover` and `kind: rover_slopes` scenario files (private to scenarios/; LoadScenario dispatches here).
+// `kind: rover`, `kind: rover_slopes` and `kind: rover_drive` scenario files (private to scenarios/; LoadScenario
+// dispatches here).
 #include <expected>
 
 #include "homing/core/input_error.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
 #include "homing/scenarios/yaml_fields.hpp"
 
@@ -11,5 +13,6 @@ namespace homing::scenarios {
 
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root);
 std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFields& root);
+std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFields& root);
 
 }  // namespace homing::scenarios

@@ -349,9 +349,9 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
   if (kind.empty())
-    return std::unexpected(root->ErrorAt(
-        "kind",
-        "missing (one of: closed_loop, open_loop, translation_sweep, sequence, point_approach, rover, rover_slopes)"));
+    return std::unexpected(root->ErrorAt("kind",
+                                         "missing (one of: closed_loop, open_loop, translation_sweep, sequence, "
+                                         "point_approach, rover, rover_slopes, rover_drive)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
     if (!c) return std::unexpected(c.error());
@@ -382,6 +382,11 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
+  if (kind == "rover_drive") {
+    auto c = ParseRoverDrive(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
@@ -389,7 +394,7 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   }
   return std::unexpected(
       root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
-                                        "sequence, point_approach, rover, rover_slopes)",
+                                        "sequence, point_approach, rover, rover_slopes, rover_drive)",
                                         kind)));
 }
 

@@ -103,6 +103,8 @@ struct RoverCampaignConfig {
 
 // The seed's comparison: pure NCC, NCC with template scale, and the flown tracker.
 std::vector<RoverTrackerConfig> DefaultRoverTrackers();
+// Of those, the flown configuration (NCC with template scale and roll).
+RoverTrackerConfig FlownTracker();
 
 struct RoverTargetRun {
   std::string tracker;

@@ -10,6 +10,7 @@
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
@@ -17,7 +18,7 @@
 namespace homing::scenarios {
 
 using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig,
-                              ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig>;
+                              ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

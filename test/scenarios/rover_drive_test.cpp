@@ -1,0 +1,104 @@
+// Seed 001 Table I on rendered images, in short: one closed-loop drive from 5 m to the
+// 2 m goal with the flown tracker, and its dead-reckoned twin on the same draws. The
+// tracker's approach error stays within the seed's eq. 5 bound (1 px of drift), the
+// dead-reckoned one grows with the slip the wheels miss; the engineering data products
+// are written.
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "homing/scenarios/rover_drive.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+#include "test_dir.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+RoverDriveConfig ShortDrive() {
+  RoverDriveConfig c;
+  c.base.world.terrain.size_m = 20.0;
+  sim::RockPlacement rock;
+  rock.rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
+  rock.rock.seed = 3;
+  c.base.world.rocks = {rock};
+  c.base.start_distance_m = 5.0;
+  c.base.slip_mean = 0.05, c.base.slip_sigma = 0.01, c.base.heading_sigma_deg = 0.3;
+  c.base.trackers = {FlownTracker()};
+  c.runs = 1;
+  return c;
+}
+
+TEST(RoverDrive, TrackingHoldsTheGoalWhereDeadReckoningDrifts) {
+  const auto campaign = RunRoverDrive(ShortDrive());
+  ASSERT_TRUE(campaign) << campaign.error().ToString();
+  ASSERT_EQ(campaign->runs.size(), 2u);
+  const RoverDriveRun& flown = campaign->runs[0];
+  const RoverDriveRun& none = campaign->runs[1];
+  ASSERT_EQ(flown.tracker, "flown");
+  ASSERT_EQ(none.tracker, "none");
+  ASSERT_TRUE(flown.failure.empty()) << flown.failure;
+  EXPECT_EQ(flown.designated_px, none.designated_px);  // the same pick, the same draws
+  EXPECT_EQ(flown.outcome, core::MissionOutcome::kReachedGoal);
+  EXPECT_TRUE(flown.tracked) << flown.final_error_surface_cm << " cm on the surface";
+  // The goal from the tracked target: the true distance within 3 cm of it, and the target
+  // known within seed 001 eq. 5's 3-sigma bound for 1 px of drift (1.6 cm here).
+  EXPECT_NEAR(flown.final_distance_m, 2.0, 0.03);
+  EXPECT_LT(flown.final_target_error_cm, 100.0 * campaign->budget.TrackingError(1.0));
+  // Dead reckoning: 5 % slip over ~2.6 m ends ~13 cm short, and the target error with it.
+  EXPECT_GT(none.final_distance_m, 2.08);
+  EXPECT_GT(none.final_target_error_cm, 5.0 * flown.final_target_error_cm);
+  EXPECT_GT(none.odometry_drift_pct, 3.0);
+  // Every stop logged; the tracker's 3-D estimate at each stop against the truth.
+  ASSERT_GE(flown.stops.size(), 7u);
+  for (const auto& s : flown.stops) {
+    EXPECT_EQ(s.update.status.state, core::TrackerState::kNormal) << s.update.loss;
+    EXPECT_LT(s.target_error_cm, 100.0 * campaign->budget.designation_error_m);
+  }
+  EXPECT_LT(campaign->designation_error_cm_rms, 100.0 * campaign->budget.designation_error_m);
+  ASSERT_EQ(campaign->table.size(), 2u);
+  EXPECT_EQ(campaign->table[0].tracked, 1);
+  EXPECT_EQ(campaign->table[1].tracked, 0);
+
+  const testutil::TestDir dir("rover_drive");
+  ASSERT_TRUE(WriteRoverDriveOutputs(*campaign, dir.path()));
+  for (const char* f :
+       {"summary.json", "runs.csv", "stops.csv", "designation.png", "final_flown.png", "subframes_flown.png"})
+    EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  const auto j = nlohmann::json::parse(RoverDriveSummaryJson(*campaign));
+  EXPECT_EQ(j["kind"], "rover_drive");
+  EXPECT_EQ(j["table"][0]["tracker"], "flown");
+  EXPECT_TRUE(j["table"][0]["approach_error_cm"].contains("3sigma"));
+}
+
+TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
+  const testutil::TestDir dir("rover_drive_yaml");
+  auto load = [&](const std::string& text) {
+    std::ofstream(dir / "s.yaml") << text;
+    return LoadScenario(dir / "s.yaml");
+  };
+  auto ok = load("kind: rover_drive\ndrive:\n  runs: 3\n  goal_distance_m: 2.5\n");
+  ASSERT_TRUE(ok) << ok.error().ToString();
+  const auto& c = std::get<RoverDriveConfig>(*ok);
+  EXPECT_EQ(c.runs, 3);
+  EXPECT_EQ(c.goal_distance_m, 2.5);
+  ASSERT_EQ(c.base.trackers.size(), 1u);  // flown alone by default
+  EXPECT_EQ(c.base.trackers[0].name, "flown");
+  auto runs = load("kind: rover_drive\ndrive:\n  runs: 0\n");
+  ASSERT_FALSE(runs);
+  EXPECT_EQ(runs.error().field, "drive.runs");
+  EXPECT_EQ(runs.error().line, 3);
+  auto goal = load("kind: rover_drive\nmotion:\n  start_distance_m: 3\ndrive:\n  goal_distance_m: 2.8\n");
+  ASSERT_FALSE(goal);
+  EXPECT_EQ(goal.error().field, "drive.goal_distance_m");
+  auto typo = load("kind: rover_drive\ndrive:\n  goal_m: 2\n");
+  ASSERT_FALSE(typo);
+  EXPECT_EQ(typo.error().field, "drive.goal_m");
+  auto peers = load("kind: rover_drive\npeers:\n  - {name: k, type: kcf}\n");
+  ASSERT_FALSE(peers);
+  EXPECT_EQ(peers.error().field, "peers");
+}
+
+}  // namespace
+}  // namespace homing::scenarios

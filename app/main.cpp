@@ -112,6 +112,14 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
           });
         });
   }
+  if (const auto* p = std::get_if<hs::RoverImagesConfig>(&scenario)) {
+    return Report(hs::RunRoverImages(*p), out_dir, hs::WriteRoverImagesOutputs, hs::RoverImagesSummaryJson,
+                  "summary.json, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
+                    // every configuration kept the target to the last pair
+                    return std::all_of(r.tracks.begin(), r.tracks.end(),
+                                       [](const auto& t) { return t.final_state != "FAILED"; });
+                  });
+  }
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
     return Report(hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs,
                   hs::TranslationSweepSummaryJson, "summary.json, trials.csv", [](const auto& r) {

@@ -14,6 +14,7 @@ homing_library(NAME scenarios
     src/rover_data_set.cpp
     src/rover_drive.cpp
     src/rover_drive_outputs.cpp
+    src/rover_images.cpp
     src/rover_peers.cpp
     src/rover_products.cpp
     src/rover_rig.cpp

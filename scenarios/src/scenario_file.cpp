@@ -19,11 +19,7 @@ std::expected<void, core::InputError> ReadSeed(const YamlFields& root, std::uint
   return {};
 }
 
-std::filesystem::path Resolve(const YamlFields& f, const std::string& value) {
-  if (value.empty()) return {};
-  const std::filesystem::path p(value);
-  return p.is_absolute() ? p : f.file().parent_path() / p;
-}
+std::filesystem::path Resolve(const YamlFields& f, const std::string& value) { return f.PathOf(value); }
 
 // modalities: [edge, klt] (either or both; absent: edges only).
 std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set) {
@@ -351,7 +347,7 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   if (kind.empty())
     return std::unexpected(root->ErrorAt("kind",
                                          "missing (one of: closed_loop, open_loop, translation_sweep, sequence, "
-                                         "point_approach, rover, rover_slopes, rover_drive)"));
+                                         "point_approach, rover, rover_slopes, rover_drive, rover_images)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
     if (!c) return std::unexpected(c.error());
@@ -387,6 +383,11 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
+  if (kind == "rover_images") {
+    auto c = ParseRoverImages(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
@@ -394,7 +395,7 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   }
   return std::unexpected(
       root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
-                                        "sequence, point_approach, rover, rover_slopes, rover_drive)",
+                                        "sequence, point_approach, rover, rover_slopes, rover_drive, rover_images)",
                                         kind)));
 }
 

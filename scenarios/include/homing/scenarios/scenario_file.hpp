@@ -11,14 +11,16 @@
 #include "homing/scenarios/point_approach.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
 #include "homing/scenarios/rover_drive.hpp"
+#include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
 
 namespace homing::scenarios {
 
-using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig,
-                              ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig>;
+using Scenario =
+    std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig, ClosedLoopConfig,
+                 RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig, RoverImagesConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

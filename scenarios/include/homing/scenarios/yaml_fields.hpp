@@ -39,6 +39,12 @@ class YamlFields {
   // Points at the key's value (or, with at_key, at the key itself).
   core::InputError ErrorAt(const std::string& key, std::string message, bool at_key = false) const;
   const std::filesystem::path& file() const { return file_; }
+  // A path given in the file: relative ones are relative to the file's folder ("" stays "").
+  std::filesystem::path PathOf(const std::string& value) const {
+    if (value.empty()) return {};
+    const std::filesystem::path p(value);
+    return p.is_absolute() ? p : file_.parent_path() / p;
+  }
 
  private:
   template <typename T>

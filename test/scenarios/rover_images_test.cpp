@@ -1,0 +1,190 @@
+// A user's own stereo pairs (`kind: rover_images`): a sequence written to disk as a user
+// would bring it (8-bit left and 16-bit right PNGs, CAHVOR files in the rover frame, an
+// odometry CSV of pose changes), rendered here from the Mars yard with the cameras fixed
+// on a rover driving at a rock. The target's 3-D point after the last pair is checked
+// against the surface point the designated pixel sees (the simulator's ray cast), with the
+// odometry and without it (the search window then finds the target by itself).
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <opencv2/imgcodecs.hpp>
+
+#include "homing/core/camera_conversion.hpp"
+#include "homing/core/camera_io.hpp"
+#include "homing/core/so3.hpp"
+#include "homing/scenarios/rover_images.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+#include "homing/sim/renderer.hpp"
+#include "homing/sim/rover_world.hpp"
+#include "test_dir.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+using core::SE3;
+using core::Vec3;
+
+constexpr int kPairs = 5;
+
+// The world, the cameras on the rover (level at 1.5 m, tilted 15 deg down, B = 20 cm),
+// and the truth of the pixel the test designates.
+struct Sequence {
+  core::Vec2 designated_px;
+  Vec3 p_r0 = Vec3::Zero();      // the designated surface point in the first pair's rover frame
+  Vec3 p_r_last = Vec3::Zero();  // ... and in the last pair's
+};
+
+SE3 LeftMount() {
+  core::Mat3 body_to_camera;
+  body_to_camera.col(0) = Vec3(0, -1, 0), body_to_camera.col(1) = Vec3(0, 0, -1), body_to_camera.col(2) = Vec3(1, 0, 0);
+  return SE3(core::ExpSO3(Vec3(0, 15.0 * core::kDeg, 0)) * body_to_camera, Vec3(0, 0, 1.5));
+}
+
+Vec3 RollPitchYawDeg(const core::Mat3& R) {  // R = Rz(yaw) Ry(pitch) Rx(roll)
+  return Vec3(std::atan2(R(2, 1), R(2, 2)), -std::asin(R(2, 0)), std::atan2(R(1, 0), R(0, 0))) / core::kDeg;
+}
+
+Sequence WriteSequence(const testutil::TestDir& dir) {
+  sim::RoverWorldParams p;
+  p.terrain.size_m = 20.0;
+  sim::RockPlacement rock;
+  rock.rock.radii_m = Vec3(0.45, 0.65, 0.42);
+  rock.rock.seed = 3;
+  p.rocks = {rock};
+  const auto world = sim::RoverWorld::Create(p);
+  EXPECT_TRUE(world);
+  core::PinholeCamera pinhole;
+  pinhole.width_px = 1024, pinhole.height_px = 768, pinhole.fx = pinhole.fy = 0.006 / 4.65e-6;
+  pinhole.cx = 511.5, pinhole.cy = 383.5;
+  const SE3 rMl = LeftMount(), rMr = LeftMount() * SE3(core::Mat3::Identity(), Vec3(0.2, 0, 0));
+  const auto left_r = core::PinholeToCahvor(pinhole, rMl), right_r = core::PinholeToCahvor(pinhole, rMr);
+  EXPECT_TRUE(core::WriteJplCameraModel(dir / "left.cahvor", *left_r));
+  EXPECT_TRUE(core::WriteJplCameraModel(dir / "right.cahvor", *right_r));
+  std::filesystem::create_directories(dir / "left");
+  std::filesystem::create_directories(dir / "right");
+  const sim::Renderer renderer{core::Camera(pinhole)};
+  std::ofstream odometry(dir / "odometry.csv");
+  odometry << "dx_m,dy_m,dz_m,droll_deg,dpitch_deg,dyaw_deg\n";
+  Sequence s;
+  SE3 previous;
+  Vec3 p_s = Vec3::Zero();
+  for (int k = 0; k < kPairs; ++k) {
+    const SE3 sMr = world->SettledPose(-5.5 + 0.4 * k, 0.05 * k, 0.01 * k);
+    for (int side = 0; side < 2; ++side) {
+      sim::SensorModel sensor;
+      sensor.electrons_per_radiance = 80000.0;
+      sensor.format = side == 0 ? sim::PixelFormat::kU8 : sim::PixelFormat::kU16;
+      sensor.frame_index = 2 * k + side;
+      const auto out = renderer.Render(world->scene(), sMr * (side == 0 ? rMl : rMr), world->lighting(), sensor);
+      cv::imwrite((dir / (side == 0 ? "left" : "right") / fmt::format("{:02d}.png", k)).string(), out.image);
+    }
+    if (k == 0) {
+      const auto left_s = core::PinholeToCahvor(pinhole, sMr * rMl);
+      s.designated_px = left_s->Project(world->RockCentre(0) - Vec3(0.4, 0.0, 0.0))->pixel;
+      const auto ray = left_s->Unproject(s.designated_px);
+      const auto hit = world->Intersect(ray->origin, ray->direction);
+      EXPECT_TRUE(hit && hit->rock == 0);
+      s.p_r0 = sMr.Inverse() * hit->p_s;
+      p_s = hit->p_s;
+    } else {
+      const SE3 d = previous.Inverse() * sMr;
+      const Vec3 rpy = RollPitchYawDeg(d.rotation());
+      odometry << fmt::format("{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n", d.translation().x(), d.translation().y(),
+                              d.translation().z(), rpy.x(), rpy.y(), rpy.z());
+    }
+    previous = sMr;
+  }
+  s.p_r_last = previous.Inverse() * p_s;
+  return s;
+}
+
+std::expected<RoverImagesRun, std::string> RunFile(const testutil::TestDir& dir, const Sequence& s,
+                                                   const std::string& extra) {
+  std::ofstream(dir / "s.yaml") << fmt::format(
+      "kind: rover_images\nleft: left\nright: right/%02d.png\ncalibration: {{left: left.cahvor, right: "
+      "right.cahvor}}\ndesignation: {{pixel: [{:.3f}, {:.3f}]}}\n{}",
+      s.designated_px.x(), s.designated_px.y(), extra);
+  const auto scenario = LoadScenario(dir / "s.yaml");
+  if (!scenario) return std::unexpected(scenario.error().ToString());
+  auto run = RunRoverImages(std::get<RoverImagesConfig>(*scenario));
+  if (!run) return std::unexpected(run.error().ToString());
+  return std::move(*run);
+}
+
+TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
+  const testutil::TestDir dir("rover_images");
+  const Sequence s = WriteSequence(dir);
+  for (const std::string odometry : {"odometry: odometry.csv\n", ""}) {
+    const auto run = RunFile(dir, s, odometry);
+    ASSERT_TRUE(run) << run.error();
+    EXPECT_EQ(run->pairs, kPairs);
+    ASSERT_EQ(run->tracks.size(), 1u);
+    const auto& t = run->tracks[0];
+    EXPECT_EQ(t.tracker, "flown");
+    ASSERT_TRUE(t.designation_error.empty()) << t.designation_error;
+    EXPECT_EQ(t.updates, kPairs - 1);
+    EXPECT_EQ(t.found, kPairs - 1) << odometry;
+    // Stereo at ~5 m: the designation within 5 cm of the truth.
+    EXPECT_LT((t.designated_p_s - s.p_r0).norm(), 0.05);
+    // The last update at ~3.5 m. With the odometry the target is in the first pair's
+    // frame: within 3 cm of the truth. Without it the rover is taken to stand still, so
+    // p_s is where the target is now, in the last pair's frame (the 2-D track holds).
+    EXPECT_LT((t.steps.back().update.p_s - (odometry.empty() ? s.p_r_last : s.p_r0)).norm(), 0.03) << odometry;
+    const double first_range = t.designated_p_s.norm(), last_range = t.steps.back().update.p_c.norm();
+    EXPECT_LT(last_range, first_range - 1.2);  // the rover drove 1.6 m at it
+    if (odometry.empty()) continue;
+    const testutil::TestDir out("rover_images_out");
+    ASSERT_TRUE(WriteRoverImagesOutputs(*run, out.path()));
+    for (const char* f : {"summary.json", "stops.csv", "designation.png", "final_flown.png", "subframes_flown.png"})
+      EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+  }
+  // Odometry rows that do not match the pairs, and images of another size than the
+  // calibration: errors naming the file.
+  std::ofstream(dir / "short.csv") << "0.4,0,0,0,0,0\n";
+  const auto rows = RunFile(dir, s, "odometry: short.csv\n");
+  ASSERT_FALSE(rows);
+  EXPECT_NE(rows.error().find("short.csv: 1 steps of odometry for 5 pairs"), std::string::npos) << rows.error();
+  core::PinholeCamera small;
+  small.width_px = 640, small.height_px = 480, small.fx = small.fy = 500, small.cx = 319.5, small.cy = 239.5;
+  ASSERT_TRUE(core::WriteJplCameraModel(dir / "left.cahvor", *core::PinholeToCahvor(small, LeftMount())));
+  ASSERT_TRUE(core::WriteJplCameraModel(dir / "right.cahvor", *core::PinholeToCahvor(small, LeftMount())));
+  const auto size = RunFile(dir, s, "");
+  ASSERT_FALSE(size);
+  EXPECT_NE(size.error().find("00.png: 1024x768 pixels, but the calibration is 640x480"), std::string::npos)
+      << size.error();
+}
+
+TEST(RoverImages, BadInputNamesTheFile) {
+  const testutil::TestDir dir("rover_images_bad");
+  std::filesystem::create_directories(dir / "l");
+  std::ofstream(dir / "cam.cahvor") << "not a model\n";
+  auto load = [&](const std::string& text) {
+    std::ofstream(dir / "s.yaml") << text;
+    return LoadScenario(dir / "s.yaml");
+  };
+  auto missing = load(
+      "kind: rover_images\nleft: l\nright: r\ncalibration: {left: nope.cahvor, right: cam.cahvor}\n"
+      "designation: {pixel: [1, 2]}\n");
+  ASSERT_FALSE(missing);
+  EXPECT_EQ(missing.error().field, "calibration.left");
+  auto pixel = load("kind: rover_images\nleft: l\nright: r\ncalibration: {left: cam.cahvor, right: cam.cahvor}\n");
+  ASSERT_FALSE(pixel);
+  EXPECT_EQ(pixel.error().field, "designation.pixel");
+  auto rotation = load(
+      "kind: rover_images\nleft: l\nright: r\ncalibration: {left: cam.cahvor, right: cam.cahvor, R: [1, 0, 0, 0, 2, "
+      "0, 0, 0, 1]}\ndesignation: {pixel: [1, 2]}\n");
+  ASSERT_FALSE(rotation);
+  EXPECT_EQ(rotation.error().field, "calibration.R");
+  auto ok = load(
+      "kind: rover_images\nleft: l\nright: l\ncalibration: {left: cam.cahvor, right: cam.cahvor}\n"
+      "designation: {pixel: [1, 2]}\n");
+  ASSERT_TRUE(ok) << ok.error().ToString();
+  const auto run = RunRoverImages(std::get<RoverImagesConfig>(*ok));
+  ASSERT_FALSE(run);  // an empty folder
+  EXPECT_NE(run.error().ToString().find("no images"), std::string::npos) << run.error().ToString();
+}
+
+}  // namespace
+}  // namespace homing::scenarios

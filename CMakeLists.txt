@@ -19,7 +19,7 @@ option(HOMING_WITH_VISP "Build the ViSP peer/oracle adapters (tests and benchmar
 if(HOMING_WITH_VISP)
   # ViSP is the peer and oracle only. Its config resets CMAKE_CXX_STANDARD (to 17),
   # so the project standard is set again right after it.
-  find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vision visp_vs visp_robot visp_mbt visp_me visp_klt visp_visual_features)
+  find_package(VISP 3.5 REQUIRED COMPONENTS visp_core visp_vision visp_vs visp_robot visp_mbt visp_me visp_klt visp_visual_features visp_tt)
 endif()
 
 set(CMAKE_CXX_STANDARD 23)

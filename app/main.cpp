@@ -11,6 +11,7 @@
 #include "homing/bench/closedloop_bench.hpp"
 #include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/render_bench.hpp"
+#include "homing/bench/visp_peers.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/vtt_bench.hpp"
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
@@ -168,6 +169,9 @@ int RunBench(const std::string& name, const std::string& out_dir, const homing::
 }  // namespace
 
 int main(int argc, char** argv) {
+#ifdef HOMING_HAVE_EDGE_BENCH
+  homing::bench::RegisterVispRoverPeers();  // ViSP's template tracker as a rover peer type
+#endif
   CLI::App app{"homing: vision navigation and visual servoing for targeted approaches"};
   app.set_version_flag("--version", std::string("homing ") + HOMING_VERSION);
   app.require_subcommand(0, 1);

@@ -6,7 +6,7 @@ add_library(homing::bench ALIAS homing_bench)
 
 if(HOMING_WITH_VISP)
   # The edge benchmark: homing's tracker against the ViSP peer on the same frames.
-  target_sources(homing_bench PRIVATE src/edge_bench.cpp)
+  target_sources(homing_bench PRIVATE src/edge_bench.cpp src/visp_peers.cpp)
   target_link_libraries(homing_bench PRIVATE homing::scenarios homing::tracker homing::visp fmt::fmt)
   target_compile_definitions(homing_bench PUBLIC HOMING_HAVE_EDGE_BENCH=1)
 endif()

@@ -67,7 +67,8 @@ if(HOMING_WITH_VISP)
   homing_test(NAME oracle_tests
     SOURCES oracle/robust_oracle_test.cpp oracle/camera_oracle_test.cpp oracle/cao_oracle_test.cpp
             oracle/mbt_cube_oracle_test.cpp oracle/arm_oracle_test.cpp oracle/servo_oracle_test.cpp
-    LIBS homing::core homing::models homing::tracker homing::arm homing::servo homing::visp opencv_imgcodecs)
+            oracle/template_tracker_oracle_test.cpp
+    LIBS homing::core homing::models homing::tracker homing::arm homing::servo homing::visp opencv_imgcodecs opencv_imgproc)
   target_compile_definitions(oracle_tests PRIVATE VISP_IMAGES_DIR="/usr/share/visp-images-data/ViSP-images")
 endif()
 

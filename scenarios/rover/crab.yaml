@@ -41,3 +41,8 @@ peers:
   - {name: csrt_tuned, type: csrt, box_px: 41, tuned: true}
   - {name: kcf, type: kcf, box_px: 21}
   - {name: kcf_tuned, type: kcf, box_px: 41, tuned: true}
+# ViSP's vpTemplateTrackerZNCCForwardAdditional with an affine warp on the designation's
+# fixed template (the peer of seed 000's affine stage; registered by the app when built
+# with ViSP): ViSP's defaults, and a two-level pyramid with 100 iterations on a 41-px box.
+  - {name: visp_zncc, type: visp_zncc, box_px: 21}
+  - {name: visp_zncc_tuned, type: visp_zncc, box_px: 41, tuned: true}

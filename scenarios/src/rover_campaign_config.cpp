@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <set>
 
@@ -111,8 +112,10 @@ std::expected<void, std::string> ValidateTrackers(const RoverCampaignConfig& c) 
     if (!names.insert(t.name).second) return std::unexpected(fmt::format("trackers: '{}' named twice", t.name));
   }
   for (const auto& p : c.peers) {
-    if (p.type != "csrt" && p.type != "kcf")
-      return std::unexpected(fmt::format("peers.{}: unknown type '{}' (one of: csrt, kcf)", p.name, p.type));
+    if (!IsRoverPeerType(p.type)) {
+      return std::unexpected(
+          fmt::format("peers.{}: unknown type '{}' (one of: {})", p.name, p.type, fmt::join(RoverPeerTypes(), ", ")));
+    }
     if (p.box_px < 5 || p.box_px > 201)
       return std::unexpected(fmt::format("peers.{}: box_px must be in [5, 201] (got {})", p.name, p.box_px));
     if (!names.insert(p.name).second) return std::unexpected(fmt::format("peers: '{}' named twice", p.name));

@@ -3,6 +3,7 @@
 #include "homing_try.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 namespace homing::scenarios {
 namespace {
@@ -106,7 +107,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
   return {};
 }
 
-// peers: [{name, type: csrt | kcf, box_px, tuned}]
+// peers: [{name, type: csrt | kcf | a registered type, box_px, tuned}]
 std::expected<void, core::InputError> ReadPeers(const YamlFields& root, std::vector<RoverPeerConfig>& out) {
   auto items = root.Items("peers");
   if (!items) return std::unexpected(items.error());
@@ -118,8 +119,10 @@ std::expected<void, core::InputError> ReadPeers(const YamlFields& root, std::vec
     HOMING_TRY(t.Read("box_px", p.box_px));
     HOMING_TRY(t.Read("tuned", p.tuned));
     if (p.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
-    if (p.type != "csrt" && p.type != "kcf")
-      return std::unexpected(t.ErrorAt("type", fmt::format("unknown peer '{}' (one of: csrt, kcf)", p.type)));
+    if (!IsRoverPeerType(p.type)) {
+      return std::unexpected(
+          t.ErrorAt("type", fmt::format("unknown peer '{}' (one of: {})", p.type, fmt::join(RoverPeerTypes(), ", "))));
+    }
     if (p.box_px < 5 || p.box_px > 201) return std::unexpected(t.ErrorAt("box_px", "must be in [5, 201]"));
     out.push_back(p);
   }

@@ -168,3 +168,31 @@ TEST(Cli, CommittedMockupFilesMatchTheGenerator) {
 }
 
 }  // namespace
+
+// ViSP's template tracker as a rover campaign peer (registered by the app): its rows in
+// the same table, on the same targets as homing's configuration; a build without ViSP
+// rejects the type by name.
+TEST(Cli, RoverCampaignRunsTheVispTemplatePeer) {
+  const auto scenario = Temp("visp_peer.yaml");
+  Write(scenario,
+        "kind: rover\nworld: {size_m: 16, rocks: [{x_m: 0, y_m: 0, radii_m: [0.45, 0.65, 0.42], seed: 3}]}\n"
+        "motion: {start_distance_m: 4.0, end_distance_m: 3.2, step_fraction: 0.05, skips: [0]}\n"
+        "targets: {rock: 0, count: 2}\ntrackers: [{name: flown, warp: scale_roll}]\n"
+        "peers: [{name: visp, type: visp_zncc, box_px: 21}]\n");
+  const auto out = Temp("visp_peer_out");
+  const Result r = RunCli("run " + scenario.string() + " --out " + out.string());
+#ifndef HOMING_HAVE_EDGE_BENCH
+  EXPECT_EQ(r.code, 3) << r.output;
+  EXPECT_NE(r.output.find("unknown peer 'visp_zncc'"), std::string::npos) << r.output;
+  GTEST_SKIP() << "the ViSP peer needs HOMING_WITH_VISP=ON";
+#endif
+  ASSERT_EQ(r.code, 0) << r.output;  // the flown rows track every target
+  std::ifstream in(out / "summary.json");
+  const auto j = nlohmann::json::parse(in);
+  ASSERT_EQ(j["table"].size(), 2u);
+  EXPECT_EQ(j["table"][1]["tracker"], "visp");
+  EXPECT_EQ(j["table"][1]["peer"], true);
+  EXPECT_EQ(j["table"][1]["targets"], 2);
+  EXPECT_EQ(j["table"][0]["tracked"], 2);
+  EXPECT_GT(j["table"][1]["ms_per_update_mean"].get<double>(), 0.0);
+}

@@ -13,6 +13,7 @@
 #include <cstdint>
 #include <expected>
 #include <filesystem>
+#include <functional>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -49,15 +50,29 @@ struct RoverTrackerConfig {
 enum class RoverMotion { kStraight, kCrab, kTurnInPlace };
 std::string_view ToString(RoverMotion motion);
 
-// A peer from OpenCV contrib on the same images: "csrt" or "kcf", a box of box_px
-// centred on the designated pixel, the library's defaults or a setting tuned for grey
-// natural texture.
+// A peer on the same images: OpenCV contrib's "csrt" or "kcf", or a type registered from
+// outside the pipeline (the app registers ViSP's "visp_zncc" template tracker when built
+// with ViSP); a box of box_px centred on the designated pixel, the library's defaults or a
+// setting tuned for grey natural texture.
 struct RoverPeerConfig {
   std::string name;
   std::string type = "csrt";
   int box_px = 21;
   bool tuned = false;
 };
+
+// A registered peer type: started on the first left image (8-bit grey) at the designated
+// pixel, it gives a step that tracks the next image (8-bit grey) to the new pixel, or
+// says why it lost the target.
+using RoverPeerStep = std::function<std::expected<core::Vec2, std::string>(const cv::Mat& grey8)>;
+using RoverPeerFactory = std::function<std::expected<RoverPeerStep, std::string>(
+    const RoverPeerConfig& config, const cv::Mat& first_grey8, const core::Vec2& designated_px)>;
+// Registers (or replaces) a peer type; call before reading scenario files.
+void RegisterRoverPeerType(const std::string& type, RoverPeerFactory factory);
+// Every peer type a campaign can run ("csrt", "kcf" and the registered ones), and whether
+// `type` is one of them.
+std::vector<std::string> RoverPeerTypes();
+bool IsRoverPeerType(const std::string& type);
 
 // A fault injected into the data set at stops [first_stop, last_stop] (seed 000's fault
 // table, seed 001 5.5): a lost left or right image (a black frame), an occluder passing

@@ -30,5 +30,6 @@ def save_figure(fig, out, dpi):
     fd, tmp = tempfile.mkstemp(suffix=".png", dir=os.path.dirname(os.path.abspath(out)))
     os.close(fd)
     fig.savefig(tmp, dpi=dpi)
+    os.chmod(tmp, 0o644)  # mkstemp's 0600 would make the figure private to its writer
     os.replace(tmp, out)
     print(out)

@@ -56,11 +56,13 @@ def main(argv):
         return 3
     by_deg = summary.get("motion") in ("crab", "turn_in_place")
     fig, (top, bottom) = plt.subplots(2, 1, figsize=(8, 8), sharex=True)
-    for (name, peer), points in series(summary["table"], by_deg).items():
+    lines = series(summary["table"], by_deg)
+    colours = plt.cm.tab20.colors  # one colour per configuration (the default cycle has 10)
+    for k, ((name, peer), points) in enumerate(lines.items()):
         steps = [p[0] for p in points]
-        style = "--" if peer else "-"
-        top.plot(steps, [p[1] for p in points], style, marker="o", label=name + (" (peer)" if peer else ""))
-        bottom.plot(steps, [p[2] for p in points], style, marker="o")
+        style = dict(linestyle="--" if peer else "-", marker="o", color=colours[k % len(colours)])
+        top.plot(steps, [p[1] for p in points], label=name + (" (peer)" if peer else ""), **style)
+        bottom.plot(steps, [p[2] for p in points], **style)
     top.set_ylabel("targets tracked (%)")
     top.set_ylim(-5, 105)
     top.grid(True, alpha=0.3)

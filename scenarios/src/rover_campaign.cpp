@@ -236,6 +236,9 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
       if (!r.peer) ms.push_back(f.track_ms);
   out.table = Table(c, out.runs);
   out.first_left = data->stops.front().stop.left, out.final_left = data->stops.back().stop.left;
+  for (const auto& e : data->exposures)
+    out.exposure_electrons_per_radiance.push_back(e.electrons_per_radiance),
+        out.subframe_fraction.push_back(e.subframe_fraction);
   out.subframe_strip = CampaignStrip(*data, out.runs, c.trackers.back().name);
   const nlohmann::json stats = StatsJson(ms, false);
   out.ms_per_update_mean = stats["mean"], out.ms_per_update_std = stats["sd"];
@@ -279,6 +282,10 @@ std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
   j["render_ms_per_stereo_pair"] = run.render_ms_per_pair;
   j["slip_pct"] = {{"mean", run.slip_pct_mean}, {"max", run.slip_pct_max}};
   j["wheel"] = {{"travelled_m", run.travelled_m}, {"drift_pct", run.odometry_drift_pct}};
+  j["exposure"] = {{"bit_depth", run.config.navcam.bit_depth},
+                   {"subframe_control", run.config.navcam.subframe_exposure},
+                   {"electrons_per_radiance", run.exposure_electrons_per_radiance},
+                   {"subframe_fraction", run.subframe_fraction}};
   j["faults"] = nlohmann::json::array();
   for (const auto& f : run.config.faults)
     j["faults"].push_back({{"kind", ToString(f.kind)}, {"first_stop", f.first_stop}, {"last_stop", f.last_stop}});

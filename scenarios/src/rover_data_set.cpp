@@ -137,6 +137,7 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
   DataSet data;
   double commanded_m = 0.0, render_ms = 0.0;
   sim::RenderOutput buffers;
+  NavcamExposure exposure;
   for (int k = 0; k < 400; ++k) {
     const SE3 sMr_true = poses.TrueSMr(world);
     const auto angles = rig.Point(sMr_est, rock);
@@ -145,7 +146,9 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     auto true_models = rig.Models(sMr_true, *angles);
     if (!models || !true_models) return std::unexpected(core::Error::Internal("camera models"));
     const auto t0 = std::chrono::steady_clock::now();
-    auto [left, right] = rig.Render(renderer, world, LightingAt(c, world, k), sMr_true, *angles, c.seed, k, buffers);
+    auto [left, right] =
+        rig.Render(renderer, world, LightingAt(c, world, k), sMr_true, *angles, c.seed, k, buffers, exposure);
+    data.exposures.push_back(exposure);
     render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double distance_m = (rock - sMr_true.translation()).head<2>().norm();
     ApplyImageFaults(c, world, true_models->first, true_models->second, distance_m, k, left, right);

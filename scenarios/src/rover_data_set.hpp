@@ -57,9 +57,10 @@ struct DataStop {
 struct DataSet {
   std::vector<DataStop> stops;
   double render_ms_per_pair = 0.0;
-  std::vector<double> slip_pct;   // per translating step: 1 - true / commanded distance
-  double travelled_m = 0.0;       // true
-  double odometry_error_m = 0.0;  // the pose estimate's final position error
+  std::vector<double> slip_pct;           // per translating step: 1 - true / commanded distance
+  double travelled_m = 0.0;               // true
+  double odometry_error_m = 0.0;          // the pose estimate's final position error
+  std::vector<NavcamExposure> exposures;  // per stop
 };
 
 // The traverse of c.motion, a stereo pair at each stop with the mast aimed through the

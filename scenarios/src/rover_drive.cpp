@@ -110,8 +110,8 @@ class DriveKind {
     auto models = w_.rig.Models(poses_.sMr_est, a);
     auto truth = w_.rig.Models(poses_.TrueSMr(w_.world), a);
     const auto t0 = std::chrono::steady_clock::now();
-    auto [left, right] =
-        w_.rig.Render(renderer_, w_.world, w_.world.lighting(), poses_.TrueSMr(w_.world), a, seed_, k, buffers_);
+    auto [left, right] = w_.rig.Render(renderer_, w_.world, w_.world.lighting(), poses_.TrueSMr(w_.world), a, seed_, k,
+                                       buffers_, exposure_);
     render_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++pairs_;
     return {{left, right, models->first, models->second}, truth->first};
   }
@@ -187,6 +187,7 @@ class DriveKind {
   const DriveWorld& w_;
   sim::Renderer renderer_;
   sim::RenderOutput buffers_;
+  NavcamExposure exposure_;
   core::StopAndTrackParams params_;
   RoverPoses poses_;
   std::mt19937_64 rng_;

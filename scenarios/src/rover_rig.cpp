@@ -4,6 +4,11 @@
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/core/types.hpp"
+#include "homing/sim/sensor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/core.hpp>
 
 namespace homing::scenarios {
 
@@ -33,20 +38,58 @@ std::expected<arm::MastAngles, std::string> NavcamRig::Point(const core::SE3& sM
   return arm::PointMastPrecise(left_, sMr.Inverse() * target_s, config_.mast_height_m);
 }
 
-std::pair<cv::Mat, cv::Mat> NavcamRig::Render(const sim::Renderer& renderer, const sim::RoverWorld& world,
-                                              const sim::Lighting& lighting, const core::SE3& sMr_true,
-                                              const arm::MastAngles& a, std::uint64_t seed, std::uint64_t frame,
-                                              sim::RenderOutput& buffers) const {
+namespace {
+
+double FullScaleDn(const NavcamConfig& c) { return c.bit_depth == 12 ? 4095.0 : 255.0; }
+
+// The subframe's mean level, of full scale.
+double SubframeFraction(const cv::Mat& image, int side_px, double full_scale_dn) {
+  const int w = std::min(side_px, image.cols), h = std::min(side_px, image.rows);
+  const cv::Rect r((image.cols - w) / 2, (image.rows - h) / 2, w, h);
+  return cv::mean(image(r))[0] / full_scale_dn;
+}
+
+}  // namespace
+
+sim::SensorModel NavcamRig::Sensor(std::uint64_t seed) const {
   sim::SensorModel sensor;
   sensor.seed = seed;
   sensor.read_noise_electrons = config_.read_noise_electrons;
-  sensor.electrons_per_radiance = 80000.0;  // exposure for a dark (albedo 0.25) sunlit terrain
-  cv::Mat out[2];
-  for (int side = 0; side < 2; ++side) {
-    sensor.frame_index = 2 * frame + side;
-    renderer.Render(world.scene(), sMc(sMr_true, a, side), lighting, sensor, buffers);
-    buffers.image.convertTo(out[side], CV_32F, 1.0 / 255.0);
+  if (config_.bit_depth == 12) {
+    sensor.format = sim::PixelFormat::kU16;
+    sensor.gain_dn_per_electron = 4095.0 / sensor.full_well_electrons;  // the full well at 4095 DN
   }
+  return sensor;
+}
+
+std::pair<cv::Mat, cv::Mat> NavcamRig::Render(const sim::Renderer& renderer, const sim::RoverWorld& world,
+                                              const sim::Lighting& lighting, const core::SE3& sMr_true,
+                                              const arm::MastAngles& a, std::uint64_t seed, std::uint64_t frame,
+                                              sim::RenderOutput& buffers, NavcamExposure& exposure) const {
+  sim::SensorModel sensor = Sensor(seed);
+  if (exposure.electrons_per_radiance <= 0.0) exposure.electrons_per_radiance = config_.electrons_per_radiance;
+  sensor.electrons_per_radiance = exposure.electrons_per_radiance;
+  const double full_scale = FullScaleDn(config_);
+  cv::Mat out[2];
+  sensor.frame_index = 2 * frame;
+  renderer.Render(world.scene(), sMc(sMr_true, a, 0), lighting, sensor, buffers);
+  exposure.iterations = 1;
+  exposure.subframe_fraction = SubframeFraction(buffers.image, config_.exposure_subframe_px, full_scale);
+  // Seed 001 4.5: expose for the subframe around the target, not the whole image. Each
+  // retry re-exposes the same scene (the rover stands still at a stop), up to 4 exposures.
+  while (config_.subframe_exposure && exposure.iterations < 4) {
+    const double ratio = config_.exposure_target_fraction / std::max(exposure.subframe_fraction, 1e-3);
+    if (std::abs(ratio - 1.0) < 0.1) break;
+    exposure.electrons_per_radiance *= std::clamp(ratio, 0.25, 4.0);
+    sensor.electrons_per_radiance = exposure.electrons_per_radiance;
+    sim::ApplySensor(buffers.radiance, sensor, buffers.image);
+    exposure.subframe_fraction = SubframeFraction(buffers.image, config_.exposure_subframe_px, full_scale);
+    ++exposure.iterations;
+  }
+  buffers.image.convertTo(out[0], CV_32F, 1.0 / full_scale);
+  sensor.frame_index = 2 * frame + 1;
+  renderer.Render(world.scene(), sMc(sMr_true, a, 1), lighting, sensor, buffers);
+  buffers.image.convertTo(out[1], CV_32F, 1.0 / full_scale);
   return {out[0], out[1]};
 }
 

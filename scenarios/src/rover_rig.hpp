@@ -18,6 +18,13 @@
 
 namespace homing::scenarios {
 
+// The exposure a stop was taken with, and the subframe's mean level it gave (of full scale).
+struct NavcamExposure {
+  double electrons_per_radiance = 0.0;  // 0: not yet set (the config's starting exposure)
+  double subframe_fraction = 0.0;
+  int iterations = 0;  // exposures taken at this stop to settle it
+};
+
 class NavcamRig {
  public:
   explicit NavcamRig(const NavcamConfig& c);
@@ -33,13 +40,18 @@ class NavcamRig {
                                                                                        const arm::MastAngles& a) const;
   // The mast angles that put target_s on the left optical axis, from the rover pose sMr.
   std::expected<arm::MastAngles, std::string> Point(const core::SE3& sMr, const core::Vec3& target_s) const;
-  // The pair rendered from the true rover pose, grey CV_32F in [0, 1]; `buffers` is the
-  // renderer's output reused from stop to stop (a frame loop allocates nothing).
+  // The pair rendered from the true rover pose, grey CV_32F in [0, 1] of full scale;
+  // `buffers` is the renderer's output reused from stop to stop (a frame loop allocates
+  // nothing); `exposure` carries the exposure from stop to stop (subframe control adjusts
+  // it on this stop's left image before the right one is taken).
   std::pair<cv::Mat, cv::Mat> Render(const sim::Renderer& renderer, const sim::RoverWorld& world,
                                      const sim::Lighting& lighting, const core::SE3& sMr_true, const arm::MastAngles& a,
-                                     std::uint64_t seed, std::uint64_t frame, sim::RenderOutput& buffers) const;
+                                     std::uint64_t seed, std::uint64_t frame, sim::RenderOutput& buffers,
+                                     NavcamExposure& exposure) const;
 
  private:
+  sim::SensorModel Sensor(std::uint64_t seed) const;
+
   NavcamConfig config_;
   core::PinholeCamera pinhole_;
   arm::MastRig left_, right_;

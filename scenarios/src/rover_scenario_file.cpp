@@ -60,7 +60,9 @@ std::expected<void, core::InputError> ReadNavcam(const YamlFields& root, NavcamC
   auto cam = root.Child("navcam");
   if (!cam) return std::unexpected(cam.error());
   HOMING_TRY(cam->AllowOnly({"width_px", "height_px", "focal_length_m", "pixel_size_m", "radial_k1", "baseline_m",
-                             "mast_height_m", "misalignment_deg", "supersampling", "read_noise_electrons"}));
+                             "mast_height_m", "misalignment_deg", "supersampling", "read_noise_electrons", "bit_depth",
+                             "subframe_exposure", "exposure_subframe_px", "exposure_target_fraction",
+                             "electrons_per_radiance"}));
   HOMING_TRY(cam->Read("width_px", n.width_px));
   HOMING_TRY(cam->Read("height_px", n.height_px));
   HOMING_TRY(cam->Read("focal_length_m", n.focal_length_m));
@@ -71,6 +73,18 @@ std::expected<void, core::InputError> ReadNavcam(const YamlFields& root, NavcamC
   HOMING_TRY(cam->Read("misalignment_deg", n.misalignment_deg));
   HOMING_TRY(cam->Read("supersampling", n.supersampling));
   HOMING_TRY(cam->Read("read_noise_electrons", n.read_noise_electrons));
+  HOMING_TRY(cam->Read("bit_depth", n.bit_depth));
+  HOMING_TRY(cam->Read("subframe_exposure", n.subframe_exposure));
+  HOMING_TRY(cam->Read("exposure_subframe_px", n.exposure_subframe_px));
+  HOMING_TRY(cam->Read("exposure_target_fraction", n.exposure_target_fraction));
+  HOMING_TRY(cam->Read("electrons_per_radiance", n.electrons_per_radiance));
+  if (n.bit_depth != 8 && n.bit_depth != 12) return std::unexpected(cam->ErrorAt("bit_depth", "must be 8 or 12"));
+  if (n.exposure_subframe_px < 11 || n.exposure_subframe_px > 1024)
+    return std::unexpected(cam->ErrorAt("exposure_subframe_px", "must be in [11, 1024]"));
+  if (!(n.exposure_target_fraction > 0.02 && n.exposure_target_fraction < 0.95))
+    return std::unexpected(cam->ErrorAt("exposure_target_fraction", "must be in (0.02, 0.95)"));
+  if (!(n.electrons_per_radiance > 0.0 && n.electrons_per_radiance < 1e9))
+    return std::unexpected(cam->ErrorAt("electrons_per_radiance", "must be in (0, 1e9)"));
   return {};
 }
 

@@ -3,6 +3,8 @@
 // NCC on the same images, scored against the true projection of each target.
 #include <gtest/gtest.h>
 
+#include <set>
+
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -124,6 +126,40 @@ TEST(RoverCampaign, TurnInPlaceIsCompensatedByThePan) {
 
 // Seed 000's fault table on one short traverse (7 m to 3.5 m, stops 0-8; update k is
 // stop k + 1): each fault ends in its documented state, and never in a false success.
+// Seed 001 4.5: exposure over the subframe around the target, 12-bit output. A cloud cuts
+// the sun to 15 % at stops 2-3: with subframe control the target's subframe stays at its
+// level (the exposure rises instead) and the flown tracker keeps both targets; with a
+// fixed exposure the subframe darkens to under half its level.
+TEST(RoverCampaign, SubframeExposureHoldsTheTargetLevelThroughACloud) {
+  RoverCampaignConfig c = ShortStraight();
+  c.targets = 2;
+  c.trackers = {FlownTracker()};
+  c.faults = {{.kind = RoverFault::Kind::kCloud, .first_stop = 2, .last_stop = 3, .sun_fraction = 0.15}};
+  c.navcam.bit_depth = 12;
+  c.navcam.subframe_exposure = true;
+  const auto controlled = RunRoverCampaign(c);
+  ASSERT_TRUE(controlled) << controlled.error().ToString();
+  const auto& level = controlled->subframe_fraction;
+  const auto& exposure = controlled->exposure_electrons_per_radiance;
+  ASSERT_GE(level.size(), 5u);
+  for (double f : level) EXPECT_NEAR(f, c.navcam.exposure_target_fraction, 0.04);
+  EXPECT_GT(exposure[2], 2.5 * exposure[1]);  // the cloud: the exposure rises
+  EXPECT_LT(exposure[4], 0.5 * exposure[3]);  // and falls back after it
+  for (const auto& row : controlled->table) EXPECT_EQ(row.tracked, row.targets) << row.tracker;
+  // 12 bits: the subframe holds far more than 256 grey levels.
+  cv::Mat centre;
+  controlled->first_left(cv::Rect(432, 304, 161, 161)).convertTo(centre, CV_16U, 4095.0);
+  std::set<int> levels(centre.begin<std::uint16_t>(), centre.end<std::uint16_t>());
+  EXPECT_GT(levels.size(), 400u);
+
+  c.navcam.subframe_exposure = false;
+  c.navcam.bit_depth = 8;
+  const auto fixed = RunRoverCampaign(c);
+  ASSERT_TRUE(fixed) << fixed.error().ToString();
+  EXPECT_LT(fixed->subframe_fraction[2], 0.5 * fixed->subframe_fraction[1]);
+  EXPECT_EQ(fixed->exposure_electrons_per_radiance[2], fixed->exposure_electrons_per_radiance[1]);
+}
+
 TEST(RoverCampaign, FaultsEndInTheirDocumentedStates) {
   RoverCampaignConfig c = ShortStraight();
   c.start_distance_m = 7.0;

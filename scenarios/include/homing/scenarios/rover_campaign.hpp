@@ -37,6 +37,15 @@ struct NavcamConfig {  // seed 000 / 001: Rocky 8 navcams on the mast
   double misalignment_deg = 0.5;  // of each camera on the head (known by calibration)
   int supersampling = 1;
   double read_noise_electrons = 8.0;
+  // The sensor's output: 8 bits (255 DN at 12750 e-) or 12 bits (4095 DN at the 20000 e-
+  // full well; seed 001's MER images), and the exposure: fixed, or set at each stop over
+  // the subframe around the target (seed 001 4.5: the mast puts the target on the left
+  // optical axis, so the subframe is the image centre), from the image alone.
+  int bit_depth = 8;
+  bool subframe_exposure = false;
+  int exposure_subframe_px = 161;
+  double exposure_target_fraction = 0.35;   // the subframe's mean DN, of full scale
+  double electrons_per_radiance = 80000.0;  // the fixed (and the starting) exposure
 
   double FocalPx() const { return focal_length_m / pixel_size_m; }
 };
@@ -158,6 +167,9 @@ struct RoverCampaignRun {
   // travelled (wheel odometry and IMU; no visual odometry yet).
   double slip_pct_mean = 0.0, slip_pct_max = 0.0;
   double travelled_m = 0.0, odometry_drift_pct = 0.0;
+  // Per stop: the exposure it was taken with and the target subframe's mean level (of
+  // full scale) it gave (seed 001 4.5).
+  std::vector<double> exposure_electrons_per_radiance, subframe_fraction;
   std::vector<RoverTargetRun> runs;
   std::vector<RoverTableRow> table;
   double ms_per_update_mean = 0.0, ms_per_update_std = 0.0;  // homing's configurations

@@ -109,7 +109,8 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
           const auto none =
               std::find_if(r.table.begin(), r.table.end(), [](const auto& row) { return row.tracker == "none"; });
           return std::all_of(r.table.begin(), r.table.end(), [&](const auto& row) {
-            return row.tracker != "flown" || (row.tracked == row.runs && row.error_cm_3sigma < none->error_cm_3sigma);
+            return row.tracker != "flown" || (row.runs == r.config.runs && row.tracked == row.runs &&
+                                              row.error_cm_3sigma < none->error_cm_3sigma);
           });
         });
   }

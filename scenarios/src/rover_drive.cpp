@@ -104,22 +104,27 @@ class DriveKind {
         p_true_(p_true),
         run_(run) {}
 
-  std::pair<tracker::target::StereoStop, core::CahvorCamera> Take(const Vec3& target_s, int k) {
-    const auto angles = w_.rig.Point(poses_.sMr_est, target_s);
-    const auto a = angles ? *angles : arm::MastAngles{};
-    auto models = w_.rig.Models(poses_.sMr_est, a);
-    auto truth = w_.rig.Models(poses_.TrueSMr(w_.world), a);
+  // The stop's pair with the mast pointed at target_s (where the pointing has no solution
+  // the mast holds its last angles, as a flight mast would), and the true left model.
+  std::expected<std::pair<tracker::target::StereoStop, core::CahvorCamera>, core::Error> Take(const Vec3& target_s,
+                                                                                              int k) {
+    if (const auto angles = w_.rig.Point(poses_.sMr_est, target_s)) angles_ = *angles;
+    auto models = w_.rig.Models(poses_.sMr_est, angles_);
+    auto truth = w_.rig.Models(poses_.TrueSMr(w_.world), angles_);
+    if (!models || !truth)
+      return std::unexpected(core::Error::Internal("camera models: " + (models ? truth.error() : models.error())));
     const auto t0 = std::chrono::steady_clock::now();
-    auto [left, right] = w_.rig.Render(renderer_, w_.world, w_.world.lighting(), poses_.TrueSMr(w_.world), a, seed_, k,
-                                       buffers_, exposure_);
+    auto [left, right] = w_.rig.Render(renderer_, w_.world, w_.world.lighting(), poses_.TrueSMr(w_.world), angles_,
+                                       seed_, k, buffers_, exposure_);
     render_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++pairs_;
-    return {{left, right, models->first, models->second}, truth->first};
+    return std::pair{tracker::target::StereoStop{left, right, models->first, models->second}, truth->first};
   }
 
   std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, VisualTargetTracker& t) {
     if (k >= w_.c.max_stops) return std::nullopt;
-    auto [stop, left_true] = Take(t.target_s(), k + 1);
-    stop_ = std::move(stop), left_true_ = std::move(left_true);
+    auto taken = Take(t.target_s(), k + 1);
+    if (!taken) return std::unexpected(taken.error());
+    stop_ = std::move(taken->first), left_true_ = std::move(taken->second);
     AcquiredFrame f;
     f.image = stop_.left;
     f.t_s = k + 1;
@@ -188,6 +193,7 @@ class DriveKind {
   sim::Renderer renderer_;
   sim::RenderOutput buffers_;
   NavcamExposure exposure_;
+  arm::MastAngles angles_;
   core::StopAndTrackParams params_;
   RoverPoses poses_;
   std::mt19937_64 rng_;
@@ -231,7 +237,12 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
   std::mt19937_64 rng(run.seed * 7919 + 3);
   const RoverPoses start = RoverPoses::Start(w.world, StartOfRun(w, rng));
   DriveKind designation_pair(w, start, run.seed, Vec3::Zero(), run);
-  auto [stop0, left_true0] = designation_pair.Take(w.world.RockCentre(w.c.base.target_rock), 0);
+  auto taken = designation_pair.Take(w.world.RockCentre(w.c.base.target_rock), 0);
+  if (!taken) {
+    run.failure = taken.error().ToString();
+    return run;
+  }
+  const auto& [stop0, left_true0] = *taken;
   const double rock_distance_m =
       (w.world.RockCentre(w.c.base.target_rock) - start.sMr_est.translation()).head<2>().norm();
   const auto pick = PickOnFace(w, left_true0, rock_distance_m, rng);
@@ -258,7 +269,7 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
     const auto d = core::DecideAtStop(LoopParams(w.c), t->status(), {true, p_r.head<2>().norm()});
     kind.Step(p_r, d.step.step_m);
     t->Drove(d.step.step_m);
-    (void)RunTrackingLoop(kind, *t, w.c.max_stops);  // the kind never fails
+    if (auto loop = RunTrackingLoop(kind, *t, w.c.max_stops); !loop) run.failure = loop.error().ToString();
     if (index == 0) run.subframe_strip = SubframeStrip(kind.subframes(), params.template_px);
   }
   ScoreRun(w, kind, pick->p_true, run);

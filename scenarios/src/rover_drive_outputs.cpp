@@ -38,22 +38,15 @@ std::string RunsCsv(const RoverDriveCampaign& campaign) {
 }
 
 std::string StopsCsv(const RoverDriveCampaign& campaign) {
-  std::string csv = "tracker,run," + FrameCsvHeader() +
-                    ",left_px_x,left_px_y,right_px_x,right_px_y,true_px_x,true_px_y,predicted_px_x,predicted_px_y,"
-                    "p_c_x,p_c_y,p_c_z,sigma_c_x,sigma_c_y,sigma_c_z,ncc_score,stereo_score,scale,roll_deg,"
-                    "affine_stages,loss,true_distance_m,estimated_distance_m,target_error_cm,step_m,step_limited_by\n";
+  std::string csv =
+      "tracker,run," + FrameCsvHeader() + "," + UpdateCsvHeader() +
+      ",true_px_x,true_px_y,true_distance_m,estimated_distance_m,target_error_cm,step_m,step_limited_by\n";
   for (const auto& r : campaign.runs) {
     for (const auto& s : r.stops) {
-      const auto& u = s.update;
-      csv += fmt::format(
-          "{},{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},"
-          "{:.4f},{:.4f},{:.4f},{:.3f},{},\"{}\",{:.4f},{:.4f},{:.3f},{:.4f},{}\n",
-          r.tracker, r.run, FrameCsvColumns(s.record), u.left_px.x(), u.left_px.y(), u.right_px.x(), u.right_px.y(),
-          s.truth_px.x(), s.truth_px.y(), u.predicted_px.x(), u.predicted_px.y(), u.p_c.x(), u.p_c.y(), u.p_c.z(),
-          std::sqrt(std::max(0.0, u.covariance_c(0, 0))), std::sqrt(std::max(0.0, u.covariance_c(1, 1))),
-          std::sqrt(std::max(0.0, u.covariance_c(2, 2))), u.ncc_score, u.stereo_score, u.scale, u.roll_rad / core::kDeg,
-          u.affine_stages, u.loss, s.true_distance_m, s.estimated_distance_m, s.target_error_cm, s.step.step_m,
-          core::ToString(s.step.limited_by));
+      csv += fmt::format("{},{},{},{},{:.3f},{:.3f},{:.4f},{:.4f},{:.3f},{:.4f},{}\n", r.tracker, r.run,
+                         FrameCsvColumns(s.record), UpdateCsvColumns(s.update), s.truth_px.x(), s.truth_px.y(),
+                         s.true_distance_m, s.estimated_distance_m, s.target_error_cm, s.step.step_m,
+                         core::ToString(s.step.limited_by));
     }
   }
   return csv;

@@ -297,21 +297,13 @@ std::string RoverImagesSummaryJson(const RoverImagesRun& run) {
 namespace {
 
 std::string ImagesStopsCsv(const RoverImagesRun& run) {
-  std::string csv =
-      "tracker,pair,left_file,state,found,left_px_x,left_px_y,right_px_x,right_px_y,predicted_px_x,predicted_px_y,"
-      "p_s_x,p_s_y,p_s_z,p_c_x,p_c_y,p_c_z,sigma_c_x,sigma_c_y,sigma_c_z,ncc_score,stereo_score,scale,roll_deg,"
-      "affine_stages,loss,ms\n";
+  std::string csv = "tracker,pair,left_file,state,found," + UpdateCsvHeader() + ",p_s_x,p_s_y,p_s_z,ms\n";
   for (const auto& t : run.tracks) {
     for (const auto& s : t.steps) {
       const auto& u = s.update;
-      csv += fmt::format(
-          "{},{},\"{}\",{},{},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},{:.4f},"
-          "{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},{:.4f},{:.3f},{},\"{}\",{:.3f}\n",
-          t.tracker, s.pair, s.left_file.filename().string(), s.record.state, u.target_found ? 1 : 0, u.left_px.x(),
-          u.left_px.y(), u.right_px.x(), u.right_px.y(), u.predicted_px.x(), u.predicted_px.y(), u.p_s.x(), u.p_s.y(),
-          u.p_s.z(), u.p_c.x(), u.p_c.y(), u.p_c.z(), std::sqrt(std::max(0.0, u.covariance_c(0, 0))),
-          std::sqrt(std::max(0.0, u.covariance_c(1, 1))), std::sqrt(std::max(0.0, u.covariance_c(2, 2))), u.ncc_score,
-          u.stereo_score, u.scale, u.roll_rad / core::kDeg, u.affine_stages, u.loss, s.record.track_ms);
+      csv += fmt::format("{},{},\"{}\",{},{},{},{:.4f},{:.4f},{:.4f},{:.3f}\n", t.tracker, s.pair,
+                         s.left_file.filename().string(), s.record.state, u.target_found ? 1 : 0, UpdateCsvColumns(u),
+                         u.p_s.x(), u.p_s.y(), u.p_s.z(), s.record.track_ms);
     }
   }
   return csv;

@@ -1,5 +1,7 @@
 #include "rover_products.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -38,6 +40,21 @@ cv::Mat SubframeStrip(const std::vector<cv::Mat>& subframes, int template_px, in
     colour.copyTo(strip(cv::Rect(i * (kSide + 4), 0, kSide, kSide)));
   }
   return strip;
+}
+
+std::string UpdateCsvHeader() {
+  return "left_px_x,left_px_y,right_px_x,right_px_y,predicted_px_x,predicted_px_y,p_c_x,p_c_y,p_c_z,sigma_c_x,"
+         "sigma_c_y,sigma_c_z,ncc_score,stereo_score,scale,roll_deg,affine_stages,loss";
+}
+
+std::string UpdateCsvColumns(const tracker::target::VisualTargetUpdate& u) {
+  auto sigma = [&](int i) { return std::sqrt(std::max(0.0, u.covariance_c(i, i))); };
+  return fmt::format(
+      "{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.3f},{:.4f},{:.4f},{:.4f},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},{:.4f},{:.3f},"
+      "{},\"{}\"",
+      u.left_px.x(), u.left_px.y(), u.right_px.x(), u.right_px.y(), u.predicted_px.x(), u.predicted_px.y(), u.p_c.x(),
+      u.p_c.y(), u.p_c.z(), sigma(0), sigma(1), sigma(2), u.ncc_score, u.stereo_score, u.scale, u.roll_rad / core::kDeg,
+      u.affine_stages, u.loss);
 }
 
 }  // namespace homing::scenarios

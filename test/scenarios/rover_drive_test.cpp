@@ -5,6 +5,7 @@
 // are written.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
@@ -66,6 +67,11 @@ TEST(RoverDrive, TrackingHoldsTheGoalWhereDeadReckoningDrifts) {
   for (const char* f :
        {"summary.json", "runs.csv", "stops.csv", "designation.png", "final_flown.png", "subframes_flown.png"})
     EXPECT_TRUE(std::filesystem::exists(dir / f)) << f;
+  std::ifstream csv(dir / "stops.csv");
+  std::string header, row;
+  std::getline(csv, header), std::getline(csv, row);
+  EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+  EXPECT_NE(header.find("target_error_cm"), std::string::npos);
   const auto j = nlohmann::json::parse(RoverDriveSummaryJson(*campaign));
   EXPECT_EQ(j["kind"], "rover_drive");
   EXPECT_EQ(j["table"][0]["tracker"], "flown");

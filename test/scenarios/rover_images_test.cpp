@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 #include <opencv2/imgcodecs.hpp>
@@ -139,6 +140,11 @@ TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
     ASSERT_TRUE(WriteRoverImagesOutputs(*run, out.path()));
     for (const char* f : {"summary.json", "stops.csv", "designation.png", "final_flown.png", "subframes_flown.png"})
       EXPECT_TRUE(std::filesystem::exists(out / f)) << f;
+    std::ifstream csv(out / "stops.csv");
+    std::string header, row;
+    std::getline(csv, header), std::getline(csv, row);
+    EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
+    EXPECT_NE(header.find("p_s_x"), std::string::npos);
   }
   // Odometry rows that do not match the pairs, and images of another size than the
   // calibration: errors naming the file.

@@ -185,6 +185,7 @@ class DriveKind {
   }
   double TrueDistance() const { return (poses_.TrueSMr(w_.world).Inverse() * p_true_).head<2>().norm(); }
   const RoverPoses& poses() const { return poses_; }
+  void SetTargetTruth(const Vec3& p_true) { p_true_ = p_true; }  // scoring only
   const std::vector<cv::Mat>& subframes() const { return subframes_; }
   double render_ms() const { return pairs_ > 0 ? render_ms_ / pairs_ : 0.0; }
 
@@ -236,8 +237,10 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
   run.run = index, run.seed = w.c.base.seed + static_cast<std::uint64_t>(index);
   std::mt19937_64 rng(run.seed * 7919 + 3);
   const RoverPoses start = RoverPoses::Start(w.world, StartOfRun(w, rng));
-  DriveKind designation_pair(w, start, run.seed, Vec3::Zero(), run);
-  auto taken = designation_pair.Take(w.world.RockCentre(w.c.base.target_rock), 0);
+  // One kind for the designation pair and the drive: one renderer's precomputed rays, and
+  // the exposure carried on from the designation; its target truth is set once picked.
+  DriveKind kind(w, start, run.seed, Vec3::Zero(), run);
+  auto taken = kind.Take(w.world.RockCentre(w.c.base.target_rock), 0);
   if (!taken) {
     run.failure = taken.error().ToString();
     return run;
@@ -259,7 +262,7 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
   }
   run.designation_range_m = (t->target_s() - stop0.left_s.cahv.C).norm();
   run.designation_error_cm = 100.0 * (t->target_s() - pick->p_true).norm();
-  DriveKind kind(w, start, run.seed, pick->p_true, run);
+  kind.SetTargetTruth(pick->p_true);
   run.first_left = stop0.left;
   if (tracker < 0) {
     kind.DeadReckon(t->target_s());

@@ -2,9 +2,13 @@ find_package(TBB REQUIRED)
 homing_library(NAME sim
   SOURCES
     src/lighting.cpp
+    src/procedural_texture.cpp
     src/renderer.cpp
     src/rover_world.cpp
     src/sensor.cpp
     src/visible_edges.cpp
   DEPS homing::models opencv_core opencv_imgproc
   PRIVATE_DEPS TBB::tbb fmt::fmt)
+# The 16-lane texture noise must equal the scalar reference bit for bit: no fused
+# multiply-adds the reference does not have (its clones target AVX2 and AVX-512).
+set_source_files_properties(src/procedural_texture.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

@@ -34,8 +34,10 @@ homing_test(NAME models_tests
   LIBS homing::models)
 
 homing_test(NAME sim_tests
-  SOURCES sim/renderer_test.cpp sim/rover_world_test.cpp sim/sensor_test.cpp
+  SOURCES sim/renderer_test.cpp sim/rover_world_test.cpp sim/sensor_test.cpp sim/procedural_texture_test.cpp
   LIBS homing::sim)
+# procedural_texture_test checks a private sim header (the renderer's noise) white-box.
+target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 
 homing_test(NAME tracker_tests
   SOURCES tracker/edge_tracker_test.cpp tracker/modality_test.cpp tracker/target_test.cpp

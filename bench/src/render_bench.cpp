@@ -7,9 +7,11 @@
 #include <vector>
 
 #include "homing/core/atomic_file.hpp"
+#include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/sim/renderer.hpp"
+#include "homing/sim/rover_world.hpp"
 
 namespace homing::bench {
 namespace {
@@ -25,6 +27,43 @@ double MedianMs(int frames, F&& f) {
   }
   std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
   return ms[ms.size() / 2];
+}
+
+// Issue 11's throughput target: a navcam stereo pair (2 x 1024x768, the textured Mars
+// yard with its large rock, sun with shadows) as the rover campaigns render it (one
+// sample per pixel), and the same pair's primary rays alone (the Embree ceiling).
+std::expected<nlohmann::json, core::Error> RoverPairBench(int frames) {
+  sim::RoverWorldParams wp;
+  wp.rocks.push_back({});
+  wp.rocks.back().rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
+  auto world = sim::RoverWorld::Create(wp);
+  if (!world) return std::unexpected(core::Error::Internal(world.error()));
+  core::PinholeCamera cam;
+  cam.width_px = 1024, cam.height_px = 768, cam.fx = cam.fy = 0.006 / 4.65e-6, cam.cx = 511.5, cam.cy = 383.5;
+  const sim::Renderer renderer(core::Camera(cam), {.supersampling = 1});
+  const core::Vec3 rock = world->RockCentre(0);
+  const core::SE3 sMl = core::LookAt(core::Vec3(rock.x() - 6.0, rock.y() + 0.1, 1.5), rock, core::Vec3(0, 0, 1));
+  const core::SE3 sMr = sMl * core::SE3(core::Mat3::Identity(), core::Vec3(0.2, 0, 0));
+  sim::SensorModel sensor;
+  sensor.electrons_per_radiance = 80000.0;
+  sim::RenderOutput buffers;
+  const double pair_ms = MedianMs(frames, [&](int i) {
+    for (const core::SE3* sMc : {&sMl, &sMr}) {
+      sensor.frame_index = static_cast<std::uint64_t>(2 * i + (sMc == &sMr));
+      renderer.Render(world->scene(), *sMc, world->lighting(), sensor, buffers);
+    }
+  });
+  const double primary_ms = MedianMs(frames, [&](int) {
+    renderer.TracePrimaryOnly(world->scene(), sMl);
+    renderer.TracePrimaryOnly(world->scene(), sMr);
+  });
+  nlohmann::json j;
+  j["image"] = "navcam stereo pair, 2 x 1024x768, 1 sample per pixel, rock at 6 m, sun with shadows";
+  j["pair_ms_all_threads"] = pair_ms;
+  j["primary_only_pair_ms_all_threads"] = primary_ms;
+  j["target_pair_ms"] = 100.0;
+  j["met"] = pair_ms < 100.0;
+  return j;
 }
 
 }  // namespace
@@ -84,6 +123,9 @@ std::expected<std::string, core::Error> RunRenderBench(const std::filesystem::pa
   j["primary_ms_all_threads"] = primary_all;
   j["mrays_per_s"] = 640.0 * 480.0 / (primary_all * 1e3);
   j["cost_ratio"] = frame_all / primary_all;
+  auto rover = RoverPairBench(std::max(3, o.frames / 3));
+  if (!rover) return std::unexpected(rover.error());
+  j["rover_navcam_pair"] = *rover;
   const std::string text = j.dump(2) + "\n";
   if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
     return std::unexpected(core::Error::Io(ok.error()));

@@ -155,6 +155,7 @@ bool RayScene::Visible(const Vec3f& from, const Vec3f& point, float tolerance_m)
 void RayScene::Intersect16(const RayPacket16& in, HitPacket16& out) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 rh;
   for (int i = 0; i < 16; ++i) {
     rh.ray.org_x[i] = in.ox[i], rh.ray.org_y[i] = in.oy[i], rh.ray.org_z[i] = in.oz[i];
@@ -185,6 +186,7 @@ void RayScene::Intersect16(const RayPacket16& in, HitPacket16& out) const {
 void RayScene::Occluded16(const RayPacket16& in, std::array<int, 16>& occluded) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
+  ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRay16 r;
   for (int i = 0; i < 16; ++i) {
     r.org_x[i] = in.ox[i], r.org_y[i] = in.oy[i], r.org_z[i] = in.oz[i];

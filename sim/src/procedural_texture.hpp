@@ -66,7 +66,7 @@ inline NoiseSample ValueNoiseWithGradient(const Eigen::Vector3f& p, int channel)
   return n;
 }
 
-// Sum of `octaves` value-noise octaves in about [-1, 1]: the coarsest of cell cell_m,
+// Sum of `octaves` value-noise octaves in about [-1, 1] (the reference Fbm16 equals): the coarsest of cell cell_m,
 // each next one half the cell and 0.6 the amplitude; and the slope of the height field
 // sum(amp cell noise(p / cell)), for relief. Octaves finer than twice the pixel
 // footprint (the surface size one pixel sees) fade out, so a distant surface shows the
@@ -89,5 +89,19 @@ inline NoiseSample Fbm(const Eigen::Vector3f& p, float cell_m, int octaves, floa
   sum.gradient /= full;
   return sum;
 }
+
+// Fbm for a packet of 16 surface points at once, each with its own cell, footprint and
+// channel (a packet may mix terrain and rock): the renderer's texture cost. Lane i is
+// bit-for-bit Fbm(p_i, cell_i, octaves, footprint_i, channel_i) (tested), so images do
+// not change with the instruction set; lanes the caller does not use should hold 0.
+struct NoiseQuery16 {
+  float x[16] = {}, y[16] = {}, z[16] = {};
+  float cell_m[16] = {}, footprint_m[16] = {};
+  int channel[16] = {};
+};
+struct NoisePacket16 {
+  float value[16], gx[16], gy[16], gz[16];
+};
+void Fbm16(const NoiseQuery16& q, int octaves, NoisePacket16& out);
 
 }  // namespace homing::sim

@@ -177,6 +177,7 @@ class FrameShader {
     // World -> object transforms for the MLI texture, once per frame rather than per hit.
     oMw_.resize(scene.object_count());
     for (int o = 0; o < scene.object_count(); ++o) {
+      meshes_.push_back(&scene.mesh(o));
       const core::SE3 inv = scene.pose(o).Inverse();
       oMw_[o] = {inv.rotation().cast<float>(), inv.translation().cast<float>()};
     }
@@ -193,23 +194,11 @@ class FrameShader {
   void AddLight(const LaneHit (&lane)[16], const Vec3f* dir_to_light, const float* irradiance, const float* dist,
                 bool shadows, float (&radiance)[16]) const;
   void ShadeLights(const LaneHit (&lane)[16], float (&radiance)[16]) const;
-  // A textured material's albedo and relief at the hit, prefiltered by its footprint.
-  void ApplyTexture(LaneHit& L) const {
-    const models::Material& m = *L.material;
-    const Vec3f po = oMw_[L.object].first * L.p + oMw_[L.object].second;
-    const float footprint_m = L.range_m * pixel_angle_rad_;
-    const int seed = 97 * m.texture_seed;
-    const NoiseSample t = Fbm(po, m.texture_cell_m, 7, footprint_m, seed);
-    L.albedo = std::max(0.0f, m.albedo * (1.0f + m.texture_contrast * t.value));
-    if (m.texture_relief <= 0.0f) return;
-    // Bump mapping: the normal tilts against the height field's slope (object frame to
-    // world by the object's rotation, the transpose of oMw's).
-    Vec3f g = oMw_[L.object].first.transpose() * t.gradient;
-    g -= g.dot(L.n) * L.n;
-    L.n = (L.n - m.texture_relief * g).normalized();
-  }
+  // The textured lanes' albedo and relief at their hits, prefiltered by their footprints:
+  // one 16-lane noise evaluation per packet.
+  void ApplyTextures(LaneHit (&lane)[16]) const;
   std::uint16_t PartId(int object, int triangle) const {
-    return std::uint16_t(1 + part_offset_[object] + scene_.mesh(object).triangle_part[triangle]);
+    return std::uint16_t(1 + part_offset_[object] + meshes_[object]->triangle_part[triangle]);
   }
   // Range and id of the row's pixel-centre rays (when the samples are not the centres).
   void TraceCentres(int y) const;
@@ -225,6 +214,7 @@ class FrameShader {
   float mli_freq_;
   float pixel_angle_rad_;
   std::vector<int> part_offset_;
+  std::vector<const models::TriangleMesh*> meshes_;  // scene_.mesh(o), looked up once per frame
   std::vector<std::pair<Eigen::Matrix3f, Vec3f>> oMw_;
   RenderOutput& out_;
 };
@@ -254,7 +244,7 @@ void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::Hi
     if (L.n_geo.dot(d) > 0) L.n_geo = -L.n_geo;
     L.n = L.n_geo;
     L.v = -d.normalized();
-    const models::TriangleMesh& mesh = scene_.mesh(L.object);
+    const models::TriangleMesh& mesh = *meshes_[L.object];
     L.material = &mesh.materials[mesh.triangle_material[L.triangle]];
     if (L.material->material_class == MaterialClass::kMli) {
       // Crinkled film: perturb the normal by smooth noise fixed to the object.
@@ -264,8 +254,40 @@ void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::Hi
       L.n = (L.n + options_.mli_roughness * g).normalized();
     }
     L.albedo = L.material->albedo;
-    if (L.material->texture_contrast > 0.0f) ApplyTexture(L);
-    radiance[i] = L.albedo * kInvPi * float(lighting_.ambient);
+  }
+  ApplyTextures(lane);
+  for (int i = 0; i < 16; ++i) {
+    if (lane[i].hit) radiance[i] = lane[i].albedo * kInvPi * float(lighting_.ambient);
+  }
+}
+
+void FrameShader::ApplyTextures(LaneHit (&lane)[16]) const {
+  NoiseQuery16 q;
+  bool any = false;
+  for (int i = 0; i < 16; ++i) {
+    const LaneHit& L = lane[i];
+    if (!L.hit || L.material->texture_contrast <= 0.0f) continue;
+    const Vec3f po = oMw_[L.object].first * L.p + oMw_[L.object].second;
+    q.x[i] = po.x(), q.y[i] = po.y(), q.z[i] = po.z();
+    q.cell_m[i] = L.material->texture_cell_m;
+    q.footprint_m[i] = L.range_m * pixel_angle_rad_;
+    q.channel[i] = 97 * L.material->texture_seed;
+    any = true;
+  }
+  if (!any) return;
+  NoisePacket16 t;
+  Fbm16(q, 7, t);
+  for (int i = 0; i < 16; ++i) {
+    LaneHit& L = lane[i];
+    if (!L.hit || L.material->texture_contrast <= 0.0f) continue;
+    const models::Material& m = *L.material;
+    L.albedo = std::max(0.0f, m.albedo * (1.0f + m.texture_contrast * t.value[i]));
+    if (m.texture_relief <= 0.0f) continue;
+    // Bump mapping: the normal tilts against the height field's slope (object frame to
+    // world by the object's rotation, the transpose of oMw's).
+    Vec3f g = oMw_[L.object].first.transpose() * Vec3f(t.gx[i], t.gy[i], t.gz[i]);
+    g -= g.dot(L.n) * L.n;
+    L.n = (L.n - m.texture_relief * g).normalized();
   }
 }
 
@@ -345,7 +367,11 @@ void FrameShader::ShadeRow(int y) const {
     bool any_hit = false;
     for (int i = 0; i < 16; ++i) any_hit = any_hit || lane[i].hit;
     if (any_hit) ShadeLights(lane, radiance);  // most packets of a space scene see only black sky
-    for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel_] += radiance[i];
+    if (per_pixel_ == 1) {                     // no integer division per sample where each sample is its pixel
+      for (std::size_t i = 0; i < count; ++i) acc[c + i] += radiance[i];
+    } else {
+      for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel_] += radiance[i];
+    }
     if (per_pixel_ == 1) {  // the samples are the pixel centres: ground truth from the same hits
       for (std::size_t i = 0; i < count; ++i) {
         if (!lane[i].hit) continue;

@@ -1,5 +1,7 @@
 #include "homing/bench/render_bench.hpp"
 
+#include "navcam_scene.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -33,14 +35,9 @@ double MedianMs(int frames, F&& f) {
 // yard with its large rock, sun with shadows) as the rover campaigns render it (one
 // sample per pixel), and the same pair's primary rays alone (the Embree ceiling).
 std::expected<nlohmann::json, core::Error> RoverPairBench(int frames) {
-  sim::RoverWorldParams wp;
-  wp.rocks.push_back({});
-  wp.rocks.back().rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
-  auto world = sim::RoverWorld::Create(wp);
-  if (!world) return std::unexpected(core::Error::Internal(world.error()));
-  core::PinholeCamera cam;
-  cam.width_px = 1024, cam.height_px = 768, cam.fx = cam.fy = 0.006 / 4.65e-6, cam.cx = 511.5, cam.cy = 383.5;
-  const sim::Renderer renderer(core::Camera(cam), {.supersampling = 1});
+  auto world = NavcamBenchWorld();
+  if (!world) return std::unexpected(world.error());
+  const sim::Renderer renderer(core::Camera(NavcamBenchCamera()), {.supersampling = 1});
   const core::Vec3 rock = world->RockCentre(0);
   const core::SE3 sMl = core::LookAt(core::Vec3(rock.x() - 6.0, rock.y() + 0.1, 1.5), rock, core::Vec3(0, 0, 1));
   const core::SE3 sMr = sMl * core::SE3(core::Mat3::Identity(), core::Vec3(0.2, 0, 0));

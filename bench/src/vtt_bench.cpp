@@ -1,5 +1,7 @@
 #include "homing/bench/vtt_bench.hpp"
 
+#include "navcam_scene.hpp"
+
 #include <algorithm>
 #include <chrono>
 #include <nlohmann/json.hpp>
@@ -59,14 +61,9 @@ std::expected<Pair, core::Error> RenderPair(const sim::RoverWorld& world, const 
 }  // namespace
 
 std::expected<std::string, core::Error> RunVttBench(const std::filesystem::path& out_dir, const VttBenchOptions& o) {
-  sim::RoverWorldParams wp;
-  wp.terrain.size_m = 30.0;
-  wp.rocks.push_back({});
-  wp.rocks.back().rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
-  auto world = sim::RoverWorld::Create(wp);
-  if (!world) return std::unexpected(core::Error::Internal(world.error()));
-  core::PinholeCamera cam;
-  cam.width_px = 1024, cam.height_px = 768, cam.fx = cam.fy = 0.006 / 4.65e-6, cam.cx = 511.5, cam.cy = 383.5;
+  auto world = NavcamBenchWorld();
+  if (!world) return std::unexpected(world.error());
+  const core::PinholeCamera cam = NavcamBenchCamera();
   const sim::Renderer renderer(core::Camera(cam), {.supersampling = 2});
   auto a = RenderPair(*world, renderer, cam, 6.0), b = RenderPair(*world, renderer, cam, 5.4);
   if (!a || !b) return std::unexpected(a ? b.error() : a.error());

@@ -11,4 +11,5 @@ homing_library(NAME sim
   PRIVATE_DEPS TBB::tbb fmt::fmt)
 # The 16-lane texture noise must equal the scalar reference bit for bit: no fused
 # multiply-adds the reference does not have (its clones target AVX2 and AVX-512).
-set_source_files_properties(src/procedural_texture.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# -fopenmp-simd: its `omp simd` loops without OpenMP's runtime (or ViSP's -fopenmp).
+set_source_files_properties(src/procedural_texture.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fopenmp-simd")

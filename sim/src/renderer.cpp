@@ -263,10 +263,11 @@ void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::Hi
 
 void FrameShader::ApplyTextures(LaneHit (&lane)[16]) const {
   NoiseQuery16 q;
-  bool any = false;
+  bool textured[16] = {}, any = false;
   for (int i = 0; i < 16; ++i) {
     const LaneHit& L = lane[i];
-    if (!L.hit || L.material->texture_contrast <= 0.0f) continue;
+    textured[i] = L.hit && L.material->texture_contrast > 0.0f;
+    if (!textured[i]) continue;
     const Vec3f po = oMw_[L.object].first * L.p + oMw_[L.object].second;
     q.x[i] = po.x(), q.y[i] = po.y(), q.z[i] = po.z();
     q.cell_m[i] = L.material->texture_cell_m;
@@ -278,8 +279,8 @@ void FrameShader::ApplyTextures(LaneHit (&lane)[16]) const {
   NoisePacket16 t;
   Fbm16(q, 7, t);
   for (int i = 0; i < 16; ++i) {
+    if (!textured[i]) continue;
     LaneHit& L = lane[i];
-    if (!L.hit || L.material->texture_contrast <= 0.0f) continue;
     const models::Material& m = *L.material;
     L.albedo = std::max(0.0f, m.albedo * (1.0f + m.texture_contrast * t.value[i]));
     if (m.texture_relief <= 0.0f) continue;
@@ -367,18 +368,18 @@ void FrameShader::ShadeRow(int y) const {
     bool any_hit = false;
     for (int i = 0; i < 16; ++i) any_hit = any_hit || lane[i].hit;
     if (any_hit) ShadeLights(lane, radiance);  // most packets of a space scene see only black sky
-    if (per_pixel_ == 1) {                     // no integer division per sample where each sample is its pixel
-      for (std::size_t i = 0; i < count; ++i) acc[c + i] += radiance[i];
-    } else {
+    if (per_pixel_ > 1) {
       for (std::size_t i = 0; i < count; ++i) acc[(c + i) / per_pixel_] += radiance[i];
+      continue;
     }
-    if (per_pixel_ == 1) {  // the samples are the pixel centres: ground truth from the same hits
-      for (std::size_t i = 0; i < count; ++i) {
-        if (!lane[i].hit) continue;
-        const int x = int((c + i));
-        out_.range.ptr<float>(y)[x] = lane[i].t * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
-        out_.id.ptr<std::uint16_t>(y)[x] = PartId(lane[i].object, lane[i].triangle);
-      }
+    // Each sample is its pixel's centre: no division per sample, and ground truth from
+    // the same hits.
+    for (std::size_t i = 0; i < count; ++i) {
+      acc[c + i] += radiance[i];
+      if (!lane[i].hit) continue;
+      const int x = int(c + i);
+      out_.range.ptr<float>(y)[x] = lane[i].t * Vec3f(rays.dx[i], rays.dy[i], rays.dz[i]).norm();
+      out_.id.ptr<std::uint16_t>(y)[x] = PartId(lane[i].object, lane[i].triangle);
     }
   }
   for (int x = 0; x < width_; ++x) rad[x] = acc[x] / per_pixel_;

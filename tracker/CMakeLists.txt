@@ -14,3 +14,6 @@ homing_library(NAME tracker
     src/target/visual_target_tracker.cpp
   DEPS homing::models opencv_core opencv_imgproc opencv_calib3d opencv_video
   PRIVATE_DEPS fmt::fmt)
+# `omp simd` loops (the NCC sums of the search and of point stereo) without OpenMP's runtime.
+set_source_files_properties(src/target/ncc.cpp src/target/point_stereo_match.cpp PROPERTIES COMPILE_OPTIONS
+                            -fopenmp-simd)

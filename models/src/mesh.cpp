@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cmath>
 
 namespace homing::models {
 
@@ -55,6 +56,14 @@ std::expected<void, std::string> TriangleMesh::Validate() const {
   for (std::size_t i = 0; i < vertices.size(); ++i) {
     if (!vertices[i].allFinite()) return std::unexpected(fmt::format("vertex {} is not finite", i));
   }
+  if (!vertex_normals.empty() && vertex_normals.size() != vertices.size()) {
+    return std::unexpected(fmt::format("{} vertices but {} vertex normals", vertices.size(), vertex_normals.size()));
+  }
+  for (std::size_t i = 0; i < vertex_normals.size(); ++i) {
+    if (!vertex_normals[i].allFinite() || std::abs(vertex_normals[i].norm() - 1.0f) > 1e-3f) {
+      return std::unexpected(fmt::format("vertex normal {} is not a finite unit vector", i));
+    }
+  }
   const int nv = static_cast<int>(vertices.size());
   for (std::size_t i = 0; i < triangles.size(); ++i) {
     const auto& t = triangles[i];
@@ -90,6 +99,12 @@ int TriangleMesh::PartIndex(const std::string& name) {
 
 void TriangleMesh::Append(const TriangleMesh& other, const core::SE3& oMother) {
   const int base = static_cast<int>(vertices.size());
+  if ((base == 0 || !vertex_normals.empty()) && !other.vertex_normals.empty()) {
+    const Eigen::Matrix3f R = oMother.rotation().cast<float>();
+    for (const Vec3f& n : other.vertex_normals) vertex_normals.push_back(R * n);
+  } else {
+    vertex_normals.clear();
+  }
   for (const Vec3f& v : other.vertices) vertices.push_back((oMother * v.cast<double>()).cast<float>());
   for (std::size_t i = 0; i < other.triangles.size(); ++i) {
     triangles.push_back(other.triangles[i] + Eigen::Vector3i::Constant(base));
@@ -99,6 +114,17 @@ void TriangleMesh::Append(const TriangleMesh& other, const core::SE3& oMother) {
     triangle_material.push_back(mi);
     triangle_part.push_back(PartIndex(other.part_names[other.triangle_part[i]]));
   }
+}
+
+std::vector<Vec3f> AreaWeightedVertexNormals(const TriangleMesh& mesh) {
+  std::vector<Vec3f> n(mesh.vertices.size(), Vec3f::Zero());
+  for (const Eigen::Vector3i& t : mesh.triangles) {
+    const Vec3f& a = mesh.vertices[t[0]];
+    const Vec3f area2 = (mesh.vertices[t[1]] - a).cross(mesh.vertices[t[2]] - a);  // |.| = twice the area
+    for (int k = 0; k < 3; ++k) n[t[k]] += area2;
+  }
+  for (Vec3f& v : n) v = v.norm() > 0.0f ? Vec3f(v.normalized()) : Vec3f(0, 0, 1);
+  return n;
 }
 
 Eigen::AlignedBox3f TriangleMesh::Bounds() const {

@@ -180,6 +180,7 @@ void RayScene::Intersect16(const RayPacket16& in, HitPacket16& out) const {
     out.triangle[i] = static_cast<int>(rh.hit.primID[i]);
     const Vec3f n = impl_->objects[obj].R_wo * impl_->face_normals[obj][out.triangle[i]];
     out.nx[i] = n.x(), out.ny[i] = n.y(), out.nz[i] = n.z();
+    out.u[i] = rh.hit.u[i], out.v[i] = rh.hit.v[i];
   }
 }
 

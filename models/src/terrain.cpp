@@ -124,6 +124,7 @@ TriangleMesh BuildTerrainMesh(const TerrainParams& p) {
   }
   mesh.triangle_material.assign(mesh.triangles.size(), material);
   mesh.triangle_part.assign(mesh.triangles.size(), part);
+  mesh.vertex_normals = AreaWeightedVertexNormals(mesh);  // natural surfaces show no facets
   return mesh;
 }
 
@@ -165,6 +166,7 @@ TriangleMesh BuildRockMesh(const RockParams& p) {
   mesh.materials[material].texture_seed = 1;
   mesh.triangle_material.assign(mesh.triangles.size(), material);
   mesh.triangle_part.assign(mesh.triangles.size(), part);
+  mesh.vertex_normals = AreaWeightedVertexNormals(mesh);  // natural surfaces show no facets
   return mesh;
 }
 

@@ -61,7 +61,7 @@ __attribute__((target_clones("default", "avx2", "avx512f"))) float OctaveWeights
 
 void Fbm16(const NoiseQuery16& q, int octaves, NoisePacket16& out) {
   float full = 0.0f, amp = 1.0f;
-  for (int k = 0; k < octaves; ++k) full += amp, amp *= 0.6f;
+  for (int k = 0; k < octaves; ++k) full += amp, amp *= kFbmGain;
   float cell[16], weight[16];
   for (int i = 0; i < 16; ++i) {
     cell[i] = q.cell_m[i];
@@ -74,7 +74,7 @@ void Fbm16(const NoiseQuery16& q, int octaves, NoisePacket16& out) {
     const bool any = OctaveWeights16(q, cell, amp, weight) > 0.0f;  // amp > 0: positive where it has not faded
     if (!any) break;
     AddOctave16(q, cell, weight, 31 * k, out);
-    amp *= 0.6f;
+    amp *= kFbmGain;
     for (float& c : cell) c *= 0.5f;
   }
   for (int i = 0; i < 16; ++i) {

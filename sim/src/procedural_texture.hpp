@@ -17,6 +17,14 @@ inline std::uint32_t Hash(int x, int y, int z) {
   h *= 0x5bd1e995u;
   return h ^ (h >> 15);
 }
+// Each octave's amplitude against the next coarser one, and the octaves the renderer
+// sums: 9 from the 16 cm cell of regolith end at 0.6 mm, finer than a navcam pixel sees
+// at 2 m (1.5 mm), with a gain of 0.7 (amplitude ~ cell^0.5) so a rock still shows grain
+// inside a 21-px template there (0.6 and 7 octaves left it smooth: the template's
+// content was mostly shading, and NCC slid along it).
+inline constexpr float kFbmGain = 0.7f;
+inline constexpr int kFbmOctaves = 9;
+
 inline float HashUnit(int x, int y, int z) { return (Hash(x, y, z) & 0xFFFFFF) / float(0x800000) - 1.0f; }
 
 // Smooth value noise in [-1, 1] on an integer lattice.
@@ -67,14 +75,14 @@ inline NoiseSample ValueNoiseWithGradient(const Eigen::Vector3f& p, int channel)
 }
 
 // Sum of `octaves` value-noise octaves in about [-1, 1] (the reference Fbm16 equals): the coarsest of cell cell_m,
-// each next one half the cell and 0.6 the amplitude; and the slope of the height field
+// each next one half the cell and kFbmGain the amplitude; and the slope of the height field
 // sum(amp cell noise(p / cell)), for relief. Octaves finer than twice the pixel
 // footprint (the surface size one pixel sees) fade out, so a distant surface shows the
 // average of its fine texture instead of aliasing sparkle.
 inline NoiseSample Fbm(const Eigen::Vector3f& p, float cell_m, int octaves, float footprint_m, int channel) {
   NoiseSample sum;
   float amp = 1.0f, cell = cell_m, full = 0.0f;
-  for (int k = 0; k < octaves; ++k) full += amp, amp *= 0.6f;  // every octave's amplitude, faded or not
+  for (int k = 0; k < octaves; ++k) full += amp, amp *= kFbmGain;  // every octave's amplitude, faded or not
   amp = 1.0f;
   for (int k = 0; k < octaves; ++k) {
     const float fade = Smoothstep(1.0f, 2.0f, cell / std::max(footprint_m, 1e-9f));
@@ -82,7 +90,7 @@ inline NoiseSample Fbm(const Eigen::Vector3f& p, float cell_m, int octaves, floa
     const NoiseSample n = ValueNoiseWithGradient(p / cell, channel + 31 * k);
     sum.value += amp * fade * n.value;
     sum.gradient += amp * fade * n.gradient;
-    amp *= 0.6f;
+    amp *= kFbmGain;
     cell *= 0.5f;
   }
   sum.value /= full;

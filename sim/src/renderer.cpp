@@ -79,6 +79,16 @@ struct LaneHit {
   float range_m = 0;  // from the camera
 };
 
+// The mesh's vertex normals interpolated at the hit's barycentrics (object frame to world
+// by R_wo), turned to the side of the geometric normal that faces the ray.
+Vec3f SmoothNormal(const models::TriangleMesh& mesh, const Eigen::Matrix3f& R_wo, const LaneHit& L, float u, float v) {
+  const Eigen::Vector3i& t = mesh.triangles[L.triangle];
+  const Vec3f n_o =
+      (1.0f - u - v) * mesh.vertex_normals[t[0]] + u * mesh.vertex_normals[t[1]] + v * mesh.vertex_normals[t[2]];
+  const Vec3f n = (R_wo * n_o).normalized();
+  return n.dot(L.n_geo) < 0.0f ? Vec3f(-n) : n;
+}
+
 }  // namespace
 
 Renderer::Renderer(core::Camera camera, RenderOptions options)
@@ -242,9 +252,10 @@ void FrameShader::ShadePrimary(const models::RayPacket16& rays, const models::Hi
     L.range_m = L.t * d.norm();
     L.n_geo = Vec3f(hits.nx[i], hits.ny[i], hits.nz[i]);
     if (L.n_geo.dot(d) > 0) L.n_geo = -L.n_geo;
-    L.n = L.n_geo;
     L.v = -d.normalized();
     const models::TriangleMesh& mesh = *meshes_[L.object];
+    L.n = mesh.vertex_normals.empty() ? L.n_geo
+                                      : SmoothNormal(mesh, oMw_[L.object].first.transpose(), L, hits.u[i], hits.v[i]);
     L.material = &mesh.materials[mesh.triangle_material[L.triangle]];
     if (L.material->material_class == MaterialClass::kMli) {
       // Crinkled film: perturb the normal by smooth noise fixed to the object.
@@ -277,7 +288,7 @@ void FrameShader::ApplyTextures(LaneHit (&lane)[16]) const {
   }
   if (!any) return;
   NoisePacket16 t;
-  Fbm16(q, 7, t);
+  Fbm16(q, kFbmOctaves, t);
   for (int i = 0; i < 16; ++i) {
     if (!textured[i]) continue;
     LaneHit& L = lane[i];

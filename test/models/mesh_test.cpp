@@ -1,16 +1,21 @@
-// Mesh loading through assimp (OBJ+MTL, STL, PLY, glTF) and the OBJ writer.
+// Mesh loading through assimp (OBJ+MTL, STL, PLY, glTF), the OBJ writer, and vertex
+// normals for smooth shading.
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <filesystem>
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/satellite.hpp"
+#include "homing/models/terrain.hpp"
 
 #include "test_dir.hpp"
 
 namespace homing::models {
 namespace {
+
+using core::Vec3;
 
 std::filesystem::path Temp(const std::string& name) {
   static const testutil::TestDir dir("mesh");  // removed when the test process exits
@@ -101,6 +106,48 @@ TEST(Mesh, ValidateNamesTheDefect) {
   m = BuildCubeMesh(1.0);
   m.vertices[2].y() = std::nanf("");
   EXPECT_NE(m.Validate().error().find("vertex 2"), std::string::npos);
+}
+
+TEST(Mesh, AreaWeightedVertexNormalsOfASphereAreRadial) {
+  RockParams sphere;
+  sphere.radii_m = Vec3(0.3, 0.3, 0.3), sphere.bumpiness = 0.0, sphere.subdivisions = 3;
+  const TriangleMesh m = BuildRockMesh(sphere);
+  ASSERT_EQ(m.vertex_normals.size(), m.vertices.size());
+  auto deg = [](const Vec3f& a, const Vec3f& b) { return std::acos(std::min(1.0f, a.dot(b))) * 180.0 / M_PI; };
+  double vertex_deg = 0.0, face_deg = 0.0;  // worst angle to the radial direction at a corner
+  for (const Eigen::Vector3i& t : m.triangles) {
+    const Vec3f& a = m.vertices[t[0]];
+    const Vec3f face = (m.vertices[t[1]] - a).cross(m.vertices[t[2]] - a).normalized();
+    for (int k = 0; k < 3; ++k) {
+      const Vec3f radial = m.vertices[t[k]].normalized();
+      vertex_deg = std::max(vertex_deg, deg(m.vertex_normals[t[k]], radial));
+      face_deg = std::max(face_deg, deg(face, radial));
+    }
+  }
+  EXPECT_LT(vertex_deg, 1.0);
+  EXPECT_GT(face_deg, 4.0 * vertex_deg);
+  EXPECT_TRUE(m.Validate());
+}
+
+TEST(Mesh, AppendKeepsVertexNormalsOnlyWhenBothHaveThem) {
+  const TriangleMesh rock = BuildRockMesh({});
+  TriangleMesh both;
+  both.Append(rock, core::SE3::FromThetaU(Vec3(1, 0, 0), Vec3(0, 0, M_PI / 2)));
+  ASSERT_EQ(both.vertex_normals.size(), rock.vertices.size());
+  EXPECT_LT(
+      (both.vertex_normals[5] - Eigen::AngleAxisf(float(M_PI / 2), Vec3f::UnitZ()) * rock.vertex_normals[5]).norm(),
+      1e-6f);  // rotated with the vertices
+  both.Append(rock, core::SE3());
+  EXPECT_EQ(both.vertex_normals.size(), 2 * rock.vertices.size());
+  EXPECT_TRUE(both.Validate());
+  both.Append(BuildCubeMesh(0.1), core::SE3());  // a flat part: the whole mesh flat
+  EXPECT_TRUE(both.vertex_normals.empty());
+  TriangleMesh bad = rock;
+  bad.vertex_normals.pop_back();
+  EXPECT_NE(bad.Validate().error().find("vertex normals"), std::string::npos);
+  bad = rock;
+  bad.vertex_normals[7] *= 2.0f;
+  EXPECT_NE(bad.Validate().error().find("vertex normal 7"), std::string::npos);
 }
 
 TEST(Mesh, MaterialClassesFromNames) {

@@ -67,6 +67,12 @@ TEST(RayScene, PacketsAgreeWithSingleRays) {
       if (single) {
         EXPECT_FLOAT_EQ(hits.t[i], single->t);
         EXPECT_EQ(hits.triangle[i], single->triangle);
+        // The barycentrics rebuild the hit point from the triangle's corners.
+        const TriangleMesh& m = scene->mesh(hits.object[i]);
+        const Eigen::Vector3i& tri = m.triangles[hits.triangle[i]];
+        const Vec3f p_o = (1 - hits.u[i] - hits.v[i]) * m.vertices[tri[0]] + hits.u[i] * m.vertices[tri[1]] +
+                          hits.v[i] * m.vertices[tri[2]];
+        EXPECT_LT((p_o - single->point_o).norm(), 1e-5f);
       }
     }
   }

@@ -28,10 +28,10 @@ TEST(ProceduralTexture, SixteenLaneFbmEqualsTheScalarFbmBitForBit) {
       q.channel[i] = 97 * ((packet + i) % 5);
     }
     NoisePacket16 out;
-    Fbm16(q, 7, out);
+    Fbm16(q, kFbmOctaves, out);
     for (int i = 0; i < used; ++i) {
       const NoiseSample ref =
-          Fbm(Eigen::Vector3f(q.x[i], q.y[i], q.z[i]), q.cell_m[i], 7, q.footprint_m[i], q.channel[i]);
+          Fbm(Eigen::Vector3f(q.x[i], q.y[i], q.z[i]), q.cell_m[i], kFbmOctaves, q.footprint_m[i], q.channel[i]);
       ASSERT_EQ(std::bit_cast<std::uint32_t>(out.value[i]), std::bit_cast<std::uint32_t>(ref.value))
           << "packet " << packet << " lane " << i;
       ASSERT_EQ(std::bit_cast<std::uint32_t>(out.gx[i]), std::bit_cast<std::uint32_t>(ref.gradient.x()));

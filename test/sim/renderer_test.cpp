@@ -10,6 +10,7 @@
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/look_at.hpp"
 #include "homing/models/satellite.hpp"
+#include "homing/models/terrain.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/visible_edges.hpp"
 
@@ -332,6 +333,52 @@ TEST(Renderer, ShadowsDarkenWhatTheSunCannotSee) {
   EXPECT_GT(radiance_at(without, in_shadow), white * (0.05f + 0.7f));
   EXPECT_EQ(radiance_at(with, lit), radiance_at(without, lit));
   EXPECT_GT(radiance_at(with, lit), white * (0.05f + 0.7f));
+}
+
+// A smooth-shaded sphere (icosphere of 1280 faces, untextured) against Lambert's law:
+// the incidence angle each lit pixel's radiance implies, against the true sphere's
+// normal at its hit point (the worst difference, deg); flat shading of the same mesh, by
+// the faces' own normals, as the contrast.
+double WorstShadingAngleDeg(bool smooth) {
+  models::RockParams p;
+  p.radii_m = Vec3(0.2, 0.2, 0.2), p.bumpiness = 0.0, p.subdivisions = 3;
+  models::TriangleMesh mesh = models::BuildRockMesh(p);
+  mesh.materials[0].texture_contrast = 0.0f, mesh.materials[0].texture_relief = 0.0f;
+  if (!smooth) mesh.vertex_normals.clear();
+  auto scene = models::RayScene::Create();
+  EXPECT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(mesh), SE3()));
+  scene->Commit();
+  Lighting light;
+  light.ambient = 0.0;
+  const Vec3 to_sun = Vec3(0.3, -0.5, 0.8).normalized();
+  light.suns.push_back({to_sun, 1.0, true});
+  const core::PinholeCamera cam = LabCamera(false);
+  const SE3 wMc = LookAt(Vec3(0.1, -0.3, 1.0), Vec3(0, 0, 0), Vec3(0, 0, 1));
+  RenderOptions opt;
+  opt.supersampling = 1;
+  const RenderOutput out = Renderer(cam, opt).Render(*scene, wMc, light, SensorModel{});
+  const double white = mesh.materials[0].albedo / M_PI;
+  double worst = 0.0;
+  for (int y = 0; y < out.range.rows; ++y) {
+    for (int x = 0; x < out.range.cols; ++x) {
+      const float r = out.range.at<float>(y, x);
+      if (!std::isfinite(r)) continue;
+      const auto ray = cam.Unproject(Vec2(x, y));
+      const Vec3 p_w = wMc * (ray->origin + r * ray->direction.normalized());
+      const double cos_i = p_w.normalized().dot(to_sun);
+      if (cos_i < 0.2) continue;  // the terminator, where a polyhedron's shadow differs from a sphere's
+      const double shaded = std::acos(std::clamp(out.radiance.at<float>(y, x) / white, -1.0, 1.0));
+      worst = std::max(worst, std::abs(shaded - std::acos(cos_i)) * 180.0 / M_PI);
+    }
+  }
+  return worst;
+}
+
+TEST(Renderer, SmoothShadedSphereFollowsLambertOnTheTrueNormal) {
+  const double smooth = WorstShadingAngleDeg(true), flat = WorstShadingAngleDeg(false);
+  std::printf("worst shading-normal error: smooth %.2f deg, flat %.2f deg\n", smooth, flat);
+  EXPECT_LT(smooth, 1.0);
+  EXPECT_GT(flat, 5.0 * smooth);
 }
 
 TEST(VisibleEdges, HiddenEdgesOfACubeAreNotVisible) {

@@ -38,8 +38,11 @@ double NccPrepared(const cv::Mat& image, const PreparedTemplate& t, int x, int y
   for (int r = 0; r < n; ++r) {
     const float* I = image.ptr<float>(y + r) + x;
     const float* T = t.zero_mean.ptr<float>(r);
+    // The search's inner loop: the sums may be reassociated (omp simd), so it vectorises.
+#pragma omp simd reduction(+ : s, s2, cross)
     for (int c = 0; c < n; ++c) {
-      s += I[c], s2 += double(I[c]) * I[c], cross += double(I[c]) * T[c];
+      const double v = I[c];
+      s += v, s2 += v * v, cross += v * T[c];
     }
   }
   const double var = s2 - s * s / (n * n);  // sum (I - mean)^2; cross already removes T's mean

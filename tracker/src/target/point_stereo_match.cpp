@@ -40,6 +40,7 @@ double NccBilinear(const cv::Mat& image, const ZeroMeanTemplate& t, const core::
     const float* a = image.ptr<float>(iy + r) + ix;
     const float* b = image.ptr<float>(iy + r + 1) + ix;
     const float* T = t.values.data() + r * n;
+#pragma omp simd reduction(+ : s, s2, cross)  // the sums may be reassociated: they vectorise
     for (int k = 0; k < n; ++k) {
       const float v = w00 * a[k] + w01 * a[k + 1] + w10 * b[k] + w11 * b[k + 1];
       s += v, s2 += v * v, cross += v * T[k];

@@ -54,6 +54,10 @@ struct TriangleMesh {
   std::vector<int> triangle_part;      // index into part_names, one per triangle
   std::vector<Material> materials;
   std::vector<std::string> part_names;
+  // One unit normal per vertex for smooth (interpolated) shading of a surface the mesh
+  // only approximates (terrain, rocks); empty: flat shading by the faces' own normals
+  // (machined parts such as a satellite's, whose creases are real).
+  std::vector<Vec3f> vertex_normals;
 
   // Empty on success; names the first defect (index out of range, NaN vertex, ...).
   std::expected<void, std::string> Validate() const;
@@ -62,10 +66,15 @@ struct TriangleMesh {
   // Index of a material or part by name, added if absent.
   int MaterialIndex(const std::string& name);
   int PartIndex(const std::string& name);
-  // Appends another mesh transformed by oMother (its frame in this mesh's frame).
+  // Appends another mesh transformed by oMother (its frame in this mesh's frame). Vertex
+  // normals stay only if both meshes have them (one flat part makes the whole mesh flat).
   void Append(const TriangleMesh& other, const core::SE3& oMother);
   // Axis-aligned bounds.
   Eigen::AlignedBox3f Bounds() const;
 };
+
+// The area-weighted mean of the faces' normals at each vertex (faces wound
+// counter-clockwise seen from outside), for TriangleMesh::vertex_normals.
+std::vector<Vec3f> AreaWeightedVertexNormals(const TriangleMesh& mesh);
 
 }  // namespace homing::models

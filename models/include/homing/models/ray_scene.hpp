@@ -33,6 +33,7 @@ struct alignas(64) HitPacket16 {
   std::array<float, 16> t{};  // +inf where nothing was hit
   std::array<int, 16> object{}, triangle{};
   std::array<float, 16> nx{}, ny{}, nz{};  // unit world geometric normal
+  std::array<float, 16> u{}, v{};          // barycentric: the hit is (1-u-v) p0 + u p1 + v p2
 };
 
 class RayScene {

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <tuple>
 
 #include "homing/core/stereo.hpp"
 #include "homing/tracker/target/template_warp.hpp"
@@ -68,8 +69,7 @@ VisualTargetTracker::VisualTargetTracker(const VisualTargetTrackerParams& params
       designated_px_(px),
       template_image_(stop.left),
       template_px_(px),
-      template_cam_(stop.left_s),
-      designation_cam_(stop.left_s) {
+      template_cam_(stop.left_s) {
   if (params.affine_refinement) originals_ = CutOriginalTemplates(stop.left, px, params.affine);
 }
 
@@ -126,15 +126,20 @@ std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoSt
   return m;
 }
 
-core::Vec2 VisualTargetTracker::Refine(const StereoStop& stop, VisualTargetUpdate& u) const {
-  // The warp from the designation image to this one: eqs. 6-10 between those models.
-  const auto w = PredictTemplateWarp(designation_cam_, stop.left_s, p_s_);
-  if (!w) return u.left_px;
+std::pair<core::Vec2, Eigen::Matrix2d> VisualTargetTracker::Refine(const StereoStop& stop,
+                                                                   VisualTargetUpdate& u) const {
+  // The original templates' warp into the last matched image, carried into this one by
+  // eqs. 6-10 between those models: the foreshortening an earlier stage found is kept
+  // (seed 000's affine tracker follows its parameters from image to image), not
+  // rediscovered from the designation's similarity at every stop.
+  const auto w = PredictTemplateWarp(template_cam_, stop.left_s, p_s_);
+  if (!w) return {u.left_px, original_A_};
   const double c = std::cos(w->roll_rad), s = std::sin(w->roll_rad);
-  const Eigen::Matrix2d A0 = w->scale * (Eigen::Matrix2d() << c, -s, s, c).finished();
+  const Eigen::Matrix2d A0 = w->scale * (Eigen::Matrix2d() << c, -s, s, c).finished() * original_A_;
   const AffineRefinement a = RefineAffine(stop.left, originals_, u.left_px, A0, params_.affine);
   u.affine_stages = a.stages_passed;
-  return a.stages_passed > 0 ? a.center_px : u.left_px;
+  if (a.stages_passed == 0) return {u.left_px, A0};
+  return {a.center_px, a.A};
 }
 
 VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
@@ -159,7 +164,7 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
   const auto m = Match2d(stop, u);
   if (!m) return finish(point_.Update(std::nullopt, p_s_, m.error()));
   u.left_px = m->center_px;
-  if (params_.affine_refinement) u.left_px = Refine(stop, u);
+  if (params_.affine_refinement) std::tie(u.left_px, original_A_) = Refine(stop, u);
   template_image_ = stop.left;  // seed 001 4.3.3: the template is replaced at every update
   template_px_ = u.left_px;
   template_cam_ = stop.left_s;

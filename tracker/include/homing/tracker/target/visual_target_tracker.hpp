@@ -96,8 +96,9 @@ class VisualTargetTracker {
                       const core::Triangulation& fix);
   // The 2-D stage: warp the template and match it; the match or the loss reason.
   std::expected<NccMatch, std::string> Match2d(const StereoStop& stop, VisualTargetUpdate& u) const;
-  // The affine stage from the NCC point u.left_px: the refined point, or the NCC one.
-  core::Vec2 Refine(const StereoStop& stop, VisualTargetUpdate& u) const;
+  // The affine stage from the NCC point u.left_px: the refined point (or the NCC one)
+  // and the warp of the original templates into this image (refined, or predicted).
+  std::pair<core::Vec2, Eigen::Matrix2d> Refine(const StereoStop& stop, VisualTargetUpdate& u) const;
 
   VisualTargetTrackerParams params_;
   PointStereoTracker point_;
@@ -108,9 +109,11 @@ class VisualTargetTracker {
   cv::Mat template_image_;
   core::Vec2 template_px_;
   core::CahvorCamera template_cam_;
-  // The designation's fixed templates and model, for the affine refinement.
+  // The designation's fixed templates and their affine warp into the template's source
+  // image (the last refined one, carried forward by eqs. 6-10 between stops), for the
+  // affine refinement.
   OriginalTemplates originals_;
-  core::CahvorCamera designation_cam_;
+  Eigen::Matrix2d original_A_ = Eigen::Matrix2d::Identity();
 };
 
 }  // namespace homing::tracker::target

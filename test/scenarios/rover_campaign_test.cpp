@@ -65,18 +65,20 @@ TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
 }
 
 // Seed 001 5.2 in short: a crab arc of 20 deg at 5 m in 10 deg steps, facing the rock;
-// four face targets and one on the occluding boundary; CSRT as the peer on the same images.
+// four face targets and one on the occluding boundary, flown and flown_affine; CSRT as the
+// peer on the same images.
 TEST(RoverCampaign, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
   RoverCampaignConfig c = ShortStraight();
   c.motion = RoverMotion::kCrab;
   c.start_distance_m = 5.0;
   c.arc_deg = 20.0, c.step_deg = 10.0;
   c.boundary_targets = 1;
-  c.trackers = {DefaultRoverTrackers()[2]};  // flown
+  c.trackers = {DefaultRoverTrackers()[2], DefaultRoverTrackers()[4]};  // flown, flown_affine
   c.peers = {RoverPeerConfig{.name = "csrt", .type = "csrt", .box_px = 21, .tuned = false}};
   const auto run = RunRoverCampaign(c);
   ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_EQ(run->stops, 3);
+  ASSERT_EQ(c.trackers[1].name, "flown_affine");
   int boundary = 0, peer = 0;
   for (const auto& r : run->runs) {
     EXPECT_NEAR(r.step_deg, 10.0, 1e-12);
@@ -92,15 +94,20 @@ TEST(RoverCampaign, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
       ++boundary;
       continue;
     }
-    EXPECT_TRUE(r.tracked) << "target " << r.target << ": " << r.final_error_cm << " cm";
+    EXPECT_TRUE(r.tracked) << r.tracker << " target " << r.target << ": " << r.final_error_cm << " cm";
+    // The affine stage confirms every face target at both stops (its warp carried from the
+    // first stop into the second).
+    if (r.tracker == "flown_affine") {
+      for (const auto& u : r.updates) EXPECT_GE(u.affine_stages, 1) << "target " << r.target;
+    }
   }
-  EXPECT_EQ(boundary, 1);
+  EXPECT_EQ(boundary, 2);
   EXPECT_EQ(peer, 5);
   const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
   EXPECT_EQ(j["motion"], "crab");
-  ASSERT_EQ(j["table"].size(), 2u);
+  ASSERT_EQ(j["table"].size(), 3u);
   EXPECT_EQ(j["table"][0]["boundary_targets"], 1);
-  EXPECT_EQ(j["table"][1]["peer"], true);
+  EXPECT_EQ(j["table"][2]["peer"], true);
 }
 
 // Seed 001 5.3 in short: turning in place 30 deg in 15 deg steps, the mast's pan

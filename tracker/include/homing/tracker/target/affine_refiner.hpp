@@ -38,8 +38,8 @@ struct AffineRefinement {
   double ncc = -1.0;                                // of the last passed stage
 };
 
-// seed_px: the NCC point; A0: the predicted warp from the designation image to this one
-// (scale and roll, seed 001 eqs. 6-10).
+// seed_px: the NCC point; A0: the predicted warp of the original templates into this image
+// (the last refined warp composed with scale and roll, seed 001 eqs. 6-10, since then).
 AffineRefinement RefineAffine(const cv::Mat& image, const OriginalTemplates& templates, const core::Vec2& seed_px,
                               const Eigen::Matrix2d& A0, const AffineRefinerParams& params = {});
 

@@ -13,3 +13,4 @@ homing_library(NAME sim
 # multiply-adds the reference does not have (its clones target AVX2 and AVX-512).
 # -fopenmp-simd: its `omp simd` loops without OpenMP's runtime (or ViSP's -fopenmp).
 set_source_files_properties(src/procedural_texture.cpp PROPERTIES COMPILE_OPTIONS "-ffp-contract=off;-fopenmp-simd")
+set_source_files_properties(src/renderer.cpp PROPERTIES COMPILE_OPTIONS "-fopenmp-simd")

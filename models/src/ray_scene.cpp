@@ -3,6 +3,7 @@
 #include <embree3/rtcore.h>
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <limits>
 
 namespace homing::models {
@@ -12,13 +13,14 @@ struct RayScene::Impl {
   RTCScene top = nullptr;
   struct Object {
     std::shared_ptr<const TriangleMesh> mesh;
-    RTCScene blas = nullptr;
-    unsigned instance_id = 0;
+    RTCScene blas = nullptr;   // movable: the mesh's own BVH, instanced in `top`
+    unsigned geometry_id = 0;  // in `top`: the instance, or the fixed object's triangles
     core::SE3 wMo;
     Eigen::Matrix3f R_wo;  // for normals
   };
   std::vector<Object> objects;
   std::vector<std::vector<Vec3f>> face_normals;  // per object, object frame
+  std::vector<int> object_of_geometry;           // top-level geometry id -> object index
 
   ~Impl() {
     for (auto& o : objects) {
@@ -56,48 +58,85 @@ void SetInstanceTransform(RTCGeometry inst, const core::SE3& wMo) {
 }
 }  // namespace
 
-std::expected<int, std::string> RayScene::AddObject(std::shared_ptr<const TriangleMesh> mesh, const core::SE3& wMo) {
-  if (!mesh || mesh->empty()) return std::unexpected(std::string("mesh is empty"));
-  if (auto ok = mesh->Validate(); !ok) return std::unexpected(ok.error());
-  Impl& s = *impl_;
-  RTCScene blas = rtcNewScene(s.device);
-  rtcSetSceneBuildQuality(blas, RTC_BUILD_QUALITY_HIGH);
-  rtcSetSceneFlags(blas, RTC_SCENE_FLAG_ROBUST);  // watertight: no rays through shared edges (terrain grids)
-  RTCGeometry g = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_TRIANGLE);
-  auto* v = static_cast<float*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
-                                                        3 * sizeof(float), mesh->vertices.size()));
-  for (std::size_t i = 0; i < mesh->vertices.size(); ++i) {
-    v[3 * i] = mesh->vertices[i].x(), v[3 * i + 1] = mesh->vertices[i].y(), v[3 * i + 2] = mesh->vertices[i].z();
+namespace {
+// The mesh's vertices at wMo (identity for a movable object's own BVH).
+void WriteVertices(RTCGeometry g, const TriangleMesh& mesh, const core::SE3& wMo, bool create) {
+  auto* v = static_cast<float*>(create ? rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,
+                                                                 3 * sizeof(float), mesh.vertices.size())
+                                       : rtcGetGeometryBufferData(g, RTC_BUFFER_TYPE_VERTEX, 0));
+  for (std::size_t i = 0; i < mesh.vertices.size(); ++i) {
+    const core::Vec3 p = wMo * mesh.vertices[i].cast<double>();
+    v[3 * i] = float(p.x()), v[3 * i + 1] = float(p.y()), v[3 * i + 2] = float(p.z());
   }
+  if (!create) rtcUpdateGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0);
+}
+
+// A committed triangle geometry of the mesh at wMo, and its object-frame face normals.
+RTCGeometry TriangleGeometry(RTCDevice device, const TriangleMesh& mesh, const core::SE3& wMo,
+                             std::vector<Vec3f>& normals) {
+  RTCGeometry g = rtcNewGeometry(device, RTC_GEOMETRY_TYPE_TRIANGLE);
+  WriteVertices(g, mesh, wMo, true);
   auto* idx = static_cast<unsigned*>(rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_INDEX, 0, RTC_FORMAT_UINT3,
-                                                             3 * sizeof(unsigned), mesh->triangles.size()));
-  std::vector<Vec3f> normals(mesh->triangles.size());
-  for (std::size_t i = 0; i < mesh->triangles.size(); ++i) {
-    const auto& t = mesh->triangles[i];
+                                                             3 * sizeof(unsigned), mesh.triangles.size()));
+  normals.resize(mesh.triangles.size());
+  for (std::size_t i = 0; i < mesh.triangles.size(); ++i) {
+    const auto& t = mesh.triangles[i];
     for (int k = 0; k < 3; ++k) idx[3 * i + k] = static_cast<unsigned>(t[k]);
-    const Vec3f n = (mesh->vertices[t[1]] - mesh->vertices[t[0]]).cross(mesh->vertices[t[2]] - mesh->vertices[t[0]]);
+    const Vec3f n = (mesh.vertices[t[1]] - mesh.vertices[t[0]]).cross(mesh.vertices[t[2]] - mesh.vertices[t[0]]);
     normals[i] = n.norm() > 0 ? n.normalized() : Vec3f::UnitZ();
   }
   rtcCommitGeometry(g);
-  rtcAttachGeometry(blas, g);
-  rtcReleaseGeometry(g);
-  rtcCommitScene(blas);
-  RTCGeometry inst = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_INSTANCE);
-  rtcSetGeometryInstancedScene(inst, blas);
-  SetInstanceTransform(inst, wMo);
-  rtcCommitGeometry(inst);
-  const unsigned id = rtcAttachGeometry(s.top, inst);
-  rtcReleaseGeometry(inst);
+  return g;
+}
+}  // namespace
+
+std::expected<int, std::string> RayScene::AddObject(std::shared_ptr<const TriangleMesh> mesh, const core::SE3& wMo,
+                                                    Placement placement) {
+  if (!mesh || mesh->empty()) return std::unexpected(std::string("mesh is empty"));
+  if (auto ok = mesh->Validate(); !ok) return std::unexpected(ok.error());
+  Impl& s = *impl_;
+  std::vector<Vec3f> normals;
+  RTCScene blas = nullptr;
+  unsigned id = 0;
+  if (placement == Placement::kFixed) {
+    // Baked into the top level, which then holds many triangles: a better build and
+    // watertight traversal there too.
+    rtcSetSceneBuildQuality(s.top, RTC_BUILD_QUALITY_MEDIUM);
+    rtcSetSceneFlags(s.top, RTC_SCENE_FLAG_ROBUST);
+    RTCGeometry g = TriangleGeometry(s.device, *mesh, wMo, normals);
+    id = rtcAttachGeometry(s.top, g);
+    rtcReleaseGeometry(g);
+  } else {
+    blas = rtcNewScene(s.device);
+    rtcSetSceneBuildQuality(blas, RTC_BUILD_QUALITY_HIGH);
+    rtcSetSceneFlags(blas, RTC_SCENE_FLAG_ROBUST);  // watertight: no rays through shared edges (terrain grids)
+    RTCGeometry g = TriangleGeometry(s.device, *mesh, core::SE3(), normals);
+    rtcAttachGeometry(blas, g);
+    rtcReleaseGeometry(g);
+    rtcCommitScene(blas);
+    RTCGeometry inst = rtcNewGeometry(s.device, RTC_GEOMETRY_TYPE_INSTANCE);
+    rtcSetGeometryInstancedScene(inst, blas);
+    SetInstanceTransform(inst, wMo);
+    rtcCommitGeometry(inst);
+    id = rtcAttachGeometry(s.top, inst);
+    rtcReleaseGeometry(inst);
+  }
   s.objects.push_back({std::move(mesh), blas, id, wMo, wMo.rotation().cast<float>()});
   s.face_normals.push_back(std::move(normals));
+  if (s.object_of_geometry.size() <= id) s.object_of_geometry.resize(id + 1, -1);
+  s.object_of_geometry[id] = static_cast<int>(s.objects.size()) - 1;
   return static_cast<int>(s.objects.size()) - 1;
 }
 
 void RayScene::SetPose(int object, const core::SE3& wMo) {
   Impl::Object& o = impl_->objects.at(object);
-  RTCGeometry inst = rtcGetGeometry(impl_->top, o.instance_id);
-  SetInstanceTransform(inst, wMo);
-  rtcCommitGeometry(inst);
+  RTCGeometry g = rtcGetGeometry(impl_->top, o.geometry_id);
+  if (o.blas) {
+    SetInstanceTransform(g, wMo);
+  } else {
+    WriteVertices(g, *o.mesh, wMo, false);
+  }
+  rtcCommitGeometry(g);
   o.wMo = wMo;
   o.R_wo = wMo.rotation().cast<float>();
 }
@@ -105,9 +144,11 @@ void RayScene::SetPose(int object, const core::SE3& wMo) {
 void RayScene::Commit() { rtcCommitScene(impl_->top); }
 
 namespace {
-int ObjectOfInstance(std::size_t object_count, unsigned inst) {
-  // Instances are attached in order, so the geometry id is the object index.
-  return inst < object_count ? static_cast<int>(inst) : -1;
+// The object a hit belongs to: a movable object's instance, or a fixed object's own
+// triangles in the top level.
+int ObjectOfHit(const std::vector<int>& object_of_geometry, unsigned inst, unsigned geom) {
+  const unsigned id = inst != RTC_INVALID_GEOMETRY_ID ? inst : geom;
+  return id < object_of_geometry.size() ? object_of_geometry[id] : -1;
 }
 }  // namespace
 
@@ -122,7 +163,7 @@ std::optional<RayHit> RayScene::Intersect(const Vec3f& o, const Vec3f& d, float 
   rh.hit.instID[0] = RTC_INVALID_GEOMETRY_ID;
   rtcIntersect1(impl_->top, &ctx, &rh);
   if (rh.hit.geomID == RTC_INVALID_GEOMETRY_ID) return std::nullopt;
-  const int obj = ObjectOfInstance(impl_->objects.size(), rh.hit.instID[0]);
+  const int obj = ObjectOfHit(impl_->object_of_geometry, rh.hit.instID[0], rh.hit.geomID);
   if (obj < 0) return std::nullopt;
   const auto& ob = impl_->objects[obj];
   RayHit h;
@@ -152,23 +193,31 @@ bool RayScene::Visible(const Vec3f& from, const Vec3f& point, float tolerance_m)
   return !Occluded(from, d / dist, 0.0f, dist - tolerance_m);
 }
 
+namespace {
+// Packet copies array by array (each a few vector moves), not lane by lane.
+template <typename RTCRayN>
+void CopyRays(const RayPacket16& in, RTCRayN& r) {
+  std::copy(in.ox.begin(), in.ox.end(), r.org_x), std::copy(in.oy.begin(), in.oy.end(), r.org_y);
+  std::copy(in.oz.begin(), in.oz.end(), r.org_z), std::copy(in.dx.begin(), in.dx.end(), r.dir_x);
+  std::copy(in.dy.begin(), in.dy.end(), r.dir_y), std::copy(in.dz.begin(), in.dz.end(), r.dir_z);
+  std::copy(in.tnear.begin(), in.tnear.end(), r.tnear), std::copy(in.tfar.begin(), in.tfar.end(), r.tfar);
+  std::fill_n(r.mask, 16, 0xFFFFFFFFu), std::fill_n(r.time, 16, 0.0f), std::fill_n(r.flags, 16, 0u);
+  std::fill_n(r.id, 16, 0u);
+}
+}  // namespace
+
 void RayScene::Intersect16(const RayPacket16& in, HitPacket16& out) const {
   RTCIntersectContext ctx;
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRayHit16 rh;
-  for (int i = 0; i < 16; ++i) {
-    rh.ray.org_x[i] = in.ox[i], rh.ray.org_y[i] = in.oy[i], rh.ray.org_z[i] = in.oz[i];
-    rh.ray.dir_x[i] = in.dx[i], rh.ray.dir_y[i] = in.dy[i], rh.ray.dir_z[i] = in.dz[i];
-    rh.ray.tnear[i] = in.tnear[i], rh.ray.tfar[i] = in.tfar[i];
-    rh.ray.mask[i] = 0xFFFFFFFF, rh.ray.time[i] = 0.0f, rh.ray.flags[i] = 0;
-    rh.hit.geomID[i] = RTC_INVALID_GEOMETRY_ID;
-    rh.hit.instID[0][i] = RTC_INVALID_GEOMETRY_ID;
-  }
+  CopyRays(in, rh.ray);
+  std::fill_n(rh.hit.geomID, 16, RTC_INVALID_GEOMETRY_ID);
+  std::fill_n(rh.hit.instID[0], 16, RTC_INVALID_GEOMETRY_ID);
   rtcIntersect16(in.valid.data(), impl_->top, &ctx, &rh);
   for (int i = 0; i < 16; ++i) {
     const int obj = in.valid[i] && rh.hit.geomID[i] != RTC_INVALID_GEOMETRY_ID
-                        ? ObjectOfInstance(impl_->objects.size(), rh.hit.instID[0][i])
+                        ? ObjectOfHit(impl_->object_of_geometry, rh.hit.instID[0][i], rh.hit.geomID[i])
                         : -1;
     if (obj < 0) {
       out.t[i] = std::numeric_limits<float>::infinity();
@@ -189,12 +238,7 @@ void RayScene::Occluded16(const RayPacket16& in, std::array<int, 16>& occluded) 
   rtcInitIntersectContext(&ctx);
   ctx.flags = RTC_INTERSECT_CONTEXT_FLAG_COHERENT;
   alignas(64) RTCRay16 r;
-  for (int i = 0; i < 16; ++i) {
-    r.org_x[i] = in.ox[i], r.org_y[i] = in.oy[i], r.org_z[i] = in.oz[i];
-    r.dir_x[i] = in.dx[i], r.dir_y[i] = in.dy[i], r.dir_z[i] = in.dz[i];
-    r.tnear[i] = in.tnear[i], r.tfar[i] = in.tfar[i];
-    r.mask[i] = 0xFFFFFFFF, r.time[i] = 0.0f, r.flags[i] = 0, r.id[i] = 0;
-  }
+  CopyRays(in, r);
   rtcOccluded16(in.valid.data(), impl_->top, &ctx, &r);
   for (int i = 0; i < 16; ++i) occluded[i] = in.valid[i] && r.tfar[i] < 0.0f;
 }

@@ -91,58 +91,87 @@ Vec3f SmoothNormal(const models::TriangleMesh& mesh, const Eigen::Matrix3f& R_wo
 
 }  // namespace
 
+namespace {
+
+// Lays out ray(x, y, k) for k < per_pixel samples of every pixel in 16-lane blocks.
+template <typename RayOf>
+Renderer::CameraRays LayOutRays(int width, int height, int per_pixel, const RayOf& ray) {
+  Renderer::CameraRays out;
+  out.lanes_per_row = width * per_pixel;
+  out.blocks_per_row = (out.lanes_per_row + 15) / 16;
+  out.blocks.resize(std::size_t(height) * out.blocks_per_row);
+  std::vector<char> central(height, 1);
+  tbb::parallel_for(0, height, [&](int y) {
+    for (int x = 0; x < width; ++x) {
+      const auto rays = ray(x, y);
+      for (int k = 0; k < per_pixel; ++k) {
+        const int lane = x * per_pixel + k;
+        Renderer::RayBlock16& b = out.blocks[std::size_t(y) * out.blocks_per_row + lane / 16];
+        const int i = lane % 16;
+        if (!rays[k]) continue;  // outside the lens model: never hits
+        const core::Vec3 &o = rays[k]->origin, &d = rays[k]->direction;
+        b.dx[i] = float(d.x()), b.dy[i] = float(d.y()), b.dz[i] = float(d.z());
+        b.ox[i] = float(o.x()), b.oy[i] = float(o.y()), b.oz[i] = float(o.z());
+        if (b.ox[i] != 0.0f || b.oy[i] != 0.0f || b.oz[i] != 0.0f) central[y] = 0;
+      }
+    }
+  });
+  out.central = std::all_of(central.begin(), central.end(), [](char c) { return c != 0; });
+  return out;
+}
+
+}  // namespace
+
 Renderer::Renderer(core::Camera camera, RenderOptions options)
     : camera_(std::move(camera)), width_(camera_.width_px()), height_(camera_.height_px()), options_(options) {
   const int s = std::max(1, options_.supersampling);
   options_.supersampling = s;
-  samples_.resize(static_cast<std::size_t>(width_) * height_ * s * s);
   // The angle one pixel subtends at the image centre: a textured surface's footprint.
   const auto c0 = camera_.Unproject(core::Vec2(width_ / 2.0, height_ / 2.0));
   const auto c1 = camera_.Unproject(core::Vec2(width_ / 2.0 + 1.0, height_ / 2.0));
   pixel_angle_rad_ =
       c0 && c1 ? float(std::acos(std::clamp(c0->direction.normalized().dot(c1->direction.normalized()), -1.0, 1.0)))
                : 1e-3f;
-  centres_.resize(static_cast<std::size_t>(width_) * height_);
-  auto ray = [&](double u, double v) -> Sample {
-    const auto r = camera_.Unproject(core::Vec2(u, v));
-    if (!r) return Sample{0, 0, 0, 0, 0, 0};  // outside the lens model: never hits
-    return Sample{float(r->origin.x()),    float(r->origin.y()),    float(r->origin.z()),
-                  float(r->direction.x()), float(r->direction.y()), float(r->direction.z())};
-  };
-  tbb::parallel_for(0, height_, [&](int y) {
-    for (int x = 0; x < width_; ++x) {
-      centres_[std::size_t(y) * width_ + x] = ray(x, y);
-      const auto offsets = MultiJitteredOffsets(s, x, y);
-      for (int k = 0; k < s * s; ++k) {
-        samples_[(std::size_t(y) * width_ + x) * s * s + k] = ray(x + offsets[k].x(), y + offsets[k].y());
-      }
-    }
+  using Ray = decltype(camera_.Unproject(core::Vec2()));
+  centres_ = LayOutRays(width_, height_, 1,
+                        [&](int x, int y) { return std::vector<Ray>{camera_.Unproject(core::Vec2(x, y))}; });
+  samples_ = LayOutRays(width_, height_, s * s, [&](int x, int y) {
+    const auto offsets = MultiJitteredOffsets(s, x, y);
+    std::vector<Ray> rays;
+    for (const auto& d : offsets) rays.push_back(camera_.Unproject(core::Vec2(x + d.x(), y + d.y())));
+    return rays;
   });
 }
 
 namespace {
 
-// Packs up to 16 camera-frame samples into a world-frame packet.
-int FillPacket(const void* samples_ptr, std::size_t first, std::size_t count, const Eigen::Matrix3f& R, const Vec3f& t,
+// Block b of row y, rotated and placed by (R, t) into a world-frame packet; lanes past
+// `count` and those without a ray are invalid. Returns the number of valid lanes.
+int FillPacket(const Renderer::CameraRays& rays, int y, int b, const Eigen::Matrix3f& R, const Vec3f& t,
                models::RayPacket16& p) {
-  struct S {
-    float ox, oy, oz, dx, dy, dz;
-  };
-  const S* samples = static_cast<const S*>(samples_ptr);
+  const Renderer::RayBlock16& s = rays.blocks[std::size_t(y) * rays.blocks_per_row + b];
+  const int count = std::min(16, rays.lanes_per_row - 16 * b);
+  const float r00 = R(0, 0), r01 = R(0, 1), r02 = R(0, 2), r10 = R(1, 0), r11 = R(1, 1), r12 = R(1, 2), r20 = R(2, 0),
+              r21 = R(2, 1), r22 = R(2, 2);
   int n = 0;
+#pragma omp simd reduction(+ : n)
   for (int i = 0; i < 16; ++i) {
-    if (std::size_t(i) >= count) {
-      p.valid[i] = 0;
-      continue;
-    }
-    const S& s = samples[first + i];
-    const Vec3f d = R * Vec3f(s.dx, s.dy, s.dz);
-    const Vec3f o = R * Vec3f(s.ox, s.oy, s.oz) + t;
-    p.valid[i] = d.squaredNorm() > 0 ? -1 : 0;
-    p.ox[i] = o.x(), p.oy[i] = o.y(), p.oz[i] = o.z();
-    p.dx[i] = d.x(), p.dy[i] = d.y(), p.dz[i] = d.z();
+    const float x = s.dx[i], y = s.dy[i], z = s.dz[i];
+    p.dx[i] = r00 * x + r01 * y + r02 * z, p.dy[i] = r10 * x + r11 * y + r12 * z, p.dz[i] = r20 * x + r21 * y + r22 * z;
+    const int valid = i < count && (x != 0.0f || y != 0.0f || z != 0.0f);
+    p.valid[i] = -valid;
     p.tnear[i] = 0.0f, p.tfar[i] = std::numeric_limits<float>::infinity();
-    n += p.valid[i] != 0;
+    n += valid;
+  }
+  if (rays.central) {
+    p.ox.fill(t.x()), p.oy.fill(t.y()), p.oz.fill(t.z());
+    return n;
+  }
+#pragma omp simd
+  for (int i = 0; i < 16; ++i) {
+    const float x = s.ox[i], y = s.oy[i], z = s.oz[i];
+    p.ox[i] = r00 * x + r01 * y + r02 * z + t.x(), p.oy[i] = r10 * x + r11 * y + r12 * z + t.y();
+    p.oz[i] = r20 * x + r21 * y + r22 * z + t.z();
   }
   return n;
 }
@@ -164,8 +193,8 @@ namespace {
 class FrameShader {
  public:
   FrameShader(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting,
-              const RenderOptions& options, const void* samples, const void* centres, int width, float pixel_angle_rad,
-              RenderOutput& out)
+              const RenderOptions& options, const Renderer::CameraRays& samples, const Renderer::CameraRays& centres,
+              int width, float pixel_angle_rad, RenderOutput& out)
       : scene_(scene),
         lighting_(lighting),
         options_(options),
@@ -216,8 +245,8 @@ class FrameShader {
   const models::RayScene& scene_;
   const Lighting& lighting_;
   const RenderOptions& options_;
-  const void* samples_;
-  const void* centres_;
+  const Renderer::CameraRays& samples_;
+  const Renderer::CameraRays& centres_;
   int width_, per_pixel_;
   Eigen::Matrix3f R_;
   Vec3f T_;
@@ -364,13 +393,11 @@ void FrameShader::ShadeRow(int y) const {
   float* rad = out_.radiance.ptr<float>(y);
   std::fill_n(out_.range.ptr<float>(y), width_, std::numeric_limits<float>::infinity());
   std::fill_n(out_.id.ptr<std::uint16_t>(y), width_, std::uint16_t{0});
-  const std::size_t row_first = std::size_t(y) * width_ * per_pixel_;
-  const std::size_t row_count = std::size_t(width_) * per_pixel_;
   std::vector<float> acc(width_, 0.0f);
-  for (std::size_t c = 0; c < row_count; c += 16) {
+  for (int b = 0; b < samples_.blocks_per_row; ++b) {
     models::RayPacket16 rays;
-    const std::size_t count = std::min<std::size_t>(16, row_count - c);
-    if (FillPacket(samples_, row_first + c, count, R_, T_, rays) == 0) continue;
+    const std::size_t c = std::size_t(16) * b, count = std::min<std::size_t>(16, samples_.lanes_per_row - c);
+    if (FillPacket(samples_, y, b, R_, T_, rays) == 0) continue;
     models::HitPacket16 hits;
     scene_.Intersect16(rays, hits);
     LaneHit lane[16];
@@ -398,10 +425,11 @@ void FrameShader::ShadeRow(int y) const {
 }
 
 void FrameShader::TraceCentres(int y) const {
-  for (int x0 = 0; x0 < width_; x0 += 16) {
+  for (int b = 0; b < centres_.blocks_per_row; ++b) {
     models::RayPacket16 rays;
+    const int x0 = 16 * b;
     const std::size_t count = std::min(16, width_ - x0);
-    if (FillPacket(centres_, std::size_t(y) * width_ + x0, count, R_, T_, rays) == 0) continue;
+    if (FillPacket(centres_, y, b, R_, T_, rays) == 0) continue;
     models::HitPacket16 hits;
     scene_.Intersect16(rays, hits);
     for (std::size_t i = 0; i < count; ++i) {
@@ -420,8 +448,7 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
   out.radiance.create(height_, width_, CV_32F);
   out.range.create(height_, width_, CV_32F);
   out.id.create(height_, width_, CV_16U);
-  const FrameShader shader(scene, wMc, lighting, options_, samples_.data(), centres_.data(), width_, pixel_angle_rad_,
-                           out);
+  const FrameShader shader(scene, wMc, lighting, options_, samples_, centres_, width_, pixel_angle_rad_, out);
   InArena(options_.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
       for (int y = r.begin(); y < r.end(); ++y) shader.ShadeRow(y);
@@ -431,16 +458,14 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
 }
 
 void Renderer::TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const {
-  const int per_pixel = options_.supersampling * options_.supersampling;
   const Eigen::Matrix3f R = wMc.rotation().cast<float>();
   const Vec3f T = wMc.translation().cast<float>();
   InArena(options_.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
       for (int y = r.begin(); y < r.end(); ++y) {
-        const std::size_t first = std::size_t(y) * width_ * per_pixel, n = std::size_t(width_) * per_pixel;
-        for (std::size_t c = 0; c < n; c += 16) {
+        for (int b = 0; b < samples_.blocks_per_row; ++b) {
           models::RayPacket16 rays;
-          if (FillPacket(samples_.data(), first + c, std::min<std::size_t>(16, n - c), R, T, rays) == 0) continue;
+          if (FillPacket(samples_, y, b, R, T, rays) == 0) continue;
           models::HitPacket16 hits;
           scene.Intersect16(rays, hits);
         }

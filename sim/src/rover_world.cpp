@@ -49,13 +49,15 @@ std::expected<RoverWorld, std::string> RoverWorld::Create(const RoverWorldParams
   if (!scene) return std::unexpected(scene.error());
   auto holder = std::make_unique<models::RayScene>(std::move(*scene));
   auto terrain = std::make_shared<const models::TriangleMesh>(models::BuildTerrainMesh(params.terrain));
-  if (auto ok = holder->AddObject(terrain, core::SE3()); !ok) return std::unexpected("terrain: " + ok.error());
+  if (auto ok = holder->AddObject(terrain, core::SE3(), models::Placement::kFixed); !ok)
+    return std::unexpected("terrain: " + ok.error());
   std::vector<core::SE3> poses;
   for (const RockPlacement& r : params.rocks) {
     const double z = models::TerrainHeight(params.terrain, r.x_m, r.y_m) + (1.0 - r.sink_fraction) * r.rock.radii_m.z();
     poses.emplace_back(core::ExpSO3(core::Vec3(0, 0, r.yaw_rad)), core::Vec3(r.x_m, r.y_m, z));
     auto mesh = std::make_shared<const models::TriangleMesh>(models::BuildRockMesh(r.rock));
-    if (auto ok = holder->AddObject(mesh, poses.back()); !ok) return std::unexpected("rock: " + ok.error());
+    if (auto ok = holder->AddObject(mesh, poses.back(), models::Placement::kFixed); !ok)
+      return std::unexpected("rock: " + ok.error());
   }
   holder->Commit();
   return RoverWorld(params, std::move(holder), std::move(poses));

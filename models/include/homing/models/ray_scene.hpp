@@ -1,8 +1,10 @@
 #pragma once
-// The Embree 3 ray scene: the only place homing calls Embree. Each mesh is built into its
-// own BVH once; objects are instances of those meshes, so moving an object only updates
-// its transform and the small top-level BVH. The renderer (sim/) and the tracker's
-// visibility test (tracker/) both ask this scene.
+// The Embree 3 ray scene: the only place homing calls Embree. A movable object is an
+// instance of its mesh's own BVH (built once), so moving it only updates its transform
+// and the small top-level BVH; a fixed object (terrain, rocks) is baked into the top
+// level in world coordinates, which saves every ray the instance hop and the overlap of
+// instance bounds (rover navcam primary rays 30 % faster). The renderer (sim/) and the
+// tracker's visibility test (tracker/) both ask this scene.
 #include <array>
 #include <cstdint>
 #include <expected>
@@ -36,6 +38,10 @@ struct alignas(64) HitPacket16 {
   std::array<float, 16> u{}, v{};          // barycentric: the hit is (1-u-v) p0 + u p1 + v p2
 };
 
+// How an object is placed: movable objects take SetPose cheaply; fixed ones are traced
+// faster, and a SetPose re-transforms their vertices and rebuilds the top level.
+enum class Placement { kMovable, kFixed };
+
 class RayScene {
  public:
   static std::expected<RayScene, std::string> Create();
@@ -43,9 +49,10 @@ class RayScene {
   RayScene& operator=(RayScene&&) noexcept;
   ~RayScene();
 
-  // Adds an object (an instance of `mesh` at pose wMo); returns its index. The mesh's
-  // BVH is built here, once. Fails for an invalid or empty mesh.
-  std::expected<int, std::string> AddObject(std::shared_ptr<const TriangleMesh> mesh, const core::SE3& wMo);
+  // Adds an object (`mesh` at pose wMo); returns its index. A movable object's BVH is
+  // built here, once. Fails for an invalid or empty mesh.
+  std::expected<int, std::string> AddObject(std::shared_ptr<const TriangleMesh> mesh, const core::SE3& wMo,
+                                            Placement placement = Placement::kMovable);
   void SetPose(int object, const core::SE3& wMo);
   // Rebuilds the top level after AddObject/SetPose; queries need a committed scene.
   void Commit();

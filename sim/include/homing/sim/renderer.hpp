@@ -3,6 +3,7 @@
 // through the sensor model, ray distance, and the part id; Embree 16-wide packets on all
 // cores (TBB). The camera is one of core's models (pinhole with distortion, CAHVOR,
 // CAHVORE) defined in its own camera frame, placed by wMc.
+#include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
@@ -53,16 +54,27 @@ class Renderer {
   const RenderOptions& options() const { return options_; }
   const core::Camera& camera() const { return camera_; }
 
- private:
-  struct Sample {
-    float ox, oy, oz, dx, dy, dz;  // camera frame
+  // The precomputed rays, camera frame, 16 lanes per block (structure of arrays, so a
+  // frame rotates them into the world in vector registers), each image row padded to
+  // whole blocks. A central camera's origins are all zero and are not read.
+  struct alignas(64) RayBlock16 {
+    std::array<float, 16> dx{}, dy{}, dz{};  // 0 where the lens model has no ray, and in the padding
+    std::array<float, 16> ox{}, oy{}, oz{};
   };
+  struct CameraRays {
+    std::vector<RayBlock16> blocks;  // row after row
+    int lanes_per_row = 0;           // width * samples per pixel
+    int blocks_per_row = 0;
+    bool central = true;
+  };
+
+ private:
   core::Camera camera_;
   int width_, height_;
   RenderOptions options_;
   float pixel_angle_rad_ = 1e-3f;  // at the image centre
-  std::vector<Sample> samples_;    // width*height*s*s, grouped per pixel
-  std::vector<Sample> centres_;    // one per pixel (the ground-truth ray)
+  CameraRays samples_;             // s*s per pixel, grouped per pixel
+  CameraRays centres_;             // one per pixel (the ground-truth ray)
 };
 
 }  // namespace homing::sim

@@ -34,8 +34,8 @@ trackers:
   - {name: flown, warp: scale_roll, search_px: 201}
   - {name: flown_600, warp: scale_roll, search_px: 601}
   - {name: flown_affine, warp: scale_roll, search_px: 201, affine_refinement: true}
-  - {name: flown_fit, warp: scale_roll, search_px: 201, subpixel: gradient_affine}
-  - {name: flown_fit_affine, warp: scale_roll, search_px: 201, subpixel: gradient_affine, affine_refinement: true}
+  - {name: flown_fit, warp: scale_roll, search_px: 201, subpixel: gradient_affine, subpixel_sigma_px: 8}
+  - {name: flown_fit_affine, warp: scale_roll, search_px: 201, subpixel: gradient_affine, subpixel_sigma_px: 8, affine_refinement: true}
 peers:
   - {name: csrt, type: csrt, box_px: 21}
   - {name: csrt_tuned, type: csrt, box_px: 41, tuned: true}

@@ -33,7 +33,7 @@ targets:
   count: 4
 trackers:
   - {name: flown, warp: scale_roll}
-  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine}
+  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine, subpixel_sigma_px: 8}
   - {name: flown_affine, warp: scale_roll, affine_refinement: true}
 faults:
   - {kind: right_dropout, stops: [2, 3]}

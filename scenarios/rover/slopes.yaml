@@ -28,7 +28,7 @@ targets:
   count: 4
 trackers:
   - {name: flown, warp: scale_roll}
-  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine}
+  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine, subpixel_sigma_px: 8}
 terrains:
   - {terrain: flat, trials: 11, slip_mean: 0.0, slip_sigma: 0.02}
   - {terrain: shallow_incline, trials: 4, slope_deg: 8, slip_mean: 0.1, slip_sigma: 0.05}

@@ -33,8 +33,8 @@ trackers:
   - {name: flown, warp: scale_roll}
   - {name: fdd, warp: none, search_px: 201, affine_refinement: true}
   - {name: flown_affine, warp: scale_roll, affine_refinement: true}
-  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine}
-  - {name: flown_fit_affine, warp: scale_roll, subpixel: gradient_affine, affine_refinement: true}
+  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine, subpixel_sigma_px: 8}
+  - {name: flown_fit_affine, warp: scale_roll, subpixel: gradient_affine, subpixel_sigma_px: 8, affine_refinement: true}
 # OpenCV contrib's trackers on the same left images (2-D only: no prediction, no stereo),
 # a 21-px box like homing's template; defaults, and a setting for grey texture.
 peers:

@@ -29,7 +29,7 @@ trackers:
   - {name: ncc_scale, warp: scale}
   - {name: flown, warp: scale_roll}
   - {name: flown_affine, warp: scale_roll, affine_refinement: true}
-  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine}
+  - {name: flown_fit, warp: scale_roll, subpixel: gradient_affine, subpixel_sigma_px: 8}
 peers:
   - {name: csrt, type: csrt, box_px: 21}
   - {name: kcf, type: kcf, box_px: 21}

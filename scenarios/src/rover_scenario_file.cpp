@@ -88,13 +88,14 @@ std::expected<void, core::InputError> ReadNavcam(const YamlFields& root, NavcamC
   return {};
 }
 
-// trackers: [{name, warp, template_px, search_px, levels, min_ncc_score, min_stereo_score, max_lost_updates}]
+// trackers: [{name, warp, template_px, search_px, levels, min_ncc_score, min_stereo_score, max_lost_updates,
+//             affine_refinement, subpixel, subpixel_sigma_px}]
 std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out) {
   auto items = root.Items("trackers");
   if (!items) return std::unexpected(items.error());
   for (const auto& t : *items) {
     HOMING_TRY(t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
-                            "max_lost_updates", "affine_refinement", "subpixel"}));
+                            "max_lost_updates", "affine_refinement", "subpixel", "subpixel_sigma_px"}));
     RoverTrackerConfig c;
     std::string warp = "scale_roll";
     HOMING_TRY(t.Read("name", c.name));
@@ -114,6 +115,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
     auto method = tracker::target::ParseSubpixel(subpixel);
     if (!method) return std::unexpected(t.ErrorAt("subpixel", method.error()));
     c.params.ncc.subpixel = *method;
+    HOMING_TRY(t.Read("subpixel_sigma_px", c.params.ncc.subpixel_sigma_px));
     if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
     if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAt("name", ok.error(), true));
     out.push_back(c);

@@ -117,6 +117,54 @@ TEST(Ncc, GradientSubpixelRemovesTheBiquadraticPeakBias) {
   EXPECT_LT(gradient_err, 0.5 * biquadratic_err);
 }
 
+// Parallax inside the template: the centre's neighbourhood (the designated point's
+// surface, radius 6 px) moves 0.3 px, the rim (another depth on a curved rock) 1.5 px.
+// The uniform fit follows the rim (it has most of the pixels); a Gaussian window pulls
+// the fit toward the centre, the more so the narrower it is.
+TEST(Ncc, GaussianWindowedFitFollowsTheCentreWhenTheRimMovesWithParallax) {
+  const cv::Mat image = Texture(300, 300, 4);
+  const core::Vec2 c(150, 150);
+  const cv::Mat templ = image(cv::Rect(140, 140, 21, 21)).clone();
+  cv::Mat centre_weight(image.size(), CV_32F);
+  for (int y = 0; y < image.rows; ++y)
+    for (int x = 0; x < image.cols; ++x) {
+      const double r = std::hypot(x - c.x(), y - c.y());
+      centre_weight.at<float>(y, x) = float(1.0 / (1.0 + std::exp(r - 6.0)));  // 1 inside 6 px, 0 at the rim
+    }
+  const cv::Mat near = Shift(image, 0.3, 0.0), far = Shift(image, 1.5, 0.0);
+  const cv::Mat next = near.mul(centre_weight) + far.mul(1.0f - centre_weight);
+  auto error_px = [&](double sigma_px) {
+    NccParams p{.search_px = 61};
+    p.subpixel_sigma_px = sigma_px;
+    const auto m = MatchNcc(next, templ, c, p);
+    EXPECT_TRUE(m && m->gradient_refined);
+    return m ? std::abs(m->center_px.x() - (c.x() + 0.3)) : 1e9;
+  };
+  const double uniform = error_px(0.0), sigma4 = error_px(4.0), sigma2 = error_px(2.0);
+  EXPECT_GT(uniform, 0.8);  // near the rim's 1.2 px
+  EXPECT_LT(sigma4, 0.7 * uniform);
+  EXPECT_LT(sigma2, 0.2);
+  EXPECT_LT(sigma2, 0.25 * uniform);
+}
+
+// A 30 % compression across the template (a 45 deg face turned by a 15 deg step) plus a
+// subpixel shift: the affine gradient fit still converges, with the centre to 0.1 px.
+TEST(Ncc, AffineFitConvergesUnderAThirtyPercentForeshortening) {
+  const cv::Mat image = Texture(300, 300, 5);
+  const core::Vec2 c(150, 150), truth(150.4, 149.7);
+  const cv::Mat templ = image(cv::Rect(140, 140, 21, 21)).clone();
+  // next(x) = image(c + D^-1 (x - truth)): compressed 0.7 along x about the target.
+  const double sx = 0.7;
+  cv::Mat M = (cv::Mat_<double>(2, 3) << 1 / sx, 0, c.x() - truth.x() / sx, 0, 1, c.y() - truth.y()), next;
+  cv::warpAffine(image, next, M, image.size(), cv::INTER_CUBIC | cv::WARP_INVERSE_MAP, cv::BORDER_REFLECT);
+  NccParams p{.search_px = 61};
+  p.subpixel = NccParams::Subpixel::kGradientAffine;
+  const auto m = MatchNcc(next, templ, c, p);
+  ASSERT_TRUE(m);
+  EXPECT_TRUE(m->gradient_refined);
+  EXPECT_LT((m->center_px - truth).norm(), 0.1);
+}
+
 TEST(TemplateWarp, ScaledAndRolledTemplateMatchesTheMovedSurface) {
   const cv::Mat image = Texture(400, 400, 3);
   const core::Vec2 c(200, 200);

@@ -118,6 +118,7 @@ template <int N>
 struct GradientProblem {
   using State = Eigen::Matrix<double, N, 1>;
   const cv::Mat &image, &gx, &gy, &templ;
+  const cv::Mat& sqrt_weight;  // per template pixel, CV_64F (all 1: unweighted)
 
   void Evaluate(const State& p, Eigen::VectorXd& r, Eigen::MatrixXd& J) const {
     const int n = templ.rows;
@@ -135,16 +136,39 @@ struct GradientProblem {
         r[i] = p[2] * I + p[3] - templ.at<float>(v, u);  // NaN outside: IRLS drops it
         J(i, 0) = ix, J(i, 1) = iy, J(i, 2) = I, J(i, 3) = 1.0;
         if constexpr (N == 8) J(i, 4) = ix * du, J(i, 5) = ix * dv, J(i, 6) = iy * du, J(i, 7) = iy * dv;
+        const double w = sqrt_weight.at<double>(v, u);
+        r[i] *= w;
+        J.row(i) *= w;
       }
     }
   }
   State Retract(const State& p, const Eigen::VectorXd& d) const { return p + d; }
 };
 
+// The fit may move this far from the biquadratic point: under a view change the
+// similarity warp leaves (a 15 deg crab step on an oblique rock face) the 3x3 score peak
+// is itself biased by over a pixel, and the fit's answer lies that far away (crab.yaml:
+// fits 1.1-2.1 px away were rejected at 1 px, and the peak's error then stood).
+constexpr double kMaxFitTravelPx = 2.5;
+// The affine fit's largest distortion entry: cos(45 + 15 deg) / cos(45 deg) = 0.71 is
+// a 29 % compression for a face at 45 deg turned by one 15 deg step.
+constexpr double kMaxFitDistortion = 0.5;
+
 // The fit from the biquadratic point `start` (crop coordinates): the template centre's
-// position, if the fit converged within a pixel (and, affine, a distortion under 25 %).
+// position, if the fit converged within kMaxFitTravelPx (and, affine, with a distortion
+// under kMaxFitDistortion).
 template <int N>
-std::optional<core::Vec2> RefineByGradient(const cv::Mat& image, const cv::Mat& templ, const core::Vec2& start) {
+std::optional<core::Vec2> RefineByGradient(const cv::Mat& image, const cv::Mat& templ, const core::Vec2& start,
+                                           double sigma_px) {
+  // sqrt of the Gaussian weight exp(-|u|^2 / (2 sigma^2)): least squares squares it.
+  cv::Mat sqrt_weight(templ.size(), CV_64F, cv::Scalar(1.0));
+  if (sigma_px > 0.0) {
+    const double half = 0.5 * (templ.rows - 1);
+    for (int v = 0; v < templ.rows; ++v)
+      for (int u = 0; u < templ.cols; ++u)
+        sqrt_weight.at<double>(v, u) =
+            std::exp(-((u - half) * (u - half) + (v - half) * (v - half)) / (4.0 * sigma_px * sigma_px));
+  }
   cv::Mat gx, gy;
   cv::Sobel(image, gx, CV_32F, 1, 0, 3, 1.0 / 8.0);
   cv::Sobel(image, gy, CV_32F, 0, 1, 3, 1.0 / 8.0);
@@ -157,13 +181,13 @@ std::optional<core::Vec2> RefineByGradient(const cv::Mat& image, const cv::Mat& 
   o.step_tolerance = 1e-4;
   typename GradientProblem<N>::State x0 = GradientProblem<N>::State::Zero();
   x0[0] = start.x(), x0[1] = start.y(), x0[2] = 1.0;
-  const auto sol = core::SolveIrls(GradientProblem<N>{image, gx, gy, templ}, x0, o);
+  const auto sol = core::SolveIrls(GradientProblem<N>{image, gx, gy, templ, sqrt_weight}, x0, o);
   if (sol.failed || !sol.x.allFinite() || !(sol.x[2] > 0.2 && sol.x[2] < 5.0)) return std::nullopt;
   if constexpr (N == 8) {
-    if (sol.x.template tail<4>().cwiseAbs().maxCoeff() > 0.25) return std::nullopt;
+    if (sol.x.template tail<4>().cwiseAbs().maxCoeff() > kMaxFitDistortion) return std::nullopt;
   }
   const core::Vec2 c = sol.x.template head<2>();
-  if ((c - start).norm() > 1.0) return std::nullopt;
+  if ((c - start).norm() > kMaxFitTravelPx) return std::nullopt;
   return c;
 }
 
@@ -270,8 +294,9 @@ std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv:
     const core::Vec2 origin(roi.x, roi.y);
     const cv::Mat crop = image(roi).clone();
     const core::Vec2 start = m.center_px - origin;
-    const auto c = params.subpixel == NccParams::Subpixel::kGradientAffine ? RefineByGradient<8>(crop, templ, start)
-                                                                           : RefineByGradient<4>(crop, templ, start);
+    const auto c = params.subpixel == NccParams::Subpixel::kGradientAffine
+                       ? RefineByGradient<8>(crop, templ, start, params.subpixel_sigma_px)
+                       : RefineByGradient<4>(crop, templ, start, params.subpixel_sigma_px);
     if (c) {
       m.center_px = *c + origin;
       m.gradient_refined = true;

@@ -58,6 +58,9 @@ std::expected<void, std::string> VisualTargetTrackerParams::Validate() const {
     return std::unexpected(std::string("min_ncc_score and min_stereo_score must be in [-1, 1]"));
   }
   if (point.state.max_lost_updates < 0) return std::unexpected(std::string("max_lost_updates must be >= 0"));
+  if (!(ncc.subpixel_sigma_px >= 0.0 && ncc.subpixel_sigma_px <= 1000.0)) {
+    return std::unexpected(fmt::format("subpixel_sigma_px must be in [0, 1000] (got {})", ncc.subpixel_sigma_px));
+  }
   return {};
 }
 
@@ -108,9 +111,9 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::DesignatePo
   return VisualTargetTracker(params, stop, px->pixel, fix);
 }
 
-std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoStop& stop, VisualTargetUpdate& u) const {
+std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoStop& stop, const WarpPrediction& w,
+                                                                  VisualTargetUpdate& u) const {
   if (params_.warp != TemplateWarpMode::kNone) {
-    const auto w = PredictTemplateWarp(template_cam_, stop.left_s, p_s_);
     if (!w) return std::unexpected("template warp: " + w.error());
     u.scale = w->scale;
     if (params_.warp == TemplateWarpMode::kScaleRoll) u.roll_rad = w->roll_rad;
@@ -126,13 +129,12 @@ std::expected<NccMatch, std::string> VisualTargetTracker::Match2d(const StereoSt
   return m;
 }
 
-std::pair<core::Vec2, Eigen::Matrix2d> VisualTargetTracker::Refine(const StereoStop& stop,
+std::pair<core::Vec2, Eigen::Matrix2d> VisualTargetTracker::Refine(const StereoStop& stop, const WarpPrediction& w,
                                                                    VisualTargetUpdate& u) const {
   // The original templates' warp into the last matched image, carried into this one by
   // eqs. 6-10 between those models: the foreshortening an earlier stage found is kept
   // (seed 000's affine tracker follows its parameters from image to image), not
   // rediscovered from the designation's similarity at every stop.
-  const auto w = PredictTemplateWarp(template_cam_, stop.left_s, p_s_);
   if (!w) return {u.left_px, original_A_};
   const double c = std::cos(w->roll_rad), s = std::sin(w->roll_rad);
   const Eigen::Matrix2d A0 = w->scale * (Eigen::Matrix2d() << c, -s, s, c).finished() * original_A_;
@@ -161,10 +163,11 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
   };
   // Seed 000's fault table: NCC fails -> rely on the pose estimate (the 3-D point stands).
   if (!predicted) return finish(point_.Update(std::nullopt, p_s_, "the target does not project"));
-  const auto m = Match2d(stop, u);
+  const WarpPrediction w = PredictTemplateWarp(template_cam_, stop.left_s, p_s_);
+  const auto m = Match2d(stop, w, u);
   if (!m) return finish(point_.Update(std::nullopt, p_s_, m.error()));
   u.left_px = m->center_px;
-  if (params_.affine_refinement) std::tie(u.left_px, original_A_) = Refine(stop, u);
+  if (params_.affine_refinement) std::tie(u.left_px, original_A_) = Refine(stop, w, u);
   template_image_ = stop.left;  // seed 001 4.3.3: the template is replaced at every update
   template_px_ = u.left_px;
   template_cam_ = stop.left_s;

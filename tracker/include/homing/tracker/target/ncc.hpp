@@ -30,6 +30,11 @@ struct NccParams {
   int candidates = 4;   // coarse peaks carried to the next level
   int refine_px = 2;    // +- neighbourhood searched at each finer level
   enum class Subpixel { kBiquadratic, kGradient, kGradientAffine } subpixel = Subpixel::kGradient;
+  // The gradient fit's residuals weighted by a Gaussian of this sigma about the template
+  // centre (0: uniform). On a curved surface the pixels far from the centre lie at other
+  // depths and move with parallax as the view turns; weighting them down keeps the fit on
+  // the designated point's own neighbourhood.
+  double subpixel_sigma_px = 0.0;
 };
 
 std::expected<NccParams::Subpixel, std::string> ParseSubpixel(const std::string& name);

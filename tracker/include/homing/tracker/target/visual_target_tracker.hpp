@@ -18,6 +18,7 @@
 #include "homing/tracker/target/ncc.hpp"
 #include "homing/tracker/target/point_stereo_match.hpp"
 #include "homing/tracker/target/point_stereo_tracker.hpp"
+#include "homing/tracker/target/template_warp.hpp"
 
 namespace homing::tracker::target {
 
@@ -94,11 +95,15 @@ class VisualTargetTracker {
  private:
   VisualTargetTracker(const VisualTargetTrackerParams& params, const StereoStop& stop, const core::Vec2& px,
                       const core::Triangulation& fix);
-  // The 2-D stage: warp the template and match it; the match or the loss reason.
-  std::expected<NccMatch, std::string> Match2d(const StereoStop& stop, VisualTargetUpdate& u) const;
+  using WarpPrediction = std::expected<TemplateWarpPrediction, std::string>;
+  // The 2-D stage: warp the template by the predicted scale and roll (eqs. 6-10 from the
+  // template's camera to this stop's) and match it; the match or the loss reason.
+  std::expected<NccMatch, std::string> Match2d(const StereoStop& stop, const WarpPrediction& w,
+                                               VisualTargetUpdate& u) const;
   // The affine stage from the NCC point u.left_px: the refined point (or the NCC one)
   // and the warp of the original templates into this image (refined, or predicted).
-  std::pair<core::Vec2, Eigen::Matrix2d> Refine(const StereoStop& stop, VisualTargetUpdate& u) const;
+  std::pair<core::Vec2, Eigen::Matrix2d> Refine(const StereoStop& stop, const WarpPrediction& w,
+                                                VisualTargetUpdate& u) const;
 
   VisualTargetTrackerParams params_;
   PointStereoTracker point_;

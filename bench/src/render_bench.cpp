@@ -54,10 +54,16 @@ std::expected<nlohmann::json, core::Error> RoverPairBench(int frames) {
     renderer.TracePrimaryOnly(world->scene(), sMl);
     renderer.TracePrimaryOnly(world->scene(), sMr);
   });
+  const double rays_ms = MedianMs(frames, [&](int) {
+    renderer.TraceRaysOnly(world->scene(), sMl, world->lighting());
+    renderer.TraceRaysOnly(world->scene(), sMr, world->lighting());
+  });
   nlohmann::json j;
   j["image"] = "navcam stereo pair, 2 x 1024x768, 1 sample per pixel, rock at 6 m, sun with shadows";
   j["pair_ms_all_threads"] = pair_ms;
   j["primary_only_pair_ms_all_threads"] = primary_ms;
+  // Embree's share: the same primary rays and one shadow ray per hit, nothing else.
+  j["primary_and_shadow_rays_pair_ms_all_threads"] = rays_ms;
   j["target_pair_ms"] = 100.0;
   j["met"] = pair_ms < 100.0;
   return j;

@@ -458,8 +458,28 @@ void Renderer::Render(const models::RayScene& scene, const core::SE3& wMc, const
 }
 
 void Renderer::TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const {
+  TraceRaysOnly(scene, wMc, Lighting{});
+}
+
+void Renderer::TraceRaysOnly(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting) const {
   const Eigen::Matrix3f R = wMc.rotation().cast<float>();
   const Vec3f T = wMc.translation().cast<float>();
+  auto trace_shadows = [&](const models::RayPacket16& rays, const models::HitPacket16& hits) {
+    for (const DirectionalLight& sun : lighting.suns) {
+      if (!sun.shadows) continue;
+      models::RayPacket16 shadow;
+      for (int i = 0; i < 16; ++i) {
+        shadow.valid[i] = hits.object[i] >= 0 ? -1 : 0;
+        shadow.ox[i] = rays.ox[i] + hits.t[i] * rays.dx[i], shadow.oy[i] = rays.oy[i] + hits.t[i] * rays.dy[i];
+        shadow.oz[i] = rays.oz[i] + hits.t[i] * rays.dz[i];
+        shadow.dx[i] = float(sun.direction_w.x()), shadow.dy[i] = float(sun.direction_w.y());
+        shadow.dz[i] = float(sun.direction_w.z());
+        shadow.tnear[i] = 1e-4f, shadow.tfar[i] = std::numeric_limits<float>::infinity();
+      }
+      std::array<int, 16> blocked;
+      scene.Occluded16(shadow, blocked);
+    }
+  };
   InArena(options_.threads, [&] {
     tbb::parallel_for(tbb::blocked_range<int>(0, height_, 4), [&](const tbb::blocked_range<int>& r) {
       for (int y = r.begin(); y < r.end(); ++y) {
@@ -468,6 +488,7 @@ void Renderer::TracePrimaryOnly(const models::RayScene& scene, const core::SE3& 
           if (FillPacket(samples_, y, b, R, T, rays) == 0) continue;
           models::HitPacket16 hits;
           scene.Intersect16(rays, hits);
+          trace_shadows(rays, hits);
         }
       }
     });

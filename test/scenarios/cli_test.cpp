@@ -61,6 +61,14 @@ TEST(Cli, ValidateReportsFileLineAndField) {
   EXPECT_EQ(r.code, 3);
   EXPECT_NE(r.output.find("bad_value.yaml:3:15: camera.baseline_m: must be positive"), std::string::npos) << r.output;
 
+  const auto bad_sigma = Temp("bad_sigma.yaml");
+  Write(bad_sigma, "kind: rover\ntrackers:\n  - {name: a, subpixel_sigma_px: -1}\n");
+  r = RunCli("validate " + bad_sigma.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("bad_sigma.yaml:3:34: trackers[0].subpixel_sigma_px: must be in [0, 1000] px"),
+            std::string::npos)
+      << r.output;
+
   const auto not_number = Temp("nan.yaml");
   Write(not_number, "kind: point_approach\ntarget:\n  range_m: .nan\n");
   r = RunCli("validate " + not_number.string());

@@ -48,6 +48,9 @@ class Renderer {
               RenderOutput& out) const;
   // Primary rays only (no shading, shadows or sensor): the benchmark's ceiling.
   void TracePrimaryOnly(const models::RayScene& scene, const core::SE3& wMc) const;
+  // Primary rays and, from every hit, one shadow ray per shadow-casting sun (no shading
+  // or sensor): what the ray tracer alone costs for a frame with shadows.
+  void TraceRaysOnly(const models::RayScene& scene, const core::SE3& wMc, const Lighting& lighting) const;
 
   int width() const { return width_; }
   int height() const { return height_; }

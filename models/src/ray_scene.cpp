@@ -56,9 +56,7 @@ void SetInstanceTransform(RTCGeometry inst, const core::SE3& wMo) {
   for (int r = 0; r < 3; ++r) m[9 + r] = static_cast<float>(wMo.translation()[r]);
   rtcSetGeometryTransform(inst, 0, RTC_FORMAT_FLOAT3X4_COLUMN_MAJOR, m);
 }
-}  // namespace
 
-namespace {
 // The mesh's vertices at wMo (identity for a movable object's own BVH).
 void WriteVertices(RTCGeometry g, const TriangleMesh& mesh, const core::SE3& wMo, bool create) {
   auto* v = static_cast<float*>(create ? rtcSetNewGeometryBuffer(g, RTC_BUFFER_TYPE_VERTEX, 0, RTC_FORMAT_FLOAT3,

@@ -89,10 +89,6 @@ Vec3f SmoothNormal(const models::TriangleMesh& mesh, const Eigen::Matrix3f& R_wo
   return n.dot(L.n_geo) < 0.0f ? Vec3f(-n) : n;
 }
 
-}  // namespace
-
-namespace {
-
 // Lays out ray(x, y, k) for k < per_pixel samples of every pixel in 16-lane blocks.
 template <typename RayOf>
 Renderer::CameraRays LayOutRays(int width, int height, int per_pixel, const RayOf& ray) {

@@ -116,8 +116,11 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
     if (!method) return std::unexpected(t.ErrorAt("subpixel", method.error()));
     c.params.ncc.subpixel = *method;
     HOMING_TRY(t.Read("subpixel_sigma_px", c.params.ncc.subpixel_sigma_px));
-    if (!(c.params.ncc.subpixel_sigma_px >= 0.0 && c.params.ncc.subpixel_sigma_px <= 1000.0)) {
-      return std::unexpected(t.ErrorAt("subpixel_sigma_px", "must be in [0, 1000] px (0: unweighted)"));
+    // Checked here as well as by Validate, so the message points at this field's line.
+    if (!(c.params.ncc.subpixel_sigma_px >= 0.0 &&
+          c.params.ncc.subpixel_sigma_px <= tracker::target::kMaxSubpixelSigmaPx)) {
+      return std::unexpected(t.ErrorAt("subpixel_sigma_px", fmt::format("must be in [0, {}] px (0: unweighted)",
+                                                                        tracker::target::kMaxSubpixelSigmaPx)));
     }
     if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
     if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAt("name", ok.error(), true));

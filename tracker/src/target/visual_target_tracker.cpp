@@ -58,8 +58,9 @@ std::expected<void, std::string> VisualTargetTrackerParams::Validate() const {
     return std::unexpected(std::string("min_ncc_score and min_stereo_score must be in [-1, 1]"));
   }
   if (point.state.max_lost_updates < 0) return std::unexpected(std::string("max_lost_updates must be >= 0"));
-  if (!(ncc.subpixel_sigma_px >= 0.0 && ncc.subpixel_sigma_px <= 1000.0)) {
-    return std::unexpected(fmt::format("subpixel_sigma_px must be in [0, 1000] (got {})", ncc.subpixel_sigma_px));
+  if (!(ncc.subpixel_sigma_px >= 0.0 && ncc.subpixel_sigma_px <= kMaxSubpixelSigmaPx)) {
+    return std::unexpected(
+        fmt::format("subpixel_sigma_px must be in [0, {}] (got {})", kMaxSubpixelSigmaPx, ncc.subpixel_sigma_px));
   }
   return {};
 }

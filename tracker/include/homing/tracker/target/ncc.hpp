@@ -34,8 +34,9 @@ struct NccParams {
   // centre (0: uniform). On a curved surface the pixels far from the centre lie at other
   // depths and move with parallax as the view turns; weighting them down keeps the fit on
   // the designated point's own neighbourhood.
-  double subpixel_sigma_px = 0.0;
+  double subpixel_sigma_px = 0.0;  // in [0, kMaxSubpixelSigmaPx]
 };
+inline constexpr double kMaxSubpixelSigmaPx = 1000.0;
 
 std::expected<NccParams::Subpixel, std::string> ParseSubpixel(const std::string& name);
 std::string_view ToString(NccParams::Subpixel subpixel);

@@ -39,6 +39,7 @@ std::expected<void, std::string> OpenLoopConfig::Validate() const {
   if (configuration != "C1" && configuration != "C2") {
     return std::unexpected(fmt::format("configuration must be C1 or C2 (got '{}')", configuration));
   }
+  if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
   if (supersampling < 1 || supersampling > 8)
     return std::unexpected(fmt::format("supersampling must be 1..8 (got {})", supersampling));
   if (max_frames < 0) return std::unexpected(fmt::format("max_frames must be >= 0 (got {})", max_frames));
@@ -116,8 +117,7 @@ class OpenLoopKind {
     const auto point = OpenLoopTrajectory(c, t);
     if (!point) return std::nullopt;
     if (k == 0) {
-      tracker.Initialize(SE3::Exp((core::Twist() << c.initial_error_m, -c.initial_error_m, 0, 0, 0, 0).finished()) *
-                         point->cMo);
+      tracker.Initialize(core::PerturbPose(point->cMo, c.initial_error, 0));  // the true start, perturbed
     }
     ApplyLightingEvent(t, tracker);
     world_.Render(k, point->cMo, buffers_);

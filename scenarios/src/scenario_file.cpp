@@ -1,5 +1,7 @@
 #include "homing/scenarios/scenario_file.hpp"
 
+#include "homing/core/pose_perturbation.hpp"
+
 #include "homing_try.hpp"
 
 #include <fmt/format.h>
@@ -20,6 +22,21 @@ std::expected<void, core::InputError> ReadSeed(const YamlFields& root, std::uint
 }
 
 std::filesystem::path Resolve(const YamlFields& f, const std::string& value) { return f.PathOf(value); }
+
+// initial_error: {translation_pct, rotation_deg, seed}: the first pose given to the tracker.
+std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, core::InitialPoseError& e) {
+  auto f = root.Child("initial_error");
+  if (!f) return std::unexpected(f.error());
+  HOMING_TRY(f->AllowOnly({"translation_pct", "rotation_deg", "seed"}));
+  HOMING_TRY(f->Read("translation_pct", e.translation_pct));
+  HOMING_TRY(f->Read("rotation_deg", e.rotation_deg));
+  HOMING_TRY(ReadSeed(*f, e.seed));
+  if (!(e.translation_pct >= 0.0 && e.translation_pct <= 100.0))
+    return std::unexpected(f->ErrorAt("translation_pct", "must be in [0, 100] (% of the distance)"));
+  if (!(e.rotation_deg >= 0.0 && e.rotation_deg <= 180.0))
+    return std::unexpected(f->ErrorAt("rotation_deg", "must be in [0, 180] deg"));
+  return {};
+}
 
 // modalities: [edge, klt] (either or both; absent: edges only).
 std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set) {
@@ -191,7 +208,7 @@ std::expected<void, core::InputError> ParseLighting(const YamlFields& root, sim:
 std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
   OpenLoopConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target",
-                             "render", "max_frames", "initial_error_m", "lighting", "switch_models_on_light_change",
+                             "render", "max_frames", "initial_error", "lighting", "switch_models_on_light_change",
                              "tracker", "camera"}));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
@@ -199,7 +216,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(root.Read("rate_hz", c.rate_hz));
   HOMING_TRY(root.Read("speed_m_s", c.speed_m_s));
   HOMING_TRY(root.Read("max_frames", c.max_frames));
-  HOMING_TRY(root.Read("initial_error_m", c.initial_error_m));
+  HOMING_TRY(ReadInitialError(root, c.initial_error));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.klt));
   std::string camera;

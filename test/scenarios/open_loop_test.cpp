@@ -72,6 +72,32 @@ void ExpectWithinTargets(const OpenLoopRun& run) {
   for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
 }
 
+// Issue 12's imperfect start, a short version of its 100-start campaign: from 2 % / 3 deg
+// off the truth in random directions, every start converges to the nominal accuracy
+// (x, y < 0.04 %, z < 0.25 %, rotation < 1 deg) within 15 frames and stays there.
+TEST(OpenLoop, StartsTwoPercentAndThreeDegreesOffConvergeWithinFifteenFrames) {
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    OpenLoopConfig c = ShortNominal();
+    c.max_frames = 30;
+    c.initial_error = {.translation_pct = 2.0, .rotation_deg = 3.0, .seed = seed};
+    const auto run = RunOpenLoop(c);
+    ASSERT_TRUE(run) << run.error().ToString();
+    ASSERT_EQ(run->frames.size(), 30u);
+    for (std::size_t k = 15; k < run->frames.size(); ++k) {
+      const FrameRecord& f = run->frames[k];
+      EXPECT_TRUE(f.tracked) << "seed " << seed << " frame " << k;
+      EXPECT_LT(std::abs(f.err_pct[0]), 0.04) << "seed " << seed << " frame " << k;
+      EXPECT_LT(std::abs(f.err_pct[1]), 0.04) << "seed " << seed << " frame " << k;
+      EXPECT_LT(std::abs(f.err_pct[2]), 0.25) << "seed " << seed << " frame " << k;
+      for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(f.err_deg[a]), 1.0) << "seed " << seed << " frame " << k;
+    }
+    // The start really was off: the first frame's error is far outside those bounds
+    // before the tracker's first update has pulled it in.
+    const core::SE3 start = core::PerturbPose(OpenLoopTrajectory(c, 0.0)->cMo, c.initial_error, 0);
+    EXPECT_NEAR((start.translation() - OpenLoopTrajectory(c, 0.0)->cMo.translation()).norm(), 0.02 * 0.70, 1e-9);
+  }
+}
+
 // The final translation through C2's switch from the far to the near model (0.43 m, left
 // 0.02 m below it).
 TEST(OpenLoop, ShortFinalTranslationThroughTheModelSwitch) {

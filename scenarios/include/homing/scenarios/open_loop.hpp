@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/models/satellite.hpp"
@@ -42,7 +43,7 @@ struct OpenLoopConfig {
   int max_frames = 0;                          // 0: the whole trajectory
   sim::LightingSchedule lighting;              // empty: the nominal sun
   bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
-  double initial_error_m = 0.0;                // perturbation of the first pose given to the tracker
+  core::InitialPoseError initial_error;        // of the first pose given to the tracker (issue 12)
   bool constant_velocity = false;              // the tracker's large-motion options (off: seed 004)
   int pyramid_levels = 0;
   tracker::edge::ModalitySet modalities;  // of every level: edges, KLT points or both

@@ -1,0 +1,29 @@
+#pragma once
+// An imperfect start (issue 12): the first pose a tracker is given, off the truth by an
+// exact translation (a percentage of the camera-target distance, seed 004's error
+// measure) and an exact rotation, in directions drawn uniformly on the sphere. Draws are
+// counter-based (seed, draw index), so a Monte Carlo run k sees the same start however
+// the runs are scheduled.
+#include <cstdint>
+#include <expected>
+#include <string>
+
+#include "homing/core/se3.hpp"
+
+namespace homing::core {
+
+struct InitialPoseError {
+  double translation_pct = 0.0;  // |t error| / |t|, percent
+  double rotation_deg = 0.0;     // angle of the rotation error
+  std::uint64_t seed = 1;
+
+  std::expected<void, std::string> Validate() const;
+  bool IsZero() const { return translation_pct == 0.0 && rotation_deg == 0.0; }
+};
+
+// cMo off by the error's draw `draw`: the translation moved in the camera frame by
+// translation_pct % of |t| along a uniform direction, the rotation turned about a
+// uniform camera-frame axis through the object origin (cRo' = Exp(angle axis) cRo).
+SE3 PerturbPose(const SE3& cMo, const InitialPoseError& error, std::uint64_t draw);
+
+}  // namespace homing::core

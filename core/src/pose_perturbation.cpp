@@ -1,0 +1,51 @@
+#include "homing/core/pose_perturbation.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "homing/core/so3.hpp"
+
+namespace homing::core {
+namespace {
+
+// splitmix64: a counter-based stream, one per (seed, draw).
+std::uint64_t Mix(std::uint64_t x) {
+  x += 0x9E3779B97F4A7C15ull;
+  x = (x ^ (x >> 30)) * 0xBF58476D1CE4E5B9ull;
+  x = (x ^ (x >> 27)) * 0x94D049BB133111EBull;
+  return x ^ (x >> 31);
+}
+
+double Uniform(std::uint64_t& state) {  // in [0, 1)
+  state = Mix(state);
+  return double(state >> 11) * (1.0 / 9007199254740992.0);
+}
+
+// A direction uniform on the unit sphere (Archimedes: z uniform in [-1, 1]).
+Vec3 UniformDirection(std::uint64_t& state) {
+  const double z = 2.0 * Uniform(state) - 1.0, phi = 2.0 * std::numbers::pi * Uniform(state);
+  const double r = std::sqrt(std::max(0.0, 1.0 - z * z));
+  return Vec3(r * std::cos(phi), r * std::sin(phi), z);
+}
+
+}  // namespace
+
+std::expected<void, std::string> InitialPoseError::Validate() const {
+  if (!(translation_pct >= 0.0 && translation_pct <= 100.0))
+    return std::unexpected(fmt::format("translation_pct must be in [0, 100] (got {})", translation_pct));
+  if (!(rotation_deg >= 0.0 && rotation_deg <= 180.0))
+    return std::unexpected(fmt::format("rotation_deg must be in [0, 180] (got {})", rotation_deg));
+  return {};
+}
+
+SE3 PerturbPose(const SE3& cMo, const InitialPoseError& error, std::uint64_t draw) {
+  std::uint64_t state = Mix(error.seed) ^ Mix(draw + 0x5851F42D4C957F2Dull);
+  const Vec3 t_dir = UniformDirection(state), axis = UniformDirection(state);
+  const Vec3 t = cMo.translation() + (error.translation_pct / 100.0) * cMo.translation().norm() * t_dir;
+  const Mat3 R = ExpSO3(error.rotation_deg * std::numbers::pi / 180.0 * axis) * cMo.rotation();
+  return SE3(R, t);
+}
+
+}  // namespace homing::core

@@ -10,6 +10,7 @@ homing_library(NAME core
     src/input_error.cpp
     src/pinhole_camera.cpp
     src/pose_perturbation.cpp
+    src/calibration_error.cpp
     src/pose_io.cpp
     src/robust_weights.cpp
     src/scheduler.cpp

@@ -3,6 +3,7 @@ find_package(TBB REQUIRED)
 homing_library(NAME scenarios
   SOURCES
     src/gallery.cpp
+    src/imperfect_camera.cpp
     src/arm_scene.cpp
     src/closed_loop.cpp
     src/model_export.cpp
@@ -23,6 +24,7 @@ homing_library(NAME scenarios
     src/run_summary.cpp
     src/scenario_file.cpp
     src/sequence.cpp
+    src/start_monte_carlo.cpp
     src/tracking_loop.cpp
     src/translation_sweep.cpp
     src/yaml_fields.cpp

@@ -28,6 +28,7 @@ homing_test(NAME core_tests
     core/image_test.cpp
     core/scheduler_test.cpp
     core/pose_perturbation_test.cpp
+    core/calibration_error_test.cpp
   LIBS homing::core opencv_calib3d opencv_imgcodecs mrcal)
 
 homing_test(NAME models_tests

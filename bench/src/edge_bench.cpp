@@ -75,7 +75,7 @@ std::expected<Score, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld
   tracker::edge::EdgeTrackerConfig tc;
   for (auto& l : levels) l.modalities = modalities;
   tc.levels = std::move(levels);
-  auto ours = tracker::edge::EdgeTracker::Create(tc, world.camera(), &world.scene());
+  auto ours = tracker::edge::EdgeTracker::Create(tc, world.tracker_camera(), &world.scene());
   if (!ours) return std::unexpected(core::Error::BadInput(ours.error()));
   ours->Initialize(f.truth.front());
   Score score;
@@ -96,7 +96,7 @@ std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& 
                                                 const std::vector<tracker::edge::ModelLevel>& levels,
                                                 const std::vector<std::string>& cao, const Frames& f,
                                                 double me_threshold, int& peer_failures) {
-  const auto* pinhole = world.camera().As<core::PinholeCamera>();
+  const auto* pinhole = world.tracker_camera().As<core::PinholeCamera>();
   if (pinhole == nullptr || !pinhole->distortion.IsZero())
     return std::unexpected(
         core::Error::BadInput(std::string("the ViSP peer needs a pinhole camera without distortion")));

@@ -37,6 +37,8 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
   if (law != "2.5d" && law != "pbvs" && law != "ibvs")
     return std::unexpected(fmt::format("law must be 2.5d, pbvs or ibvs (got '{}')", law));
   if (!(lambda > 0)) return std::unexpected(std::string("lambda must be positive"));
+  if (auto ok = imperfect_camera.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
   if (!(rate_hz > 0)) return std::unexpected(std::string("rate_hz must be positive"));
   if (!(start_distance_m > flyaround_distance_m && flyaround_distance_m > final_distance_m && final_distance_m > 0.08))
     return std::unexpected(std::string("need start_distance_m > flyaround_distance_m > final_distance_m > 0.08"));
@@ -117,14 +119,16 @@ std::expected<Lab, core::Error> BuildLab(const ClosedLoopConfig& c, const arm::S
 // switched on the tracked pose (what the chaser knows).
 class ClosedLoopKind {
  public:
-  ClosedLoopKind(const ClosedLoopConfig& c, arm::SerialChain chain, Lab lab, arm::JointVector q0, const SE3& wMo)
+  // camera: the one that renders (the lab pinhole, with the scenario's lens distortion).
+  ClosedLoopKind(const ClosedLoopConfig& c, arm::SerialChain chain, Lab lab, arm::JointVector q0, const SE3& wMo,
+                 core::Camera camera)
       : c_(c),
         chain_(std::move(chain)),
         lab_(std::move(lab)),
         q_(std::move(q0)),
         wMo_(wMo),
         planner_(Planner(c)),
-        camera_(models::SpaceScaling{}.LabCamera()),
+        camera_(std::move(camera)),
         renderer_(camera_, RenderOptions(c)),
         lab_renderer_(camera_, RenderOptions(c)),
         gain_(servo::Gain::Constant(c.lambda)) {
@@ -155,6 +159,7 @@ class ClosedLoopKind {
     sensor.frame_index = static_cast<std::uint64_t>(k);
     sensor.read_noise_electrons = c_.read_noise_electrons;
     sensor.shot_noise = c_.shot_noise;
+    ApplyBlur(c_.imperfect_camera, sensor);
     return sensor;
   }
   core::Twist ServoTwist(const tracker::edge::EdgeTrackResult& r, ClosedLoopFrame& f) const;
@@ -199,7 +204,7 @@ std::expected<std::optional<AcquiredFrame>, core::Error> ClosedLoopKind::Acquire
   cMo_ = wMc_.Inverse() * wMo_;
   lab_.arm.Pose(lab_.scene, q_);
   lab_.scene.Commit();
-  if (k == 0) tracker.Initialize(cMo_);  // the seed's manual initialisation
+  if (k == 0) tracker.Initialize(core::PerturbPose(cMo_, c_.initial_error, 0));  // the seed's manual initialisation
   renderer_.Render(lab_.scene, wMc_, lab_.lighting.entries[lab_.lighting.IndexAt(t)].lighting, Sensor(k), buffers_);
   return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, cMo_, std::nullopt};
 }
@@ -294,11 +299,15 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   if (!target_scene) return std::unexpected(core::Error::Internal(target_scene.error()));
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = tracker::edge::PresetC2(models::BuildSatelliteFarModel(params), models::BuildSatelliteNearModel(params));
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, models::SpaceScaling{}.LabCamera(), &*target_scene);
+  auto render_camera = RenderCamera(models::SpaceScaling{}.LabCamera(), c.imperfect_camera);
+  if (!render_camera) return std::unexpected(core::Error::BadInput(render_camera.error()));
+  auto tracker_camera = TrackerCamera(*render_camera, c.imperfect_camera);
+  if (!tracker_camera) return std::unexpected(core::Error::BadInput(tracker_camera.error()));
+  auto tracker = tracker::edge::EdgeTracker::Create(tc, *tracker_camera, &*target_scene);
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto q0 = StartJoints(c, chain, wMo);
   if (!q0) return std::unexpected(q0.error());
-  ClosedLoopKind kind(c, std::move(chain), std::move(*lab), std::move(*q0), wMo);
+  ClosedLoopKind kind(c, std::move(chain), std::move(*lab), std::move(*q0), wMo, *render_camera);
   if (!video_dir.empty()) {
     if (auto ok = kind.OpenVideos(video_dir); !ok) return std::unexpected(ok.error());
   }

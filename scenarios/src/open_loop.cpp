@@ -40,11 +40,23 @@ std::expected<void, std::string> OpenLoopConfig::Validate() const {
     return std::unexpected(fmt::format("configuration must be C1 or C2 (got '{}')", configuration));
   }
   if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
+  if (auto ok = imperfect_camera.Validate(); !ok) return std::unexpected(ok.error());
   if (supersampling < 1 || supersampling > 8)
     return std::unexpected(fmt::format("supersampling must be 1..8 (got {})", supersampling));
   if (max_frames < 0) return std::unexpected(fmt::format("max_frames must be >= 0 (got {})", max_frames));
   if (pyramid_levels < 0 || pyramid_levels > 4)
     return std::unexpected(fmt::format("tracker.pyramid_levels must be 0..4 (got {})", pyramid_levels));
+  if (monte_carlo_starts < 0 || monte_carlo_starts > 10000)
+    return std::unexpected(
+        fmt::format("initial_error.monte_carlo_starts must be 0..10000 (got {})", monte_carlo_starts));
+  if (monte_carlo_starts > 0 && (max_frames < 1 || max_frames > 2000))
+    return std::unexpected(
+        std::string("initial_error.monte_carlo_starts needs max_frames in 1..2000 (the frames kept)"));
+  if (monte_carlo_starts > 0 && switch_models_on_light_change)
+    return std::unexpected(std::string("initial_error.monte_carlo_starts: not with switch_models_on_light_change"));
+  if (converge_within_frames < 1)
+    return std::unexpected(
+        fmt::format("initial_error.converge_within_frames must be >= 1 (got {})", converge_within_frames));
   return {};
 }
 
@@ -81,6 +93,12 @@ std::expected<OpenLoopWorld, core::Error> OpenLoopWorld::Create(const OpenLoopCo
     if (!camera) return std::unexpected(core::Error::BadInput(camera.error()));
     w.camera_ = *camera;
   }
+  auto lensed = RenderCamera(w.camera_, c.imperfect_camera);
+  if (!lensed) return std::unexpected(core::Error::BadInput(lensed.error()));
+  w.camera_ = *lensed;
+  auto told = TrackerCamera(w.camera_, c.imperfect_camera);
+  if (!told) return std::unexpected(core::Error::BadInput(told.error()));
+  w.tracker_camera_ = *told;
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
   ro.mli_roughness = static_cast<float>(c.mli_roughness);
@@ -98,6 +116,7 @@ int OpenLoopWorld::Render(int k, const core::SE3& cMo, sim::RenderOutput& out) c
   sensor.frame_index = static_cast<std::uint64_t>(k);
   sensor.read_noise_electrons = config_.read_noise_electrons;
   sensor.shot_noise = config_.shot_noise;
+  ApplyBlur(config_.imperfect_camera, sensor);
   renderer_->Render(*scene_, cMo.Inverse(), schedule_.entries[light].lighting, sensor, out);
   return light;
 }
@@ -108,8 +127,9 @@ namespace {
 // frame; the tracked model drawn into the overlay video.
 class OpenLoopKind {
  public:
-  OpenLoopKind(const OpenLoopWorld& world, std::optional<OverlayVideo> video)
-      : world_(world), video_(std::move(video)) {}
+  // kept (optional): every acquired frame is also stored there (the Monte Carlo replays them).
+  OpenLoopKind(const OpenLoopWorld& world, std::optional<OverlayVideo> video, std::vector<AcquiredFrame>* kept)
+      : world_(world), video_(std::move(video)), kept_(kept) {}
 
   std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker& tracker) {
     const OpenLoopConfig& c = world_.config();
@@ -121,7 +141,9 @@ class OpenLoopKind {
     }
     ApplyLightingEvent(t, tracker);
     world_.Render(k, point->cMo, buffers_);
-    return AcquiredFrame{buffers_.image, t, -1, point->phase, point->cMo, std::nullopt};
+    AcquiredFrame frame{buffers_.image, t, -1, point->phase, point->cMo, std::nullopt};
+    if (kept_ != nullptr) kept_->push_back({frame.image.clone(), t, -1, point->phase, point->cMo, std::nullopt});
+    return frame;
   }
 
   std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker& tracker,
@@ -157,16 +179,16 @@ class OpenLoopKind {
 
   const OpenLoopWorld& world_;
   std::optional<OverlayVideo> video_;
+  std::vector<AcquiredFrame>* kept_;
   sim::RenderOutput buffers_;
   int last_light_ = -1;
 };
 
 }  // namespace
 
-std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
-  auto world = OpenLoopWorld::Create(c);
-  if (!world) return std::unexpected(world.error());
-  const models::SatelliteParams& p = world->params();
+namespace {
+
+tracker::edge::EdgeTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, const models::SatelliteParams& p) {
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = c.configuration == "C1"
                   ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
@@ -177,7 +199,16 @@ std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, con
   }
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, world->camera(), &world->scene());
+  return tc;
+}
+
+}  // namespace
+
+std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
+  auto world = OpenLoopWorld::Create(c);
+  if (!world) return std::unexpected(world.error());
+  const tracker::edge::EdgeTrackerConfig tc = OpenLoopTrackerConfig(c, world->params());
+  auto tracker = tracker::edge::EdgeTracker::Create(tc, world->tracker_camera(), &world->scene());
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   std::optional<OverlayVideo> video;
   if (!video_path.empty()) {
@@ -186,12 +217,19 @@ std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, con
     if (!v) return std::unexpected(core::Error::Io(v.error()));
     video.emplace(std::move(*v));
   }
-  OpenLoopKind kind(*world, std::move(video));
+  std::vector<AcquiredFrame> kept;
+  OpenLoopKind kind(*world, std::move(video), c.monte_carlo_starts > 0 ? &kept : nullptr);
   auto frames = RunTrackingLoop(kind, *tracker, c.max_frames);
   if (!frames) return std::unexpected(frames.error());
   if (auto ok = kind.Finish(); !ok) return std::unexpected(ok.error());
-  OpenLoopRun run{c, std::move(*frames), 0};
+  OpenLoopRun run{c, std::move(*frames), 0, std::nullopt};
   run.model_switches = ModelSwitches(run.frames);
+  if (c.monte_carlo_starts > 0) {
+    auto mc = RunStartMonteCarlo({c.initial_error, c.monte_carlo_starts, c.converge_within_frames}, kept, tc,
+                                 world->tracker_camera(), &world->scene());
+    if (!mc) return std::unexpected(mc.error());
+    run.monte_carlo = std::move(*mc);
+  }
   return run;
 }
 
@@ -205,11 +243,15 @@ std::string OpenLoopSummaryJson(const OpenLoopRun& run) {
     j["space_range_m"] = {s.ToSpaceDistance(run.frames.front().distance_m),
                           s.ToSpaceDistance(run.frames.back().distance_m)};
   }
+  if (run.monte_carlo) j["initial_error_monte_carlo"] = StartMonteCarloJson(*run.monte_carlo);
   return j.dump(2) + "\n";
 }
 
 std::expected<void, std::string> WriteOpenLoopOutputs(const OpenLoopRun& run, const std::filesystem::path& out_dir) {
   if (auto ok = core::WriteFileAtomically(out_dir / "frames.csv", FramesCsv(run.frames)); !ok) return ok;
+  if (run.monte_carlo) {
+    if (auto ok = core::WriteFileAtomically(out_dir / "starts.csv", StartsCsv(*run.monte_carlo)); !ok) return ok;
+  }
   return core::WriteFileAtomically(out_dir / "summary.json", OpenLoopSummaryJson(run));
 }
 

@@ -23,11 +23,64 @@ std::expected<void, core::InputError> ReadSeed(const YamlFields& root, std::uint
 
 std::filesystem::path Resolve(const YamlFields& f, const std::string& value) { return f.PathOf(value); }
 
-// initial_error: {translation_pct, rotation_deg, seed}: the first pose given to the tracker.
-std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, core::InitialPoseError& e) {
+// render.distortion: {k1, k2, p1, p2, k3}, the blur fields, and the root's
+// calibration_error: {focal_pct, principal_point_px: [dx, dy], k1_pct}.
+std::expected<void, core::InputError> ReadImperfectCamera(const YamlFields& root, const YamlFields& render,
+                                                          ImperfectCamera& c) {
+  auto lens = render.Child("distortion");
+  if (!lens) return std::unexpected(lens.error());
+  HOMING_TRY(lens->AllowOnly({"k1", "k2", "p1", "p2", "k3"}));
+  double* terms[] = {&c.lens.k1, &c.lens.k2, &c.lens.p1, &c.lens.p2, &c.lens.k3};
+  const char* names[] = {"k1", "k2", "p1", "p2", "k3"};
+  for (int i = 0; i < 5; ++i) {
+    HOMING_TRY(lens->Read(names[i], *terms[i]));
+    if (!(std::abs(*terms[i]) <= 10.0)) return std::unexpected(lens->ErrorAt(names[i], "must be in [-10, 10]"));
+  }
+  HOMING_TRY(render.Read("defocus_sigma_px", c.defocus_sigma_px));
+  if (!(c.defocus_sigma_px >= 0.0 && c.defocus_sigma_px <= 20.0))
+    return std::unexpected(render.ErrorAt("defocus_sigma_px", "must be in [0, 20] px"));
+  HOMING_TRY(render.Read("motion_blur_px", c.motion_blur_px));
+  if (!(c.motion_blur_px >= 0.0 && c.motion_blur_px <= 50.0))
+    return std::unexpected(render.ErrorAt("motion_blur_px", "must be in [0, 50] px"));
+  HOMING_TRY(render.Read("motion_blur_angle_deg", c.motion_blur_angle_deg));
+  if (!(std::abs(c.motion_blur_angle_deg) <= 360.0))
+    return std::unexpected(render.ErrorAt("motion_blur_angle_deg", "must be in [-360, 360] deg"));
+  auto cal = root.Child("calibration_error");
+  if (!cal) return std::unexpected(cal.error());
+  HOMING_TRY(cal->AllowOnly({"focal_pct", "principal_point_px", "k1_pct"}));
+  HOMING_TRY(cal->Read("focal_pct", c.calibration.focal_pct));
+  if (!(std::abs(c.calibration.focal_pct) <= 50.0))
+    return std::unexpected(cal->ErrorAt("focal_pct", "must be in [-50, 50] %"));
+  std::vector<double> pp;
+  HOMING_TRY(cal->Read("principal_point_px", pp));
+  if (!pp.empty() && pp.size() != 2) return std::unexpected(cal->ErrorAt("principal_point_px", "must be [dx, dy]"));
+  if (pp.size() == 2) c.calibration.principal_point_px = core::Vec2(pp[0], pp[1]);
+  if (!(c.calibration.principal_point_px.cwiseAbs().maxCoeff() <= 1000.0))
+    return std::unexpected(cal->ErrorAt("principal_point_px", "each must be within 1000 px"));
+  HOMING_TRY(cal->Read("k1_pct", c.calibration.k1_pct));
+  if (!(std::abs(c.calibration.k1_pct) <= 1000.0))
+    return std::unexpected(cal->ErrorAt("k1_pct", "must be in [-1000, 1000] %"));
+  return {};
+}
+
+// initial_error: {translation_pct, rotation_deg, seed}: the first pose given to the tracker;
+// where the kind has one, its Monte Carlo: {monte_carlo_starts, converge_within_frames}.
+std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, core::InitialPoseError& e,
+                                                       OpenLoopConfig* monte_carlo = nullptr) {
   auto f = root.Child("initial_error");
   if (!f) return std::unexpected(f.error());
-  HOMING_TRY(f->AllowOnly({"translation_pct", "rotation_deg", "seed"}));
+  if (monte_carlo != nullptr) {
+    HOMING_TRY(
+        f->AllowOnly({"translation_pct", "rotation_deg", "seed", "monte_carlo_starts", "converge_within_frames"}));
+    HOMING_TRY(f->Read("monte_carlo_starts", monte_carlo->monte_carlo_starts));
+    HOMING_TRY(f->Read("converge_within_frames", monte_carlo->converge_within_frames));
+    if (monte_carlo->monte_carlo_starts < 0 || monte_carlo->monte_carlo_starts > 10000)
+      return std::unexpected(f->ErrorAt("monte_carlo_starts", "must be in [0, 10000]"));
+    if (monte_carlo->converge_within_frames < 1 || monte_carlo->converge_within_frames > 2000)
+      return std::unexpected(f->ErrorAt("converge_within_frames", "must be in [1, 2000]"));
+  } else {
+    HOMING_TRY(f->AllowOnly({"translation_pct", "rotation_deg", "seed"}));
+  }
   HOMING_TRY(f->Read("translation_pct", e.translation_pct));
   HOMING_TRY(f->Read("rotation_deg", e.rotation_deg));
   HOMING_TRY(ReadSeed(*f, e.seed));
@@ -97,21 +150,29 @@ std::expected<void, core::InputError> ReadLargeMotionOptions(const YamlFields& r
   return {};
 }
 
-// render: {supersampling, read_noise_electrons, shot_noise[, mli_roughness]}.
+// render: {supersampling, read_noise_electrons, shot_noise[, mli_roughness][, distortion,
+// defocus_sigma_px, motion_blur_px, motion_blur_angle_deg]}.
 std::expected<void, core::InputError> ReadRender(const YamlFields& root, int& supersampling,
-                                                 double& read_noise_electrons, bool& shot_noise,
-                                                 double* mli_roughness) {
+                                                 double& read_noise_electrons, bool& shot_noise, double* mli_roughness,
+                                                 ImperfectCamera* imperfect = nullptr) {
   auto render = root.Child("render");
   if (!render) return std::unexpected(render.error());
-  if (mli_roughness != nullptr) {
+  if (mli_roughness != nullptr && imperfect != nullptr) {
+    HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise", "mli_roughness", "distortion",
+                                  "defocus_sigma_px", "motion_blur_px", "motion_blur_angle_deg"}));
+  } else if (imperfect != nullptr) {
+    HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise", "distortion",
+                                  "defocus_sigma_px", "motion_blur_px", "motion_blur_angle_deg"}));
+  } else if (mli_roughness != nullptr) {
     HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise", "mli_roughness"}));
-    HOMING_TRY(render->Read("mli_roughness", *mli_roughness));
   } else {
     HOMING_TRY(render->AllowOnly({"supersampling", "read_noise_electrons", "shot_noise"}));
   }
+  if (mli_roughness != nullptr) HOMING_TRY(render->Read("mli_roughness", *mli_roughness));
   HOMING_TRY(render->Read("supersampling", supersampling));
   HOMING_TRY(render->Read("read_noise_electrons", read_noise_electrons));
   HOMING_TRY(render->Read("shot_noise", shot_noise));
+  if (imperfect != nullptr) HOMING_TRY(ReadImperfectCamera(root, *render, *imperfect));
   return {};
 }
 
@@ -208,15 +269,15 @@ std::expected<void, core::InputError> ParseLighting(const YamlFields& root, sim:
 std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
   OpenLoopConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target",
-                             "render", "max_frames", "initial_error", "lighting", "switch_models_on_light_change",
-                             "tracker", "camera"}));
+                             "render", "max_frames", "initial_error", "calibration_error", "lighting",
+                             "switch_models_on_light_change", "tracker", "camera"}));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(root.Read("configuration", c.configuration));
   HOMING_TRY(root.Read("rate_hz", c.rate_hz));
   HOMING_TRY(root.Read("speed_m_s", c.speed_m_s));
   HOMING_TRY(root.Read("max_frames", c.max_frames));
-  HOMING_TRY(ReadInitialError(root, c.initial_error));
+  HOMING_TRY(ReadInitialError(root, c.initial_error, &c));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.klt));
   std::string camera;
@@ -237,7 +298,8 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   if (!target) return std::unexpected(target.error());
   HOMING_TRY(target->AllowOnly({"wing_angle_deg"}));
   HOMING_TRY(target->Read("wing_angle_deg", c.wing_angle_deg));
-  HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness));
+  HOMING_TRY(
+      ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
@@ -246,9 +308,10 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
 std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(const YamlFields& root) {
   TranslationSweepConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configurations", "distances_m", "axes", "rate_hz", "travel_px",
-                             "max_speed_px", "resolution_px", "tracker", "render"}));
+                             "max_speed_px", "resolution_px", "tracker", "render", "initial_error"}));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
+  HOMING_TRY(ReadInitialError(root, c.initial_error));
   HOMING_TRY(root.Read("configurations", c.configurations));
   HOMING_TRY(root.Read("distances_m", c.distances_m));
   HOMING_TRY(root.Read("axes", c.axes));
@@ -267,7 +330,7 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
 std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& root) {
   SequenceConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "images", "camera", "models", "initial_pose", "ground_truth", "mesh",
-                             "first_frame", "max_frames", "rate_hz", "tracker"}));
+                             "first_frame", "max_frames", "rate_hz", "tracker", "initial_error"}));
   HOMING_TRY(root.Read("name", c.name));
   std::string images, camera, initial_pose, ground_truth, mesh;
   HOMING_TRY(root.Read("images", images));
@@ -317,6 +380,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
     c.models.push_back(model);
   }
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
+  HOMING_TRY(ReadInitialError(root, c.initial_error));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;
 }
@@ -325,9 +389,11 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
   ClosedLoopConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "law", "lambda", "rate_hz", "start_distance_m",
                              "approach_angle_deg", "start_offset_deg", "flyaround_distance_m", "final_distance_m",
-                             "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "lab", "render", "lighting"}));
+                             "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "lab", "render", "lighting",
+                             "initial_error", "calibration_error"}));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
+  HOMING_TRY(ReadInitialError(root, c.initial_error));
   HOMING_TRY(root.Read("law", c.law));
   HOMING_TRY(root.Read("lambda", c.lambda));
   HOMING_TRY(root.Read("rate_hz", c.rate_hz));
@@ -348,7 +414,7 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
     return std::unexpected(lab->ErrorAt("rail_length_m", "must be in (0, 10] m"));
   if (!c.mockup_position_m.allFinite())
     return std::unexpected(lab->ErrorAt("mockup_position_m", "must be three finite numbers"));
-  HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
+  HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
   return c;

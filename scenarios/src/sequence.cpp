@@ -308,7 +308,7 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   auto truth = GroundTruth::Open(c.ground_truth);
   if (!truth) return std::unexpected(core::Error::BadInput(truth.error()));
 
-  tracker->Initialize(*start);
+  tracker->Initialize(core::PerturbPose(*start, c.initial_error, 0));
   SequenceKind kind(c, *frames, *truth, camera->width_px(), camera->height_px(), video_path);
   auto records = RunTrackingLoop(kind, *tracker, c.max_frames);
   if (!records) return std::unexpected(records.error());

@@ -1,5 +1,8 @@
 #include "homing/scenarios/tracking_loop.hpp"
 
+#include <algorithm>
+#include <cmath>
+
 #include <fmt/format.h>
 
 #include "homing/core/so3.hpp"
@@ -119,6 +122,13 @@ int ModelSwitches(const std::vector<FrameRecord>& frames) {
   return switches;
 }
 
+bool FalseConfident(const FrameRecord& f) {
+  if (!f.cMo_true || f.state != "NORMAL") return false;
+  const double t_pct = std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]);
+  const double r_deg = std::hypot(f.err_deg[0], f.err_deg[1], f.err_deg[2]);
+  return !(t_pct <= kFalseConfidentPct) || (f.oriented && !(r_deg <= kFalseConfidentDeg));
+}
+
 nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   std::vector<double> e[6], ms;
   int tracked = 0;
@@ -137,6 +147,7 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   const nlohmann::json m = StatsJson(ms, false);
   j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
   if (truth) {
+    j["false_confident_frames"] = std::ranges::count_if(frames, FalseConfident);
     j["error"] = PoseErrorJson(e);
     if (!oriented) {  // a point target has no orientation to be wrong about
       for (const char* key : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) j["error"].erase(key);

@@ -98,7 +98,7 @@ SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c,
   };
   auto tracker = tracker::edge::EdgeTracker::Create(TrackerFor(configuration, world.params(), c), cam, &world.scene());
   if (!tracker) return trial;
-  tracker->Initialize(pose_at(0));
+  tracker->Initialize(core::PerturbPose(pose_at(0), c.initial_error, 0));  // every trial the same draw
   trial.followed = true;
   TrialKind kind{world, trial, d, moving_frames, pose_at, {}};
   (void)RunTrackingLoop(kind, *tracker);  // the kind never fails: it renders and scores
@@ -108,6 +108,7 @@ SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c,
 }  // namespace
 
 std::expected<void, std::string> TranslationSweepConfig::Validate() const {
+  if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
   if (configurations.empty() || distances_m.empty() || axes.empty())
     return std::unexpected(std::string("configurations, distances_m and axes must not be empty"));
   for (const auto& cfg : configurations)

@@ -65,6 +65,31 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
   }
 }
 
+// Issue 12: the short closed loop under realistic.yaml's imperfections (distorted lens,
+// defocus, motion blur, a calibration 0.5 % / 2 px / 10 % k1 off, a start 2 % and 3 deg
+// off) still docks within 1 mm and 0.5 deg of the true docking pose, and the tracker's
+// health never says NORMAL while its pose is wrong.
+TEST(ClosedLoop, RealisticCameraAndStartStillDockWithinAMillimetre) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/realistic.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  const ClosedLoopConfig realistic = std::get<ClosedLoopConfig>(*loaded);
+  EXPECT_DOUBLE_EQ(realistic.imperfect_camera.calibration.focal_pct, 0.5);
+  EXPECT_DOUBLE_EQ(realistic.imperfect_camera.calibration.k1_pct, 10.0);
+  EXPECT_DOUBLE_EQ(realistic.initial_error.rotation_deg, 3.0);
+  ClosedLoopConfig c = Short("2.5d");
+  c.imperfect_camera = realistic.imperfect_camera;
+  c.initial_error = realistic.initial_error;
+  const auto run = RunClosedLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  const auto j = nlohmann::json::parse(ClosedLoopSummaryJson(*run));
+  std::printf("realistic: %s\n", j["final_error"].dump().c_str());
+  EXPECT_TRUE(run->converged);
+  EXPECT_LT(run->final_t_m, 1e-3);
+  EXPECT_LT(run->final_r_deg, 0.5);
+  EXPECT_EQ(j["tracked_frames"], j["frames"]);
+  EXPECT_EQ(j["false_confident_frames"], 0);
+}
+
 // Seed 004's own start (1.56 m, 35 deg off the docking axis) in seed_approach.yaml's lab:
 // the arm reaches it with room to move, tracks from the first frame and keeps the target
 // in view (the first 3 s; the whole run is `homing run`'s, 7162 frames). A mock-up moved

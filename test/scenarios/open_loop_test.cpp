@@ -3,6 +3,8 @@
 // targets, half the seed's own results: x, y < 0.04 %, z < 0.25 %, rotation < 1 deg.
 #include <gtest/gtest.h>
 
+#include "homing/core/so3.hpp"
+
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
@@ -72,30 +74,60 @@ void ExpectWithinTargets(const OpenLoopRun& run) {
   for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
 }
 
-// Issue 12's imperfect start, a short version of its 100-start campaign: from 2 % / 3 deg
-// off the truth in random directions, every start converges to the nominal accuracy
-// (x, y < 0.04 %, z < 0.25 %, rotation < 1 deg) within 15 frames and stays there.
+// Issue 12's imperfect start, a short version of its 100-start Monte Carlo
+// (scenarios/rendezvous/initial_error.yaml): from 2 % / 3 deg off the truth in random
+// directions, every start converges to the nominal accuracy (x, y < 0.04 %, z < 0.25 %,
+// rotation < 1 deg) within 15 frames and stays there.
 TEST(OpenLoop, StartsTwoPercentAndThreeDegreesOffConvergeWithinFifteenFrames) {
-  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
-    OpenLoopConfig c = ShortNominal();
-    c.max_frames = 30;
-    c.initial_error = {.translation_pct = 2.0, .rotation_deg = 3.0, .seed = seed};
-    const auto run = RunOpenLoop(c);
-    ASSERT_TRUE(run) << run.error().ToString();
-    ASSERT_EQ(run->frames.size(), 30u);
-    for (std::size_t k = 15; k < run->frames.size(); ++k) {
-      const FrameRecord& f = run->frames[k];
-      EXPECT_TRUE(f.tracked) << "seed " << seed << " frame " << k;
-      EXPECT_LT(std::abs(f.err_pct[0]), 0.04) << "seed " << seed << " frame " << k;
-      EXPECT_LT(std::abs(f.err_pct[1]), 0.04) << "seed " << seed << " frame " << k;
-      EXPECT_LT(std::abs(f.err_pct[2]), 0.25) << "seed " << seed << " frame " << k;
-      for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(f.err_deg[a]), 1.0) << "seed " << seed << " frame " << k;
-    }
-    // The start really was off: the first frame's error is far outside those bounds
-    // before the tracker's first update has pulled it in.
-    const core::SE3 start = core::PerturbPose(OpenLoopTrajectory(c, 0.0)->cMo, c.initial_error, 0);
-    EXPECT_NEAR((start.translation() - OpenLoopTrajectory(c, 0.0)->cMo.translation()).norm(), 0.02 * 0.70, 1e-9);
+  OpenLoopConfig c = ShortNominal();
+  c.max_frames = 18;
+  c.initial_error = {.translation_pct = 2.0, .rotation_deg = 3.0, .seed = 3};
+  c.monte_carlo_starts = 24;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_TRUE(run->monte_carlo);
+  ASSERT_EQ(run->monte_carlo->starts.size(), 24u);
+  for (const StartOutcome& s : run->monte_carlo->starts) {
+    EXPECT_TRUE(s.converged) << "draw " << s.draw << " frames to converge " << s.frames_to_converge;
+    EXPECT_TRUE(WithinNominalAccuracy(s.last)) << "draw " << s.draw;
   }
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
+  EXPECT_EQ(j["initial_error_monte_carlo"]["converged"], 24);
+  // Draw 0 is the run's own start, and the starts really were off by the exact error.
+  EXPECT_EQ(run->frames.front().tracked, run->monte_carlo->starts.front().last.tracked);
+  const core::SE3 truth = OpenLoopTrajectory(c, 0.0)->cMo;
+  for (std::uint64_t draw : {0u, 5u}) {
+    const core::SE3 start = core::PerturbPose(truth, c.initial_error, draw);
+    EXPECT_NEAR((start.translation() - truth.translation()).norm(), 0.02 * 0.70, 1e-9);
+    EXPECT_NEAR(core::LogSO3(start.rotation() * truth.rotation().transpose()).norm(), 3.0 * core::kDeg, 1e-9);
+  }
+}
+
+// Issue 12's imperfect camera (scenarios/rendezvous/realistic.yaml, short): through the
+// distorted, defocused, motion-blurred renders and a calibration 0.5 % / 2 px / 10 % k1
+// off, from a 2 % / 3 deg start, every frame is tracked and the error is the calibration's
+// own geometric bias (x: -2 px / fx, z: +0.5 % from the longer focal length) within the
+// nominal accuracy (0.04 %, 0.25 %), rotation < 1 deg, health never NORMAL while wrong.
+TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/realistic.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  c.start_distance_m = 0.70;
+  c.max_frames = 30;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  const auto world = OpenLoopWorld::Create(c);
+  ASSERT_TRUE(world);
+  const double fx = world->camera().As<core::PinholeCamera>()->fx;
+  const double bias_x_pct = -100.0 * c.imperfect_camera.calibration.principal_point_px.x() / fx;
+  for (const FrameRecord& f : run->frames) {
+    EXPECT_TRUE(f.tracked) << f.index;
+    EXPECT_NEAR(f.err_pct[0], bias_x_pct, 0.04) << f.index;
+    EXPECT_NEAR(f.err_pct[1], 0.0, 0.04) << f.index;
+    EXPECT_NEAR(f.err_pct[2], c.imperfect_camera.calibration.focal_pct, 0.25) << f.index;
+    for (int a = 0; a < 3; ++a) EXPECT_LT(std::abs(f.err_deg[a]), 1.0) << f.index;
+  }
+  EXPECT_EQ(nlohmann::json::parse(OpenLoopSummaryJson(*run))["false_confident_frames"], 0);
 }
 
 // The final translation through C2's switch from the far to the near model (0.43 m, left

@@ -9,6 +9,8 @@
 #include <limits>
 
 #include "homing/core/look_at.hpp"
+#include "homing/core/pose_perturbation.hpp"
+#include "homing/core/so3.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
@@ -235,6 +237,7 @@ TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
     EdgeTrackerConfig config;
     config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
     config.pyramid_levels = levels;
+    config.acquisition_pyramid_levels = 0;  // the per-frame search, not the first frame's from a prior
     auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
     ASSERT_TRUE(tracker);
     tracker->Initialize(shifted(24.0));  // the previous frame's pose: 24 px to the side
@@ -254,6 +257,7 @@ TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
   config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
   config.pyramid_levels = 2;
   config.constant_velocity = true;
+  config.acquisition_pyramid_levels = 0;
   auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
   ASSERT_TRUE(tracker);
   tracker->Initialize(shifted(-50.0));
@@ -263,6 +267,38 @@ TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
     EXPECT_TRUE(r.target_found) << k;
     EXPECT_LT((r.cMo.translation() - pose.translation()).head<2>().norm() / m_per_px, 0.5) << k;
   }
+}
+
+// The first frame's search from an uncertain prior (issue 12): from 2 % / 3 deg off the
+// truth in ten random directions at 1.2 m, the first frame lands within the nominal
+// accuracy every time; without it (the per-frame search only) some starts stay off.
+TEST(EdgeTracker, FirstFrameSearchPullsInATwoPercentThreeDegreePrior) {
+  const World w = MakeWorld();
+  const SE3 truth = CameraLookingAt(Vec3(0.3, 0.1, 1.15), Vec3(0, 0, 0));
+  const cv::Mat image = Render(w, truth, 2);
+  const core::InitialPoseError error{.translation_pct = 2.0, .rotation_deg = 3.0, .seed = 7};
+  int off_without = 0;
+  for (const int acquisition : {2, 0}) {
+    EdgeTrackerConfig config;
+    config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+    config.acquisition_pyramid_levels = acquisition;
+    for (std::uint64_t draw = 0; draw < 10; ++draw) {
+      auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+      ASSERT_TRUE(tracker);
+      tracker->Initialize(core::PerturbPose(truth, error, draw));
+      const EdgeTrackResult r = tracker->Track(image);
+      const Vec3 dt_pct = 100.0 * (r.cMo.translation() - truth.translation()) / truth.translation().norm();
+      const double rot_deg = core::LogSO3(r.cMo.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
+      const bool within = r.target_found && std::abs(dt_pct.x()) < 0.04 && std::abs(dt_pct.y()) < 0.04 &&
+                          std::abs(dt_pct.z()) < 0.25 && rot_deg < 1.0;
+      if (acquisition > 0) {
+        EXPECT_TRUE(within) << "draw " << draw << ": " << dt_pct.transpose() << " %, " << rot_deg << " deg";
+      } else {
+        off_without += within ? 0 : 1;
+      }
+    }
+  }
+  EXPECT_GE(off_without, 3);
 }
 
 // Re-initialisation from 2D-3D correspondences after a loss: eight mock-up corners

@@ -32,6 +32,16 @@ std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
   if (pyramid_levels < 0 || pyramid_levels > 4) {
     return std::unexpected(fmt::format("pyramid_levels must be in [0, 4] (got {})", pyramid_levels));
   }
+  if (acquisition_pyramid_levels < 0 || acquisition_pyramid_levels > 4) {
+    return std::unexpected(
+        fmt::format("acquisition_pyramid_levels must be in [0, 4] (got {})", acquisition_pyramid_levels));
+  }
+  if (!(acquisition_offset_pct >= 0.0 && acquisition_offset_pct <= 20.0)) {
+    return std::unexpected(fmt::format("acquisition_offset_pct must be in [0, 20] (got {})", acquisition_offset_pct));
+  }
+  if (acquisition_searches < 1 || acquisition_searches > 50) {
+    return std::unexpected(fmt::format("acquisition_searches must be in [1, 50] (got {})", acquisition_searches));
+  }
   return {};
 }
 
@@ -49,16 +59,25 @@ std::shared_ptr<const models::RayScene> KltScene(const models::RayScene* scene, 
   return std::make_shared<const models::RayScene>(std::move(*own));
 }
 
+// A search step from an uncertain prior moves the target by at most a fifth of its
+// distance and 15 deg: a larger one is a divergence on too few or wrong edges.
+bool PlausibleStep(const core::SE3& from, const core::SE3& to) {
+  const double d = from.translation().norm();
+  const double angle_rad = core::LogSO3(to.rotation() * from.rotation().transpose()).norm();
+  return to.translation().z() > 0.0 && (to.translation() - from.translation()).norm() < 0.2 * d &&
+         angle_rad < 15.0 * M_PI / 180.0;
+}
+
 }  // namespace
 
 EdgeTracker::EdgeTracker(EdgeTrackerConfig config, core::Camera camera, const models::RayScene* scene)
     : config_(std::move(config)), camera_(std::move(camera)) {
   // The camera of pyramid level p: x_p = x_0 / 2^p (core/image_pyramid.hpp).
-  for (int p = 0; p <= config_.pyramid_levels; ++p)
-    pyramid_cameras_.push_back(camera_.ScaledImage(1.0 / double(1 << p)));
+  const int pyramid = std::max(config_.pyramid_levels, config_.acquisition_pyramid_levels);
+  for (int p = 0; p <= pyramid; ++p) pyramid_cameras_.push_back(camera_.ScaledImage(1.0 / double(1 << p)));
   for (const ModelLevel& l : config_.levels) {
     modalities_.emplace_back();
-    for (int p = 0; p <= config_.pyramid_levels; ++p) {
+    for (int p = 0; p <= pyramid; ++p) {
       // A coarse level samples as densely along the model as full resolution does and
       // keeps the same border in full-resolution pixels; R stays R (the point of it).
       EdgeTrackerParams params = l.params;
@@ -92,6 +111,7 @@ void EdgeTracker::Initialize(const core::SE3& cMo) {
   cMo_ = cMo;
   status_ = core::ClearTrackerStatus();
   initialized_ = true;
+  first_frame_ = true;
   forced_level_ = -1;
   have_velocity_ = false;
   velocity_.setZero();
@@ -204,6 +224,53 @@ core::SE3 EdgeTracker::SearchCoarse(const cv::Mat& gray, core::SE3 pose) {
   return pose;
 }
 
+core::SE3 EdgeTracker::DescendFromPrior(const std::vector<cv::Mat>& pyramid, core::SE3 pose) {
+  const EdgeTrackerParams& p = config_.levels[level_].params;
+  const int coarsest = static_cast<int>(pyramid.size()) - 1;
+  for (int l = coarsest; l >= 0; --l) {
+    EdgeModality& edges = modalities_[level_][l];
+    // The coarsest level sees the target smallest: it fixes the image-plane motion only;
+    // the scale joins on the levels below, the out-of-plane rotation at full resolution.
+    PoseOptimizerOptions options{.max_iterations = p.max_iterations, .convergence_px = p.convergence_px};
+    if (l > 0) options.free_dof << true, true, l < coarsest, false, false, true;
+    for (int s = 0; s < config_.acquisition_searches; ++s) {
+      edges.Reset();  // no contrast memory yet: the prior's sites may sit on other edges
+      edges.ComputeCorrespondences(pyramid[l], pose);
+      Modality* const one[] = {&edges};
+      const PoseSolution sol = OptimizePose(one, pose, options);
+      if (sol.used_residuals < 12 || sol.failed || !PlausibleStep(pose, sol.cMo)) break;
+      pose = sol.cMo;
+    }
+    edges.Reset();
+  }
+  return pose;
+}
+
+core::SE3 EdgeTracker::SearchFromPrior(const cv::Mat& gray, const core::SE3& prior) {
+  const std::vector<cv::Mat> pyramid = core::BuildPyramid(gray, config_.acquisition_pyramid_levels + 1, 32);
+  // Starts: the prior and, on a grid about it across the line of sight, the prior shifted
+  // by acquisition_offset_pct of the distance, so an edge one spacing away cannot capture
+  // the search. Each descends coarse to fine; the start whose pose matches the most
+  // sites at full resolution (fresh contrasts) wins, the prior on a tie.
+  const double step_m = 0.01 * config_.acquisition_offset_pct * prior.translation().norm();
+  std::vector<core::Vec3> offsets_m{core::Vec3::Zero()};
+  for (int dy = -1; step_m > 0.0 && dy <= 1; ++dy)
+    for (int dx = -1; dx <= 1; ++dx)
+      if (dx != 0 || dy != 0) offsets_m.emplace_back(dx * step_m, dy * step_m, 0.0);
+  EdgeModality& edges = modalities_[level_].front();
+  core::SE3 best = prior;
+  double best_found = -1.0;
+  for (const core::Vec3& offset_m : offsets_m) {
+    const core::SE3 start(prior.rotation(), prior.translation() + offset_m);
+    const core::SE3 pose = DescendFromPrior(pyramid, start);
+    edges.Reset();
+    edges.ComputeCorrespondences(gray, pose);
+    if (edges.FoundFraction() > best_found) best_found = edges.FoundFraction(), best = pose;
+  }
+  edges.Reset();
+  return best;
+}
+
 PoseSolution EdgeTracker::Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out) {
   const ModelLevel& level = config_.levels[level_];
   const EdgeTrackerParams& p = level.params;
@@ -268,7 +335,12 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   // Constant-velocity prediction from the last two tracked poses.
   core::SE3 pose = config_.constant_velocity && have_velocity_ ? core::SE3::Exp(velocity_) * cMo_ : cMo_;
   // Coarse to fine: one search and update per pyramid level, coarsest first.
-  if (config_.pyramid_levels > 0 && config_.levels[level_].modalities.edge) pose = SearchCoarse(gray, pose);
+  if (first_frame_ && config_.acquisition_pyramid_levels > 0 && config_.levels[level_].modalities.edge) {
+    pose = SearchFromPrior(gray, pose);
+  } else if (config_.pyramid_levels > 0 && config_.levels[level_].modalities.edge) {
+    pose = SearchCoarse(gray, pose);
+  }
+  first_frame_ = false;
   const PoseSolution sol = Refine(gray, pose, out);
   last_found_fraction_ = out.found_fraction;
   out.residual_rms_px = sol.residual_rms;

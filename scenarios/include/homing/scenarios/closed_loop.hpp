@@ -14,7 +14,9 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
+#include "homing/scenarios/imperfect_camera.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 
@@ -23,8 +25,9 @@ namespace homing::scenarios {
 struct ClosedLoopConfig {
   std::string name = "strong_light";
   std::uint64_t seed = 1;
-  std::string law = "2.5d";  // 2.5d | pbvs | ibvs
-  double lambda = 0.6;       // servo gain (1/s)
+  std::string law = "2.5d";              // 2.5d | pbvs | ibvs
+  double lambda = 0.6;                   // servo gain (1/s)
+  core::InitialPoseError initial_error;  // the tracker's first pose, off the truth (issue 12)
   double rate_hz = 15.0;
   double start_distance_m = 1.2;
   double approach_angle_deg = 20.0;
@@ -44,6 +47,7 @@ struct ClosedLoopConfig {
   core::Vec3 mockup_position_m{0.2, 0.74, 1.83};
   int supersampling = 1;
   double read_noise_electrons = 8.0;
+  ImperfectCamera imperfect_camera;  // lens distortion, blur, the tracker's calibration error (issue 12)
   bool shot_noise = true;
   sim::LightingSchedule lighting;  // empty: strong sun
 

@@ -18,6 +18,8 @@
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/models/satellite.hpp"
+#include "homing/scenarios/imperfect_camera.hpp"
+#include "homing/scenarios/start_monte_carlo.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/sim/renderer.hpp"
@@ -44,11 +46,16 @@ struct OpenLoopConfig {
   sim::LightingSchedule lighting;              // empty: the nominal sun
   bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
   core::InitialPoseError initial_error;        // of the first pose given to the tracker (issue 12)
-  bool constant_velocity = false;              // the tracker's large-motion options (off: seed 004)
+  // > 0: after the run, its frames are tracked again from this many starts drawn with
+  // initial_error (draw 0 is the run's own start); the run then needs max_frames.
+  int monte_carlo_starts = 0;
+  int converge_within_frames = 15;
+  bool constant_velocity = false;  // the tracker's large-motion options (off: seed 004)
   int pyramid_levels = 0;
   tracker::edge::ModalitySet modalities;  // of every level: edges, KLT points or both
   tracker::klt::KltParams klt;
   std::filesystem::path camera_file;  // any camera file (pinhole, CAHVOR, ...); empty: the lab pinhole
+  ImperfectCamera imperfect_camera;   // lens distortion, blur, the tracker's calibration error
 
   std::expected<void, std::string> Validate() const;
 };
@@ -57,6 +64,7 @@ struct OpenLoopRun {
   OpenLoopConfig config;
   std::vector<FrameRecord> frames;
   int model_switches = 0;
+  std::optional<StartMonteCarlo> monte_carlo;
 };
 
 // The scripted camera pose (cMo) at time t, with its phase name; nullopt after the end.
@@ -78,7 +86,8 @@ class OpenLoopWorld {
   const OpenLoopConfig& config() const { return config_; }
   const models::SatelliteParams& params() const { return params_; }
   const models::RayScene& scene() const { return *scene_; }
-  const core::Camera& camera() const { return camera_; }
+  const core::Camera& camera() const { return camera_; }                  // the one that renders
+  const core::Camera& tracker_camera() const { return tracker_camera_; }  // the one the tracker is told
   const sim::LightingSchedule& lighting() const { return schedule_; }
 
  private:
@@ -86,7 +95,7 @@ class OpenLoopWorld {
   OpenLoopConfig config_;
   models::SatelliteParams params_;
   std::shared_ptr<const models::RayScene> scene_;
-  core::Camera camera_;
+  core::Camera camera_, tracker_camera_;
   std::shared_ptr<const sim::Renderer> renderer_;
   sim::LightingSchedule schedule_;
 };
@@ -95,7 +104,7 @@ class OpenLoopWorld {
 std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& config,
                                                     const std::filesystem::path& video_path = {});
 std::string OpenLoopSummaryJson(const OpenLoopRun& run);
-// summary.json and frames.csv, atomically.
+// summary.json and frames.csv (and starts.csv for a Monte Carlo run), atomically.
 std::expected<void, std::string> WriteOpenLoopOutputs(const OpenLoopRun& run, const std::filesystem::path& out_dir);
 
 }  // namespace homing::scenarios

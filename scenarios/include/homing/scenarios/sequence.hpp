@@ -16,6 +16,7 @@
 
 #include "homing/core/error.hpp"
 #include "homing/core/input_error.hpp"
+#include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
@@ -38,11 +39,12 @@ struct SequenceConfig {
   std::filesystem::path camera;
   std::vector<SequenceModel> models;
   std::filesystem::path initial_pose;
-  std::string ground_truth;    // optional: pattern/folder of pose files, or a .csv
-  std::filesystem::path mesh;  // optional: a mesh file (assimp) in the object frame
-  int first_frame = 0;         // first index of a pattern
-  int max_frames = 0;          // 0: all
-  double rate_hz = 30.0;       // for the time column
+  core::InitialPoseError initial_error;  // initial_pose perturbed by this (issue 12)
+  std::string ground_truth;              // optional: pattern/folder of pose files, or a .csv
+  std::filesystem::path mesh;            // optional: a mesh file (assimp) in the object frame
+  int first_frame = 0;                   // first index of a pattern
+  int max_frames = 0;                    // 0: all
+  double rate_hz = 30.0;                 // for the time column
   bool constant_velocity = false;
   int pyramid_levels = 0;
 

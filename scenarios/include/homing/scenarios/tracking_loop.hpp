@@ -109,9 +109,15 @@ std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, T& 
   return records;
 }
 
+// Health that is wrong (issue 12): the tracker says NORMAL while its pose is off the
+// truth by more than 1 % of the distance or 2 deg (the rotation only where oriented).
+inline constexpr double kFalseConfidentPct = 1.0;
+inline constexpr double kFalseConfidentDeg = 2.0;
+bool FalseConfident(const FrameRecord& f);
+
 // The one recorder: frames.csv's common columns (each kind may append its own), and the
 // summary keys every run has (frames, tracked_frames, model_switches, ms_per_frame, and
-// error where there is ground truth).
+// error and false_confident_frames where there is ground truth).
 std::string FrameCsvHeader();
 std::string FrameCsvColumns(const FrameRecord& f);  // no line end: a kind appends its own
 std::string FramesCsv(const std::vector<FrameRecord>& frames);

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/pose_perturbation.hpp"
 
 namespace homing::scenarios {
 
@@ -24,8 +25,9 @@ struct TranslationSweepConfig {
   std::vector<double> distances_m{0.3, 0.5, 0.9, 1.3};
   std::vector<std::string> axes{"x", "y"};
   double rate_hz = 15.0;
-  double travel_px = 160.0;    // image distance the target covers in one trial
-  double max_speed_px = 96.0;  // the search stops here
+  core::InitialPoseError initial_error;  // the tracker's first pose, off the truth (issue 12)
+  double travel_px = 160.0;              // image distance the target covers in one trial
+  double max_speed_px = 96.0;            // the search stops here
   double resolution_px = 0.25;
   // The tracker's large-motion options (seed 004 had neither).
   bool constant_velocity = true;

@@ -32,6 +32,15 @@ struct EdgeTrackerConfig {
   // (nominal C2: rotation error max 1.19 deg with it, 0.79 without).
   bool constant_velocity = false;
   int pyramid_levels = 0;
+  // The first frame after Initialize starts from a prior that may be a few percent and
+  // degrees off (a hand-over from acquisition, a navigation filter): it searches coarse to
+  // fine over this many extra pyramid levels, solving all six DOF at each, with this many
+  // correspondence searches per level (0 levels: the first frame is tracked as any other).
+  int acquisition_pyramid_levels = 2;
+  int acquisition_searches = 4;
+  // ... from the prior and from eight starts about it, shifted across the line of sight by
+  // this percentage of the distance (0: from the prior only).
+  double acquisition_offset_pct = 1.5;
   core::TrackerStateParams state;
 
   std::expected<void, std::string> Validate() const;
@@ -98,6 +107,9 @@ class EdgeTracker {
   bool SwitchLevel(double distance_m);
   // Coarse-to-fine: image-plane motion from the coarse pyramid levels (edges only).
   core::SE3 SearchCoarse(const cv::Mat& gray, core::SE3 pose);
+  // The first frame's wide search from an uncertain prior: coarse to fine, six DOF.
+  core::SE3 SearchFromPrior(const cv::Mat& gray, const core::SE3& prior);
+  core::SE3 DescendFromPrior(const std::vector<cv::Mat>& pyramid, core::SE3 pose);
   // The full-resolution correspondence and update iterations of the level's modalities.
   PoseSolution Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out);
   bool Found(const PoseSolution& sol, const core::SE3& pose, const EdgeTrackResult& out) const;
@@ -117,6 +129,7 @@ class EdgeTracker {
   int level_ = 0;
   int forced_level_ = -1;
   bool initialized_ = false;
+  bool first_frame_ = false;  // the next Track is the first since Initialize
 };
 
 }  // namespace homing::tracker::edge

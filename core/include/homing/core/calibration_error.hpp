@@ -1,0 +1,26 @@
+#pragma once
+// An imperfect calibration (issue 12): the camera a tracker is told it has, off the one
+// that made the images by a relative focal-length error, a principal-point offset and a
+// relative error of the first radial distortion term, as a calibration leaves them.
+#include <expected>
+#include <string>
+
+#include "homing/core/camera.hpp"
+#include "homing/core/types.hpp"
+
+namespace homing::core {
+
+struct CalibrationError {
+  double focal_pct = 0.0;                  // fx, fy scaled by (1 + focal_pct / 100)
+  Vec2 principal_point_px = Vec2::Zero();  // added to (cx, cy)
+  double k1_pct = 0.0;                     // k1 scaled by (1 + k1_pct / 100)
+
+  std::expected<void, std::string> Validate() const;
+  bool IsZero() const { return focal_pct == 0.0 && principal_point_px.isZero() && k1_pct == 0.0; }
+};
+
+// `camera` with the error applied; a pinhole model only (the others' calibrations have
+// other parameters), unless the error is zero.
+std::expected<Camera, std::string> WithCalibrationError(const Camera& camera, const CalibrationError& error);
+
+}  // namespace homing::core

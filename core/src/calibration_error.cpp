@@ -1,0 +1,34 @@
+#include "homing/core/calibration_error.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+namespace homing::core {
+
+std::expected<void, std::string> CalibrationError::Validate() const {
+  if (!(std::abs(focal_pct) <= 50.0))
+    return std::unexpected(fmt::format("focal_pct must be in [-50, 50] (got {})", focal_pct));
+  if (!principal_point_px.allFinite() || !(principal_point_px.cwiseAbs().maxCoeff() <= 1000.0))
+    return std::unexpected(std::string("principal_point_px must be finite and within 1000 px"));
+  if (!(std::abs(k1_pct) <= 1000.0))
+    return std::unexpected(fmt::format("k1_pct must be in [-1000, 1000] (got {})", k1_pct));
+  return {};
+}
+
+std::expected<Camera, std::string> WithCalibrationError(const Camera& camera, const CalibrationError& error) {
+  if (auto ok = error.Validate(); !ok) return std::unexpected(ok.error());
+  if (error.IsZero()) return camera;
+  const auto* pinhole = std::get_if<PinholeCamera>(&camera.model());
+  if (pinhole == nullptr) return std::unexpected(std::string("a calibration error applies to a pinhole camera only"));
+  PinholeCamera told = *pinhole;
+  told.fx *= 1.0 + 0.01 * error.focal_pct;
+  told.fy *= 1.0 + 0.01 * error.focal_pct;
+  told.cx += error.principal_point_px.x();
+  told.cy += error.principal_point_px.y();
+  told.distortion.k1 *= 1.0 + 0.01 * error.k1_pct;
+  if (auto ok = told.Validate(); !ok) return std::unexpected(ok.error());
+  return Camera(told);
+}
+
+}  // namespace homing::core

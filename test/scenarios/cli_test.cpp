@@ -69,6 +69,35 @@ TEST(Cli, ValidateReportsFileLineAndField) {
             std::string::npos)
       << r.output;
 
+  // Issue 12's fields, each located at its own value.
+  const auto bad_calibration = Temp("bad_calibration.yaml");
+  Write(bad_calibration, "kind: open_loop\ncalibration_error:\n  focal_pct: 80\n");
+  r = RunCli("validate " + bad_calibration.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("bad_calibration.yaml:3:14: calibration_error.focal_pct: must be in [-50, 50] %"),
+            std::string::npos)
+      << r.output;
+  const auto bad_blur = Temp("bad_blur.yaml");
+  Write(bad_blur, "kind: closed_loop\nrender:\n  motion_blur_px: -2\n");
+  r = RunCli("validate " + bad_blur.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("bad_blur.yaml:3:19: render.motion_blur_px: must be in [0, 50] px"), std::string::npos)
+      << r.output;
+  const auto bad_starts = Temp("bad_starts.yaml");
+  Write(bad_starts, "kind: open_loop\ninitial_error: {translation_pct: 2, monte_carlo_starts: -3}\n");
+  r = RunCli("validate " + bad_starts.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("bad_starts.yaml:2:57: initial_error.monte_carlo_starts: must be in [0, 10000]"),
+            std::string::npos)
+      << r.output;
+  const auto sweep_error = Temp("sweep_error.yaml");
+  Write(sweep_error, "kind: translation_sweep\ninitial_error: {rotation_deg: 200}\n");
+  r = RunCli("validate " + sweep_error.string());
+  EXPECT_EQ(r.code, 3);
+  EXPECT_NE(r.output.find("sweep_error.yaml:2:31: initial_error.rotation_deg: must be in [0, 180] deg"),
+            std::string::npos)
+      << r.output;
+
   const auto not_number = Temp("nan.yaml");
   Write(not_number, "kind: point_approach\ntarget:\n  range_m: .nan\n");
   r = RunCli("validate " + not_number.string());

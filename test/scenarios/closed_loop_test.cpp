@@ -77,6 +77,8 @@ TEST(ClosedLoop, RealisticCameraAndStartStillDockWithinAMillimetre) {
   EXPECT_DOUBLE_EQ(realistic.imperfect_camera.calibration.k1_pct, 10.0);
   EXPECT_DOUBLE_EQ(realistic.initial_error.rotation_deg, 3.0);
   ClosedLoopConfig c = Short("2.5d");
+  c.final_distance_m =
+      realistic.final_distance_m;  // the calibration's bias grows with the distance: dock where it counts
   c.imperfect_camera = realistic.imperfect_camera;
   c.initial_error = realistic.initial_error;
   const auto run = RunClosedLoop(c);

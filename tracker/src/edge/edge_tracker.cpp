@@ -59,6 +59,9 @@ std::shared_ptr<const models::RayScene> KltScene(const models::RayScene* scene, 
   return std::make_shared<const models::RayScene>(std::move(*own));
 }
 
+// How much larger a fraction of found sites a shifted start needs to replace the prior's.
+constexpr double kShiftedStartMargin = 0.1;
+
 // A search step from an uncertain prior moves the target by at most a fifth of its
 // distance and 15 deg: a larger one is a divergence on too few or wrong edges.
 bool PlausibleStep(const core::SE3& from, const core::SE3& to) {
@@ -250,25 +253,34 @@ core::SE3 EdgeTracker::SearchFromPrior(const cv::Mat& gray, const core::SE3& pri
   const std::vector<cv::Mat> pyramid = core::BuildPyramid(gray, config_.acquisition_pyramid_levels + 1, 32);
   // Starts: the prior and, on a grid about it across the line of sight, the prior shifted
   // by acquisition_offset_pct of the distance, so an edge one spacing away cannot capture
-  // the search. Each descends coarse to fine; the start whose pose matches the most
-  // sites at full resolution (fresh contrasts) wins, the prior on a tie.
+  // the search. Each descends coarse to fine and is scored by the fraction of sites its
+  // pose matches at full resolution (fresh contrasts); a shifted start replaces the
+  // prior's descent only when it matches clearly more (a wrong lock matched 0.44-0.63 of
+  // the sites where the right pose matched 0.8-0.98; on the singular view, where every
+  // pose matches about 0.3, the prior's stands).
   const double step_m = 0.01 * config_.acquisition_offset_pct * prior.translation().norm();
-  std::vector<core::Vec3> offsets_m{core::Vec3::Zero()};
+  std::vector<core::Vec3> offsets_m{core::Vec3::Zero()};  // [0]: the prior itself
   for (int dy = -1; step_m > 0.0 && dy <= 1; ++dy)
     for (int dx = -1; dx <= 1; ++dx)
       if (dx != 0 || dy != 0) offsets_m.emplace_back(dx * step_m, dy * step_m, 0.0);
   EdgeModality& edges = modalities_[level_].front();
-  core::SE3 best = prior;
-  double best_found = -1.0;
-  for (const core::Vec3& offset_m : offsets_m) {
-    const core::SE3 start(prior.rotation(), prior.translation() + offset_m);
-    const core::SE3 pose = DescendFromPrior(pyramid, start);
+  auto descend = [&](const core::Vec3& offset_m, double& found) {
+    const core::SE3 pose = DescendFromPrior(pyramid, core::SE3(prior.rotation(), prior.translation() + offset_m));
     edges.Reset();
     edges.ComputeCorrespondences(gray, pose);
-    if (edges.FoundFraction() > best_found) best_found = edges.FoundFraction(), best = pose;
+    found = edges.FoundFraction();
+    return pose;
+  };
+  double prior_found = 0.0, best_found = -1.0;
+  const core::SE3 from_prior = descend(core::Vec3::Zero(), prior_found);
+  core::SE3 best = from_prior;
+  for (std::size_t i = 1; i < offsets_m.size(); ++i) {
+    double found = 0.0;
+    const core::SE3 pose = descend(offsets_m[i], found);
+    if (found > best_found) best_found = found, best = pose;
   }
   edges.Reset();
-  return best;
+  return best_found > prior_found + kShiftedStartMargin ? best : from_prior;
 }
 
 PoseSolution EdgeTracker::Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out) {

@@ -198,7 +198,17 @@ int main(int argc, char** argv) {
   bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
   int bench_frames = 0, bench_stride = 1;
   double bench_peer_threshold = 2000.0;
-  bench->add_option("--peer-threshold", bench_peer_threshold, "edge: ViSP's vpMe likelihood threshold")
+  int bench_peer_mask_size = 3;
+  bool bench_peer_scanline = true;
+  bench
+      ->add_option("--visp-threshold,--peer-threshold", bench_peer_threshold,
+                   "edge: the tuned ViSP peer's vpMe likelihood threshold")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+  bench->add_option("--visp-mask-size", bench_peer_mask_size, "edge: the tuned ViSP peer's vpMe mask size (odd)")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 15));
+  bench->add_option("--visp-scanline", bench_peer_scanline, "edge: the tuned ViSP peer's scan-line visibility")
       ->capture_default_str();
   bench->add_option("--frames", bench_frames, "edge: at most this many frames (0: the whole approach)");
   bench->add_option("--stride", bench_stride, "edge: every n-th frame of the approach (larger motion per frame)");
@@ -225,7 +235,9 @@ int main(int argc, char** argv) {
 
   try {
     if (*validate) return ValidateFiles(validate_files);
-    if (*bench) return RunBench(bench_name, bench_out, {bench_frames, bench_stride, bench_peer_threshold});
+    if (*bench)
+      return RunBench(bench_name, bench_out,
+                      {bench_frames, bench_stride, bench_peer_threshold, bench_peer_mask_size, bench_peer_scanline});
     // Commands that write files: list them, or say why they could not be written.
     auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
       if (!written) return Fail(homing::core::Error::Io(written.error()));

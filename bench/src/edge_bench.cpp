@@ -44,22 +44,53 @@ struct Score {
   }
 };
 
-// ViSP's vpMe for one of C2's levels: seed 004 Table I's range, sample step and K; its
-// documented defaults for the rest (180 masks, mu1 = mu2 = 0.5), except the two a user
-// tunes first, chosen by a sweep on these frames (bench/README.md): 3 x 3 masks (the
-// mock-up's thin panels and small dishes; 5 x 5 doubles ViSP's error) and the likelihood
-// threshold.
-visp::VispMbSettings VispLevel(const tracker::edge::EdgeTrackerParams& p, double threshold) {
+// ViSP 3.5 as it comes: vpMe() (range 4, sample step 10, likelihood threshold 1500, 5 x 5
+// masks, 180 of them, mu1 = mu2 = 0.5), vpMbTracker's 30 iterations, faces appearing and
+// disappearing at 89 deg, no scan-line visibility (back faces only). The same for both levels.
+visp::VispMbSettings VispDefaults() {
+  visp::VispMbSettings s;
+  s.me_range = 4;
+  s.me_sample_step = 10.0;
+  s.me_threshold = 1500.0;
+  s.me_mask_size = 5;
+  s.me_mask_number = 180;
+  s.me_mu1 = s.me_mu2 = 0.5;
+  s.max_iterations = 30;
+  s.angle_appear_deg = s.angle_disappear_deg = 89.0;
+  s.scanline_visibility = false;
+  return s;
+}
+
+// The tuned peer for one of C2's levels: seed 004 Table I's range, sample step and K, the
+// faces' angles homing uses; ViSP's defaults for the rest (180 masks, mu1 = mu2 = 0.5)
+// except the settings a user tunes first, chosen by a sweep on these frames
+// (bench/README.md): the mask size (3 x 3: the mock-up's thin panels and small dishes;
+// 5 x 5 doubles ViSP's error), the likelihood threshold and scan-line visibility.
+visp::VispMbSettings VispTuned(const tracker::edge::EdgeTrackerParams& p, const EdgeBenchOptions& o) {
   visp::VispMbSettings s;
   s.me_range = p.search_range_px;
   s.me_sample_step = p.sample_step_px;
-  s.me_threshold = threshold;
-  s.me_mask_size = 3;
+  s.me_threshold = o.peer_me_threshold;
+  s.me_mask_size = o.peer_mask_size;
   s.max_iterations = p.max_iterations;
   s.angle_appear_deg = p.face_appear_deg;
   s.angle_disappear_deg = p.face_disappear_deg;
-  s.scanline_visibility = true;
+  s.scanline_visibility = o.peer_scanline;
   return s;
+}
+
+nlohmann::json SettingsJson(const visp::VispMbSettings& s) {
+  return {{"me_range", s.me_range},
+          {"me_sample_step", s.me_sample_step},
+          {"me_threshold", s.me_threshold},
+          {"me_mask_size", s.me_mask_size},
+          {"me_mask_number", s.me_mask_number},
+          {"me_mu1", s.me_mu1},
+          {"me_mu2", s.me_mu2},
+          {"max_iterations", s.max_iterations},
+          {"angle_appear_deg", s.angle_appear_deg},
+          {"angle_disappear_deg", s.angle_disappear_deg},
+          {"scanline_visibility", s.scanline_visibility}};
 }
 
 struct Frames {
@@ -68,14 +99,17 @@ struct Frames {
 };
 
 // homing's tracker with the given modalities on every frame, from the true first pose;
-// Track() timed alone (the same scope as the peer's).
+// Track() timed alone (the same scope as the peer's). scene: the mesh for visibility by
+// ray casts, or nullptr for the .cao's own faces' back-face tests (less than ViSP's
+// scan-line visibility on the same faces: no occlusion).
 std::expected<Score, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld& world,
                                                   std::vector<tracker::edge::ModelLevel> levels, const Frames& f,
-                                                  tracker::edge::ModalitySet modalities, int& target_found) {
+                                                  tracker::edge::ModalitySet modalities, const models::RayScene* scene,
+                                                  int& target_found) {
   tracker::edge::EdgeTrackerConfig tc;
   for (auto& l : levels) l.modalities = modalities;
   tc.levels = std::move(levels);
-  auto ours = tracker::edge::EdgeTracker::Create(tc, world.tracker_camera(), &world.scene());
+  auto ours = tracker::edge::EdgeTracker::Create(tc, world.tracker_camera(), scene);
   if (!ours) return std::unexpected(core::Error::BadInput(ours.error()));
   ours->Initialize(f.truth.front());
   Score score;
@@ -91,11 +125,11 @@ std::expected<Score, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld
 
 // ViSP's vpMbGenericTracker on the same frames from the same pose, switching its model
 // where homing's hysteresis does (far -> near below 0.41 m); peer_failures counts the
-// frames where it threw and kept its last pose.
+// frames where it threw and kept its last pose. settings: one per level.
 std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& world,
                                                 const std::vector<tracker::edge::ModelLevel>& levels,
                                                 const std::vector<std::string>& cao, const Frames& f,
-                                                double me_threshold, int& peer_failures) {
+                                                const std::vector<visp::VispMbSettings>& settings, int& peer_failures) {
   const auto* pinhole = world.tracker_camera().As<core::PinholeCamera>();
   if (pinhole == nullptr || !pinhole->distortion.IsZero())
     return std::unexpected(
@@ -104,7 +138,7 @@ std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& 
   const visp::VispPinhole vcam{cam.fx, cam.fy, cam.cx, cam.cy};
   visp::VispMbTracker visp;
   int level = 0;
-  if (!visp.Configure(VispLevel(levels[0].params, me_threshold), vcam, cao[0]))
+  if (!visp.Configure(settings[0], vcam, cao[0]))
     return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
   const std::vector<cv::Mat>& frames = f.images;
   const std::vector<core::SE3>& truth = f.truth;
@@ -122,8 +156,7 @@ std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& 
     const double d = peer_pose.translation().norm();
     if (level == 0 && d < levels[0].min_distance_m - switch_hysteresis_m) {
       level = 1;
-      if (!visp.Reload(image.data, image.cols, image.rows, static_cast<int>(image.step),
-                       VispLevel(levels[1].params, me_threshold), cao[1])) {
+      if (!visp.Reload(image.data, image.cols, image.rows, static_cast<int>(image.step), settings[1], cao[1])) {
         return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
       }
     }
@@ -137,6 +170,60 @@ std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& 
   }
 
   return peer_score;
+}
+
+struct Runs {
+  Score ours, cao_only, hybrid, tuned, peer_default;
+  int ours_found = 0, cao_only_found = 0, hybrid_found = 0, tuned_failures = 0, default_failures = 0;
+  std::vector<visp::VispMbSettings> tuned_settings;
+};
+
+// {speed, accuracy} of `ours` against `peer`: peer ms / ours ms, peer err_t / ours err_t.
+nlohmann::json Ratios(const Score& ours, const Score& peer) {
+  const double ms = Score::Mean(ours.ms), t = Score::Mean(ours.err_t_mm);
+  return {{"speed", ms > 0 ? Score::Mean(peer.ms) / ms : 0.0},
+          {"accuracy", t > 0 ? Score::Mean(peer.err_t_mm) / t : 0.0}};
+}
+
+nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
+  nlohmann::json j;
+  j["stride"] = o.stride;
+  j["scenario"] = "rendezvous/nominal (C2, 15 Hz)";
+  j["ours"] = r.ours.Json();
+  j["ours"]["target_found"] = r.ours_found;
+  j["ours"]["modalities"] = "edge";
+  j["ours"]["visibility"] = "ray casts on the mock-up's mesh";
+  j["ours_cao_only"] = r.cao_only.Json();
+  j["ours_cao_only"]["target_found"] = r.cao_only_found;
+  j["ours_cao_only"]["visibility"] = "back-face tests on the .cao faces (no occlusion)";
+  j["ours_edge_klt"] = r.hybrid.Json();
+  j["ours_edge_klt"]["target_found"] = r.hybrid_found;
+  j["ours_edge_klt"]["modalities"] = "edge+klt";
+  j["peer_tuned"] = r.tuned.Json();
+  j["peer_tuned"]["name"] = "ViSP 3.5 vpMbGenericTracker (EDGE_TRACKER), tuned";
+  j["peer_tuned"]["exceptions"] = r.tuned_failures;
+  j["peer_tuned"]["settings"] = {SettingsJson(r.tuned_settings[0]), SettingsJson(r.tuned_settings[1])};
+  j["peer_default"] = r.peer_default.Json();
+  j["peer_default"]["name"] = "ViSP 3.5 vpMbGenericTracker (EDGE_TRACKER), its defaults";
+  j["peer_default"]["exceptions"] = r.default_failures;
+  j["peer_default"]["settings"] = SettingsJson(VispDefaults());
+  j["peer"] = j["peer_tuned"];  // the row issue 4 compared with
+  j["ratios"] = {{"ours_vs_peer_tuned", Ratios(r.ours, r.tuned)},
+                 {"ours_vs_peer_default", Ratios(r.ours, r.peer_default)},
+                 {"ours_cao_only_vs_peer_tuned", Ratios(r.cao_only, r.tuned)},
+                 {"ours_cao_only_vs_peer_default", Ratios(r.cao_only, r.peer_default)}};
+  j["speed_ratio"] = j["ratios"]["ours_vs_peer_tuned"]["speed"];
+  j["accuracy_ratio"] = j["ratios"]["ours_vs_peer_tuned"]["accuracy"];
+  const double ours_ms = Score::Mean(r.ours.ms);
+  j["edge_klt_cost_ratio"] = ours_ms > 0 ? Score::Mean(r.hybrid.ms) / ours_ms : 0.0;
+  j["reproduce"] = fmt::format("homing bench edge --visp-threshold {} --visp-mask-size {} --visp-scanline {}{}",
+                               o.peer_me_threshold, o.peer_mask_size, o.peer_scanline ? "true" : "false",
+                               o.stride > 1 ? fmt::format(" --stride {}", o.stride) : std::string());
+  j["note"] =
+      "tracked: frames within 1 % of the distance and 2 deg of the truth; ms: Track() only, single thread; "
+      "ratios: speed = peer ms / ours ms, accuracy = peer err_t / ours err_t (edges alone, as the peer); "
+      "edge_klt_cost_ratio = hybrid ms / edge-only ms";
+  return j;
 }
 
 }  // namespace
@@ -174,40 +261,25 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
   }
   if (frames.empty()) return std::unexpected(core::Error::BadInput(std::string("no frames")));
 
-  // homing: edges alone (the configuration compared with the peer), then edges + KLT.
-  int ours_flagged = 0, hybrid_flagged = 0;
-  const auto ours_score = TrackWithHoming(*world, levels, rendered, {true, false}, ours_flagged);
-  if (!ours_score) return std::unexpected(ours_score.error());
-  const auto hybrid_score = TrackWithHoming(*world, levels, rendered, {true, true}, hybrid_flagged);
-  if (!hybrid_score) return std::unexpected(hybrid_score.error());
-  int peer_failures = 0;
-  const auto peer = TrackWithVisp(*world, levels, cao, rendered, o.peer_me_threshold, peer_failures);
-  if (!peer) return std::unexpected(peer.error());
-  const Score& peer_score = *peer;
-
-  nlohmann::json j;
+  // homing: edges alone with the mesh's visibility, with the .cao's alone (the information
+  // ViSP has), then edges + KLT; ViSP tuned and at its own defaults.
+  Runs runs;
+  auto ours = TrackWithHoming(*world, levels, rendered, {true, false}, &world->scene(), runs.ours_found);
+  if (!ours) return std::unexpected(ours.error());
+  auto cao_only = TrackWithHoming(*world, levels, rendered, {true, false}, nullptr, runs.cao_only_found);
+  if (!cao_only) return std::unexpected(cao_only.error());
+  auto hybrid = TrackWithHoming(*world, levels, rendered, {true, true}, &world->scene(), runs.hybrid_found);
+  if (!hybrid) return std::unexpected(hybrid.error());
+  runs.tuned_settings = {VispTuned(levels[0].params, o), VispTuned(levels[1].params, o)};
+  auto tuned = TrackWithVisp(*world, levels, cao, rendered, runs.tuned_settings, runs.tuned_failures);
+  if (!tuned) return std::unexpected(tuned.error());
+  auto peer_default =
+      TrackWithVisp(*world, levels, cao, rendered, {VispDefaults(), VispDefaults()}, runs.default_failures);
+  if (!peer_default) return std::unexpected(peer_default.error());
+  runs.ours = std::move(*ours), runs.cao_only = std::move(*cao_only), runs.hybrid = std::move(*hybrid);
+  runs.tuned = std::move(*tuned), runs.peer_default = std::move(*peer_default);
+  nlohmann::json j = BenchJson(runs, o);
   j["frames"] = frames.size();
-  j["stride"] = o.stride;
-  j["scenario"] = "rendezvous/nominal (C2, 15 Hz)";
-  j["ours"] = ours_score->Json();
-  j["ours"]["target_found"] = ours_flagged;
-  j["ours"]["modalities"] = "edge";
-  j["ours_edge_klt"] = hybrid_score->Json();
-  j["ours_edge_klt"]["target_found"] = hybrid_flagged;
-  j["ours_edge_klt"]["modalities"] = "edge+klt";
-  j["peer"] = peer_score.Json();
-  j["peer"]["name"] = "ViSP 3.5 vpMbGenericTracker (EDGE_TRACKER, scan-line visibility)";
-  j["peer"]["exceptions"] = peer_failures;
-  j["peer"]["me_threshold"] = o.peer_me_threshold;
-  const double ours_ms = Score::Mean(ours_score->ms), peer_ms = Score::Mean(peer_score.ms);
-  j["edge_klt_cost_ratio"] = ours_ms > 0 ? Score::Mean(hybrid_score->ms) / ours_ms : 0.0;
-  j["speed_ratio"] = ours_ms > 0 ? peer_ms / ours_ms : 0.0;
-  const double ours_t = Score::Mean(ours_score->err_t_mm), peer_t = Score::Mean(peer_score.err_t_mm);
-  j["accuracy_ratio"] = ours_t > 0 ? peer_t / ours_t : 0.0;
-  j["note"] =
-      "tracked: frames within 1 % of the distance and 2 deg of the truth; ms: Track() only, single thread; "
-      "accuracy_ratio = peer err_t / ours err_t (edges alone, as the peer); edge_klt_cost_ratio = hybrid ms / "
-      "edge-only ms";
   const std::string text = j.dump(2) + "\n";
   if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
     return std::unexpected(core::Error::Io(ok.error()));

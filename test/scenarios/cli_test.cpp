@@ -166,6 +166,28 @@ TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
   EXPECT_NEAR(j["edge_klt_cost_ratio"].get<double>(),
               j["ours_edge_klt"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
   EXPECT_TRUE(std::filesystem::exists(out / "models" / "mockup_far.cao"));
+  // Issue 12's fair peer rows: ViSP at its own defaults and tuned (its settings written so
+  // the command reproduces it), homing with the .cao's visibility alone, and their ratios.
+  for (const char* who : {"peer_default", "peer_tuned", "ours_cao_only"}) {
+    EXPECT_GT(j[who]["ms_per_frame"].get<double>(), 0.0) << who;
+    EXPECT_TRUE(j[who].contains("err_t_mm_mean")) << who;
+  }
+  EXPECT_EQ(j["peer_default"]["settings"]["max_iterations"], 30);
+  EXPECT_EQ(j["peer_default"]["settings"]["angle_appear_deg"], 89.0);
+  EXPECT_EQ(j["peer_tuned"]["settings"][0]["me_mask_size"], 3);
+  EXPECT_EQ(j["ours_cao_only"]["tracked"], 24);  // the .cao's faces alone still track these frames
+  EXPECT_NEAR(j["ratios"]["ours_cao_only_vs_peer_tuned"]["speed"].get<double>(),
+              j["peer_tuned"]["ms_per_frame"].get<double>() / j["ours_cao_only"]["ms_per_frame"].get<double>(), 1e-9);
+  EXPECT_NE(j["reproduce"].get<std::string>().find("--visp-threshold 2000 --visp-mask-size 3 --visp-scanline true"),
+            std::string::npos);
+  // A setting from the command line reaches the tuned peer.
+  const auto swept = Temp("bench_edge_swept");
+  const Result r2 = RunCli("bench edge --frames 4 --visp-threshold 500 --visp-mask-size 5 --out " + swept.string());
+  ASSERT_EQ(r2.code, 0) << r2.output;
+  std::ifstream in2(swept / "bench.json");
+  const auto j2 = nlohmann::json::parse(in2);
+  EXPECT_EQ(j2["peer_tuned"]["settings"][1]["me_threshold"], 500.0);
+  EXPECT_EQ(j2["peer_tuned"]["settings"][1]["me_mask_size"], 5);
 }
 
 }  // namespace

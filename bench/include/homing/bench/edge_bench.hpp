@@ -14,9 +14,13 @@ namespace homing::bench {
 struct EdgeBenchOptions {
   int max_frames = 0;  // 0: the whole approach (1804 frames at 15 Hz)
   int stride = 1;      // every stride-th frame (larger inter-frame motion)
-  // ViSP's moving-edge likelihood threshold (vpMe::setThreshold, not normalised in 3.5);
-  // the default is the best of a sweep on these frames (bench/README.md).
+  // The tuned ViSP peer (`peer_tuned`): its moving-edge likelihood threshold
+  // (vpMe::setThreshold, not normalised in 3.5), mask size and scan-line visibility; the
+  // defaults are the best of a sweep on these frames (bench/README.md), seed 004 Table I's
+  // R, S and K per level. `peer_default` runs ViSP 3.5's own defaults beside it.
   double peer_me_threshold = 2000.0;
+  int peer_mask_size = 3;
+  bool peer_scanline = true;
 };
 
 // Writes out_dir/bench.json (and the .cao files given to ViSP) and returns the JSON text.

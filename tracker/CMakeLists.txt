@@ -3,6 +3,7 @@ homing_library(NAME tracker
     src/edge/edge_modality.cpp
     src/edge/edge_params.cpp
     src/edge/edge_tracker.cpp
+    src/edge/illumination_monitor.cpp
     src/edge/moving_edge.cpp
     src/klt/klt_modality.cpp
     src/pose_optimizer.cpp

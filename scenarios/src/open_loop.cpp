@@ -16,6 +16,7 @@
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/edge/illumination_monitor.hpp"
 #include "run_summary.hpp"
 
 namespace homing::scenarios {
@@ -139,8 +140,8 @@ class OpenLoopKind {
     if (k == 0) {
       tracker.Initialize(core::PerturbPose(point->cMo, c.initial_error, 0));  // the true start, perturbed
     }
-    ApplyLightingEvent(t, tracker);
     world_.Render(k, point->cMo, buffers_);
+    ApplyLightingEvent(k, tracker);
     AcquiredFrame frame{buffers_.image, t, -1, point->phase, point->cMo, std::nullopt};
     if (kept_ != nullptr) kept_->push_back({frame.image.clone(), t, -1, point->phase, point->cMo, std::nullopt});
     return frame;
@@ -157,31 +158,32 @@ class OpenLoopKind {
   }
 
   std::expected<void, core::Error> Finish() { return OverlayVideo::CloseIfOpen(video_); }
+  const std::vector<LightEvent>& events() const { return events_; }
 
  private:
   // Seed 004 IV.C.3: in low light the panels vanish and the antennas carry the tracking,
-  // so the near model (index 1) is used; in good light the distance decides. (The light
-  // level here is the simulator's; issue 12 detects the event from the image.)
-  void ApplyLightingEvent(double t, tracker::edge::EdgeTracker& tracker) {
+  // so the near model (index 1) is used; in good light the distance decides. The event is
+  // detected from the frame's image alone (tracker::edge::IlluminationMonitor), never from
+  // the simulator's light.
+  void ApplyLightingEvent(int k, tracker::edge::EdgeTracker& tracker) {
     const OpenLoopConfig& c = world_.config();
-    const int light = world_.lighting().IndexAt(t);
-    if (light != last_light_ && c.switch_models_on_light_change && c.configuration == "C2") {
-      double sun = 0.0;
-      for (const auto& s : world_.lighting().entries[light].lighting.suns) sun += s.irradiance;
-      if (sun < 0.3) {
-        tracker.ForceLevel(1);
-      } else {
-        tracker.ReleaseLevel();
-      }
+    const auto event = monitor_.Update(buffers_.image);
+    if (!event) return;
+    events_.push_back({k, *event == tracker::edge::LightLevel::kLow ? "low" : "good"});
+    if (!c.switch_models_on_light_change || c.configuration != "C2") return;
+    if (*event == tracker::edge::LightLevel::kLow) {
+      tracker.ForceLevel(1);
+    } else {
+      tracker.ReleaseLevel();
     }
-    last_light_ = light;
   }
 
   const OpenLoopWorld& world_;
   std::optional<OverlayVideo> video_;
   std::vector<AcquiredFrame>* kept_;
   sim::RenderOutput buffers_;
-  int last_light_ = -1;
+  tracker::edge::IlluminationMonitor monitor_;
+  std::vector<LightEvent> events_;
 };
 
 }  // namespace
@@ -222,7 +224,7 @@ std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, con
   auto frames = RunTrackingLoop(kind, *tracker, c.max_frames);
   if (!frames) return std::unexpected(frames.error());
   if (auto ok = kind.Finish(); !ok) return std::unexpected(ok.error());
-  OpenLoopRun run{c, std::move(*frames), 0, std::nullopt};
+  OpenLoopRun run{c, std::move(*frames), 0, std::nullopt, kind.events()};
   run.model_switches = ModelSwitches(run.frames);
   if (c.monte_carlo_starts > 0) {
     auto mc = RunStartMonteCarlo({c.initial_error, c.monte_carlo_starts, c.converge_within_frames}, kept, tc,
@@ -244,6 +246,9 @@ std::string OpenLoopSummaryJson(const OpenLoopRun& run) {
                           s.ToSpaceDistance(run.frames.back().distance_m)};
   }
   if (run.monte_carlo) j["initial_error_monte_carlo"] = StartMonteCarloJson(*run.monte_carlo);
+  j["illumination_events"] = nlohmann::json::array();
+  for (const LightEvent& e : run.light_events)
+    j["illumination_events"].push_back({{"frame", e.frame}, {"level", e.level}});
   return j.dump(2) + "\n";
 }
 

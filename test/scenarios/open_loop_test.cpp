@@ -130,6 +130,24 @@ TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy
   EXPECT_EQ(nlohmann::json::parse(OpenLoopSummaryJson(*run))["false_confident_frames"], 0);
 }
 
+// Issue 12: illumination.yaml's first light change (7 s, frame 105) is found in the image
+// alone, on that very frame, and the multi-model solution forces the near model from it;
+// nothing before it is an event.
+TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/illumination.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  c.max_frames = 110;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_EQ(run->light_events.size(), 1u);
+  EXPECT_EQ(run->light_events[0].frame, 105);
+  EXPECT_EQ(run->light_events[0].level, "low");
+  EXPECT_EQ(run->frames[104].level, 0);  // the far model until the event ...
+  EXPECT_EQ(run->frames[105].level, 1);  // ... the near one from it
+  for (const FrameRecord& f : run->frames) EXPECT_TRUE(f.tracked) << f.index;
+}
+
 // The final translation through C2's switch from the far to the near model (0.43 m, left
 // 0.02 m below it).
 TEST(OpenLoop, ShortFinalTranslationThroughTheModelSwitch) {

@@ -60,11 +60,18 @@ struct OpenLoopConfig {
   std::expected<void, std::string> Validate() const;
 };
 
+// An illumination event the tracker side detected from the image (issue 12).
+struct LightEvent {
+  int frame = 0;
+  std::string level;  // "low" or "good"
+};
+
 struct OpenLoopRun {
   OpenLoopConfig config;
   std::vector<FrameRecord> frames;
   int model_switches = 0;
   std::optional<StartMonteCarlo> monte_carlo;
+  std::vector<LightEvent> light_events;  // summary illumination_events
 };
 
 // The scripted camera pose (cMo) at time t, with its phase name; nullopt after the end.

@@ -7,12 +7,13 @@
 namespace homing::core {
 
 std::expected<void, std::string> CalibrationError::Validate() const {
-  if (!(std::abs(focal_pct) <= 50.0))
-    return std::unexpected(fmt::format("focal_pct must be in [-50, 50] (got {})", focal_pct));
-  if (!principal_point_px.allFinite() || !(principal_point_px.cwiseAbs().maxCoeff() <= 1000.0))
-    return std::unexpected(std::string("principal_point_px must be finite and within 1000 px"));
-  if (!(std::abs(k1_pct) <= 1000.0))
-    return std::unexpected(fmt::format("k1_pct must be in [-1000, 1000] (got {})", k1_pct));
+  if (!(std::abs(focal_pct) <= kMaxFocalErrorPct))
+    return std::unexpected(fmt::format("focal_pct must be in [-{0}, {0}] (got {1})", kMaxFocalErrorPct, focal_pct));
+  if (!principal_point_px.allFinite() || !(principal_point_px.cwiseAbs().maxCoeff() <= kMaxPrincipalPointErrorPx))
+    return std::unexpected(
+        fmt::format("principal_point_px must be finite and within {} px", kMaxPrincipalPointErrorPx));
+  if (!(std::abs(k1_pct) <= kMaxK1ErrorPct))
+    return std::unexpected(fmt::format("k1_pct must be in [-{0}, {0}] (got {1})", kMaxK1ErrorPct, k1_pct));
   return {};
 }
 

@@ -7,14 +7,14 @@ namespace homing::scenarios {
 
 std::expected<void, std::string> ImperfectCamera::Validate() const {
   for (const double k : lens.ToArray()) {
-    if (!(std::abs(k) <= 10.0))
+    if (!(std::abs(k) <= kMaxLensTerm))
       return std::unexpected(std::string("render.distortion: every term must be in [-10, 10]"));
   }
-  if (!(defocus_sigma_px >= 0.0 && defocus_sigma_px <= 20.0))
+  if (!(defocus_sigma_px >= 0.0 && defocus_sigma_px <= kMaxDefocusSigmaPx))
     return std::unexpected(std::string("render.defocus_sigma_px must be in [0, 20]"));
-  if (!(motion_blur_px >= 0.0 && motion_blur_px <= 50.0))
+  if (!(motion_blur_px >= 0.0 && motion_blur_px <= kMaxMotionBlurPx))
     return std::unexpected(std::string("render.motion_blur_px must be in [0, 50]"));
-  if (!(std::abs(motion_blur_angle_deg) <= 360.0))
+  if (!(std::abs(motion_blur_angle_deg) <= kMaxMotionBlurAngleDeg))
     return std::unexpected(std::string("render.motion_blur_angle_deg must be in [-360, 360]"));
   if (auto ok = calibration.Validate(); !ok) return std::unexpected("calibration_error: " + ok.error());
   return {};

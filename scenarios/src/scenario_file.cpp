@@ -34,32 +34,36 @@ std::expected<void, core::InputError> ReadImperfectCamera(const YamlFields& root
   const char* names[] = {"k1", "k2", "p1", "p2", "k3"};
   for (int i = 0; i < 5; ++i) {
     HOMING_TRY(lens->Read(names[i], *terms[i]));
-    if (!(std::abs(*terms[i]) <= 10.0)) return std::unexpected(lens->ErrorAt(names[i], "must be in [-10, 10]"));
+    if (!(std::abs(*terms[i]) <= kMaxLensTerm))
+      return std::unexpected(lens->ErrorAt(names[i], fmt::format("must be in [-{0}, {0}]", kMaxLensTerm)));
   }
   HOMING_TRY(render.Read("defocus_sigma_px", c.defocus_sigma_px));
-  if (!(c.defocus_sigma_px >= 0.0 && c.defocus_sigma_px <= 20.0))
-    return std::unexpected(render.ErrorAt("defocus_sigma_px", "must be in [0, 20] px"));
+  if (!(c.defocus_sigma_px >= 0.0 && c.defocus_sigma_px <= kMaxDefocusSigmaPx))
+    return std::unexpected(
+        render.ErrorAt("defocus_sigma_px", fmt::format("must be in [0, {}] px", kMaxDefocusSigmaPx)));
   HOMING_TRY(render.Read("motion_blur_px", c.motion_blur_px));
-  if (!(c.motion_blur_px >= 0.0 && c.motion_blur_px <= 50.0))
-    return std::unexpected(render.ErrorAt("motion_blur_px", "must be in [0, 50] px"));
+  if (!(c.motion_blur_px >= 0.0 && c.motion_blur_px <= kMaxMotionBlurPx))
+    return std::unexpected(render.ErrorAt("motion_blur_px", fmt::format("must be in [0, {}] px", kMaxMotionBlurPx)));
   HOMING_TRY(render.Read("motion_blur_angle_deg", c.motion_blur_angle_deg));
-  if (!(std::abs(c.motion_blur_angle_deg) <= 360.0))
-    return std::unexpected(render.ErrorAt("motion_blur_angle_deg", "must be in [-360, 360] deg"));
+  if (!(std::abs(c.motion_blur_angle_deg) <= kMaxMotionBlurAngleDeg))
+    return std::unexpected(
+        render.ErrorAt("motion_blur_angle_deg", fmt::format("must be in [-{0}, {0}] deg", kMaxMotionBlurAngleDeg)));
   auto cal = root.Child("calibration_error");
   if (!cal) return std::unexpected(cal.error());
   HOMING_TRY(cal->AllowOnly({"focal_pct", "principal_point_px", "k1_pct"}));
   HOMING_TRY(cal->Read("focal_pct", c.calibration.focal_pct));
-  if (!(std::abs(c.calibration.focal_pct) <= 50.0))
-    return std::unexpected(cal->ErrorAt("focal_pct", "must be in [-50, 50] %"));
+  if (!(std::abs(c.calibration.focal_pct) <= core::kMaxFocalErrorPct))
+    return std::unexpected(cal->ErrorAt("focal_pct", fmt::format("must be in [-{0}, {0}] %", core::kMaxFocalErrorPct)));
   std::vector<double> pp;
   HOMING_TRY(cal->Read("principal_point_px", pp));
   if (!pp.empty() && pp.size() != 2) return std::unexpected(cal->ErrorAt("principal_point_px", "must be [dx, dy]"));
   if (pp.size() == 2) c.calibration.principal_point_px = core::Vec2(pp[0], pp[1]);
-  if (!(c.calibration.principal_point_px.cwiseAbs().maxCoeff() <= 1000.0))
-    return std::unexpected(cal->ErrorAt("principal_point_px", "each must be within 1000 px"));
+  if (!(c.calibration.principal_point_px.cwiseAbs().maxCoeff() <= core::kMaxPrincipalPointErrorPx))
+    return std::unexpected(
+        cal->ErrorAt("principal_point_px", fmt::format("each must be within {} px", core::kMaxPrincipalPointErrorPx)));
   HOMING_TRY(cal->Read("k1_pct", c.calibration.k1_pct));
-  if (!(std::abs(c.calibration.k1_pct) <= 1000.0))
-    return std::unexpected(cal->ErrorAt("k1_pct", "must be in [-1000, 1000] %"));
+  if (!(std::abs(c.calibration.k1_pct) <= core::kMaxK1ErrorPct))
+    return std::unexpected(cal->ErrorAt("k1_pct", fmt::format("must be in [-{0}, {0}] %", core::kMaxK1ErrorPct)));
   return {};
 }
 

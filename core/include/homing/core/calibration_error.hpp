@@ -10,6 +10,11 @@
 
 namespace homing::core {
 
+// Bounds of a plausible calibration error (Validate; the scenario reader's field checks).
+inline constexpr double kMaxFocalErrorPct = 50.0;
+inline constexpr double kMaxPrincipalPointErrorPx = 1000.0;
+inline constexpr double kMaxK1ErrorPct = 1000.0;
+
 struct CalibrationError {
   double focal_pct = 0.0;                  // fx, fy scaled by (1 + focal_pct / 100)
   Vec2 principal_point_px = Vec2::Zero();  // added to (cx, cy)

@@ -12,6 +12,12 @@
 
 namespace homing::scenarios {
 
+// Bounds of the imperfect camera's fields (Validate; the scenario reader's field checks).
+inline constexpr double kMaxLensTerm = 10.0;
+inline constexpr double kMaxDefocusSigmaPx = 20.0;
+inline constexpr double kMaxMotionBlurPx = 50.0;
+inline constexpr double kMaxMotionBlurAngleDeg = 360.0;
+
 struct ImperfectCamera {
   core::Distortion lens;  // added to the lab pinhole's (zero) distortion for rendering
   double defocus_sigma_px = 0.0;

@@ -12,9 +12,12 @@
 namespace homing::scenarios {
 
 bool WithinNominalAccuracy(const FrameRecord& f) {
-  return f.tracked && f.cMo_true && std::abs(f.err_pct[0]) < 0.04 && std::abs(f.err_pct[1]) < 0.04 &&
-         std::abs(f.err_pct[2]) < 0.25 && std::abs(f.err_deg[0]) < 1.0 && std::abs(f.err_deg[1]) < 1.0 &&
-         std::abs(f.err_deg[2]) < 1.0;
+  if (!f.tracked || !f.cMo_true) return false;
+  if (!(std::abs(f.err_pct[0]) < kNominalLateralPct && std::abs(f.err_pct[1]) < kNominalLateralPct &&
+        std::abs(f.err_pct[2]) < kNominalRangePct))
+    return false;
+  return std::abs(f.err_deg[0]) < kNominalRotationDeg && std::abs(f.err_deg[1]) < kNominalRotationDeg &&
+         std::abs(f.err_deg[2]) < kNominalRotationDeg;
 }
 
 namespace {
@@ -103,7 +106,10 @@ nlohmann::json StartMonteCarloJson(const StartMonteCarlo& mc) {
   j["converged_pct"] = 100.0 * converged / std::max(1, mc.config.starts);
   j["frames_to_converge"] = StatsJson(frames_to_converge, false);
   j["first_frame_ms"] = StatsJson(first_ms, false);
-  j["accuracy"] = {{"x_pct", 0.04}, {"y_pct", 0.04}, {"z_pct", 0.25}, {"rot_deg", 1.0}};
+  j["accuracy"] = {{"x_pct", kNominalLateralPct},
+                   {"y_pct", kNominalLateralPct},
+                   {"z_pct", kNominalRangePct},
+                   {"rot_deg", kNominalRotationDeg}};
   return j;
 }
 

@@ -21,6 +21,9 @@ namespace homing::scenarios {
 
 // Seed 004's C2 accuracy (x, y < 0.04 %, z < 0.25 % of the distance, each rotation
 // axis < 1 deg), the nominal approach's measured accuracy and the bar a start must reach.
+inline constexpr double kNominalLateralPct = 0.04;
+inline constexpr double kNominalRangePct = 0.25;
+inline constexpr double kNominalRotationDeg = 1.0;
 bool WithinNominalAccuracy(const FrameRecord& f);
 
 struct StartMonteCarloConfig {

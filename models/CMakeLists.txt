@@ -8,6 +8,8 @@ homing_library(NAME models
     src/mesh.cpp
     src/mesh_io.cpp
     src/ray_scene.cpp
+    src/mesh_primitives.cpp
+    src/relay_satellite.cpp
     src/satellite.cpp
     src/space_scaling.cpp
     src/terrain.cpp

@@ -4,6 +4,7 @@ homing_library(NAME scenarios
   SOURCES
     src/gallery.cpp
     src/imperfect_camera.cpp
+    src/lab_fixtures.cpp
     src/arm_scene.cpp
     src/closed_loop.cpp
     src/model_export.cpp
@@ -27,6 +28,8 @@ homing_library(NAME scenarios
     src/start_monte_carlo.cpp
     src/tracking_loop.cpp
     src/translation_sweep.cpp
+    src/target.cpp
+    src/target_file.cpp
     src/yaml_fields.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
        nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking

@@ -234,8 +234,7 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
   config.configuration = "C2";
   auto world = scenarios::OpenLoopWorld::Create(config);
   if (!world) return std::unexpected(world.error());
-  const auto& p = world->params();
-  const auto levels = tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
+  const auto& levels = world->target().Levels("C2");
 
   // The same models for both, as files for ViSP.
   std::error_code ec;

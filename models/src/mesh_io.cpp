@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
@@ -15,15 +17,37 @@ core::InputError Error(const std::filesystem::path& p, std::string msg) {
   return core::InputError{p, 0, 0, "", std::move(msg)};
 }
 
+// The file's own optics where it gives them (OBJ/MTL Kd, Ks, Ns; glTF base colour): the
+// albedo is the diffuse colour's luminance (the renderer is monochrome), the specular
+// reflectance the mean of Ks; the class (MLI, solar cell, ...) still comes from the name.
+void ReadOptics(const aiMaterial& am, Material& m) {
+  aiColor3D c;
+  if (am.Get(AI_MATKEY_COLOR_DIFFUSE, c) == AI_SUCCESS)
+    m.albedo = std::clamp(0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b, 0.0f, 1.0f);
+  if (am.Get(AI_MATKEY_COLOR_SPECULAR, c) == AI_SUCCESS) m.specular = std::clamp((c.r + c.g + c.b) / 3.0f, 0.0f, 1.0f);
+  float ns = 0.0f;
+  if (am.Get(AI_MATKEY_SHININESS, ns) == AI_SUCCESS && ns > 0.0f) m.shininess = std::min(ns, 10000.0f);
+}
+
+int AddMaterial(const aiScene& scene, unsigned index, TriangleMesh& out) {
+  if (index >= scene.mNumMaterials) return out.MaterialIndex("default");
+  const aiMaterial& am = *scene.mMaterials[index];
+  aiString name;
+  am.Get(AI_MATKEY_NAME, name);
+  const std::string n = name.length > 0 ? name.C_Str() : "default";
+  const std::size_t before = out.materials.size();
+  const int mi = out.MaterialIndex(n);
+  if (out.materials.size() > before) ReadOptics(am, out.materials[mi]);
+  return mi;
+}
+
 void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, TriangleMesh& out) {
   const aiMatrix4x4 M = parent * node.mTransformation;
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
     const aiMesh& mesh = *scene.mMeshes[node.mMeshes[k]];
     std::string part = node.mName.length > 0 ? node.mName.C_Str() : mesh.mName.C_Str();
     if (part.empty()) part = fmt::format("mesh_{}", node.mMeshes[k]);
-    aiString mat_name;
-    if (mesh.mMaterialIndex < scene.mNumMaterials) scene.mMaterials[mesh.mMaterialIndex]->Get(AI_MATKEY_NAME, mat_name);
-    const int mi = out.MaterialIndex(mat_name.length > 0 ? mat_name.C_Str() : "default");
+    const int mi = AddMaterial(scene, mesh.mMaterialIndex, out);
     const int pi = out.PartIndex(part);
     const int base = static_cast<int>(out.vertices.size());
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
@@ -65,7 +89,8 @@ std::expected<TriangleMesh, core::InputError> LoadMesh(const std::filesystem::pa
 std::expected<void, std::string> WriteObj(const std::filesystem::path& path, const TriangleMesh& mesh) {
   if (auto ok = mesh.Validate(); !ok) return std::unexpected(fmt::format("{}: {}", path.string(), ok.error()));
   const std::filesystem::path mtl = std::filesystem::path(path).replace_extension(".mtl");
-  std::string m = "# homing materials: the name's prefix selects the renderer's optics\n";
+  std::string m =
+      "# homing materials: the name's prefix selects the class (MLI, solar cell, ...), Kd Ks Ns the optics\n";
   for (const Material& mat : mesh.materials) {
     m += fmt::format("newmtl {}\nKd {:.3f} {:.3f} {:.3f}\nKs {:.3f} {:.3f} {:.3f}\nNs {:.1f}\n\n", mat.name, mat.albedo,
                      mat.albedo, mat.albedo, mat.specular, mat.specular, mat.specular, mat.shininess);

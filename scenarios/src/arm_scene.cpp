@@ -2,6 +2,8 @@
 
 #include <memory>
 
+#include "homing/models/mesh_primitives.hpp"
+
 namespace homing::scenarios {
 namespace {
 
@@ -28,6 +30,25 @@ models::TriangleMesh BoxBetween(const core::Vec3& a, const core::Vec3& b, double
   return m;
 }
 
+// A Viper-like link in its own frame: a round arm from the previous joint to this one and
+// a drum around this joint's axis (z of the link frame in standard DH).
+models::TriangleMesh ViperLink(const core::Vec3& from, double w, const std::string& part) {
+  models::TriangleMesh m;
+  if (from.norm() > 1e-6) models::AddCylinderBetween(m, from, core::Vec3::Zero(), 0.5 * w, 24, "white_paint_arm", part);
+  models::AddCylinderBetween(m, core::Vec3(0, 0, -0.65 * w), core::Vec3(0, 0, 0.65 * w), 0.62 * w, 24,
+                             "white_paint_arm", part);
+  return m;
+}
+
+// The rail's carriage and the arm's pedestal, in the rail joint's frame (z up).
+models::TriangleMesh Carriage(const std::string& part) {
+  models::TriangleMesh m;
+  models::AddBox(m, core::SE3(core::Mat3::Identity(), core::Vec3(0, 0, 0.045)), core::Vec3(0.13, 0.13, 0.03),
+                 "metal_carriage", part);
+  models::AddCylinderBetween(m, core::Vec3(0, 0, 0.075), core::Vec3(0, 0, 0.22), 0.095, 32, "black_pedestal", part);
+  return m;
+}
+
 }  // namespace
 
 std::expected<ArmInScene, std::string> ArmInScene::Add(models::RayScene& scene, const arm::SerialChain& chain,
@@ -37,22 +58,26 @@ std::expected<ArmInScene, std::string> ArmInScene::Add(models::RayScene& scene, 
   a.wMf_ = wMf;
   const arm::JointVector zero = arm::JointVector::Zero(chain.dof());
   const auto frames = arm::LinkFrames(chain, zero);
+  auto add = [&](models::TriangleMesh mesh, const core::SE3& pose) {
+    return scene.AddObject(std::make_shared<const models::TriangleMesh>(std::move(mesh)), pose);
+  };
   for (int i = 0; i < chain.dof(); ++i) {
     const arm::DhJoint& j = chain.joints[i];
     const core::SE3 prev = i == 0 ? core::SE3() : frames[i - 1];
-    if (j.prismatic) {  // a fixed beam along the joint's travel, under the carriage
+    if (j.prismatic) {  // a fixed beam along the joint's travel, and the carriage that runs on it
       const core::Vec3 z = prev.rotation().col(2), o = prev.translation();
-      auto beam = BoxBetween(o + j.min_rad * z, o + j.max_rad * z, 1.5 * w, "metal_rail", chain.name + "_rail");
-      auto id = scene.AddObject(std::make_shared<const models::TriangleMesh>(std::move(beam)), wMf * core::SE3());
-      if (!id) return std::unexpected(id.error());
-      a.objects_.push_back(-1);
+      auto beam =
+          add(BoxBetween(o + j.min_rad * z, o + j.max_rad * z, 1.5 * w, "metal_rail", chain.name + "_rail"), wMf);
+      if (!beam) return std::unexpected(beam.error());
+      auto carriage = add(Carriage(chain.name + "_carriage"), wMf * frames[i]);
+      if (!carriage) return std::unexpected(carriage.error());
+      a.objects_.push_back(*carriage);
       continue;
     }
     // The previous origin seen from this link's frame is constant for a revolute joint.
     const core::Vec3 from = frames[i].Inverse() * prev.translation();
-    auto link = BoxBetween(from, core::Vec3::Zero(), w * (i < 3 ? 1.0 : 0.7), "white_paint_arm",
-                           chain.name + "_link_" + std::to_string(i + 1));
-    auto id = scene.AddObject(std::make_shared<const models::TriangleMesh>(std::move(link)), wMf * frames[i]);
+    auto id =
+        add(ViperLink(from, w * (i < 3 ? 1.0 : 0.7), chain.name + "_link_" + std::to_string(i + 1)), wMf * frames[i]);
     if (!id) return std::unexpected(id.error());
     a.objects_.push_back(*id);
   }

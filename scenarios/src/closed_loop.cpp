@@ -16,6 +16,7 @@
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/arm_scene.hpp"
+#include "homing/scenarios/lab_fixtures.hpp"
 #include "homing/scenarios/overlay.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/servo/approach_planner.hpp"
@@ -92,24 +93,44 @@ servo::ApproachPlanner Planner(const ClosedLoopConfig& c) {
   return servo::ApproachPlanner(geometry);
 }
 
-// The rendered lab: the mock-up at wMo with the arm's links in the scene (seen by the
-// third-person camera, shadowing the mock-up); sun directions given in the mock-up's frame.
+// The rendered lab: the target at wMo with the arm's links (seen by the third-person
+// camera, shadowing the target), the floor, the target's support and the sun lamp; sun
+// directions given in the target's frame.
 struct Lab {
   models::RayScene scene;
   ArmInScene arm;
   sim::LightingSchedule lighting;
 };
 
-std::expected<Lab, core::Error> BuildLab(const ClosedLoopConfig& c, const arm::SerialChain& chain, const SE3& wMo) {
-  auto scene = models::BuildSatelliteScene(models::SatelliteParams{}, wMo);
+std::expected<Lab, core::Error> BuildLab(const ClosedLoopConfig& c, const Target& target, const arm::SerialChain& chain,
+                                         const SE3& wMo) {
+  auto scene = models::RayScene::Create();
   if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
+  if (auto ok = scene->AddObject(target.mesh, wMo); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   auto arm_in_scene = ArmInScene::Add(*scene, chain, SE3());
   if (!arm_in_scene) return std::unexpected(core::Error::Internal(arm_in_scene.error()));
   sim::LightingSchedule schedule = c.lighting;
   if (schedule.entries.empty()) schedule.entries.push_back({0.0, NominalSun()});
   for (auto& e : schedule.entries)
     for (auto& sun : e.lighting.suns) sun.direction_w = wMo.rotation() * sun.direction_w;
+  auto fixtures = AddLabFixtures(*scene, target.mesh->Bounds(), wMo, schedule);
+  if (!fixtures) return std::unexpected(core::Error::Internal(fixtures.error()));
   return Lab{std::move(*scene), std::move(*arm_in_scene), std::move(schedule)};
+}
+
+// The IBVS law's points: the mock-up's bus corners, or a file target's bounding-box corners.
+std::vector<Vec3> IbvsCorners(const ClosedLoopConfig& c, const Target& target) {
+  Vec3 lo, hi;
+  if (c.target.builtin()) {
+    hi = models::SatelliteParams{}.bus_size_m / 2, lo = -hi;
+  } else {
+    const auto box = target.mesh->Bounds();
+    lo = box.min().cast<double>(), hi = box.max().cast<double>();
+  }
+  std::vector<Vec3> corners;
+  for (int i = 0; i < 8; ++i)
+    corners.emplace_back(i & 1 ? hi.x() : lo.x(), i & 2 ? hi.y() : lo.y(), i & 4 ? hi.z() : lo.z());
+  return corners;
 }
 
 }  // namespace
@@ -120,8 +141,9 @@ std::expected<Lab, core::Error> BuildLab(const ClosedLoopConfig& c, const arm::S
 class ClosedLoopKind {
  public:
   // camera: the one that renders (the lab pinhole, with the scenario's lens distortion).
+  // corners_o: the IBVS law's eight points (the box the target's features span).
   ClosedLoopKind(const ClosedLoopConfig& c, arm::SerialChain chain, Lab lab, arm::JointVector q0, const SE3& wMo,
-                 core::Camera camera)
+                 core::Camera camera, std::vector<Vec3> corners_o)
       : c_(c),
         chain_(std::move(chain)),
         lab_(std::move(lab)),
@@ -131,12 +153,10 @@ class ClosedLoopKind {
         camera_(std::move(camera)),
         renderer_(camera_, RenderOptions(c)),
         lab_renderer_(camera_, RenderOptions(c)),
-        gain_(servo::Gain::Constant(c.lambda)) {
+        gain_(servo::Gain::Constant(c.lambda)),
+        corners_(std::move(corners_o)) {
     run_.config = c;
     for (const arm::DhJoint& jl : chain_.joints) run_.joint_limits.emplace_back(jl.min_rad, jl.max_rad);
-    const Vec3 h = models::SatelliteParams{}.bus_size_m / 2;  // IBVS: the bus box's corners
-    for (int i = 0; i < 8; ++i)
-      corners_.emplace_back(i & 1 ? h.x() : -h.x(), i & 2 ? h.y() : -h.y(), i & 4 ? h.z() : -h.z());
     last_camera_ = arm::ToolPose(chain_, q_).translation();
   }
 
@@ -267,7 +287,7 @@ void ClosedLoopKind::WriteVideoFrames(int k, const tracker::edge::EdgeTracker& t
   sensor.frame_index += 1000000;  // its own noise
   sim::Lighting lab_light = lab_.lighting.entries[lab_.lighting.IndexAt(f.record.t_s)].lighting;
   lab_light.ambient = std::max(lab_light.ambient, 0.25);  // the lab's room light, for the viewer only
-  const SE3 wMlab = core::LookAt(Vec3(2.6, 1.7, -0.4), Vec3(0.1, 0.55, 1.0), Vec3(0, 1, 0));
+  const SE3 wMlab = core::LookAt(Vec3(3.0, 1.9, -1.7), Vec3(-0.1, 0.6, 0.6), Vec3(0, 1, 0));
   lab_renderer_.Render(lab_.scene, wMlab, lab_light, sensor, lab_buffers_);
   cv::Mat lab = ToBgr8(lab_buffers_.image);
   DrawCaption(lab, fmt::format("lab view  t {:.0f} s  {}", f.record.t_s, f.record.phase));
@@ -292,13 +312,21 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   // The mock-up beyond the rail's far end, its docking axis pointing back along the rail.
   const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), c.mockup_position_m);
   arm::SerialChain chain = LabArm(c);
-  auto lab = BuildLab(c, chain, wMo);
+  auto target = LoadTarget(c.target);
+  if (!target) return std::unexpected(target.error());
+  if (!(c.final_distance_m > target->approach_face_z_m))
+    return std::unexpected(core::Error::BadInput(
+        fmt::format("final_distance_m {} m is inside the target (its approach face is at {:.4f} m)", c.final_distance_m,
+                    target->approach_face_z_m)));
+  auto lab = BuildLab(c, *target, chain, wMo);
   if (!lab) return std::unexpected(lab.error());
-  const models::SatelliteParams params;
-  auto target_scene = models::BuildSatelliteScene(params);  // the tracker's, object frame
+  auto target_scene = models::RayScene::Create();  // the tracker's, object frame
   if (!target_scene) return std::unexpected(core::Error::Internal(target_scene.error()));
+  if (auto ok = target_scene->AddObject(target->mesh, SE3()); !ok)
+    return std::unexpected(core::Error::BadInput(ok.error()));
+  target_scene->Commit();
   tracker::edge::EdgeTrackerConfig tc;
-  tc.levels = tracker::edge::PresetC2(models::BuildSatelliteFarModel(params), models::BuildSatelliteNearModel(params));
+  tc.levels = target->Levels("C2");
   auto render_camera = RenderCamera(models::SpaceScaling{}.LabCamera(), c.imperfect_camera);
   if (!render_camera) return std::unexpected(core::Error::BadInput(render_camera.error()));
   auto tracker_camera = TrackerCamera(*render_camera, c.imperfect_camera);
@@ -307,7 +335,8 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto q0 = StartJoints(c, chain, wMo);
   if (!q0) return std::unexpected(q0.error());
-  ClosedLoopKind kind(c, std::move(chain), std::move(*lab), std::move(*q0), wMo, *render_camera);
+  ClosedLoopKind kind(c, std::move(chain), std::move(*lab), std::move(*q0), wMo, *render_camera,
+                      IbvsCorners(c, *target));
   if (!video_dir.empty()) {
     if (auto ok = kind.OpenVideos(video_dir); !ok) return std::unexpected(ok.error());
   }

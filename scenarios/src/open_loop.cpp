@@ -10,7 +10,6 @@
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/camera_io.hpp"
 #include "homing/core/look_at.hpp"
-#include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/overlay.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
@@ -84,9 +83,18 @@ std::expected<OpenLoopWorld, core::Error> OpenLoopWorld::Create(const OpenLoopCo
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   OpenLoopWorld w;
   w.config_ = c;
-  w.params_.wing_angle_rad = c.wing_angle_deg * kDeg;
-  auto scene = models::BuildSatelliteScene(w.params_);
+  auto target = LoadTarget(c.target);
+  if (!target) return std::unexpected(target.error());
+  if (!(c.final_distance_m > target->approach_face_z_m))
+    return std::unexpected(core::Error::BadInput(
+        fmt::format("trajectory.final_distance_m {} m is inside the target (its approach face is at {:.4f} m)",
+                    c.final_distance_m, target->approach_face_z_m)));
+  w.target_ = std::make_shared<const Target>(std::move(*target));
+  auto scene = models::RayScene::Create();
   if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
+  if (auto ok = scene->AddObject(w.target_->mesh, core::SE3()); !ok)
+    return std::unexpected(core::Error::BadInput(ok.error()));
+  scene->Commit();
   w.scene_ = std::make_shared<const models::RayScene>(std::move(*scene));
   w.camera_ = models::SpaceScaling{}.LabCamera();
   if (!c.camera_file.empty()) {
@@ -190,13 +198,13 @@ class OpenLoopKind {
 
 namespace {
 
-tracker::edge::EdgeTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, const models::SatelliteParams& p) {
+// The target's levels for the configuration; the scenario's tracker.modalities apply to the
+// built-in mock-up's presets (a file's bands carry their own).
+tracker::edge::EdgeTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, const Target& target) {
   tracker::edge::EdgeTrackerConfig tc;
-  tc.levels = c.configuration == "C1"
-                  ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
-                  : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
+  tc.levels = target.Levels(c.configuration);
   for (auto& level : tc.levels) {
-    level.modalities = c.modalities;
+    if (c.target.builtin()) level.modalities = c.modalities;
     level.klt = c.klt;
   }
   tc.constant_velocity = c.constant_velocity;
@@ -209,7 +217,7 @@ tracker::edge::EdgeTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, 
 std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
   auto world = OpenLoopWorld::Create(c);
   if (!world) return std::unexpected(world.error());
-  const tracker::edge::EdgeTrackerConfig tc = OpenLoopTrackerConfig(c, world->params());
+  const tracker::edge::EdgeTrackerConfig tc = OpenLoopTrackerConfig(c, world->target());
   auto tracker = tracker::edge::EdgeTracker::Create(tc, world->tracker_camera(), &world->scene());
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   std::optional<OverlayVideo> video;

@@ -8,8 +8,28 @@
 
 #include "homing/scenarios/yaml_fields.hpp"
 #include "rover_scenario_file.hpp"
+#include "target_file.hpp"
 
 namespace homing::scenarios {
+
+// modalities: [edge, klt] (either or both; absent: edges only).
+std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set) {
+  std::vector<std::string> names;
+  HOMING_TRY(f.Read("modalities", names));
+  if (names.empty()) return {};
+  set = {false, false};
+  for (const std::string& n : names) {
+    if (n == "edge") {
+      set.edge = true;
+    } else if (n == "klt") {
+      set.klt = true;
+    } else {
+      return std::unexpected(f.ErrorAt("modalities", fmt::format("unknown modality '{}' (edge, klt)", n)));
+    }
+  }
+  return {};
+}
+
 namespace {
 
 // Fields several kinds share.
@@ -92,24 +112,6 @@ std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, c
     return std::unexpected(f->ErrorAt("translation_pct", "must be in [0, 100] (% of the distance)"));
   if (!(e.rotation_deg >= 0.0 && e.rotation_deg <= 180.0))
     return std::unexpected(f->ErrorAt("rotation_deg", "must be in [0, 180] deg"));
-  return {};
-}
-
-// modalities: [edge, klt] (either or both; absent: edges only).
-std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set) {
-  std::vector<std::string> names;
-  HOMING_TRY(f.Read("modalities", names));
-  if (names.empty()) return {};
-  set = {false, false};
-  for (const std::string& n : names) {
-    if (n == "edge") {
-      set.edge = true;
-    } else if (n == "klt") {
-      set.klt = true;
-    } else {
-      return std::unexpected(f.ErrorAt("modalities", fmt::format("unknown modality '{}' (edge, klt)", n)));
-    }
-  }
   return {};
 }
 
@@ -298,10 +300,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(traj->Read("flyaround_distance_m", c.flyaround_distance_m));
   HOMING_TRY(traj->Read("final_distance_m", c.final_distance_m));
   HOMING_TRY(traj->Read("approach_angle_deg", c.approach_angle_deg));
-  auto target = root.Child("target");
-  if (!target) return std::unexpected(target.error());
-  HOMING_TRY(target->AllowOnly({"wing_angle_deg"}));
-  HOMING_TRY(target->Read("wing_angle_deg", c.wing_angle_deg));
+  HOMING_TRY(ReadTarget(root, c.target));
   HOMING_TRY(
       ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
@@ -312,7 +311,8 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
 std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(const YamlFields& root) {
   TranslationSweepConfig c;
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configurations", "distances_m", "axes", "rate_hz", "travel_px",
-                             "max_speed_px", "resolution_px", "tracker", "render", "initial_error"}));
+                             "max_speed_px", "resolution_px", "tracker", "render", "initial_error", "target"}));
+  HOMING_TRY(ReadTarget(root, c.target));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(ReadInitialError(root, c.initial_error));
@@ -361,28 +361,8 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
   HOMING_TRY(require_file("initial_pose", initial_pose, c.initial_pose));
   if (!mesh.empty()) HOMING_TRY(require_file("mesh", mesh, c.mesh));
   if (!ground_truth.empty()) c.ground_truth = Resolve(root, ground_truth).string();
-  auto list = root.Items("models");
-  if (!list) return std::unexpected(list.error());
-  if (list->empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
-  for (const YamlFields& m : *list) {
-    HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
-                            "max_iterations", "modalities"}));
-    SequenceModel model;
-    std::string cao;
-    HOMING_TRY(m.Read("cao", cao));
-    if (cao.empty()) return std::unexpected(m.ErrorAt("cao", "required", true));
-    model.cao = Resolve(m, cao);
-    if (!std::filesystem::is_regular_file(model.cao, ec))
-      return std::unexpected(m.ErrorAt("cao", fmt::format("'{}' does not exist", model.cao.string())));
-    HOMING_TRY(m.Read("name", model.name));
-    HOMING_TRY(m.Read("min_distance_m", model.min_distance_m));
-    HOMING_TRY(m.Read("max_distance_m", model.max_distance_m));
-    HOMING_TRY(m.Read("sample_step_px", model.sample_step_px));
-    HOMING_TRY(m.Read("search_range_px", model.search_range_px));
-    HOMING_TRY(m.Read("max_iterations", model.max_iterations));
-    HOMING_TRY(ReadModalities(m, model.modalities));
-    c.models.push_back(model);
-  }
+  HOMING_TRY(ReadModelBands(root, c.models));
+  if (c.models.empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   HOMING_TRY(ReadInitialError(root, c.initial_error));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
@@ -391,10 +371,27 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
 
 std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFields& root) {
   ClosedLoopConfig c;
-  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "law", "lambda", "rate_hz", "start_distance_m",
-                             "approach_angle_deg", "start_offset_deg", "flyaround_distance_m", "final_distance_m",
-                             "max_speed_space_m_s", "max_rotation_deg_s", "max_time_s", "lab", "render", "lighting",
-                             "initial_error", "calibration_error"}));
+  HOMING_TRY(root.AllowOnly({"kind",
+                             "name",
+                             "seed",
+                             "law",
+                             "lambda",
+                             "rate_hz",
+                             "start_distance_m",
+                             "approach_angle_deg",
+                             "start_offset_deg",
+                             "flyaround_distance_m",
+                             "final_distance_m",
+                             "max_speed_space_m_s",
+                             "max_rotation_deg_s",
+                             "max_time_s",
+                             "lab",
+                             "render",
+                             "lighting",
+                             "initial_error",
+                             "calibration_error",
+                             "target"}));
+  HOMING_TRY(ReadTarget(root, c.target));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(ReadInitialError(root, c.initial_error));

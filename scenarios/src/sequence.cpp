@@ -23,6 +23,7 @@
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/scenarios/overlay.hpp"
+#include "homing/scenarios/target.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 #include "image_files.hpp"
@@ -259,21 +260,9 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   const models::LineModel* most_faces = nullptr;
-  for (const SequenceModel& m : c.models) {
-    auto model = models::ReadCao(m.cao);
-    if (!model) return std::unexpected(core::Error::BadInput(model.error()));
-    tracker::edge::ModelLevel level{m.name.empty() ? m.cao.stem().string() : m.name,
-                                    std::move(*model),
-                                    m.min_distance_m,
-                                    m.max_distance_m,
-                                    {},
-                                    m.modalities,
-                                    {}};
-    level.params.sample_step_px = m.sample_step_px;
-    level.params.search_range_px = m.search_range_px;
-    level.params.max_iterations = m.max_iterations;
-    tc.levels.push_back(std::move(level));
-  }
+  auto levels = ReadModelLevels(c.models);
+  if (!levels) return std::unexpected(levels.error());
+  tc.levels = std::move(*levels);
   for (const auto& l : tc.levels)
     if (most_faces == nullptr || l.model.faces.size() > most_faces->faces.size()) most_faces = &l.model;
   // Visibility: the mesh if given, else the faces of the most detailed .cao.

@@ -29,12 +29,10 @@ constexpr TableIiEntry kTableIi[] = {
     {"C2", 0.3, 8.1, 7.9}, {"C2", 0.5, 6.0, 5.9}, {"C2", 0.9, 5.8, 5.8}, {"C2", 1.3, 5.4, 6.0},
 };
 
-tracker::edge::EdgeTrackerConfig TrackerFor(const std::string& configuration, const models::SatelliteParams& p,
+tracker::edge::EdgeTrackerConfig TrackerFor(const std::string& configuration, const Target& target,
                                             const TranslationSweepConfig& c) {
   tracker::edge::EdgeTrackerConfig tc;
-  tc.levels = configuration == "C1"
-                  ? tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p))
-                  : tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
+  tc.levels = target.Levels(configuration);
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   return tc;
@@ -96,7 +94,7 @@ SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c,
     const double offset_px = 0.5 * c.travel_px - speed_px * k;
     return core::SE3(cMo0.rotation(), cMo0.translation() + offset_px * m_per_px * dir);
   };
-  auto tracker = tracker::edge::EdgeTracker::Create(TrackerFor(configuration, world.params(), c), cam, &world.scene());
+  auto tracker = tracker::edge::EdgeTracker::Create(TrackerFor(configuration, world.target(), c), cam, &world.scene());
   if (!tracker) return trial;
   tracker->Initialize(core::PerturbPose(pose_at(0), c.initial_error, 0));  // every trial the same draw
   trial.followed = true;
@@ -144,6 +142,7 @@ std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const Transl
   render.supersampling = c.supersampling;
   render.read_noise_electrons = c.read_noise_electrons;
   render.shot_noise = c.shot_noise;
+  render.target = c.target;
   auto world = OpenLoopWorld::Create(render);
   if (!world) return std::unexpected(world.error());
   TranslationSweepRun run{c, {}, {}};

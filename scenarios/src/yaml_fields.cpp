@@ -118,6 +118,13 @@ std::expected<YamlFields, core::InputError> YamlFields::Child(const std::string&
   return YamlFields(n, file_, FieldPath(key));
 }
 
+std::vector<std::string> YamlFields::Keys() const {
+  std::vector<std::string> keys;
+  if (!node_.IsMap()) return keys;
+  for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
+  return keys;
+}
+
 std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_list<const char*> allowed) const {
   if (!node_.IsMap()) return {};
   for (const auto& kv : node_) {

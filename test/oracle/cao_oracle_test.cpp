@@ -53,7 +53,8 @@ TEST(CaoOracle, CubeAndCylinderLoadsLikeViSP) { ExpectSameFacesAsViSP("mbt/cube_
 TEST(CaoOracle, CastleWithIncludesLoadsLikeViSP) { ExpectSameFacesAsViSP("mbt-depth/castel/chateau.cao"); }
 
 TEST(CaoOracle, HomingMockupModelsLoadLikeViSP) {
-  for (const char* m : {"mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao"}) {
+  for (const char* m : {"mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao", "relay_far.cao", "relay_near.cao",
+                        "relay_detailed.cao"}) {
     ExpectSameFacesAsViSP(m, std::string(HOMING_SOURCE_DIR) + "/models/data");
   }
 }

@@ -216,7 +216,9 @@ TEST(Cli, CommittedMockupFilesMatchTheGenerator) {
   const Result r = RunCli("models --out " + out.string());
   ASSERT_EQ(r.code, 0) << r.output;
   for (const char* f :
-       {"mockup_1_50.obj", "mockup_1_50.mtl", "mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao"}) {
+       {"mockup_1_50.obj", "mockup_1_50.mtl", "mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao",
+        "relay_1_50.obj", "relay_1_50.mtl", "relay_far.cao", "relay_near.cao", "relay_detailed.cao",
+        "relay_edge_on_1_50.obj", "relay_edge_on_far.cao", "relay_edge_on_near.cao"}) {
     std::ifstream a(out / f), b(std::filesystem::path(HOMING_SOURCE_DIR) / "models/data" / f);
     ASSERT_TRUE(a && b) << f;
     std::stringstream sa, sb;

@@ -1,8 +1,9 @@
 #pragma once
-// The arm as rendered geometry: one box per link, from the previous joint's origin to its
-// own, built once in the link's frame (rigid there for revolute DH joints) and posed every
-// frame from the forward kinematics; prismatic joints (the rail) are drawn as a fixed beam
-// along their travel. In the lab scene the links cast shadows and appear in a
+// The arm as rendered geometry, shaped like the Viper 850: per revolute link a round arm
+// from the previous joint's origin to its own and a drum around its joint axis, built once
+// in the link's frame (rigid there for revolute DH joints) and posed every frame from the
+// forward kinematics; a prismatic joint (the rail) is a fixed beam along its travel with a
+// carriage and the arm's pedestal riding on it. In the lab scene the links cast shadows and appear in a
 // third-person view, as the hardware would.
 #include <expected>
 #include <string>
@@ -24,7 +25,7 @@ class ArmInScene {
  private:
   arm::SerialChain chain_;
   core::SE3 wMf_;
-  std::vector<int> objects_;  // per joint; -1 for joints drawn statically
+  std::vector<int> objects_;  // per joint: its moving object (a prismatic joint's carriage)
 };
 
 }  // namespace homing::scenarios

@@ -17,6 +17,7 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/imperfect_camera.hpp"
+#include "homing/scenarios/target.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 
@@ -28,6 +29,7 @@ struct ClosedLoopConfig {
   std::string law = "2.5d";              // 2.5d | pbvs | ibvs
   double lambda = 0.6;                   // servo gain (1/s)
   core::InitialPoseError initial_error;  // the tracker's first pose, off the truth (issue 12)
+  TargetSpec target;                     // the mock-up or a mesh with its .cao bands (issue 12)
   double rate_hz = 15.0;
   double start_distance_m = 1.2;
   double approach_angle_deg = 20.0;

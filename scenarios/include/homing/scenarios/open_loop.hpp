@@ -17,9 +17,9 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
-#include "homing/models/satellite.hpp"
 #include "homing/scenarios/imperfect_camera.hpp"
 #include "homing/scenarios/start_monte_carlo.hpp"
+#include "homing/scenarios/target.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/sim/renderer.hpp"
@@ -36,8 +36,8 @@ struct OpenLoopConfig {
   double flyaround_distance_m = 0.62;  // ... to here, then the fly-around at this distance
   double final_distance_m = 0.135;     // final translation along the docking axis to here
   double approach_angle_deg = 35.0;    // angle of the first translation from the docking axis
-  double wing_angle_deg = 0.0;         // 90: wings seen edge-on (seed 004 IV.C.2)
   std::string configuration = "C2";    // C1 or C2 (seed 004 Table I)
+  TargetSpec target;                   // the mock-up (wing_angle_deg 90: wings edge-on, seed 004 IV.C.2) or a mesh
   int supersampling = 2;
   double read_noise_electrons = 8.0;
   bool shot_noise = true;
@@ -81,7 +81,7 @@ struct TrajectoryPoint {
 };
 std::optional<TrajectoryPoint> OpenLoopTrajectory(const OpenLoopConfig& config, double t_s);
 
-// What an open-loop scenario renders: the mock-up scene, the lab camera, the renderer,
+// What an open-loop scenario renders: the target's scene (the mock-up or a mesh file), the lab camera, the renderer,
 // the lighting schedule and the sensor, frame by frame. The runner and the edge
 // benchmark (`homing bench edge`) render the same frames through it.
 class OpenLoopWorld {
@@ -91,7 +91,7 @@ class OpenLoopWorld {
   int Render(int k, const core::SE3& cMo, sim::RenderOutput& out) const;
 
   const OpenLoopConfig& config() const { return config_; }
-  const models::SatelliteParams& params() const { return params_; }
+  const Target& target() const { return *target_; }
   const models::RayScene& scene() const { return *scene_; }
   const core::Camera& camera() const { return camera_; }                  // the one that renders
   const core::Camera& tracker_camera() const { return tracker_camera_; }  // the one the tracker is told
@@ -100,7 +100,7 @@ class OpenLoopWorld {
  private:
   OpenLoopWorld() = default;
   OpenLoopConfig config_;
-  models::SatelliteParams params_;
+  std::shared_ptr<const Target> target_;
   std::shared_ptr<const models::RayScene> scene_;
   core::Camera camera_, tracker_camera_;
   std::shared_ptr<const sim::Renderer> renderer_;

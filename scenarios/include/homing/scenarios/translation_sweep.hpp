@@ -15,6 +15,7 @@
 
 #include "homing/core/error.hpp"
 #include "homing/core/pose_perturbation.hpp"
+#include "homing/scenarios/target.hpp"
 
 namespace homing::scenarios {
 
@@ -24,6 +25,7 @@ struct TranslationSweepConfig {
   std::vector<std::string> configurations{"C1", "C2"};
   std::vector<double> distances_m{0.3, 0.5, 0.9, 1.3};
   std::vector<std::string> axes{"x", "y"};
+  TargetSpec target;  // the mock-up or a mesh with its .cao bands (then C1 and C2 both use them)
   double rate_hz = 15.0;
   core::InitialPoseError initial_error;  // the tracker's first pose, off the truth (issue 12)
   double travel_px = 160.0;              // image distance the target covers in one trial

@@ -33,6 +33,8 @@ class YamlFields {
   std::expected<std::vector<YamlFields>, core::InputError> Items(const std::string& key) const;
   // A nested map; an absent key gives an empty map.
   std::expected<YamlFields, core::InputError> Child(const std::string& key) const;
+  // The map's keys in file order (a map of user-chosen names, e.g. materials: {name: class}).
+  std::vector<std::string> Keys() const;
   // Fails on any key not in `allowed`.
   std::expected<void, core::InputError> AllowOnly(std::initializer_list<const char*> allowed) const;
 

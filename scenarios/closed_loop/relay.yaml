@@ -1,0 +1,29 @@
+# The closed-loop rendezvous of strong_light.yaml flown on the relay satellite (issue 12's
+# second target): its mesh and materials in the lab, its .cao bands in the tracker.
+kind: closed_loop
+name: relay
+seed: 1
+law: 2.5d
+lambda: 0.6
+rate_hz: 15
+start_distance_m: 1.2
+approach_angle_deg: 20
+start_offset_deg: 2
+flyaround_distance_m: 0.62
+final_distance_m: 0.135
+max_speed_space_m_s: 0.10
+max_rotation_deg_s: 3
+max_time_s: 600
+target:
+  mesh: ../../models/data/relay_1_50.obj
+  models:
+    - {cao: ../../models/data/relay_far.cao, name: far, min_distance_m: 0.43,
+       search_range_px: 6, sample_step_px: 10, max_iterations: 5}
+    - {cao: ../../models/data/relay_near.cao, name: near, max_distance_m: 0.43,
+       search_range_px: 11, sample_step_px: 8, max_iterations: 5}
+render:
+  supersampling: 1
+  read_noise_electrons: 8
+  shot_noise: true
+lighting:
+  - {at_s: 0, ambient: 0.03, sun_direction: [0.35, 0.25, 0.9], sun_irradiance: 1.0}

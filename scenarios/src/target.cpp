@@ -1,0 +1,115 @@
+#include "homing/scenarios/target.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+
+#include "homing/models/cao_io.hpp"
+#include "homing/models/mesh_io.hpp"
+#include "homing/models/satellite.hpp"
+#include "homing/tracker/edge/edge_params.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+using core::Vec3;
+
+models::LineModel Transformed(models::LineModel m, const core::SE3& dMo) {
+  for (Vec3& p : m.points) p = dMo * p;
+  return m;
+}
+
+models::TriangleMesh Transformed(models::TriangleMesh m, const core::SE3& dMo) {
+  const Eigen::Matrix3f R = dMo.rotation().cast<float>();
+  const Eigen::Vector3f t = dMo.translation().cast<float>();
+  for (auto& v : m.vertices) v = R * v + t;
+  for (auto& n : m.vertex_normals) n = R * n;
+  return m;
+}
+
+}  // namespace
+
+std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLevels(
+    const std::vector<SequenceModel>& bands, const core::SE3& dMo) {
+  std::vector<tracker::edge::ModelLevel> levels;
+  for (const SequenceModel& m : bands) {
+    auto model = models::ReadCao(m.cao);
+    if (!model) return std::unexpected(core::Error::BadInput(model.error()));
+    tracker::edge::ModelLevel level{m.name.empty() ? m.cao.stem().string() : m.name,
+                                    Transformed(std::move(*model), dMo),
+                                    m.min_distance_m,
+                                    m.max_distance_m,
+                                    {},
+                                    m.modalities,
+                                    {}};
+    level.params.sample_step_px = m.sample_step_px;
+    level.params.search_range_px = m.search_range_px;
+    level.params.max_iterations = m.max_iterations;
+    levels.push_back(std::move(level));
+  }
+  return levels;
+}
+
+std::expected<models::MaterialClass, std::string> MaterialClassNamed(const std::string& name) {
+  using models::MaterialClass;
+  static const std::pair<const char*, MaterialClass> kNames[] = {
+      {"diffuse", MaterialClass::kDiffuse}, {"white", MaterialClass::kWhitePaint}, {"mli", MaterialClass::kMli},
+      {"solar", MaterialClass::kSolarCell}, {"metal", MaterialClass::kMetal},      {"black", MaterialClass::kBlack}};
+  for (const auto& [n, c] : kNames)
+    if (name == n) return c;
+  return std::unexpected(fmt::format("unknown material class '{}' (diffuse, white, mli, solar, metal, black)", name));
+}
+
+std::expected<void, std::string> TargetSpec::Validate() const {
+  if (!(scale > 0 && scale < 1e6))
+    return std::unexpected(fmt::format("target.scale must be in (0, 1e6) (got {})", scale));
+  if (!docking_axis_o.allFinite() || !(docking_axis_o.norm() > 1e-9))
+    return std::unexpected(std::string("target.docking_axis must be a non-zero vector"));
+  if (!builtin() && models.empty())
+    return std::unexpected(std::string("target.models: a mesh needs its .cao line models (at least one)"));
+  if (builtin() && (!models.empty() || !material_classes.empty() || scale != 1.0 || docking_axis_o != Vec3(0, 0, 1)))
+    return std::unexpected(std::string("target: models, materials, scale and docking_axis need a target.mesh"));
+  if (!builtin() && wing_angle_deg != 0.0)
+    return std::unexpected(std::string("target.wing_angle_deg: the built-in mock-up's only"));
+  return {};
+}
+
+core::SE3 DockingFrame(const Vec3& axis_o) {
+  const Vec3 z = axis_o.normalized();
+  Vec3 up = Vec3::UnitY() - Vec3::UnitY().dot(z) * z;
+  if (up.norm() < 1e-6) up = Vec3::UnitZ() - Vec3::UnitZ().dot(z) * z;  // the axis is +-y
+  const Vec3 y = up.normalized(), x = y.cross(z);
+  core::Mat3 oRd;
+  oRd << x, y, z;
+  return core::SE3(oRd.transpose(), Vec3::Zero());
+}
+
+std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec) {
+  if (auto ok = spec.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
+  Target t;
+  if (spec.builtin()) {
+    models::SatelliteParams p;
+    p.wing_angle_rad = spec.wing_angle_deg * core::kDeg;
+    t.name = "mockup";
+    t.mesh = std::make_shared<const models::TriangleMesh>(models::BuildSatelliteMesh(p));
+    t.c1 = tracker::edge::PresetC1(models::BuildSatelliteDetailedModel(p));
+    t.c2 = tracker::edge::PresetC2(models::BuildSatelliteFarModel(p), models::BuildSatelliteNearModel(p));
+  } else {
+    auto mesh = models::LoadMesh(spec.mesh, {spec.scale});
+    if (!mesh) return std::unexpected(core::Error::BadInput(mesh.error()));
+    for (models::Material& m : mesh->materials) {
+      if (const auto it = spec.material_classes.find(m.name); it != spec.material_classes.end())
+        m.material_class = it->second;
+    }
+    t.dMo = DockingFrame(spec.docking_axis_o);
+    t.name = spec.mesh.stem().string();
+    t.mesh = std::make_shared<const models::TriangleMesh>(Transformed(std::move(*mesh), t.dMo));
+    auto levels = ReadModelLevels(spec.models, t.dMo);
+    if (!levels) return std::unexpected(levels.error());
+    t.c1 = t.c2 = std::move(*levels);
+  }
+  t.approach_face_z_m = t.mesh->Bounds().max().z();
+  return t;
+}
+
+}  // namespace homing::scenarios

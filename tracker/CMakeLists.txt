@@ -1,10 +1,12 @@
 homing_library(NAME tracker
   SOURCES
+    src/edge/acquisition.cpp
     src/edge/edge_modality.cpp
     src/edge/edge_params.cpp
     src/edge/edge_tracker.cpp
     src/edge/illumination_monitor.cpp
     src/edge/moving_edge.cpp
+    src/edge/oriented_chamfer.cpp
     src/klt/klt_modality.cpp
     src/pose_optimizer.cpp
     src/target/affine_refiner.cpp

@@ -48,4 +48,26 @@ SE3 PerturbPose(const SE3& cMo, const InitialPoseError& error, std::uint64_t dra
   return SE3(R, t);
 }
 
+std::expected<void, std::string> CoarsePrior::Validate() const {
+  if (!(range_pct >= 0.0 && range_pct < 100.0))
+    return std::unexpected(fmt::format("range_pct must be in [0, 100) (got {})", range_pct));
+  if (!(attitude_deg >= 0.0 && attitude_deg <= 180.0))
+    return std::unexpected(fmt::format("attitude_deg must be in [0, 180] (got {})", attitude_deg));
+  return {};
+}
+
+SE3 DrawCoarsePrior(const SE3& cMo, const Camera& camera, const CoarsePrior& prior, std::uint64_t draw) {
+  std::uint64_t state = Mix(prior.seed ^ 0xC0A25EULL) ^ Mix(draw + 0x2545F4914F6CDD1Dull);
+  const double range = cMo.translation().norm() * (1.0 + (2.0 * Uniform(state) - 1.0) * prior.range_pct / 100.0);
+  const double angle = prior.attitude_deg * std::numbers::pi / 180.0 * std::cbrt(Uniform(state));
+  const Mat3 R = ExpSO3(angle * UniformDirection(state)) * cMo.rotation();
+  Vec3 bearing = cMo.translation().normalized();
+  if (prior.anywhere_in_image) {
+    const double u = (0.1 + 0.8 * Uniform(state)) * camera.width_px(),
+                 v = (0.1 + 0.8 * Uniform(state)) * camera.height_px();
+    if (const auto ray = camera.Unproject(Vec2(u, v))) bearing = ray->direction.normalized();
+  }
+  return SE3(R, range * bearing);
+}
+
 }  // namespace homing::core

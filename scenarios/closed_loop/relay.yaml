@@ -16,9 +16,9 @@ max_rotation_deg_s: 3
 max_time_s: 600
 target:
   mesh: ../../models/data/relay_1_50.obj
-  models:
+  models:   # as relay_nominal.yaml
     - {cao: ../../models/data/relay_far.cao, name: far, min_distance_m: 0.43,
-       search_range_px: 6, sample_step_px: 10, max_iterations: 5}
+       search_range_px: 6, sample_step_px: 5, max_iterations: 5}
     - {cao: ../../models/data/relay_near.cao, name: near, max_distance_m: 0.43,
        search_range_px: 11, sample_step_px: 8, max_iterations: 5}
 render:

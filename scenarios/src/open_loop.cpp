@@ -54,6 +54,11 @@ std::expected<void, std::string> OpenLoopConfig::Validate() const {
         std::string("initial_error.monte_carlo_starts needs max_frames in 1..2000 (the frames kept)"));
   if (monte_carlo_starts > 0 && switch_models_on_light_change)
     return std::unexpected(std::string("initial_error.monte_carlo_starts: not with switch_models_on_light_change"));
+  if (coarse_prior && monte_carlo_starts < 1)
+    return std::unexpected(std::string("initial_error.coarse_prior needs monte_carlo_starts >= 1"));
+  if (coarse_prior) {
+    if (auto ok = coarse_prior->Validate(); !ok) return std::unexpected("initial_error.coarse_prior: " + ok.error());
+  }
   if (converge_within_frames < 1)
     return std::unexpected(
         fmt::format("initial_error.converge_within_frames must be >= 1 (got {})", converge_within_frames));
@@ -235,8 +240,12 @@ std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, con
   OpenLoopRun run{c, std::move(*frames), 0, std::nullopt, kind.events()};
   run.model_switches = ModelSwitches(run.frames);
   if (c.monte_carlo_starts > 0) {
-    auto mc = RunStartMonteCarlo({c.initial_error, c.monte_carlo_starts, c.converge_within_frames}, kept, tc,
-                                 world->tracker_camera(), &world->scene());
+    StartMonteCarloConfig mc_config;
+    mc_config.error = c.initial_error;
+    mc_config.coarse_prior = c.coarse_prior;
+    mc_config.starts = c.monte_carlo_starts;
+    mc_config.converge_within_frames = c.converge_within_frames;
+    auto mc = RunStartMonteCarlo(mc_config, kept, tc, world->tracker_camera(), &world->scene());
     if (!mc) return std::unexpected(mc.error());
     run.monte_carlo = std::move(*mc);
   }

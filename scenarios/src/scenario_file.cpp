@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+
 #include "homing/scenarios/yaml_fields.hpp"
 #include "rover_scenario_file.hpp"
 #include "target_file.hpp"
@@ -87,15 +89,37 @@ std::expected<void, core::InputError> ReadImperfectCamera(const YamlFields& root
   return {};
 }
 
+std::expected<void, core::InputError> ReadCoarsePrior(const YamlFields& initial_error,
+                                                      std::optional<core::CoarsePrior>& prior) {
+  const std::vector<std::string> keys = initial_error.Keys();
+  if (std::find(keys.begin(), keys.end(), std::string("coarse_prior")) == keys.end()) return {};
+  auto f = initial_error.Child("coarse_prior");
+  if (!f) return std::unexpected(f.error());
+  HOMING_TRY(f->AllowOnly({"range_pct", "attitude_deg", "anywhere_in_image", "seed"}));
+  core::CoarsePrior p;
+  HOMING_TRY(f->Read("range_pct", p.range_pct));
+  HOMING_TRY(f->Read("attitude_deg", p.attitude_deg));
+  HOMING_TRY(f->Read("anywhere_in_image", p.anywhere_in_image));
+  HOMING_TRY(ReadSeed(*f, p.seed));
+  if (!(p.range_pct >= 0.0 && p.range_pct < 100.0))
+    return std::unexpected(f->ErrorAt("range_pct", "must be in [0, 100)"));
+  if (!(p.attitude_deg >= 0.0 && p.attitude_deg <= 180.0))
+    return std::unexpected(f->ErrorAt("attitude_deg", "must be in [0, 180] deg"));
+  prior = p;
+  return {};
+}
+
 // initial_error: {translation_pct, rotation_deg, seed}: the first pose given to the tracker;
-// where the kind has one, its Monte Carlo: {monte_carlo_starts, converge_within_frames}.
+// where the kind has one, its Monte Carlo: {monte_carlo_starts, converge_within_frames,
+// coarse_prior: {range_pct, attitude_deg, anywhere_in_image, seed}}.
 std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, core::InitialPoseError& e,
                                                        OpenLoopConfig* monte_carlo = nullptr) {
   auto f = root.Child("initial_error");
   if (!f) return std::unexpected(f.error());
   if (monte_carlo != nullptr) {
-    HOMING_TRY(
-        f->AllowOnly({"translation_pct", "rotation_deg", "seed", "monte_carlo_starts", "converge_within_frames"}));
+    HOMING_TRY(f->AllowOnly(
+        {"translation_pct", "rotation_deg", "seed", "monte_carlo_starts", "converge_within_frames", "coarse_prior"}));
+    HOMING_TRY(ReadCoarsePrior(*f, monte_carlo->coarse_prior));
     HOMING_TRY(f->Read("monte_carlo_starts", monte_carlo->monte_carlo_starts));
     HOMING_TRY(f->Read("converge_within_frames", monte_carlo->converge_within_frames));
     if (monte_carlo->monte_carlo_starts < 0 || monte_carlo->monte_carlo_starts > 10000)

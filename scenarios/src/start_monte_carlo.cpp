@@ -4,6 +4,7 @@
 #include <tbb/parallel_for.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <optional>
 
@@ -25,11 +26,21 @@ namespace {
 // The stored frames replayed through the one frame loop, from a perturbed first pose.
 class ReplayKind {
  public:
-  ReplayKind(const std::vector<AcquiredFrame>& frames, const core::SE3& start) : frames_(frames), start_(start) {}
+  // acquisition: set, `start` is a coarse prior acquired from on the first frame.
+  ReplayKind(const std::vector<AcquiredFrame>& frames, const core::SE3& start,
+             const tracker::edge::AcquisitionParams* acquisition, StartOutcome& outcome)
+      : frames_(frames), start_(start), acquisition_(acquisition), outcome_(outcome) {}
 
   std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker& tracker) {
     if (k >= static_cast<int>(frames_.size())) return std::nullopt;
-    if (k == 0) tracker.Initialize(start_);
+    if (k == 0 && acquisition_ == nullptr) tracker.Initialize(start_);
+    if (k == 0 && acquisition_ != nullptr) {
+      const auto t0 = std::chrono::steady_clock::now();
+      const auto a = tracker::edge::Acquire(tracker, frames_[0].image, start_, *acquisition_);
+      outcome_.acquire_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+      outcome_.self_acquired = a.acquired;
+      outcome_.hypotheses = a.hypotheses;
+    }
     return frames_[k];
   }
   std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker&, const tracker::edge::EdgeTrackResult&,
@@ -40,10 +51,11 @@ class ReplayKind {
  private:
   const std::vector<AcquiredFrame>& frames_;
   core::SE3 start_;
+  const tracker::edge::AcquisitionParams* acquisition_;
+  StartOutcome& outcome_;
 };
 
-StartOutcome Score(int draw, const std::vector<FrameRecord>& records, int within) {
-  StartOutcome o;
+void Score(int draw, const std::vector<FrameRecord>& records, int within, StartOutcome& o) {
   o.draw = draw;
   int k = static_cast<int>(records.size());
   while (k > 0 && WithinNominalAccuracy(records[k - 1])) --k;
@@ -53,7 +65,6 @@ StartOutcome Score(int draw, const std::vector<FrameRecord>& records, int within
     o.first_frame_ms = records.front().track_ms;
     o.last = records.back();
   }
-  return o;
 }
 
 }  // namespace
@@ -74,13 +85,17 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
       errors[i] = core::Error::BadInput(tracker.error());
       return;
     }
-    ReplayKind kind(frames, core::PerturbPose(*frames.front().cMo_true, config.error, static_cast<std::uint64_t>(i)));
+    const core::SE3& truth = *frames.front().cMo_true;
+    const auto draw = static_cast<std::uint64_t>(i);
+    const core::SE3 start = config.coarse_prior ? core::DrawCoarsePrior(truth, camera, *config.coarse_prior, draw)
+                                                : core::PerturbPose(truth, config.error, draw);
+    ReplayKind kind(frames, start, config.coarse_prior ? &config.acquisition : nullptr, mc.starts[i]);
     auto records = RunTrackingLoop(kind, *tracker);
     if (!records) {
       errors[i] = records.error();
       return;
     }
-    mc.starts[i] = Score(i, *records, config.converge_within_frames);
+    Score(i, *records, config.converge_within_frames, mc.starts[i]);
   });
   for (const auto& e : errors)
     if (e) return std::unexpected(*e);
@@ -106,6 +121,19 @@ nlohmann::json StartMonteCarloJson(const StartMonteCarlo& mc) {
   j["converged_pct"] = 100.0 * converged / std::max(1, mc.config.starts);
   j["frames_to_converge"] = StatsJson(frames_to_converge, false);
   j["first_frame_ms"] = StatsJson(first_ms, false);
+  if (mc.config.coarse_prior) {
+    std::vector<double> acquire_ms;
+    int self_acquired = 0;
+    for (const StartOutcome& s : mc.starts) acquire_ms.push_back(s.acquire_ms), self_acquired += s.self_acquired;
+    j["coarse_prior"] = {{"range_pct", mc.config.coarse_prior->range_pct},
+                         {"attitude_deg", mc.config.coarse_prior->attitude_deg},
+                         {"anywhere_in_image", mc.config.coarse_prior->anywhere_in_image},
+                         {"seed", mc.config.coarse_prior->seed}};
+    j["acquire_ms"] = StatsJson(acquire_ms, false);
+    j["acquire_ms_max"] = acquire_ms.empty() ? 0.0 : *std::max_element(acquire_ms.begin(), acquire_ms.end());
+    j["self_reported_acquired"] = self_acquired;
+    j["hypotheses_per_start"] = mc.starts.empty() ? 0 : mc.starts.front().hypotheses;
+  }
   j["accuracy"] = {{"x_pct", kNominalLateralPct},
                    {"y_pct", kNominalLateralPct},
                    {"z_pct", kNominalRangePct},
@@ -115,13 +143,14 @@ nlohmann::json StartMonteCarloJson(const StartMonteCarlo& mc) {
 
 std::string StartsCsv(const StartMonteCarlo& mc) {
   std::string out =
-      "draw,converged,frames_to_converge,first_frame_ms,last_tracked,last_state,"
+      "draw,converged,frames_to_converge,first_frame_ms,acquire_ms,self_acquired,last_tracked,last_state,"
       "err_x_pct,err_y_pct,err_z_pct,err_rx_deg,err_ry_deg,err_rz_deg\n";
   for (const StartOutcome& s : mc.starts) {
     const FrameRecord& f = s.last;
-    out += fmt::format("{},{},{},{:.3f},{},{},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},{:.4f}\n", s.draw, s.converged ? 1 : 0,
-                       s.frames_to_converge, s.first_frame_ms, f.tracked ? 1 : 0, f.state, f.err_pct[0], f.err_pct[1],
-                       f.err_pct[2], f.err_deg[0], f.err_deg[1], f.err_deg[2]);
+    out += fmt::format("{},{},{},{:.3f},{:.3f},{},{},{},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},{:.4f}\n", s.draw,
+                       s.converged ? 1 : 0, s.frames_to_converge, s.first_frame_ms, s.acquire_ms,
+                       s.self_acquired ? 1 : 0, f.tracked ? 1 : 0, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2],
+                       f.err_deg[0], f.err_deg[1], f.err_deg[2]);
   }
   return out;
 }

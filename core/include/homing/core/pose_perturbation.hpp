@@ -8,6 +8,7 @@
 #include <expected>
 #include <string>
 
+#include "homing/core/camera.hpp"
 #include "homing/core/se3.hpp"
 
 namespace homing::core {
@@ -25,5 +26,19 @@ struct InitialPoseError {
 // translation_pct % of |t| along a uniform direction, the rotation turned about a
 // uniform camera-frame axis through the object origin (cRo' = Exp(angle axis) cRo).
 SE3 PerturbPose(const SE3& cMo, const InitialPoseError& error, std::uint64_t draw);
+
+// A coarse prior for acquisition (issue 12): the range off by up to range_pct (uniform),
+// the attitude by up to attitude_deg (uniform in the ball of rotations), and, with
+// anywhere_in_image, a bearing that says nothing of where the target is: a pixel drawn
+// uniformly over the central 80 % of the image.
+struct CoarsePrior {
+  double range_pct = 20.0;
+  double attitude_deg = 30.0;
+  bool anywhere_in_image = true;
+  std::uint64_t seed = 1;
+
+  std::expected<void, std::string> Validate() const;
+};
+SE3 DrawCoarsePrior(const SE3& cMo, const Camera& camera, const CoarsePrior& prior, std::uint64_t draw);
 
 }  // namespace homing::core

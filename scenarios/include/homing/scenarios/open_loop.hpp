@@ -50,6 +50,8 @@ struct OpenLoopConfig {
   // initial_error (draw 0 is the run's own start); the run then needs max_frames.
   int monte_carlo_starts = 0;
   int converge_within_frames = 15;
+  // Set (with monte_carlo_starts): each start is instead a coarse prior, acquired from.
+  std::optional<core::CoarsePrior> coarse_prior;
   bool constant_velocity = false;  // the tracker's large-motion options (off: seed 004)
   int pyramid_levels = 0;
   tracker::edge::ModalitySet modalities;  // of every level: edges, KLT points or both

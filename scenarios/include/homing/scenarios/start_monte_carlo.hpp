@@ -1,10 +1,11 @@
 #pragma once
 // Monte Carlo over an imperfect start (issue 12): the same rendered frames tracked again
-// from many starting poses, each off the truth by the initial error's exact translation
-// and rotation in its own random directions (core::PerturbPose, draw = start index), and
-// scored against the truth: a start has converged once every frame from then on is
-// tracked within the nominal accuracy (seed 004's C2 targets).
+// from many starting poses (or acquired from many coarse priors), each off the truth by the initial error's exact
+// translation and rotation in its own random directions (core::PerturbPose, draw = start index), and scored against the
+// truth: a start has converged once every frame from then on is tracked within the nominal accuracy (seed 004's C2
+// targets).
 #include <expected>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
+#include "homing/tracker/edge/acquisition.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 
 namespace homing::scenarios {
@@ -28,6 +30,10 @@ bool WithinNominalAccuracy(const FrameRecord& f);
 
 struct StartMonteCarloConfig {
   core::InitialPoseError error;
+  // Set: each start is a coarse prior drawn from the truth (core::DrawCoarsePrior) handed to
+  // the tracker's acquisition (tracker/edge/acquisition.hpp) instead of an Initialize.
+  std::optional<core::CoarsePrior> coarse_prior;
+  tracker::edge::AcquisitionParams acquisition;
   int starts = 100;                 // draws 0 .. starts-1
   int converge_within_frames = 15;  // a start converges when frame k and all after are within accuracy, k < this
 };
@@ -37,7 +43,10 @@ struct StartOutcome {
   int frames_to_converge = -1;  // the first frame from which every frame is within accuracy; -1: none
   bool converged = false;       // 0 <= frames_to_converge < converge_within_frames
   double first_frame_ms = 0.0;  // the first Track(), the search from the prior
-  FrameRecord last;             // the last frame, for its errors
+  double acquire_ms = 0.0;      // the acquisition from a coarse prior (hypotheses and refinement)
+  bool self_acquired = false;   // what the acquisition itself reported (its fit to the image)
+  int hypotheses = 0;
+  FrameRecord last;  // the last frame, for its errors
 };
 
 struct StartMonteCarlo {

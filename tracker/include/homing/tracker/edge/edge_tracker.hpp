@@ -99,6 +99,7 @@ class EdgeTracker {
   // The level's KLT modality, or nullptr where the level uses edges only.
   const klt::KltModality* klt_modality(int level) const;
   const core::Camera& camera() const { return camera_; }
+  const EdgeTrackerConfig& config() const { return config_; }
 
  private:
   EdgeTracker(EdgeTrackerConfig config, core::Camera camera, const models::RayScene* scene);

@@ -1,0 +1,57 @@
+#pragma once
+// The oriented chamfer distance of a model's projected edges to an image's edges (issue
+// 12): the image's Canny edges split by the direction of their gradient into bins, one
+// distance transform per bin (each holding its neighbours too, so a site matches an image
+// edge within about +-1.5 bins of its own normal); a model site scores the distance to the
+// nearest image edge of its orientation, truncated. Scores hypotheses in acquisition and
+// the tracked pose's fit.
+#include <array>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/types.hpp"
+#include "homing/tracker/edge/edge_modality.hpp"
+
+namespace homing::tracker::edge {
+
+struct ChamferParams {
+  double canny_low = 20.0, canny_high = 50.0;  // on the 8-bit image, after a 3x3 blur
+  double truncation_px = 10.0;                 // a site farther than this from any edge scores this
+  int max_edge_points = 150;                   // image edge pixels kept for the reverse score
+};
+
+class OrientedChamfer {
+ public:
+  static constexpr int kBins = 8;  // over 180 deg: 22.5 deg each
+  // gray: CV_8U or CV_32F (0..255).
+  explicit OrientedChamfer(const cv::Mat& gray, const ChamferParams& params = {});
+
+  // Sites reduced to what a score reads (pixel, orientation bin), for scoring them at many shifts.
+  struct Prepared {
+    std::vector<Eigen::Vector2f> pixel;
+    std::vector<int> bin;
+  };
+  static Prepared Prepare(const std::vector<EdgeSite>& sites);
+  // Mean truncated distance (px) of the sites, shifted by `shift_px`, to an image edge of
+  // their orientation; a site outside the image scores the truncation. Empty: truncation.
+  double Score(const Prepared& sites, const core::Vec2& shift_px = core::Vec2::Zero()) const;
+  double Score(const std::vector<EdgeSite>& sites) const { return Score(Prepare(sites)); }
+  // The other way round: the mean truncated distance of the image's edge pixels (an even
+  // subsample of at most max_edge_points) to the nearest site of their orientation. A
+  // hypothesis that leaves image edges unexplained (a face turned away, a part missed)
+  // scores badly here, however well its own few sites lie.
+  double ReverseScore(const Prepared& sites, const core::Vec2& shift_px = core::Vec2::Zero()) const;
+  // The fraction of the sites with an oriented image edge within tolerance_px.
+  double Coverage(const std::vector<EdgeSite>& sites, double tolerance_px) const;
+  double truncation_px() const { return params_.truncation_px; }
+
+ private:
+  float Distance(float x, float y, int bin) const;
+
+  ChamferParams params_;
+  std::array<cv::Mat, kBins> distance_;  // CV_32F, px to the nearest edge of bin b (or its neighbours)
+  Prepared edge_points_;                 // the image's edge pixels, subsampled
+};
+
+}  // namespace homing::tracker::edge

@@ -103,6 +103,53 @@ TEST(OpenLoop, StartsTwoPercentAndThreeDegreesOffConvergeWithinFifteenFrames) {
   }
 }
 
+// Issue 12's acquisition (scenarios/rendezvous/acquisition.yaml, short): from coarse priors
+// (range 20 %, attitude 30 deg, bearing anywhere in the image) at 1.56 m, every start
+// acquires to the nominal accuracy on its first frame and the acquisition says so.
+TEST(OpenLoop, CoarsePriorsAtTheStartAcquireToTheNominalAccuracy) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/acquisition.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  ASSERT_TRUE(c.coarse_prior);
+  EXPECT_DOUBLE_EQ(c.coarse_prior->attitude_deg, 30.0);
+  c.max_frames = 3;
+  c.monte_carlo_starts = 8;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_TRUE(run->monte_carlo);
+  for (const StartOutcome& s : run->monte_carlo->starts) {
+    EXPECT_EQ(s.frames_to_converge, 0) << "draw " << s.draw;
+    EXPECT_TRUE(s.self_acquired) << "draw " << s.draw;
+    EXPECT_GT(s.acquire_ms, 0.0);
+    EXPECT_GT(s.hypotheses, 1000);
+  }
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
+  EXPECT_EQ(j["initial_error_monte_carlo"]["converged"], 8);
+  EXPECT_EQ(j["initial_error_monte_carlo"]["self_reported_acquired"], 8);
+}
+
+// Issue 12's health on a bad start: from 5 % / 5 deg (beyond the 2 % / 3 deg the search is
+// built for) some starts lock onto a wrong pose; none of them reports NORMAL while wrong
+// (the start check sends them to LOST, then FAILED), and the rest converge.
+TEST(OpenLoop, WrongLocksFromABadStartAreNeverReportedNormal) {
+  OpenLoopConfig c = ShortNominal();
+  c.start_distance_m = 1.56;
+  c.max_frames = 6;
+  c.initial_error = {.translation_pct = 5.0, .rotation_deg = 5.0, .seed = 1};
+  c.monte_carlo_starts = 40;  // draws 15 and 39 locked wrongly before the start check
+  c.converge_within_frames = 6;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  int wrong = 0;
+  for (const StartOutcome& s : run->monte_carlo->starts) {
+    if (s.converged) continue;
+    ++wrong;
+    EXPECT_NE(s.last.state, "NORMAL") << "draw " << s.draw;
+  }
+  EXPECT_GE(wrong, 1);
+  EXPECT_LE(wrong, 3);
+}
+
 // Issue 12's imperfect camera (scenarios/rendezvous/realistic.yaml, short): through the
 // distorted, defocused, motion-blurred renders and a calibration 0.5 % / 2 px / 10 % k1
 // off, from a 2 % / 3 deg start, every frame is tracked and the error is the calibration's

@@ -143,7 +143,7 @@ AcquisitionResult Acquire(EdgeTracker& tracker, const cv::Mat& image, const SE3&
     // A further round only while nothing refined so far fits the image.
     if (i > 0 && static_cast<int>(i) % p.refine_best == 0 && best_fit <= p.acquired_max_score_px) break;
     const Hypothesis& h = best[i];
-    tracker.Initialize(h.cMo);
+    tracker.Initialize(h.cMo, false);  // scored here, by the same fit
     const EdgeTrackResult r = tracker.Track(image);
     if (!r.target_found) continue;
     const double fit = FitScore(tracker, chamfer, r);

@@ -9,6 +9,7 @@
 #include "homing/core/image_pyramid.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/models/face_mesh.hpp"
+#include "homing/tracker/edge/oriented_chamfer.hpp"
 
 namespace homing::tracker::edge {
 
@@ -61,6 +62,7 @@ std::shared_ptr<const models::RayScene> KltScene(const models::RayScene* scene, 
 
 // How much larger a fraction of found sites a shifted start needs to replace the prior's.
 constexpr double kShiftedStartMargin = 0.1;
+constexpr double kStartFitStepPx = 4.0;  // site spacing of the start check
 
 // A search step from an uncertain prior moves the target by at most a fifth of its
 // distance and 15 deg: a larger one is a divergence on too few or wrong edges.
@@ -110,11 +112,12 @@ std::expected<EdgeTracker, std::string> EdgeTracker::Create(EdgeTrackerConfig co
   return tracker;
 }
 
-void EdgeTracker::Initialize(const core::SE3& cMo) {
+void EdgeTracker::Initialize(const core::SE3& cMo, bool verify_start) {
   cMo_ = cMo;
   status_ = core::ClearTrackerStatus();
   initialized_ = true;
   first_frame_ = true;
+  verify_start_ = verify_start && config_.verify_start_max_chamfer_px > 0.0;
   forced_level_ = -1;
   have_velocity_ = false;
   velocity_.setZero();
@@ -325,6 +328,11 @@ bool EdgeTracker::Found(const PoseSolution& sol, const core::SE3& pose, const Ed
   return finite && enough && sol.used_residuals >= 6 && sol.residual_rms <= config_.max_residual_px;
 }
 
+double EdgeTracker::StartFitPx(const cv::Mat& gray, const core::SE3& pose) const {
+  const OrientedChamfer chamfer(gray);
+  return chamfer.Score(modalities_[level_].front().SampleVisibleEdges(pose, kStartFitStepPx));
+}
+
 EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   EdgeTrackResult out;
   out.cMo = cMo_;
@@ -352,12 +360,19 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   } else if (config_.pyramid_levels > 0 && config_.levels[level_].modalities.edge) {
     pose = SearchCoarse(gray, pose);
   }
+  // An unverified start searches wide again next frame (the prior is kept until it passes).
   first_frame_ = false;
   const PoseSolution sol = Refine(gray, pose, out);
   last_found_fraction_ = out.found_fraction;
   out.residual_rms_px = sol.residual_rms;
   out.iterations = sol.iterations;
   out.target_found = Found(sol, pose, out);
+  if (verify_start_ && out.target_found && config_.levels[level_].modalities.edge) {
+    out.start_fit_px = StartFitPx(gray, pose);
+    out.target_found = out.start_fit_px <= config_.verify_start_max_chamfer_px;
+    verify_start_ = !out.target_found;
+    first_frame_ = verify_start_;
+  }
   status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
   out.status = status_;
   if (out.target_found) {

@@ -9,6 +9,9 @@
 namespace homing::tracker::edge {
 namespace {
 
+constexpr double kBrightFraction = 0.005;
+constexpr int kMinBrightLevel = 16;  // a darker image is not stretched further (noise)
+
 int BinOf(double gx, double gy) {
   double a = std::atan2(gy, gx);  // the edge's normal; its sign does not matter
   if (a < 0) a += std::numbers::pi;
@@ -19,12 +22,24 @@ int BinOf(double gx, double gy) {
 }  // namespace
 
 OrientedChamfer::OrientedChamfer(const cv::Mat& gray, const ChamferParams& params) : params_(params) {
-  cv::Mat g8;
-  if (gray.type() == CV_8U) {
-    g8 = gray;
-  } else {
-    gray.convertTo(g8, CV_8U);
+  // Stretched so that the brightest 0.5 % of the pixels saturate: the edge thresholds then
+  // hold in low light as in good (a dim target's contrasts scale with its brightness).
+  cv::Mat g32, g8;
+  gray.convertTo(g32, CV_32F);
+  cv::Mat hist;
+  const int channels[] = {0}, bins[] = {256};
+  const float range[] = {0.0f, 256.0f};
+  const float* ranges[] = {range};
+  cv::calcHist(&g32, 1, channels, cv::Mat(), hist, 1, bins, ranges);
+  double cumulative = 0.0, bright = 255.0;
+  for (int v = 255; v >= 0; --v) {
+    cumulative += hist.at<float>(v);
+    if (cumulative >= kBrightFraction * static_cast<double>(g32.total())) {
+      bright = std::max(v, kMinBrightLevel);
+      break;
+    }
   }
+  g32.convertTo(g8, CV_8U, 255.0 / bright);
   cv::Mat blurred, edges, gx, gy;
   cv::GaussianBlur(g8, blurred, cv::Size(3, 3), 0.0);
   cv::Canny(blurred, edges, params.canny_low, params.canny_high, 3, true);

@@ -41,6 +41,11 @@ struct EdgeTrackerConfig {
   // ... from the prior and from eight starts about it, shifted across the line of sight by
   // this percentage of the distance (0: from the prior only).
   double acquisition_offset_pct = 1.5;
+  // A start is not taken on trust: until a frame after Initialize passes this check, a
+  // tracked pose must also fit the image, its visible edges within this mean oriented
+  // chamfer distance (px) of the image's edges (tracker/edge/oriented_chamfer.hpp); a
+  // wrong lock fails it and the health goes LOST (then FAILED), not NORMAL. 0: off.
+  double verify_start_max_chamfer_px = 2.5;
   core::TrackerStateParams state;
 
   std::expected<void, std::string> Validate() const;
@@ -61,6 +66,7 @@ struct EdgeTrackResult {
   int iterations = 0;
   double distance_m = 0.0;
   bool contrasts_relearnt = false;  // the sites' contrasts were learnt again this frame
+  double start_fit_px = -1.0;       // the start check's chamfer distance, where it ran this frame
 };
 
 class EdgeTracker {
@@ -72,8 +78,9 @@ class EdgeTracker {
   static std::expected<EdgeTracker, std::string> Create(EdgeTrackerConfig config, core::Camera camera,
                                                         const models::RayScene* scene = nullptr);
 
-  // (Re)starts tracking from a known pose; clears LOST/FAILED.
-  void Initialize(const core::SE3& cMo);
+  // (Re)starts tracking from a known pose; clears LOST/FAILED. verify_start: the pose is
+  // checked against the image until a frame passes (verify_start_max_chamfer_px).
+  void Initialize(const core::SE3& cMo, bool verify_start = true);
   // (Re)starts from 2D-3D correspondences (object points, their pixels; at least 4),
   // e.g. a user's clicks on model corners or a detector's matches: OpenCV's solvePnP
   // (SQPnP, then Levenberg-Marquardt refinement) on the pixels' rays, so any camera model. Returns
@@ -114,6 +121,8 @@ class EdgeTracker {
   // The full-resolution correspondence and update iterations of the level's modalities.
   PoseSolution Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out);
   bool Found(const PoseSolution& sol, const core::SE3& pose, const EdgeTrackResult& out) const;
+  // The start check: the level's visible edges at pose against the image's edges.
+  double StartFitPx(const cv::Mat& gray, const core::SE3& pose) const;
 
   EdgeTrackerConfig config_;
   core::Camera camera_;
@@ -130,7 +139,8 @@ class EdgeTracker {
   int level_ = 0;
   int forced_level_ = -1;
   bool initialized_ = false;
-  bool first_frame_ = false;  // the next Track is the first since Initialize
+  bool first_frame_ = false;   // the next Track is the first since Initialize
+  bool verify_start_ = false;  // no frame since Initialize has passed the start check yet
 };
 
 }  // namespace homing::tracker::edge

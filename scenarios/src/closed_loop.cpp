@@ -287,7 +287,7 @@ void ClosedLoopKind::WriteVideoFrames(int k, const tracker::edge::EdgeTracker& t
   sensor.frame_index += 1000000;  // its own noise
   sim::Lighting lab_light = lab_.lighting.entries[lab_.lighting.IndexAt(f.record.t_s)].lighting;
   lab_light.ambient = std::max(lab_light.ambient, 0.25);  // the lab's room light, for the viewer only
-  const SE3 wMlab = core::LookAt(Vec3(3.0, 1.9, -1.7), Vec3(-0.1, 0.6, 0.6), Vec3(0, 1, 0));
+  const SE3 wMlab = core::LookAt(Vec3(3.4, 2.0, -2.8), Vec3(-0.3, 0.8, 0.3), Vec3(0, 1, 0));
   lab_renderer_.Render(lab_.scene, wMlab, lab_light, sensor, lab_buffers_);
   cv::Mat lab = ToBgr8(lab_buffers_.image);
   DrawCaption(lab, fmt::format("lab view  t {:.0f} s  {}", f.record.t_s, f.record.phase));

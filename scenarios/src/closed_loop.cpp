@@ -312,7 +312,11 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   // The mock-up beyond the rail's far end, its docking axis pointing back along the rail.
   const SE3 wMo(core::ExpSO3(Vec3(0, std::numbers::pi, 0)), c.mockup_position_m);
   arm::SerialChain chain = LabArm(c);
-  auto target = LoadTarget(c.target);
+  auto render_camera = RenderCamera(models::SpaceScaling{}.LabCamera(), c.imperfect_camera);
+  if (!render_camera) return std::unexpected(core::Error::BadInput(render_camera.error()));
+  auto tracker_camera = TrackerCamera(*render_camera, c.imperfect_camera);
+  if (!tracker_camera) return std::unexpected(core::Error::BadInput(tracker_camera.error()));
+  auto target = LoadTarget(c.target, &*tracker_camera);
   if (!target) return std::unexpected(target.error());
   if (!(c.final_distance_m > target->approach_face_z_m))
     return std::unexpected(core::Error::BadInput(
@@ -327,10 +331,6 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   target_scene->Commit();
   tracker::edge::EdgeTrackerConfig tc;
   tc.levels = target->Levels("C2");
-  auto render_camera = RenderCamera(models::SpaceScaling{}.LabCamera(), c.imperfect_camera);
-  if (!render_camera) return std::unexpected(core::Error::BadInput(render_camera.error()));
-  auto tracker_camera = TrackerCamera(*render_camera, c.imperfect_camera);
-  if (!tracker_camera) return std::unexpected(core::Error::BadInput(tracker_camera.error()));
   auto tracker = tracker::edge::EdgeTracker::Create(tc, *tracker_camera, &*target_scene);
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto q0 = StartJoints(c, chain, wMo);

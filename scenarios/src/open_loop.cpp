@@ -88,19 +88,6 @@ std::expected<OpenLoopWorld, core::Error> OpenLoopWorld::Create(const OpenLoopCo
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   OpenLoopWorld w;
   w.config_ = c;
-  auto target = LoadTarget(c.target);
-  if (!target) return std::unexpected(target.error());
-  if (!(c.final_distance_m > target->approach_face_z_m))
-    return std::unexpected(core::Error::BadInput(
-        fmt::format("trajectory.final_distance_m {} m is inside the target (its approach face is at {:.4f} m)",
-                    c.final_distance_m, target->approach_face_z_m)));
-  w.target_ = std::make_shared<const Target>(std::move(*target));
-  auto scene = models::RayScene::Create();
-  if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
-  if (auto ok = scene->AddObject(w.target_->mesh, core::SE3()); !ok)
-    return std::unexpected(core::Error::BadInput(ok.error()));
-  scene->Commit();
-  w.scene_ = std::make_shared<const models::RayScene>(std::move(*scene));
   w.camera_ = models::SpaceScaling{}.LabCamera();
   if (!c.camera_file.empty()) {
     auto camera = core::ReadCamera(c.camera_file);
@@ -113,6 +100,19 @@ std::expected<OpenLoopWorld, core::Error> OpenLoopWorld::Create(const OpenLoopCo
   auto told = TrackerCamera(w.camera_, c.imperfect_camera);
   if (!told) return std::unexpected(core::Error::BadInput(told.error()));
   w.tracker_camera_ = *told;
+  auto target = LoadTarget(c.target, &w.tracker_camera_);
+  if (!target) return std::unexpected(target.error());
+  if (!(c.final_distance_m > target->approach_face_z_m))
+    return std::unexpected(core::Error::BadInput(
+        fmt::format("trajectory.final_distance_m {} m is inside the target (its approach face is at {:.4f} m)",
+                    c.final_distance_m, target->approach_face_z_m)));
+  w.target_ = std::make_shared<const Target>(std::move(*target));
+  auto scene = models::RayScene::Create();
+  if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
+  if (auto ok = scene->AddObject(w.target_->mesh, core::SE3()); !ok)
+    return std::unexpected(core::Error::BadInput(ok.error()));
+  scene->Commit();
+  w.scene_ = std::make_shared<const models::RayScene>(std::move(*scene));
   sim::RenderOptions ro;
   ro.supersampling = c.supersampling;
   ro.mli_roughness = static_cast<float>(c.mli_roughness);

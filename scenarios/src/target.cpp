@@ -5,6 +5,7 @@
 #include <algorithm>
 
 #include "homing/models/cao_io.hpp"
+#include "homing/models/mesh_edges.hpp"
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/tracker/edge/edge_params.hpp"
@@ -29,19 +30,47 @@ models::TriangleMesh Transformed(models::TriangleMesh m, const core::SE3& dMo) {
 
 }  // namespace
 
+double CentralFocalPx(const core::Camera& camera) {
+  const Vec3 step(1e-4, 0, 0);
+  const auto a = camera.ProjectPoint(Vec3(0, 0, 1) - step), b = camera.ProjectPoint(Vec3(0, 0, 1) + step);
+  return a && b ? (*b - *a).norm() / 2e-4 : 0.0;
+}
+
+namespace {
+
+// A band's edges from the mesh: its creases at the detail of the band's distance.
+std::expected<models::LineModel, core::Error> MeshLevel(const SequenceModel& m, const models::TriangleMesh* mesh_d,
+                                                        double focal_px) {
+  if (mesh_d == nullptr || !(focal_px > 0))
+    return std::unexpected(core::Error::BadInput(
+        fmt::format("models: band '{}' has no .cao; deriving its edges needs the target's mesh and camera", m.name)));
+  const double d = m.detail_distance_m > 0  ? m.detail_distance_m
+                   : m.max_distance_m < 1e8 ? m.max_distance_m
+                                            : 2.0 * m.min_distance_m;
+  models::DetailParams detail;
+  detail.focal_px = focal_px;
+  detail.distance_m = std::max(d, 0.05);
+  detail.min_length_px = m.min_edge_px;
+  detail.min_separation_px = m.search_range_px;  // closer than the search range: one of them
+  return models::PruneForDistance(models::CreaseEdges(*mesh_d, {m.crease_deg}), detail);
+}
+
+}  // namespace
+
 std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLevels(
-    const std::vector<SequenceModel>& bands, const core::SE3& dMo) {
+    const std::vector<SequenceModel>& bands, const core::SE3& dMo, const models::TriangleMesh* mesh_d,
+    double focal_px) {
   std::vector<tracker::edge::ModelLevel> levels;
   for (const SequenceModel& m : bands) {
-    auto model = models::ReadCao(m.cao);
-    if (!model) return std::unexpected(core::Error::BadInput(model.error()));
-    tracker::edge::ModelLevel level{m.name.empty() ? m.cao.stem().string() : m.name,
-                                    Transformed(std::move(*model), dMo),
-                                    m.min_distance_m,
-                                    m.max_distance_m,
-                                    {},
-                                    m.modalities,
-                                    {}};
+    auto model =
+        m.cao.empty() ? MeshLevel(m, mesh_d, focal_px) : [&]() -> std::expected<models::LineModel, core::Error> {
+      auto cao = models::ReadCao(m.cao);
+      if (!cao) return std::unexpected(core::Error::BadInput(cao.error()));
+      return Transformed(std::move(*cao), dMo);
+    }();
+    if (!model) return std::unexpected(model.error());
+    const std::string name = !m.name.empty() ? m.name : m.cao.empty() ? "mesh_edges" : m.cao.stem().string();
+    tracker::edge::ModelLevel level{name, std::move(*model), m.min_distance_m, m.max_distance_m, {}, m.modalities, {}};
     level.params.sample_step_px = m.sample_step_px;
     level.params.search_range_px = m.search_range_px;
     level.params.max_iterations = m.max_iterations;
@@ -66,7 +95,7 @@ std::expected<void, std::string> TargetSpec::Validate() const {
   if (!docking_axis_o.allFinite() || !(docking_axis_o.norm() > 1e-9))
     return std::unexpected(std::string("target.docking_axis must be a non-zero vector"));
   if (!builtin() && models.empty())
-    return std::unexpected(std::string("target.models: a mesh needs its .cao line models (at least one)"));
+    return std::unexpected(std::string("target.models: a mesh needs its bands (at least one; .cao or from the mesh)"));
   if (builtin() && (!models.empty() || !material_classes.empty() || scale != 1.0 || docking_axis_o != Vec3(0, 0, 1)))
     return std::unexpected(std::string("target: models, materials, scale and docking_axis need a target.mesh"));
   if (!builtin() && wing_angle_deg != 0.0)
@@ -84,7 +113,7 @@ core::SE3 DockingFrame(const Vec3& axis_o) {
   return core::SE3(oRd.transpose(), Vec3::Zero());
 }
 
-std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec) {
+std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec, const core::Camera* camera) {
   if (auto ok = spec.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   Target t;
   if (spec.builtin()) {
@@ -104,7 +133,7 @@ std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec) {
     t.dMo = DockingFrame(spec.docking_axis_o);
     t.name = spec.mesh.stem().string();
     t.mesh = std::make_shared<const models::TriangleMesh>(Transformed(std::move(*mesh), t.dMo));
-    auto levels = ReadModelLevels(spec.models, t.dMo);
+    auto levels = ReadModelLevels(spec.models, t.dMo, t.mesh.get(), camera ? CentralFocalPx(*camera) : 0.0);
     if (!levels) return std::unexpected(levels.error());
     t.c1 = t.c2 = std::move(*levels);
   }

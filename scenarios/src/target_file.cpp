@@ -6,20 +6,37 @@
 
 namespace homing::scenarios {
 
-std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, std::vector<SequenceModel>& bands) {
+std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, std::vector<SequenceModel>& bands,
+                                                     bool allow_mesh_edges) {
   auto list = parent.Items("models");
   if (!list) return std::unexpected(list.error());
   std::error_code ec;
   for (const YamlFields& m : *list) {
-    HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
-                            "max_iterations", "modalities"}));
+    if (allow_mesh_edges) {
+      HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
+                              "max_iterations", "modalities", "crease_deg", "detail_distance_m", "min_edge_px"}));
+    } else {
+      HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
+                              "max_iterations", "modalities"}));
+    }
     SequenceModel model;
     std::string cao;
     HOMING_TRY(m.Read("cao", cao));
-    if (cao.empty()) return std::unexpected(m.ErrorAt("cao", "required", true));
-    model.cao = m.PathOf(cao);
-    if (!std::filesystem::is_regular_file(model.cao, ec))
-      return std::unexpected(m.ErrorAt("cao", fmt::format("'{}' does not exist", model.cao.string())));
+    if (cao.empty() && !allow_mesh_edges) return std::unexpected(m.ErrorAt("cao", "required", true));
+    if (!cao.empty()) {
+      model.cao = m.PathOf(cao);
+      if (!std::filesystem::is_regular_file(model.cao, ec))
+        return std::unexpected(m.ErrorAt("cao", fmt::format("'{}' does not exist", model.cao.string())));
+    }
+    HOMING_TRY(m.Read("crease_deg", model.crease_deg));
+    if (!(model.crease_deg > 0 && model.crease_deg < 180))
+      return std::unexpected(m.ErrorAt("crease_deg", "must be in (0, 180)"));
+    HOMING_TRY(m.Read("detail_distance_m", model.detail_distance_m));
+    if (!(model.detail_distance_m >= 0 && model.detail_distance_m < 1e6))
+      return std::unexpected(m.ErrorAt("detail_distance_m", "must be in [0, 1e6) m (0: from the band)"));
+    HOMING_TRY(m.Read("min_edge_px", model.min_edge_px));
+    if (!(model.min_edge_px >= 0 && model.min_edge_px <= 1000))
+      return std::unexpected(m.ErrorAt("min_edge_px", "must be in [0, 1000]"));
     HOMING_TRY(m.Read("name", model.name));
     HOMING_TRY(m.Read("min_distance_m", model.min_distance_m));
     HOMING_TRY(m.Read("max_distance_m", model.max_distance_m));
@@ -68,7 +85,7 @@ std::expected<void, core::InputError> ReadTarget(const YamlFields& root, TargetS
     if (!c) return std::unexpected(materials->ErrorAt(name, c.error()));
     t.material_classes[name] = *c;
   }
-  HOMING_TRY(ReadModelBands(*target, t.models));
+  HOMING_TRY(ReadModelBands(*target, t.models, true));
   if (auto ok = t.Validate(); !ok) return std::unexpected(root.ErrorAt("target", ok.error(), true));
   return {};
 }

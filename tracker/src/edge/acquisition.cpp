@@ -18,7 +18,8 @@ using core::Vec3;
 // one wrong basin would all refine to the same wrong pose.
 constexpr double kDistinctAttitudeRad = 10.0 * core::kDeg;
 constexpr double kDistinctRange = 0.05;
-constexpr double kFitStepPx = 4.0;  // site spacing when scoring a refined pose
+constexpr double kFitStepPx = 4.0;              // site spacing when scoring a refined pose
+constexpr double kReverseRankedFraction = 0.2;  // of the hypotheses, ranked both ways
 
 double RadicalInverse(int i, int base) {
   double f = 1.0, r = 0.0;
@@ -67,8 +68,7 @@ Hypothesis BestShift(const SE3& cMo, const EdgeModality& model, const OrientedCh
       }
     }
   }
-  // Ranked by both directions: its sites near image edges, the image's edges near its sites.
-  return {Shifted(cMo, model.camera(), best), best_score + chamfer.ReverseScore(sites, best)};
+  return {Shifted(cMo, model.camera(), best), best_score};
 }
 
 bool Distinct(const SE3& a, const std::vector<Hypothesis>& chosen) {
@@ -101,7 +101,14 @@ std::vector<Hypothesis> BestHypotheses(const EdgeTracker& tracker, const Oriente
     }
   }
   scored = static_cast<int>(all.size());
-  std::sort(all.begin(), all.end(), [](const Hypothesis& a, const Hypothesis& b) { return a.score < b.score; });
+  auto by_score = [](const Hypothesis& a, const Hypothesis& b) { return a.score < b.score; };
+  std::sort(all.begin(), all.end(), by_score);
+  // The best fraction by the sites' distance is ranked again by both directions: the image's
+  // edges near its sites too, so that a pose explaining fewer edges does not win.
+  all.resize(std::max<std::size_t>(1, static_cast<std::size_t>(kReverseRankedFraction * all.size())));
+  for (Hypothesis& h : all)
+    h.score += chamfer.ReverseScore(OrientedChamfer::Prepare(model.SampleVisibleEdges(h.cMo, p.sample_step_px)));
+  std::sort(all.begin(), all.end(), by_score);
   std::vector<Hypothesis> best;
   for (const Hypothesis& h : all) {
     if (static_cast<int>(best.size()) >= p.refine_rounds * p.refine_best) break;

@@ -11,6 +11,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/camera.hpp"
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/mesh.hpp"
@@ -46,11 +47,17 @@ struct Target {
 
 // The file's frame -> docking frame rotation: +z onto the axis, the file's +y kept as near up as it can.
 core::SE3 DockingFrame(const core::Vec3& docking_axis_o);
-std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec);
+// camera: the tracker's, for the detail of bands derived from the mesh (required by those).
+std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec, const core::Camera* camera = nullptr);
 
-// The tracker's levels of .cao bands (S, R, K and modalities of each), their points moved by dMo.
+// The tracker's levels of .cao bands (S, R, K and modalities of each), their points moved by
+// dMo; a band without .cao derives its edges from mesh_d (the mesh in the docking frame) for
+// a camera of focal length focal_px (models/mesh_edges.hpp).
 std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLevels(
-    const std::vector<SequenceModel>& bands, const core::SE3& dMo = {});
+    const std::vector<SequenceModel>& bands, const core::SE3& dMo = {}, const models::TriangleMesh* mesh_d = nullptr,
+    double focal_px = 0.0);
+// The camera's focal length in pixels near the image centre (its local scale).
+double CentralFocalPx(const core::Camera& camera);
 
 // A material class by its scenario name (mli, solar, metal, white, black, diffuse).
 std::expected<models::MaterialClass, std::string> MaterialClassNamed(const std::string& name);

@@ -1,0 +1,32 @@
+#pragma once
+// Line models from a mesh alone (issue 12): the edges a camera sees on a machined target are
+// its creases (two faces meeting at a dihedral angle above a threshold) and its open
+// boundaries (a thin plate's rim, a dish's lip). CreaseEdges finds them once on the mesh
+// (vertices welded by position first, since primitives duplicate them per face); visibility
+// is the tracker's, by ray casts against the same mesh. PruneForDistance keeps the detail a
+// distance band can resolve: an edge projecting shorter than a few pixels is dropped, and of
+// two near-parallel edges closer than the moving-edge search range (a plate's two faces, a
+// panel gap) only the longer stays.
+#include "homing/models/line_model.hpp"
+#include "homing/models/mesh.hpp"
+
+namespace homing::models {
+
+struct CreaseParams {
+  double crease_deg = 30.0;  // faces meeting at more than this are a crease
+  double weld_tolerance_m = 1e-6;
+};
+
+// Every crease and boundary edge as a standalone line (no faces: visibility by ray casts).
+LineModel CreaseEdges(const TriangleMesh& mesh, const CreaseParams& params = {});
+
+struct DetailParams {
+  double focal_px = 880.0;         // the camera's focal length near the image centre
+  double distance_m = 1.0;         // the band's distance the detail is chosen for
+  double min_length_px = 4.0;      // shorter projections are dropped
+  double min_separation_px = 6.0;  // near-parallel edges closer than this: the shorter is dropped
+  double parallel_deg = 10.0;
+};
+LineModel PruneForDistance(const LineModel& lines, const DetailParams& params);
+
+}  // namespace homing::models

@@ -1,0 +1,207 @@
+#include "homing/models/mesh_edges.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <map>
+#include <numbers>
+
+namespace homing::models {
+namespace {
+
+using core::Vec3;
+
+// Vertex indices welded by position (quantised to the tolerance).
+std::vector<int> Weld(const TriangleMesh& m, double tolerance_m, std::vector<Vec3>& points) {
+  std::map<std::array<long long, 3>, int> index;
+  std::vector<int> welded(m.vertices.size());
+  for (std::size_t i = 0; i < m.vertices.size(); ++i) {
+    const Vec3 p = m.vertices[i].cast<double>();
+    const std::array<long long, 3> key{std::llround(p.x() / tolerance_m), std::llround(p.y() / tolerance_m),
+                                       std::llround(p.z() / tolerance_m)};
+    const auto [it, inserted] = index.emplace(key, static_cast<int>(points.size()));
+    if (inserted) points.push_back(p);
+    welded[i] = it->second;
+  }
+  return welded;
+}
+
+// Chains of crease lines through vertices where exactly two meet: a closed chain of at least
+// kMinCircleSegments nearly equidistant, coplanar points is a circle (a ring's rim, a dish's
+// lip); straight runs of an open chain merge into one line.
+constexpr int kMinCircleSegments = 8;
+constexpr double kCircleRadiusTolerance = 0.03;  // of the mean radius
+constexpr double kCollinearCos = 0.9986;         // 3 deg
+
+std::vector<std::vector<int>> Chains(const LineModel& m, std::vector<bool>& closed) {
+  std::map<int, std::vector<int>> at;  // vertex -> its lines
+  for (std::size_t i = 0; i < m.lines.size(); ++i)
+    at[m.lines[i].p1].push_back(int(i)), at[m.lines[i].p2].push_back(int(i));
+  std::vector<bool> used(m.lines.size(), false);
+  std::vector<std::vector<int>> chains;  // as vertex sequences
+  auto other = [&](int line, int v) { return m.lines[line].p1 == v ? m.lines[line].p2 : m.lines[line].p1; };
+  auto walk = [&](int v, int line, std::vector<int>& verts) {  // from v along line, through degree-2 vertices
+    while (true) {
+      used[line] = true;
+      v = other(line, v);
+      verts.push_back(v);
+      const auto& next = at[v];
+      if (next.size() != 2) return;
+      line = next[0] == line ? next[1] : next[0];
+      if (used[line]) return;
+    }
+  };
+  for (std::size_t i = 0; i < m.lines.size(); ++i) {
+    if (used[i]) continue;
+    std::vector<int> forward{m.lines[i].p1}, backward;
+    walk(m.lines[i].p1, int(i), forward);
+    const bool loop = forward.back() == forward.front();
+    if (!loop && at[m.lines[i].p1].size() == 2) {
+      const auto& two = at[m.lines[i].p1];
+      const int back = two[0] == int(i) ? two[1] : two[0];
+      if (!used[back]) walk(m.lines[i].p1, back, backward);
+    }
+    std::vector<int> verts(backward.rbegin(), backward.rend());
+    verts.insert(verts.end(), forward.begin(), forward.end());
+    chains.push_back(verts);
+    closed.push_back(loop);
+  }
+  return chains;
+}
+
+bool AddIfCircle(const std::vector<Vec3>& pts, const std::vector<int>& loop, LineModel& out) {
+  const int n = static_cast<int>(loop.size()) - 1;  // the first vertex repeats at the end
+  if (n < kMinCircleSegments) return false;
+  Vec3 c = Vec3::Zero();
+  for (int i = 0; i < n; ++i) c += pts[loop[i]];
+  c /= n;
+  double r = 0.0;
+  for (int i = 0; i < n; ++i) r += (pts[loop[i]] - c).norm();
+  r /= n;
+  const Vec3 normal = (pts[loop[0]] - c).cross(pts[loop[n / 4]] - c).normalized();
+  for (int i = 0; i < n; ++i) {
+    const Vec3 d = pts[loop[i]] - c;
+    if (std::abs(d.norm() - r) > kCircleRadiusTolerance * r || std::abs(d.dot(normal)) > kCircleRadiusTolerance * r)
+      return false;
+  }
+  const int b = static_cast<int>(out.points.size());
+  const Vec3 u = (pts[loop[0]] - c).normalized(), v = normal.cross(u);
+  out.points.push_back(c);
+  out.points.push_back(c + r * u);
+  out.points.push_back(c + r * v);
+  out.circles.push_back({b, b + 1, b + 2, r, "crease_circle", {}});
+  return true;
+}
+
+// An open chain's straight runs as single lines.
+void AddRuns(const LineModel& m, const std::vector<int>& verts, LineModel& out) {
+  std::size_t start = 0;
+  for (std::size_t i = 1; i < verts.size(); ++i) {
+    const bool last = i + 1 == verts.size();
+    const bool bends =
+        !last && (m.points[verts[i]] - m.points[verts[i - 1]])
+                         .normalized()
+                         .dot((m.points[verts[i + 1]] - m.points[verts[i]]).normalized()) < kCollinearCos;
+    if (last || bends) {
+      out.lines.push_back({verts[start], verts[i], "crease", {}});
+      start = i;
+    }
+  }
+}
+
+}  // namespace
+
+LineModel CreaseEdges(const TriangleMesh& mesh, const CreaseParams& params) {
+  LineModel out;
+  const std::vector<int> w = Weld(mesh, params.weld_tolerance_m, out.points);
+  std::map<std::pair<int, int>, std::vector<Vec3>> edge_normals;  // undirected edge -> its faces' normals
+  for (const auto& t : mesh.triangles) {
+    const int a = w[t[0]], b = w[t[1]], c = w[t[2]];
+    if (a == b || b == c || a == c) continue;  // degenerate after welding
+    const Vec3 n = (out.points[b] - out.points[a]).cross(out.points[c] - out.points[a]);
+    if (!(n.norm() > 0)) continue;
+    for (auto [u, v] : {std::pair{a, b}, {b, c}, {c, a}})
+      edge_normals[{std::min(u, v), std::max(u, v)}].push_back(n.normalized());
+  }
+  const double cos_crease = std::cos(params.crease_deg * std::numbers::pi / 180.0);
+  for (const auto& [edge, normals] : edge_normals) {
+    bool keep = normals.size() != 2;  // a boundary, or a seam of more than two faces
+    // Two faces: a crease if their normals differ by more than the angle (either winding).
+    if (normals.size() == 2) keep = std::abs(normals[0].dot(normals[1])) < cos_crease;
+    if (keep) out.lines.push_back({edge.first, edge.second, "crease", {}});
+  }
+  LineModel merged;
+  merged.points = out.points;
+  std::vector<bool> closed;
+  const auto chains = Chains(out, closed);
+  for (std::size_t i = 0; i < chains.size(); ++i) {
+    if (closed[i] && AddIfCircle(out.points, chains[i], merged)) continue;
+    AddRuns(out, chains[i], merged);
+  }
+  return merged;
+}
+
+// Circles: dropped when their circumference projects shorter than the minimum length, or
+// when a larger (or, equal, nearer the approach face +z) circle about the same axis lies
+// within the separation (a ring's inner and outer rims, its top and bottom).
+void PruneCircles(const LineModel& in, double min_length_m, double min_sep_m, LineModel& out) {
+  std::vector<int> order;
+  for (std::size_t i = 0; i < in.circles.size(); ++i)
+    if (2 * std::numbers::pi * in.circles[i].radius_m >= min_length_m) order.push_back(static_cast<int>(i));
+  const auto& C = in.circles;
+  std::sort(order.begin(), order.end(), [&](int a, int b) {
+    if (C[a].radius_m != C[b].radius_m) return C[a].radius_m > C[b].radius_m;
+    return in.points[C[a].center].z() > in.points[C[b].center].z();
+  });
+  std::vector<int> kept;
+  for (const int i : order) {
+    const Vec3 ci = in.points[C[i].center];
+    const bool shadowed = std::any_of(kept.begin(), kept.end(), [&](int k) {
+      const Vec3 d = ci - in.points[C[k].center];
+      return std::hypot(d.norm(), C[k].radius_m - C[i].radius_m) < min_sep_m;
+    });
+    if (shadowed) continue;
+    kept.push_back(i);
+    const int b = static_cast<int>(out.points.size());
+    for (const int p : {C[i].center, C[i].p1, C[i].p2}) out.points.push_back(in.points[p]);
+    out.circles.push_back({b, b + 1, b + 2, C[i].radius_m, C[i].name, {}});
+  }
+}
+
+LineModel PruneForDistance(const LineModel& in, const DetailParams& p) {
+  const double m_per_px = p.distance_m / p.focal_px;
+  const double min_length_m = p.min_length_px * m_per_px, min_sep_m = p.min_separation_px * m_per_px;
+  const double cos_parallel = std::cos(p.parallel_deg * std::numbers::pi / 180.0);
+  std::vector<int> order;
+  for (std::size_t i = 0; i < in.lines.size(); ++i) {
+    const auto& l = in.lines[i];
+    if ((in.points[l.p2] - in.points[l.p1]).norm() >= min_length_m) order.push_back(static_cast<int>(i));
+  }
+  auto length = [&](int i) { return (in.points[in.lines[i].p2] - in.points[in.lines[i].p1]).norm(); };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return length(a) > length(b); });
+  LineModel out;
+  out.points = in.points;
+  std::vector<int> kept;
+  for (const int i : order) {
+    const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2], d = (b - a).normalized();
+    const Vec3 mid = 0.5 * (a + b);
+    bool shadowed = false;  // by a longer near-parallel edge alongside it
+    for (const int k : kept) {
+      const Vec3 ka = in.points[in.lines[k].p1], kb = in.points[in.lines[k].p2], kd = (kb - ka).normalized();
+      if (std::abs(d.dot(kd)) < cos_parallel) continue;
+      const double s = (mid - ka).dot(kd);
+      if (s < 0 || s > (kb - ka).norm()) continue;  // its middle is not alongside the kept edge
+      if ((mid - ka - s * kd).norm() < min_sep_m) {
+        shadowed = true;
+        break;
+      }
+    }
+    if (shadowed) continue;
+    kept.push_back(i);
+    out.lines.push_back(in.lines[i]);
+  }
+  PruneCircles(in, min_length_m, min_sep_m, out);
+  return out;
+}
+
+}  // namespace homing::models

@@ -1,0 +1,85 @@
+// Line models from a mesh alone (issue 12): creases, boundaries and circles found on known
+// shapes, and the detail a distance band can resolve.
+#include <gtest/gtest.h>
+
+#include "homing/models/mesh_edges.hpp"
+#include "homing/models/mesh_primitives.hpp"
+#include "homing/models/satellite.hpp"
+
+namespace homing::models {
+namespace {
+
+using core::SE3;
+using core::Vec3;
+
+double TotalLength(const LineModel& m) {
+  double sum = 0.0;
+  for (const auto& l : m.lines) sum += (m.points[l.p2] - m.points[l.p1]).norm();
+  return sum;
+}
+
+// A box: its twelve edges (the faces' diagonals are flat, not creases), 12 x 4 sides' length.
+TEST(MeshEdges, ABoxHasItsTwelveEdges) {
+  TriangleMesh box;
+  AddBox(box, SE3(), Vec3(0.1, 0.2, 0.3), "white", "box");
+  const LineModel m = CreaseEdges(box);
+  EXPECT_EQ(m.lines.size(), 12u);
+  EXPECT_TRUE(m.circles.empty());
+  EXPECT_NEAR(TotalLength(m), 4 * (0.2 + 0.4 + 0.6), 1e-6);  // float vertices
+}
+
+// A ring (a tube of 48 facets): its four rims as circles with the tube's radii; its walls'
+// facets meet at 7.5 deg, no crease.
+TEST(MeshEdges, ARingsRimsAreCircles) {
+  TriangleMesh ring;
+  AddRing(ring, SE3(), 0.010, 0.0125, 0.005, 48, "metal", "ring");
+  const LineModel m = CreaseEdges(ring);
+  EXPECT_TRUE(m.lines.empty());
+  ASSERT_EQ(m.circles.size(), 4u);
+  int inner = 0, outer = 0;
+  for (const auto& c : m.circles) {
+    // A 48-gon's vertices lie on the radius; the fitted circle's radius is their mean distance.
+    inner += std::abs(c.radius_m - 0.010) < 1e-6 ? 1 : 0;
+    outer += std::abs(c.radius_m - 0.0125) < 1e-6 ? 1 : 0;
+  }
+  EXPECT_EQ(inner, 2);
+  EXPECT_EQ(outer, 2);
+}
+
+// Detail by distance: a thin plate's two faces 0.6 mm apart are one edge at 1.5 m, and a
+// 2 mm edge is dropped there; concentric rims 2.5 mm apart keep the outer one at 1 m.
+TEST(MeshEdges, DetailFollowsTheBandsDistance) {
+  TriangleMesh plate;
+  AddBox(plate, SE3(), Vec3(0.05, 0.05, 0.0003), "solar", "plate");
+  AddBox(plate, SE3(core::Mat3::Identity(), Vec3(0.2, 0, 0)), Vec3(0.001, 0.001, 0.001), "white", "bolt");
+  const LineModel all = CreaseEdges(plate);
+  EXPECT_EQ(all.lines.size(), 24u);
+  DetailParams far{.focal_px = 880, .distance_m = 1.5, .min_length_px = 4, .min_separation_px = 6, .parallel_deg = 10};
+  const LineModel pruned = PruneForDistance(all, far);
+  EXPECT_EQ(pruned.lines.size(), 4u);  // the plate's outline once; the 2 mm bolt's edges project 1.2 px
+  DetailParams near = far;
+  near.distance_m = 0.01;  // 6 px = 0.07 mm: both faces and the bolt resolved
+  EXPECT_EQ(PruneForDistance(all, near).lines.size(), 24u);
+
+  TriangleMesh ring;
+  AddRing(ring, SE3(), 0.010, 0.0125, 0.005, 48, "metal", "ring");
+  const LineModel rims = PruneForDistance(CreaseEdges(ring), far);
+  ASSERT_EQ(rims.circles.size(), 1u);
+  EXPECT_NEAR(rims.circles.front().radius_m, 0.0125, 1e-6);
+  EXPECT_NEAR(rims.points[rims.circles.front().center].z(), 0.005, 1e-9);  // the rim nearer +z
+}
+
+// The mock-up: its wings' outlines, bus box, docking ring and dish lips are all found.
+TEST(MeshEdges, TheMockupsSalientEdgesAreFound) {
+  const LineModel m = CreaseEdges(BuildSatelliteMesh({}));
+  int dish_lips = 0;
+  for (const auto& c : m.circles) dish_lips += std::abs(c.radius_m - 0.022) < 1e-4 ? 1 : 0;
+  EXPECT_EQ(dish_lips, 4);
+  int ring_rims = 0;
+  for (const auto& c : m.circles) ring_rims += std::abs(c.radius_m - 0.0125) < 1e-4 ? 1 : 0;
+  EXPECT_EQ(ring_rims, 2);
+  EXPECT_GT(m.lines.size(), 100u);
+}
+
+}  // namespace
+}  // namespace homing::models

@@ -133,6 +133,40 @@ TEST(Target, RelayClosedLoopDocksWithinAMillimetre) {
   EXPECT_EQ(j["false_confident_frames"], 0);
 }
 
+// Line models from the mesh alone (mesh_only.yaml, short: the end of the first translation):
+// the mock-up given as its mesh only is tracked on every frame within seed 004 C2's targets
+// there (x, y < 0.04 %, z < 0.25 %, rotation < 1 deg); its bands hold derived lines and circles.
+TEST(Target, MockupFromItsMeshAloneIsTrackedWithinTheC2TargetsAtSeventyCentimetres) {
+  auto c = Load<OpenLoopConfig>("scenarios/rendezvous/mesh_only.yaml");
+  ASSERT_TRUE(c.target.models.front().cao.empty());
+  c.start_distance_m = 0.70;
+  c.max_frames = 45;
+  auto world = OpenLoopWorld::Create(c);
+  ASSERT_TRUE(world) << world.error().ToString();
+  const auto& far = world->target().Levels("C2").front().model;
+  EXPECT_GT(far.lines.size(), 20u);
+  EXPECT_GE(far.circles.size(), 4u);  // at least the four dish lips
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
+  std::printf("%s\n", j["error"].dump().c_str());
+  EXPECT_EQ(j["tracked_frames"], 45);
+  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.04);
+  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.04);
+  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.25);
+  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
+}
+
+// The relay from its mesh alone (relay_mesh_only.yaml, short), within the seed's accuracy.
+TEST(Target, RelayFromItsMeshAloneIsTrackedWithinTheSeedsAccuracy) {
+  auto c = Load<OpenLoopConfig>("scenarios/rendezvous/relay_mesh_only.yaml");
+  c.start_distance_m = 0.70;
+  c.max_frames = 45;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ExpectSeedAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 45);
+}
+
 // Bad target blocks fail at their own field.
 TEST(Target, BadTargetFieldsAreRejectedAtTheirLine) {
   const testutil::TestDir dir("target_fields");

@@ -78,7 +78,9 @@ bool AddIfCircle(const std::vector<Vec3>& pts, const std::vector<int>& loop, Lin
   double r = 0.0;
   for (int i = 0; i < n; ++i) r += (pts[loop[i]] - c).norm();
   r /= n;
-  const Vec3 normal = (pts[loop[0]] - c).cross(pts[loop[n / 4]] - c).normalized();
+  const Vec3 across = (pts[loop[0]] - c).cross(pts[loop[n / 4]] - c);
+  if (!(r > 0) || !(across.norm() > 1e-12 * r * r)) return false;  // degenerate: not a circle
+  const Vec3 normal = across.normalized();
   for (int i = 0; i < n; ++i) {
     const Vec3 d = pts[loop[i]] - c;
     if (std::abs(d.norm() - r) > kCircleRadiusTolerance * r || std::abs(d.dot(normal)) > kCircleRadiusTolerance * r)

@@ -69,15 +69,19 @@ TEST(Target, AUserMeshKeepsItsMaterialsAndIsTurnedOntoItsDockingAxis) {
   EXPECT_NEAR(max_z, 0.162, 1e-5);
 }
 
-void ExpectSeedAccuracy(const nlohmann::json& j, std::size_t frames) {
+// Every frame tracked, none NORMAL while wrong, each error's max within its bound.
+void ExpectAccuracy(const nlohmann::json& j, std::size_t frames, double lateral_pct, double range_pct, double rot_deg) {
   std::printf("%s\n", j["error"].dump().c_str());
   EXPECT_EQ(j["tracked_frames"], frames);
   EXPECT_EQ(j["false_confident_frames"], 0);
-  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.08);
-  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.08);
-  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.5);
-  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 2.0) << r;
+  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), lateral_pct);
+  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), lateral_pct);
+  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), range_pct);
+  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"})
+    EXPECT_LT(j["error"][r]["max"].get<double>(), rot_deg) << r;
 }
+
+void ExpectSeedAccuracy(const nlohmann::json& j, std::size_t frames) { ExpectAccuracy(j, frames, 0.08, 0.5, 2.0); }
 
 // The relay's nominal approach, short: the end of the first translation, then the final
 // translation through the far -> near switch.
@@ -148,13 +152,7 @@ TEST(Target, MockupFromItsMeshAloneIsTrackedWithinTheC2TargetsAtSeventyCentimetr
   EXPECT_GE(far.circles.size(), 4u);  // at least the four dish lips
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
-  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
-  std::printf("%s\n", j["error"].dump().c_str());
-  EXPECT_EQ(j["tracked_frames"], 45);
-  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.04);
-  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.04);
-  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 0.25);
-  for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
+  ExpectAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 45, 0.04, 0.25, 1.0);  // C2's targets
 }
 
 // The relay from its mesh alone (relay_mesh_only.yaml, short), within the seed's accuracy.

@@ -71,9 +71,10 @@ OrientedChamfer::OrientedChamfer(const cv::Mat& gray, const ChamferParams& param
 
 float OrientedChamfer::Distance(float px, float py, int bin) const {
   const float tau = static_cast<float>(params_.truncation_px);
-  const int x = static_cast<int>(px + 0.5f), y = static_cast<int>(py + 0.5f);
   const cv::Mat& d = distance_[bin];
-  if (px < -0.5f || py < -0.5f || x >= d.cols || y >= d.rows) return tau;
+  // Outside the image (or not a number): the truncation; checked before the conversion.
+  if (!(px >= -0.5f && py >= -0.5f && px < float(d.cols) - 0.5f && py < float(d.rows) - 0.5f)) return tau;
+  const int x = static_cast<int>(px + 0.5f), y = static_cast<int>(py + 0.5f);
   return std::min(tau, d.ptr<float>(y)[x]);
 }
 

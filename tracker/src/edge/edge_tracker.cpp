@@ -40,6 +40,10 @@ std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
   if (!(acquisition_offset_pct >= 0.0 && acquisition_offset_pct <= 20.0)) {
     return std::unexpected(fmt::format("acquisition_offset_pct must be in [0, 20] (got {})", acquisition_offset_pct));
   }
+  if (!(verify_start_max_chamfer_px >= 0.0 && verify_start_max_chamfer_px <= 100.0)) {
+    return std::unexpected(
+        fmt::format("verify_start_max_chamfer_px must be in [0, 100] (got {})", verify_start_max_chamfer_px));
+  }
   if (acquisition_searches < 1 || acquisition_searches > 50) {
     return std::unexpected(fmt::format("acquisition_searches must be in [1, 50] (got {})", acquisition_searches));
   }
@@ -360,13 +364,13 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
   } else if (config_.pyramid_levels > 0 && config_.levels[level_].modalities.edge) {
     pose = SearchCoarse(gray, pose);
   }
-  // An unverified start searches wide again next frame (the prior is kept until it passes).
   first_frame_ = false;
   const PoseSolution sol = Refine(gray, pose, out);
   last_found_fraction_ = out.found_fraction;
   out.residual_rms_px = sol.residual_rms;
   out.iterations = sol.iterations;
   out.target_found = Found(sol, pose, out);
+  // The start check; a start that fails it searches wide again next frame from the same prior.
   if (verify_start_ && out.target_found && config_.levels[level_].modalities.edge) {
     out.start_fit_px = StartFitPx(gray, pose);
     out.target_found = out.start_fit_px <= config_.verify_start_max_chamfer_px;

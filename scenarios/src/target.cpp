@@ -126,9 +126,13 @@ std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec, const core
   } else {
     auto mesh = models::LoadMesh(spec.mesh, {spec.scale});
     if (!mesh) return std::unexpected(core::Error::BadInput(mesh.error()));
-    for (models::Material& m : mesh->materials) {
-      if (const auto it = spec.material_classes.find(m.name); it != spec.material_classes.end())
-        m.material_class = it->second;
+    for (const auto& [name, cls] : spec.material_classes) {
+      const auto it = std::find_if(mesh->materials.begin(), mesh->materials.end(),
+                                   [&](const models::Material& m) { return m.name == name; });
+      if (it == mesh->materials.end())
+        return std::unexpected(core::Error::BadInput(
+            fmt::format("{}: target.materials: the mesh has no material '{}'", spec.mesh.string(), name)));
+      it->material_class = cls;
     }
     t.dMo = DockingFrame(spec.docking_axis_o);
     t.name = spec.mesh.stem().string();

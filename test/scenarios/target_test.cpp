@@ -52,6 +52,11 @@ TEST(Target, AUserMeshKeepsItsMaterialsAndIsTurnedOntoItsDockingAxis) {
   EXPECT_NEAR(cells.specular, 0.5, 1e-3);
   EXPECT_NEAR(cells.shininess, 120.0, 1e-3);
   EXPECT_EQ(MaterialNamed(*target->mesh, "white_sensor").material_class, models::MaterialClass::kMli);
+  TargetSpec unknown = spec;
+  unknown.material_classes["no_such_material"] = models::MaterialClass::kMli;
+  const auto refused = LoadTarget(unknown);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().ToString().find("no material 'no_such_material'"), std::string::npos);
   // Approach face: bus top 0.018 m + ring 0.006 m.
   EXPECT_NEAR(target->approach_face_z_m, 0.024, 1e-6);
 

@@ -15,7 +15,7 @@ target:
   mesh: ../../models/data/relay_edge_on_1_50.obj
   docking_axis: [0, 0, 1]
   # seed 004 Table I's C2 bands (far above 0.43 m, near below) and R, K; the far level samples
-  # every 5 px, not 10: the relay spans a third of the mock-up, and S 10 leaves 14-28 sites at 1.5 m
+  # every 5 px, not 10: the relay spans under half the mock-up (0.25 m to 0.58 m), and S 10 leaves 14-28 sites at 1.5 m
   models:
     - {cao: ../../models/data/relay_edge_on_far.cao, name: far, min_distance_m: 0.43,
        search_range_px: 6, sample_step_px: 5, max_iterations: 5}

@@ -30,8 +30,8 @@ models::TriangleMesh Transformed(models::TriangleMesh m, const core::SE3& dMo) {
 
 }  // namespace
 
-double CentralFocalPx(const core::Camera& camera) {
-  const Vec3 step(1e-4, 0, 0);
+double CentralFocalPx(const core::Camera& camera, int axis) {
+  const Vec3 step = axis == 0 ? Vec3(1e-4, 0, 0) : Vec3(0, 1e-4, 0);
   const auto a = camera.ProjectPoint(Vec3(0, 0, 1) - step), b = camera.ProjectPoint(Vec3(0, 0, 1) + step);
   return a && b ? (*b - *a).norm() / 2e-4 : 0.0;
 }

@@ -38,12 +38,10 @@ tracker::edge::EdgeTrackerConfig TrackerFor(const std::string& configuration, co
   return tc;
 }
 
-// Pixels per unit of normalised image coordinate along the axis at the image centre
-// (fx or fy for a pinhole; the local scale of any other camera model).
+// The camera's local scale along the axis at the image centre (1 where it does not project).
 double FocalPx(const core::Camera& camera, const std::string& axis) {
-  const core::Vec3 step = axis == "x" ? core::Vec3(1e-4, 0, 0) : core::Vec3(0, 1e-4, 0);
-  const auto a = camera.ProjectPoint(core::Vec3(0, 0, 1) - step), b = camera.ProjectPoint(core::Vec3(0, 0, 1) + step);
-  return a && b ? (*b - *a).norm() / 2e-4 : 1.0;
+  const double f = CentralFocalPx(camera, axis == "x" ? 0 : 1);
+  return f > 0 ? f : 1.0;
 }
 
 // One trial as a kind of the one frame loop: render the scripted pose, score the

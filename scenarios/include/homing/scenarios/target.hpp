@@ -56,8 +56,9 @@ std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec, const core
 std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLevels(
     const std::vector<SequenceModel>& bands, const core::SE3& dMo = {}, const models::TriangleMesh* mesh_d = nullptr,
     double focal_px = 0.0);
-// The camera's focal length in pixels near the image centre (its local scale).
-double CentralFocalPx(const core::Camera& camera);
+// Pixels per unit of normalised image coordinate at the image centre along x (axis 0) or y
+// (axis 1): fx or fy for a pinhole, the local scale of any other model; 0 where it does not project.
+double CentralFocalPx(const core::Camera& camera, int axis = 0);
 
 // A material class by its scenario name (mli, solar, metal, white, black, diffuse).
 std::expected<models::MaterialClass, std::string> MaterialClassNamed(const std::string& name);

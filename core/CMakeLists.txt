@@ -9,6 +9,7 @@ homing_library(NAME core
     src/image_pyramid.cpp
     src/input_error.cpp
     src/pinhole_camera.cpp
+    src/placed_camera.cpp
     src/pose_perturbation.cpp
     src/calibration_error.cpp
     src/pose_io.cpp

@@ -15,6 +15,10 @@ homing_library(NAME tracker
     src/target/point_stereo_tracker.cpp
     src/target/template_warp.cpp
     src/target/visual_target_tracker.cpp
+    src/vo/features.cpp
+    src/vo/stereo_motion_modality.cpp
+    src/vo/stereo_points.cpp
+    src/vo/visual_odometry.cpp
   DEPS homing::models opencv_core opencv_imgproc opencv_calib3d opencv_video
   PRIVATE_DEPS fmt::fmt)
 # `omp simd` loops (the NCC sums of the search and of point stereo) without OpenMP's runtime.

@@ -83,11 +83,22 @@ PoseSolution OptimizePose(std::span<Modality* const> modalities, const core::SE3
     if (options.free_dof[k]) continue;
     H.row(k).setZero(), H.col(k).setZero(), H(k, k) = 1.0;
   }
-  // Covariance sigma^2 H^-1 with sigma^2 the weighted residual variance (dof = sum w - 6).
+  // Covariance s^2 H^-1, s^2 the reduced chi-square: the weighted residual sum over the
+  // effective residual count (the robust weights' sum, each block's 1 / sigma^2 taken out)
+  // less 6. With every sigma 1 the count is the weights' sum.
   const double weighted_ss = (sol.weights.array() * sol.residuals.array().square()).sum();
   const double weight_sum = sol.weights.sum();
+  double robust_count = 0.0;
+  Eigen::Index at = 0;
+  for (std::size_t i = 0; i < modalities.size() && i < problem.block_rows.size(); ++i) {
+    const Eigen::Index n = std::min<Eigen::Index>(problem.block_rows[i], sol.weights.size() - at);
+    if (n <= 0) continue;
+    const double sigma = modalities[i]->StandardDeviation();
+    robust_count += sigma * sigma * sol.weights.segment(at, n).sum();
+    at += n;
+  }
   out.residual_rms = weight_sum > 0 ? std::sqrt(weighted_ss / weight_sum) : 0.0;
-  out.covariance = weighted_ss / std::max(1.0, weight_sum - 6.0) * H.ldlt().solve(core::Mat6::Identity());
+  out.covariance = weighted_ss / std::max(1.0, robust_count - 6.0) * H.ldlt().solve(core::Mat6::Identity());
   return out;
 }
 

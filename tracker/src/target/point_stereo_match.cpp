@@ -67,6 +67,13 @@ cv::Mat Patch(const cv::Mat& image, const core::Vec2& c, int n) {
 std::expected<PointStereoMatch, std::string> MatchPointStereo(
     const cv::Mat& left, const cv::Mat& right, const core::CahvorCamera& left_cam, const core::CahvorCamera& right_cam,
     const core::Vec2& left_px, const PointStereoMatchParams& params, std::optional<double> predicted_range_m) {
+  return MatchPointStereo(left, right, core::PlacedCamera{left_cam}, core::PlacedCamera{right_cam}, left_px, params,
+                          predicted_range_m);
+}
+
+std::expected<PointStereoMatch, std::string> MatchPointStereo(
+    const cv::Mat& left, const cv::Mat& right, const core::PlacedCamera& left_cam, const core::PlacedCamera& right_cam,
+    const core::Vec2& left_px, const PointStereoMatchParams& params, std::optional<double> predicted_range_m) {
   const int n = params.template_px;
   if (!PatchInside(left, left_px, n)) return std::unexpected(std::string("the left template leaves the image"));
   const auto ray = left_cam.Unproject(left_px);

@@ -13,6 +13,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/cahv_camera.hpp"
+#include "homing/core/placed_camera.hpp"
 
 namespace homing::tracker::target {
 
@@ -32,6 +33,13 @@ struct PointStereoMatch {
 std::expected<PointStereoMatch, std::string> MatchPointStereo(const cv::Mat& left, const cv::Mat& right,
                                                               const core::CahvorCamera& left_cam,
                                                               const core::CahvorCamera& right_cam,
+                                                              const core::Vec2& left_px,
+                                                              const PointStereoMatchParams& params = {},
+                                                              std::optional<double> predicted_range_m = std::nullopt);
+// The same for any two models placed in one frame (visual odometry's stereo pairs).
+std::expected<PointStereoMatch, std::string> MatchPointStereo(const cv::Mat& left, const cv::Mat& right,
+                                                              const core::PlacedCamera& left_cam,
+                                                              const core::PlacedCamera& right_cam,
                                                               const core::Vec2& left_px,
                                                               const PointStereoMatchParams& params = {},
                                                               std::optional<double> predicted_range_m = std::nullopt);

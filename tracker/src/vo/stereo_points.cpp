@@ -1,0 +1,44 @@
+#include "homing/tracker/vo/stereo_points.hpp"
+
+#include <fmt/core.h>
+
+#include "homing/core/stereo.hpp"
+
+namespace homing::tracker::vo {
+
+std::expected<void, std::string> StereoParams::Validate() const {
+  if (match.template_px < 5 || match.template_px > 41 || match.template_px % 2 == 0)
+    return std::unexpected(fmt::format("template_px must be odd, 5..41 (got {})", match.template_px));
+  if (match.vertical_tolerance_px < 0 || match.vertical_tolerance_px > 10)
+    return std::unexpected(fmt::format("vertical_tolerance_px must be 0..10 (got {})", match.vertical_tolerance_px));
+  if (!(match.max_disparity_px >= 4.0 && match.max_disparity_px <= 2000.0))
+    return std::unexpected(fmt::format("max_disparity_px must be in [4, 2000] (got {})", match.max_disparity_px));
+  if (!(match.min_range_m > 0.01 && match.min_range_m < 100.0))
+    return std::unexpected(fmt::format("min_range_m must be in (0.01, 100) (got {})", match.min_range_m));
+  if (!(predicted_span_px >= 2.0 && predicted_span_px <= match.max_disparity_px))
+    return std::unexpected(
+        fmt::format("predicted_span_px must be in [2, max_disparity_px] (got {})", predicted_span_px));
+  if (!(min_score > -1.0 && min_score < 1.0))
+    return std::unexpected(fmt::format("min_score must be in (-1, 1) (got {})", min_score));
+  if (!(max_range_m > match.min_range_m && max_range_m <= 1e4))
+    return std::unexpected(fmt::format("max_range_m must be in (min_range_m, 1e4] (got {})", max_range_m));
+  if (!(max_ray_gap_m > 0.0 && max_ray_gap_m <= 10.0))
+    return std::unexpected(fmt::format("max_ray_gap_m must be in (0, 10] (got {})", max_ray_gap_m));
+  if (!(pixel_sigma_px > 0.0 && pixel_sigma_px <= 10.0))
+    return std::unexpected(fmt::format("pixel_sigma_px must be in (0, 10] (got {})", pixel_sigma_px));
+  return {};
+}
+
+std::optional<StereoPoint> TriangulateFeature(const StereoFrame& frame, const core::Vec2& left_px,
+                                              const StereoParams& params, std::optional<double> predicted_range_m) {
+  target::PointStereoMatchParams match = params.match;
+  if (predicted_range_m) match.max_disparity_px = params.predicted_span_px;
+  const auto m = target::MatchPointStereo(frame.left, frame.right, frame.left_cam, frame.right_cam, left_px, match,
+                                          predicted_range_m);
+  if (!m || !(m->score >= params.min_score)) return std::nullopt;
+  const auto t = core::TriangulatePixels(frame.left_cam, left_px, frame.right_cam, m->right_px, params.pixel_sigma_px);
+  if (!t || !(t->range_m <= params.max_range_m) || !(t->gap_m <= params.max_ray_gap_m)) return std::nullopt;
+  return StereoPoint{left_px, m->right_px, t->point, t->covariance, m->score};
+}
+
+}  // namespace homing::tracker::vo

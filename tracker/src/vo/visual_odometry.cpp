@@ -1,0 +1,275 @@
+#include "homing/tracker/vo/visual_odometry.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <random>
+
+#include <fmt/core.h>
+#include <Eigen/Geometry>
+#include <numbers>
+#include <opencv2/imgproc.hpp>
+#include <tuple>
+
+#include "homing/tracker/pose_optimizer.hpp"
+#include "homing/tracker/target/ncc.hpp"
+#include "homing/tracker/vo/stereo_motion_modality.hpp"
+
+namespace homing::tracker::vo {
+
+std::expected<void, std::string> VoParams::Validate() const {
+  if (auto f = features.Validate(); !f) return std::unexpected("features: " + f.error());
+  if (auto s = stereo.Validate(); !s) return std::unexpected("stereo: " + s.error());
+  if (track_template_px < 5 || track_template_px > 41 || track_template_px % 2 == 0)
+    return std::unexpected(fmt::format("track_template_px must be odd, 5..41 (got {})", track_template_px));
+  if (track_search_px < track_template_px || track_search_px > 801 || track_search_px % 2 == 0)
+    return std::unexpected(
+        fmt::format("track_search_px must be odd, track_template_px..801 (got {})", track_search_px));
+  if (refine_search_px < 3 || refine_search_px > track_search_px || refine_search_px % 2 == 0)
+    return std::unexpected(fmt::format("refine_search_px must be odd, 3..track_search_px (got {})", refine_search_px));
+  if (track_levels < 1 || track_levels > 5)
+    return std::unexpected(fmt::format("track_levels must be 1..5 (got {})", track_levels));
+  if (!(min_track_score > -1.0 && min_track_score < 1.0))
+    return std::unexpected(fmt::format("min_track_score must be in (-1, 1) (got {})", min_track_score));
+  if (ransac_iterations < 1 || ransac_iterations > 100000)
+    return std::unexpected(fmt::format("ransac_iterations must be 1..100000 (got {})", ransac_iterations));
+  if (!(ransac_threshold_px > 0.0 && ransac_threshold_px <= 50.0))
+    return std::unexpected(fmt::format("ransac_threshold_px must be in (0, 50] (got {})", ransac_threshold_px));
+  if (!(pixel_sigma_px > 0.0 && pixel_sigma_px <= 10.0))
+    return std::unexpected(fmt::format("pixel_sigma_px must be in (0, 10] (got {})", pixel_sigma_px));
+  if (auto e = estimator.Validate(); !e) return std::unexpected("estimator: " + e.error());
+  if (max_iterations < 1 || max_iterations > 100)
+    return std::unexpected(fmt::format("max_iterations must be 1..100 (got {})", max_iterations));
+  if (min_inliers < 3 || min_inliers > 10000)
+    return std::unexpected(fmt::format("min_inliers must be 3..10000 (got {})", min_inliers));
+  for (auto [name, v, hi] : {std::tuple{"max_correction_m", max_correction_m, 100.0},
+                             {"max_correction_step_fraction", max_correction_step_fraction, 100.0},
+                             {"max_correction_deg", max_correction_deg, 180.0},
+                             {"max_sigma_m", max_sigma_m, 100.0},
+                             {"max_sigma_deg", max_sigma_deg, 180.0}}) {
+    if (!(v >= 0.0 && v <= hi)) return std::unexpected(fmt::format("{} must be in [0, {}] (got {})", name, hi, v));
+  }
+  return {};
+}
+
+std::string_view ToString(VoFailure failure) {
+  switch (failure) {
+    case VoFailure::kNone:
+      return "none";
+    case VoFailure::kTooFewPoints:
+      return "too_few_points";
+    case VoFailure::kTooFewInliers:
+      return "too_few_inliers";
+    case VoFailure::kCorrectionTooLarge:
+      return "correction_too_large";
+    case VoFailure::kCovarianceTooWide:
+      return "covariance_too_wide";
+    case VoFailure::kNotConverged:
+      return "not_converged";
+  }
+  return "unknown";
+}
+
+namespace {
+
+std::vector<StereoPoint> Triangulate(const StereoFrame& frame, const std::vector<core::Vec2>& pixels,
+                                     const StereoParams& params) {
+  std::vector<StereoPoint> out;
+  out.reserve(pixels.size());
+  for (const core::Vec2& px : pixels) {
+    if (auto p = TriangulateFeature(frame, px, params)) out.push_back(*p);
+  }
+  return out;
+}
+
+// The keyframe's patch about p0 as the new left camera should see it (a template that
+// keeps its correlation over a step that scales, shears and turns the view): the patch
+// taken as fronto-parallel in the old view, its image offsets mapped through the
+// predicted motion into the new one (A = J1 R J0^+, 2x2). Empty where it leaves the image.
+cv::Mat PredictedTemplate(const VoKeyframe& previous, const StereoPoint& p0, const core::PlacedCamera& left1,
+                          const core::SE3& r1Mr0, int n) {
+  const auto j0 = previous.cams.left.Project(p0.p_f);
+  const auto j1 = left1.Project(r1Mr0 * p0.p_f);
+  if (!j0 || !j1) return {};
+  const Eigen::Matrix<double, 3, 2> J0_pinv =
+      j0->J_pixel_point.transpose() * (j0->J_pixel_point * j0->J_pixel_point.transpose()).inverse();
+  const Eigen::Matrix2d A = j1->J_pixel_point * r1Mr0.rotation() * J0_pinv;
+  if (!(std::abs(A.determinant()) > 1e-3) || !A.allFinite()) return {};
+  const Eigen::Matrix2d Ainv = A.inverse();
+  const double half = 0.5 * (n - 1);
+  const Eigen::Vector2d origin = p0.left_px - Ainv * Eigen::Vector2d(half, half);
+  const double reach = Ainv.cwiseAbs().rowwise().sum().maxCoeff() * half + 2.0;
+  const cv::Mat& img = previous.left;
+  if (p0.left_px.x() - reach < 0 || p0.left_px.y() - reach < 0 || p0.left_px.x() + reach > img.cols - 1 ||
+      p0.left_px.y() + reach > img.rows - 1) {
+    return {};
+  }
+  const cv::Mat M = (cv::Mat_<double>(2, 3) << Ainv(0, 0), Ainv(0, 1), origin.x(), Ainv(1, 0), Ainv(1, 1), origin.y());
+  cv::Mat out;
+  cv::warpAffine(img, out, M, cv::Size(n, n), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  return out;
+}
+
+// Each keyframe point found again in the new pair (seed 003 2.1 step 2: projected through
+// the odometry's motion, re-found by correlation, triangulated again).
+// Only the points not yet `found`; search_px and levels of this pass.
+void TrackIntoPair(const VoKeyframe& previous, const StereoFrame& current, const core::SE3& r1Mr0_predicted,
+                   const VoParams& params, int search_px, int levels, std::vector<bool>& found,
+                   std::vector<MotionMatch>& out, int& tracked) {
+  const int n = params.track_template_px;
+  const double margin = 0.5 * n + 2.0;
+  target::NccParams ncc{
+      .search_px = search_px, .levels = levels, .subpixel = target::NccParams::Subpixel::kBiquadratic};
+  for (std::size_t i = 0; i < previous.points.size(); ++i) {
+    if (found[i]) continue;
+    const StereoPoint& p0 = previous.points[i];
+    const core::Vec3 q = r1Mr0_predicted * p0.p_f;
+    const auto predicted = current.left_cam.Project(q);
+    if (!predicted || !current.left_cam.model.InImage(predicted->pixel, margin)) continue;
+    const cv::Mat templ = PredictedTemplate(previous, p0, current.left_cam, r1Mr0_predicted, n);
+    if (templ.empty()) continue;
+    const auto m = target::MatchNcc(current.left, templ, predicted->pixel, ncc);
+    if (!m || !(m->score >= params.min_track_score) || !current.left_cam.model.InImage(m->center_px, margin)) continue;
+    ++tracked;
+    const auto ray = current.left_cam.Unproject(m->center_px);
+    if (!ray) continue;
+    const double range = (q - ray->origin).norm();
+    if (auto p1 = TriangulateFeature(current, m->center_px, params.stereo, range)) {
+      out.push_back({p0, *p1});
+      found[i] = true;
+    }
+  }
+}
+
+bool Fits(const StereoCameras& cams1, const core::SE3& r1Mr0, const MotionMatch& m, double threshold_px) {
+  const core::Vec3 q = r1Mr0 * m.in0.p_f;
+  const auto l = cams1.left.Project(q), r = cams1.right.Project(q);
+  return l && r && (l->pixel - m.in1.left_px).norm() <= threshold_px &&
+         (r->pixel - m.in1.right_px).norm() <= threshold_px;
+}
+
+core::SE3 RigidFit(const std::vector<MotionMatch>& matches, const std::vector<int>& use) {
+  Eigen::Matrix3Xd src(3, use.size()), dst(3, use.size());
+  for (std::size_t k = 0; k < use.size(); ++k) {
+    src.col(k) = matches[use[k]].in0.p_f;
+    dst.col(k) = matches[use[k]].in1.p_f;
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(src, dst, false);
+  return core::SE3(T.topLeftCorner<3, 3>(), T.topRightCorner<3, 1>());
+}
+
+std::vector<int> Inliers(const StereoCameras& cams1, const core::SE3& r1Mr0, const std::vector<MotionMatch>& matches,
+                         double threshold_px) {
+  std::vector<int> in;
+  for (int i = 0; i < static_cast<int>(matches.size()); ++i) {
+    if (Fits(cams1, r1Mr0, matches[i], threshold_px)) in.push_back(i);
+  }
+  return in;
+}
+
+// RANSAC over 3-point rigid fits, then the least-squares fit of the best set's inliers
+// (seed 003 2.1 step 3, first stage).
+std::pair<core::SE3, std::vector<int>> RansacMotion(const StereoCameras& cams1, const std::vector<MotionMatch>& matches,
+                                                    const VoParams& params) {
+  std::mt19937_64 rng(params.ransac_seed);
+  std::uniform_int_distribution<int> pick(0, static_cast<int>(matches.size()) - 1);
+  std::vector<int> best;
+  core::SE3 best_motion;
+  for (int it = 0; it < params.ransac_iterations; ++it) {
+    const int a = pick(rng), b = pick(rng), c = pick(rng);
+    if (a == b || b == c || a == c) continue;
+    const core::SE3 T = RigidFit(matches, {a, b, c});
+    if (!T.translation().allFinite() || !T.rotation().allFinite()) continue;
+    auto in = Inliers(cams1, T, matches, params.ransac_threshold_px);
+    if (in.size() > best.size()) best = std::move(in), best_motion = T;
+  }
+  if (best.size() < 3) return {best_motion, best};
+  const core::SE3 refit = RigidFit(matches, best);
+  auto in = Inliers(cams1, refit, matches, params.ransac_threshold_px);
+  if (in.size() >= best.size()) return {refit, in};
+  return {best_motion, best};
+}
+
+VoFailure FailureTest(const VoUpdate& u, const core::SE3& predicted, const VoParams& params) {
+  if (u.inliers < params.min_inliers) return VoFailure::kTooFewInliers;
+  const core::SE3 correction = u.r1Mr0 * predicted.Inverse();
+  const double step_m = predicted.translation().norm();
+  if (correction.translation().norm() > params.max_correction_m + params.max_correction_step_fraction * step_m ||
+      correction.ThetaU().norm() > params.max_correction_deg * std::numbers::pi / 180.0) {
+    return VoFailure::kCorrectionTooLarge;
+  }
+  const double sigma_m = std::sqrt(u.covariance.topLeftCorner<3, 3>().eigenvalues().real().maxCoeff());
+  const double sigma_rad = std::sqrt(u.covariance.bottomRightCorner<3, 3>().eigenvalues().real().maxCoeff());
+  if (!(sigma_m <= params.max_sigma_m) || !(sigma_rad <= params.max_sigma_deg * std::numbers::pi / 180.0)) {
+    return VoFailure::kCovarianceTooWide;
+  }
+  return VoFailure::kNone;
+}
+
+// The next keyframe: the inliers as the new pair saw them, and new points in the blocks
+// they leave short.
+VoKeyframe NextKeyframe(const StereoFrame& current, const std::vector<MotionMatch>& matches,
+                        const std::vector<int>& inliers, const VoParams& params) {
+  VoKeyframe next{current.left, {current.left_cam, current.right_cam}, {}};
+  std::vector<core::Vec2> kept;
+  for (int i : inliers) next.points.push_back(matches[i].in1), kept.push_back(matches[i].in1.left_px);
+  auto fresh = Triangulate(current, DetectFeatures(current.left, params.features, kept), params.stereo);
+  next.points.insert(next.points.end(), fresh.begin(), fresh.end());
+  return next;
+}
+
+}  // namespace
+
+VoKeyframe MakeKeyframe(const StereoFrame& frame, const VoParams& params) {
+  return {frame.left,
+          {frame.left_cam, frame.right_cam},
+          Triangulate(frame, DetectFeatures(frame.left, params.features), params.stereo)};
+}
+
+VoUpdate UpdateVisualOdometry(const VoKeyframe& previous, const StereoFrame& current, const core::SE3& r1Mr0_predicted,
+                              const VoParams& params) {
+  VoUpdate u;
+  u.r1Mr0 = r1Mr0_predicted;
+  u.keyframe_points = static_cast<int>(previous.points.size());
+  u.tracked = 0;
+  // Two passes: about the wheels' prediction, then, for the points the first missed (a
+  // slip the wheels did not see moves the view), about the first pass's motion.
+  std::vector<bool> found(previous.points.size(), false);
+  std::vector<MotionMatch> matches;
+  const StereoCameras cams1{current.left_cam, current.right_cam};
+  TrackIntoPair(previous, current, r1Mr0_predicted, params, params.track_search_px, params.track_levels, found, matches,
+                u.tracked);
+  if (static_cast<int>(matches.size()) >= std::max(3, params.min_inliers)) {
+    const auto [first, first_inliers] = RansacMotion(cams1, matches, params);
+    if (static_cast<int>(first_inliers.size()) >= params.min_inliers)
+      TrackIntoPair(previous, current, first, params, params.refine_search_px, 1, found, matches, u.tracked);
+  }
+  u.matched = static_cast<int>(matches.size());
+  std::vector<int> inliers;
+  if (u.matched < std::max(3, params.min_inliers)) {
+    u.failure = VoFailure::kTooFewPoints;
+  } else {
+    auto [ls, in] = RansacMotion(cams1, matches, params);
+    inliers = std::move(in);
+    u.inliers = static_cast<int>(inliers.size());
+    if (u.inliers >= 3) {
+      std::vector<MotionMatch> used;
+      for (int i : inliers) used.push_back(matches[i]);
+      StereoMotionModality modality(previous.cams, {current.left_cam, current.right_cam}, std::move(used),
+                                    params.pixel_sigma_px, params.estimator);
+      Modality* m[] = {&modality};
+      const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-4});
+      u.r1Mr0 = sol.failed ? ls : sol.cMo;
+      u.covariance = sol.covariance, u.iterations = sol.iterations, u.residual_rms_px = sol.residual_rms;
+      u.failure = sol.failed ? VoFailure::kNotConverged : FailureTest(u, r1Mr0_predicted, params);
+    } else {
+      u.failure = VoFailure::kTooFewInliers;
+    }
+  }
+  u.converged = u.failure == VoFailure::kNone;
+  if (!u.converged) u.r1Mr0 = r1Mr0_predicted;
+  // A failed step still leaves a keyframe (the pair is kept, its points triangulated afresh).
+  u.next = u.converged ? NextKeyframe(current, matches, inliers, params) : MakeKeyframe(current, params);
+  return u;
+}
+
+}  // namespace homing::tracker::vo

@@ -3,7 +3,7 @@
 # at the large rock from 10 m to 2.3 m in steps of 10 % of the distance (seed 001 5.4),
 # four targets, its own seed and slip draws. The pose estimate is wheel odometry and the
 # IMU: slip the wheels do not see goes into the prediction (visual odometry, which the
-# seed ran, is a later issue's).
+# seed ran: slopes_vo.yaml).
 kind: rover_slopes
 name: slopes
 seed: 11

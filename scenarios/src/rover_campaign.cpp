@@ -230,6 +230,9 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
   }
   out.travelled_m = data->travelled_m;
   out.odometry_drift_pct = data->travelled_m > 0 ? 100.0 * data->odometry_error_m / data->travelled_m : 0.0;
+  out.wheel_drift_pct = data->travelled_m > 0 ? 100.0 * data->wheel_error_m / data->travelled_m : 0.0;
+  out.vo_steps = data->vo_steps, out.vo_converged = data->vo_converged, out.vo_failures = data->vo_failures;
+  out.vo_ms_mean = data->vo_steps > 0 ? data->vo_ms_total / data->vo_steps : 0.0;
   std::vector<double> ms;
   for (const auto& r : out.runs)
     for (const auto& f : r.frames)
@@ -281,7 +284,17 @@ std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
   j["stops"] = run.stops;
   j["render_ms_per_stereo_pair"] = run.render_ms_per_pair;
   j["slip_pct"] = {{"mean", run.slip_pct_mean}, {"max", run.slip_pct_max}};
-  j["wheel"] = {{"travelled_m", run.travelled_m}, {"drift_pct", run.odometry_drift_pct}};
+  j["pose_estimator"] = ToString(run.config.pose_estimator);
+  j["wheel"] = {{"travelled_m", run.travelled_m}, {"drift_pct", run.wheel_drift_pct}};
+  if (run.config.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+    j["vo"] = {{"drift_pct", run.odometry_drift_pct},
+               {"steps", run.vo_steps},
+               {"converged", run.vo_converged},
+               {"failures", run.vo_failures},
+               {"ms_per_step_mean", run.vo_ms_mean}};
+  } else {
+    j["estimate"] = {{"drift_pct", run.odometry_drift_pct}};
+  }
   j["exposure"] = {{"bit_depth", run.config.navcam.bit_depth},
                    {"subframe_control", run.config.navcam.subframe_exposure},
                    {"electrons_per_radiance", run.exposure_electrons_per_radiance},

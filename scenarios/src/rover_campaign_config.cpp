@@ -7,6 +7,18 @@
 
 namespace homing::scenarios {
 
+std::string_view ToString(RoverCampaignConfig::PoseEstimator estimator) {
+  switch (estimator) {
+    case RoverCampaignConfig::PoseEstimator::kWheels:
+      return "wheels";
+    case RoverCampaignConfig::PoseEstimator::kWheelsImu:
+      return "wheels_imu";
+    case RoverCampaignConfig::PoseEstimator::kVisualOdometry:
+      return "vo";
+  }
+  return "?";
+}
+
 std::string_view ToString(RoverMotion motion) {
   switch (motion) {
     case RoverMotion::kStraight:
@@ -132,6 +144,7 @@ std::expected<void, std::string> RoverCampaignConfig::Validate() const {
         fmt::format("targets.rock must index world.rocks (got {} of {})", target_rock, world.rocks.size()));
   }
   if (auto ok = ValidateMotion(*this); !ok) return ok;
+  if (auto ok = vo.Validate(); !ok) return std::unexpected("vo." + ok.error());
   if (targets < 1 || targets > 100)
     return std::unexpected(fmt::format("targets.count must be in [1, 100] (got {})", targets));
   if (boundary_targets < 0 || boundary_targets > 4)

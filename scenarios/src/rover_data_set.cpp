@@ -7,6 +7,8 @@
 #include <optional>
 #include <random>
 
+#include <fmt/format.h>
+
 #include "homing/core/so3.hpp"
 #include "homing/core/types.hpp"
 
@@ -100,7 +102,7 @@ RoverPoses RoverPoses::Start(const sim::RoverWorld& world, const PlanarPose& sta
 }
 
 double ExecuteCommand(const sim::RoverWorld& world, const RoverCommand& command, double slip, double turn_error_rad,
-                      RoverPoses& poses) {
+                      RoverPoses& poses, bool imu) {
   // Truth: the command with slip along the motion (clamped to [0, 1]: 100 % slip goes
   // nowhere) and a heading error; the estimate: the command (odometry) with the IMU's
   // pitch and roll.
@@ -114,7 +116,9 @@ double ExecuteCommand(const sim::RoverWorld& world, const RoverCommand& command,
       poses.sMr_est.translation() + poses.sMr_est.rotation() * Vec3(command.forward_m, command.left_m, 0);
   poses.heading_est += command.turn_rad;
   const SE3 next_true = poses.TrueSMr(world);
-  poses.sMr_est = SE3(next_true.rotation() * core::ExpSO3(Vec3(0, 0, poses.heading_est - Heading(next_true))), t_est);
+  poses.sMr_est =
+      imu ? SE3(next_true.rotation() * core::ExpSO3(Vec3(0, 0, poses.heading_est - Heading(next_true))), t_est)
+          : SE3(core::ExpSO3(Vec3(0, 0, poses.heading_est)), t_est);
   return moved;
 }
 
@@ -126,6 +130,47 @@ std::optional<Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamer
   return hit->p_s;
 }
 
+namespace {
+
+// Visual odometry's part of the pose estimate at a stop (seed 000 "Estimate Pose"): the
+// pair just taken against the last one, seeded by the wheels' prediction; on success
+// the estimate is VO's, else it stays the prediction (counted). The models are the
+// navcams' in the rover frame at this stop's mast angles (known from the encoders).
+struct VoTrack {
+  std::optional<tracker::vo::VoKeyframe> keyframe;
+  SE3 sMr_keyframe;  // the estimate when the keyframe was taken
+};
+
+std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const NavcamRig& rig,
+                                                    const arm::MastAngles& angles, const cv::Mat& left,
+                                                    const cv::Mat& right, int stop, VoTrack& vo, RoverPoses& poses,
+                                                    DataSet& data) {
+  const auto body = rig.Models(SE3::Identity(), angles);
+  if (!body) return std::unexpected(core::Error::Internal("camera models: " + body.error()));
+  const tracker::vo::StereoFrame frame{left, right, {core::Camera(body->first)}, {core::Camera(body->second)}};
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!vo.keyframe) {
+    vo.keyframe = tracker::vo::MakeKeyframe(frame, c.vo);
+  } else {
+    const SE3 r1Mr0_predicted = poses.sMr_est.Inverse() * vo.sMr_keyframe;
+    tracker::vo::VoUpdate u = tracker::vo::UpdateVisualOdometry(*vo.keyframe, frame, r1Mr0_predicted, c.vo);
+    ++data.vo_steps;
+    if (u.converged) {
+      ++data.vo_converged;
+      poses.sMr_est = vo.sMr_keyframe * u.r1Mr0.Inverse();
+      poses.heading_est = Heading(poses.sMr_est);
+    } else {
+      data.vo_failures.push_back(fmt::format("stop {}: {}", stop, tracker::vo::ToString(u.failure)));
+    }
+    vo.keyframe = std::move(u.next);
+  }
+  data.vo_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  vo.sMr_keyframe = poses.sMr_est;
+  return {};
+}
+
+}  // namespace
+
 std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
                                                    const NavcamRig& rig) {
   const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});
@@ -133,18 +178,20 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
   std::mt19937_64 rng(c.seed);
   std::normal_distribution<double> slip(c.slip_mean, c.slip_sigma), heading(0.0, c.heading_sigma_deg * core::kDeg);
   RoverPoses poses = RoverPoses::Start(world, StartPose(c, rock));  // the estimate starts exact
+  RoverPoses wheel_twin = poses;                                    // wheels and IMU on the same draws, never corrected
   const SE3& sMr_est = poses.sMr_est;
+  using Estimator = RoverCampaignConfig::PoseEstimator;
+  VoTrack vo;
   DataSet data;
   double commanded_m = 0.0, render_ms = 0.0;
   sim::RenderOutput buffers;
   NavcamExposure exposure;
   for (int k = 0; k < 400; ++k) {
     const SE3 sMr_true = poses.TrueSMr(world);
-    const auto angles = rig.Point(sMr_est, rock);
+    const auto angles = rig.Point(sMr_est, rock);  // pointed through the wheels' prediction
     if (!angles) return std::unexpected(core::Error::Internal("mast pointing: " + angles.error()));
-    auto models = rig.Models(sMr_est, *angles);
     auto true_models = rig.Models(sMr_true, *angles);
-    if (!models || !true_models) return std::unexpected(core::Error::Internal("camera models"));
+    if (!true_models) return std::unexpected(core::Error::Internal("camera models"));
     const auto t0 = std::chrono::steady_clock::now();
     auto [left, right] =
         rig.Render(renderer, world, LightingAt(c, world, k), sMr_true, *angles, c.seed, k, buffers, exposure);
@@ -152,16 +199,26 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     const double distance_m = (rock - sMr_true.translation()).head<2>().norm();
     ApplyImageFaults(c, world, true_models->first, true_models->second, distance_m, k, left, right);
+    if (c.pose_estimator == Estimator::kVisualOdometry) {
+      if (auto ok = StepVisualOdometry(c, rig, *angles, left, right, k, vo, poses, data); !ok)
+        return std::unexpected(ok.error());
+    }
+    auto models = rig.Models(sMr_est, *angles);  // the tracker's prediction: the pose estimate's
+    if (!models) return std::unexpected(core::Error::Internal("camera models"));
     DataStop stop;
     stop.stop = {left, right, models->first, models->second};
     stop.left_true = true_models->first, stop.commanded_since_last_m = commanded_m;
     stop.distance_m = distance_m;
     data.stops.push_back(std::move(stop));
     data.odometry_error_m = (sMr_est.translation() - sMr_true.translation()).norm();
+    data.wheel_error_m = (wheel_twin.sMr_est.translation() - sMr_true.translation()).norm();
     const auto command = NextCommand(c, sMr_est, rock, k);
     if (!command) break;
-    const double turn_error = heading(rng);
-    const double moved = ExecuteCommand(world, *command, slip(rng), turn_error, poses);
+    const double turn_error = heading(rng);  // drawn in this order since the first campaigns
+    const double slip_draw = slip(rng);
+    const double moved =
+        ExecuteCommand(world, *command, slip_draw, turn_error, poses, c.pose_estimator != Estimator::kWheels);
+    ExecuteCommand(world, *command, slip_draw, turn_error, wheel_twin);
     const double commanded_step_m = std::hypot(command->forward_m, command->left_m);
     if (commanded_step_m > 1e-9)
       data.slip_pct.push_back(100.0 * (1.0 - moved)), data.travelled_m += moved * commanded_step_m;

@@ -39,8 +39,9 @@ struct RoverPoses {
 
 // Executes the command: the truth with the slip fraction (clamped to [0, 1]) along the
 // motion and a heading error, the estimate as commanded. Returns the fraction moved.
+// imu false: the estimate's body is taken level (wheels alone).
 double ExecuteCommand(const sim::RoverWorld& world, const RoverCommand& command, double slip, double turn_error_rad,
-                      RoverPoses& poses);
+                      RoverPoses& poses, bool imu = true);
 
 // The rock surface point a pixel sees through cam, if rock (not the terrain or another
 // rock) is there (the simulator's ray cast: target picking and scoring only).
@@ -57,9 +58,13 @@ struct DataStop {
 struct DataSet {
   std::vector<DataStop> stops;
   double render_ms_per_pair = 0.0;
-  std::vector<double> slip_pct;           // per translating step: 1 - true / commanded distance
-  double travelled_m = 0.0;               // true
-  double odometry_error_m = 0.0;          // the pose estimate's final position error
+  std::vector<double> slip_pct;          // per translating step: 1 - true / commanded distance
+  double travelled_m = 0.0;              // true
+  double odometry_error_m = 0.0;         // the pose estimate's final position error
+  double wheel_error_m = 0.0;            // the wheels-and-IMU twin's (the same draws, never corrected)
+  int vo_steps = 0, vo_converged = 0;    // visual odometry's steps and those that passed
+  std::vector<std::string> vo_failures;  // "stop k: reason" per failed step
+  double vo_ms_total = 0.0;
   std::vector<NavcamExposure> exposures;  // per stop
 };
 

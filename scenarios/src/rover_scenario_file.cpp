@@ -215,6 +215,47 @@ std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCa
   return {};
 }
 
+// pose_estimator: wheels | wheels_imu | vo, and vo: {...} (tracker/vo/visual_odometry.hpp).
+std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, RoverCampaignConfig& c) {
+  std::string name(ToString(c.pose_estimator));
+  HOMING_TRY(root.Read("pose_estimator", name));
+  using E = RoverCampaignConfig::PoseEstimator;
+  bool known = false;
+  for (E e : {E::kWheels, E::kWheelsImu, E::kVisualOdometry})
+    if (name == ToString(e)) c.pose_estimator = e, known = true;
+  if (!known)
+    return std::unexpected(
+        root.ErrorAt("pose_estimator", fmt::format("unknown estimator '{}' (one of: wheels, wheels_imu, vo)", name)));
+  auto vo = root.Child("vo");
+  if (!vo) return std::unexpected(vo.error());
+  HOMING_TRY(vo->AllowOnly({"points_per_block", "grid", "track_search_px", "min_track_score", "ransac_threshold_px",
+                            "pixel_sigma_px", "min_inliers", "max_correction_m", "max_correction_deg", "max_sigma_m",
+                            "max_sigma_deg", "stereo_min_score", "max_range_m"}));
+  tracker::vo::VoParams& p = c.vo;
+  HOMING_TRY(vo->Read("points_per_block", p.features.per_block));
+  std::vector<double> grid;
+  HOMING_TRY(vo->Read("grid", grid));
+  if (!grid.empty()) {
+    if (grid.size() != 2 || grid[0] != std::floor(grid[0]) || grid[1] != std::floor(grid[1]) || grid[0] < 1 ||
+        grid[1] < 1 || grid[0] > 64 || grid[1] > 64)
+      return std::unexpected(vo->ErrorAt("grid", "must be [columns, rows], whole numbers in 1..64"));
+    p.features.grid_cols = static_cast<int>(grid[0]), p.features.grid_rows = static_cast<int>(grid[1]);
+  }
+  HOMING_TRY(vo->Read("track_search_px", p.track_search_px));
+  HOMING_TRY(vo->Read("min_track_score", p.min_track_score));
+  HOMING_TRY(vo->Read("ransac_threshold_px", p.ransac_threshold_px));
+  HOMING_TRY(vo->Read("pixel_sigma_px", p.pixel_sigma_px));
+  HOMING_TRY(vo->Read("min_inliers", p.min_inliers));
+  HOMING_TRY(vo->Read("max_correction_m", p.max_correction_m));
+  HOMING_TRY(vo->Read("max_correction_deg", p.max_correction_deg));
+  HOMING_TRY(vo->Read("max_sigma_m", p.max_sigma_m));
+  HOMING_TRY(vo->Read("max_sigma_deg", p.max_sigma_deg));
+  HOMING_TRY(vo->Read("stereo_min_score", p.stereo.min_score));
+  HOMING_TRY(vo->Read("max_range_m", p.stereo.max_range_m));
+  if (auto ok = p.Validate(); !ok) return std::unexpected(vo->ErrorAt("", ok.error(), true));
+  return {};
+}
+
 }  // namespace
 
 namespace {
@@ -224,8 +265,8 @@ namespace {
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
   RoverCampaignConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
-  HOMING_TRY(root.AllowOnly(
-      {"kind", "name", "seed", "world", "navcam", "motion", "targets", "trackers", "peers", "faults", extra}));
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "pose_estimator", "vo", "targets",
+                             "trackers", "peers", "faults", extra}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -234,6 +275,7 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const Yaml
   HOMING_TRY(ReadWorld(root, c.world));
   HOMING_TRY(ReadNavcam(root, c.navcam));
   HOMING_TRY(ReadMotion(root, c));
+  HOMING_TRY(ReadPoseEstimator(root, c));
   auto targets = root.Child("targets");
   if (!targets) return std::unexpected(targets.error());
   HOMING_TRY(targets->AllowOnly({"rock", "count", "boundary", "designation", "designation_sigma_m"}));

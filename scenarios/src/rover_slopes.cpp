@@ -24,7 +24,9 @@ SlopeTrialResult Score(const SlopeTerrain& t, int trial, const RoverCampaignRun&
   SlopeTrialResult out;
   out.terrain = t.type, out.trial = trial;
   out.slip_pct_mean = run.slip_pct_mean, out.slip_pct_max = run.slip_pct_max;
-  out.wheel_drift_pct = run.odometry_drift_pct;
+  out.wheel_drift_pct = run.wheel_drift_pct;
+  out.estimate_drift_pct = run.odometry_drift_pct;
+  out.vo_steps = run.vo_steps, out.vo_converged = run.vo_converged, out.vo_failures = run.vo_failures;
   for (const auto& cfg : run.config.trackers) {
     SlopeTrialResult::PerTracker p;
     p.tracker = cfg.name;
@@ -117,7 +119,6 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
   nlohmann::json j;
   j["kind"] = "rover_slopes";
   j["name"] = run.config.name;
-  j["pose_estimate"] = "wheel odometry and IMU (pitch and roll from gravity); no visual odometry";
   j["failure_note"] = "a configuration fails a trial when any target is not tracked (FAILED, or > 1 cm off)";
   j["table"] = nlohmann::json::array();
   for (const auto& r : run.table) {
@@ -130,24 +131,47 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
                           {"slip_pct_mean", r.slip_pct_mean},
                           {"slip_pct_max", r.slip_pct_max}});
   }
-  double drift = 0.0;
-  int ran = 0;
-  for (const auto& t : run.trials) drift += t.not_run.empty() ? t.wheel_drift_pct : 0.0, ran += t.not_run.empty();
-  drift /= std::max(ran, 1);
-  j["wheel"] = {{"drift_pct_mean", drift}};
+  j["pose_estimator"] = ToString(run.config.base.pose_estimator);
+  std::vector<double> wheel, estimate;
+  int steps = 0, converged = 0;
+  for (const auto& t : run.trials) {
+    if (!t.not_run.empty()) continue;
+    wheel.push_back(t.wheel_drift_pct), estimate.push_back(t.estimate_drift_pct);
+    steps += t.vo_steps, converged += t.vo_converged;
+  }
+  auto mean = [](const std::vector<double>& v) {
+    double m = 0.0;
+    for (double x : v) m += x / static_cast<double>(v.size());
+    return v.empty() ? 0.0 : m;
+  };
+  auto max = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::ranges::max_element(v); };
+  j["wheel"] = {{"drift_pct_mean", mean(wheel)}, {"drift_pct_max", max(wheel)}};
+  j["drift_note"] =
+      "final position error over the distance travelled, per trial; wheel: wheels and IMU on the same draws";
+  if (run.config.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+    j["vo"] = {{"drift_pct_mean", mean(estimate)},
+               {"drift_pct_max", max(estimate)},
+               {"converged_pct", steps > 0 ? 100.0 * converged / steps : 0.0},
+               {"steps", steps}};
+  } else {
+    j["estimate"] = {{"drift_pct_mean", mean(estimate)}, {"drift_pct_max", max(estimate)}};
+  }
   return j.dump(2) + "\n";
 }
 
 std::expected<void, std::string> WriteRoverSlopesOutputs(const RoverSlopesRun& run,
                                                          const std::filesystem::path& out_dir) {
   if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", RoverSlopesSummaryJson(run)); !ok) return ok;
-  std::string csv = "terrain,trial,slip_pct_mean,slip_pct_max,wheel_drift_pct,tracker,targets,tracked,reason\n";
+  std::string csv =
+      "terrain,trial,slip_pct_mean,slip_pct_max,wheel_drift_pct,estimate_drift_pct,vo_steps,vo_converged,tracker,"
+      "targets,tracked,reason\n";
   for (const auto& t : run.trials) {
     if (!t.not_run.empty())
-      csv += fmt::format("{},{},,,,,,,\"not run: {}\"\n", models::ToString(t.terrain), t.trial, t.not_run);
+      csv += fmt::format("{},{},,,,,,,,,,\"not run: {}\"\n", models::ToString(t.terrain), t.trial, t.not_run);
     for (const auto& p : t.trackers)
-      csv += fmt::format("{},{},{:.2f},{:.2f},{:.2f},{},{},{},\"{}\"\n", models::ToString(t.terrain), t.trial,
-                         t.slip_pct_mean, t.slip_pct_max, t.wheel_drift_pct, p.tracker, p.targets, p.tracked, p.reason);
+      csv += fmt::format("{},{},{:.2f},{:.2f},{:.3f},{:.3f},{},{},{},{},{},\"{}\"\n", models::ToString(t.terrain),
+                         t.trial, t.slip_pct_mean, t.slip_pct_max, t.wheel_drift_pct, t.estimate_drift_pct, t.vo_steps,
+                         t.vo_converged, p.tracker, p.targets, p.tracked, p.reason);
   }
   return core::WriteFileAtomically(out_dir / "trials.csv", csv);
 }

@@ -9,7 +9,7 @@
 namespace homing::scenarios {
 namespace {
 
-TEST(RoverSlopes, SlipShowsAsOdometryDriftAndEveryTrialIsScored) {
+RoverSlopesConfig ShortSlopes() {
   RoverSlopesConfig c;
   c.base.world.terrain.size_m = 20.0;
   sim::RockPlacement rock;
@@ -23,7 +23,11 @@ TEST(RoverSlopes, SlipShowsAsOdometryDriftAndEveryTrialIsScored) {
   c.terrains = {
       SlopeTerrain{.type = models::TerrainType::kFlat, .trials = 1, .slip_mean = 0.0, .slip_sigma = 0.01},
       SlopeTerrain{.type = models::TerrainType::kSteepIncline, .trials = 1, .slip_mean = 0.5, .slip_sigma = 0.1}};
-  const auto run = RunRoverSlopes(c);
+  return c;
+}
+
+TEST(RoverSlopes, SlipShowsAsOdometryDriftAndEveryTrialIsScored) {
+  const auto run = RunRoverSlopes(ShortSlopes());
   ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->trials.size(), 2u);
   const auto& flat = run->trials[0];
@@ -40,6 +44,32 @@ TEST(RoverSlopes, SlipShowsAsOdometryDriftAndEveryTrialIsScored) {
   EXPECT_EQ(j["kind"], "rover_slopes");
   EXPECT_EQ(j["table"][1]["terrain"], "steep_incline");
   EXPECT_TRUE(j["wheel"].contains("drift_pct_mean"));
+  EXPECT_EQ(j["pose_estimator"], "wheels_imu");
+  EXPECT_FALSE(j.contains("vo"));
+}
+
+// Issue 13: visual odometry on the navcam pairs sees the slip the wheels miss. Seed 000
+// quotes 2-3 % of the distance for its VO, the target is under 1 %, converged on at
+// least 97 % of the steps (MER: 95-97 %).
+TEST(RoverSlopes, VisualOdometryHoldsThePoseWhereTheWheelsSlip) {
+  RoverSlopesConfig c = ShortSlopes();
+  c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
+  const auto run = RunRoverSlopes(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_EQ(run->trials.size(), 2u);
+  for (const auto& t : run->trials) {
+    ASSERT_GT(t.vo_steps, 4);
+    EXPECT_GE(t.vo_converged, 0.97 * t.vo_steps) << (t.vo_failures.empty() ? "" : t.vo_failures[0]);
+    EXPECT_LT(t.estimate_drift_pct, 1.0);
+  }
+  const auto& steep = run->trials[1];
+  EXPECT_GT(steep.wheel_drift_pct, 25.0);  // the twin on the same draws
+  EXPECT_LT(steep.estimate_drift_pct, 0.02 * steep.wheel_drift_pct);
+  const auto j = nlohmann::json::parse(RoverSlopesSummaryJson(*run));
+  EXPECT_EQ(j["pose_estimator"], "vo");
+  EXPECT_LT(j["vo"]["drift_pct_max"].get<double>(), 1.0);
+  EXPECT_GE(j["vo"]["converged_pct"].get<double>(), 97.0);
+  EXPECT_GT(j["wheel"]["drift_pct_mean"].get<double>(), 10.0);
 }
 
 }  // namespace

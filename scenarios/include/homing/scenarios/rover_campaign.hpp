@@ -24,6 +24,7 @@
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/rover_world.hpp"
 #include "homing/tracker/target/visual_target_tracker.hpp"
+#include "homing/tracker/vo/visual_odometry.hpp"
 
 namespace homing::scenarios {
 
@@ -115,15 +116,22 @@ struct RoverCampaignConfig {
   // point from an earlier stereo map), projected there by the tracker.
   enum class Designation { kPixel, kSitePoint } designation = Designation::kPixel;
   double designation_sigma_m = 0.02;
-  double slip_mean = 0.0;                    // along the motion (a slope's mean slip)
-  double slip_sigma = 0.01;                  // 1 sigma
-  double heading_sigma_deg = 0.2;            // per step, the gyro's error
+  double slip_mean = 0.0;          // along the motion (a slope's mean slip)
+  double slip_sigma = 0.01;        // 1 sigma
+  double heading_sigma_deg = 0.2;  // per step, the gyro's error
+  // The rover's pose estimate between stops (seed 000 "Estimate Pose"; seed 001 5.5):
+  // wheels alone (heading from the wheels too, the body taken level), wheels with the IMU
+  // (pitch and roll from gravity), or stereo visual odometry on the navcam pairs seeded
+  // by wheels and IMU, falling back to them for a step it fails.
+  enum class PoseEstimator { kWheels, kWheelsImu, kVisualOdometry } pose_estimator = PoseEstimator::kWheelsImu;
+  tracker::vo::VoParams vo;
   std::vector<RoverTrackerConfig> trackers;  // empty: DefaultRoverTrackers()
   std::vector<RoverPeerConfig> peers;
   std::vector<RoverFault> faults;
 
   std::expected<void, std::string> Validate() const;
 };
+std::string_view ToString(RoverCampaignConfig::PoseEstimator estimator);
 
 // The seed's comparison: pure NCC, NCC with template scale, and the flown tracker.
 std::vector<RoverTrackerConfig> DefaultRoverTrackers();
@@ -164,9 +172,13 @@ struct RoverCampaignRun {
   double render_ms_per_pair = 0.0;
   // The traverse's truth against its odometry: slip per step (1 - true / commanded
   // distance, in %) and the pose estimate's final position error over the distance
-  // travelled (wheel odometry and IMU; no visual odometry yet).
+  // travelled; with visual odometry, its steps and those it failed (fell back to wheels).
   double slip_pct_mean = 0.0, slip_pct_max = 0.0;
-  double travelled_m = 0.0, odometry_drift_pct = 0.0;
+  double travelled_m = 0.0, odometry_drift_pct = 0.0;  // the pose estimate's (VO's when it ran)
+  double wheel_drift_pct = 0.0;                        // the wheels-and-IMU twin's on the same draws
+  int vo_steps = 0, vo_converged = 0;
+  std::vector<std::string> vo_failures;  // per failed step: "stop k: reason"
+  double vo_ms_mean = 0.0;
   // Per stop: the exposure it was taken with and the target subframe's mean level (of
   // full scale) it gave (seed 001 4.5).
   std::vector<double> exposure_electrons_per_radiance, subframe_fraction;

@@ -36,6 +36,9 @@ struct SlopeTrialResult {
   models::TerrainType terrain = models::TerrainType::kFlat;
   int trial = 0;
   double slip_pct_mean = 0.0, slip_pct_max = 0.0, wheel_drift_pct = 0.0;
+  double estimate_drift_pct = 0.0;  // the run's pose estimate (VO's with pose_estimator: vo)
+  int vo_steps = 0, vo_converged = 0;
+  std::vector<std::string> vo_failures;
   std::string not_run;  // why the trial could not run (e.g. too few targets fit): counted apart
   struct PerTracker {
     std::string tracker;

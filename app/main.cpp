@@ -12,6 +12,7 @@
 #include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/render_bench.hpp"
 #include "homing/bench/visp_peers.hpp"  // declared always; built with HOMING_WITH_VISP
+#include "homing/bench/vo_bench.hpp"
 #include "homing/bench/vtt_bench.hpp"
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
@@ -156,12 +157,13 @@ int RunBench(const std::string& name, const std::string& out_dir, const homing::
   if (name == "render") return report(homing::bench::RunRenderBench(out_dir));
   if (name == "closedloop") return report(homing::bench::RunClosedLoopBench(out_dir));
   if (name == "vtt") return report(homing::bench::RunVttBench(out_dir));
+  if (name == "vo") return report(homing::bench::RunVoBench(out_dir));
 #ifdef HOMING_HAVE_EDGE_BENCH
   if (name == "edge") return report(homing::bench::RunEdgeBench(out_dir, edge));
-  constexpr const char* kAvailable = "render, closedloop, vtt, edge";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, edge";
 #else
   (void)edge;  // edge needs the ViSP peer (HOMING_WITH_VISP)
-  constexpr const char* kAvailable = "render, closedloop, vtt";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo";
 #endif
   fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: {})\n", name, kAvailable);
   return hs::kExitUsage;
@@ -194,7 +196,7 @@ int main(int argc, char** argv) {
 
   std::string bench_name, bench_out = "out/bench";
   CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
-  bench->add_option("name", bench_name, "render | edge | closedloop | vtt")->required();
+  bench->add_option("name", bench_name, "render | edge | closedloop | vtt | vo")->required();
   bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
   int bench_frames = 0, bench_stride = 1;
   double bench_peer_threshold = 2000.0;

@@ -16,6 +16,7 @@ homing_library(NAME tracker
     src/target/template_warp.cpp
     src/target/visual_target_tracker.cpp
     src/vo/features.cpp
+    src/vo/patch_match.cpp
     src/vo/stereo_motion_modality.cpp
     src/vo/stereo_points.cpp
     src/vo/visual_odometry.cpp

@@ -24,8 +24,6 @@ std::expected<void, std::string> StereoParams::Validate() const {
     return std::unexpected(fmt::format("max_range_m must be in (min_range_m, 1e4] (got {})", max_range_m));
   if (!(max_ray_gap_m > 0.0 && max_ray_gap_m <= 10.0))
     return std::unexpected(fmt::format("max_ray_gap_m must be in (0, 10] (got {})", max_ray_gap_m));
-  if (!(pixel_sigma_px > 0.0 && pixel_sigma_px <= 10.0))
-    return std::unexpected(fmt::format("pixel_sigma_px must be in (0, 10] (got {})", pixel_sigma_px));
   return {};
 }
 
@@ -36,9 +34,12 @@ std::optional<StereoPoint> TriangulateFeature(const StereoFrame& frame, const co
   const auto m = target::MatchPointStereo(frame.left, frame.right, frame.left_cam, frame.right_cam, left_px, match,
                                           predicted_range_m);
   if (!m || !(m->score >= params.min_score)) return std::nullopt;
-  const auto t = core::TriangulatePixels(frame.left_cam, left_px, frame.right_cam, m->right_px, params.pixel_sigma_px);
+  const auto l = frame.left_cam.Unproject(left_px);
+  const auto r = frame.right_cam.Unproject(m->right_px);
+  if (!l || !r) return std::nullopt;
+  const auto t = core::TriangulateMidpoint(*l, *r);
   if (!t || !(t->range_m <= params.max_range_m) || !(t->gap_m <= params.max_ray_gap_m)) return std::nullopt;
-  return StereoPoint{left_px, m->right_px, t->point, t->covariance, m->score};
+  return StereoPoint{left_px, m->right_px, t->point, m->score};
 }
 
 }  // namespace homing::tracker::vo

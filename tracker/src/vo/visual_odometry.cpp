@@ -11,7 +11,7 @@
 #include <tuple>
 
 #include "homing/tracker/pose_optimizer.hpp"
-#include "homing/tracker/target/ncc.hpp"
+#include "homing/tracker/vo/patch_match.hpp"
 #include "homing/tracker/vo/stereo_motion_modality.hpp"
 
 namespace homing::tracker::vo {
@@ -24,8 +24,16 @@ std::expected<void, std::string> VoParams::Validate() const {
   if (track_search_px < track_template_px || track_search_px > 801 || track_search_px % 2 == 0)
     return std::unexpected(
         fmt::format("track_search_px must be odd, track_template_px..801 (got {})", track_search_px));
-  if (refine_search_px < 3 || refine_search_px > track_search_px || refine_search_px % 2 == 0)
-    return std::unexpected(fmt::format("refine_search_px must be odd, 3..track_search_px (got {})", refine_search_px));
+  if (!(neighbour_px >= 0.0 && neighbour_px <= 5000.0))
+    return std::unexpected(fmt::format("neighbour_px must be in [0, 5000] (got {})", neighbour_px));
+  if (!(neighbour_span_px >= 2.0 && neighbour_span_px <= stereo.match.max_disparity_px))
+    return std::unexpected(
+        fmt::format("neighbour_span_px must be in [2, stereo max_disparity_px] (got {})", neighbour_span_px));
+  if (first_pass_points < 3 || first_pass_points > 10000)
+    return std::unexpected(fmt::format("first_pass_points must be 3..10000 (got {})", first_pass_points));
+  if (refine_search_px < track_template_px + 2 || refine_search_px > track_search_px || refine_search_px % 2 == 0)
+    return std::unexpected(
+        fmt::format("refine_search_px must be odd, track_template_px + 2..track_search_px (got {})", refine_search_px));
   if (track_levels < 1 || track_levels > 5)
     return std::unexpected(fmt::format("track_levels must be 1..5 (got {})", track_levels));
   if (!(min_track_score > -1.0 && min_track_score < 1.0))
@@ -111,15 +119,16 @@ cv::Mat PredictedTemplate(const VoKeyframe& previous, const StereoPoint& p0, con
 
 // Each keyframe point found again in the new pair (seed 003 2.1 step 2: projected through
 // the odometry's motion, re-found by correlation, triangulated again).
-// Only the points not yet `found`; search_px and levels of this pass.
+// The points not yet `found`, in `order`, until `enough` more are matched; search_px and
+// levels of this pass.
 void TrackIntoPair(const VoKeyframe& previous, const StereoFrame& current, const core::SE3& r1Mr0_predicted,
-                   const VoParams& params, int search_px, int levels, std::vector<bool>& found,
-                   std::vector<MotionMatch>& out, int& tracked) {
+                   const VoParams& params, int search_px, int levels, const std::vector<std::size_t>& order,
+                   std::size_t enough, std::vector<bool>& found, std::vector<MotionMatch>& out, int& tracked) {
+  const std::size_t goal = out.size() + enough;
   const int n = params.track_template_px;
   const double margin = 0.5 * n + 2.0;
-  target::NccParams ncc{
-      .search_px = search_px, .levels = levels, .subpixel = target::NccParams::Subpixel::kBiquadratic};
-  for (std::size_t i = 0; i < previous.points.size(); ++i) {
+  for (std::size_t i : order) {
+    if (out.size() >= goal) break;
     if (found[i]) continue;
     const StereoPoint& p0 = previous.points[i];
     const core::Vec3 q = r1Mr0_predicted * p0.p_f;
@@ -127,7 +136,7 @@ void TrackIntoPair(const VoKeyframe& previous, const StereoFrame& current, const
     if (!predicted || !current.left_cam.model.InImage(predicted->pixel, margin)) continue;
     const cv::Mat templ = PredictedTemplate(previous, p0, current.left_cam, r1Mr0_predicted, n);
     if (templ.empty()) continue;
-    const auto m = target::MatchNcc(current.left, templ, predicted->pixel, ncc);
+    const auto m = MatchPatch(current.left, templ, predicted->pixel, search_px, levels);
     if (!m || !(m->score >= params.min_track_score) || !current.left_cam.model.InImage(m->center_px, margin)) continue;
     ++tracked;
     const auto ray = current.left_cam.Unproject(m->center_px);
@@ -174,13 +183,21 @@ std::pair<core::SE3, std::vector<int>> RansacMotion(const StereoCameras& cams1, 
   std::uniform_int_distribution<int> pick(0, static_cast<int>(matches.size()) - 1);
   std::vector<int> best;
   core::SE3 best_motion;
-  for (int it = 0; it < params.ransac_iterations; ++it) {
+  // Adaptive: stop once a clean sample of three would have been drawn with 99.9 %
+  // probability at the best set's inlier ratio (at most ransac_iterations).
+  int needed = params.ransac_iterations;
+  for (int it = 0; it < std::min(needed, params.ransac_iterations); ++it) {
     const int a = pick(rng), b = pick(rng), c = pick(rng);
     if (a == b || b == c || a == c) continue;
     const core::SE3 T = RigidFit(matches, {a, b, c});
     if (!T.translation().allFinite() || !T.rotation().allFinite()) continue;
     auto in = Inliers(cams1, T, matches, params.ransac_threshold_px);
-    if (in.size() > best.size()) best = std::move(in), best_motion = T;
+    if (in.size() <= best.size()) continue;
+    best = std::move(in), best_motion = T;
+    const double w = static_cast<double>(best.size()) / static_cast<double>(matches.size());
+    const double clean = std::pow(w, 3);
+    if (clean >= 1.0 - 1e-12) break;
+    needed = std::max(8, static_cast<int>(std::ceil(std::log(1e-3) / std::log(1.0 - clean))));
   }
   if (best.size() < 3) return {best_motion, best};
   const core::SE3 refit = RigidFit(matches, best);
@@ -212,8 +229,24 @@ VoKeyframe NextKeyframe(const StereoFrame& current, const std::vector<MotionMatc
   VoKeyframe next{current.left, {current.left_cam, current.right_cam}, {}};
   std::vector<core::Vec2> kept;
   for (int i : inliers) next.points.push_back(matches[i].in1), kept.push_back(matches[i].in1.left_px);
-  auto fresh = Triangulate(current, DetectFeatures(current.left, params.features, kept), params.stereo);
-  next.points.insert(next.points.end(), fresh.begin(), fresh.end());
+  // A new point's stereo search starts at its nearest kept neighbour's range (the
+  // terrain is continuous at the blocks' scale) over neighbour_span_px; a point with no
+  // neighbour within neighbour_px searches the whole range.
+  StereoParams near = params.stereo;
+  near.predicted_span_px = params.neighbour_span_px;
+  for (const core::Vec2& px : DetectFeatures(current.left, params.features, kept)) {
+    const StereoPoint* nearest = nullptr;
+    double best = params.neighbour_px * params.neighbour_px;
+    for (const StereoPoint& p : next.points) {
+      const double d = (p.left_px - px).squaredNorm();
+      if (d < best) best = d, nearest = &p;
+    }
+    std::optional<double> range;
+    if (nearest) {
+      if (const auto ray = current.left_cam.Unproject(px)) range = (nearest->p_f - ray->origin).norm();
+    }
+    if (auto p = TriangulateFeature(current, px, range ? near : params.stereo, range)) next.points.push_back(*p);
+  }
   return next;
 }
 
@@ -231,17 +264,24 @@ VoUpdate UpdateVisualOdometry(const VoKeyframe& previous, const StereoFrame& cur
   u.r1Mr0 = r1Mr0_predicted;
   u.keyframe_points = static_cast<int>(previous.points.size());
   u.tracked = 0;
-  // Two passes: about the wheels' prediction, then, for the points the first missed (a
-  // slip the wheels did not see moves the view), about the first pass's motion.
+  // Two passes: an even sample of the points over the wide window about the wheels'
+  // prediction (a slip the wheels did not see moves the view), then every other point
+  // over a narrow one about the first pass's motion.
   std::vector<bool> found(previous.points.size(), false);
   std::vector<MotionMatch> matches;
   const StereoCameras cams1{current.left_cam, current.right_cam};
-  TrackIntoPair(previous, current, r1Mr0_predicted, params, params.track_search_px, params.track_levels, found, matches,
-                u.tracked);
+  // Interleaved (every stride-th point first): the first pass's matches spread over the image.
+  const std::size_t n = previous.points.size();
+  const std::size_t stride = std::max<std::size_t>(1, n / params.first_pass_points);
+  std::vector<std::size_t> order;
+  for (std::size_t start = 0; start < stride; ++start)
+    for (std::size_t i = start; i < n; i += stride) order.push_back(i);
+  TrackIntoPair(previous, current, r1Mr0_predicted, params, params.track_search_px, params.track_levels, order,
+                params.first_pass_points, found, matches, u.tracked);
   if (static_cast<int>(matches.size()) >= std::max(3, params.min_inliers)) {
     const auto [first, first_inliers] = RansacMotion(cams1, matches, params);
     if (static_cast<int>(first_inliers.size()) >= params.min_inliers)
-      TrackIntoPair(previous, current, first, params, params.refine_search_px, 1, found, matches, u.tracked);
+      TrackIntoPair(previous, current, first, params, params.refine_search_px, 1, order, n, found, matches, u.tracked);
   }
   u.matched = static_cast<int>(matches.size());
   std::vector<int> inliers;

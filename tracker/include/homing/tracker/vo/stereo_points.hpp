@@ -2,7 +2,8 @@
 // Feature-based stereo (seed 003 section 2.1, step 2): a left-image point's right match
 // searched along its epipolar curve (tracker/target/point_stereo_match.hpp, subpixel),
 // then its 3-D position in the rig frame by intersecting the two rays through the camera
-// models, with the covariance of the pixel noise carried through the models.
+// models (the motion's maximum likelihood weighs the pixels, not these points, so no
+// point covariance is carried).
 #include <expected>
 #include <optional>
 #include <string>
@@ -17,7 +18,7 @@ struct StereoParams {
   // A full search (no predicted range) spans max_disparity_px from infinity; a predicted
   // one (a point tracked from the last pair) spans predicted_span_px about it.
   target::PointStereoMatchParams match{
-      .template_px = 11, .vertical_tolerance_px = 1, .max_disparity_px = 300.0, .min_range_m = 0.5};
+      .template_px = 11, .vertical_tolerance_px = 1, .max_disparity_px = 300.0, .min_range_m = 1.0};
   double predicted_span_px = 24.0;
   double min_score = 0.8;       // NCC of the left template at its right match
   double max_range_m = 40.0;    // farther points constrain rotation only; dropped
@@ -30,7 +31,6 @@ struct StereoParams {
 struct StereoPoint {
   core::Vec2 left_px = core::Vec2::Zero(), right_px = core::Vec2::Zero();
   core::Vec3 p_f = core::Vec3::Zero();  // in the rig frame
-  core::Mat3 covariance = core::Mat3::Zero();
   double score = 0.0;
 };
 

@@ -32,9 +32,13 @@ struct VoParams {
   StereoParams stereo;
   // Tracking into the next left image (coarse to fine about the predicted pixel).
   int track_template_px = 15;
-  int track_search_px = 97;  // side of the search window
+  int track_search_px = 97;  // side of the window the template is searched in (+-41 px)
   int track_levels = 3;
-  int refine_search_px = 15;  // the second pass, about the first pass's motion
+  int first_pass_points = 48;  // matched over the wide window first (spread over the keyframe)
+  // A new point's stereo search about its nearest kept neighbour's range, when one lies
+  // within neighbour_px, over neighbour_span_px of disparity.
+  double neighbour_px = 80.0, neighbour_span_px = 64.0;
+  int refine_search_px = 31;  // the second pass (+-8 px), every other point, about the first pass's motion
   double min_track_score = 0.7;
   // Motion.
   int ransac_iterations = 150;

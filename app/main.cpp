@@ -115,6 +115,12 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
           });
         });
   }
+  if (const auto* p = std::get_if<hs::VoImagesConfig>(&scenario)) {
+    return Report(
+        hs::RunVoImages(*p), out_dir, hs::WriteVoImagesOutputs, hs::VoImagesSummaryJson,
+        "summary.json, trajectory.csv, trajectory.tum" + std::string(p->odometry.empty() ? "" : ", odometry.tum"),
+        [](const auto&) { return true; });  // a failed step falls back and is reported, not fatal
+  }
   if (const auto* p = std::get_if<hs::RoverImagesConfig>(&scenario)) {
     return Report(hs::RunRoverImages(*p), out_dir, hs::WriteRoverImagesOutputs, hs::RoverImagesSummaryJson,
                   "summary.json, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {

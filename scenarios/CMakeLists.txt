@@ -26,6 +26,8 @@ homing_library(NAME scenarios
     src/scenario_file.cpp
     src/sequence.cpp
     src/start_monte_carlo.cpp
+    src/stereo_sequence.cpp
+    src/vo_images.cpp
     src/tracking_loop.cpp
     src/translation_sweep.cpp
     src/target.cpp

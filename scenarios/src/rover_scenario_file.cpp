@@ -226,12 +226,18 @@ std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, 
   if (!known)
     return std::unexpected(
         root.ErrorAt("pose_estimator", fmt::format("unknown estimator '{}' (one of: wheels, wheels_imu, vo)", name)));
+  return ReadVoParams(root, c.vo);
+}
+
+}  // namespace
+
+// vo: {...} (tracker/vo/visual_odometry.hpp); absent keys keep their defaults.
+std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, tracker::vo::VoParams& p) {
   auto vo = root.Child("vo");
   if (!vo) return std::unexpected(vo.error());
   HOMING_TRY(vo->AllowOnly({"points_per_block", "grid", "track_search_px", "min_track_score", "ransac_threshold_px",
                             "pixel_sigma_px", "min_inliers", "max_correction_m", "max_correction_deg", "max_sigma_m",
                             "max_sigma_deg", "stereo_min_score", "max_range_m"}));
-  tracker::vo::VoParams& p = c.vo;
   HOMING_TRY(vo->Read("points_per_block", p.features.per_block));
   std::vector<double> grid;
   HOMING_TRY(vo->Read("grid", grid));
@@ -255,8 +261,6 @@ std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, 
   if (auto ok = p.Validate(); !ok) return std::unexpected(vo->ErrorAt("", ok.error(), true));
   return {};
 }
-
-}  // namespace
 
 namespace {
 
@@ -377,7 +381,7 @@ std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFiel
 namespace {
 
 // calibration: {left: FILE, right: FILE, R: [9 numbers], T: [3 numbers], mount_height_m, mount_tilt_deg}
-std::expected<void, core::InputError> ReadStereoCalibration(const YamlFields& root, RoverImagesConfig& c) {
+std::expected<void, core::InputError> ReadStereoCalibration(const YamlFields& root, StereoSequenceSpec& c) {
   auto cal = root.Child("calibration");
   if (!cal) return std::unexpected(cal.error());
   HOMING_TRY(cal->AllowOnly({"left", "right", "R", "T", "mount_height_m", "mount_tilt_deg"}));
@@ -413,11 +417,10 @@ std::expected<void, core::InputError> ReadStereoCalibration(const YamlFields& ro
 
 }  // namespace
 
-std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFields& root) {
-  HOMING_TRY(root.AllowOnly({"kind", "name", "left", "right", "first_pair", "max_pairs", "calibration", "odometry",
-                             "max_step_m", "designation", "trackers"}));
-  RoverImagesConfig c;
-  HOMING_TRY(root.Read("name", c.name));
+namespace {
+
+// left, right, first_pair, max_pairs, calibration, odometry.
+std::expected<void, core::InputError> ReadSequenceFields(const YamlFields& root, StereoSequenceSpec& c) {
   std::string left, right, odometry;
   HOMING_TRY(root.Read("left", left));
   HOMING_TRY(root.Read("right", right));
@@ -431,13 +434,24 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
     return std::unexpected(root.ErrorAt("max_pairs", "must be in [2, 100000]"));
   HOMING_TRY(ReadStereoCalibration(root, c));
   HOMING_TRY(root.Read("odometry", odometry));
-  HOMING_TRY(root.Read("max_step_m", c.max_step_m));
-  if (!(c.max_step_m > 0.0 && c.max_step_m <= 100.0))
-    return std::unexpected(root.ErrorAt("max_step_m", "must be in (0, 100] m"));
   c.odometry = root.PathOf(odometry);
   std::error_code ec;
   if (!c.odometry.empty() && !std::filesystem::is_regular_file(c.odometry, ec))
     return std::unexpected(root.ErrorAt("odometry", fmt::format("'{}' is not a readable file", c.odometry.string())));
+  return {};
+}
+
+}  // namespace
+
+std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFields& root) {
+  HOMING_TRY(root.AllowOnly({"kind", "name", "left", "right", "first_pair", "max_pairs", "calibration", "odometry",
+                             "max_step_m", "designation", "trackers"}));
+  RoverImagesConfig c;
+  HOMING_TRY(root.Read("name", c.name));
+  HOMING_TRY(ReadSequenceFields(root, c));
+  HOMING_TRY(root.Read("max_step_m", c.max_step_m));
+  if (!(c.max_step_m > 0.0 && c.max_step_m <= 100.0))
+    return std::unexpected(root.ErrorAt("max_step_m", "must be in (0, 100] m"));
   auto designation = root.Child("designation");
   if (!designation) return std::unexpected(designation.error());
   HOMING_TRY(designation->AllowOnly({"pixel"}));
@@ -449,6 +463,23 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
   HOMING_TRY(ReadTrackers(root, c.trackers));
   if (c.trackers.empty()) c.trackers = {FlownTracker()};
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  return c;
+}
+
+std::expected<VoImagesConfig, core::InputError> ParseVoImages(const YamlFields& root) {
+  HOMING_TRY(root.AllowOnly(
+      {"kind", "name", "left", "right", "first_pair", "max_pairs", "calibration", "odometry", "vo", "timestamps"}));
+  VoImagesConfig c;
+  HOMING_TRY(root.Read("name", c.name));
+  HOMING_TRY(ReadSequenceFields(root, c));
+  HOMING_TRY(ReadVoParams(root, c.vo));
+  std::string timestamps;
+  HOMING_TRY(root.Read("timestamps", timestamps));
+  c.timestamps = root.PathOf(timestamps);
+  std::error_code ec;
+  if (!c.timestamps.empty() && !std::filesystem::is_regular_file(c.timestamps, ec))
+    return std::unexpected(
+        root.ErrorAt("timestamps", fmt::format("'{}' is not a readable file", c.timestamps.string())));
   return c;
 }
 

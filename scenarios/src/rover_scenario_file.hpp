@@ -1,6 +1,6 @@
 #pragma once
-// `kind: rover`, `kind: rover_slopes`, `kind: rover_drive` and `kind: rover_images` scenario files (private to
-// scenarios/; LoadScenario dispatches here).
+// `kind: rover`, `kind: rover_slopes`, `kind: rover_drive`, `kind: rover_images` and `kind: vo_images` scenario files
+// (private to scenarios/; LoadScenario dispatches here).
 #include <expected>
 
 #include "homing/core/input_error.hpp"
@@ -8,6 +8,7 @@
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
+#include "homing/scenarios/vo_images.hpp"
 #include "homing/scenarios/yaml_fields.hpp"
 
 namespace homing::scenarios {
@@ -16,5 +17,8 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const Ya
 std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFields& root);
 std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFields& root);
 std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFields& root);
+std::expected<VoImagesConfig, core::InputError> ParseVoImages(const YamlFields& root);
+// vo: {...}, the visual odometry's settings of the rover kinds and vo_images.
+std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, tracker::vo::VoParams& params);
 
 }  // namespace homing::scenarios

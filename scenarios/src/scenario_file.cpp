@@ -455,7 +455,7 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   if (kind.empty())
     return std::unexpected(root->ErrorAt("kind",
                                          "missing (one of: closed_loop, open_loop, translation_sweep, sequence, "
-                                         "point_approach, rover, rover_slopes, rover_drive, rover_images)"));
+                                         "point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
     if (!c) return std::unexpected(c.error());
@@ -496,15 +496,20 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
+  if (kind == "vo_images") {
+    auto c = ParseVoImages(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
-  return std::unexpected(
-      root->ErrorAt("kind", fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
-                                        "sequence, point_approach, rover, rover_slopes, rover_drive, rover_images)",
-                                        kind)));
+  return std::unexpected(root->ErrorAt(
+      "kind", fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
+                          "sequence, point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images)",
+                          kind)));
 }
 
 Scenario DefaultScenario() {

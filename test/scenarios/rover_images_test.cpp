@@ -17,6 +17,7 @@
 #include "homing/core/so3.hpp"
 #include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "homing/scenarios/vo_images.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/rover_world.hpp"
 #include "test_dir.hpp"
@@ -35,6 +36,7 @@ struct Sequence {
   core::Vec2 designated_px;
   Vec3 p_r0 = Vec3::Zero();      // the designated surface point in the first pair's rover frame
   Vec3 p_r_last = Vec3::Zero();  // ... and in the last pair's
+  std::vector<SE3> r0Mr;         // the rover at each pair in the first pair's frame
 };
 
 SE3 LeftMount() {
@@ -73,6 +75,7 @@ Sequence WriteSequence(const testutil::TestDir& dir) {
   Vec3 p_s = Vec3::Zero();
   for (int k = 0; k < kPairs; ++k) {
     const SE3 sMr = world->SettledPose(-5.5 + 0.4 * k, 0.05 * k, 0.01 * k);
+    s.r0Mr.push_back(k == 0 ? SE3() : s.r0Mr.front() * (world->SettledPose(-5.5, 0, 0).Inverse() * sMr));
     for (int side = 0; side < 2; ++side) {
       sim::SensorModel sensor;
       sensor.electrons_per_radiance = 80000.0;
@@ -146,6 +149,45 @@ TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
     EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
     EXPECT_NE(header.find("p_s_x"), std::string::npos);
   }
+  // The same pairs through visual odometry (`kind: vo_images`), seeded by wheel odometry
+  // that missed 40 % of every step (slip): the trajectory against the truth.
+  std::ofstream slipped(dir / "slipped.csv");
+  for (int k = 1; k < kPairs; ++k) {
+    const SE3 d = s.r0Mr[k - 1].Inverse() * s.r0Mr[k];
+    const Vec3 rpy = RollPitchYawDeg(d.rotation()), t = 0.6 * d.translation();
+    slipped << fmt::format("{:.9f},{:.9f},{:.9f},{:.9f},{:.9f},{:.9f}\n", t.x(), t.y(), t.z(), rpy.x(), rpy.y(),
+                           rpy.z());
+  }
+  slipped.close();
+  std::ofstream(dir / "vo.yaml") << "kind: vo_images\nleft: left\nright: right/%02d.png\n"
+                                    "calibration: {left: left.cahvor, right: right.cahvor}\nodometry: slipped.csv\n";
+  const auto vo_scenario = LoadScenario(dir / "vo.yaml");
+  ASSERT_TRUE(vo_scenario) << vo_scenario.error().ToString();
+  const auto vo = RunVoImages(std::get<VoImagesConfig>(*vo_scenario));
+  ASSERT_TRUE(vo) << vo.error().ToString();
+  ASSERT_EQ(vo->steps.size(), static_cast<std::size_t>(kPairs));
+  for (int k = 1; k < kPairs; ++k) {
+    EXPECT_TRUE(vo->steps[k].update.converged) << k << ": " << tracker::vo::ToString(vo->steps[k].update.failure);
+    // Each pose within 1 % of the 0.4 m steps driven so far (seed 000: 2-3 %), the last
+    // one far inside the odometry's 0.64 m.
+    EXPECT_LT((vo->steps[k].sMr.translation() - s.r0Mr[k].translation()).norm(), 0.004 * k) << k;
+  }
+  EXPECT_GT((vo->steps.back().sMr_odometry.translation() - s.r0Mr.back().translation()).norm(), 0.6);
+  const testutil::TestDir vo_out("vo_images_out");
+  ASSERT_TRUE(WriteVoImagesOutputs(*vo, vo_out.path()));
+  std::ifstream tum(vo_out / "trajectory.tum");
+  std::string line;
+  std::getline(tum, line);
+  EXPECT_EQ(line[0], '#');
+  int tum_rows = 0;
+  double t = 0, x = 0, y = 0, z = 0, qx = 0, qy = 0, qz = 0, qw = 0;
+  while (tum >> t >> x >> y >> z >> qx >> qy >> qz >> qw) ++tum_rows;
+  EXPECT_EQ(tum_rows, kPairs);
+  EXPECT_NEAR(t, kPairs - 1, 1e-9);  // the pair index without a timestamps file
+  EXPECT_LT((Vec3(x, y, z) - s.r0Mr.back().translation()).norm(), 0.02);
+  EXPECT_NEAR(std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw), 1.0, 1e-6);
+  for (const char* f : {"summary.json", "trajectory.csv", "odometry.tum"})
+    EXPECT_TRUE(std::filesystem::exists(vo_out / f)) << f;
   // Odometry rows that do not match the pairs, and images of another size than the
   // calibration: errors naming the file.
   std::ofstream(dir / "short.csv") << "0.4,0,0,0,0,0\n";

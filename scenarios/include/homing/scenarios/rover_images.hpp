@@ -20,21 +20,12 @@
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/stereo_sequence.hpp"
 
 namespace homing::scenarios {
 
-struct RoverImagesConfig {
+struct RoverImagesConfig : StereoSequenceSpec {  // the pairs, calibration and odometry
   std::string name = "rover_images";
-  std::string left, right;  // printf patterns (left/%04d.png) or folders (their images in name order)
-  int first_pair = 0;       // the first index of a pattern
-  int max_pairs = 100000;
-  std::filesystem::path left_camera, right_camera;
-  // For pinhole files: the right camera from the left (OpenCV's stereoCalibrate R, T:
-  // p_right = R p_left + T) and the left camera's mount (level, facing the rover's x).
-  core::Mat3 right_R = core::Mat3::Identity();
-  core::Vec3 right_T_m = core::Vec3(-0.2, 0.0, 0.0);
-  double mount_height_m = 1.5, mount_tilt_deg = 0.0;
-  std::filesystem::path odometry;  // optional CSV: dx_m,dy_m,dz_m,droll_deg,dpitch_deg,dyaw_deg per step
   // Without odometry every move is unseen: loss criteria 3 and 4 then allow max_step_m
   // per pair at 100 % slip (seed 001 4.6's slip term).
   double max_step_m = 1.0;

@@ -12,6 +12,7 @@
 #include "homing/scenarios/rover_campaign.hpp"
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_images.hpp"
+#include "homing/scenarios/vo_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
@@ -20,7 +21,7 @@ namespace homing::scenarios {
 
 using Scenario =
     std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig, ClosedLoopConfig,
-                 RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig, RoverImagesConfig>;
+                 RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig, RoverImagesConfig, VoImagesConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

@@ -12,10 +12,10 @@
 #include "homing/scenarios/rover_campaign.hpp"
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_images.hpp"
-#include "homing/scenarios/vo_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
+#include "homing/scenarios/vo_images.hpp"
 
 namespace homing::scenarios {
 

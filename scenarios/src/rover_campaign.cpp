@@ -231,8 +231,8 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
   out.travelled_m = data->travelled_m;
   out.odometry_drift_pct = data->travelled_m > 0 ? 100.0 * data->odometry_error_m / data->travelled_m : 0.0;
   out.wheel_drift_pct = data->travelled_m > 0 ? 100.0 * data->wheel_error_m / data->travelled_m : 0.0;
-  out.vo_steps = data->vo_steps, out.vo_converged = data->vo_converged, out.vo_failures = data->vo_failures;
-  out.vo_ms_mean = data->vo_steps > 0 ? data->vo_ms_total / data->vo_steps : 0.0;
+  out.vo_steps = data->vo.steps, out.vo_converged = data->vo.converged, out.vo_failures = data->vo.failures;
+  out.vo_ms_mean = data->vo.steps > 0 ? data->vo.ms_total / data->vo.steps : 0.0;
   std::vector<double> ms;
   for (const auto& r : out.runs)
     for (const auto& f : r.frames)

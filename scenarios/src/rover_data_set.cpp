@@ -130,21 +130,10 @@ std::optional<Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamer
   return hit->p_s;
 }
 
-namespace {
-
-// Visual odometry's part of the pose estimate at a stop (seed 000 "Estimate Pose"): the
-// pair just taken against the last one, seeded by the wheels' prediction; on success
-// the estimate is VO's, else it stays the prediction (counted). The models are the
-// navcams' in the rover frame at this stop's mast angles (known from the encoders).
-struct VoTrack {
-  std::optional<tracker::vo::VoKeyframe> keyframe;
-  SE3 sMr_keyframe;  // the estimate when the keyframe was taken
-};
-
 std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const NavcamRig& rig,
                                                     const arm::MastAngles& angles, const cv::Mat& left,
                                                     const cv::Mat& right, int stop, VoTrack& vo, RoverPoses& poses,
-                                                    DataSet& data) {
+                                                    VoLog& log) {
   const auto body = rig.Models(SE3::Identity(), angles);
   if (!body) return std::unexpected(core::Error::Internal("camera models: " + body.error()));
   const tracker::vo::StereoFrame frame{left, right, {core::Camera(body->first)}, {core::Camera(body->second)}};
@@ -154,22 +143,20 @@ std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c
   } else {
     const SE3 r1Mr0_predicted = poses.sMr_est.Inverse() * vo.sMr_keyframe;
     tracker::vo::VoUpdate u = tracker::vo::UpdateVisualOdometry(*vo.keyframe, frame, r1Mr0_predicted, c.vo);
-    ++data.vo_steps;
+    ++log.steps;
     if (u.converged) {
-      ++data.vo_converged;
+      ++log.converged;
       poses.sMr_est = vo.sMr_keyframe * u.r1Mr0.Inverse();
       poses.heading_est = Heading(poses.sMr_est);
     } else {
-      data.vo_failures.push_back(fmt::format("stop {}: {}", stop, tracker::vo::ToString(u.failure)));
+      log.failures.push_back(fmt::format("stop {}: {}", stop, tracker::vo::ToString(u.failure)));
     }
     vo.keyframe = std::move(u.next);
   }
-  data.vo_ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  log.ms_total += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
   vo.sMr_keyframe = poses.sMr_est;
   return {};
 }
-
-}  // namespace
 
 std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
                                                    const NavcamRig& rig) {
@@ -200,7 +187,7 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     const double distance_m = (rock - sMr_true.translation()).head<2>().norm();
     ApplyImageFaults(c, world, true_models->first, true_models->second, distance_m, k, left, right);
     if (c.pose_estimator == Estimator::kVisualOdometry) {
-      if (auto ok = StepVisualOdometry(c, rig, *angles, left, right, k, vo, poses, data); !ok)
+      if (auto ok = StepVisualOdometry(c, rig, *angles, left, right, k, vo, poses, data.vo); !ok)
         return std::unexpected(ok.error());
     }
     auto models = rig.Models(sMr_est, *angles);  // the tracker's prediction: the pose estimate's

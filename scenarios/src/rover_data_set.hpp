@@ -48,6 +48,30 @@ double ExecuteCommand(const sim::RoverWorld& world, const RoverCommand& command,
 std::optional<core::Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
                                  const core::Vec2& px);
 
+// Visual odometry along a traverse: its steps, those that passed the failure test, why
+// the others fell back ("stop k: reason"), and its time.
+struct VoLog {
+  int steps = 0, converged = 0;
+  std::vector<std::string> failures;
+  double ms_total = 0.0;
+};
+
+// The VO state between stops: the last pair's keyframe and the estimate it was taken at.
+struct VoTrack {
+  std::optional<tracker::vo::VoKeyframe> keyframe;
+  core::SE3 sMr_keyframe;
+};
+
+// Visual odometry's part of the pose estimate at a stop (seed 000 "Estimate Pose"): the
+// pair just taken against the last one, seeded by the wheels' prediction in
+// poses.sMr_est; on success the estimate becomes VO's, else it stays the prediction
+// (logged). The models are the navcams' in the rover frame at this stop's mast angles
+// (known from the encoders).
+std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const NavcamRig& rig,
+                                                    const arm::MastAngles& angles, const cv::Mat& left,
+                                                    const cv::Mat& right, int stop, VoTrack& vo, RoverPoses& poses,
+                                                    VoLog& log);
+
 struct DataStop {
   tracker::target::StereoStop stop;
   core::CahvorCamera left_true;       // scoring only
@@ -58,13 +82,11 @@ struct DataStop {
 struct DataSet {
   std::vector<DataStop> stops;
   double render_ms_per_pair = 0.0;
-  std::vector<double> slip_pct;          // per translating step: 1 - true / commanded distance
-  double travelled_m = 0.0;              // true
-  double odometry_error_m = 0.0;         // the pose estimate's final position error
-  double wheel_error_m = 0.0;            // the wheels-and-IMU twin's (the same draws, never corrected)
-  int vo_steps = 0, vo_converged = 0;    // visual odometry's steps and those that passed
-  std::vector<std::string> vo_failures;  // "stop k: reason" per failed step
-  double vo_ms_total = 0.0;
+  std::vector<double> slip_pct;           // per translating step: 1 - true / commanded distance
+  double travelled_m = 0.0;               // true
+  double odometry_error_m = 0.0;          // the pose estimate's final position error
+  double wheel_error_m = 0.0;             // the wheels-and-IMU twin's (the same draws, never corrected)
+  VoLog vo;                               // visual odometry's steps (pose_estimator: vo)
   std::vector<NavcamExposure> exposures;  // per stop
 };
 

@@ -76,8 +76,9 @@ void DriveToward(const DriveWorld& w, const Vec3& p_r, double step_m, std::mt199
   std::normal_distribution<double> slip(w.c.base.slip_mean, w.c.base.slip_sigma);
   std::normal_distribution<double> heading(0.0, w.c.base.heading_sigma_deg * core::kDeg);
   const double turn_error = heading(rng);
-  ExecuteCommand(w.world, {0.0, 0.0, std::atan2(p_r.y(), p_r.x())}, 0.0, turn_error, poses);
-  ExecuteCommand(w.world, {step_m, 0.0, 0.0}, slip(rng), 0.0, poses);
+  const bool imu = w.c.base.pose_estimator != RoverCampaignConfig::PoseEstimator::kWheels;
+  ExecuteCommand(w.world, {0.0, 0.0, std::atan2(p_r.y(), p_r.x())}, 0.0, turn_error, poses, imu);
+  ExecuteCommand(w.world, {step_m, 0.0, 0.0}, slip(rng), 0.0, poses, imu);
 }
 
 core::StopAndTrackParams LoopParams(const RoverDriveConfig& c) {
@@ -109,14 +110,19 @@ class DriveKind {
   std::expected<std::pair<tracker::target::StereoStop, core::CahvorCamera>, core::Error> Take(const Vec3& target_s,
                                                                                               int k) {
     if (const auto angles = w_.rig.Point(poses_.sMr_est, target_s)) angles_ = *angles;
-    auto models = w_.rig.Models(poses_.sMr_est, angles_);
     auto truth = w_.rig.Models(poses_.TrueSMr(w_.world), angles_);
-    if (!models || !truth)
-      return std::unexpected(core::Error::Internal("camera models: " + (models ? truth.error() : models.error())));
+    if (!truth) return std::unexpected(core::Error::Internal("camera models: " + truth.error()));
     const auto t0 = std::chrono::steady_clock::now();
     auto [left, right] = w_.rig.Render(renderer_, w_.world, w_.world.lighting(), poses_.TrueSMr(w_.world), angles_,
                                        seed_, k, buffers_, exposure_);
     render_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++pairs_;
+    if (w_.c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+      if (auto ok = StepVisualOdometry(w_.c.base, w_.rig, angles_, left, right, k, vo_, poses_, vo_log_); !ok)
+        return std::unexpected(ok.error());
+      run_.vo_steps = vo_log_.steps, run_.vo_converged = vo_log_.converged;
+    }
+    auto models = w_.rig.Models(poses_.sMr_est, angles_);  // the tracker's prediction: the pose estimate's
+    if (!models) return std::unexpected(core::Error::Internal("camera models: " + models.error()));
     return std::pair{tracker::target::StereoStop{left, right, models->first, models->second}, truth->first};
   }
 
@@ -206,6 +212,8 @@ class DriveKind {
   std::vector<cv::Mat> subframes_;
   double render_ms_ = 0.0;
   int pairs_ = 0;
+  VoTrack vo_;
+  VoLog vo_log_;
 };
 
 // The scores at the end of a run (truth for scoring only).
@@ -340,6 +348,7 @@ std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveCon
   for (std::size_t j = 0; j < out.runs.size(); ++j) {
     const auto& r = out.runs[j];
     if (render_ms[j] > 0 && r.tracker != "none") out.render_ms_per_pair += render_ms[j], ++rendered;
+    out.vo_steps += r.vo_steps, out.vo_converged += r.vo_converged;
     if (r.tracker != "none" || !r.failure.empty()) continue;
     out.designation_error_cm_rms += r.designation_error_cm * r.designation_error_cm, ++designated;
     out.odometry_drift_pct_mean += r.odometry_drift_pct;

@@ -91,7 +91,19 @@ std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign) {
   j["start_distance_m"] = c.base.start_distance_m;
   j["goal_distance_m"] = c.goal_distance_m;
   j["slip"] = {{"mean", c.base.slip_mean}, {"sigma", c.base.slip_sigma}};
-  j["wheel"] = {{"drift_pct_mean", campaign.odometry_drift_pct_mean}};
+  j["pose_estimator"] = ToString(c.base.pose_estimator);
+  j["wheel"] = {{"drift_pct_mean", campaign.odometry_drift_pct_mean},
+                {"note", "the dead-reckoned runs (tracker none): no images, so the wheels (and IMU) alone"}};
+  if (c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+    double drift = 0.0;
+    int n = 0;
+    for (const auto& r : campaign.runs)
+      if (r.tracker != "none" && r.failure.empty()) drift += r.odometry_drift_pct, ++n;
+    j["vo"] = {{"drift_pct_mean", n > 0 ? drift / n : 0.0},
+               {"steps", campaign.vo_steps},
+               {"converged", campaign.vo_converged},
+               {"converged_pct", campaign.vo_steps > 0 ? 100.0 * campaign.vo_converged / campaign.vo_steps : 0.0}};
+  }
   j["render_ms_per_stereo_pair"] = campaign.render_ms_per_pair;
   j["designation_error_cm"] = {{"rms", campaign.designation_error_cm_rms},
                                {"3sigma", campaign.designation_error_cm_3sigma}};

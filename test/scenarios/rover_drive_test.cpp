@@ -106,5 +106,26 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   EXPECT_EQ(peers.error().field, "peers");
 }
 
+// Issue 13: the same drive on visual odometry (the navcam pair of each stop against the
+// last): its pose holds through the 5 % slip the wheels miss, the dead-reckoned twin
+// (no images) does not.
+TEST(RoverDrive, VisualOdometryHoldsThePoseThroughSlip) {
+  RoverDriveConfig c = ShortDrive();
+  c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
+  const auto campaign = RunRoverDrive(c);
+  ASSERT_TRUE(campaign) << campaign.error().ToString();
+  const RoverDriveRun& flown = campaign->runs[0];
+  ASSERT_TRUE(flown.failure.empty()) << flown.failure;
+  EXPECT_EQ(flown.outcome, core::MissionOutcome::kReachedGoal);
+  ASSERT_GE(flown.vo_steps, 6);
+  EXPECT_EQ(flown.vo_converged, flown.vo_steps);
+  EXPECT_LT(flown.odometry_drift_pct, 1.0);
+  EXPECT_GT(campaign->runs[1].odometry_drift_pct, 3.0);
+  EXPECT_NEAR(flown.final_distance_m, 2.0, 0.03);
+  const auto j = nlohmann::json::parse(RoverDriveSummaryJson(*campaign));
+  EXPECT_EQ(j["pose_estimator"], "vo");
+  EXPECT_LT(j["vo"]["drift_pct_mean"].get<double>(), 1.0);
+}
+
 }  // namespace
 }  // namespace homing::scenarios

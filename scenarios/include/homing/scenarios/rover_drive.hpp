@@ -66,7 +66,8 @@ struct RoverDriveRun {
   double final_target_error_cm = 0.0;                         // seed 001 Table I's approach error
   double final_error_px = 0.0, final_error_surface_cm = 0.0;  // 2-D (seed 000's 1 cm criterion)
   bool tracked = false;  // reached the goal, never FAILED, final 2-D within 1 cm on the surface
-  double travelled_m = 0.0, odometry_drift_pct = 0.0;
+  double travelled_m = 0.0, odometry_drift_pct = 0.0;  // the pose estimate's (VO's with pose_estimator: vo)
+  int vo_steps = 0, vo_converged = 0;                  // visual odometry's steps, those that passed
   std::vector<RoverDriveStop> stops;
   cv::Mat first_left, final_left, subframe_strip;  // engineering data products (run 0)
 };
@@ -85,7 +86,8 @@ struct RoverDriveCampaign {
   double designation_error_cm_rms = 0.0, designation_error_cm_3sigma = 0.0;
   core::ApproachErrorBudget budget;  // the seed's model (eqs. 1-5) for these cameras
   double odometry_drift_pct_mean = 0.0;
-  std::vector<RoverDriveRun> runs;  // every configuration's, then "none"
+  int vo_steps = 0, vo_converged = 0;  // over every run
+  std::vector<RoverDriveRun> runs;     // every configuration's, then "none"
   std::vector<RoverDriveRow> table;
 };
 

@@ -78,11 +78,20 @@ TEST_F(VisualOdometryOnRenders, RecoversASlippedStepWithinMillimetres) {
   const VoUpdate u = UpdateVisualOdometry(k0, Pair(sMr1, 1), predicted, params);
   ASSERT_TRUE(u.converged) << ToString(u.failure);
   const core::SE3 e = u.r1Mr0 * r1Mr0.Inverse();
-  EXPECT_LT(e.translation().norm(), 0.0015);  // measured 0.74 mm over the 0.45 m step (0.16 %)
-  EXPECT_LT(e.ThetaU().norm(), 0.04 * kDeg);  // measured 0.021 deg
-  EXPECT_GE(u.inliers, 40);                   // measured 56 of 83 matched, 172 in the keyframe
-  // Its covariance speaks for its error: within 4 sigma on every axis (measured: 3.1 on
-  // the worst, wx; the pixel noise is all it models, not the peaks' subpixel bias).
+  double worst_sigmas = 0.0;
+  for (int k = 0; k < 6; ++k)
+    worst_sigmas = std::max(worst_sigmas, std::abs(e.Log()[k]) / std::sqrt(u.covariance(k, k)));
+  std::printf("vo step: %.3f mm, %.4f deg, %d inliers of %d matched, %zu in the keyframe, worst axis %.2f sigma\n",
+              1e3 * e.translation().norm(), e.ThetaU().norm() / kDeg, u.inliers, u.matched, k0.points.size(),
+              worst_sigmas);
+  // Half the 1 % drift target on this 0.45 m step, and a twentieth of a degree.
+  // Measured 0.76 mm and 0.016 deg (89 inliers of 107 matched, 171 in the keyframe); the
+  // sanitizer build's other float reassociation picks other matches: 0.80 mm, 0.021 deg.
+  EXPECT_LT(e.translation().norm(), 0.00225);
+  EXPECT_LT(e.ThetaU().norm(), 0.05 * kDeg);
+  EXPECT_GE(u.inliers, 40);
+  // Its covariance speaks for its error: within 4 sigma on every axis (measured: 2.8 on
+  // the worst, 3.2 in the sanitizer build; the pixel noise is all it models, not the peaks' subpixel bias).
   const core::Twist err = e.Log();
   for (int k = 0; k < 6; ++k) EXPECT_LT(std::abs(err[k]), 4.0 * std::sqrt(u.covariance(k, k))) << k;
   EXPECT_GE(u.next.points.size(), k0.points.size() / 2);

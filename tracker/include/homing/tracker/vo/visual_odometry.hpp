@@ -6,7 +6,7 @@
 // A keyframe holds the last pair's points with their 3-D positions (interest points
 // spread by blocks, features.hpp; stereo, stereo_points.hpp). An update projects each into
 // the new left image through the predicted motion, finds it by coarse-to-fine NCC with a
-// biquadratic subpixel peak (tracker/target/ncc.hpp), matches it in the new right image
+// biquadratic subpixel peak (patch_match.hpp), matches it in the new right image
 // along its epipolar curve about the predicted range, and triangulates it again. The
 // motion: a RANSAC of 3-point rigid fits (Eigen's Umeyama) scored by reprojection, the
 // least-squares fit of its inliers, then the robust maximum-likelihood refinement of all

@@ -240,17 +240,8 @@ std::expected<NccMatch, std::string> MatchNcc(const cv::Mat& image, const cv::Ma
 namespace {
 std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv::Mat& templ,
                                                  const core::Vec2& predicted_px, const NccParams& params) {
-  // Pyramids: level l halves the image and the template l times (the template's side
-  // kept odd and at least 5 px).
-  std::vector<cv::Mat> I{image}, T{templ};
-  for (int l = 1; l < params.levels; ++l) {
-    const int side = (T.back().rows / 2) | 1;
-    if (side < 5) break;
-    cv::Mat i, t;
-    cv::pyrDown(I.back(), i);
-    cv::resize(T.back(), t, cv::Size(side, side), 0, 0, cv::INTER_AREA);
-    I.push_back(i), T.push_back(t);
-  }
+  std::vector<cv::Mat> I, T;
+  BuildMatchPyramids(image, templ, params.levels, I, T);
   const int top = static_cast<int>(I.size()) - 1;
   const double scale = std::ldexp(1.0, -top);
   const int n_top = T[top].rows;
@@ -306,6 +297,19 @@ std::expected<NccMatch, std::string> MatchInCrop(const cv::Mat& image, const cv:
 }
 
 }  // namespace
+
+void BuildMatchPyramids(const cv::Mat& image, const cv::Mat& templ, int levels, std::vector<cv::Mat>& image_levels,
+                        std::vector<cv::Mat>& templ_levels) {
+  image_levels = {image}, templ_levels = {templ};
+  for (int l = 1; l < levels; ++l) {
+    const int side = (templ_levels.back().rows / 2) | 1;
+    if (side < 5) break;
+    cv::Mat i, t;
+    cv::pyrDown(image_levels.back(), i);
+    cv::resize(templ_levels.back(), t, cv::Size(side, side), 0, 0, cv::INTER_AREA);
+    image_levels.push_back(i), templ_levels.push_back(t);
+  }
+}
 
 cv::Mat WarpTemplate(const cv::Mat& image, const core::Vec2& center_px, double scale, double roll_rad, int size) {
   // Template pixel u (from its centre) shows the old image at c + R(-roll) u / scale.

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 
 #include "homing/core/subpixel_peak.hpp"
+#include "homing/tracker/target/ncc.hpp"
 
 namespace homing::tracker::vo {
 namespace {
@@ -36,15 +37,8 @@ std::optional<PatchMatch> MatchPatch(const cv::Mat& image, const cv::Mat& templ,
   const cv::Rect roi(int(std::floor(predicted_px.x())) - reach, int(std::floor(predicted_px.y())) - reach,
                      2 * reach + 1, 2 * reach + 1);
   if (roi.x < 0 || roi.y < 0 || roi.x + roi.width > image.cols || roi.y + roi.height > image.rows) return std::nullopt;
-  std::vector<cv::Mat> I{image(roi)}, T{templ};
-  for (int l = 1; l < levels; ++l) {
-    const int side = (T.back().rows / 2) | 1;
-    if (side < 5) break;
-    cv::Mat i, t;
-    cv::pyrDown(I.back(), i);
-    cv::resize(T.back(), t, cv::Size(side, side), 0, 0, cv::INTER_AREA);
-    I.push_back(i), T.push_back(t);
-  }
+  std::vector<cv::Mat> I, T;
+  target::BuildMatchPyramids(image(roi), templ, levels, I, T);
   const int top = static_cast<int>(I.size()) - 1;
   const double scale = std::ldexp(1.0, -top);
   // The window's corners at the top level: the predicted centre +- half the free travel.

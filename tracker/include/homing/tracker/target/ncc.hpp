@@ -17,6 +17,7 @@
 #include <expected>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include <opencv2/core.hpp>
 
@@ -55,6 +56,11 @@ double NccAt(const cv::Mat& image, const cv::Mat& templ, int x, int y);
 // Fails when the window leaves too little image to place the template.
 std::expected<NccMatch, std::string> MatchNcc(const cv::Mat& image, const cv::Mat& templ,
                                               const core::Vec2& predicted_px, const NccParams& params = {});
+
+// The pyramids a coarse-to-fine match runs on: level l halves the image and the template
+// l times (the template's side kept odd; the levels stop before it would fall under 5 px).
+void BuildMatchPyramids(const cv::Mat& image, const cv::Mat& templ, int levels, std::vector<cv::Mat>& image_levels,
+                        std::vector<cv::Mat>& templ_levels);
 
 // The template of `size` px (odd) centred at center_px, resampled with bilinear
 // interpolation so that it shows the surface magnified by `scale` and rolled by

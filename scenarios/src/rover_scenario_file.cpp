@@ -258,7 +258,18 @@ std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, track
   HOMING_TRY(vo->Read("max_sigma_deg", p.max_sigma_deg));
   HOMING_TRY(vo->Read("stereo_min_score", p.stereo.min_score));
   HOMING_TRY(vo->Read("max_range_m", p.stereo.max_range_m));
-  if (auto ok = p.Validate(); !ok) return std::unexpected(vo->ErrorAt("", ok.error(), true));
+  if (auto ok = p.Validate(); !ok) {
+    // At the field the message names (VoParams' names, some nested, to the file's keys).
+    const std::string& m = ok.error();
+    std::string key = m.substr(0, m.find(' '));
+    for (const auto& [prefix, file_key] : {std::pair{"features: per_block", "points_per_block"},
+                                           {"features: grid", "grid"},
+                                           {"stereo: min_score", "stereo_min_score"},
+                                           {"stereo: max_range_m", "max_range_m"}}) {
+      if (m.starts_with(prefix)) key = file_key;
+    }
+    return std::unexpected(vo->ErrorAt(key, m));
+  }
   return {};
 }
 

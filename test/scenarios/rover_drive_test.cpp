@@ -104,6 +104,18 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   auto peers = load("kind: rover_drive\npeers:\n  - {name: k, type: kcf}\n");
   ASSERT_FALSE(peers);
   EXPECT_EQ(peers.error().field, "peers");
+  // The pose estimator and its VO settings (issue 13), each error at its own field.
+  auto vo = load("kind: rover_drive\npose_estimator: vo\nvo:\n  min_inliers: 30\n");
+  ASSERT_TRUE(vo) << vo.error().ToString();
+  EXPECT_EQ(std::get<RoverDriveConfig>(*vo).base.pose_estimator, RoverCampaignConfig::PoseEstimator::kVisualOdometry);
+  EXPECT_EQ(std::get<RoverDriveConfig>(*vo).base.vo.min_inliers, 30);
+  auto estimator = load("kind: rover_drive\npose_estimator: visual\n");
+  ASSERT_FALSE(estimator);
+  EXPECT_EQ(estimator.error().field, "pose_estimator");
+  auto score = load("kind: rover_drive\npose_estimator: vo\nvo:\n  min_inliers: 30\n  stereo_min_score: 3\n");
+  ASSERT_FALSE(score);
+  EXPECT_EQ(score.error().field, "vo.stereo_min_score");
+  EXPECT_EQ(score.error().line, 5);
 }
 
 // Issue 13: the same drive on visual odometry (the navcam pair of each stop against the

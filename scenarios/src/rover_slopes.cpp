@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "homing/core/atomic_file.hpp"
+#include "run_summary.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -139,22 +140,17 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
     wheel.push_back(t.wheel_drift_pct), estimate.push_back(t.estimate_drift_pct);
     steps += t.vo_steps, converged += t.vo_converged;
   }
-  auto mean = [](const std::vector<double>& v) {
-    double m = 0.0;
-    for (double x : v) m += x / static_cast<double>(v.size());
-    return v.empty() ? 0.0 : m;
-  };
-  auto max = [](const std::vector<double>& v) { return v.empty() ? 0.0 : *std::ranges::max_element(v); };
-  j["wheel"] = {{"drift_pct_mean", mean(wheel)}, {"drift_pct_max", max(wheel)}};
+  const nlohmann::json w = StatsJson(wheel, false), e = StatsJson(estimate, false);
+  j["wheel"] = {{"drift_pct_mean", w["mean"]}, {"drift_pct_max", w["max"]}};
   j["drift_note"] =
       "final position error over the distance travelled, per trial; wheel: wheels and IMU on the same draws";
   if (run.config.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
-    j["vo"] = {{"drift_pct_mean", mean(estimate)},
-               {"drift_pct_max", max(estimate)},
+    j["vo"] = {{"drift_pct_mean", e["mean"]},
+               {"drift_pct_max", e["max"]},
                {"converged_pct", steps > 0 ? 100.0 * converged / steps : 0.0},
                {"steps", steps}};
   } else {
-    j["estimate"] = {{"drift_pct_mean", mean(estimate)}, {"drift_pct_max", max(estimate)}};
+    j["estimate"] = {{"drift_pct_mean", e["mean"]}, {"drift_pct_max", e["max"]}};
   }
   return j.dump(2) + "\n";
 }

@@ -3,7 +3,7 @@
 # scientist picks a random pixel on the rock's face in the first left image; the flown
 # tracker designates it by point stereo; then stop and track in steps of 10 % of the
 # target distance (at most 1 m), the goal updated from the tracked target, until 2 m.
-# The pose estimate is wheel odometry and the IMU; 2 % (+-1 %) slip and 0.3 deg of
+# The pose estimate is wheel odometry and the IMU (pose_estimator: vo runs visual odometry); 2 % (+-1 %) slip and 0.3 deg of
 # heading error per step fool it (seed 001 Table I assumes 2 % navigation error). Each
 # run is repeated without tracking: the goal stays where the designation put it.
 kind: rover_drive

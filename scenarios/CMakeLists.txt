@@ -20,6 +20,7 @@ homing_library(NAME scenarios
     src/rover_peers.cpp
     src/rover_products.cpp
     src/rover_rig.cpp
+    src/hazcam_rig.cpp
     src/rover_scenario_file.cpp
     src/rover_slopes.cpp
     src/run_summary.cpp

@@ -12,6 +12,7 @@
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
+#include <optional>
 #include <vector>
 
 #include "homing/core/atomic_file.hpp"
@@ -86,7 +87,7 @@ std::expected<Traverse, core::Error> RenderTraverse(int width_px, const VoBenchO
 struct SideResult {
   std::vector<double> ms;
   int steps = 0, converged = 0;
-  double drift_pct = 0.0, worst_step_mm = 0.0;
+  double drift_pct = 0.0, worst_step_mm = 0.0, mean_step_mm = 0.0;
 };
 
 // Dead-reckons the side's motions from the first true pose and scores it.
@@ -94,7 +95,8 @@ void Score(const Traverse& t, const std::vector<SE3>& r1Mr0, SideResult& r) {
   SE3 sMr = t.sMr_true.front();
   for (std::size_t k = 0; k < r1Mr0.size(); ++k) {
     const SE3 truth = t.sMr_true[k + 1].Inverse() * t.sMr_true[k];
-    r.worst_step_mm = std::max(r.worst_step_mm, 1e3 * (r1Mr0[k] * truth.Inverse()).translation().norm());
+    const double step_mm = 1e3 * (r1Mr0[k] * truth.Inverse()).translation().norm();
+    r.worst_step_mm = std::max(r.worst_step_mm, step_mm), r.mean_step_mm += step_mm / r1Mr0.size();
     sMr = sMr * r1Mr0[k].Inverse();
   }
   r.drift_pct = 100.0 * (sMr.translation() - t.sMr_true.back().translation()).norm() / t.travelled_m;
@@ -104,27 +106,74 @@ double MsSince(std::chrono::steady_clock::time_point t0) {
   return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
 }
 
-SideResult RunHoming(const Traverse& t) {
-  const tracker::vo::VoParams params;
-  auto frame = [&](std::size_t k) {
-    return tracker::vo::StereoFrame{
-        t.left[k], t.right[k], {core::Camera(t.cam), t.rMl.Inverse()}, {core::Camera(t.cam), t.rMr.Inverse()}};
-  };
-  SideResult r;
+// The least of `repeats` timings of f (each call gives the same result: the inputs are
+// the same), so that the machine's noise falls out of both sides alike.
+template <typename F>
+double LeastMs(int repeats, F&& f) {
+  double least = 1e300;
+  for (int i = 0; i < repeats; ++i) {
+    const auto t0 = std::chrono::steady_clock::now();
+    f();
+    least = std::min(least, MsSince(t0));
+  }
+  return least;
+}
+
+// homing's VO, one update per stop from the last keyframe and the wheels' prediction.
+struct HomingSide {
+  const Traverse& t;
+  tracker::vo::VoParams params;
+  std::optional<tracker::vo::VoKeyframe> key;
   std::vector<SE3> motions;
-  auto t0 = std::chrono::steady_clock::now();
-  tracker::vo::VoKeyframe key = tracker::vo::MakeKeyframe(frame(0), params);
-  const double first_ms = MsSince(t0);  // the first update's scope: as the peer's, from detection on
-  for (std::size_t k = 1; k < t.left.size(); ++k) {
-    t0 = std::chrono::steady_clock::now();
-    tracker::vo::VoUpdate u = tracker::vo::UpdateVisualOdometry(key, frame(k), t.r1Mr0_predicted[k - 1], params);
-    r.ms.push_back(MsSince(t0) + (k == 1 ? first_ms : 0.0));
+  SideResult r;
+
+  tracker::vo::StereoFrame Frame(std::size_t k) const {
+    return {t.left[k], t.right[k], {core::Camera(t.cam), t.rMl.Inverse()}, {core::Camera(t.cam), t.rMr.Inverse()}};
+  }
+  void Step(std::size_t k, int repeats) {
+    double first_ms = 0.0;  // the first update's scope, as the peer's: from detection on
+    if (k == 1) first_ms = LeastMs(repeats, [&] { key = tracker::vo::MakeKeyframe(Frame(0), params); });
+    tracker::vo::VoUpdate u;
+    const double ms = LeastMs(
+        repeats, [&] { u = tracker::vo::UpdateVisualOdometry(*key, Frame(k), t.r1Mr0_predicted[k - 1], params); });
+    r.ms.push_back(ms + first_ms);
     ++r.steps, r.converged += u.converged;
     motions.push_back(u.r1Mr0);
     key = std::move(u.next);
   }
-  Score(t, motions, r);
-  return r;
+};
+
+// The peer's knobs: OpenCV's own defaults where its API has them, the settings it is
+// swept over otherwise.
+struct PeerSettings {
+  int corners = 300;  // goodFeaturesToTrack: maxCorners, qualityLevel, minDistance
+  double quality = 0.01, min_distance_px = 10.0;
+  int window_px = 21, levels = 3;  // calcOpticalFlowPyrLK (API defaults: 21x21, 3)
+  double ransac_px = 2.0;          // solvePnPRansac (API defaults: 8 px, 100 iterations)
+  int ransac_iterations = 100;
+
+  nlohmann::json Json() const {
+    return {{"corners", corners},
+            {"quality", quality},
+            {"min_distance_px", min_distance_px},
+            {"window_px", window_px},
+            {"levels", levels},
+            {"ransac_px", ransac_px},
+            {"ransac_iterations", ransac_iterations}};
+  }
+};
+
+// The API's defaults, and for the corners (which have none) the OpenCV optical-flow
+// tutorial's: 100 corners, quality 0.3, 7 px apart.
+PeerSettings OpenCvDefaults() { return {100, 0.3, 7.0, 21, 3, 8.0, 100}; }
+
+// The tuned peer is the least drift of this sweep (18 settings), at each size.
+std::vector<PeerSettings> PeerSweep() {
+  std::vector<PeerSettings> out;
+  for (int corners : {150, 300, 600})
+    for (int window : {15, 21})
+      for (double ransac : {1.0, 2.0, 4.0}) out.push_back({corners, 0.01, 10.0, window, 3, ransac, 100});
+  return out;
 }
 
 // OpenCV's pipeline, one update: features in the old left image, their right matches by
@@ -132,13 +181,15 @@ SideResult RunHoming(const Traverse& t) {
 // into the new left image from the predicted flow, PnP RANSAC. Motion in the left camera
 // frame, carried to the rover frame through the same mounting.
 std::optional<SE3> PeerUpdate(const Traverse& t, std::size_t k, const cv::Mat& K, const cv::Mat& P_l,
-                              const cv::Mat& P_r) {
+                              const cv::Mat& P_r, const PeerSettings& o) {
   std::vector<cv::Point2f> p_l, p_r, p_next;
-  cv::goodFeaturesToTrack(t.left8[k - 1], p_l, 300, 0.01, 10.0);
+  cv::goodFeaturesToTrack(t.left8[k - 1], p_l, o.corners, o.quality, o.min_distance_px);
   if (p_l.size() < 20) return std::nullopt;
   std::vector<uchar> ok_r, ok_n;
   std::vector<float> err;
-  cv::calcOpticalFlowPyrLK(t.left8[k - 1], t.right8[k - 1], p_l, p_r, ok_r, err);
+  const cv::Size window(o.window_px, o.window_px);
+  const cv::TermCriteria lk_stop(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01);  // the API's
+  cv::calcOpticalFlowPyrLK(t.left8[k - 1], t.right8[k - 1], p_l, p_r, ok_r, err, window, o.levels, lk_stop);
   cv::Mat X;
   cv::triangulatePoints(P_l, P_r, p_l, p_r, X);
   // The predicted flow: each point moved by the wheels' motion, seen in the new left camera.
@@ -158,8 +209,7 @@ std::optional<SE3> PeerUpdate(const Traverse& t, std::size_t k, const cv::Mat& K
     p_next.emplace_back(float(t.cam.fx * q.x() / q.z() + t.cam.cx), float(t.cam.fy * q.y() / q.z() + t.cam.cy));
   }
   if (object.size() < 20) return std::nullopt;
-  cv::calcOpticalFlowPyrLK(t.left8[k - 1], t.left8[k], from, p_next, ok_n, err, cv::Size(21, 21), 3,
-                           cv::TermCriteria(cv::TermCriteria::COUNT | cv::TermCriteria::EPS, 30, 0.01),
+  cv::calcOpticalFlowPyrLK(t.left8[k - 1], t.left8[k], from, p_next, ok_n, err, window, o.levels, lk_stop,
                            cv::OPTFLOW_USE_INITIAL_FLOW);
   std::vector<cv::Point3f> obj;
   std::vector<cv::Point2f> img;
@@ -168,7 +218,8 @@ std::optional<SE3> PeerUpdate(const Traverse& t, std::size_t k, const cv::Mat& K
   if (obj.size() < 20) return std::nullopt;
   cv::Mat rvec, tvec;
   std::vector<int> inliers;
-  if (!cv::solvePnPRansac(obj, img, K, cv::noArray(), rvec, tvec, false, 100, 2.0, 0.99, inliers) ||
+  if (!cv::solvePnPRansac(obj, img, K, cv::noArray(), rvec, tvec, false, o.ransac_iterations, float(o.ransac_px), 0.99,
+                          inliers) ||
       inliers.size() < 20) {
     return std::nullopt;
   }
@@ -178,7 +229,10 @@ std::optional<SE3> PeerUpdate(const Traverse& t, std::size_t k, const cv::Mat& K
   return t.rMl * l1Ml0_peer * lMr;
 }
 
-SideResult RunPeer(const Traverse& t) {
+// homing and each of `peers` stop by stop (alternating, so that the machine's noise
+// falls on all alike), each update timed as the least of `repeats` runs.
+std::pair<SideResult, std::vector<SideResult>> RunSides(const Traverse& t, const std::vector<PeerSettings>& peers,
+                                                        int repeats) {
   const cv::Mat K = (cv::Mat_<double>(3, 3) << t.cam.fx, 0, t.cam.cx, 0, t.cam.fy, t.cam.cy, 0, 0, 1);
   const SE3 rMl_to_r = t.rMr.Inverse() * t.rMl;  // left camera frame to the right camera's
   cv::Mat Rt(3, 4, CV_64F);
@@ -187,17 +241,21 @@ SideResult RunPeer(const Traverse& t) {
     Rt.at<double>(r, 3) = rMl_to_r.translation()[r];
   }
   const cv::Mat P_l = K * cv::Mat::eye(3, 4, CV_64F), P_r = K * Rt;
-  SideResult r;
-  std::vector<SE3> motions;
+  HomingSide ours{t, {}, {}, {}, {}};
+  std::vector<SideResult> peer(peers.size());
+  std::vector<std::vector<SE3>> peer_motions(peers.size());
   for (std::size_t k = 1; k < t.left.size(); ++k) {
-    const auto t0 = std::chrono::steady_clock::now();
-    const auto m = PeerUpdate(t, k, K, P_l, P_r);
-    r.ms.push_back(MsSince(t0));
-    ++r.steps, r.converged += m.has_value();
-    motions.push_back(m ? *m : t.r1Mr0_predicted[k - 1]);
+    ours.Step(k, repeats);
+    for (std::size_t s = 0; s < peers.size(); ++s) {
+      std::optional<SE3> m;
+      peer[s].ms.push_back(LeastMs(repeats, [&] { m = PeerUpdate(t, k, K, P_l, P_r, peers[s]); }));
+      ++peer[s].steps, peer[s].converged += m.has_value();
+      peer_motions[s].push_back(m ? *m : t.r1Mr0_predicted[k - 1]);
+    }
   }
-  Score(t, motions, r);
-  return r;
+  Score(t, ours.motions, ours.r);
+  for (std::size_t s = 0; s < peers.size(); ++s) Score(t, peer_motions[s], peer[s]);
+  return {ours.r, peer};
 }
 
 double Median(std::vector<double> v) {
@@ -213,7 +271,8 @@ nlohmann::json SideJson(const SideResult& r) {
           {"steps", r.steps},
           {"converged", r.converged},
           {"drift_pct", r.drift_pct},
-          {"worst_step_error_mm", r.worst_step_mm}};
+          {"worst_step_error_mm", r.worst_step_mm},
+          {"mean_step_error_mm", r.mean_step_mm}};
 }
 
 }  // namespace
@@ -227,20 +286,41 @@ std::expected<std::string, core::Error> RunVoBench(const std::filesystem::path& 
       "solvePnPRansac";
   j["note"] =
       "same pairs, calibration (pinhole, no distortion) and wheel prediction; the peer gets 8-bit copies "
-      "made outside its timed scope; drift: final position error over the distance travelled";
+      "made outside its timed scope; the sides alternate stop by stop and each update's time is the least of "
+      "`repeats` runs of it (the same inputs, the same result); drift: final position error over the distance "
+      "travelled; peer_default: the API's defaults (corners: the OpenCV optical-flow tutorial's), peer_tuned: "
+      "the sweep's least drift among its most converged settings; ratios: peer / homing";
   j["traverse"] = {{"stops", o.stops}, {"step_m", o.step_m}, {"slip", o.slip}};
+  j["repeats"] = o.repeats;
   j["resolutions"] = nlohmann::json::array();
   for (int width : {640, 1024}) {
     auto t = RenderTraverse(width, o);
     if (!t) return std::unexpected(t.error());
-    const SideResult ours = RunHoming(*t), peer = RunPeer(*t);
-    nlohmann::json row{{"width_px", t->cam.width_px},
-                       {"height_px", t->cam.height_px},
-                       {"travelled_m", t->travelled_m},
-                       {"homing", SideJson(ours)},
-                       {"peer", SideJson(peer)}};
-    row["speed_ratio"] = Median(peer.ms) / Median(ours.ms);
-    row["drift_ratio"] = peer.drift_pct / std::max(ours.drift_pct, 1e-9);
+    // The sweep scored on drift once per setting; then homing, the defaults and the
+    // sweep's best timed together.
+    const std::vector<PeerSettings> sweep = PeerSweep();
+    const auto swept = RunSides(*t, sweep, 1).second;
+    std::size_t best = 0;
+    nlohmann::json sweep_json = nlohmann::json::array();
+    for (std::size_t s = 0; s < sweep.size(); ++s) {
+      if (swept[s].converged > swept[best].converged ||
+          (swept[s].converged == swept[best].converged && swept[s].drift_pct < swept[best].drift_pct))
+        best = s;
+      sweep_json.push_back(
+          {{"settings", sweep[s].Json()}, {"drift_pct", swept[s].drift_pct}, {"converged", swept[s].converged}});
+    }
+    const PeerSettings defaults = OpenCvDefaults(), tuned = sweep[best];
+    const auto [ours, peers] = RunSides(*t, {defaults, tuned}, o.repeats);
+    nlohmann::json row{
+        {"width_px", t->cam.width_px}, {"height_px", t->cam.height_px},      {"travelled_m", t->travelled_m},
+        {"homing", SideJson(ours)},    {"peer_default", SideJson(peers[0])}, {"peer_tuned", SideJson(peers[1])},
+        {"peer_sweep", sweep_json}};
+    row["peer_default"]["settings"] = defaults.Json();
+    row["peer_tuned"]["settings"] = tuned.Json();
+    row["speed_ratio"] = Median(peers[1].ms) / Median(ours.ms);  // against the tuned peer
+    row["speed_ratio_default"] = Median(peers[0].ms) / Median(ours.ms);
+    row["drift_ratio"] = peers[1].drift_pct / std::max(ours.drift_pct, 1e-9);
+    row["drift_ratio_default"] = peers[0].drift_pct / std::max(ours.drift_pct, 1e-9);
     j["resolutions"].push_back(row);
   }
   const std::string text = j.dump(2) + "\n";

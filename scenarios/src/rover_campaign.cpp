@@ -285,6 +285,8 @@ std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
   j["render_ms_per_stereo_pair"] = run.render_ms_per_pair;
   j["slip_pct"] = {{"mean", run.slip_pct_mean}, {"max", run.slip_pct_max}};
   j["pose_estimator"] = ToString(run.config.pose_estimator);
+  if (run.config.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry)
+    j["vo_cameras"] = ToString(run.config.vo_cameras), j["vo_step_m"] = run.config.vo_step_m;
   j["wheel"] = {{"travelled_m", run.travelled_m}, {"drift_pct", run.wheel_drift_pct}};
   if (run.config.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
     j["vo"] = {{"drift_pct", run.odometry_drift_pct},

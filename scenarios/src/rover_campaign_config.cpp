@@ -1,6 +1,7 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 
+#include <cmath>
 #include <set>
 
 #include "homing/scenarios/rover_campaign.hpp"
@@ -17,6 +18,25 @@ std::string_view ToString(RoverCampaignConfig::PoseEstimator estimator) {
       return "vo";
   }
   return "?";
+}
+
+std::string_view ToString(RoverCampaignConfig::VoCameras cameras) {
+  return cameras == RoverCampaignConfig::VoCameras::kHazcams ? "hazcams" : "navcams";
+}
+
+std::expected<void, std::string> HazcamConfig::Validate() const {
+  if (width_px < 64 || height_px < 64 || width_px > 4096 || height_px > 4096)
+    return std::unexpected(fmt::format("hazcam: size must be in [64, 4096] px (got {}x{})", width_px, height_px));
+  if (!(hfov_deg >= 10.0 && hfov_deg <= 150.0))
+    return std::unexpected(fmt::format("hazcam.hfov_deg must be in [10, 150] (got {})", hfov_deg));
+  if (!(baseline_m > 0.01 && baseline_m <= 2.0))
+    return std::unexpected(fmt::format("hazcam.baseline_m must be in (0.01, 2] (got {})", baseline_m));
+  if (!(std::abs(forward_m) <= 5.0) || !(height_m > 0.05 && height_m <= 5.0))
+    return std::unexpected(
+        fmt::format("hazcam: forward_m within 5 m, height_m in (0.05, 5] (got {}, {})", forward_m, height_m));
+  if (!(tilt_deg >= 0.0 && tilt_deg <= 89.0))
+    return std::unexpected(fmt::format("hazcam.tilt_deg must be in [0, 89] (got {})", tilt_deg));
+  return {};
 }
 
 std::string_view ToString(RoverMotion motion) {
@@ -145,6 +165,9 @@ std::expected<void, std::string> RoverCampaignConfig::Validate() const {
   }
   if (auto ok = ValidateMotion(*this); !ok) return ok;
   if (auto ok = vo.Validate(); !ok) return std::unexpected("vo." + ok.error());
+  if (auto ok = hazcam.Validate(); !ok) return ok;
+  if (!(vo_step_m >= 0.0 && vo_step_m <= 10.0))
+    return std::unexpected(fmt::format("vo_step_m must be in [0, 10] (got {})", vo_step_m));
   if (targets < 1 || targets > 100)
     return std::unexpected(fmt::format("targets.count must be in [1, 100] (got {})", targets));
   if (boundary_targets < 0 || boundary_targets > 4)

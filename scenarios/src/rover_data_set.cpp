@@ -130,13 +130,15 @@ std::optional<Vec3> OnRock(const sim::RoverWorld& world, const core::CahvorCamer
   return hit->p_s;
 }
 
-std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const NavcamRig& rig,
-                                                    const arm::MastAngles& angles, const cv::Mat& left,
-                                                    const cv::Mat& right, int stop, VoTrack& vo, RoverPoses& poses,
-                                                    VoLog& log) {
+std::expected<tracker::vo::StereoFrame, core::Error> NavcamVoFrame(const NavcamRig& rig, const arm::MastAngles& angles,
+                                                                   const cv::Mat& left, const cv::Mat& right) {
   const auto body = rig.Models(SE3::Identity(), angles);
   if (!body) return std::unexpected(core::Error::Internal("camera models: " + body.error()));
-  const tracker::vo::StereoFrame frame{left, right, {core::Camera(body->first)}, {core::Camera(body->second)}};
+  return tracker::vo::StereoFrame{left, right, {core::Camera(body->first)}, {core::Camera(body->second)}};
+}
+
+std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const tracker::vo::StereoFrame& frame,
+                                                    int stop, VoTrack& vo, RoverPoses& poses, VoLog& log) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!vo.keyframe) {
     vo.keyframe = tracker::vo::MakeKeyframe(frame, c.vo);
@@ -158,8 +160,57 @@ std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c
   return {};
 }
 
+std::optional<HazcamView> MakeHazcams(const RoverCampaignConfig& c) {
+  std::optional<HazcamView> hazcams;
+  if (c.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry &&
+      c.vo_cameras == RoverCampaignConfig::VoCameras::kHazcams)
+    hazcams.emplace(c.hazcam, c.navcam);
+  return hazcams;
+}
+
+std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverCampaignConfig& c, const NavcamRig& rig,
+                                                             std::optional<HazcamView>& hazcams,
+                                                             const arm::MastAngles& angles, const cv::Mat& left,
+                                                             const cv::Mat& right, const sim::RoverWorld& world,
+                                                             const SE3& sMr_true, int k, double& render_ms) {
+  if (!hazcams) return NavcamVoFrame(rig, angles, left, right);
+  const auto t0 = std::chrono::steady_clock::now();
+  auto [l, r] =
+      hazcams->rig.Render(hazcams->renderer, world, LightingAt(c, world, k), sMr_true, c.seed, k, hazcams->buffers);
+  render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  return hazcams->rig.Frame(l, r);
+}
+
+// The command driven (the pose estimate and its wheels-and-IMU twin on the same draws);
+// VO on the hazcams splits it into parts of at most vo_step_m with a hazcam pair and a VO
+// update after each but the last (MER's practice: the near field must overlap from pair
+// to pair), the slip and heading error shared out over the parts.
+std::expected<double, core::Error> DriveWithVoStops(const RoverCampaignConfig& c, const sim::RoverWorld& world,
+                                                    const RoverCommand& command, double slip, double turn_error, int k,
+                                                    std::optional<HazcamView>& hazcams, VoTrack& vo, RoverPoses& poses,
+                                                    RoverPoses& wheel_twin, DataSet& data, double& render_ms) {
+  const double step_m = std::hypot(command.forward_m, command.left_m);
+  const int parts = hazcams && c.vo_step_m > 0.0 ? std::max(1, int(std::ceil(step_m / c.vo_step_m - 1e-9))) : 1;
+  const RoverCommand part{command.forward_m / parts, command.left_m / parts, command.turn_rad / parts};
+  const bool imu = c.pose_estimator != RoverCampaignConfig::PoseEstimator::kWheels;
+  double moved = 0.0;
+  for (int i = 0; i < parts; ++i) {
+    moved = ExecuteCommand(world, part, slip, turn_error / parts, poses, imu);
+    ExecuteCommand(world, part, slip, turn_error / parts, wheel_twin);
+    if (i + 1 == parts) break;
+    const auto t0 = std::chrono::steady_clock::now();
+    auto [l, r] = hazcams->rig.Render(hazcams->renderer, world, LightingAt(c, world, k), poses.TrueSMr(world), c.seed,
+                                      1000 + 64 * k + i, hazcams->buffers);
+    render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    if (auto ok = StepVisualOdometry(c, hazcams->rig.Frame(l, r), k, vo, poses, data.vo); !ok)
+      return std::unexpected(ok.error());
+  }
+  return moved;
+}
+
 std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
                                                    const NavcamRig& rig) {
+  std::optional<HazcamView> hazcams = MakeHazcams(c);
   const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});
   const Vec3 rock = world.RockCentre(c.target_rock);
   std::mt19937_64 rng(c.seed);
@@ -187,8 +238,9 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     const double distance_m = (rock - sMr_true.translation()).head<2>().norm();
     ApplyImageFaults(c, world, true_models->first, true_models->second, distance_m, k, left, right);
     if (c.pose_estimator == Estimator::kVisualOdometry) {
-      if (auto ok = StepVisualOdometry(c, rig, *angles, left, right, k, vo, poses, data.vo); !ok)
-        return std::unexpected(ok.error());
+      auto frame = VoFrame(c, rig, hazcams, *angles, left, right, world, sMr_true, k, render_ms);
+      if (!frame) return std::unexpected(frame.error());
+      if (auto ok = StepVisualOdometry(c, *frame, k, vo, poses, data.vo); !ok) return std::unexpected(ok.error());
     }
     auto models = rig.Models(sMr_est, *angles);  // the tracker's prediction: the pose estimate's
     if (!models) return std::unexpected(core::Error::Internal("camera models"));
@@ -203,12 +255,12 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
     if (!command) break;
     const double turn_error = heading(rng);  // drawn in this order since the first campaigns
     const double slip_draw = slip(rng);
-    const double moved =
-        ExecuteCommand(world, *command, slip_draw, turn_error, poses, c.pose_estimator != Estimator::kWheels);
-    ExecuteCommand(world, *command, slip_draw, turn_error, wheel_twin);
+    auto moved =
+        DriveWithVoStops(c, world, *command, slip_draw, turn_error, k, hazcams, vo, poses, wheel_twin, data, render_ms);
+    if (!moved) return std::unexpected(moved.error());
     const double commanded_step_m = std::hypot(command->forward_m, command->left_m);
     if (commanded_step_m > 1e-9)
-      data.slip_pct.push_back(100.0 * (1.0 - moved)), data.travelled_m += moved * commanded_step_m;
+      data.slip_pct.push_back(100.0 * (1.0 - *moved)), data.travelled_m += *moved * commanded_step_m;
     commanded_m = std::hypot(command->forward_m, command->left_m);
   }
   data.render_ms_per_pair = render_ms / data.stops.size();

@@ -7,6 +7,7 @@
 #include <optional>
 #include <vector>
 
+#include "hazcam_rig.hpp"
 #include "homing/core/error.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
 #include "homing/sim/rover_world.hpp"
@@ -65,12 +66,22 @@ struct VoTrack {
 // Visual odometry's part of the pose estimate at a stop (seed 000 "Estimate Pose"): the
 // pair just taken against the last one, seeded by the wheels' prediction in
 // poses.sMr_est; on success the estimate becomes VO's, else it stays the prediction
-// (logged). The models are the navcams' in the rover frame at this stop's mast angles
-// (known from the encoders).
-std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const NavcamRig& rig,
-                                                    const arm::MastAngles& angles, const cv::Mat& left,
-                                                    const cv::Mat& right, int stop, VoTrack& vo, RoverPoses& poses,
-                                                    VoLog& log);
+// (logged). The frame's cameras are placed in the rover frame (the navcams' at this
+// stop's mast angles, known from the encoders, or the body-fixed hazcams').
+std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const tracker::vo::StereoFrame& frame,
+                                                    int stop, VoTrack& vo, RoverPoses& poses, VoLog& log);
+// The navcam pair as VO's frame, in the rover frame at these mast angles.
+std::expected<tracker::vo::StereoFrame, core::Error> NavcamVoFrame(const NavcamRig& rig, const arm::MastAngles& angles,
+                                                                   const cv::Mat& left, const cv::Mat& right);
+// The hazcams a VO run on them keeps (empty unless pose_estimator is vo on hazcams).
+std::optional<HazcamView> MakeHazcams(const RoverCampaignConfig& c);
+// The pair VO runs on at stop k: the navcams' just taken, or a hazcam pair rendered now
+// from the truth (its time added to render_ms).
+std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverCampaignConfig& c, const NavcamRig& rig,
+                                                             std::optional<HazcamView>& hazcams,
+                                                             const arm::MastAngles& angles, const cv::Mat& left,
+                                                             const cv::Mat& right, const sim::RoverWorld& world,
+                                                             const core::SE3& sMr_true, int k, double& render_ms);
 
 struct DataStop {
   tracker::target::StereoStop stop;

@@ -98,6 +98,7 @@ class DriveKind {
   DriveKind(const DriveWorld& w, RoverPoses poses, std::uint64_t seed, const Vec3& p_true, RoverDriveRun& run)
       : w_(w),
         renderer_(core::Camera(w.rig.pinhole()), {.supersampling = w.c.base.navcam.supersampling}),
+        hazcams_(MakeHazcams(w.c.base)),
         params_(LoopParams(w.c)),
         poses_(poses),
         rng_(seed * 1000003 + 17),
@@ -117,7 +118,10 @@ class DriveKind {
                                        seed_, k, buffers_, exposure_);
     render_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++pairs_;
     if (w_.c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
-      if (auto ok = StepVisualOdometry(w_.c.base, w_.rig, angles_, left, right, k, vo_, poses_, vo_log_); !ok)
+      auto frame =
+          VoFrame(w_.c.base, w_.rig, hazcams_, angles_, left, right, w_.world, poses_.TrueSMr(w_.world), k, render_ms_);
+      if (!frame) return std::unexpected(frame.error());
+      if (auto ok = StepVisualOdometry(w_.c.base, *frame, k, vo_, poses_, vo_log_); !ok)
         return std::unexpected(ok.error());
       run_.vo_steps = vo_log_.steps, run_.vo_converged = vo_log_.converged;
     }
@@ -201,6 +205,7 @@ class DriveKind {
   sim::RenderOutput buffers_;
   NavcamExposure exposure_;
   arm::MastAngles angles_;
+  std::optional<HazcamView> hazcams_;  // VO's pair when it runs on the hazcams
   core::StopAndTrackParams params_;
   RoverPoses poses_;
   std::mt19937_64 rng_;

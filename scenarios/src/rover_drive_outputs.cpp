@@ -92,6 +92,8 @@ std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign) {
   j["goal_distance_m"] = c.goal_distance_m;
   j["slip"] = {{"mean", c.base.slip_mean}, {"sigma", c.base.slip_sigma}};
   j["pose_estimator"] = ToString(c.base.pose_estimator);
+  if (c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry)
+    j["vo_cameras"] = ToString(c.base.vo_cameras), j["vo_step_m"] = c.base.vo_step_m;
   j["wheel"] = {{"drift_pct_mean", campaign.odometry_drift_pct_mean},
                 {"note", "the dead-reckoned runs (tracker none): no images, so the wheels (and IMU) alone"}};
   if (c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {

@@ -215,6 +215,39 @@ std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCa
   return {};
 }
 
+// vo_cameras: navcams | hazcams, and hazcam: {...} (the body-fixed pair VO may run on).
+std::expected<void, core::InputError> ReadVoCameras(const YamlFields& root, RoverCampaignConfig& c) {
+  std::string cameras(ToString(c.vo_cameras));
+  HOMING_TRY(root.Read("vo_cameras", cameras));
+  if (cameras != "navcams" && cameras != "hazcams")
+    return std::unexpected(
+        root.ErrorAt("vo_cameras", fmt::format("unknown cameras '{}' (one of: navcams, hazcams)", cameras)));
+  c.vo_cameras =
+      cameras == "hazcams" ? RoverCampaignConfig::VoCameras::kHazcams : RoverCampaignConfig::VoCameras::kNavcams;
+  HOMING_TRY(root.Read("vo_step_m", c.vo_step_m));
+  if (!(c.vo_step_m >= 0.0 && c.vo_step_m <= 10.0))
+    return std::unexpected(root.ErrorAt("vo_step_m", fmt::format("must be in [0, 10] (got {})", c.vo_step_m)));
+  auto h = root.Child("hazcam");
+  if (!h) return std::unexpected(h.error());
+  HazcamConfig& hc = c.hazcam;
+  HOMING_TRY(h->AllowOnly({"width_px", "height_px", "hfov_deg", "baseline_m", "forward_m", "height_m", "tilt_deg"}));
+  HOMING_TRY(h->Read("width_px", hc.width_px));
+  HOMING_TRY(h->Read("height_px", hc.height_px));
+  for (auto [key, v] : {std::pair{"hfov_deg", &hc.hfov_deg},
+                        {"baseline_m", &hc.baseline_m},
+                        {"forward_m", &hc.forward_m},
+                        {"height_m", &hc.height_m},
+                        {"tilt_deg", &hc.tilt_deg}})
+    HOMING_TRY(h->Read(key, *v));
+  if (auto ok = hc.Validate(); !ok) {
+    std::string key = "width_px";
+    for (const char* k : {"hfov_deg", "baseline_m", "forward_m", "height_m", "tilt_deg"})
+      if (ok.error().find(k) != std::string::npos) key = k;
+    return std::unexpected(h->ErrorAt(key, ok.error()));
+  }
+  return {};
+}
+
 // pose_estimator: wheels | wheels_imu | vo, and vo: {...} (tracker/vo/visual_odometry.hpp).
 std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, RoverCampaignConfig& c) {
   std::string name(ToString(c.pose_estimator));
@@ -226,7 +259,8 @@ std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, 
   if (!known)
     return std::unexpected(
         root.ErrorAt("pose_estimator", fmt::format("unknown estimator '{}' (one of: wheels, wheels_imu, vo)", name)));
-  return ReadVoParams(root, c.vo);
+  HOMING_TRY(ReadVoParams(root, c.vo));
+  return ReadVoCameras(root, c);
 }
 
 }  // namespace
@@ -237,7 +271,7 @@ std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, track
   if (!vo) return std::unexpected(vo.error());
   HOMING_TRY(vo->AllowOnly({"points_per_block", "grid", "track_search_px", "min_track_score", "ransac_threshold_px",
                             "pixel_sigma_px", "min_inliers", "max_correction_m", "max_correction_deg", "max_sigma_m",
-                            "max_sigma_deg", "stereo_min_score", "max_range_m"}));
+                            "max_sigma_deg", "stereo_min_score", "max_range_m", "stereo_min_range_m"}));
   HOMING_TRY(vo->Read("points_per_block", p.features.per_block));
   std::vector<double> grid;
   HOMING_TRY(vo->Read("grid", grid));
@@ -258,6 +292,7 @@ std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, track
   HOMING_TRY(vo->Read("max_sigma_deg", p.max_sigma_deg));
   HOMING_TRY(vo->Read("stereo_min_score", p.stereo.min_score));
   HOMING_TRY(vo->Read("max_range_m", p.stereo.max_range_m));
+  HOMING_TRY(vo->Read("stereo_min_range_m", p.stereo.match.min_range_m));
   if (auto ok = p.Validate(); !ok) {
     // At the field the message names (VoParams' names, some nested, to the file's keys).
     const std::string& m = ok.error();
@@ -265,7 +300,8 @@ std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, track
     for (const auto& [prefix, file_key] : {std::pair{"features: per_block", "points_per_block"},
                                            {"features: grid", "grid"},
                                            {"stereo: min_score", "stereo_min_score"},
-                                           {"stereo: max_range_m", "max_range_m"}}) {
+                                           {"stereo: max_range_m", "max_range_m"},
+                                           {"stereo: min_range_m", "stereo_min_range_m"}}) {
       if (m.starts_with(prefix)) key = file_key;
     }
     return std::unexpected(vo->ErrorAt(key, m));
@@ -280,8 +316,8 @@ namespace {
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
   RoverCampaignConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
-  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "pose_estimator", "vo", "targets",
-                             "trackers", "peers", "faults", extra}));
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "pose_estimator", "vo", "vo_cameras",
+                             "hazcam", "vo_step_m", "targets", "trackers", "peers", "faults", extra}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -380,6 +416,8 @@ std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFiel
   HOMING_TRY(drive->Read("max_stops", c.max_stops));
   if (!c.base.peers.empty() || !c.base.faults.empty())
     return std::unexpected(root.ErrorAt(c.base.peers.empty() ? "faults" : "peers", "not used by rover_drive"));
+  if (c.base.vo_step_m > 0.0)  // its VO pairs are the stops' (rover and rover_slopes add pairs between them)
+    return std::unexpected(root.ErrorAt("vo_step_m", "not used by rover_drive (VO pairs at its stops only)"));
   if (auto ok = c.Validate(); !ok) {
     // Validate names the field first ("drive.runs must be ..."): point at it.
     const std::string& m = ok.error();

@@ -133,6 +133,8 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
                           {"slip_pct_max", r.slip_pct_max}});
   }
   j["pose_estimator"] = ToString(run.config.base.pose_estimator);
+  if (run.config.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry)
+    j["vo_cameras"] = ToString(run.config.base.vo_cameras), j["vo_step_m"] = run.config.base.vo_step_m;
   std::vector<double> wheel, estimate;
   int steps = 0, converged = 0;
   for (const auto& t : run.trials) {

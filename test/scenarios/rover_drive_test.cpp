@@ -116,6 +116,31 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   ASSERT_FALSE(score);
   EXPECT_EQ(score.error().field, "vo.stereo_min_score");
   EXPECT_EQ(score.error().line, 5);
+  // The pair VO runs on, the hazcams' mounting and the VO stops between the stops.
+  auto hazcams = load(
+      "kind: rover_drive\npose_estimator: vo\nvo_cameras: hazcams\nhazcam: {tilt_deg: 30}\n"
+      "vo:\n  stereo_min_range_m: 0.4\n");
+  ASSERT_TRUE(hazcams) << hazcams.error().ToString();
+  const RoverCampaignConfig& h = std::get<RoverDriveConfig>(*hazcams).base;
+  EXPECT_EQ(h.vo_cameras, RoverCampaignConfig::VoCameras::kHazcams);
+  EXPECT_EQ(h.hazcam.tilt_deg, 30.0);
+  EXPECT_EQ(h.vo.stereo.match.min_range_m, 0.4);
+  auto cameras = load("kind: rover_drive\nvo_cameras: mastcams\n");
+  ASSERT_FALSE(cameras);
+  EXPECT_EQ(cameras.error().field, "vo_cameras");
+  auto tilt = load("kind: rover_drive\nhazcam:\n  width_px: 640\n  tilt_deg: 95\n");
+  ASSERT_FALSE(tilt);
+  EXPECT_EQ(tilt.error().field, "hazcam.tilt_deg");
+  EXPECT_EQ(tilt.error().line, 4);
+  auto step = load("kind: rover_drive\nvo_step_m: -1\n");
+  ASSERT_FALSE(step);
+  EXPECT_EQ(step.error().field, "vo_step_m");
+  auto between = load("kind: rover_drive\nvo_step_m: 0.5\n");  // the drive takes VO pairs at its stops only
+  ASSERT_FALSE(between);
+  EXPECT_EQ(between.error().field, "vo_step_m");
+  auto near = load("kind: rover_drive\nvo:\n  stereo_min_range_m: 0.001\n");
+  ASSERT_FALSE(near);
+  EXPECT_EQ(near.error().field, "vo.stereo_min_range_m");
 }
 
 // Issue 13: the same drive on visual odometry (the navcam pair of each stop against the

@@ -2,6 +2,8 @@
 // heavy slip; the slip drawn is measured back, and the wheel odometry's drift follows it.
 #include <gtest/gtest.h>
 
+#include <cstdio>
+
 #include <nlohmann/json.hpp>
 
 #include "homing/scenarios/rover_slopes.hpp"
@@ -67,9 +69,31 @@ TEST(RoverSlopes, VisualOdometryHoldsThePoseWhereTheWheelsSlip) {
   EXPECT_LT(steep.estimate_drift_pct, 0.02 * steep.wheel_drift_pct);
   const auto j = nlohmann::json::parse(RoverSlopesSummaryJson(*run));
   EXPECT_EQ(j["pose_estimator"], "vo");
+  EXPECT_EQ(j["vo_cameras"], "navcams");
   EXPECT_LT(j["vo"]["drift_pct_max"].get<double>(), 1.0);
   EXPECT_GE(j["vo"]["converged_pct"].get<double>(), 97.0);
   EXPECT_GT(j["wheel"]["drift_pct_mean"].get<double>(), 10.0);
+}
+
+// Issue 13: VO on the body-fixed hazcam pair (wide, near field) with a VO pair at least
+// every 0.4 m between the stops: the same targets on the steep trial's heavy slip.
+TEST(RoverSlopes, HazcamVisualOdometryHoldsThePoseOnTheSteepIncline) {
+  RoverSlopesConfig c = ShortSlopes();
+  c.terrains.erase(c.terrains.begin());  // the steep trial
+  c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
+  c.base.vo_cameras = RoverCampaignConfig::VoCameras::kHazcams;
+  c.base.vo_step_m = 0.4;
+  c.base.vo.stereo.match.min_range_m = 0.4;
+  const auto run = RunRoverSlopes(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_EQ(run->trials.size(), 1u);
+  const auto& steep = run->trials[0];
+  std::printf("hazcam VO on the steep trial: %d of %d steps, drift %.3f %% (wheels %.1f %%)\n", steep.vo_converged,
+              steep.vo_steps, steep.estimate_drift_pct, steep.wheel_drift_pct);
+  EXPECT_GT(steep.vo_steps, 5);  // the stops' pairs and the ones between them
+  EXPECT_GE(steep.vo_converged, 0.97 * steep.vo_steps) << (steep.vo_failures.empty() ? "" : steep.vo_failures[0]);
+  EXPECT_LT(steep.estimate_drift_pct, 1.0);
+  EXPECT_GT(steep.wheel_drift_pct, 25.0);
 }
 
 }  // namespace

@@ -88,13 +88,14 @@ TEST_F(VisualOdometryOnRenders, RecoversASlippedStepWithinMillimetres) {
               1e3 * e.translation().norm(), e.ThetaU().norm() / kDeg, u.inliers, u.matched, k0.points.size(),
               worst_sigmas);
   // Half the 1 % drift target on this 0.45 m step, and a twentieth of a degree.
-  // Measured 0.76 mm and 0.016 deg (89 inliers of 107 matched, 171 in the keyframe); the
-  // sanitizer build's other float reassociation picks other matches: 0.80 mm, 0.021 deg.
+  // Measured 0.87 mm and 0.018 deg (96 inliers of 106 matched, 171 in the keyframe); the
+  // sanitizer build's other float reassociation can pick other matches (0.80 mm, 0.021 deg
+  // before the correlation kernel's change; see README).
   EXPECT_LT(e.translation().norm(), 0.00225);
   EXPECT_LT(e.ThetaU().norm(), 0.05 * kDeg);
   EXPECT_GE(u.inliers, 40);
   // Its covariance speaks for its error: within 4 sigma on every axis (measured: 2.8 on
-  // the worst, 3.2 in the sanitizer build; the pixel noise is all it models, not the peaks' subpixel bias).
+  // the worst; the pixel noise is all it models, not the peaks' subpixel bias).
   const core::Twist err = e.Log();
   for (int k = 0; k < 6; ++k) EXPECT_LT(std::abs(err[k]), 4.0 * std::sqrt(u.covariance(k, k))) << k;
   EXPECT_GE(u.next.points.size(), k0.points.size() / 2);
@@ -125,8 +126,8 @@ TEST_F(VisualOdometryOnRenders, WorksOnAWideNearFieldHazcamPair) {
   const core::SE3 e = u.r1Mr0 * r1Mr0.Inverse();
   std::printf("hazcam step: %.3f mm, %.4f deg, %d inliers of %d matched, %zu in the keyframe\n",
               1e3 * e.translation().norm(), e.ThetaU().norm() / kDeg, u.inliers, u.matched, k0.points.size());
-  // 1 % of the 0.3 m step (the drift target); measured 1.58 mm (0.53 %), 0.014 deg,
-  // 92 inliers: a wide lens sees 0.21 deg per pixel where the navcam sees 0.044.
+  // 1 % of the 0.3 m step (the drift target); measured 1.01 mm (0.34 %), 0.009 deg,
+  // 93 inliers: a wide lens sees 0.21 deg per pixel where the navcam sees 0.044.
   EXPECT_LT(e.translation().norm(), 0.003);
   EXPECT_LT(e.ThetaU().norm(), 0.05 * kDeg);
 }

@@ -114,16 +114,17 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
     if (s > best_along[k]) best_along[k] = s, where[k] = q;
   };
   // Coarse: every other sample at the tolerance's ends and middle (the texture stays
-  // correlated over a pixel or two); then every offset around the three best.
+  // correlated over a pixel or two); then every offset around the refine_candidates best.
   const int tol = params.vertical_tolerance_px;
   for (int k = 0; k <= steps; k += 2) {
     for (int dv = -tol; dv <= tol; dv += std::max(1, tol)) evaluate(k, dv);
   }
   std::vector<int> order(steps + 1);
   for (int k = 0; k <= steps; ++k) order[k] = k;
-  std::partial_sort(order.begin(), order.begin() + std::min(3, steps + 1), order.end(),
+  const int refined = std::min(std::max(1, params.refine_candidates), steps + 1);
+  std::partial_sort(order.begin(), order.begin() + refined, order.end(),
                     [&](int a, int b) { return best_along[a] > best_along[b]; });
-  for (int i = 0; i < std::min(3, steps + 1); ++i) {
+  for (int i = 0; i < refined; ++i) {
     const int centre = order[i];
     if (best_along[centre] < -1.0) break;
     for (int k = centre - 2; k <= centre + 2; ++k)

@@ -33,48 +33,70 @@ bool FarFrom(const core::Vec2& p, const std::vector<core::Vec2>& others, double 
   return std::ranges::none_of(others, [&](const core::Vec2& q) { return (p - q).squaredNorm() < d * d; });
 }
 
+// The half-resolution pixels whose full-resolution centre falls in block (bx, by).
+cv::Rect HalfBlock(const cv::Size& full, const cv::Size& half, const FeatureParams& params, int bx, int by) {
+  auto first = [](int b, int blocks, int n) {  // the first x with int((2x + 0.5) blocks / n) >= b
+    int x = std::max(0, int(std::floor((double(b) * n / blocks - 0.5) / 2.0)) - 1);
+    while (int((2.0 * x + 0.5) * blocks / n) < b) ++x;
+    return x;
+  };
+  const int x0 = first(bx, params.grid_cols, full.width), x1 = first(bx + 1, params.grid_cols, full.width);
+  const int y0 = first(by, params.grid_rows, full.height), y1 = first(by + 1, params.grid_rows, full.height);
+  return cv::Rect(x0, y0, x1 - x0, y1 - y0) & cv::Rect(0, 0, half.width, half.height);
+}
+
+// The local maxima (3x3) of the interest inside one block, none on the half image's edge.
+void BlockMaxima(const cv::Mat& half, const cv::Rect& block, const cv::Size& full, double border,
+                 std::vector<Candidate>& out, float& strongest) {
+  const cv::Rect grown =
+      cv::Rect(block.x - 2, block.y - 2, block.width + 4, block.height + 4) & cv::Rect(0, 0, half.cols, half.rows);
+  cv::Mat interest, dilated;
+  cv::cornerMinEigenVal(half(grown), interest, 3, 3);  // the ROI's neighbours are read: as on the whole image
+  cv::dilate(interest, dilated, cv::Mat());
+  for (int y = std::max(block.y, 1); y < std::min(block.br().y, half.rows - 1); ++y) {
+    const float* v = interest.ptr<float>(y - grown.y) - grown.x;
+    const float* d = dilated.ptr<float>(y - grown.y) - grown.x;
+    for (int x = std::max(block.x, 1); x < std::min(block.br().x, half.cols - 1); ++x) {
+      if (!(v[x] > 0.0f) || v[x] < d[x]) continue;
+      const core::Vec2 px(2.0 * x + 0.5, 2.0 * y + 0.5);  // the half-resolution pixel's centre
+      if (px.x() < border || px.y() < border || px.x() > full.width - 1 - border || px.y() > full.height - 1 - border)
+        continue;
+      out.push_back({v[x], px});
+      strongest = std::max(strongest, v[x]);
+    }
+  }
+}
+
 }  // namespace
 
 std::vector<core::Vec2> DetectFeatures(const cv::Mat& image, const FeatureParams& params,
                                        const std::vector<core::Vec2>& occupied) {
-  cv::Mat half, interest;
+  cv::Mat half;
   cv::pyrDown(image, half);
-  cv::cornerMinEigenVal(half, interest, 3, 3);
-  double strongest = 0.0;
-  cv::minMaxLoc(interest, nullptr, &strongest);
-  const float floor_interest = static_cast<float>(params.quality * strongest);
-  // Local maxima of the half-resolution interest (3x3), sorted into their blocks.
-  cv::Mat dilated;
-  cv::dilate(interest, dilated, cv::Mat());
   const int blocks = params.grid_cols * params.grid_rows;
-  std::vector<std::vector<Candidate>> in_block(blocks);
-  const double border = params.border_px;
-  for (int y = 1; y + 1 < interest.rows; ++y) {
-    const float* v = interest.ptr<float>(y);
-    const float* d = dilated.ptr<float>(y);
-    for (int x = 1; x + 1 < interest.cols; ++x) {
-      if (!(v[x] > floor_interest) || v[x] < d[x]) continue;
-      const core::Vec2 px(2.0 * x + 0.5, 2.0 * y + 0.5);  // the half-resolution pixel's centre
-      if (px.x() < border || px.y() < border || px.x() > image.cols - 1 - border || px.y() > image.rows - 1 - border)
-        continue;
-      const int bx = std::min(params.grid_cols - 1, int(px.x() * params.grid_cols / image.cols));
-      const int by = std::min(params.grid_rows - 1, int(px.y() * params.grid_rows / image.rows));
-      in_block[by * params.grid_cols + bx].push_back({v[x], px});
-    }
-  }
   std::vector<int> held(blocks, 0);
   for (const core::Vec2& p : occupied) {
     const int bx = std::clamp(int(p.x() * params.grid_cols / image.cols), 0, params.grid_cols - 1);
     const int by = std::clamp(int(p.y() * params.grid_rows / image.rows), 0, params.grid_rows - 1);
     ++held[by * params.grid_cols + bx];
   }
+  // The interest only where a block is short of points (a keyframe's top-up leaves most
+  // blocks full).
+  std::vector<std::vector<Candidate>> in_block(blocks);
+  float strongest = 0.0f;
+  for (int b = 0; b < blocks; ++b) {
+    if (held[b] >= params.per_block) continue;
+    const cv::Rect block = HalfBlock(image.size(), half.size(), params, b % params.grid_cols, b / params.grid_cols);
+    if (!block.empty()) BlockMaxima(half, block, image.size(), params.border_px, in_block[b], strongest);
+  }
+  const float floor_interest = static_cast<float>(params.quality * strongest);
   std::vector<core::Vec2> out;
   for (int b = 0; b < blocks; ++b) {
     auto& c = in_block[b];
     std::ranges::sort(c, [](const Candidate& a, const Candidate& d) { return a.interest > d.interest; });
     std::vector<core::Vec2> kept;
     for (const Candidate& k : c) {
-      if (held[b] + static_cast<int>(kept.size()) >= params.per_block) break;
+      if (held[b] + static_cast<int>(kept.size()) >= params.per_block || !(k.interest > floor_interest)) break;
       if (FarFrom(k.px, kept, params.min_separation_px) && FarFrom(k.px, occupied, params.min_separation_px))
         kept.push_back(k.px);
     }

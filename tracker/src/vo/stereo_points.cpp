@@ -15,6 +15,8 @@ std::expected<void, std::string> StereoParams::Validate() const {
     return std::unexpected(fmt::format("max_disparity_px must be in [4, 2000] (got {})", match.max_disparity_px));
   if (!(match.min_range_m > 0.01 && match.min_range_m < 100.0))
     return std::unexpected(fmt::format("min_range_m must be in (0.01, 100) (got {})", match.min_range_m));
+  if (match.refine_candidates < 1 || match.refine_candidates > 10)
+    return std::unexpected(fmt::format("refine_candidates must be 1..10 (got {})", match.refine_candidates));
   if (!(predicted_span_px >= 2.0 && predicted_span_px <= match.max_disparity_px))
     return std::unexpected(
         fmt::format("predicted_span_px must be in [2, max_disparity_px] (got {})", predicted_span_px));

@@ -21,9 +21,12 @@ std::expected<void, std::string> VoParams::Validate() const {
   if (auto s = stereo.Validate(); !s) return std::unexpected("stereo: " + s.error());
   if (track_template_px < 5 || track_template_px > 41 || track_template_px % 2 == 0)
     return std::unexpected(fmt::format("track_template_px must be odd, 5..41 (got {})", track_template_px));
-  if (track_search_px < track_template_px || track_search_px > 801 || track_search_px % 2 == 0)
+  if (first_pass_template_px < 5 || first_pass_template_px > 41 || first_pass_template_px % 2 == 0)
+    return std::unexpected(fmt::format("first_pass_template_px must be odd, 5..41 (got {})", first_pass_template_px));
+  if (track_search_px < std::max(track_template_px, first_pass_template_px) || track_search_px > 801 ||
+      track_search_px % 2 == 0)
     return std::unexpected(
-        fmt::format("track_search_px must be odd, track_template_px..801 (got {})", track_search_px));
+        fmt::format("track_search_px must be odd, the templates' sides..801 (got {})", track_search_px));
   if (!(neighbour_px >= 0.0 && neighbour_px <= 5000.0))
     return std::unexpected(fmt::format("neighbour_px must be in [0, 5000] (got {})", neighbour_px));
   if (!(neighbour_span_px >= 2.0 && neighbour_span_px <= stereo.match.max_disparity_px))
@@ -111,9 +114,19 @@ cv::Mat PredictedTemplate(const VoKeyframe& previous, const StereoPoint& p0, con
       p0.left_px.y() + reach > img.rows - 1) {
     return {};
   }
-  const cv::Mat M = (cv::Mat_<double>(2, 3) << Ainv(0, 0), Ainv(0, 1), origin.x(), Ainv(1, 0), Ainv(1, 1), origin.y());
-  cv::Mat out;
-  cv::warpAffine(img, out, M, cv::Size(n, n), cv::INTER_LINEAR | cv::WARP_INVERSE_MAP, cv::BORDER_REPLICATE);
+  // Bilinear samples of the old image at origin + Ainv (u, v) (inside: checked above).
+  cv::Mat out(n, n, CV_32F);
+  for (int v = 0; v < n; ++v) {
+    float* row = out.ptr<float>(v);
+    for (int u = 0; u < n; ++u) {
+      const Eigen::Vector2d q = origin + Ainv * Eigen::Vector2d(u, v);
+      const int x = static_cast<int>(q.x()), y = static_cast<int>(q.y());
+      const float fx = float(q.x() - x), fy = float(q.y() - y);
+      const float* a = img.ptr<float>(y) + x;
+      const float* b = img.ptr<float>(y + 1) + x;
+      row[u] = (1 - fy) * ((1 - fx) * a[0] + fx * a[1]) + fy * ((1 - fx) * b[0] + fx * b[1]);
+    }
+  }
   return out;
 }
 
@@ -121,11 +134,11 @@ cv::Mat PredictedTemplate(const VoKeyframe& previous, const StereoPoint& p0, con
 // the odometry's motion, re-found by correlation, triangulated again).
 // The points not yet `found`, in `order`, until `enough` more are matched; search_px and
 // levels of this pass.
-void TrackIntoPair(const VoKeyframe& previous, const StereoFrame& current, const core::SE3& r1Mr0_predicted,
-                   const VoParams& params, int search_px, int levels, const std::vector<std::size_t>& order,
-                   std::size_t enough, std::vector<bool>& found, std::vector<MotionMatch>& out, int& tracked) {
+void TrackIntoPair(const VoKeyframe& previous, const StereoFrame& current, const std::vector<cv::Mat>& left_pyramid,
+                   const core::SE3& r1Mr0_predicted, const VoParams& params, int n, int search_px, int levels,
+                   const std::vector<std::size_t>& order, std::size_t enough, std::vector<bool>& found,
+                   std::vector<MotionMatch>& out, int& tracked) {
   const std::size_t goal = out.size() + enough;
-  const int n = params.track_template_px;
   const double margin = 0.5 * n + 2.0;
   for (std::size_t i : order) {
     if (out.size() >= goal) break;
@@ -136,7 +149,7 @@ void TrackIntoPair(const VoKeyframe& previous, const StereoFrame& current, const
     if (!predicted || !current.left_cam.model.InImage(predicted->pixel, margin)) continue;
     const cv::Mat templ = PredictedTemplate(previous, p0, current.left_cam, r1Mr0_predicted, n);
     if (templ.empty()) continue;
-    const auto m = MatchPatch(current.left, templ, predicted->pixel, search_px, levels);
+    const auto m = MatchPatch(left_pyramid, templ, predicted->pixel, search_px, levels);
     if (!m || !(m->score >= params.min_track_score) || !current.left_cam.model.InImage(m->center_px, margin)) continue;
     ++tracked;
     const auto ray = current.left_cam.Unproject(m->center_px);
@@ -276,12 +289,25 @@ VoUpdate UpdateVisualOdometry(const VoKeyframe& previous, const StereoFrame& cur
   std::vector<std::size_t> order;
   for (std::size_t start = 0; start < stride; ++start)
     for (std::size_t i = start; i < n; i += stride) order.push_back(i);
-  TrackIntoPair(previous, current, r1Mr0_predicted, params, params.track_search_px, params.track_levels, order,
-                params.first_pass_points, found, matches, u.tracked);
+  const std::vector<cv::Mat> left_pyramid = BuildPatchPyramid(current.left, params.track_levels);
+  TrackIntoPair(previous, current, left_pyramid, r1Mr0_predicted, params, params.first_pass_template_px,
+                params.track_search_px, params.track_levels, order, params.first_pass_points, found, matches,
+                u.tracked);
+  bool narrowed = false;
   if (static_cast<int>(matches.size()) >= std::max(3, params.min_inliers)) {
     const auto [first, first_inliers] = RansacMotion(cams1, matches, params);
-    if (static_cast<int>(first_inliers.size()) >= params.min_inliers)
-      TrackIntoPair(previous, current, first, params, params.refine_search_px, 1, order, n, found, matches, u.tracked);
+    if (static_cast<int>(first_inliers.size()) >= params.min_inliers) {
+      TrackIntoPair(previous, current, left_pyramid, first, params, params.track_template_px, params.refine_search_px,
+                    1, order, n, found, matches, u.tracked);
+      narrowed = true;
+    }
+  }
+  // The first pass left too few inliers to trust its motion (a slip far beyond the
+  // wheels' prediction, much of the view lost): every other point over the wide window.
+  if (!narrowed) {
+    u.wide_second_pass = true;
+    TrackIntoPair(previous, current, left_pyramid, r1Mr0_predicted, params, params.first_pass_template_px,
+                  params.track_search_px, params.track_levels, order, n, found, matches, u.tracked);
   }
   u.matched = static_cast<int>(matches.size());
   std::vector<int> inliers;
@@ -297,7 +323,9 @@ VoUpdate UpdateVisualOdometry(const VoKeyframe& previous, const StereoFrame& cur
       StereoMotionModality modality(previous.cams, {current.left_cam, current.right_cam}, std::move(used),
                                     params.pixel_sigma_px, params.estimator);
       Modality* m[] = {&modality};
-      const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-4});
+      // Converged when a step moves the residuals' rms by under 1e-3 (of a sigma): 4-6
+      // iterations from the least-squares fit.
+      const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-3});
       u.r1Mr0 = sol.failed ? ls : sol.cMo;
       u.covariance = sol.covariance, u.iterations = sol.iterations, u.residual_rms_px = sol.residual_rms;
       u.failure = sol.failed ? VoFailure::kNotConverged : FailureTest(u, r1Mr0_predicted, params);

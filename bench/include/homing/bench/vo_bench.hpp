@@ -19,6 +19,7 @@ struct VoBenchOptions {
   int stops = 12;  // pairs per traverse
   double step_m = 0.45;
   double slip = 0.3;  // fraction of each commanded step lost
+  int repeats = 5;    // each update timed as the least of this many runs
 };
 
 std::expected<std::string, core::Error> RunVoBench(const std::filesystem::path& out_dir,

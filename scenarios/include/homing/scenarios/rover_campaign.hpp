@@ -51,6 +51,19 @@ struct NavcamConfig {  // seed 000 / 001: Rocky 8 navcams on the mast
   double FocalPx() const { return focal_length_m / pixel_size_m; }
 };
 
+// A body-fixed hazcam pair (the wide, near-field cameras low on the front of the body;
+// issue 13 runs VO on them as well as on the navcams): pinhole without distortion,
+// looking ahead and down at the ground in front of the wheels.
+struct HazcamConfig {
+  int width_px = 640, height_px = 480;
+  double hfov_deg = 100.0;
+  double baseline_m = 0.12;
+  double forward_m = 0.45, height_m = 0.6;  // the pair's centre in the rover frame
+  double tilt_deg = 45.0;                   // below the horizon
+
+  std::expected<void, std::string> Validate() const;
+};
+
 // A tracker configuration of the campaign's table.
 struct RoverTrackerConfig {
   std::string name;  // e.g. "ncc", "ncc_scale", "flown"
@@ -125,6 +138,11 @@ struct RoverCampaignConfig {
   // by wheels and IMU, falling back to them for a step it fails.
   enum class PoseEstimator { kWheels, kWheelsImu, kVisualOdometry } pose_estimator = PoseEstimator::kWheelsImu;
   tracker::vo::VoParams vo;
+  // The pair VO runs on: the navcams (pointed at the target by the mast) or the hazcams
+  // (fixed on the body, rendered at each stop for VO only).
+  enum class VoCameras { kNavcams, kHazcams } vo_cameras = VoCameras::kNavcams;
+  HazcamConfig hazcam;
+  double vo_step_m = 0.0;  // hazcams: a VO pair at least every this far between stops (0: only at stops)
   std::vector<RoverTrackerConfig> trackers;  // empty: DefaultRoverTrackers()
   std::vector<RoverPeerConfig> peers;
   std::vector<RoverFault> faults;
@@ -132,6 +150,7 @@ struct RoverCampaignConfig {
   std::expected<void, std::string> Validate() const;
 };
 std::string_view ToString(RoverCampaignConfig::PoseEstimator estimator);
+std::string_view ToString(RoverCampaignConfig::VoCameras cameras);
 
 // The seed's comparison: pure NCC, NCC with template scale, and the flown tracker.
 std::vector<RoverTrackerConfig> DefaultRoverTrackers();

@@ -22,6 +22,7 @@ struct PointStereoMatchParams {
   int vertical_tolerance_px = 2;   // seed 001: 2 px
   double max_disparity_px = 80.0;  // half the 161 px search window
   double min_range_m = 0.3;        // nearest point searched along the ray
+  int refine_candidates = 3;       // the coarse pass's best samples searched about in full
 };
 
 struct PointStereoMatch {

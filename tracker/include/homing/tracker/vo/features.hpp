@@ -3,7 +3,7 @@
 // interest (the smaller eigenvalue of the gradient structure tensor) on the half-
 // resolution image, the best few per image block so that the points spread evenly over
 // the scene (a rock's texture would otherwise take them all), above a fraction of the
-// image's strongest interest.
+// strongest interest of the blocks searched (only the blocks still short of points).
 #include <expected>
 #include <string>
 #include <vector>
@@ -17,7 +17,7 @@ namespace homing::tracker::vo {
 struct FeatureParams {
   int grid_cols = 8, grid_rows = 6;  // image blocks
   int per_block = 4;                 // points kept per block at most
-  double quality = 0.01;             // of the image's strongest interest
+  double quality = 0.01;             // of the strongest interest searched
   double min_separation_px = 12.0;   // between points of a block (full resolution)
   int border_px = 16;                // no point closer to the image border
 

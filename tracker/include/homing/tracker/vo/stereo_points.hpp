@@ -16,9 +16,14 @@ namespace homing::tracker::vo {
 
 struct StereoParams {
   // A full search (no predicted range) spans max_disparity_px from infinity; a predicted
-  // one (a point tracked from the last pair) spans predicted_span_px about it.
-  target::PointStereoMatchParams match{
-      .template_px = 11, .vertical_tolerance_px = 1, .max_disparity_px = 300.0, .min_range_m = 1.0};
+  // one (a point tracked from the last pair) spans predicted_span_px about it. Only the
+  // coarse pass's best sample is searched about in full (VO's RANSAC drops the rare
+  // wrong peak; the target tracker keeps three).
+  target::PointStereoMatchParams match{.template_px = 11,
+                                       .vertical_tolerance_px = 1,
+                                       .max_disparity_px = 300.0,
+                                       .min_range_m = 1.0,
+                                       .refine_candidates = 1};
   double predicted_span_px = 24.0;
   double min_score = 0.8;       // NCC of the left template at its right match
   double max_range_m = 40.0;    // farther points constrain rotation only; dropped

@@ -33,6 +33,9 @@ struct VoParams {
   // Tracking into the next left image (coarse to fine about the predicted pixel).
   int track_template_px = 15;
   int track_search_px = 97;  // side of the window the template is searched in (+-41 px)
+  // The first pass's template: larger, so that a third, quarter-resolution level keeps
+  // five pixels of it (the wide search is cheap there) and the wide window stays unambiguous.
+  int first_pass_template_px = 21;
   int track_levels = 3;
   int first_pass_points = 48;  // matched over the wide window first (spread over the keyframe)
   // A new point's stereo search about its nearest kept neighbour's range, when one lies
@@ -76,6 +79,7 @@ struct VoUpdate {
   core::SE3 r1Mr0;                             // VO's motion (the prediction where it failed)
   core::Mat6 covariance = core::Mat6::Zero();  // left perturbation of r1Mr0, rig frame 1
   int keyframe_points = 0, tracked = 0, matched = 0, inliers = 0, iterations = 0;
+  bool wide_second_pass = false;  // the first pass's motion was not trusted: all points over the wide window
   double residual_rms_px = 0.0;
   VoKeyframe next;  // the new pair's points (inliers kept, blocks topped up)
 };

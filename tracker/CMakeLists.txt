@@ -13,6 +13,9 @@ homing_library(NAME tracker
     src/target/ncc.cpp
     src/target/point_stereo_match.cpp
     src/target/point_stereo_tracker.cpp
+    src/target/profile_features.cpp
+    src/target/rbf_network.cpp
+    src/target/rbf_tracker.cpp
     src/target/template_warp.cpp
     src/target/visual_target_tracker.cpp
     src/vo/features.cpp
@@ -23,5 +26,5 @@ homing_library(NAME tracker
   DEPS homing::models opencv_core opencv_imgproc opencv_calib3d opencv_video
   PRIVATE_DEPS fmt::fmt)
 # `omp simd` loops (the NCC sums of the search and of point stereo) without OpenMP's runtime.
-set_source_files_properties(src/target/ncc.cpp src/target/point_stereo_match.cpp PROPERTIES COMPILE_OPTIONS
+set_source_files_properties(src/target/ncc.cpp src/target/point_stereo_match.cpp src/target/rbf_network.cpp PROPERTIES COMPILE_OPTIONS
                             -fopenmp-simd)

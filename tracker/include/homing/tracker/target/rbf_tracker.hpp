@@ -3,14 +3,15 @@
 // designated pixel becomes a feature vector (profile_features.hpp) and the first neuron
 // of an RBF network (rbf_network.hpp), with automatic counter-examples: the regions of
 // the region of search at least counter_example_px from it (clutter), so that the
-// neuron's field stops short of its surroundings and only the target's own few pixels fire. Each frame every region within the region of search
-// about the last position is extracted; the hits are the (position, neuron) firings, the
-// network's response. The target is where the response is strongest (the smallest
-// distance over field, the firing positions about it averaged). The learning policy: a
-// response between the weak and strong thresholds (3 and 10 hits) teaches a new neuron
-// at the new position (the target's look changes with range and angle), with its own
-// counter-examples; under the weak threshold the target is lost and the configured
-// reaction follows: enlarge the region of search (up to a limit), stop, or back up.
+// neuron's field stops short of its surroundings and only the target's own few pixels
+// fire. Each frame every region within the region of search about the last position is
+// extracted; the hits are the (position, neuron) firings, the network's response. The
+// target is where the response is strongest (the smallest distance over field, the
+// firing positions about it averaged). The learning policy: a response between the weak
+// and strong thresholds (3 and 10 hits) teaches a new neuron at the new position (the
+// target's look changes with range and angle), with its own counter-examples; under the
+// weak threshold the target is lost and the configured reaction follows: enlarge the
+// region of search (up to a limit), stop, or back up.
 #include <expected>
 #include <string>
 #include <string_view>

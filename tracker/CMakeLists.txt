@@ -17,6 +17,7 @@ homing_library(NAME tracker
     src/target/rbf_network.cpp
     src/target/rbf_tracker.cpp
     src/target/template_warp.cpp
+    src/target/two_feature_range.cpp
     src/target/visual_target_tracker.cpp
     src/vo/features.cpp
     src/vo/patch_match.cpp

@@ -8,6 +8,7 @@
 
 #include "homing/core/so3.hpp"
 #include "homing/servo/approach_planner.hpp"
+#include "homing/servo/proportional_steering.hpp"
 #include "homing/servo/servo_law.hpp"
 
 namespace homing::servo {
@@ -102,6 +103,17 @@ TEST(ApproachPlanner, LimitTwistKeepsTheDirection) {
   EXPECT_NEAR(l.head<3>().norm(), 0.01, 1e-15);
   EXPECT_LT((l.normalized() - v.normalized()).norm(), 1e-15);
   EXPECT_EQ(LimitTwist(v, 1.0, 1.0), v);
+}
+
+// Seed 003's law: the mean offset of the features times k1 k2. Two features 30 px and
+// 50 px right of a 320 px frame's centre (159.5), k2 = 1.5 mrad per px, k1 = 0.5:
+// alpha = 0.5 * 1.5e-3 * 40 = 0.03 rad, to the right; none without features.
+TEST(ProportionalSteering, SteersTowardTheFeaturesCentroid) {
+  const core::Vec2 f[] = {{189.5, 100.0}, {209.5, 140.0}};
+  EXPECT_NEAR(ProportionalSteeringRad(f, 159.5, 0.5, 1.5e-3), 0.03, 1e-12);
+  const core::Vec2 left[] = {{59.5, 120.0}};
+  EXPECT_NEAR(ProportionalSteeringRad(left, 159.5, 1.0, 1e-3), -0.1, 1e-12);
+  EXPECT_EQ(ProportionalSteeringRad({}, 159.5, 1.0, 1e-3), 0.0);
 }
 
 }  // namespace

@@ -12,6 +12,7 @@
 #include "homing/tracker/target/profile_features.hpp"
 #include "homing/tracker/target/rbf_network.hpp"
 #include "homing/tracker/target/rbf_tracker.hpp"
+#include "homing/tracker/target/two_feature_range.hpp"
 
 namespace homing::tracker::target {
 namespace {
@@ -195,6 +196,37 @@ TEST(RbfTracker, BadParametersAndStartsAreErrors) {
   const cv::Mat img = Terrain(60, 80, 1);
   EXPECT_FALSE(RbfTracker::Start(img, core::Vec2(2, 2), {}).has_value());  // the region leaves the frame
   EXPECT_FALSE(ParseLostReaction("panic").has_value());
+}
+
+// D* against a pinhole's exact projection: features 0.4 m apart, designated at 8 m,
+// seen from 8 m down to 1 m (f = 600 px, k2 = 1 / f at the centre). A pinhole's pixels
+// are linear in tan, not in angle, so C / (x2 - x1) stays within 0.5 % while the angle
+// form A / tan(k2 (x2 - x1)) reads short by the tan's growth: A / tan(a / d) exactly
+// (5.3 % at 1 m, where the pair spans 23 deg; seed 003: k2 is not constant off-centre).
+TEST(TwoFeatureRange, DistanceFromTheFeaturesSeparation) {
+  const double f = 600.0, a = 0.4, k2 = 1.0 / f;
+  auto separation = [&](double d) { return f * a / d; };  // x2 - x1 of points at +-a/2
+  const auto r = TwoFeatureRange::Designate(8.0, separation(8.0), k2);
+  ASSERT_TRUE(r) << r.error();
+  for (double d : {8.0, 6.0, 4.0, 2.0, 1.0}) {
+    EXPECT_NEAR(*r->DistanceM(separation(d)), 8.0 * std::tan(a / 8.0) / std::tan(a / d), 1e-9) << d;
+    EXPECT_NEAR(*r->SmallAngleDistanceM(separation(d)), d, 0.005 * d) << d;
+  }
+  EXPECT_NEAR(r->C(), 8.0 * std::tan(k2 * separation(8.0)) * f, 1e-9);
+  EXPECT_FALSE(r->DistanceM(0.0).has_value());
+  EXPECT_FALSE(TwoFeatureRange::Designate(8.0, -30.0, k2).has_value());  // right feature left of the left one
+  EXPECT_FALSE(TwoFeatureRange::Designate(0.0, 30.0, k2).has_value());
+}
+
+// dY follows the roll: a level pair 100 px apart seen with 3 deg of roll has dY = 100 tan 3
+// deg, residual 0; a feature that jumped 6 px down leaves a 6 px residual.
+TEST(TwoFeatureRange, RollResidualFlagsAJump) {
+  const double roll = 3.0 * 3.14159265358979 / 180.0;
+  const core::Vec2 p1(100, 120), p2(200, 120 + 100 * std::tan(roll));
+  const auto g = MeasureTwoFeatures(p1, p2, roll);
+  EXPECT_NEAR(g.dx_px, 100.0, 1e-12);
+  EXPECT_NEAR(g.roll_residual_px, 0.0, 1e-9);
+  EXPECT_NEAR(MeasureTwoFeatures(p1, p2 + core::Vec2(0, 6), roll).roll_residual_px, 6.0, 1e-9);
 }
 
 }  // namespace

@@ -115,6 +115,14 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
           });
         });
   }
+  if (const auto* p = std::get_if<hs::NnDriveConfig>(&scenario)) {
+    return Report(hs::RunNnDrive(*p), out_dir, hs::WriteNnDriveOutputs, hs::NnDriveSummaryJson,
+                  "summary.json, runs.csv, frames.csv", [](const auto& r) {
+                    // every run of the seed's best extractor reaches the rock
+                    return std::all_of(r.runs.begin(), r.runs.end(),
+                                       [](const auto& run) { return run.extractor != "HVMean" || run.reached_target; });
+                  });
+  }
   if (const auto* p = std::get_if<hs::VoImagesConfig>(&scenario)) {
     return Report(
         hs::RunVoImages(*p), out_dir, hs::WriteVoImagesOutputs, hs::VoImagesSummaryJson,

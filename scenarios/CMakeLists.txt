@@ -22,6 +22,9 @@ homing_library(NAME scenarios
     src/rover_rig.cpp
     src/hazcam_rig.cpp
     src/rover_scenario_file.cpp
+    src/nn_drive.cpp
+    src/nn_drive_file.cpp
+    src/nn_drive_outputs.cpp
     src/rover_slopes.cpp
     src/run_summary.cpp
     src/scenario_file.cpp

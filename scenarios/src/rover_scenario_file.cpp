@@ -265,6 +265,10 @@ std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, 
 
 }  // namespace
 
+std::expected<void, core::InputError> ReadRoverWorld(const YamlFields& root, sim::RoverWorldParams& world) {
+  return ReadWorld(root, world);
+}
+
 // vo: {...} (tracker/vo/visual_odometry.hpp); absent keys keep their defaults.
 std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, tracker::vo::VoParams& p) {
   auto vo = root.Child("vo");

@@ -18,6 +18,8 @@ std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFi
 std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFields& root);
 std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFields& root);
 std::expected<VoImagesConfig, core::InputError> ParseVoImages(const YamlFields& root);
+// world: {...}, the rover world of the rover kinds and nn_tracker.
+std::expected<void, core::InputError> ReadRoverWorld(const YamlFields& root, sim::RoverWorldParams& world);
 // vo: {...}, the visual odometry's settings of the rover kinds and vo_images.
 std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, tracker::vo::VoParams& params);
 

@@ -9,6 +9,7 @@
 #include <algorithm>
 
 #include "homing/scenarios/yaml_fields.hpp"
+#include "nn_drive_file.hpp"
 #include "rover_scenario_file.hpp"
 #include "target_file.hpp"
 
@@ -453,9 +454,10 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
   if (kind.empty())
-    return std::unexpected(root->ErrorAt("kind",
-                                         "missing (one of: closed_loop, open_loop, translation_sweep, sequence, "
-                                         "point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images)"));
+    return std::unexpected(
+        root->ErrorAt("kind",
+                      "missing (one of: closed_loop, open_loop, translation_sweep, sequence, "
+                      "point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images, nn_tracker)"));
   if (kind == "open_loop") {
     auto c = ParseOpenLoop(*root);
     if (!c) return std::unexpected(c.error());
@@ -501,15 +503,21 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
+  if (kind == "nn_tracker") {
+    auto c = ParseNnDrive(*root);
+    if (!c) return std::unexpected(c.error());
+    return Scenario{*c};
+  }
   if (kind == "point_approach") {
     auto c = ParsePointApproach(*root);
     if (!c) return std::unexpected(c.error());
     return Scenario{*c};
   }
   return std::unexpected(root->ErrorAt(
-      "kind", fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
-                          "sequence, point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images)",
-                          kind)));
+      "kind",
+      fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
+                  "sequence, point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images, nn_tracker)",
+                  kind)));
 }
 
 Scenario DefaultScenario() {

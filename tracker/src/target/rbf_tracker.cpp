@@ -2,8 +2,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <optional>
 
 #include <fmt/core.h>
+#include <opencv2/imgproc.hpp>
 
 namespace homing::tracker::target {
 
@@ -84,26 +86,51 @@ std::expected<RbfTracker, std::string> RbfTracker::Start(const cv::Mat& grey, co
   return t;
 }
 
-RbfUpdate RbfTracker::Update(const cv::Mat& grey) {
-  const ProfileImage image(grey);
+namespace {
+
+// The responses of every region of a (2r + 1)^2 search, the strongest's index (-1: none).
+struct Search {
+  int side = 0, best = -1;
+  std::vector<RbfNetwork::Response> response;
+  std::optional<double> Ratio(int i, int j) const {
+    if (i < 0 || j < 0 || i >= side || j >= side || response[j * side + i].firing == 0) return std::nullopt;
+    return response[j * side + i].best_ratio;
+  }
+};
+
+// A parabola's vertex through three ratios (the middle the least), within half a pixel.
+double Vertex(std::optional<double> lo, double mid, std::optional<double> hi) {
+  if (!lo || !hi) return 0.0;
+  const double curvature = *lo - 2.0 * mid + *hi;
+  return curvature > 1e-9 ? std::clamp(0.5 * (*lo - *hi) / curvature, -0.5, 0.5) : 0.0;
+}
+
+}  // namespace
+
+RbfUpdate RbfTracker::Update(const cv::Mat& grey, double scale) {
+  // The frame reduced by the target's growth, so that its regions look as designated.
+  cv::Mat reduced;
+  const double s = std::clamp(scale, 1.0, 8.0);
+  if (s > 1.0) cv::resize(grey, reduced, cv::Size(), 1.0 / s, 1.0 / s, cv::INTER_AREA);
+  const ProfileImage image(s > 1.0 ? reduced : grey);
   RbfUpdate u;
   u.search_radius_px = radius_px_, u.reaction = params_.lost_reaction;
-  const core::Vec2 corner = center_px_ - HalfRegion();
-  const int x0 = static_cast<int>(std::lround(corner.x())), y0 = static_cast<int>(std::lround(corner.y()));
-  // Every region in the region of search: its response.
-  const int side = 2 * radius_px_ + 1;
-  std::vector<RbfNetwork::Response> response(static_cast<std::size_t>(side) * side);
+  const core::Vec2 corner = (center_px_ + core::Vec2::Constant(0.5)) / s - core::Vec2::Constant(0.5) - HalfRegion();
+  const int x0 = static_cast<int>(std::lround(corner.x())) - radius_px_;
+  const int y0 = static_cast<int>(std::lround(corner.y())) - radius_px_;
+  Search search{2 * radius_px_ + 1, -1, {}};
+  search.response.resize(static_cast<std::size_t>(search.side) * search.side);
   std::vector<float> v;
-  int best = -1;
-  for (int j = 0; j < side; ++j)
-    for (int i = 0; i < side; ++i) {
-      if (!FeatureAt(image, x0 - radius_px_ + i, y0 - radius_px_ + j, v)) continue;
+  for (int j = 0; j < search.side; ++j)
+    for (int i = 0; i < search.side; ++i) {
+      if (!FeatureAt(image, x0 + i, y0 + j, v)) continue;
       const auto r = network_.Respond(v.data(), 1);
-      response[j * side + i] = r;
-      u.hits += r.firing, u.firing_positions += r.firing > 0;
-      if (r.firing > 0 && (best < 0 || r.best_ratio < response[best].best_ratio)) best = j * side + i;
+      search.response[j * search.side + i] = r;
+      u.hits += r.firing > 0, u.firing_neurons += r.firing;
+      if (r.firing > 0 && (search.best < 0 || r.best_ratio < search.response[search.best].best_ratio))
+        search.best = j * search.side + i;
     }
-  u.found = u.hits >= params_.weak_hits && best >= 0;
+  u.found = u.hits >= params_.weak_hits && search.best >= 0;
   if (!u.found) {
     if (params_.lost_reaction == LostReaction::kEnlargeSearch)
       radius_px_ =
@@ -111,23 +138,17 @@ RbfUpdate RbfTracker::Update(const cv::Mat& grey) {
     u.center_px = center_px(), u.neurons = network_.Count(1);
     return u;
   }
-  // The firing positions within the counter-examples' distance of the strongest, averaged
-  // with weights 1 - distance / field: the response's centre.
-  const int bi = best % side, bj = best / side, reach = params_.counter_example_px;
-  double sw = 0.0, sx = 0.0, sy = 0.0;
-  for (int j = std::max(0, bj - reach); j <= std::min(side - 1, bj + reach); ++j)
-    for (int i = std::max(0, bi - reach); i <= std::min(side - 1, bi + reach); ++i) {
-      const auto& r = response[j * side + i];
-      if (r.firing == 0) continue;
-      const double w = std::max(1e-6, 1.0 - double(r.best_ratio));
-      sw += w, sx += w * i, sy += w * j;
-    }
-  const core::Vec2 corner_px(x0 - radius_px_ + sx / sw, y0 - radius_px_ + sy / sw);
-  center_px_ = corner_px + HalfRegion();
+  // The strongest response (the least distance over field), to subpixel by a parabola
+  // through it and its neighbours each way where they fire.
+  const int bi = search.best % search.side, bj = search.best / search.side;
+  const double mid = search.response[search.best].best_ratio;
+  const core::Vec2 found(x0 + bi + Vertex(search.Ratio(bi - 1, bj), mid, search.Ratio(bi + 1, bj)),
+                         y0 + bj + Vertex(search.Ratio(bi, bj - 1), mid, search.Ratio(bi, bj + 1)));
+  center_px_ = (found + HalfRegion() + core::Vec2::Constant(0.5)) * s - core::Vec2::Constant(0.5);
+  scale_ = s;
   radius_px_ = params_.search_radius_px;
   if (u.hits < params_.strong_hits)  // seed 003: between the thresholds, learn the new look
-    u.learned =
-        Teach(image, static_cast<int>(std::lround(corner_px.x())), static_cast<int>(std::lround(corner_px.y())), true);
+    u.learned = Teach(image, static_cast<int>(std::lround(found.x())), static_cast<int>(std::lround(found.y())), true);
   u.center_px = center_px(), u.neurons = network_.Count(1);
   return u;
 }

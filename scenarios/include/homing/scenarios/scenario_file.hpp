@@ -7,6 +7,7 @@
 
 #include "homing/core/input_error.hpp"
 #include "homing/scenarios/closed_loop.hpp"
+#include "homing/scenarios/nn_drive.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
@@ -19,9 +20,9 @@
 
 namespace homing::scenarios {
 
-using Scenario =
-    std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig, ClosedLoopConfig,
-                 RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig, RoverImagesConfig, VoImagesConfig>;
+using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig,
+                              ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig,
+                              RoverImagesConfig, VoImagesConfig, NnDriveConfig>;
 
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
 

@@ -5,9 +5,9 @@
 // the region of search at least counter_example_px from it (clutter), so that the
 // neuron's field stops short of its surroundings and only the target's own few pixels
 // fire. Each frame every region within the region of search about the last position is
-// extracted; the hits are the (position, neuron) firings, the network's response. The
-// target is where the response is strongest (the smallest distance over field, the
-// firing positions about it averaged). The learning policy: a response between the weak
+// extracted; the hits are the regions the network recognizes (any neuron fires), its
+// response. The target is where the response is strongest (the least distance over
+// field), to subpixel by a parabola through its neighbours. The learning policy: a response between the weak
 // and strong thresholds (3 and 10 hits) teaches a new neuron at the new position (the
 // target's look changes with range and angle), with its own counter-examples; under the
 // weak threshold the target is lost and the configured reaction follows: enlarge the
@@ -43,10 +43,10 @@ struct RbfTrackerParams {
 };
 
 struct RbfUpdate {
-  bool found = false;                         // hits >= weak_hits
-  core::Vec2 center_px = core::Vec2::Zero();  // the target (the last position when lost)
-  int hits = 0;                               // (position, neuron) firings in the region of search
-  int firing_positions = 0;
+  bool found = false;                                    // hits >= weak_hits
+  core::Vec2 center_px = core::Vec2::Zero();             // the target (the last position when lost)
+  int hits = 0;                                          // the regions of the region of search the network recognizes
+  int firing_neurons = 0;                                // (region, neuron) firings
   bool learned = false;                                  // a neuron was committed this frame
   int neurons = 0;                                       // the target's neurons after this frame
   int search_radius_px = 0;                              // searched this frame
@@ -58,11 +58,15 @@ class RbfTracker {
   // Trains the first neuron at center_px of a grey frame (CV_8U or CV_32F).
   static std::expected<RbfTracker, std::string> Start(const cv::Mat& grey, const core::Vec2& center_px,
                                                       const RbfTrackerParams& params);
-  RbfUpdate Update(const cv::Mat& grey);
+  // scale: how much larger the target looks than when designated (e.g. D0 / D* from two
+  // features, or a range from elsewhere; 1: unknown). The frame is reduced by it before
+  // its regions are extracted, so that the neurons keep seeing the target at about its
+  // designated size (seed 001's template scale, eq. 6, applied to the network's input).
+  RbfUpdate Update(const cv::Mat& grey, double scale = 1.0);
 
   // The designated point's estimate: the region's centre plus the designation's offset
   // from it (the region sits on whole pixels).
-  core::Vec2 center_px() const { return center_px_ + offset_px_; }
+  core::Vec2 center_px() const { return center_px_ + scale_ * offset_px_; }
   const RbfNetwork& network() const { return network_; }
   const RbfTrackerParams& params() const { return params_; }
 
@@ -79,6 +83,7 @@ class RbfTracker {
   RbfNetwork network_;
   core::Vec2 center_px_ = core::Vec2::Zero();  // the region's centre
   core::Vec2 offset_px_ = core::Vec2::Zero();  // the designated pixel from the first region's centre
+  double scale_ = 1.0;                         // the last update's
   int radius_px_ = 0;
 };
 

@@ -203,13 +203,15 @@ NnDriveFrame Measure(int k, const PointTrack::Result& a, const PointTrack::Resul
   return f;
 }
 
-// The command of one frame (steering and the signed step) carried out with slip and the
-// heading error.
-void Move(Drive& drive, double steer_rad, double step_m, std::mt19937_64& rng, const NnDriveSurface& s,
-          const NnDriveConfig& c) {
+// The command of one frame (the steering angle and the signed step) carried out with slip
+// and the heading error: a bicycle model of the wheelbase, the heading turning by
+// step tan(alpha) / wheelbase (alpha > 0 turns right: the counter-clockwise heading falls).
+void Move(Drive& drive, double steer_rad, double step_m, double wheelbase_m, std::mt19937_64& rng,
+          const NnDriveSurface& s, const NnDriveConfig& c) {
   std::normal_distribution<double> slip(s.slip_mean, s.slip_sigma), heading(0.0, c.heading_sigma_deg * kDeg);
-  drive.heading += -steer_rad + heading(rng);  // alpha > 0 turns right: the heading (counter-clockwise) falls
+  const double alpha = std::clamp(steer_rad, -c.max_steering_deg * kDeg, c.max_steering_deg * kDeg);
   const double moved = (1.0 - std::clamp(slip(rng), 0.0, 1.0)) * step_m;
+  drive.heading += -moved * std::tan(alpha) / wheelbase_m + heading(rng);
   drive.x += moved * std::cos(drive.heading), drive.y += moved * std::sin(drive.heading);
   drive.wheel_m += std::abs(step_m), drive.true_m += std::abs(moved);
 }
@@ -260,7 +262,7 @@ NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, co
   double update_ms = 0.0, step = c.speed_m_s / c.frame_rate_hz, scale = 1.0;
   int lost_run = 0;
   for (int k = 1; k <= c.max_frames; ++k) {
-    Move(drive, steer, step, rng, s, c);
+    Move(drive, steer, step, world.params().body.wheelbase_m, rng, s, c);
     const SE3 sMr = world.SettledPose(drive.x, drive.y, drive.heading);
     const cv::Mat img = cam.Frame(world, sMr, out.seed, k);
     const auto t0 = std::chrono::steady_clock::now();
@@ -330,7 +332,8 @@ std::expected<void, std::string> NnDriveConfig::Validate() const {
     return std::unexpected(std::string("ncc: template_px odd in 5..101, min_score in (-1, 1)"));
   for (auto [name, v, lo, hi] : {std::tuple{"frame_rate_hz", frame_rate_hz, 0.1, 100.0},
                                  {"speed_m_s", speed_m_s, 0.001, 5.0},
-                                 {"k1", k1, 0.0, 10.0},
+                                 {"k1", k1, 0.0, 100.0},
+                                 {"max_steering_deg", max_steering_deg, 1.0, 60.0},
                                  {"start_distance_m", start_distance_m, 0.5, 100.0},
                                  {"start_bearing_deg", start_bearing_deg, 0.0, 30.0},
                                  {"goal_distance_m", goal_distance_m, 0.2, 100.0},

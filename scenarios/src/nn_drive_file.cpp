@@ -30,12 +30,13 @@ std::expected<void, core::InputError> ReadCamera(const YamlFields& root, Forward
 std::expected<void, core::InputError> ReadDrive(const YamlFields& root, NnDriveConfig& c) {
   auto d = root.Child("drive");
   if (!d) return std::unexpected(d.error());
-  HOMING_TRY(
-      d->AllowOnly({"frame_rate_hz", "speed_m_s", "k1", "start_distance_m", "start_bearing_deg", "goal_distance_m",
-                    "goal_tolerance_m", "heading_sigma_deg", "max_frames", "feature_half_separation_m"}));
+  HOMING_TRY(d->AllowOnly({"frame_rate_hz", "speed_m_s", "k1", "max_steering_deg", "start_distance_m",
+                           "start_bearing_deg", "goal_distance_m", "goal_tolerance_m", "heading_sigma_deg",
+                           "max_frames", "max_lost_frames", "feature_half_separation_m"}));
   for (auto [key, v] : {std::pair{"frame_rate_hz", &c.frame_rate_hz},
                         {"speed_m_s", &c.speed_m_s},
                         {"k1", &c.k1},
+                        {"max_steering_deg", &c.max_steering_deg},
                         {"start_distance_m", &c.start_distance_m},
                         {"start_bearing_deg", &c.start_bearing_deg},
                         {"goal_distance_m", &c.goal_distance_m},
@@ -106,9 +107,9 @@ core::InputError AtField(const YamlFields& root, const std::string& m) {
   const std::string first = m.substr(0, m.find_first_of(" :"));
   for (const char* section : {"rbf", "camera", "surfaces", "extractors", "ncc", "world"})
     if (first.starts_with(section)) return root.ErrorAt(section, m, true);
-  for (const char* key :
-       {"frame_rate_hz", "speed_m_s", "k1", "start_distance_m", "start_bearing_deg", "goal_distance_m",
-        "goal_tolerance_m", "heading_sigma_deg", "max_frames", "feature_half_separation_m"})
+  for (const char* key : {"frame_rate_hz", "speed_m_s", "k1", "max_steering_deg", "start_distance_m",
+                          "start_bearing_deg", "goal_distance_m", "goal_tolerance_m", "heading_sigma_deg", "max_frames",
+                          "max_lost_frames", "feature_half_separation_m"})
     if (first == key) {
       if (auto d = root.Child("drive"); d && std::ranges::count(d->Keys(), std::string(key)) > 0)
         return d->ErrorAt(key, m);

@@ -56,7 +56,8 @@ struct NnDriveConfig {
   double ncc_min_score = 0.7;  // the score under which the target is lost (seed 001)
   double frame_rate_hz = 5.0;
   double speed_m_s = 0.15;
-  double k1 = 0.5;                          // the steering gain (seed 003's k1)
+  double k1 = 2.0;                          // the steering gain (seed 003 k1)
+  double max_steering_deg = 30.0;           // the steering angle limit (a bicycle model of the wheelbase)
   double start_distance_m = 6.0;            // camera to the features' centroid, horizontal
   double start_bearing_deg = 6.0;           // each run starts with the rock up to this off its heading
   double goal_distance_m = 1.2;             // the drive ends when D* reaches it

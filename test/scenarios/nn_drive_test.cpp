@@ -1,0 +1,96 @@
+// Seed 003's continuous drive in short: one run on hard ground and one on the sandy
+// slope from 3.5 m, HVMean and NCC; the RBF tracker reaches the rock on both, the
+// features within a few pixels of their true projections, D* at the goal within the
+// tolerance of the true distance, and on the slope the encoders overstate the distance
+// by the slip while vision does not. The scenario file's errors name their field.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "homing/scenarios/nn_drive.hpp"
+#include "homing/scenarios/scenario_file.hpp"
+#include "test_dir.hpp"
+
+namespace homing::scenarios {
+namespace {
+
+NnDriveConfig ShortDrive() {
+  NnDriveConfig c;
+  c.world.terrain.size_m = 16.0;
+  sim::RockPlacement rock;
+  rock.rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
+  rock.rock.bumpiness = 0.15, rock.rock.seed = 3;
+  c.world.rocks = {rock};
+  c.start_distance_m = 3.5;
+  c.extractors = {"HVMean", "NCC"};
+  c.surfaces = {{"hard", models::TerrainType::kFlat, 0.0, 0.0, 0.01, 1},
+                {"sandy_slope", models::TerrainType::kShallowIncline, 8.0, 0.25, 0.05, 1}};
+  return c;
+}
+
+TEST(NnDrive, TheRbfTrackerSteersToTheRockAndSeesTheSlip) {
+  const auto campaign = RunNnDrive(ShortDrive());
+  ASSERT_TRUE(campaign) << campaign.error().ToString();
+  ASSERT_EQ(campaign->runs.size(), 4u);
+  for (const auto& r : campaign->runs) {
+    std::printf("%s %s: %zu frames, %d lost, %d neurons, end %s at %.2f m (D* %.2f), slip %.1f %%\n",
+                r.extractor.c_str(), r.surface.c_str(), r.frames.size(), r.lost_frames, r.neurons, r.end_reason.c_str(),
+                r.final_true_distance_m, r.final_d_star_m, r.slip_pct_mean);
+    if (r.extractor != "HVMean") continue;
+    EXPECT_TRUE(r.reached_target) << r.surface << ": " << r.end_reason;
+    EXPECT_LT(std::abs(r.final_true_distance_m - 1.2), 0.3);
+    double worst = 0.0;
+    for (const auto& f : r.frames) worst = std::max({worst, f.error1_px, f.error2_px});
+    EXPECT_LT(worst, 5.0) << r.surface;  // wrong_px: never wrong on the way
+    EXPECT_GE(r.neurons, 2);             // one per feature at least
+  }
+  // The slope: a quarter of each step slips; the encoders count it, D* does not.
+  const auto& slope = campaign->runs[1];
+  ASSERT_EQ(slope.surface, "sandy_slope");
+  const auto& end = slope.frames.back();
+  EXPECT_NEAR(slope.slip_pct_mean, 25.0, 5.0);
+  EXPECT_GT(end.wheel_distance_m, 1.2 * end.true_travelled_m);
+  EXPECT_NEAR(end.vision_distance_m, end.true_travelled_m, 0.15 * end.true_travelled_m);
+  const auto j = nlohmann::json::parse(NnDriveSummaryJson(*campaign));
+  EXPECT_EQ(j["kind"], "nn_tracker");
+  ASSERT_EQ(j["extractors"].size(), 4u);
+  for (const char* key : {"name", "run", "frames", "lost", "neurons", "reached_target"})
+    EXPECT_TRUE(j["extractors"][0].contains(key)) << key;
+  EXPECT_EQ(j["table"][0]["name"], "HVMean");
+  EXPECT_TRUE(j["table"][0]["hits_flag_loss"].contains("recall"));
+}
+
+TEST(NnDrive, ScenarioFileErrorsNameTheField) {
+  const testutil::TestDir dir("nn_drive_yaml");
+  auto load = [&](const std::string& text) {
+    std::ofstream(dir / "s.yaml") << text;
+    return LoadScenario(dir / "s.yaml");
+  };
+  auto ok = load("kind: nn_tracker\nextractors: [HV, NCC]\nrbf: {lost_reaction: stop}\ndrive: {k1: 0.3}\n");
+  ASSERT_TRUE(ok) << ok.error().ToString();
+  const auto& c = std::get<NnDriveConfig>(*ok);
+  EXPECT_EQ(c.extractors.size(), 2u);
+  EXPECT_EQ(c.rbf.lost_reaction, tracker::target::LostReaction::kStop);
+  EXPECT_EQ(c.k1, 0.3);
+  auto speed = load("kind: nn_tracker\ndrive:\n  k1: 0.3\n  speed_m_s: -1\n");
+  ASSERT_FALSE(speed);
+  EXPECT_EQ(speed.error().field, "drive.speed_m_s");
+  EXPECT_EQ(speed.error().line, 4);
+  auto reaction = load("kind: nn_tracker\nrbf:\n  lost_reaction: panic\n");
+  ASSERT_FALSE(reaction);
+  EXPECT_EQ(reaction.error().field, "rbf.lost_reaction");
+  auto extractor = load("kind: nn_tracker\nextractors: [HVMax]\n");
+  ASSERT_FALSE(extractor);
+  EXPECT_EQ(extractor.error().field, "extractors");
+  auto typo = load("kind: nn_tracker\ndrive: {speed: 1}\n");
+  ASSERT_FALSE(typo);
+  EXPECT_EQ(typo.error().field, "drive.speed");
+  auto terrain = load("kind: nn_tracker\nsurfaces:\n  - {name: mud, terrain: swamp}\n");
+  ASSERT_FALSE(terrain);
+  EXPECT_EQ(terrain.error().field, "surfaces[0].terrain");
+}
+
+}  // namespace
+}  // namespace homing::scenarios

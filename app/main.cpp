@@ -10,6 +10,7 @@
 
 #include "homing/bench/closedloop_bench.hpp"
 #include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
+#include "homing/bench/rbf_bench.hpp"
 #include "homing/bench/render_bench.hpp"
 #include "homing/bench/visp_peers.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/vo_bench.hpp"
@@ -172,12 +173,13 @@ int RunBench(const std::string& name, const std::string& out_dir, const homing::
   if (name == "closedloop") return report(homing::bench::RunClosedLoopBench(out_dir));
   if (name == "vtt") return report(homing::bench::RunVttBench(out_dir));
   if (name == "vo") return report(homing::bench::RunVoBench(out_dir));
+  if (name == "rbf") return report(homing::bench::RunRbfBench(out_dir));
 #ifdef HOMING_HAVE_EDGE_BENCH
   if (name == "edge") return report(homing::bench::RunEdgeBench(out_dir, edge));
-  constexpr const char* kAvailable = "render, closedloop, vtt, vo, edge";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, edge";
 #else
   (void)edge;  // edge needs the ViSP peer (HOMING_WITH_VISP)
-  constexpr const char* kAvailable = "render, closedloop, vtt, vo";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf";
 #endif
   fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: {})\n", name, kAvailable);
   return hs::kExitUsage;

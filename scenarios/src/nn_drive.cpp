@@ -4,8 +4,10 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <numbers>
+#include <optional>
 #include <random>
 #include <tuple>
 
@@ -63,6 +65,36 @@ struct ForwardCamera {
   sim::RenderOutput buffers;
 };
 
+// One frame as the trackers see it, built once and shared by both features: reduced by
+// the target's growth (scale: D0 / D*, 1 unknown) with its prefix sums for the RBF
+// trackers, reduced in [0, 1] floats for NCC.
+class TrackFrame {
+ public:
+  TrackFrame(const cv::Mat& grey8, double scale) : grey8_(grey8), scale_(std::clamp(scale, 1.0, 8.0)) {}
+  double scale() const { return scale_; }
+  const tracker::target::RbfFrame& Rbf() {
+    if (!rbf_) rbf_.emplace(grey8_, scale_);
+    return *rbf_;
+  }
+  const cv::Mat& NccFloat() {
+    if (ncc_.empty()) {
+      cv::Mat f;
+      grey8_.convertTo(f, CV_32F, 1.0 / 255.0);
+      if (scale_ > 1.0)
+        cv::resize(f, ncc_, cv::Size(), 1.0 / scale_, 1.0 / scale_, cv::INTER_AREA);
+      else
+        ncc_ = f;
+    }
+    return ncc_;
+  }
+
+ private:
+  const cv::Mat& grey8_;
+  double scale_;
+  std::optional<tracker::target::RbfFrame> rbf_;
+  cv::Mat ncc_;
+};
+
 // One designated feature through the tracker under test.
 class PointTrack {
  public:
@@ -72,15 +104,14 @@ class PointTrack {
     Vec2 px = Vec2::Zero();
     int hits = 0, neurons = 0;
   };
-  // scale: D0 / D* (how much the target has grown since the designation; 1 unknown).
-  virtual Result Update(const cv::Mat& grey8, double scale) = 0;
+  virtual Result Update(TrackFrame& frame) = 0;
 };
 
 class RbfPoint final : public PointTrack {
  public:
   explicit RbfPoint(tracker::target::RbfTracker t) : t_(std::move(t)) {}
-  Result Update(const cv::Mat& grey8, double scale) override {
-    const auto u = t_.Update(grey8, scale);
+  Result Update(TrackFrame& frame) override {
+    const auto u = t_.Update(frame.Rbf());
     return {u.found, u.center_px, u.hits, u.neurons};
   }
 
@@ -94,11 +125,12 @@ class RbfPoint final : public PointTrack {
 class NccPoint final : public PointTrack {
  public:
   NccPoint(const cv::Mat& grey8, const Vec2& px, const NnDriveConfig& c) : px_(px), c_(c) {
-    templ_ = Cut(Reduced(grey8, 1.0), px_);
+    TrackFrame first(grey8, 1.0);
+    templ_ = Cut(first.NccFloat(), px_);
   }
-  Result Update(const cv::Mat& grey8, double scale) override {
-    const double s = std::clamp(scale, 1.0, 8.0);
-    const cv::Mat f = Reduced(grey8, s);
+  Result Update(TrackFrame& frame) override {
+    const double s = frame.scale();
+    const cv::Mat& f = frame.NccFloat();
     tracker::target::NccParams p;
     p.search_px = 2 * c_.rbf.search_radius_px + c_.ncc_template_px, p.levels = 1;
     p.subpixel = tracker::target::NccParams::Subpixel::kBiquadratic;
@@ -111,13 +143,6 @@ class NccPoint final : public PointTrack {
   }
 
  private:
-  static cv::Mat Reduced(const cv::Mat& grey8, double s) {
-    cv::Mat f, r;
-    grey8.convertTo(f, CV_32F, 1.0 / 255.0);
-    if (s <= 1.0) return f;
-    cv::resize(f, r, cv::Size(), 1.0 / s, 1.0 / s, cv::INTER_AREA);
-    return r;
-  }
   cv::Mat Cut(const cv::Mat& f, const Vec2& at) const {
     cv::Mat t;
     cv::getRectSubPix(f, cv::Size(c_.ncc_template_px, c_.ncc_template_px), cv::Point2f(at.x(), at.y()), t);
@@ -235,7 +260,18 @@ std::expected<RunSetup, core::Error> Setup(const NnDriveConfig& c, const NnDrive
   return RunSetup{std::move(*world), d};
 }
 
-NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, const std::string& extractor) {
+// Keeps the frame and its true projections when recording.
+void Record(NnDriveRecording* record, const cv::Mat& img, const ForwardCamera& cam, const SE3& sMr,
+            const Designation& d) {
+  if (!record) return;
+  const Vec2 none = Vec2::Constant(std::numeric_limits<double>::quiet_NaN());
+  record->frames.push_back(img);
+  record->true1_px.push_back(cam.Project(sMr, d.p1_s).value_or(none));
+  record->true2_px.push_back(cam.Project(sMr, d.p2_s).value_or(none));
+}
+
+NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, const std::string& extractor,
+                  NnDriveRecording* record = nullptr) {
   const NnDriveSurface& s = c.surfaces[surface_index];
   NnDriveRun out;
   out.extractor = extractor, out.surface = s.name, out.run = run;
@@ -255,6 +291,9 @@ NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, co
   auto t1 = MakeTrack(extractor, first, d->px1, c), t2 = MakeTrack(extractor, first, d->px2, c);
   if (!range || !t1 || !t2)
     return out.end_reason = "designation: " + (range ? std::string("tracker") : range.error()), out;
+  if (record)
+    record->px1 = d->px1, record->px2 = d->px2, record->designated_distance_m = d->distance_m, record->k2 = k2;
+  Record(record, first, cam, sMr0, *d);
   const PointTrack::Result r1{true, d->px1, 0, 0}, r2{true, d->px2, 0, 0};
   out.frames.push_back(Measure(0, r1, r2, sMr0, cam, *d, *range, drive, nullptr));
   double steer = servo::ProportionalSteeringRad(std::vector<Vec2>{d->px1, d->px2}, cam.pinhole.cx, c.k1, k2);
@@ -265,11 +304,13 @@ NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, co
     Move(drive, steer, step, world.params().body.wheelbase_m, rng, s, c);
     const SE3 sMr = world.SettledPose(drive.x, drive.y, drive.heading);
     const cv::Mat img = cam.Frame(world, sMr, out.seed, k);
+    Record(record, img, cam, sMr, *d);
     const auto t0 = std::chrono::steady_clock::now();
     // The target's growth since the designation, from the last D* (vision only).
     const double last_d = out.frames.back().d_star_m > 0 ? out.frames.back().d_star_m : 0.0;
     scale = last_d > 0 ? std::max(1.0, d->distance_m / last_d) : scale;
-    const auto a = (*t1)->Update(img, scale), b = (*t2)->Update(img, scale);
+    TrackFrame frame(img, scale);
+    const auto a = (*t1)->Update(frame), b = (*t2)->Update(frame);
     update_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     out.frames.push_back(Measure(k, a, b, sMr, cam, *d, *range, drive, &out.frames.back()));
     const NnDriveFrame& f = out.frames.back();
@@ -369,6 +410,18 @@ std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& conf
     out.runs[i] = RunOne(config, tasks[i].surface, tasks[i].run, tasks[i].extractor);
   });
   return out;
+}
+
+std::expected<NnDriveRecording, core::Error> RecordNnDrive(const NnDriveConfig& config, std::size_t surface_index,
+                                                           int run, const std::string& extractor) {
+  if (auto ok = config.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
+  if (surface_index >= config.surfaces.size())
+    return std::unexpected(
+        core::Error::BadInput(fmt::format("surface {} of {}", surface_index, config.surfaces.size())));
+  NnDriveRecording record;
+  record.run = RunOne(config, surface_index, run, extractor, &record);
+  if (record.frames.size() < 2) return std::unexpected(core::Error::Internal("recording: " + record.run.end_reason));
+  return record;
 }
 
 }  // namespace homing::scenarios

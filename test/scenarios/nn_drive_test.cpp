@@ -62,6 +62,32 @@ TEST(NnDrive, TheRbfTrackerSteersToTheRockAndSeesTheSlip) {
   EXPECT_TRUE(j["table"][0]["hits_flag_loss"].contains("recall"));
 }
 
+// A recording holds exactly the frames the drive's trackers saw: replayed through the RBF
+// tracker, sharing one reduced frame between the two features (RbfFrame) as the drive
+// does, they put the features where the drive's frames say, frame by frame.
+TEST(NnDrive, ARecordingReplaysToTheSameTracks) {
+  NnDriveConfig c = ShortDrive();
+  c.extractors = {"HVMean"};
+  const auto rec = RecordNnDrive(c, 0, 0, "HVMean");
+  ASSERT_TRUE(rec) << rec.error().ToString();
+  ASSERT_EQ(rec->frames.size(), rec->run.frames.size());
+  ASSERT_GT(rec->frames.size(), 30u);
+  auto t1 = tracker::target::RbfTracker::Start(rec->frames[0], rec->px1, c.rbf);
+  auto t2 = tracker::target::RbfTracker::Start(rec->frames[0], rec->px2, c.rbf);
+  ASSERT_TRUE(t1 && t2);
+  double scale = 1.0;
+  for (std::size_t k = 1; k < rec->frames.size(); ++k) {
+    const NnDriveFrame& last = rec->run.frames[k - 1];
+    if (last.d_star_m > 0) scale = std::max(1.0, rec->designated_distance_m / last.d_star_m);
+    const tracker::target::RbfFrame frame(rec->frames[k], scale);
+    const auto a = t1->Update(frame), b = t2->Update(frame);
+    ASSERT_NEAR((a.center_px - rec->run.frames[k].p1_px).norm(), 0.0, 1e-9) << "frame " << k;
+    ASSERT_NEAR((b.center_px - rec->run.frames[k].p2_px).norm(), 0.0, 1e-9) << "frame " << k;
+    // The truth kept for scoring is the drive's: its errors are distances to it.
+    EXPECT_NEAR((a.center_px - rec->true1_px[k]).norm(), rec->run.frames[k].error1_px, 1e-9);
+  }
+}
+
 TEST(NnDrive, ScenarioFileErrorsNameTheField) {
   const testutil::TestDir dir("nn_drive_yaml");
   auto load = [&](const std::string& text) {

@@ -105,14 +105,24 @@ double Vertex(std::optional<double> lo, double mid, std::optional<double> hi) {
   return curvature > 1e-9 ? std::clamp(0.5 * (*lo - *hi) / curvature, -0.5, 0.5) : 0.0;
 }
 
+// The frame reduced by the target's growth, so that its regions look as designated.
+cv::Mat Reduced(const cv::Mat& grey, double s) {
+  if (s <= 1.0) return grey;
+  cv::Mat reduced;
+  cv::resize(grey, reduced, cv::Size(), 1.0 / s, 1.0 / s, cv::INTER_AREA);
+  return reduced;
+}
+
+// Unknown (not finite) or shrinking scales read as 1: the network never sees an enlarged frame.
+double ClampScale(double s) { return std::isfinite(s) ? std::clamp(s, 1.0, 8.0) : 1.0; }
+
 }  // namespace
 
-RbfUpdate RbfTracker::Update(const cv::Mat& grey, double scale) {
-  // The frame reduced by the target's growth, so that its regions look as designated.
-  cv::Mat reduced;
-  const double s = std::clamp(scale, 1.0, 8.0);
-  if (s > 1.0) cv::resize(grey, reduced, cv::Size(), 1.0 / s, 1.0 / s, cv::INTER_AREA);
-  const ProfileImage image(s > 1.0 ? reduced : grey);
+RbfFrame::RbfFrame(const cv::Mat& grey, double s) : scale(ClampScale(s)), image(Reduced(grey, ClampScale(s))) {}
+
+RbfUpdate RbfTracker::Update(const RbfFrame& frame) {
+  const ProfileImage& image = frame.image;
+  const double s = frame.scale;
   RbfUpdate u;
   u.search_radius_px = radius_px_, u.reaction = params_.lost_reaction;
   const core::Vec2 corner = (center_px_ + core::Vec2::Constant(0.5)) / s - core::Vec2::Constant(0.5) - HalfRegion();

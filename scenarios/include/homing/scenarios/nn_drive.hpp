@@ -16,6 +16,8 @@
 #include <string>
 #include <vector>
 
+#include <opencv2/core.hpp>
+
 #include "homing/core/error.hpp"
 #include "homing/core/types.hpp"
 #include "homing/models/terrain.hpp"
@@ -106,6 +108,17 @@ struct NnDriveCampaign {
 };
 
 std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& config);
+
+// The frames one run saw, so that other trackers replay exactly them (`homing bench rbf`).
+struct NnDriveRecording {
+  NnDriveRun run;
+  std::vector<cv::Mat> frames;                                    // CV_8U; frame 0 the designation's
+  core::Vec2 px1 = core::Vec2::Zero(), px2 = core::Vec2::Zero();  // the designated features
+  std::vector<core::Vec2> true1_px, true2_px;                     // per frame, scoring only (NaN: not in view)
+  double designated_distance_m = 0.0, k2 = 0.0;                   // D* = C / (x2 - x1), C = D0 k2 (x2 - x1)_0 / k2
+};
+std::expected<NnDriveRecording, core::Error> RecordNnDrive(const NnDriveConfig& config, std::size_t surface_index,
+                                                           int run, const std::string& extractor);
 
 std::string NnDriveSummaryJson(const NnDriveCampaign& campaign);
 // summary.json, runs.csv, frames.csv (every frame of every run: the plots' data).

@@ -53,6 +53,15 @@ struct RbfUpdate {
   LostReaction reaction = LostReaction::kEnlargeSearch;  // what the loop should do when not found
 };
 
+// One frame as the trackers see it: reduced by the target's growth (scale, clamped to
+// [1, 8]) and its prefix sums, built once per frame and shared by every feature tracked
+// in it (they share the scale: D0 / D* of the pair).
+struct RbfFrame {
+  RbfFrame(const cv::Mat& grey, double scale);
+  double scale = 1.0;
+  ProfileImage image;
+};
+
 class RbfTracker {
  public:
   // Trains the first neuron at center_px of a grey frame (CV_8U or CV_32F).
@@ -62,7 +71,8 @@ class RbfTracker {
   // features, or a range from elsewhere; 1: unknown). The frame is reduced by it before
   // its regions are extracted, so that the neurons keep seeing the target at about its
   // designated size (seed 001's template scale, eq. 6, applied to the network's input).
-  RbfUpdate Update(const cv::Mat& grey, double scale = 1.0);
+  RbfUpdate Update(const cv::Mat& grey, double scale = 1.0) { return Update(RbfFrame(grey, scale)); }
+  RbfUpdate Update(const RbfFrame& frame);
 
   // The designated point's estimate: the region's centre plus the designation's offset
   // from it (the region sits on whole pixels).

@@ -88,6 +88,34 @@ TEST(NnDrive, ARecordingReplaysToTheSameTracks) {
   }
 }
 
+// The loop carries out the configured reaction to a lost feature: with a weak threshold
+// no response reaches, both features are lost from the first update; `stop` ends the
+// drive there, `back_up` reverses each frame (the rock's true distance grows by the step
+// while the encoders count it) until max_lost_frames.
+TEST(NnDrive, TheLostReactionIsCarriedOut) {
+  NnDriveConfig c = ShortDrive();
+  c.extractors = {"HVMean"};
+  c.surfaces.resize(1);
+  c.rbf.weak_hits = 5000, c.rbf.strong_hits = 6000;  // never found
+  c.rbf.lost_reaction = tracker::target::LostReaction::kStop;
+  const auto stopped = RunNnDrive(c);
+  ASSERT_TRUE(stopped) << stopped.error().ToString();
+  EXPECT_EQ(stopped->runs[0].end_reason, "stopped: a feature lost");
+  EXPECT_EQ(stopped->runs[0].frames.size(), 2u);
+  c.rbf.lost_reaction = tracker::target::LostReaction::kBackUp;
+  c.max_lost_frames = 6;
+  const auto backed = RunNnDrive(c);
+  ASSERT_TRUE(backed) << backed.error().ToString();
+  const auto& r = backed->runs[0];
+  EXPECT_EQ(r.end_reason, "lost");
+  ASSERT_EQ(r.frames.size(), 7u);  // the designation, one step forward, five back (the sixth lost frame ends it)
+  const double step = c.speed_m_s / c.frame_rate_hz;
+  for (std::size_t k = 2; k < r.frames.size(); ++k)
+    EXPECT_NEAR(r.frames[k].true_distance_m - r.frames[k - 1].true_distance_m, step, 0.1 * step) << k;
+  EXPECT_NEAR(r.frames.back().wheel_distance_m, 6 * step, 1e-9);
+  EXPECT_FALSE(r.reached_target);
+}
+
 TEST(NnDrive, ScenarioFileErrorsNameTheField) {
   const testutil::TestDir dir("nn_drive_yaml");
   auto load = [&](const std::string& text) {

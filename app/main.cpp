@@ -1,10 +1,14 @@
 // `homing`: the command-line tool. run / validate / bench.
 #include <fmt/format.h>
 
+#include <oneapi/tbb/global_control.h>
+
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
+#include <memory>
+#include <opencv2/core/utility.hpp>
 #include <string>
 #include <vector>
 
@@ -15,6 +19,7 @@
 #include "homing/bench/visp_peers.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/vo_bench.hpp"
 #include "homing/bench/vtt_bench.hpp"
+#include "homing/scenarios/campaign.hpp"
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/model_export.hpp"
@@ -162,6 +167,37 @@ int ValidateFiles(const std::vector<std::string>& files) {
   return rc;
 }
 
+struct CampaignArgs {
+  std::string file, out_dir = "out/campaign", shard = "1/1";
+  int jobs = 1, threads_per_run = 0;
+  bool quiet = false;
+};
+
+int RunCampaignCommand(const CampaignArgs& a) {
+  hs::CampaignOptions o;
+  o.jobs = a.jobs, o.threads_per_run = a.threads_per_run, o.quiet = a.quiet;
+  if (std::sscanf(a.shard.c_str(), "%d/%d", &o.shard, &o.shards) != 2 || o.shards < 1 || o.shard < 1 ||
+      o.shard > o.shards) {
+    fmt::print(stderr, "homing: --shard must be K/N with 1 <= K <= N (got '{}')\n", a.shard.substr(0, 40));
+    return hs::kExitUsage;
+  }
+  std::error_code ec;
+  o.homing_exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  if (ec) return Fail(homing::core::Error::Internal("cannot find this executable: " + ec.message()));
+  auto config = hs::LoadCampaign(a.file);
+  if (!config) return Fail(homing::core::Error::BadInput(config.error()));
+  auto result = hs::RunCampaign(*config, a.out_dir, o);
+  if (!result) return Fail(result.error());
+  fmt::print("campaign {}: {} runs finished now, {} already done, {} not succeeded{}\n", config->name, result->finished,
+             result->skipped, result->failed, result->interrupted ? ", interrupted" : "");
+  if (!result->table.empty()) fmt::print("wrote {} (summary.json, report.md beside it)\n", result->table.string());
+  if (result->interrupted) {
+    fmt::print(stderr, "homing: campaign interrupted: run the same command again to finish it\n");
+    return hs::kExitGoalNotMet;
+  }
+  return hs::kExitOk;
+}
+
 // A benchmark's bench.json is on disk; its text goes to stdout.
 int RunBench(const std::string& name, const std::string& out_dir, const homing::bench::EdgeBenchOptions& edge) {
   auto report = [](const std::expected<std::string, homing::core::Error>& result) {
@@ -205,6 +241,29 @@ int main(int argc, char** argv) {
   run->add_option("--out", out_dir, "Output directory")->capture_default_str();
   bool run_video = false;
   run->add_flag("--video", run_video, "Also write DIR/overlay.mp4: the tracked model drawn on every frame");
+  std::string run_relative_to;
+  run->add_option("--relative-to", run_relative_to,
+                  "Resolve the scenario's relative paths from this folder (a campaign's generated scenarios)");
+  int threads = 0;
+  app.add_option("--threads", threads, "Threads for the job (0: all cores)")->check(CLI::Range(0, 1024));
+
+  CampaignArgs campaign_args;
+  CLI::App* campaign = app.add_subcommand(
+      "campaign", "Run (or resume) a Monte Carlo campaign: DIR/results.csv, summary.json, report.md");
+  campaign->add_option("file", campaign_args.file, "Campaign YAML")->required();
+  campaign->add_option("--out", campaign_args.out_dir, "Output directory")->capture_default_str();
+  campaign->add_option("--jobs", campaign_args.jobs, "Runs at once")->capture_default_str()->check(CLI::Range(1, 256));
+  campaign->add_option("--threads-per-run", campaign_args.threads_per_run, "Each run's threads (0: the cores / jobs)")
+      ->check(CLI::Range(0, 1024));
+  campaign->add_option("--shard", campaign_args.shard, "Run only shard K of N (i % N == K - 1), e.g. 2/4")
+      ->capture_default_str();
+  campaign->add_flag("--quiet", campaign_args.quiet, "No progress lines");
+
+  std::vector<std::string> merge_dirs;
+  std::string merge_out = "out/campaign";
+  CLI::App* merge = app.add_subcommand("merge", "Combine campaign shard folders into one table");
+  merge->add_option("dirs", merge_dirs, "Campaign folders (each with campaign.json and runs/)")->required();
+  merge->add_option("--out", merge_out, "Output directory")->capture_default_str();
 
   std::vector<std::string> validate_files;
   CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
@@ -251,8 +310,21 @@ int main(int argc, char** argv) {
     return hs::kExitUsage;
   }
 
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if (threads > 0) {
+    thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
+    cv::setNumThreads(threads);
+  }
   try {
     if (*validate) return ValidateFiles(validate_files);
+    if (*campaign) return RunCampaignCommand(campaign_args);
+    if (*merge) {
+      std::vector<std::filesystem::path> dirs(merge_dirs.begin(), merge_dirs.end());
+      auto table = hs::MergeCampaign(dirs, merge_out);
+      if (!table) return Fail(table.error());
+      fmt::print("wrote {} (summary.json, report.md beside it)\n", table->string());
+      return hs::kExitOk;
+    }
     if (*bench)
       return RunBench(bench_name, bench_out,
                       {bench_frames, bench_stride, bench_peer_threshold, bench_peer_mask_size, bench_peer_scanline});
@@ -267,7 +339,7 @@ int main(int argc, char** argv) {
     // `homing` alone and `homing run` without a file both run the built-in default.
     hs::Scenario scenario = hs::DefaultScenario();
     if (!run_file.empty()) {
-      auto loaded = hs::LoadScenario(run_file);
+      auto loaded = hs::LoadScenario(run_file, run_relative_to);
       if (!loaded) return Fail(homing::core::Error::BadInput(loaded.error()));
       scenario = *loaded;
     }

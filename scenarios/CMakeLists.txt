@@ -37,6 +37,9 @@ homing_library(NAME scenarios
     src/target.cpp
     src/target_file.cpp
     src/yaml_fields.cpp
+    src/campaign_file.cpp
+    src/campaign_run.cpp
+    src/campaign_table.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
        nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking
   PRIVATE_DEPS TBB::tbb)

@@ -448,8 +448,9 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
 
 }  // namespace
 
-std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file) {
-  auto root = LoadYamlFile(file);
+std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file,
+                                                       const std::filesystem::path& relative_to) {
+  auto root = LoadYamlFile(file, relative_to);
   if (!root) return std::unexpected(root.error());
   std::string kind;
   if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());

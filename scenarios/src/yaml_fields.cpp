@@ -7,8 +7,10 @@
 
 namespace homing::scenarios {
 
-YamlFields::YamlFields(YAML::Node node, std::filesystem::path file, std::string path)
-    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)) {}
+YamlFields::YamlFields(YAML::Node node, std::filesystem::path file, std::string path, std::filesystem::path folder)
+    : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), folder_(std::move(folder)) {
+  if (folder_.empty()) folder_ = file_.parent_path();
+}
 
 core::InputError YamlFields::ErrorAt(const std::string& key, std::string message, bool at_key) const {
   YAML::Mark mark = node_.Mark();
@@ -106,16 +108,16 @@ std::expected<std::vector<YamlFields>, core::InputError> YamlFields::Items(const
   if (!n.IsSequence()) return std::unexpected(ErrorAt(key, "must be a list"));
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap()) return std::unexpected(ErrorAt(key, fmt::format("item {} must be a map of fields", i)));
-    out.emplace_back(n[i], file_, fmt::format("{}[{}]", FieldPath(key), i));
+    out.emplace_back(n[i], file_, fmt::format("{}[{}]", FieldPath(key), i), folder_);
   }
   return out;
 }
 
 std::expected<YamlFields, core::InputError> YamlFields::Child(const std::string& key) const {
-  if (!node_.IsMap() || !node_[key]) return YamlFields(YAML::Node(YAML::NodeType::Map), file_, FieldPath(key));
+  if (!node_.IsMap() || !node_[key]) return YamlFields(YAML::Node(YAML::NodeType::Map), file_, FieldPath(key), folder_);
   const YAML::Node n = node_[key];
   if (!n.IsMap()) return std::unexpected(ErrorAt(key, "must be a map of fields"));
-  return YamlFields(n, file_, FieldPath(key));
+  return YamlFields(n, file_, FieldPath(key), folder_);
 }
 
 std::vector<std::string> YamlFields::Keys() const {
@@ -138,7 +140,8 @@ std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_lis
   return {};
 }
 
-std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file) {
+std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file,
+                                                     const std::filesystem::path& relative_to) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
     return std::unexpected(core::InputError{file, 0, 0, "", "file does not exist"});
@@ -152,7 +155,7 @@ std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::
     return std::unexpected(core::InputError{file, 0, 0, "", e.what()});
   }
   if (!root.IsMap()) return std::unexpected(core::InputError{file, 1, 1, "", "a scenario file must be a YAML map"});
-  return YamlFields(root, file, "");
+  return YamlFields(root, file, "", relative_to);
 }
 
 }  // namespace homing::scenarios

@@ -24,7 +24,10 @@ using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSw
                               ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig,
                               RoverImagesConfig, VoImagesConfig, NnDriveConfig>;
 
-std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file);
+// relative_to: the folder the file's relative paths point from (empty: the file's own
+// folder; a campaign's generated scenario points from its base scenario's).
+std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file,
+                                                       const std::filesystem::path& relative_to = {});
 
 // The main job's built-in default: the closed-loop rendezvous under strong light
 // (scenarios/closed_loop/strong_light.yaml's values).

@@ -17,7 +17,8 @@ namespace homing::scenarios {
 
 class YamlFields {
  public:
-  YamlFields(YAML::Node node, std::filesystem::path file, std::string path);
+  // folder: where relative paths in the file point from (empty: the file's own folder).
+  YamlFields(YAML::Node node, std::filesystem::path file, std::string path, std::filesystem::path folder = {});
 
   // Reads `key` if present (keeping `value` as the default otherwise).
   std::expected<void, core::InputError> Read(const std::string& key, double& value) const;
@@ -41,11 +42,14 @@ class YamlFields {
   // Points at the key's value (or, with at_key, at the key itself).
   core::InputError ErrorAt(const std::string& key, std::string message, bool at_key = false) const;
   const std::filesystem::path& file() const { return file_; }
-  // A path given in the file: relative ones are relative to the file's folder ("" stays "").
+  // The key's value as parsed (a null node when absent), for values of any shape.
+  YAML::Node Raw(const std::string& key) const { return node_.IsMap() ? node_[key] : YAML::Node(); }
+  // A path given in the file: relative ones are relative to the file's folder (or the
+  // folder it was loaded relative to: a campaign's generated scenarios) ("" stays "").
   std::filesystem::path PathOf(const std::string& value) const {
     if (value.empty()) return {};
     const std::filesystem::path p(value);
-    return p.is_absolute() ? p : file_.parent_path() / p;
+    return p.is_absolute() ? p : folder_ / p;
   }
 
  private:
@@ -56,9 +60,12 @@ class YamlFields {
   YAML::Node node_;
   std::filesystem::path file_;
   std::string path_;
+  std::filesystem::path folder_;
 };
 
 // Parses a YAML file into a root map; errors carry the parser's line and column.
-std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file);
+// relative_to: the folder relative paths point from (empty: the file's own).
+std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file,
+                                                         const std::filesystem::path& relative_to = {});
 
 }  // namespace homing::scenarios

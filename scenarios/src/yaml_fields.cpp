@@ -141,7 +141,7 @@ std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_lis
 }
 
 std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file,
-                                                     const std::filesystem::path& relative_to) {
+                                                         const std::filesystem::path& relative_to) {
   std::error_code ec;
   if (!std::filesystem::exists(file, ec)) {
     return std::unexpected(core::InputError{file, 0, 0, "", "file does not exist"});

@@ -86,3 +86,9 @@ add_test(NAME package.find_package_and_link
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/package/run.sh ${PROJECT_BINARY_DIR} ${PROJECT_SOURCE_DIR}
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" ${CMAKE_BUILD_TYPE})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 600)
+
+# Issue 15: a campaign as a Slurm job array on a one-node cluster on this machine, merged,
+# equal to a local run (skipped, with the reason, where Slurm cannot start).
+add_test(NAME slurm_campaign
+         COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign_test.sh $<TARGET_FILE:homing> ${PROJECT_SOURCE_DIR})
+set_tests_properties(slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)

@@ -158,7 +158,12 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
 int ValidateFiles(const std::vector<std::string>& files) {
   int rc = hs::kExitOk;
   for (const auto& f : files) {
-    if (auto s = hs::LoadScenario(f); !s) {
+    if (hs::IsCampaignFile(f)) {
+      if (auto c = hs::LoadCampaign(f); !c)
+        rc = Fail(homing::core::Error::BadInput(c.error()));
+      else
+        fmt::print("{}: ok (campaign of {} runs)\n", f, c->runs);
+    } else if (auto s = hs::LoadScenario(f); !s) {
       rc = Fail(homing::core::Error::BadInput(s.error()));
     } else {
       fmt::print("{}: ok\n", f);
@@ -181,9 +186,9 @@ int RunCampaignCommand(const CampaignArgs& a) {
     fmt::print(stderr, "homing: --shard must be K/N with 1 <= K <= N (got '{}')\n", a.shard.substr(0, 40));
     return hs::kExitUsage;
   }
-  std::error_code ec;
-  o.homing_exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  if (ec) return Fail(homing::core::Error::Internal("cannot find this executable: " + ec.message()));
+  // Each run execs this very binary (the child's /proc/self/exe is its parent's image),
+  // so a rebuild while the campaign runs cannot mix versions into one table.
+  o.homing_exe = "/proc/self/exe";
   auto config = hs::LoadCampaign(a.file);
   if (!config) return Fail(homing::core::Error::BadInput(config.error()));
   auto result = hs::RunCampaign(*config, a.out_dir, o);
@@ -266,7 +271,7 @@ int main(int argc, char** argv) {
   merge->add_option("--out", merge_out, "Output directory")->capture_default_str();
 
   std::vector<std::string> validate_files;
-  CLI::App* validate = app.add_subcommand("validate", "Check scenario files without running them");
+  CLI::App* validate = app.add_subcommand("validate", "Check scenario and campaign files without running them");
   validate->add_option("files", validate_files, "Scenario YAML files")->required();
 
   std::string bench_name, bench_out = "out/bench";

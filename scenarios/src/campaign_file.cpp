@@ -189,6 +189,11 @@ std::expected<void, core::InputError> CheckRunZero(const YamlFields& root, const
 
 }  // namespace
 
+bool IsCampaignFile(const std::filesystem::path& file) {
+  auto root = LoadYamlFile(file);
+  return root && root->Raw("campaign").IsDefined();
+}
+
 std::expected<CampaignConfig, core::InputError> LoadCampaign(const std::filesystem::path& file) {
   auto root = LoadYamlFile(file);
   if (!root) return std::unexpected(root.error());
@@ -213,9 +218,10 @@ std::expected<CampaignConfig, core::InputError> LoadCampaign(const std::filesyst
   c.base = YAML::LoadFile(c.scenario.string());
   auto set = root->Child("set");
   if (!set) return std::unexpected(set.error());
+  YAML::Node with_set = YAML::Clone(c.base);  // each path checked where DrawRun applies it
   for (const std::string& key : set->Keys()) {
     if (auto ok = ParseFieldPath(key); !ok) return std::unexpected(set->ErrorAt(key, ok.error(), true));
-    if (auto ok = SetField(YAML::Clone(c.base), key, set->Raw(key)); !ok)
+    if (auto ok = SetField(with_set, key, YAML::Clone(set->Raw(key))); !ok)
       return std::unexpected(set->ErrorAt(key, ok.error(), true));
     c.set.emplace_back(key, YAML::Clone(set->Raw(key)));
   }
@@ -224,7 +230,7 @@ std::expected<CampaignConfig, core::InputError> LoadCampaign(const std::filesyst
   for (const auto& item : *vary) {
     auto v = ParseVary(item);
     if (!v) return std::unexpected(v.error());
-    if (auto ok = SetField(YAML::Clone(c.base), v->field, YAML::Node(0)); !ok)
+    if (auto ok = SetField(YAML::Clone(with_set), v->field, YAML::Node(0)); !ok)
       return std::unexpected(item.ErrorAt("field", ok.error()));
     c.vary.push_back(std::move(*v));
   }

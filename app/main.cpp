@@ -24,6 +24,7 @@
 #include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/model_export.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "homing/scenarios/validate_file.hpp"
 
 #ifndef HOMING_VERSION
 #define HOMING_VERSION "unknown"
@@ -155,19 +156,14 @@ int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool v
                 [](const auto& r) { return AllTracked(r); });
 }
 
+// Every file is checked (one bad file does not stop the others); exit 3 if any is bad.
 int ValidateFiles(const std::vector<std::string>& files) {
   int rc = hs::kExitOk;
   for (const auto& f : files) {
-    if (hs::IsCampaignFile(f)) {
-      if (auto c = hs::LoadCampaign(f); !c)
-        rc = Fail(homing::core::Error::BadInput(c.error()));
-      else
-        fmt::print("{}: ok (campaign of {} runs)\n", f, c->runs);
-    } else if (auto s = hs::LoadScenario(f); !s) {
-      rc = Fail(homing::core::Error::BadInput(s.error()));
-    } else {
-      fmt::print("{}: ok\n", f);
-    }
+    if (auto what = hs::ValidateFile(f); !what)
+      rc = Fail(homing::core::Error::BadInput(what.error()));
+    else
+      fmt::print("{}: ok: {}\n", f, *what);
   }
   return rc;
 }
@@ -271,8 +267,11 @@ int main(int argc, char** argv) {
   merge->add_option("--out", merge_out, "Output directory")->capture_default_str();
 
   std::vector<std::string> validate_files;
-  CLI::App* validate = app.add_subcommand("validate", "Check scenario and campaign files without running them");
-  validate->add_option("files", validate_files, "Scenario YAML files")->required();
+  CLI::App* validate = app.add_subcommand(
+      "validate", "Check input files (scenarios, campaigns, .cao, cameras, poses) without running them");
+  validate
+      ->add_option("files", validate_files, "Scenario, campaign, .cao, camera (.yaml .xml .cahvor ...) or pose files")
+      ->required();
 
   std::string bench_name, bench_out = "out/bench";
   CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
@@ -315,6 +314,11 @@ int main(int argc, char** argv) {
     return hs::kExitUsage;
   }
 
+  for (const std::string* out : {&out_dir, &bench_out, &campaign_args.out_dir, &merge_out})
+    if (out->empty()) {
+      fmt::print(stderr, "homing: --out must name a folder (got an empty string)\n");
+      return hs::kExitUsage;
+    }
   std::unique_ptr<tbb::global_control> thread_limit;
   if (threads > 0) {
     thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);

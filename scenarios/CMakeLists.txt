@@ -40,6 +40,7 @@ homing_library(NAME scenarios
     src/campaign_file.cpp
     src/campaign_run.cpp
     src/campaign_table.cpp
+    src/validate_file.cpp
   DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
        nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking
   PRIVATE_DEPS TBB::tbb)

@@ -17,6 +17,25 @@ std::string InputError::ToString() const {
   return out;
 }
 
+std::string ShownInput(std::string_view text, std::size_t max_chars) {
+  std::string out;
+  for (std::size_t i = 0; i < text.size() && out.size() < max_chars; ++i) {
+    const unsigned char c = static_cast<unsigned char>(text[i]);
+    if (c == '\n')
+      out += "\\n";
+    else if (c == '\t')
+      out += "\\t";
+    else if (c == '\r')
+      out += "\\r";
+    else if (c < 0x20 || c == 0x7f)
+      out += fmt::format("\\x{:02x}", c);
+    else
+      out += static_cast<char>(c);
+  }
+  if (out.size() >= max_chars && text.size() > max_chars) out += fmt::format("... ({} bytes)", text.size());
+  return out;
+}
+
 }  // namespace homing::core
 
 namespace homing::core {

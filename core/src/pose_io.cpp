@@ -1,4 +1,5 @@
 #include "homing/core/pose_io.hpp"
+#include "homing/core/atomic_file.hpp"
 
 #include <fmt/format.h>
 
@@ -73,11 +74,9 @@ std::expected<SE3, InputError> ParsePose(std::string_view text, const std::files
 }
 
 std::expected<SE3, InputError> ReadPoseFile(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  if (!in) return std::unexpected(InputError{path, 0, 0, "", "cannot open the pose file"});
-  std::stringstream ss;
-  ss << in.rdbuf();
-  return ParsePose(ss.str(), path);
+  auto text = ReadTextFile(path);
+  if (!text) return std::unexpected(InputError{path, 0, 0, "", WithoutFilePrefix(text.error(), path)});
+  return ParsePose(*text, path);
 }
 
 }  // namespace homing::core

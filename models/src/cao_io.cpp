@@ -4,6 +4,7 @@
 
 #include <charconv>
 #include <cmath>
+#include <memory>
 #include <set>
 
 #include "homing/core/atomic_file.hpp"
@@ -51,8 +52,18 @@ std::vector<Token> Tokenize(const std::string& s) {
 
 class CaoParser {
  public:
-  CaoParser(std::string_view text, std::filesystem::path file, std::vector<std::filesystem::path> stack)
-      : file_(std::move(file)), stack_(std::move(stack)) {
+  // Every include of one top-level read draws on one budget: a tree of includes that each
+  // load the next file several times would otherwise grow exponentially.
+  struct IncludeBudget {
+    int files = 0;
+    std::size_t bytes = 0;
+  };
+  static constexpr int kMaxIncludedFiles = 256;
+  static constexpr std::size_t kMaxIncludedBytes = std::size_t{64} << 20;
+
+  CaoParser(std::string_view text, std::filesystem::path file, std::vector<std::filesystem::path> stack,
+            std::shared_ptr<IncludeBudget> budget = std::make_shared<IncludeBudget>())
+      : file_(std::move(file)), stack_(std::move(stack)), budget_(std::move(budget)) {
     int n = 0;
     std::size_t pos = 0;
     while (pos <= text.size()) {
@@ -60,8 +71,9 @@ class CaoParser {
       std::string s(text.substr(pos, eol - pos));
       if (!s.empty() && s.back() == '\r') s.pop_back();  // Windows line endings
       ++n;
-      const auto first = s.find_first_not_of(" \t");
-      if (first != std::string::npos && s[first] != '#') lines_.push_back({n, s, Tokenize(s)});
+      // Blank by isspace (\v and \f too: Tokenize's rule) or a comment: no line to parse.
+      auto tokens = Tokenize(s);
+      if (!tokens.empty() && tokens.front().text[0] != '#') lines_.push_back({n, s, std::move(tokens)});
       if (eol >= text.size()) break;
       pos = eol + 1;
     }
@@ -361,11 +373,15 @@ class CaoParser {
     for (const auto& p : stack_) {
       if (p == canonical) return Err(l, at, "load", "cyclic include of " + path.string());
     }
+    if (++budget_->files > kMaxIncludedFiles)
+      return Err(l, at, "load", fmt::format("over {} included files in one model", kMaxIncludedFiles));
     auto text = core::ReadTextFile(path);
     if (!text) return Err(l, at, "load", text.error());
+    if ((budget_->bytes += text->size()) > kMaxIncludedBytes)
+      return Err(l, at, "load", fmt::format("the included files pass {} MiB in one model", kMaxIncludedBytes >> 20));
     std::vector<std::filesystem::path> stack = stack_;
     stack.push_back(canonical);
-    CaoParser child(*text, path, stack);
+    CaoParser child(*text, path, stack, budget_);
     auto sub = child.Parse();
     if (!sub) return std::unexpected(sub.error());
     model.Append(*sub, core::SE3::FromThetaU(t, tu));
@@ -374,6 +390,7 @@ class CaoParser {
 
   std::filesystem::path file_;
   std::vector<std::filesystem::path> stack_;
+  std::shared_ptr<IncludeBudget> budget_;
   std::vector<Line> lines_;
   std::size_t index_ = 0;
   int version_ = 1;
@@ -399,7 +416,7 @@ std::expected<LineModel, InputError> ParseCao(std::string_view text, const std::
 
 std::expected<LineModel, InputError> ReadCao(const std::filesystem::path& path) {
   auto text = core::ReadTextFile(path);
-  if (!text) return std::unexpected(InputError{path, 0, 0, "", text.error()});
+  if (!text) return std::unexpected(InputError{path, 0, 0, "", core::WithoutFilePrefix(text.error(), path)});
   return ParseCao(*text, path);
 }
 

@@ -189,11 +189,6 @@ std::expected<void, core::InputError> CheckRunZero(const YamlFields& root, const
 
 }  // namespace
 
-bool IsCampaignFile(const std::filesystem::path& file) {
-  auto root = LoadYamlFile(file);
-  return root && root->Raw("campaign").IsDefined();
-}
-
 std::expected<CampaignConfig, core::InputError> LoadCampaign(const std::filesystem::path& file) {
   auto root = LoadYamlFile(file);
   if (!root) return std::unexpected(root.error());

@@ -221,8 +221,9 @@ std::expected<void, std::string> SequenceConfig::Validate() const {
 }
 
 std::expected<std::vector<core::SE3>, core::InputError> ReadPoseCsv(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) return std::unexpected(core::InputError{path, 0, 0, "", "cannot open the ground-truth CSV"});
+  auto text = core::ReadTextFile(path);
+  if (!text) return std::unexpected(core::InputError{path, 0, 0, "", text.error()});
+  std::istringstream in(*text);
   std::vector<core::SE3> out;
   std::string line;
   int line_no = 0;

@@ -1,4 +1,5 @@
 #include "homing/scenarios/stereo_sequence.hpp"
+#include "homing/core/atomic_file.hpp"
 
 #include <fmt/format.h>
 
@@ -112,8 +113,9 @@ std::expected<std::pair<core::CahvorCamera, core::CahvorCamera>, std::string> Re
 std::expected<std::vector<SE3>, std::string> ReadOdometry(const std::filesystem::path& path, std::size_t pairs) {
   std::vector<SE3> poses{SE3()};
   if (path.empty()) return std::vector<SE3>(pairs, SE3());
-  std::ifstream in(path);
-  if (!in) return std::unexpected(fmt::format("{}: cannot be read", path.string()));
+  auto text = core::ReadTextFile(path);
+  if (!text) return std::unexpected(text.error());
+  std::istringstream in(*text);
   std::string line;
   for (int n = 1; std::getline(in, line) && poses.size() <= pairs; ++n) {
     if (line.empty() || line[0] == '#' || std::isalpha(static_cast<unsigned char>(line[0]))) continue;

@@ -1,6 +1,7 @@
 #include "homing/scenarios/vo_images.hpp"
 
 #include <fmt/format.h>
+#include <sstream>
 
 #include <Eigen/Geometry>
 #include <chrono>
@@ -23,8 +24,9 @@ std::expected<std::vector<double>, core::Error> ReadTimes(const std::filesystem:
     for (std::size_t k = 0; k < pairs; ++k) t.push_back(static_cast<double>(k));
     return t;
   }
-  std::ifstream in(path);
-  if (!in) return std::unexpected(core::Error::BadInput(fmt::format("{}: cannot be read", path.string())));
+  auto text = core::ReadTextFile(path);
+  if (!text) return std::unexpected(core::Error::BadInput(text.error()));
+  std::istringstream in(*text);
   std::string line;
   for (int n = 1; std::getline(in, line) && t.size() <= pairs; ++n) {
     if (line.empty() || line[0] == '#') continue;

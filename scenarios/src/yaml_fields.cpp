@@ -1,11 +1,19 @@
 #include "homing/scenarios/yaml_fields.hpp"
 
+#include "homing/core/atomic_file.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
+#include <map>
+#include <optional>
+#include <sstream>
 
 namespace homing::scenarios {
+namespace {
+std::string Shown(const std::string& s) { return core::ShownInput(s); }
+}  // namespace
 
 YamlFields::YamlFields(YAML::Node node, std::filesystem::path file, std::string path, std::filesystem::path folder)
     : node_(std::move(node)), file_(std::move(file)), path_(std::move(path)), folder_(std::move(folder)) {
@@ -28,29 +36,30 @@ std::expected<void, core::InputError> YamlFields::ReadScalar(const std::string& 
                                                              const char* type_name) const {
   if (!node_.IsMap() || !node_[key]) return {};
   const YAML::Node n = node_[key];
-  if (!n.IsScalar()) return std::unexpected(ErrorAt(key, fmt::format("must be a {}", type_name)));
+  if (!n.IsScalar()) return std::unexpected(ErrorAt(key, fmt::format("must be {}", type_name)));
   try {
     value = n.as<T>();
   } catch (const YAML::Exception&) {
-    return std::unexpected(ErrorAt(key, fmt::format("'{}' is not a {}", n.Scalar(), type_name)));
+    return std::unexpected(ErrorAt(key, fmt::format("'{}' is not {}", Shown(n.Scalar()), type_name)));
   }
   if constexpr (std::is_floating_point_v<T>) {
-    if (!std::isfinite(value)) return std::unexpected(ErrorAt(key, fmt::format("'{}' is not finite", n.Scalar())));
+    if (!std::isfinite(value))
+      return std::unexpected(ErrorAt(key, fmt::format("'{}' is not finite", Shown(n.Scalar()))));
   }
   return {};
 }
 
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, double& value) const {
-  return ReadScalar(key, value, "number");
+  return ReadScalar(key, value, "a number");
 }
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value) const {
-  return ReadScalar(key, value, "integer");
+  return ReadScalar(key, value, "an integer");
 }
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, bool& value) const {
-  return ReadScalar(key, value, "boolean");
+  return ReadScalar(key, value, "a boolean");
 }
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::string& value) const {
-  return ReadScalar(key, value, "string");
+  return ReadScalar(key, value, "a string");
 }
 
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, core::Vec3& value) const {
@@ -140,21 +149,115 @@ std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_lis
   return {};
 }
 
+namespace {
+
+// Deep nesting would overflow yaml-cpp's recursive parser before any check: flow
+// brackets and block indentation ("- - - -" included) are bounded first.
+std::optional<core::InputError> CheckNesting(const std::string& text, const std::filesystem::path& file) {
+  int depth = 0, line = 1, column = 0;
+  bool quoted = false, comment = false, line_start = true;
+  int lead = 0;
+  for (char c : text) {
+    ++column;
+    if (c == '\n') {
+      ++line, column = 0, comment = false, quoted = false, line_start = true, lead = 0;
+      continue;
+    }
+    if (line_start) {
+      if (c == ' ' || c == '-') {
+        if (++lead > 200) return core::InputError{file, line, column, "", "indented or nested over 200 columns"};
+        continue;
+      }
+      line_start = false;
+    }
+    if (comment) continue;
+    if (c == '"')
+      quoted = !quoted;
+    else if (!quoted && c == '#')
+      comment = true;
+    else if (!quoted && (c == '[' || c == '{') && ++depth > 32)
+      return core::InputError{file, line, column, "", "brackets nested deeper than 32"};
+    else if (!quoted && (c == ']' || c == '}'))
+      depth = std::max(0, depth - 1);
+  }
+  return std::nullopt;
+}
+
+core::InputError ErrorAtMark(const std::filesystem::path& file, const YAML::Mark& m, std::string message) {
+  return core::InputError{file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, "", std::move(message)};
+}
+
+// What yaml-cpp accepts and a scenario must not: keys that are lists or maps, duplicate
+// keys (yaml-cpp keeps the first silently), nesting beyond any scenario's.
+std::optional<core::InputError> CheckTree(const YAML::Node& n, const std::filesystem::path& file, int depth) {
+  if (depth > 32) return ErrorAtMark(file, n.Mark(), "nested deeper than 32 levels");
+  if (n.IsSequence()) {
+    for (const auto& item : n)
+      if (auto e = CheckTree(item, file, depth + 1)) return e;
+  }
+  if (!n.IsMap()) return std::nullopt;
+  std::map<std::string, int> seen;
+  for (const auto& kv : n) {
+    if (!kv.first.IsScalar()) return ErrorAtMark(file, kv.first.Mark(), "a key must be a name, not a list or a map");
+    const std::string key = kv.first.Scalar();
+    if (auto it = seen.find(key); it != seen.end())
+      return ErrorAtMark(file, kv.first.Mark(),
+                         fmt::format("duplicate key '{}' (first at line {})", Shown(key), it->second));
+    seen[key] = kv.first.Mark().line + 1;
+    if (auto e = CheckTree(kv.second, file, depth + 1)) return e;
+  }
+  return std::nullopt;
+}
+
+// Lines that yaml-cpp would not read: a second document after `---`, an indented first
+// key (yaml-cpp then drops every later top-level key), a top-level key the parse lost.
+std::optional<core::InputError> CheckLines(const std::string& text, const YAML::Node& root,
+                                           const std::filesystem::path& file) {
+  std::istringstream in(text);
+  std::string line;
+  bool content = false;
+  for (int n = 1; std::getline(in, line); ++n) {
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    const auto first = line.find_first_not_of(" \t");
+    if (first == std::string::npos || line[first] == '#' || line[first] == '%') continue;
+    if (line.rfind("---", 0) == 0 || line.rfind("...", 0) == 0) {
+      if (content) return core::InputError{file, n, 1, "", "a second YAML document: a scenario is one document"};
+      continue;
+    }
+    if (!content && first > 0 && root.IsMap())
+      return core::InputError{file, n, static_cast<int>(first) + 1, "",
+                              "the first key is indented: top-level keys start in column 1"};
+    content = true;
+    const auto colon = line.find(':');
+    if (first != 0 || colon == std::string::npos || line[0] == '-' || line[0] == '[' || line[0] == '{' ||
+        line[0] == '"' || line[0] == '\'')
+      continue;
+    std::string key = line.substr(0, colon);
+    while (!key.empty() && (key.back() == ' ' || key.back() == '\t')) key.pop_back();
+    if (root.IsMap() && !key.empty() && key.find_first_of(" #") == std::string::npos && !root[key])
+      return core::InputError{file, n, 1, Shown(key), "this key was not read: the YAML above it is malformed"};
+  }
+  return std::nullopt;
+}
+
+}  // namespace
+
 std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file,
                                                          const std::filesystem::path& relative_to) {
-  std::error_code ec;
-  if (!std::filesystem::exists(file, ec)) {
-    return std::unexpected(core::InputError{file, 0, 0, "", "file does not exist"});
-  }
+  auto text = core::ReadTextFile(file, kMaxScenarioBytes);
+  if (!text) return std::unexpected(core::InputError{file, 0, 0, "", core::WithoutFilePrefix(text.error(), file)});
+  if (auto e = CheckNesting(*text, file)) return std::unexpected(*e);
   YAML::Node root;
   try {
-    root = YAML::LoadFile(file.string());
+    root = YAML::Load(*text);
   } catch (const YAML::ParserException& e) {
     return std::unexpected(core::InputError{file, e.mark.line + 1, e.mark.column + 1, "", e.msg});
   } catch (const YAML::Exception& e) {
     return std::unexpected(core::InputError{file, 0, 0, "", e.what()});
   }
   if (!root.IsMap()) return std::unexpected(core::InputError{file, 1, 1, "", "a scenario file must be a YAML map"});
+  if (auto e = CheckTree(root, file, 0)) return std::unexpected(*e);
+  if (auto e = CheckLines(*text, root, file)) return std::unexpected(*e);
   return YamlFields(root, file, "", relative_to);
 }
 

@@ -3,6 +3,7 @@
 // and what is wrong. Line and column are 1-based; 0 means unknown.
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 namespace homing::core {
 
@@ -16,5 +17,10 @@ struct InputError {
   // "file:line:col: field: message" (parts that are unknown are left out).
   std::string ToString() const;
 };
+
+// A piece of user input as an error message quotes it: control characters escaped
+// (\n, \t, \xNN), at most max_chars of it (then "... (N bytes)"), so that a 10 MB token or
+// a terminal escape never reaches the terminal raw.
+std::string ShownInput(std::string_view text, std::size_t max_chars = 60);
 
 }  // namespace homing::core

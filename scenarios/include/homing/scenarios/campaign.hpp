@@ -67,9 +67,6 @@ struct CampaignConfig {
   std::string fingerprint;  // of the campaign and base texts: shards of one campaign match
 };
 
-// A YAML map with a top-level `campaign` key (what `homing validate` checks as a campaign).
-bool IsCampaignFile(const std::filesystem::path& file);
-
 // Reads and checks a campaign file, its base scenario and run 0's generated scenario.
 std::expected<CampaignConfig, core::InputError> LoadCampaign(const std::filesystem::path& file);
 

@@ -63,6 +63,9 @@ class YamlFields {
   std::filesystem::path folder_;
 };
 
+// The largest scenario file read (a scenario is a page of settings).
+inline constexpr std::size_t kMaxScenarioBytes = std::size_t{4} << 20;
+
 // Parses a YAML file into a root map; errors carry the parser's line and column.
 // relative_to: the folder relative paths point from (empty: the file's own).
 std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file,

@@ -10,7 +10,7 @@ packages=(
   libgtest-dev libgmock-dev libbenchmark-dev
   libyaml-cpp-dev libcli11-dev libfmt-dev libspdlog-dev nlohmann-json3-dev libpugixml-dev
   libmrcal-dev python3-matplotlib ffmpeg
-  slurm-wlm munge
+  slurm-wlm munge clang-16 libclang-rt-16-dev
 )
 
 missing=()

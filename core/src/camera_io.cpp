@@ -30,7 +30,8 @@ std::expected<cv::Mat, std::string> ReadMatrixNode(const cv::FileNode& node) {
     const int cols = static_cast<int>(node["cols"]);
     std::vector<double> data;
     node["data"] >> data;
-    if (rows <= 0 || cols <= 0 || static_cast<int>(data.size()) != rows * cols) {
+    // In 64 bits: rows x cols of a hostile file overflows int (found by camera_fuzz).
+    if (rows <= 0 || cols <= 0 || static_cast<long long>(data.size()) != static_cast<long long>(rows) * cols) {
       return std::unexpected(
           fmt::format("rows x cols = {} x {} does not match {} data values", rows, cols, data.size()));
     }
@@ -87,7 +88,9 @@ int LineOf(const std::string& text, std::ptrdiff_t offset) {
 
 }  // namespace
 
-std::expected<PinholeCamera, InputError> ReadOpenCvCalibration(const std::filesystem::path& path) {
+namespace {
+
+std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::filesystem::path& path) {
   if (!std::filesystem::exists(path)) return std::unexpected(Error(path, 0, "", "file does not exist"));
   cv::FileStorage fs;
   try {
@@ -145,6 +148,20 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibration(const std::filesy
   cam.height_px = static_cast<int>(h);
   if (auto ok = cam.Validate(); !ok) return std::unexpected(Error(path, 0, "", ok.error()));
   return cam;
+}
+
+}  // namespace
+
+// OpenCV throws from its node reads too (readRaw on a map, a bad type): every throw of a
+// malformed file is its error, never an escape (found by camera_fuzz).
+std::expected<PinholeCamera, InputError> ReadOpenCvCalibration(const std::filesystem::path& path) {
+  try {
+    return ReadOpenCvCalibrationNodes(path);
+  } catch (const cv::Exception& e) {
+    return std::unexpected(Error(path, 0, "", fmt::format("parse error: {}", e.msg)));
+  } catch (const std::exception& e) {
+    return std::unexpected(Error(path, 0, "", fmt::format("parse error: {}", e.what())));
+  }
 }
 
 std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::path& path,

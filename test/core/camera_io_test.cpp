@@ -173,3 +173,35 @@ TEST(CameraIo, VispXmlRoundTripAndErrors) {
 
 }  // namespace
 }  // namespace homing::core
+
+namespace homing::core {
+namespace {
+
+// camera_fuzz's first finding: OpenCV's readRaw throws on a matrix whose `data` is not a
+// plain list (here a byte before its '['), outside the parse's try: it terminated the
+// process. Now the file's error.
+TEST(CameraIo, OpenCvNodeReadThatThrowsIsAnError) {
+  std::ifstream in(std::string(HOMING_SOURCE_DIR) + "/test/fuzz/corpus/camera/regression-readraw-on-map.in",
+                   std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_GT(bytes.size(), 1u);
+  const testutil::TestDir dir("camera_fuzz_regression");
+  WriteText(dir / "camera.yaml", bytes.substr(1));  // the first byte chose the format: YAML
+  const auto cam = ReadOpenCvCalibration(dir / "camera.yaml");
+  ASSERT_FALSE(cam);
+  EXPECT_NE(cam.error().message.find("parse error"), std::string::npos) << cam.error().ToString();
+}
+
+// camera_fuzz's second finding: rows x cols overflowed int in the size check.
+TEST(CameraIo, HugeRowsTimesColsIsAnErrorNotAnOverflow) {
+  const testutil::TestDir dir("camera_fuzz_overflow");
+  WriteText(dir / "camera.yaml",
+            "image_width: 640\nimage_height: 480\ncamera_matrix:\n  rows: 3\n  cols: 2147483647\n"
+            "  data: [600, 0, 319.5, 0, 600, 239.5, 0, 0, 1]\n");
+  const auto cam = ReadOpenCvCalibration(dir / "camera.yaml");
+  ASSERT_FALSE(cam);
+  EXPECT_NE(cam.error().message.find("does not match"), std::string::npos) << cam.error().ToString();
+}
+
+}  // namespace
+}  // namespace homing::core

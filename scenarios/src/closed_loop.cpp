@@ -40,7 +40,12 @@ std::expected<void, std::string> ClosedLoopConfig::Validate() const {
   if (!(lambda > 0)) return std::unexpected(std::string("lambda must be positive"));
   if (auto ok = imperfect_camera.Validate(); !ok) return std::unexpected(ok.error());
   if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
-  if (!(rate_hz > 0)) return std::unexpected(std::string("rate_hz must be positive"));
+  if (!(rate_hz > 0 && rate_hz <= 1000))
+    return std::unexpected(fmt::format("rate_hz must be in (0, 1000] (got {})", rate_hz));
+  if (!(std::abs(approach_angle_deg) <= 180))
+    return std::unexpected(fmt::format("approach_angle_deg must be in [-180, 180] (got {})", approach_angle_deg));
+  if (!(max_time_s > 0 && max_time_s <= 1e5))
+    return std::unexpected(fmt::format("max_time_s must be in (0, 1e5] s (got {})", max_time_s));
   if (!(start_distance_m > flyaround_distance_m && flyaround_distance_m > final_distance_m && final_distance_m > 0.08))
     return std::unexpected(std::string("need start_distance_m > flyaround_distance_m > final_distance_m > 0.08"));
   if (!(std::abs(approach_angle_deg) <= 60.0))

@@ -115,7 +115,7 @@ core::InputError AtField(const YamlFields& root, const std::string& m) {
         return d->ErrorAt(key, m);
       return root.ErrorAt("drive", m, true);
     }
-  return root.ErrorAt("kind", m);
+  return root.ValidationError(m);
 }
 
 }  // namespace

@@ -28,8 +28,14 @@ using core::Vec3;
 }  // namespace
 
 std::expected<void, std::string> OpenLoopConfig::Validate() const {
-  if (!(rate_hz > 0)) return std::unexpected(fmt::format("rate_hz must be positive (got {})", rate_hz));
-  if (!(speed_m_s > 0)) return std::unexpected(fmt::format("speed_m_s must be positive (got {})", speed_m_s));
+  // Bounded so that the frame count (distance / speed x rate) stays finite and sane.
+  if (!(rate_hz > 0 && rate_hz <= 1000))
+    return std::unexpected(fmt::format("rate_hz must be in (0, 1000] (got {})", rate_hz));
+  if (!(speed_m_s >= 1e-4 && speed_m_s <= 10))
+    return std::unexpected(fmt::format("speed_m_s must be in [1e-4, 10] m/s (got {})", speed_m_s));
+  if (!(std::abs(approach_angle_deg) <= 180))
+    return std::unexpected(
+        fmt::format("trajectory.approach_angle_deg must be in [-180, 180] (got {})", approach_angle_deg));
   if (!(start_distance_m >= flyaround_distance_m && flyaround_distance_m >= final_distance_m &&
         final_distance_m > 0.06)) {
     return std::unexpected(

@@ -385,7 +385,7 @@ std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
   auto c = ParseRoverFields(root, "kind");
   if (!c) return c;
-  if (auto ok = c->Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c->Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 
@@ -395,7 +395,7 @@ std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFi
   RoverSlopesConfig c;
   c.name = base->name, c.base = *base;
   HOMING_TRY(ReadTerrains(root, c.terrains));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 
@@ -426,7 +426,7 @@ std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFiel
     // Validate names the field first ("drive.runs must be ..."): point at it.
     const std::string& m = ok.error();
     if (m.starts_with("drive.")) return std::unexpected(drive->ErrorAt(m.substr(6, m.find(' ') - 6), m));
-    return std::unexpected(root.ErrorAt("kind", m));
+    return std::unexpected(root.ValidationError(m));
   }
   return c;
 }
@@ -515,7 +515,7 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
   c.designated_px = core::Vec2(px[0], px[1]);
   HOMING_TRY(ReadTrackers(root, c.trackers));
   if (c.trackers.empty()) c.trackers = {FlownTracker()};
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 

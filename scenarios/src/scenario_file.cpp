@@ -202,6 +202,8 @@ std::expected<void, core::InputError> ReadRender(const YamlFields& root, int& su
   if (mli_roughness != nullptr) HOMING_TRY(render->Read("mli_roughness", *mli_roughness));
   HOMING_TRY(render->Read("supersampling", supersampling));
   HOMING_TRY(render->Read("read_noise_electrons", read_noise_electrons));
+  if (!(read_noise_electrons >= 0 && read_noise_electrons <= 1000))
+    return std::unexpected(render->ErrorAt("read_noise_electrons", "must be in [0, 1000] electrons"));
   HOMING_TRY(render->Read("shot_noise", shot_noise));
   if (imperfect != nullptr) HOMING_TRY(ReadImperfectCamera(root, *render, *imperfect));
   return {};
@@ -287,6 +289,9 @@ std::expected<void, core::InputError> ParseLighting(const YamlFields& root, sim:
     HOMING_TRY(l.Read("sun_direction", dir));
     HOMING_TRY(l.Read("sun_irradiance", irradiance));
     if (!(dir.norm() > 0)) return std::unexpected(l.ErrorAt("sun_direction", "must not be zero"));
+    if (!(irradiance >= 0 && irradiance <= 100))
+      return std::unexpected(l.ErrorAt("sun_irradiance", "must be in [0, 100] (1: the lab's sun)"));
+    if (!(e.start_s >= 0 && e.start_s <= 1e6)) return std::unexpected(l.ErrorAt("at_s", "must be in [0, 1e6] s"));
     if (irradiance > 0) e.lighting.suns.push_back({dir.normalized(), irradiance, true});
     if (auto ok = e.lighting.Validate(); !ok) return std::unexpected(l.ErrorAt("ambient", ok.error()));
     if (!schedule.entries.empty() && e.start_s <= schedule.entries.back().start_s) {
@@ -329,7 +334,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(
       ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 
@@ -350,7 +355,7 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
   HOMING_TRY(root.Read("resolution_px", c.resolution_px));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 
@@ -390,7 +395,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
   if (c.models.empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   HOMING_TRY(ReadInitialError(root, c.initial_error));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 
@@ -442,7 +447,7 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
     return std::unexpected(lab->ErrorAt("mockup_position_m", "must be three finite numbers"));
   HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAt("kind", ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
   return c;
 }
 

@@ -115,8 +115,8 @@ std::expected<void, std::string> TranslationSweepConfig::Validate() const {
     if (!(d > 0.12 && d < 5.0)) return std::unexpected(fmt::format("distances_m: {} is outside (0.12, 5) m", d));
   if (!(rate_hz > 0)) return std::unexpected(std::string("rate_hz must be positive"));
   if (!(travel_px > 0 && travel_px < 640)) return std::unexpected(std::string("travel_px must be in (0, 640)"));
-  if (!(resolution_px > 0 && max_speed_px > 1.0)) {
-    return std::unexpected(std::string("resolution_px must be > 0 and max_speed_px > 1"));
+  if (!(resolution_px >= 1e-3 && max_speed_px > 1.0 && max_speed_px <= 1e4)) {  // bounded bisection
+    return std::unexpected(std::string("resolution_px must be >= 0.001 and max_speed_px in (1, 10000]"));
   }
   if (pyramid_levels < 0 || pyramid_levels > 4) return std::unexpected(std::string("pyramid_levels must be 0..4"));
   if (supersampling < 1 || supersampling > 8) return std::unexpected(std::string("supersampling must be 1..8"));

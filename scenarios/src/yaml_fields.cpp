@@ -31,6 +31,37 @@ core::InputError YamlFields::ErrorAt(const std::string& key, std::string message
                           FieldPath(key), std::move(message)};
 }
 
+core::InputError YamlFields::ValidationError(const std::string& message) const {
+  std::string path = message.substr(0, message.find(' '));
+  while (!path.empty() && (path.back() == ':' || path.back() == ',')) path.pop_back();
+  const bool named =
+      !path.empty() &&
+      path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") == std::string::npos;
+  std::string rest = named ? message.substr(std::min(message.size(), message.find(' ') + 1)) : message;
+  if (!named) return ErrorAt("kind", message);
+  // Walk the path's map keys as far as the file has them ("surfaces[1].slip" -> surfaces, slip).
+  YAML::Node node = node_;
+  YAML::Mark mark;
+  bool found = false;
+  std::size_t start = 0;
+  while (start < path.size()) {
+    const std::size_t end = path.find_first_of(".[", start);
+    const std::string key = path.substr(start, end == std::string::npos ? std::string::npos : end - start);
+    if (!node.IsMap() || key.empty() || !node[key]) break;
+    for (const auto& kv : node)
+      if (kv.first.Scalar() == key) mark = kv.second.Mark();
+    node.reset(node[key]);
+    found = true;
+    if (end == std::string::npos) break;
+    start = path.find('.', end);
+    if (start == std::string::npos) break;
+    ++start;
+  }
+  core::InputError e = found ? core::InputError{file_, mark.line + 1, mark.column + 1, "", ""} : ErrorAt("kind", "");
+  e.field = FieldPath(path), e.message = rest;
+  return e;
+}
+
 template <typename T>
 std::expected<void, core::InputError> YamlFields::ReadScalar(const std::string& key, T& value,
                                                              const char* type_name) const {

@@ -95,6 +95,35 @@ TEST(BadInput, YamlThatYamlCppWouldMisreadIsAnErrorAtItsLine) {
   }
 }
 
+// Numbers out of any sane range are errors at their own line (they ran before: endless
+// runs, negative noise), and a config's cross-field check points at its field, not `kind`.
+TEST(BadInput, AbsurdNumbersAreErrorsAtTheirField) {
+  testutil::TestDir dir("bad_numbers");
+  struct Case {
+    std::string text, field;
+    int line;
+  };
+  const std::vector<Case> cases{
+      {"kind: open_loop\nrender: {read_noise_electrons: -8}\n", "render.read_noise_electrons", 2},
+      {"kind: open_loop\nrate_hz: 1e308\n", "rate_hz", 2},
+      {"kind: open_loop\nspeed_m_s: 1e-300\n", "speed_m_s", 2},
+      {"kind: open_loop\nlighting:\n  - {at_s: 0, sun_direction: [0, 0, 1], sun_irradiance: -5}\n",
+       "lighting[0].sun_irradiance", 3},
+      {"kind: open_loop\ntrajectory:\n  approach_angle_deg: 1e9\n", "trajectory.approach_angle_deg", 3},
+      {"kind: open_loop\nrender: {distortion: {k1: 1e300}}\n", "render.distortion.k1", 2},
+      {"kind: closed_loop\nmax_time_s: 1e300\n", "max_time_s", 2},
+      {"kind: translation_sweep\nresolution_px: 1e-300\n", "resolution_px", 2},
+      {"kind: open_loop\nconfiguration: C7\n", "configuration", 2},
+  };
+  for (const Case& k : cases) {
+    Write(dir / "s.yaml", k.text);
+    const auto s = scenarios::LoadScenario(dir / "s.yaml");
+    ASSERT_FALSE(s) << k.text;
+    EXPECT_EQ(s.error().field, k.field) << s.error().ToString();
+    EXPECT_EQ(s.error().line, k.line) << s.error().ToString();
+  }
+}
+
 TEST(BadInput, UserTextIsQuotedEscapedAndTruncated) {
   EXPECT_EQ(core::ShownInput("a\x1b[31m\n\x07"), "a\\x1b[31m\\n\\x07");
   const std::string shown = core::ShownInput(std::string(10'000'000, 'x'));

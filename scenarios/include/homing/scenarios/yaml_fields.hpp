@@ -39,6 +39,12 @@ class YamlFields {
   // Fails on any key not in `allowed`.
   std::expected<void, core::InputError> AllowOnly(std::initializer_list<const char*> allowed) const;
 
+  // A config's Validate() message names its field first ("rate_hz must be ...",
+  // "camera.baseline_m: ..."): the error points at that field's value where the file has
+  // it (the deepest part of the path it has), else at `kind` with the field named; the
+  // field leaves the message.
+  core::InputError ValidationError(const std::string& message) const;
+
   // Points at the key's value (or, with at_key, at the key itself).
   core::InputError ErrorAt(const std::string& key, std::string message, bool at_key = false) const;
   const std::filesystem::path& file() const { return file_; }

@@ -18,7 +18,7 @@ if [ "$#" -gt 0 ] && [ "$1" != "--" ]; then homing="$(realpath "$1")"; shift; fi
 [ "${1:-}" = "--" ] && shift
 here="$(dirname "$(realpath "$0")")"
 mkdir -p "$out"
-array=$(sbatch --parsable --array="1-$n" --chdir="$out" "$@" "$here/campaign.sbatch" "$campaign" "$out" "$homing")
+array=$(sbatch --parsable --array="1-$n" --chdir="$out" "$@" "$here/campaign.sbatch" "$campaign" "$out" "$homing" "$n")
 shards=()
 for k in $(seq 1 "$n"); do shards+=("$out/shard-$k-of-$n"); done
 merge=$(sbatch --parsable --dependency="afterok:$array" --chdir="$out" --job-name=homing-merge "$@" \

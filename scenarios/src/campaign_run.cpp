@@ -133,8 +133,14 @@ struct Pool {
   std::expected<void, core::Error> Finish(std::size_t k, int status, int remaining) {
     Running r = std::move(running[k]);
     running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
-    if (g_stop) return {};  // killed by the stop: redone next time
+    // A run the stop killed (or that died of the terminal's Ctrl-C) is redone next time; one
+    // that ended on its own before the stop reached it keeps its row.
+    if (g_stop && WIFSIGNALED(status)) return {};
     const int code = ExitCodeOf(status);
+    if (code == 127)  // exec failed: no run happened, nothing to record
+      return std::unexpected(
+          core::Error::Internal(fmt::format("run {}: could not start {} (see {})", r.index, options.homing_exe.string(),
+                                            (campaign::RunDir(out, r.index) / "log.txt").string())));
     const auto dir = campaign::RunDir(out, r.index);
     const nlohmann::json row = campaign::MakeRow(config, r.index, code, r.draw, dir);
     if (auto ok = core::WriteFileAtomically(dir / "row.json", row.dump(2) + "\n"); !ok)

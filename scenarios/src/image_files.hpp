@@ -5,6 +5,7 @@
 #include <fmt/printf.h>
 
 #include <algorithm>
+#include <cctype>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -13,8 +14,29 @@ namespace homing::scenarios {
 
 inline bool IsPattern(const std::string& s) { return s.find('%') != std::string::npos; }
 
-// The pattern's file for frame k ("" if the pattern is not a printf integer pattern).
+// One integer conversion, %d or %0Nd with N <= 12 (and %% for a literal %), so that no
+// pattern can ask for a gigabyte-wide field (img%999999999d.png).
+inline bool IsFramePattern(const std::string& pattern) {
+  int conversions = 0;
+  for (std::size_t i = 0; i < pattern.size(); ++i) {
+    if (pattern[i] != '%') continue;
+    if (i + 1 < pattern.size() && pattern[i + 1] == '%') {
+      ++i;
+      continue;
+    }
+    std::size_t j = i + 1;
+    while (j < pattern.size() && std::isdigit(static_cast<unsigned char>(pattern[j]))) ++j;
+    const std::string width = pattern.substr(i + 1, j - i - 1);
+    if (j >= pattern.size() || pattern[j] != 'd' || width.size() > 2 || (!width.empty() && std::stoi(width) > 12))
+      return false;
+    ++conversions, i = j;
+  }
+  return conversions == 1;
+}
+
+// The pattern's file for frame k ("" if the pattern is not such a printf integer pattern).
 inline std::string FrameFile(const std::string& pattern, int k) {
+  if (!IsFramePattern(pattern)) return {};
   try {
     return fmt::sprintf(pattern, k);
   } catch (const fmt::format_error&) {

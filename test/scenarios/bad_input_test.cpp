@@ -9,6 +9,7 @@
 #include <chrono>
 #include <fstream>
 
+#include "../../scenarios/src/image_files.hpp"
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/input_error.hpp"
 #include "homing/models/cao_io.hpp"
@@ -122,6 +123,15 @@ TEST(BadInput, AbsurdNumbersAreErrorsAtTheirField) {
     EXPECT_EQ(s.error().field, k.field) << s.error().ToString();
     EXPECT_EQ(s.error().line, k.line) << s.error().ToString();
   }
+}
+
+// A frame pattern is one integer conversion of at most 12 digits: img%999999999d.png
+// asked fmt for a gigabyte-wide field.
+TEST(BadInput, FramePatternsAreBounded) {
+  EXPECT_EQ(scenarios::FrameFile("img%04d.png", 7), "img0007.png");
+  EXPECT_EQ(scenarios::FrameFile("a%%b%d.pgm", 3), "a%b3.pgm");
+  for (const char* bad : {"img%999999999d.png", "img%13d.png", "img%s.png", "img%d%d.png", "img%", "img.png"})
+    EXPECT_EQ(scenarios::FrameFile(bad, 1), "") << bad;
 }
 
 TEST(BadInput, UserTextIsQuotedEscapedAndTruncated) {

@@ -4,8 +4,11 @@
 #include <fmt/format.h>
 #include <fmt/printf.h>
 
+#include <opencv2/imgcodecs.hpp>
+
 #include <algorithm>
 #include <cctype>
+#include <expected>
 #include <filesystem>
 #include <string>
 #include <vector>
@@ -41,6 +44,20 @@ inline std::string FrameFile(const std::string& pattern, int k) {
     return fmt::sprintf(pattern, k);
   } catch (const fmt::format_error&) {
     return {};
+  }
+}
+
+// An image file as cv::imread reads it, or why not: only regular files (a FIFO would
+// block), and OpenCV's own throws (a header claiming 100000 x 100000 pixels) are errors.
+inline std::expected<cv::Mat, std::string> ReadImage(const std::filesystem::path& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) return std::unexpected(path.string() + ": not a regular file");
+  try {
+    cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED);
+    if (raw.empty()) return std::unexpected(path.string() + ": not a readable image");
+    return raw;
+  } catch (const cv::Exception& e) {
+    return std::unexpected(path.string() + ": not a readable image (" + e.msg + ")");
   }
 }
 

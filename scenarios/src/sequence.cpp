@@ -80,8 +80,9 @@ class FrameSource {
         if (next_ >= static_cast<int>(files_.size())) return false;
         p = files_[next_];
       }
-      raw = cv::imread(p.string(), cv::IMREAD_UNCHANGED);
-      if (raw.empty()) return std::unexpected(fmt::format("{}: not a readable image", p.string()));
+      auto read = ReadImage(p);
+      if (!read) return std::unexpected(read.error());
+      raw = *read;
     }
     if (raw.channels() == 3) {
       cv::cvtColor(raw, grey, cv::COLOR_BGR2GRAY);

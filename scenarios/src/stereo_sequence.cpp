@@ -47,8 +47,9 @@ std::expected<std::vector<std::filesystem::path>, std::string> ListImages(const 
 // Any bit depth and channel count as grey CV_32F in [0, 1] of the type's range (NCC does
 // not mind the gain, so a 12-bit image stored in 16 bits needs no rescaling).
 std::expected<cv::Mat, std::string> ReadGrey(const std::filesystem::path& path, int width_px, int height_px) {
-  cv::Mat raw = cv::imread(path.string(), cv::IMREAD_UNCHANGED), grey, out;
-  if (raw.empty()) return std::unexpected(fmt::format("{}: cannot be read as an image", path.string()));
+  auto read = ReadImage(path);
+  if (!read) return std::unexpected(read.error());
+  cv::Mat raw = *read, grey, out;
   if (raw.channels() == 3 || raw.channels() == 4)
     cv::cvtColor(raw, grey, raw.channels() == 3 ? cv::COLOR_BGR2GRAY : cv::COLOR_BGRA2GRAY);
   else

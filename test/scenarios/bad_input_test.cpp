@@ -134,6 +134,16 @@ TEST(BadInput, FramePatternsAreBounded) {
     EXPECT_EQ(scenarios::FrameFile(bad, 1), "") << bad;
 }
 
+// A PGM header claiming 100000 x 100000 pixels made OpenCV throw out of imread (exit 5).
+TEST(BadInput, AnImageHeaderTooLargeIsAnError) {
+  testutil::TestDir dir("bad_image");
+  Write(dir / "huge.pgm", "P5\n100000 100000\n255\n" + std::string(64, 'x'));
+  const auto image = scenarios::ReadImage(dir / "huge.pgm");
+  ASSERT_FALSE(image);
+  EXPECT_NE(image.error().find("huge.pgm"), std::string::npos) << image.error();
+  EXPECT_FALSE(scenarios::ReadImage(dir.path()));  // a folder
+}
+
 TEST(BadInput, UserTextIsQuotedEscapedAndTruncated) {
   EXPECT_EQ(core::ShownInput("a\x1b[31m\n\x07"), "a\\x1b[31m\\n\\x07");
   const std::string shown = core::ShownInput(std::string(10'000'000, 'x'));

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cstdio>
 #include <limits>
 
@@ -114,6 +115,28 @@ PoseRecovery Recover(const models::RayScene& scene, const models::LineModel& mod
 // Exact visibility against the renderer's range image: sites the occlusion rays keep lie
 // on the visible surface (the rendered range at their pixel is theirs), and the front-
 // facing sites they drop lie behind something nearer.
+// Issue 15: a .cao circle of radius 10 km (one of the bad inputs tried) was stepped
+// site by site along its whole projection, over a minute per frame; its sites now thin
+// out beyond a few image perimeters, and a model that fits the image is sampled as before.
+TEST(EdgeModality, AHugeCircleIsSampledInBoundedTime) {
+  models::LineModel model;
+  model.points = {Vec3(0, 0, 0), Vec3(1, 0, 0), Vec3(0, 1, 0)};
+  model.circles.push_back({0, 1, 2, 10000.0, "", {}});
+  const EdgeModality huge(model, EdgeTrackerParams{}, Camera(), nullptr);
+  const SE3 cMo = CameraLookingAt(Vec3(0.3, -0.2, 50.0), Vec3(0, 0, 0));
+  const auto t0 = std::chrono::steady_clock::now();
+  const auto sites = huge.SampleVisibleEdges(cMo, 3.0);
+  EXPECT_LT(std::chrono::steady_clock::now() - t0, std::chrono::seconds(2));
+  const double perimeter_px = 2.0 * (Camera().width_px + Camera().height_px);
+  EXPECT_LT(static_cast<double>(sites.size()), 72 * 4 * perimeter_px / 3.0);  // 72 chords, each capped
+  // The mock-up's far model at 1 m: sampled as ever (the tracking tests keep their numbers).
+  const World w = MakeWorld();
+  const models::LineModel far = models::BuildSatelliteFarModel(w.params);
+  const EdgeModality normal(far, EdgeTrackerParams{}, Camera(), nullptr);
+  const auto a = normal.SampleVisibleEdges(CameraLookingAt(Vec3(0.2, -0.1, 1.0), Vec3(0, 0, 0)), 3.0);
+  EXPECT_GT(a.size(), 100u);
+}
+
 TEST(EdgeModality, VisibilityAgreesWithTheRenderedRangeImage) {
   const World w = MakeWorld();
   const SE3 truth = CameraLookingAt(Vec3(0.22, -0.1, 0.45), Vec3(0, 0, 0));  // antennas hide parts of the bus

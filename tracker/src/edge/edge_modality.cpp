@@ -107,8 +107,13 @@ std::vector<EdgeSite> EdgeModality::Sample(const core::SE3& cMo, double step_px,
     if (!pa || !pb) continue;
     const double length = (*pb - *pa).norm();
     double& offset = carried[c.feature];
-    AddSites(c.a, c.b, c.feature, c.chord, length, step_px - offset, step_px, cMo, eye_o, sites);
-    offset = length > 0 ? std::fmod(offset + length, step_px) : offset;
+    // A segment projected far longer than the image (a 10 km circle in a .cao) would be
+    // stepped site by site off the image for minutes: its sites thin out beyond a few
+    // image perimeters' worth, which no segment that fits the image reaches.
+    const double max_sites = 4.0 * (camera_.width_px() + camera_.height_px()) / step_px;
+    const double step = std::max(step_px, length / max_sites);
+    AddSites(c.a, c.b, c.feature, c.chord, length, step - std::min(offset, step), step, cMo, eye_o, sites);
+    offset = length > 0 ? std::fmod(offset + length, step) : offset;
   }
   return sites;
 }

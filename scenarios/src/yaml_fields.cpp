@@ -57,6 +57,8 @@ core::InputError YamlFields::ValidationError(const std::string& message) const {
     if (start == std::string::npos) break;
     ++start;
   }
+  // A leading plain word the file does not have ("need ...", "distances ...") is prose, not a field.
+  if (!found && path.find_first_of("_.[") == std::string::npos) return ErrorAt("kind", message);
   core::InputError e = found ? core::InputError{file_, mark.line + 1, mark.column + 1, "", ""} : ErrorAt("kind", "");
   e.field = FieldPath(path), e.message = rest;
   return e;

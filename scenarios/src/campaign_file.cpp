@@ -7,9 +7,9 @@
 #include <cmath>
 #include <fstream>
 #include <random>
-#include <sstream>
 
 #include "campaign_internal.hpp"
+#include "homing/core/atomic_file.hpp"
 #include "homing/scenarios/campaign.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/yaml_fields.hpp"
@@ -85,14 +85,6 @@ std::string Fnv1a(const std::string& text) {
   std::uint64_t h = 1469598103934665603ull;
   for (unsigned char c : text) h = (h ^ c) * 1099511628211ull;
   return fmt::format("{:016x}", h);
-}
-
-std::expected<std::string, std::string> ReadText(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::unexpected("cannot be read");
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace
@@ -230,7 +222,7 @@ std::expected<CampaignConfig, core::InputError> LoadCampaign(const std::filesyst
     c.vary.push_back(std::move(*v));
   }
   HOMING_TRY(ParseOutputs(*root, c));
-  auto campaign_text = ReadText(file), base_text = ReadText(c.scenario);
+  auto campaign_text = core::ReadTextFile(file), base_text = core::ReadTextFile(c.scenario);
   if (!campaign_text || !base_text) return std::unexpected(root->ErrorAt("scenario", "cannot be read"));
   c.fingerprint = Fnv1a(*campaign_text + '\0' + *base_text);
   HOMING_TRY(CheckRunZero(*root, c));

@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,6 +34,10 @@ nlohmann::json MakeRow(const CampaignConfig& config, int index, int exit_code, c
 std::expected<std::filesystem::path, core::Error> WriteTable(const nlohmann::json& campaign,
                                                              const std::map<int, nlohmann::json>& rows,
                                                              const std::filesystem::path& out_dir);
+
+// A JSON file of the campaign's own (campaign.json, row.json, a run's summary.json), if it
+// reads and parses.
+std::optional<nlohmann::json> ReadJson(const std::filesystem::path& file);
 
 // The rows in a campaign folder (runs/*/row.json), by index.
 std::expected<std::map<int, nlohmann::json>, core::Error> ReadRows(const std::filesystem::path& dir);

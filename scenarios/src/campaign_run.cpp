@@ -12,7 +12,6 @@
 #include <cerrno>
 #include <chrono>
 #include <csignal>
-#include <fstream>
 #include <thread>
 
 #include "campaign_internal.hpp"
@@ -77,9 +76,8 @@ std::expected<void, core::Error> CheckOrWriteCampaignJson(const CampaignConfig& 
   const auto file = out / "campaign.json";
   std::error_code ec;
   if (std::filesystem::exists(file, ec)) {
-    std::ifstream in(file);
-    nlohmann::json j = nlohmann::json::parse(in, nullptr, false);
-    if (j.is_discarded() || j.value("fingerprint", "") != c.fingerprint)
+    const auto j = campaign::ReadJson(file);
+    if (!j || !j->is_object() || j->value("fingerprint", "") != c.fingerprint)
       return std::unexpected(core::Error::BadInput(core::InputError{
           file, 0, 0, "fingerprint",
           "the folder holds the runs of another campaign (or of this file before an edit): use another --out"}));
@@ -218,8 +216,7 @@ std::expected<std::filesystem::path, core::Error> MergeCampaign(const std::vecto
   std::map<int, nlohmann::json> rows;
   for (const auto& dir : dirs) {
     const auto file = dir / "campaign.json";
-    std::ifstream in(file);
-    nlohmann::json j = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
+    const nlohmann::json j = campaign::ReadJson(file).value_or(nlohmann::json());
     if (!j.is_object() || !j.contains("fingerprint"))
       return std::unexpected(core::Error::BadInput(
           core::InputError{file, 0, 0, "", "missing or not a campaign.json (not a campaign folder)"}));

@@ -5,10 +5,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <optional>
 #include <set>
-#include <sstream>
 
 #include "campaign_internal.hpp"
 #include "homing/core/atomic_file.hpp"
@@ -67,17 +65,15 @@ void Flatten(const nlohmann::json& j, const std::string& prefix, nlohmann::json&
   }
 }
 
-std::optional<nlohmann::json> ReadJson(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) return std::nullopt;
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception&) {
-    return std::nullopt;
-  }
-}
-
 }  // namespace
+
+std::optional<nlohmann::json> ReadJson(const std::filesystem::path& file) {
+  auto text = core::ReadTextFile(file);  // the bounded reader every input goes through
+  if (!text) return std::nullopt;
+  nlohmann::json j = nlohmann::json::parse(*text, nullptr, false);
+  if (j.is_discarded()) return std::nullopt;
+  return j;
+}
 
 nlohmann::json CampaignJson(const CampaignConfig& c) {
   nlohmann::json j{{"campaign", c.name}, {"runs", c.runs}, {"seed", c.seed}, {"fingerprint", c.fingerprint}};

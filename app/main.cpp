@@ -6,9 +6,11 @@
 #include <CLI/CLI.hpp>
 #include <algorithm>
 #include <cstdio>
+#include <cstdlib>
 #include <exception>
 #include <memory>
 #include <opencv2/core/utility.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,11 +25,17 @@
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/model_export.hpp"
+#include "homing/scenarios/run_progress.hpp"
+#include "homing/scenarios/run_report.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/validate_file.hpp"
+#include "progress_line.hpp"
 
 #ifndef HOMING_VERSION
 #define HOMING_VERSION "unknown"
+#endif
+#ifndef HOMING_SCRIPTS_DIR
+#define HOMING_SCRIPTS_DIR "scripts"
 #endif
 
 namespace hs = homing::scenarios;
@@ -46,27 +54,20 @@ int Fail(const homing::core::Error& e) {
   return hs::ExitCodeFor(e.kind);
 }
 
-int RunPointApproach(const hs::PointApproachConfig& config, const std::string& out_dir) {
-  const hs::PointApproachCampaign campaign = hs::RunPointApproachCampaign(config);
-  if (auto ok = hs::WritePointApproachOutputs(campaign, out_dir); !ok) return Fail(homing::core::Error::Io(ok.error()));
-  fmt::print("{}", hs::PointApproachSummaryJson(campaign));
-  fmt::print(stderr, "homing: wrote {}/summary.json, runs.csv, frames.csv\n", out_dir);
-  const bool all_reached = std::all_of(campaign.tracked.begin(), campaign.tracked.end(), [](const auto& r) {
-    return r.outcome == homing::core::MissionOutcome::kReachedGoal;
-  });
-  return all_reached ? hs::kExitOk : hs::kExitGoalNotMet;
-}
+// What a kind's run left: the error that stopped it (no outputs then), or its goal and files.
+struct RunOutcome {
+  std::optional<int> failed;  // an exit code: nothing was written
+  bool goal_met = false;
+  std::string files;  // the kind's outputs beside summary.json, "a, b, c"
+};
 
-// A job's result: written atomically, its summary on stdout, the files on stderr, and the
-// exit code (1 when it ran but missed its goal).
-template <typename Run, typename Write, typename Summary, typename GoalMet>
-int Report(const std::expected<Run, homing::core::Error>& run, const std::string& out_dir, Write write, Summary summary,
-           const std::string& files, GoalMet goal_met) {
-  if (!run) return Fail(run.error());
-  if (auto ok = write(*run, out_dir); !ok) return Fail(homing::core::Error::Io(ok.error()));
-  fmt::print("{}", summary(*run));
-  fmt::print(stderr, "homing: wrote {}/{}\n", out_dir, files);
-  return goal_met(*run) ? hs::kExitOk : hs::kExitGoalNotMet;
+// A job's result written atomically; whether it met its goal (exit 1 when it ran but missed it).
+template <typename Run, typename Write, typename GoalMet>
+RunOutcome Written(const std::expected<Run, homing::core::Error>& run, const std::string& out_dir, Write write,
+                   const std::string& files, GoalMet goal_met) {
+  if (!run) return {Fail(run.error()), false, ""};
+  if (auto ok = write(*run, out_dir); !ok) return {Fail(homing::core::Error::Io(ok.error())), false, ""};
+  return {std::nullopt, goal_met(*run), files};
 }
 
 std::filesystem::path VideoPath(const std::string& out_dir, bool video) {
@@ -78,92 +79,148 @@ bool AllTracked(const Run& run) {
   return std::all_of(run.frames.begin(), run.frames.end(), [](const auto& f) { return f.tracked; });
 }
 
-int RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
+RunOutcome RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
   const std::string with_video = video ? ", overlay.mp4" : "";
-  if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) return RunPointApproach(*p, out_dir);
+  if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) {
+    return Written(std::expected<hs::PointApproachCampaign, homing::core::Error>(hs::RunPointApproachCampaign(*p)),
+                   out_dir, hs::WritePointApproachOutputs, "runs.csv, frames.csv", [](const auto& campaign) {
+                     return std::all_of(campaign.tracked.begin(), campaign.tracked.end(), [](const auto& r) {
+                       return r.outcome == homing::core::MissionOutcome::kReachedGoal;
+                     });
+                   });
+  }
   if (const auto* p = std::get_if<hs::ClosedLoopConfig>(&scenario)) {
-    return Report(hs::RunClosedLoop(*p, video ? std::filesystem::path(out_dir) : std::filesystem::path()), out_dir,
-                  hs::WriteClosedLoopOutputs, hs::ClosedLoopSummaryJson,
-                  std::string("summary.json, frames.csv") + (video ? ", overlay.mp4, lab.mp4" : ""),
-                  [](const auto& r) { return r.converged; });
+    return Written(hs::RunClosedLoop(*p, video ? std::filesystem::path(out_dir) : std::filesystem::path()), out_dir,
+                   hs::WriteClosedLoopOutputs, std::string("frames.csv") + (video ? ", overlay.mp4, lab.mp4" : ""),
+                   [](const auto& r) { return r.converged; });
   }
   if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) {
-    return Report(hs::RunSequence(*p, VideoPath(out_dir, video)), out_dir, hs::WriteSequenceOutputs,
-                  hs::SequenceSummaryJson, "summary.json, frames.csv" + with_video,
-                  [](const auto& r) { return AllTracked(r); });
+    return Written(hs::RunSequence(*p, VideoPath(out_dir, video)), out_dir, hs::WriteSequenceOutputs,
+                   "frames.csv" + with_video, [](const auto& r) { return AllTracked(r); });
   }
   if (const auto* p = std::get_if<hs::RoverCampaignConfig>(&scenario)) {
-    return Report(hs::RunRoverCampaign(*p), out_dir, hs::WriteRoverCampaignOutputs, hs::RoverCampaignSummaryJson,
-                  "summary.json, targets.csv, frames.csv", [](const auto& r) {
-                    return std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
-                      // every target of the flown rows, but those picked on an occluding boundary
-                      return row.tracker != "flown" ||
-                             row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
-                    });
-                  });
-  }
-  if (const auto* p = std::get_if<hs::RoverSlopesConfig>(&scenario)) {
-    return Report(hs::RunRoverSlopes(*p), out_dir, hs::WriteRoverSlopesOutputs, hs::RoverSlopesSummaryJson,
-                  "summary.json, trials.csv", [](const auto& r) {
-                    return std::all_of(r.table.begin(), r.table.end(),
-                                       [](const auto& row) { return row.tracker != "flown" || row.failures == 0; });
-                  });
-  }
-  if (const auto* p = std::get_if<hs::RoverDriveConfig>(&scenario)) {
-    return Report(
-        hs::RunRoverDrive(*p), out_dir, hs::WriteRoverDriveOutputs, hs::RoverDriveSummaryJson,
-        "summary.json, runs.csv, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
-          // seed 001 Table I: every flown run reaches the goal, tracked, and beats dead reckoning
-          const auto none =
-              std::find_if(r.table.begin(), r.table.end(), [](const auto& row) { return row.tracker == "none"; });
-          return std::all_of(r.table.begin(), r.table.end(), [&](const auto& row) {
-            return row.tracker != "flown" || (row.runs == r.config.runs && row.tracked == row.runs &&
-                                              row.error_cm_3sigma < none->error_cm_3sigma);
+    return Written(
+        hs::RunRoverCampaign(*p), out_dir, hs::WriteRoverCampaignOutputs, "targets.csv, frames.csv", [](const auto& r) {
+          return std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
+            // every target of the flown rows, but those picked on an occluding boundary
+            return row.tracker != "flown" || row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
           });
         });
   }
+  if (const auto* p = std::get_if<hs::RoverSlopesConfig>(&scenario)) {
+    return Written(hs::RunRoverSlopes(*p), out_dir, hs::WriteRoverSlopesOutputs, "trials.csv", [](const auto& r) {
+      return std::all_of(r.table.begin(), r.table.end(),
+                         [](const auto& row) { return row.tracker != "flown" || row.failures == 0; });
+    });
+  }
+  if (const auto* p = std::get_if<hs::RoverDriveConfig>(&scenario)) {
+    return Written(hs::RunRoverDrive(*p), out_dir, hs::WriteRoverDriveOutputs,
+                   "runs.csv, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
+                     // seed 001 Table I: every flown run reaches the goal, tracked, and beats dead reckoning
+                     const auto none = std::find_if(r.table.begin(), r.table.end(),
+                                                    [](const auto& row) { return row.tracker == "none"; });
+                     return std::all_of(r.table.begin(), r.table.end(), [&](const auto& row) {
+                       return row.tracker != "flown" || (row.runs == r.config.runs && row.tracked == row.runs &&
+                                                         row.error_cm_3sigma < none->error_cm_3sigma);
+                     });
+                   });
+  }
   if (const auto* p = std::get_if<hs::NnDriveConfig>(&scenario)) {
-    return Report(hs::RunNnDrive(*p), out_dir, hs::WriteNnDriveOutputs, hs::NnDriveSummaryJson,
-                  "summary.json, runs.csv, frames.csv", [](const auto& r) {
-                    // every run of the seed's best extractor reaches the rock
-                    return std::all_of(r.runs.begin(), r.runs.end(),
-                                       [](const auto& run) { return run.extractor != "HVMean" || run.reached_target; });
-                  });
+    return Written(hs::RunNnDrive(*p), out_dir, hs::WriteNnDriveOutputs, "runs.csv, frames.csv", [](const auto& r) {
+      // every run of the seed's best extractor reaches the rock
+      return std::all_of(r.runs.begin(), r.runs.end(),
+                         [](const auto& run) { return run.extractor != "HVMean" || run.reached_target; });
+    });
   }
   if (const auto* p = std::get_if<hs::VoImagesConfig>(&scenario)) {
-    return Report(
-        hs::RunVoImages(*p), out_dir, hs::WriteVoImagesOutputs, hs::VoImagesSummaryJson,
-        "summary.json, trajectory.csv, trajectory.tum" + std::string(p->odometry.empty() ? "" : ", odometry.tum"),
-        [](const auto&) { return true; });  // a failed step falls back and is reported, not fatal
+    return Written(hs::RunVoImages(*p), out_dir, hs::WriteVoImagesOutputs,
+                   "trajectory.csv, trajectory.tum" + std::string(p->odometry.empty() ? "" : ", odometry.tum"),
+                   [](const auto&) { return true; });  // a failed step falls back and is reported, not fatal
   }
   if (const auto* p = std::get_if<hs::RoverImagesConfig>(&scenario)) {
-    return Report(hs::RunRoverImages(*p), out_dir, hs::WriteRoverImagesOutputs, hs::RoverImagesSummaryJson,
-                  "summary.json, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
-                    // every configuration kept the target to the last pair
-                    return std::all_of(r.tracks.begin(), r.tracks.end(),
-                                       [](const auto& t) { return t.final_state != "FAILED"; });
-                  });
+    return Written(hs::RunRoverImages(*p), out_dir, hs::WriteRoverImagesOutputs,
+                   "stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
+                     // every configuration kept the target to the last pair
+                     return std::all_of(r.tracks.begin(), r.tracks.end(),
+                                        [](const auto& t) { return t.final_state != "FAILED"; });
+                   });
   }
   if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
-    return Report(hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs,
-                  hs::TranslationSweepSummaryJson, "summary.json, trials.csv", [](const auto& r) {
-                    return std::all_of(r.limits.begin(), r.limits.end(),
-                                       [](const auto& l) { return l.seed_px == 0.0 || l.limit_px >= 2.0 * l.seed_px; });
-                  });
+    return Written(
+        hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs, "trials.csv", [](const auto& r) {
+          return std::all_of(r.limits.begin(), r.limits.end(),
+                             [](const auto& l) { return l.seed_px == 0.0 || l.limit_px >= 2.0 * l.seed_px; });
+        });
   }
-  return Report(hs::RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), VideoPath(out_dir, video)), out_dir,
-                hs::WriteOpenLoopOutputs, hs::OpenLoopSummaryJson, "summary.json, frames.csv" + with_video,
-                [](const auto& r) { return AllTracked(r); });
+  return Written(hs::RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), VideoPath(out_dir, video)), out_dir,
+                 hs::WriteOpenLoopOutputs, "frames.csv" + with_video, [](const auto& r) { return AllTracked(r); });
+}
+
+struct RunArgs {
+  std::string file, out_dir = "out/default", relative_to, print_defaults;
+  bool video = false, quiet = false, no_plots = false;
+};
+
+// A run end to end: the scenario (or the built-in default) with its resolved fields, the
+// progress line, Ctrl-C as a clean stop, the kind's outputs, then the report files and
+// the terminal's short summary.
+int RunCommand(const RunArgs& a) {
+  if (!a.print_defaults.empty()) {
+    auto yaml = hs::DefaultsYaml(a.print_defaults);
+    if (!yaml) return Fail(homing::core::Error::BadInput(yaml.error()));
+    fmt::print("# homing run --print-defaults {}: every field this kind reads, its default and range\n{}",
+               a.print_defaults, *yaml);
+    return hs::kExitOk;
+  }
+  hs::LoadedScenario loaded = hs::DefaultLoadedScenario();
+  if (!a.file.empty()) {
+    auto file = hs::CheckScenarioFile(a.file, a.relative_to);  // every problem, before any work
+    if (!file) {
+      int rc = hs::kExitBadInput;
+      for (const auto& e : file.error()) rc = Fail(homing::core::Error::BadInput(e));
+      return rc;
+    }
+    loaded = std::move(*file);
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(a.out_dir, ec);
+  if (ec) return Fail(homing::core::Error::Io(fmt::format("cannot create {}: {}", a.out_dir, ec.message())));
+  homing::app::StopOnSignals();
+  RunOutcome outcome;
+  {
+    const homing::app::ProgressLine progress(!a.quiet);
+    outcome = RunScenario(loaded.scenario, a.out_dir, a.video);
+  }
+  if (outcome.failed) return *outcome.failed;
+  const char* scripts = std::getenv("HOMING_SCRIPTS");
+  hs::RunReportInput in{a.out_dir,
+                        &loaded.fields,
+                        outcome.goal_met,
+                        hs::StopRequested(),
+                        !a.no_plots,
+                        scripts != nullptr ? scripts : HOMING_SCRIPTS_DIR,
+                        {}};
+  for (std::size_t b = 0; b < outcome.files.size();) {
+    const std::size_t e = std::min(outcome.files.find(", ", b), outcome.files.size());
+    in.files.push_back(outcome.files.substr(b, e - b));
+    b = e + 2;
+  }
+  auto report = hs::WriteRunReport(in);
+  if (!report) return Fail(homing::core::Error::Io(report.error()));
+  if (!a.quiet) fmt::print("{}", hs::TerminalSummary(*report, in));
+  if (in.interrupted) return hs::kExitInterrupted;
+  return outcome.goal_met ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
 // Every file is checked (one bad file does not stop the others); exit 3 if any is bad.
 int ValidateFiles(const std::vector<std::string>& files) {
   int rc = hs::kExitOk;
   for (const auto& f : files) {
-    if (auto what = hs::ValidateFile(f); !what)
-      rc = Fail(homing::core::Error::BadInput(what.error()));
-    else
+    if (auto what = hs::ValidateFile(f); !what) {
+      for (const auto& e : what.error()) rc = Fail(homing::core::Error::BadInput(e));
+    } else {
       fmt::print("{}: ok: {}\n", f, *what);
+    }
   }
   return rc;
 }
@@ -236,15 +293,18 @@ int main(int argc, char** argv) {
       "written, "
       "5 internal error.");
 
-  std::string run_file, out_dir = "out/default";
-  CLI::App* run = app.add_subcommand("run", "Run a scenario file (or the built-in default) and write its results");
-  run->add_option("file", run_file, "Scenario YAML (default: the built-in default scenario)");
-  run->add_option("--out", out_dir, "Output directory")->capture_default_str();
-  bool run_video = false;
-  run->add_flag("--video", run_video, "Also write DIR/overlay.mp4: the tracked model drawn on every frame");
-  std::string run_relative_to;
-  run->add_option("--relative-to", run_relative_to,
+  RunArgs run_args;
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario file (or the built-in default): DIR/summary.json, the kind's tables, report.md, plots");
+  run->add_option("file", run_args.file, "Scenario YAML (default: the built-in default scenario)");
+  run->add_option("--out", run_args.out_dir, "Output directory")->capture_default_str();
+  run->add_flag("--video", run_args.video, "Also write DIR/overlay.mp4: the tracked model drawn on every frame");
+  run->add_option("--relative-to", run_args.relative_to,
                   "Resolve the scenario's relative paths from this folder (a campaign's generated scenarios)");
+  run->add_flag("--quiet", run_args.quiet, "No progress line and no summary (the files are written as always)");
+  run->add_flag("--no-plots", run_args.no_plots, "Skip the PNG plots (report.md says so)");
+  run->add_option("--print-defaults", run_args.print_defaults,
+                  "Print KIND's fields with their defaults and ranges as YAML, and exit");
   int threads = 0;
   app.add_option("--threads", threads, "Threads for the job (0: all cores)")->check(CLI::Range(0, 1024));
 
@@ -314,7 +374,7 @@ int main(int argc, char** argv) {
     return hs::kExitUsage;
   }
 
-  for (const std::string* out : {&out_dir, &bench_out, &campaign_args.out_dir, &merge_out})
+  for (const std::string* out : {&run_args.out_dir, &bench_out, &campaign_args.out_dir, &merge_out})
     if (out->empty()) {
       fmt::print(stderr, "homing: --out must name a folder (got an empty string)\n");
       return hs::kExitUsage;
@@ -346,13 +406,7 @@ int main(int argc, char** argv) {
     if (*export_models) return report(hs::ExportModels(models_out));
     if (*gallery) return report(hs::WriteGallery(gallery_out));
     // `homing` alone and `homing run` without a file both run the built-in default.
-    hs::Scenario scenario = hs::DefaultScenario();
-    if (!run_file.empty()) {
-      auto loaded = hs::LoadScenario(run_file, run_relative_to);
-      if (!loaded) return Fail(homing::core::Error::BadInput(loaded.error()));
-      scenario = *loaded;
-    }
-    return RunScenario(scenario, out_dir, run_video);
+    return RunCommand(run_args);
   } catch (const std::exception& e) {
     return Fail(homing::core::Error::Internal(e.what()));
   }

@@ -37,6 +37,11 @@ homing_library(NAME scenarios
     src/target.cpp
     src/target_file.cpp
     src/yaml_fields.cpp
+    src/field_log_yaml.cpp
+    src/run_progress.cpp
+    src/run_report.cpp
+    src/scenario_references.cpp
+    src/scenario_check.cpp
     src/campaign_file.cpp
     src/campaign_run.cpp
     src/campaign_table.cpp

@@ -16,6 +16,7 @@
 
 #include "campaign_internal.hpp"
 #include "homing/core/atomic_file.hpp"
+#include "homing/scenarios/exit_codes.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -116,6 +117,8 @@ struct Pool {
                                         "--threads",
                                         std::to_string(threads),
                                         "run",
+                                        "--quiet",
+                                        "--no-plots",
                                         (dir / "scenario.yaml").string(),
                                         "--out",
                                         dir.string(),
@@ -135,6 +138,10 @@ struct Pool {
     // that ended on its own before the stop reached it keeps its row.
     if (g_stop && WIFSIGNALED(status)) return {};
     const int code = ExitCodeOf(status);
+    if (code == kExitInterrupted) {  // the run stopped itself on a signal: partial, so no row; redone next time
+      result.interrupted = true;
+      return {};
+    }
     if (code == 127)  // exec failed: no run happened, nothing to record
       return std::unexpected(
           core::Error::Internal(fmt::format("run {}: could not start {} (see {})", r.index, options.homing_exe.string(),

@@ -18,6 +18,7 @@
 #include "homing/core/look_at.hpp"
 #include "homing/core/pinhole_camera.hpp"
 #include "homing/core/so3.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "homing/servo/proportional_steering.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/target/ncc.hpp"
@@ -406,9 +407,16 @@ std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& conf
     for (std::size_t s = 0; s < config.surfaces.size(); ++s)
       for (int r = 0; r < config.surfaces[s].runs; ++r) tasks.push_back({e, s, r});
   out.runs.resize(tasks.size());
+  std::vector<char> ran(tasks.size(), 0);
+  ExpectTasks(static_cast<std::int64_t>(tasks.size()));
   tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t i) {
+    if (StopRequested()) return;  // Ctrl-C: the drives done so far are the result
     out.runs[i] = RunOne(config, tasks[i].surface, tasks[i].run, tasks[i].extractor);
+    ran[i] = 1;
+    CountTask();
   });
+  for (std::size_t i = tasks.size(); i-- > 0;)
+    if (!ran[i]) out.runs.erase(out.runs.begin() + static_cast<std::ptrdiff_t>(i));
   return out;
 }
 

@@ -12,6 +12,7 @@
 #include "homing/core/look_at.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/overlay.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
@@ -238,6 +239,9 @@ std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, con
     if (!v) return std::unexpected(core::Error::Io(v.error()));
     video.emplace(std::move(*v));
   }
+  int expected = 0;  // the trajectory's frames, for the progress line's ETA
+  while ((c.max_frames <= 0 || expected < c.max_frames) && OpenLoopTrajectory(c, expected / c.rate_hz)) ++expected;
+  ExpectFrames(expected);
   std::vector<AcquiredFrame> kept;
   OpenLoopKind kind(*world, std::move(video), c.monte_carlo_starts > 0 ? &kept : nullptr);
   auto frames = RunTrackingLoop(kind, *tracker, c.max_frames);

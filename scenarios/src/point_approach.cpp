@@ -14,6 +14,7 @@
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/core/stereo.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/target/point_stereo_tracker.hpp"
 
@@ -280,10 +281,12 @@ PointApproachRun RunPointApproach(const PointApproachConfig& config, std::uint64
 
 PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config) {
   PointApproachCampaign out{config, {}, {}};
-  for (int i = 0; i < config.monte_carlo_runs; ++i) {
+  ExpectTasks(config.monte_carlo_runs);
+  for (int i = 0; i < config.monte_carlo_runs && !StopRequested(); ++i) {
     const std::uint64_t seed = config.seed + static_cast<std::uint64_t>(i);
     out.tracked.push_back(RunPointApproach(config, seed, true));
     out.untracked.push_back(RunPointApproach(config, seed, false));
+    CountTask();
   }
   return out;
 }

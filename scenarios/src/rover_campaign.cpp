@@ -13,6 +13,7 @@
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/core/types.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "rover_data_set.hpp"
 #include "rover_peers.hpp"
 #include "rover_products.hpp"
@@ -152,11 +153,20 @@ std::vector<RoverTargetRun> RunAllTargets(const RoverCampaignConfig& c, const Da
     for (int skip : c.skips)
       for (int i = 0; i < static_cast<int>(targets.size()); ++i) jobs.push_back({-1, p, skip, i});
   std::vector<RoverTargetRun> runs(jobs.size());
+  std::vector<char> ran(jobs.size(), 0);
+  // The outermost many-run kind counts (rover_slopes counts its trials, not these).
+  const bool counting = CurrentProgress().tasks_total == 0;
+  if (counting) ExpectTasks(static_cast<std::int64_t>(jobs.size()));
   tbb::parallel_for(std::size_t{0}, jobs.size(), [&](std::size_t j) {
+    if (StopRequested()) return;  // Ctrl-C: the runs done so far are the result
     const Job& job = jobs[j];
     runs[j] = job.tracker >= 0 ? RunTarget(c, data, c.trackers[job.tracker], job.skip, job.target, targets[job.target])
                                : RunPeerTarget(c, data, c.peers[job.peer], job.skip, job.target, targets[job.target]);
+    ran[j] = 1;
+    if (counting) CountTask();
   });
+  for (std::size_t j = jobs.size(); j-- > 0;)
+    if (!ran[j]) runs.erase(runs.begin() + static_cast<std::ptrdiff_t>(j));
   return runs;
 }
 

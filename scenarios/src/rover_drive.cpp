@@ -11,6 +11,7 @@
 
 #include "homing/core/so3.hpp"
 #include "homing/core/types.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "rover_data_set.hpp"
 #include "rover_products.hpp"
 #include "rover_rig.hpp"
@@ -345,10 +346,20 @@ std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveCon
   out.config = c;
   out.runs.resize(static_cast<std::size_t>(configurations * c.runs));
   std::vector<double> render_ms(out.runs.size(), 0.0);
+  std::vector<char> ran(out.runs.size(), 0);
+  ExpectTasks(static_cast<std::int64_t>(out.runs.size()));
   tbb::parallel_for(std::size_t{0}, out.runs.size(), [&](std::size_t j) {
+    if (StopRequested()) return;  // Ctrl-C: the drives done so far are the result
     const int tracker = static_cast<int>(j) / c.runs, index = static_cast<int>(j) % c.runs;
     out.runs[j] = DriveRun(w, tracker == configurations - 1 ? -1 : tracker, index, render_ms[j]);
+    ran[j] = 1;
+    CountTask();
   });
+  for (std::size_t j = out.runs.size(); j-- > 0;) {
+    if (ran[j]) continue;
+    out.runs.erase(out.runs.begin() + static_cast<std::ptrdiff_t>(j));
+    render_ms.erase(render_ms.begin() + static_cast<std::ptrdiff_t>(j));
+  }
   int rendered = 0, designated = 0;
   for (std::size_t j = 0; j < out.runs.size(); ++j) {
     const auto& r = out.runs[j];

@@ -6,6 +6,7 @@
 #include <nlohmann/json.hpp>
 
 #include "homing/core/atomic_file.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "run_summary.hpp"
 
 namespace homing::scenarios {
@@ -91,9 +92,12 @@ std::expected<RoverSlopesRun, core::Error> RunRoverSlopes(const RoverSlopesConfi
   out.config = config;
   if (out.config.base.trackers.empty()) out.config.base.trackers = DefaultRoverTrackers();
   if (auto ok = out.config.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
+  std::int64_t trials = 0;
+  for (const SlopeTerrain& t : out.config.terrains) trials += t.trials;
+  ExpectTasks(trials);
   for (std::size_t i = 0; i < out.config.terrains.size(); ++i) {
     const SlopeTerrain& t = out.config.terrains[i];
-    for (int trial = 0; trial < t.trials; ++trial) {
+    for (int trial = 0; trial < t.trials && !StopRequested(); ++trial) {
       RoverCampaignConfig c = out.config.base;
       c.name = fmt::format("{}_{}_{}", config.name, models::ToString(t.type), trial);
       c.world.terrain.type = t.type, c.world.terrain.slope_deg = t.slope_deg;
@@ -110,6 +114,7 @@ std::expected<RoverSlopesRun, core::Error> RunRoverSlopes(const RoverSlopesConfi
         continue;
       }
       out.trials.push_back(Score(t, trial, *run));
+      CountTask();
     }
   }
   out.table = Table(out);

@@ -453,83 +453,99 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
 
 }  // namespace
 
-std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file,
-                                                       const std::filesystem::path& relative_to) {
-  auto root = LoadYamlFile(file, relative_to);
-  if (!root) return std::unexpected(root.error());
-  std::string kind;
-  if (auto ok = root->Read("kind", kind); !ok) return std::unexpected(ok.error());
-  if (kind.empty())
-    return std::unexpected(
-        root->ErrorAt("kind",
-                      "missing (one of: closed_loop, open_loop, translation_sweep, sequence, "
-                      "point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images, nn_tracker)"));
-  if (kind == "open_loop") {
-    auto c = ParseOpenLoop(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "closed_loop") {
-    auto c = ParseClosedLoop(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "sequence") {
-    auto c = ParseSequence(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "translation_sweep") {
-    auto c = ParseTranslationSweep(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "rover") {
-    auto c = ParseRoverCampaign(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "rover_slopes") {
-    auto c = ParseRoverSlopes(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "rover_drive") {
-    auto c = ParseRoverDrive(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "rover_images") {
-    auto c = ParseRoverImages(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "vo_images") {
-    auto c = ParseVoImages(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "nn_tracker") {
-    auto c = ParseNnDrive(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  if (kind == "point_approach") {
-    auto c = ParsePointApproach(*root);
-    if (!c) return std::unexpected(c.error());
-    return Scenario{*c};
-  }
-  return std::unexpected(root->ErrorAt(
-      "kind",
-      fmt::format("unknown kind '{}' (one of: closed_loop, open_loop, translation_sweep, "
-                  "sequence, point_approach, rover, rover_slopes, rover_drive, rover_images, vo_images, nn_tracker)",
-                  kind)));
+namespace {
+
+template <typename Config>
+using Parser = std::expected<Config, core::InputError> (*)(const YamlFields&);
+
+// Each kind's parser, as a Scenario.
+template <typename Config>
+std::expected<Scenario, core::InputError> As(Parser<Config> parse, const YamlFields& root) {
+  auto c = parse(root);
+  if (!c) return std::unexpected(c.error());
+  return Scenario{std::move(*c)};
 }
 
-Scenario DefaultScenario() {
-  ClosedLoopConfig c;
-  c.name = "default_closed_loop_rendezvous";
-  return Scenario{c};
+struct KindParser {
+  const char* kind;
+  std::expected<Scenario, core::InputError> (*parse)(const YamlFields&);
+};
+
+constexpr KindParser kKinds[] = {
+    {"closed_loop", [](const YamlFields& r) { return As<ClosedLoopConfig>(ParseClosedLoop, r); }},
+    {"open_loop", [](const YamlFields& r) { return As<OpenLoopConfig>(ParseOpenLoop, r); }},
+    {"translation_sweep", [](const YamlFields& r) { return As<TranslationSweepConfig>(ParseTranslationSweep, r); }},
+    {"sequence", [](const YamlFields& r) { return As<SequenceConfig>(ParseSequence, r); }},
+    {"point_approach", [](const YamlFields& r) { return As<PointApproachConfig>(ParsePointApproach, r); }},
+    {"rover", [](const YamlFields& r) { return As<RoverCampaignConfig>(ParseRoverCampaign, r); }},
+    {"rover_slopes", [](const YamlFields& r) { return As<RoverSlopesConfig>(ParseRoverSlopes, r); }},
+    {"rover_drive", [](const YamlFields& r) { return As<RoverDriveConfig>(ParseRoverDrive, r); }},
+    {"rover_images", [](const YamlFields& r) { return As<RoverImagesConfig>(ParseRoverImages, r); }},
+    {"vo_images", [](const YamlFields& r) { return As<VoImagesConfig>(ParseVoImages, r); }},
+    {"nn_tracker", [](const YamlFields& r) { return As<NnDriveConfig>(ParseNnDrive, r); }},
+};
+
+std::string KindList() {
+  std::string list;
+  for (const KindParser& k : kKinds) list += (list.empty() ? "" : ", ") + std::string(k.kind);
+  return list;
 }
+
+}  // namespace
+
+std::expected<LoadedScenario, core::InputError> LoadScenarioFields(const YamlFields& root) {
+  std::string kind;
+  if (auto ok = root.Read("kind", kind); !ok) return std::unexpected(ok.error());
+  if (kind.empty()) return std::unexpected(root.ErrorAt("kind", "missing (one of: " + KindList() + ")"));
+  for (const KindParser& k : kKinds) {
+    if (kind != k.kind) continue;
+    auto scenario = k.parse(root);
+    if (!scenario) return std::unexpected(scenario.error());
+    return LoadedScenario{std::move(*scenario), root.log()};
+  }
+  return std::unexpected(root.ErrorAt("kind", fmt::format("unknown kind '{}' (one of: {})", kind, KindList())));
+}
+
+std::vector<std::string> ScenarioKinds() {
+  std::vector<std::string> kinds;
+  for (const KindParser& k : kKinds) kinds.push_back(k.kind);
+  return kinds;
+}
+
+std::expected<LoadedScenario, core::InputError> LoadScenarioFile(const std::filesystem::path& file,
+                                                                 const std::filesystem::path& relative_to) {
+  auto root = LoadYamlFile(file, relative_to);
+  if (!root) return std::unexpected(root.error());
+  return LoadScenarioFields(*root);
+}
+
+std::expected<LoadedScenario, core::InputError> LoadScenarioText(const std::string& text,
+                                                                 const std::filesystem::path& name,
+                                                                 const std::filesystem::path& relative_to) {
+  auto root = LoadYamlText(text, name, relative_to);
+  if (!root) return std::unexpected(root.error());
+  return LoadScenarioFields(*root);
+}
+
+std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file,
+                                                       const std::filesystem::path& relative_to) {
+  auto loaded = LoadScenarioFile(file, relative_to);
+  if (!loaded) return std::unexpected(loaded.error());
+  return std::move(loaded->scenario);
+}
+
+std::expected<std::string, core::InputError> DefaultsYaml(const std::string& kind) {
+  auto loaded = LoadScenarioText(fmt::format("kind: \"{}\"\n", kind), "<defaults of " + kind + ">");
+  if (!loaded) return std::unexpected(loaded.error());
+  return FieldLogYaml(loaded->fields, true);
+}
+
+LoadedScenario DefaultLoadedScenario() {
+  // The closed loop's own defaults are seed 004 IV.E's strong-light run (strong_light.yaml).
+  auto loaded = LoadScenarioText("kind: closed_loop\nname: default_closed_loop_rendezvous\n", "<built-in default>");
+  return std::move(*loaded);  // the built-in text parses (tested)
+}
+
+Scenario DefaultScenario() { return DefaultLoadedScenario().scenario; }
 
 }  // namespace homing::scenarios

@@ -1,4 +1,5 @@
 #include "homing/scenarios/start_monte_carlo.hpp"
+#include "homing/scenarios/run_progress.hpp"
 
 #include <fmt/format.h>
 #include <tbb/parallel_for.h>
@@ -79,7 +80,10 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
     return std::unexpected(core::Error::BadInput("the start Monte Carlo needs frames with ground truth"));
   StartMonteCarlo mc{config, static_cast<int>(frames.size()), std::vector<StartOutcome>(config.starts)};
   std::vector<std::optional<core::Error>> errors(config.starts);
+  const bool counting = CurrentProgress().tasks_total == 0;
+  if (counting) ExpectTasks(config.starts);
   tbb::parallel_for(0, config.starts, [&](int i) {
+    if (StopRequested()) return;  // Ctrl-C: a start not run stays unconverged; the run says interrupted
     auto tracker = tracker::edge::EdgeTracker::Create(tracker_config, camera, scene);
     if (!tracker) {
       errors[i] = core::Error::BadInput(tracker.error());
@@ -96,6 +100,7 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
       return;
     }
     Score(i, *records, config.converge_within_frames, mc.starts[i]);
+    if (counting) CountTask();
   });
   for (const auto& e : errors)
     if (e) return std::unexpected(*e);

@@ -13,6 +13,7 @@
 #include "homing/core/types.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/scenarios/open_loop.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 
@@ -145,9 +146,12 @@ std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const Transl
   if (!world) return std::unexpected(world.error());
   TranslationSweepRun run{c, {}, {}};
   const models::SpaceScaling scaling;
+  ExpectTasks(static_cast<std::int64_t>(c.configurations.size() * c.distances_m.size() * c.axes.size()));
   for (const auto& configuration : c.configurations) {
     for (double d : c.distances_m) {
       for (const auto& axis : c.axes) {
+        if (StopRequested()) return run;  // Ctrl-C: the limits found so far
+
         // Double until a trial fails, then bisect between the last followed and the failed speed.
         double good = 0.0, bad = 0.0;
         for (double s = 1.0; s <= c.max_speed_px; s *= 2.0) {
@@ -171,6 +175,7 @@ std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const Transl
         const double f = FocalPx(world->camera(), axis);
         l.real_cm_frame = 100.0 * good / f * scaling.ToSpaceDistance(d);
         run.limits.push_back(l);
+        CountTask();
       }
     }
   }

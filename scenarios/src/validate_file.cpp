@@ -9,6 +9,7 @@
 #include "homing/core/camera_io.hpp"
 #include "homing/core/pose_io.hpp"
 #include "homing/models/cao_io.hpp"
+#include "homing/models/mesh_io.hpp"
 #include "homing/scenarios/campaign.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/yaml_fields.hpp"
@@ -21,24 +22,28 @@ std::string Lower(std::string s) {
   return s;
 }
 
-std::expected<std::string, core::InputError> ValidateCamera(const std::filesystem::path& file) {
+using Errors = std::vector<core::InputError>;
+
+std::unexpected<Errors> One(core::InputError e) { return std::unexpected(Errors{std::move(e)}); }
+
+std::expected<std::string, Errors> ValidateCamera(const std::filesystem::path& file) {
   auto camera = core::ReadCamera(file);
-  if (!camera) return std::unexpected(camera.error());
+  if (!camera) return One(camera.error());
   return std::string("camera model");
 }
 
 // A YAML file: a campaign, a scenario, or (with a camera matrix and no kind) a camera.
-std::expected<std::string, core::InputError> ValidateYaml(const std::filesystem::path& file) {
+std::expected<std::string, Errors> ValidateYaml(const std::filesystem::path& file) {
   auto root = LoadYamlFile(file);
-  if (!root) return std::unexpected(root.error());
+  if (!root) return One(root.error());
   if (root->Raw("campaign").IsDefined()) {
     auto c = LoadCampaign(file);
-    if (!c) return std::unexpected(c.error());
+    if (!c) return One(c.error());
     return fmt::format("campaign of {} runs", c->runs);
   }
   if (!root->Raw("kind").IsDefined() && (root->Raw("camera_matrix").IsDefined() || root->Raw("K").IsDefined()))
     return ValidateCamera(file);
-  auto s = LoadScenario(file);
+  auto s = CheckScenarioFile(file);
   if (!s) return std::unexpected(s.error());
   std::string kind;
   (void)root->Read("kind", kind);
@@ -47,11 +52,11 @@ std::expected<std::string, core::InputError> ValidateYaml(const std::filesystem:
 
 }  // namespace
 
-std::expected<std::string, core::InputError> ValidateFile(const std::filesystem::path& file) {
+std::expected<std::string, std::vector<core::InputError>> ValidateFile(const std::filesystem::path& file) {
   const std::string ext = Lower(file.extension().string());
   if (ext == ".cao") {
     auto m = models::ReadCao(file);
-    if (!m) return std::unexpected(m.error());
+    if (!m) return One(m.error());
     return fmt::format(".cao line model: {} points, {} lines, {} faces", m->points.size(), m->lines.size(),
                        m->faces.size());
   }
@@ -59,8 +64,14 @@ std::expected<std::string, core::InputError> ValidateFile(const std::filesystem:
     return ValidateCamera(file);
   if (ext == ".pos" || ext == ".pose") {
     auto p = core::ReadPoseFile(file);
-    if (!p) return std::unexpected(p.error());
+    if (!p) return One(p.error());
     return std::string("pose");
+  }
+  if (ext == ".obj" || ext == ".ply" || ext == ".stl" || ext == ".dae" || ext == ".fbx" || ext == ".gltf" ||
+      ext == ".glb" || ext == ".3ds") {
+    auto m = models::LoadMesh(file);
+    if (!m) return One(m.error());
+    return fmt::format("mesh: {} triangles", m->triangles.size());
   }
   return ValidateYaml(file);
 }

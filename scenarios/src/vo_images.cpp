@@ -11,6 +11,7 @@
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/types.hpp"
+#include "homing/scenarios/run_progress.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -70,7 +71,8 @@ std::expected<VoImagesRun, core::Error> RunVoImages(const VoImagesConfig& config
   if (!first) return std::unexpected(first.error());
   tracker::vo::VoKeyframe keyframe = tracker::vo::MakeKeyframe(Frame(s, std::move(*first)), config.vo);
   run.steps.push_back({0, s.left[0], (*times)[0], SE3(), SE3(), {}, 0.0});
-  for (std::size_t k = 1; k < s.left.size(); ++k) {
+  ExpectFrames(static_cast<std::int64_t>(s.left.size()) - 1);
+  for (std::size_t k = 1; k < s.left.size() && !StopRequested(); ++k) {
     auto pair = ReadStereoPair(s, k);
     if (!pair) return std::unexpected(pair.error());
     const SE3 r1Mr0_predicted = s.sMr[k].Inverse() * s.sMr[k - 1];
@@ -86,6 +88,7 @@ std::expected<VoImagesRun, core::Error> RunVoImages(const VoImagesConfig& config
     u.next = {};
     step.update = std::move(u);
     run.steps.push_back(std::move(step));
+    CountFrame();
   }
   return run;
 }

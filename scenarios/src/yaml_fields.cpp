@@ -20,6 +20,41 @@ YamlFields::YamlFields(YAML::Node node, std::filesystem::path file, std::string 
   if (folder_.empty()) folder_ = file_.parent_path();
 }
 
+namespace {
+template <typename T>
+YAML::Node ListNode(const std::vector<T>& values) {
+  YAML::Node list(YAML::NodeType::Sequence);
+  for (const T& v : values) {
+    if constexpr (std::is_same_v<T, std::string>)
+      list.push_back(v);
+    else
+      list.push_back(fmt::format("{}", v));
+  }
+  return list;
+}
+}  // namespace
+
+std::string Range::ToString() const {
+  return unit.empty() ? fmt::format("[{}, {}]", lo, hi) : fmt::format("[{}, {}] {}", lo, hi, unit);
+}
+
+YamlFields YamlFields::Sub(YAML::Node node, std::string path) const {
+  YamlFields f(std::move(node), file_, std::move(path), folder_);
+  f.log_ = log_;
+  return f;
+}
+
+void YamlFields::Log(const std::string& key, YAML::Node value, bool text, bool number) const {
+  const bool given = node_.IsMap() && node_[key];
+  log_->push_back({FieldPath(key), std::move(value), given, text, number, ""});
+}
+
+YAML::Node YamlFields::Raw(const std::string& key) const {
+  YAML::Node n = node_.IsMap() ? node_[key] : YAML::Node();
+  if (n) Log(key, YAML::Clone(n));
+  return n;
+}
+
 core::InputError YamlFields::ErrorAt(const std::string& key, std::string message, bool at_key) const {
   YAML::Mark mark = node_.Mark();
   if (node_.IsMap()) {
@@ -67,18 +102,35 @@ core::InputError YamlFields::ValidationError(const std::string& message) const {
 template <typename T>
 std::expected<void, core::InputError> YamlFields::ReadScalar(const std::string& key, T& value,
                                                              const char* type_name) const {
-  if (!node_.IsMap() || !node_[key]) return {};
-  const YAML::Node n = node_[key];
-  if (!n.IsScalar()) return std::unexpected(ErrorAt(key, fmt::format("must be {}", type_name)));
-  try {
-    value = n.as<T>();
-  } catch (const YAML::Exception&) {
-    return std::unexpected(ErrorAt(key, fmt::format("'{}' is not {}", Shown(n.Scalar()), type_name)));
+  if (node_.IsMap() && node_[key]) {
+    const YAML::Node n = node_[key];
+    if (!n.IsScalar()) return std::unexpected(ErrorAt(key, fmt::format("must be {}", type_name)));
+    try {
+      value = n.as<T>();
+    } catch (const YAML::Exception&) {
+      return std::unexpected(ErrorAt(key, fmt::format("'{}' is not {}", Shown(n.Scalar()), type_name)));
+    }
+    if constexpr (std::is_floating_point_v<T>) {
+      if (!std::isfinite(value))
+        return std::unexpected(ErrorAt(key, fmt::format("'{}' is not finite", Shown(n.Scalar()))));
+    }
   }
-  if constexpr (std::is_floating_point_v<T>) {
-    if (!std::isfinite(value))
-      return std::unexpected(ErrorAt(key, fmt::format("'{}' is not finite", Shown(n.Scalar()))));
+  if constexpr (std::is_same_v<T, std::string>) {
+    Log(key, YAML::Node(value), true);
+  } else if constexpr (std::is_same_v<T, bool>) {
+    Log(key, YAML::Node(value ? "true" : "false"));
+  } else {
+    Log(key, YAML::Node(fmt::format("{}", value)), false, true);  // shortest text that reads back the same
   }
+  return {};
+}
+
+template <typename T>
+std::expected<void, core::InputError> YamlFields::CheckRange(const std::string& key, T value,
+                                                             const Range& range) const {
+  if (!log_->empty() && log_->back().path == FieldPath(key)) log_->back().range = range.ToString();
+  if (!(value >= range.lo && value <= range.hi))
+    return std::unexpected(ErrorAt(key, fmt::format("{} is out of range: must be in {}", value, range.ToString())));
   return {};
 }
 
@@ -88,6 +140,15 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, d
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value) const {
   return ReadScalar(key, value, "an integer");
 }
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, double& value,
+                                                       const Range& range) const {
+  if (auto ok = Read(key, value); !ok) return ok;
+  return CheckRange(key, value, range);
+}
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value, const Range& range) const {
+  if (auto ok = Read(key, value); !ok) return ok;
+  return CheckRange(key, value, range);
+}
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, bool& value) const {
   return ReadScalar(key, value, "a boolean");
 }
@@ -96,6 +157,12 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, s
 }
 
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, core::Vec3& value) const {
+  auto ok = ReadVec3(key, value);
+  if (ok) Log(key, ListNode(std::vector<double>{value[0], value[1], value[2]}));
+  return ok;
+}
+
+std::expected<void, core::InputError> YamlFields::ReadVec3(const std::string& key, core::Vec3& value) const {
   if (!node_.IsMap() || !node_[key]) return {};
   const YAML::Node n = node_[key];
   if (!n.IsSequence() || n.size() != 3) return std::unexpected(ErrorAt(key, "must be a list of 3 numbers"));
@@ -109,6 +176,8 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, c
   }
   return {};
 }
+
+
 
 template <typename T>
 static std::expected<void, core::InputError> ReadList(const YamlFields& f, const YAML::Node& node,
@@ -137,10 +206,14 @@ static std::expected<void, core::InputError> ReadList(const YamlFields& f, const
 }
 
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::vector<double>& value) const {
-  return ReadList(*this, node_, key, value, "number");
+  auto ok = ReadList(*this, node_, key, value, "number");
+  if (ok && !value.empty()) Log(key, ListNode(value));  // an empty default stays absent (a list is never empty)
+  return ok;
 }
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::vector<std::string>& value) const {
-  return ReadList(*this, node_, key, value, "string");
+  auto ok = ReadList(*this, node_, key, value, "string");
+  if (ok && !value.empty()) Log(key, ListNode(value), true);
+  return ok;
 }
 
 std::expected<std::vector<YamlFields>, core::InputError> YamlFields::Items(const std::string& key) const {
@@ -150,16 +223,16 @@ std::expected<std::vector<YamlFields>, core::InputError> YamlFields::Items(const
   if (!n.IsSequence()) return std::unexpected(ErrorAt(key, "must be a list"));
   for (std::size_t i = 0; i < n.size(); ++i) {
     if (!n[i].IsMap()) return std::unexpected(ErrorAt(key, fmt::format("item {} must be a map of fields", i)));
-    out.emplace_back(n[i], file_, fmt::format("{}[{}]", FieldPath(key), i), folder_);
+    out.push_back(Sub(n[i], fmt::format("{}[{}]", FieldPath(key), i)));
   }
   return out;
 }
 
 std::expected<YamlFields, core::InputError> YamlFields::Child(const std::string& key) const {
-  if (!node_.IsMap() || !node_[key]) return YamlFields(YAML::Node(YAML::NodeType::Map), file_, FieldPath(key), folder_);
+  if (!node_.IsMap() || !node_[key]) return Sub(YAML::Node(YAML::NodeType::Map), FieldPath(key));
   const YAML::Node n = node_[key];
   if (!n.IsMap()) return std::unexpected(ErrorAt(key, "must be a map of fields"));
-  return YamlFields(n, file_, FieldPath(key), folder_);
+  return Sub(n, FieldPath(key));
 }
 
 std::vector<std::string> YamlFields::Keys() const {
@@ -279,10 +352,17 @@ std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::
                                                          const std::filesystem::path& relative_to) {
   auto text = core::ReadTextFile(file, kMaxScenarioBytes);
   if (!text) return std::unexpected(core::InputError{file, 0, 0, "", core::WithoutFilePrefix(text.error(), file)});
-  if (auto e = CheckNesting(*text, file)) return std::unexpected(*e);
+  return LoadYamlText(*text, file, relative_to);
+}
+
+std::expected<YamlFields, core::InputError> LoadYamlText(const std::string& text, const std::filesystem::path& file,
+                                                         const std::filesystem::path& relative_to) {
+  if (text.size() > kMaxScenarioBytes)
+    return std::unexpected(core::InputError{file, 0, 0, "", "larger than a scenario can be (4 MiB)"});
+  if (auto e = CheckNesting(text, file)) return std::unexpected(*e);
   YAML::Node root;
   try {
-    root = YAML::Load(*text);
+    root = YAML::Load(text);
   } catch (const YAML::ParserException& e) {
     return std::unexpected(core::InputError{file, e.mark.line + 1, e.mark.column + 1, "", e.msg});
   } catch (const YAML::Exception& e) {
@@ -290,7 +370,7 @@ std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::
   }
   if (!root.IsMap()) return std::unexpected(core::InputError{file, 1, 1, "", "a scenario file must be a YAML map"});
   if (auto e = CheckTree(root, file, 0)) return std::unexpected(*e);
-  if (auto e = CheckLines(*text, root, file)) return std::unexpected(*e);
+  if (auto e = CheckLines(text, root, file)) return std::unexpected(*e);
   return YamlFields(root, file, "", relative_to);
 }
 

@@ -170,7 +170,7 @@ TEST(BadInput, ValidateKnowsEveryInputFile) {
   for (const char* f : {"/scenarios/rendezvous/nominal.yaml", "/scenarios/campaigns/nominal_random.yaml",
                         "/scenarios/rendezvous/lab_cahvor.cahvor", "/models/data/mockup_far.cao"}) {
     const auto what = scenarios::ValidateFile(src + f);
-    EXPECT_TRUE(what) << f << ": " << what.error().ToString();
+    EXPECT_TRUE(what) << f << ": " << (what ? "" : what.error().front().ToString());
   }
 }
 

@@ -6,12 +6,13 @@
 namespace homing::scenarios {
 
 enum ExitCode : int {
-  kExitOk = 0,            // the job ran and met its goal
-  kExitGoalNotMet = 1,    // the job ran, outputs are written, but it did not converge / reach the goal
-  kExitUsage = 2,         // bad command line
-  kExitBadInput = 3,      // a scenario, camera or model file is malformed (message names file:line:field)
-  kExitOutputFailed = 4,  // results could not be written
-  kExitInternal = 5,      // a bug: an unexpected exception
+  kExitOk = 0,             // the job ran and met its goal
+  kExitGoalNotMet = 1,     // the job ran, outputs are written, but it did not converge / reach the goal
+  kExitUsage = 2,          // bad command line
+  kExitBadInput = 3,       // a scenario, camera or model file is malformed (message names file:line:field)
+  kExitOutputFailed = 4,   // results could not be written
+  kExitInternal = 5,       // a bug: an unexpected exception
+  kExitInterrupted = 130,  // Ctrl-C / SIGTERM: what was done is written, marked "interrupted" (128 + SIGINT)
 };
 
 constexpr ExitCode ExitCodeFor(core::ErrorKind kind) {

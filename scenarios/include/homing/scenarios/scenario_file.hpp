@@ -3,7 +3,9 @@
 // what `homing run` does without a file.
 #include <expected>
 #include <filesystem>
+#include <string>
 #include <variant>
+#include <vector>
 
 #include "homing/core/input_error.hpp"
 #include "homing/scenarios/closed_loop.hpp"
@@ -17,6 +19,7 @@
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
 #include "homing/scenarios/vo_images.hpp"
+#include "homing/scenarios/yaml_fields.hpp"
 
 namespace homing::scenarios {
 
@@ -29,8 +32,35 @@ using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSw
 std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::path& file,
                                                        const std::filesystem::path& relative_to = {});
 
+// A scenario with every field its parser read: the file's values and the defaults it kept
+// (FieldLogYaml writes it as the run's resolved scenario.yaml).
+struct LoadedScenario {
+  Scenario scenario;
+  FieldLog fields;
+};
+std::expected<LoadedScenario, core::InputError> LoadScenarioFile(const std::filesystem::path& file,
+                                                                 const std::filesystem::path& relative_to = {});
+// A scenario from its parsed YAML (the first problem found).
+std::expected<LoadedScenario, core::InputError> LoadScenarioFields(const YamlFields& root);
+// Every problem of a scenario file, not only the first: each bad field is reported at its
+// line and then dropped (its default stands in) so that the parse goes on to the next;
+// then every file it names is opened and checked (cameras, poses, .cao, meshes, each
+// image and its size). What `homing validate` and `homing run` do before any work.
+std::expected<LoadedScenario, std::vector<core::InputError>> CheckScenarioFile(
+    const std::filesystem::path& file, const std::filesystem::path& relative_to = {});
+// Scenario text in memory; `name` stands for the file in errors.
+std::expected<LoadedScenario, core::InputError> LoadScenarioText(const std::string& text,
+                                                                 const std::filesystem::path& name,
+                                                                 const std::filesystem::path& relative_to = {});
+
+// The kinds a scenario's `kind:` may name, and one kind's defaults as commented YAML
+// (`homing run --print-defaults KIND`): every field its parser reads, with its range.
+std::vector<std::string> ScenarioKinds();
+std::expected<std::string, core::InputError> DefaultsYaml(const std::string& kind);
+
 // The main job's built-in default: the closed-loop rendezvous under strong light
 // (scenarios/closed_loop/strong_light.yaml's values).
 Scenario DefaultScenario();
+LoadedScenario DefaultLoadedScenario();
 
 }  // namespace homing::scenarios

@@ -20,6 +20,7 @@
 
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
+#include "homing/scenarios/run_progress.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 #include "homing/tracker/target/point_stereo_tracker.hpp"
 #include "homing/tracker/target/visual_target_tracker.hpp"
@@ -102,9 +103,10 @@ std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, T& 
     const auto result = TrackAcquired(run, tracker, **frame);
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
     records.push_back(RecordFrame(k, **frame, result, ms));
+    CountFrame();
     auto go_on = run.Act(k, tracker, result, records.back());
     if (!go_on) return std::unexpected(go_on.error());
-    if (!*go_on) break;
+    if (!*go_on || StopRequested()) break;  // a stop request ends the run after this frame, all of it recorded
   }
   return records;
 }

@@ -7,13 +7,36 @@
 #include <expected>
 #include <filesystem>
 #include <initializer_list>
+#include <memory>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 
 namespace homing::scenarios {
+
+// A number's allowed interval, both ends included, and its unit for messages.
+struct Range {
+  double lo = 0.0, hi = 0.0;
+  std::string_view unit = "";
+  std::string ToString() const;  // "[0, 100] px"
+};
+
+// One field a parser read, in reading order: its full path ("render.distortion.k1",
+// "surfaces[1].slip"), the value it took (the file's, or the default the parser kept),
+// whether the file gave it, and its range where it has one. The log of a whole parse is
+// the resolved scenario a run writes and what `--print-defaults` prints.
+struct FieldRead {
+  std::string path;
+  YAML::Node value;
+  bool given = false;
+  bool text = false;    // a string field: written quoted
+  bool number = false;  // a scalar number (int or double): every one has a range
+  std::string range;
+};
+using FieldLog = std::vector<FieldRead>;
 
 class YamlFields {
  public:
@@ -23,6 +46,9 @@ class YamlFields {
   // Reads `key` if present (keeping `value` as the default otherwise).
   std::expected<void, core::InputError> Read(const std::string& key, double& value) const;
   std::expected<void, core::InputError> Read(const std::string& key, int& value) const;
+  // The same, and the value (the file's or the default) must lie in `range`.
+  std::expected<void, core::InputError> Read(const std::string& key, double& value, const Range& range) const;
+  std::expected<void, core::InputError> Read(const std::string& key, int& value, const Range& range) const;
   std::expected<void, core::InputError> Read(const std::string& key, bool& value) const;
   std::expected<void, core::InputError> Read(const std::string& key, std::string& value) const;
   // A list of three numbers, e.g. [0.3, 0.2, 0.9].
@@ -49,7 +75,10 @@ class YamlFields {
   core::InputError ErrorAt(const std::string& key, std::string message, bool at_key = false) const;
   const std::filesystem::path& file() const { return file_; }
   // The key's value as parsed (a null node when absent), for values of any shape.
-  YAML::Node Raw(const std::string& key) const { return node_.IsMap() ? node_[key] : YAML::Node(); }
+  YAML::Node Raw(const std::string& key) const;
+  // Every field read so far through this map, its children and the maps it came from.
+  const FieldLog& log() const { return *log_; }
+  const YAML::Node& node() const { return node_; }
   // A path given in the file: relative ones are relative to the file's folder (or the
   // folder it was loaded relative to: a campaign's generated scenarios) ("" stays "").
   std::filesystem::path PathOf(const std::string& value) const {
@@ -62,11 +91,17 @@ class YamlFields {
   template <typename T>
   std::expected<void, core::InputError> ReadScalar(const std::string& key, T& value, const char* type_name) const;
   std::string FieldPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }
+  std::expected<void, core::InputError> ReadVec3(const std::string& key, core::Vec3& value) const;
+  void Log(const std::string& key, YAML::Node value, bool text = false, bool number = false) const;
+  YamlFields Sub(YAML::Node node, std::string path) const;
+  template <typename T>
+  std::expected<void, core::InputError> CheckRange(const std::string& key, T value, const Range& range) const;
 
   YAML::Node node_;
   std::filesystem::path file_;
   std::string path_;
   std::filesystem::path folder_;
+  std::shared_ptr<FieldLog> log_ = std::make_shared<FieldLog>();
 };
 
 // The largest scenario file read (a scenario is a page of settings).
@@ -76,5 +111,13 @@ inline constexpr std::size_t kMaxScenarioBytes = std::size_t{4} << 20;
 // relative_to: the folder relative paths point from (empty: the file's own).
 std::expected<YamlFields, core::InputError> LoadYamlFile(const std::filesystem::path& file,
                                                          const std::filesystem::path& relative_to = {});
+// The same checks on text already in memory; `file` names it in errors (a built-in
+// scenario's name) and is where its relative paths point from unless relative_to is set.
+std::expected<YamlFields, core::InputError> LoadYamlText(const std::string& text, const std::filesystem::path& file,
+                                                         const std::filesystem::path& relative_to = {});
+
+// The log as a YAML scenario in the file's nesting, one field per line; with comments,
+// each line says "default" where the file did not give the field, and the field's range.
+std::string FieldLogYaml(const FieldLog& log, bool comments);
 
 }  // namespace homing::scenarios

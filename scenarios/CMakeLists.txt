@@ -38,6 +38,7 @@ homing_library(NAME scenarios
     src/target_file.cpp
     src/yaml_fields.cpp
     src/field_log_yaml.cpp
+    src/field_ranges.cpp
     src/run_progress.cpp
     src/run_report.cpp
     src/scenario_references.cpp

@@ -177,6 +177,16 @@ std::vector<KeyNumber> KeyNumbers(const nlohmann::json& summary) {
   return out;
 }
 
+std::vector<std::string> MissingKeyNumbers(const nlohmann::json& summary) {
+  std::vector<std::string> out;
+  const std::string kind = summary.value("kind", "");
+  for (const KeySpec& k : kKeys) {
+    const nlohmann::json::json_pointer ptr{std::string(k.pointer)};
+    if (k.kind == kind && (!summary.contains(ptr) || !summary[ptr].is_number())) out.emplace_back(k.pointer);
+  }
+  return out;
+}
+
 std::expected<RunReport, std::string> WriteRunReport(const RunReportInput& in) {
   const auto summary_path = in.out_dir / "summary.json";
   auto text = core::ReadTextFile(summary_path, std::size_t{64} << 20);

@@ -38,7 +38,7 @@ std::expected<LoadedScenario, std::vector<core::InputError>> CheckScenarioFile(
     const std::filesystem::path& file, const std::filesystem::path& relative_to) {
   auto root = LoadYamlFile(file, relative_to);
   if (!root) return std::unexpected(std::vector<core::InputError>{root.error()});
-  YAML::Node tree = YAML::Clone(root->node());
+  YAML::Node tree = root->node();  // shared, not cloned: a clone loses the marks (line:column)
   std::vector<core::InputError> errors;
   for (int round = 0; round < 200; ++round) {  // each round drops one field of the file
     const YamlFields fields(tree, file, "", relative_to);

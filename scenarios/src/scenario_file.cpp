@@ -535,9 +535,16 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
 }
 
 std::expected<std::string, core::InputError> DefaultsYaml(const std::string& kind) {
-  auto loaded = LoadScenarioText(fmt::format("kind: \"{}\"\n", kind), "<defaults of " + kind + ">");
-  if (!loaded) return std::unexpected(loaded.error());
-  return FieldLogYaml(loaded->fields, true);
+  auto root = LoadYamlText(fmt::format("kind: \"{}\"\n", kind), "<defaults of " + kind + ">");
+  if (!root) return std::unexpected(root.error());
+  auto loaded = LoadScenarioFields(*root);
+  if (loaded) return FieldLogYaml(loaded->fields, true);
+  // A kind that reads a user's files (sequence, rover_images, vo_images) stops at the first
+  // one it needs: its fields up to there, and what it needs next.
+  if (loaded.error().field == "kind") return std::unexpected(loaded.error());
+  return FieldLogYaml(root->log(), true) +
+         fmt::format("# required: {}: {} (then the rest of this kind's fields)\n", loaded.error().field,
+                     loaded.error().message);
 }
 
 LoadedScenario DefaultLoadedScenario() {

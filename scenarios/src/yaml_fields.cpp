@@ -1,6 +1,7 @@
 #include "homing/scenarios/yaml_fields.hpp"
 
 #include "homing/core/atomic_file.hpp"
+#include "field_ranges.hpp"
 
 #include <fmt/format.h>
 
@@ -121,6 +122,9 @@ std::expected<void, core::InputError> YamlFields::ReadScalar(const std::string& 
     Log(key, YAML::Node(value ? "true" : "false"));
   } else {
     Log(key, YAML::Node(fmt::format("{}", value)), false, true);  // shortest text that reads back the same
+    // Every number has its range (field_ranges.cpp); one the table lacks fails the test that
+    // reads every kind's fields (run_report_test.cpp), not a user's run.
+    if (const auto range = FieldRange(FieldPath(key))) return CheckRange(key, value, *range);
   }
   return {};
 }
@@ -158,8 +162,14 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, s
 
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, core::Vec3& value) const {
   auto ok = ReadVec3(key, value);
-  if (ok) Log(key, ListNode(std::vector<double>{value[0], value[1], value[2]}));
-  return ok;
+  if (!ok) return ok;
+  Log(key, ListNode(std::vector<double>{value[0], value[1], value[2]}), false, true);
+  const auto range = FieldRange(FieldPath(key));
+  if (!range) return {};
+  for (int i = 0; i < 3; ++i)
+    if (auto in = CheckRange(key, value[i], *range); !in)
+      return std::unexpected(ErrorAt(key, fmt::format("element {}: {}", i, in.error().message)));
+  return {};
 }
 
 std::expected<void, core::InputError> YamlFields::ReadVec3(const std::string& key, core::Vec3& value) const {
@@ -207,8 +217,14 @@ static std::expected<void, core::InputError> ReadList(const YamlFields& f, const
 
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::vector<double>& value) const {
   auto ok = ReadList(*this, node_, key, value, "number");
-  if (ok && !value.empty()) Log(key, ListNode(value));  // an empty default stays absent (a list is never empty)
-  return ok;
+  if (!ok || value.empty()) return ok;  // an empty default stays absent (a list is never empty)
+  Log(key, ListNode(value), false, true);
+  const auto range = FieldRange(FieldPath(key));
+  if (!range) return {};
+  for (std::size_t i = 0; i < value.size(); ++i)
+    if (auto in = CheckRange(key, value[i], *range); !in)
+      return std::unexpected(ErrorAt(key, fmt::format("element {}: {}", i, in.error().message)));
+  return {};
 }
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, std::vector<std::string>& value) const {
   auto ok = ReadList(*this, node_, key, value, "string");

@@ -25,6 +25,8 @@ struct KeyNumber {
 };
 
 std::vector<KeyNumber> KeyNumbers(const nlohmann::json& summary);
+// The key-number pointers of the summary's kind that it does not hold (a renamed key).
+std::vector<std::string> MissingKeyNumbers(const nlohmann::json& summary);
 
 struct RunReportInput {
   std::filesystem::path out_dir;

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <cstdlib>
 #include <limits>
 
 namespace homing::models {
@@ -38,7 +39,13 @@ RayScene::~RayScene() = default;
 
 std::expected<RayScene, std::string> RayScene::Create() {
   auto impl = std::make_unique<Impl>();
-  impl->device = rtcNewDevice(nullptr);
+  // Embree 3.13's AVX-512 kernels (Debian bookworm's build) never return from packet
+  // occlusion queries against instanced scenes on an AVX-512 Xeon (measured: the renderer's
+  // shadow rays on a two-cube scene spin forever; the AVX2 and SSE kernels answer in
+  // 0.1 s), so homing caps Embree at AVX2. HOMING_EMBREE_CONFIG replaces the whole config
+  // string (Embree's own syntax, e.g. "max_isa=avx512,verbose=1") to try another.
+  const char* config = std::getenv("HOMING_EMBREE_CONFIG");
+  impl->device = rtcNewDevice(config != nullptr ? config : "max_isa=avx2");
   if (impl->device == nullptr)
     return std::unexpected(fmt::format("Embree device: error {}", int(rtcGetDeviceError(nullptr))));
   impl->top = rtcNewScene(impl->device);

@@ -358,6 +358,9 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const Yaml
 std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::vector<SlopeTerrain>& out) {
   auto items = root.Items("terrains");
   if (!items) return std::unexpected(items.error());
+  if (items->empty())
+    return std::unexpected(root.ErrorAt(
+        "terrains", "required: a list of {terrain, slope_deg, trials, slip_mean, slip_sigma} (seed 001 Table II)"));
   for (const auto& t : *items) {
     HOMING_TRY(t.AllowOnly({"terrain", "slope_deg", "trials", "slip_mean", "slip_sigma"}));
     SlopeTerrain s;

@@ -6,7 +6,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
+#include <optional>
 #include <string_view>
 
 #include "homing/core/atomic_file.hpp"
@@ -21,6 +23,7 @@ struct KeySpec {
   std::string_view kind, pointer, label, op;  // op: "<=", ">=", "==" or "" (no target)
   double threshold;
   std::string_view source;
+  bool optional = false;  // only some runs have it (ground truth, VO as the estimator, wheels only)
 };
 
 // The targets are the seeds' and the issues' (README tables cite them).
@@ -35,8 +38,8 @@ constexpr KeySpec kKeys[] = {
     {"open_loop", "/false_confident_frames", "false-confident frames", "==", 0, "issue 12"},
     {"open_loop", "/ms_per_frame/mean", "ms per frame (track)", "", 0, ""},
     {"sequence", "/tracked_frames", "frames tracked", "", 0, ""},
-    {"sequence", "/error/x_pct/mean", "x error mean (% of distance)", "", 0, ""},
-    {"sequence", "/error/z_pct/mean", "z error mean (% of distance)", "", 0, ""},
+    {"sequence", "/error/x_pct/mean", "x error mean (% of distance)", "", 0, "", true},
+    {"sequence", "/error/z_pct/mean", "z error mean (% of distance)", "", 0, "", true},
     {"sequence", "/ms_per_frame/mean", "ms per frame (track)", "", 0, ""},
     {"closed_loop", "/frames", "frames", "", 0, ""},
     {"closed_loop", "/final_error/t_m", "final position error (m)", "<=", 0.001, "issue 12 (dock within 1 mm)"},
@@ -44,28 +47,71 @@ constexpr KeySpec kKeys[] = {
     {"closed_loop", "/joint_limit_violations", "joint limit violations", "==", 0, "seed 004 IV.E"},
     {"closed_loop", "/false_confident_frames", "false-confident frames", "==", 0, "issue 12"},
     {"closed_loop", "/loop_ms_per_frame", "ms per loop (render, track, servo, arm)", "", 0, ""},
+    {"translation_sweep", "/trials", "trials", "", 0, ""},
     {"translation_sweep", "/worst_ratio_to_seed", "worst limit / seed 004 Table II", ">=", 2.0, "issue 4"},
     {"point_approach", "/tracking/reached_goal", "runs reaching the goal (tracking)", "", 0, ""},
     {"point_approach", "/improvement_factor", "error without / with tracking", ">=", 1.0, "seed 001 Table I"},
     {"rover", "/stops", "stops", "", 0, ""},
     {"rover", "/slip_pct/mean", "slip mean (%)", "", 0, ""},
     {"rover", "/wheel/drift_pct", "wheel odometry drift (%)", "", 0, ""},
+    {"rover", "/estimate/drift_pct", "pose estimator drift (%)", "", 0, "", true},
     {"rover", "/vo/drift_pct", "VO drift (%)", "<=", 1.0, "issue 13 (seed 000: 2-3 %)"},
     {"rover", "/ms_per_update/mean", "ms per target update", "", 0, ""},
     {"rover_slopes", "/wheel/drift_pct_mean", "wheel drift mean (%)", "", 0, ""},
+    {"rover_slopes", "/estimate/drift_pct_mean", "pose estimator drift mean (%)", "", 0, "", true},
     {"rover_slopes", "/vo/drift_pct_mean", "VO drift mean (%)", "<=", 1.0, "issue 13 (seed 000: 2-3 %)"},
+    {"rover_slopes", "/vo/drift_pct_max", "VO drift max (%)", "", 0, ""},
     {"rover_slopes", "/vo/converged_pct", "VO steps converged (%)", ">=", 97.0, "issue 13 (MER: 95-97 %)"},
+    {"rover_drive", "/table[tracker=flown]/reached_goal", "flown tracker: drives reaching the goal", "", 0, ""},
+    {"rover_drive", "/table[tracker=flown]/approach_error_cm/3sigma", "flown tracker: approach error 3-sigma (cm)", "",
+     0, ""},
     {"rover_drive", "/designation_error_cm/rms", "designation error rms (cm)", "", 0, ""},
     {"rover_drive", "/wheel/drift_pct_mean", "wheel drift mean (%)", "", 0, ""},
     {"rover_drive", "/vo/drift_pct_mean", "VO drift mean (%)", "<=", 1.0, "issue 13"},
     {"rover_drive", "/vo/converged_pct", "VO steps converged (%)", ">=", 97.0, "issue 13 (MER: 95-97 %)"},
     {"rover_images", "/pairs", "stereo pairs", "", 0, ""},
+    {"vo_images", "/pairs", "stereo pairs", "", 0, ""},
     {"vo_images", "/vo/steps", "VO steps", "", 0, ""},
     {"vo_images", "/vo/converged_pct", "VO steps converged (%)", ">=", 97.0, "issue 13 (MER: 95-97 %)"},
     {"vo_images", "/vo/path_length_m", "path length (m)", "", 0, ""},
     {"vo_images", "/vo/ms_per_step/mean", "ms per VO step", "", 0, ""},
     {"nn_tracker", "/frame_rate_hz", "frame rate (Hz)", "", 0, ""},
+    {"nn_tracker", "/table[name=HVMean]/reached_target", "HVMean: drives reaching the rock", "", 0, "seed 003"},
+    {"nn_tracker", "/table[name=HVMean]/lost", "HVMean: lost frames", "", 0, ""},
+    {"nn_tracker", "/table[name=HVMean]/confident_and_wrong_frames", "HVMean: confident and wrong frames", "==", 0,
+     "issue 14"},
 };
+
+// A pointer into summary.json; a segment "list[key=value]" picks the list's item whose
+// `key` is `value` (a table row by its tracker or extractor name).
+std::optional<double> Lookup(const nlohmann::json& summary, std::string_view pointer) {
+  const nlohmann::json* node = &summary;
+  std::size_t start = 1;
+  while (start <= pointer.size()) {
+    const std::size_t end = std::min(pointer.find('/', start), pointer.size());
+    std::string segment(pointer.substr(start, end - start));
+    std::string select;
+    if (const auto open = segment.find('['); open != std::string::npos && segment.back() == ']') {
+      select = segment.substr(open + 1, segment.size() - open - 2);
+      segment.resize(open);
+    }
+    if (!node->is_object() || !node->contains(segment)) return std::nullopt;
+    node = &(*node)[segment];
+    if (!select.empty()) {
+      const std::size_t eq = select.find('=');
+      const std::string key = select.substr(0, eq), value = eq == std::string::npos ? "" : select.substr(eq + 1);
+      const nlohmann::json* row = nullptr;
+      if (!node->is_array()) return std::nullopt;
+      for (const auto& item : *node)
+        if (item.is_object() && item.contains(key) && item[key].is_string() && item[key] == value) row = &item;
+      if (row == nullptr) return std::nullopt;
+      node = row;
+    }
+    start = end + 1;
+  }
+  if (!node->is_number()) return std::nullopt;
+  return node->get<double>();
+}
 
 bool Meets(double v, std::string_view op, double t) {
   if (op == "<=") return v <= t;
@@ -165,9 +211,9 @@ std::vector<KeyNumber> KeyNumbers(const nlohmann::json& summary) {
   std::vector<KeyNumber> out;
   const std::string kind = summary.value("kind", "");
   for (const KeySpec& k : kKeys) {
-    const nlohmann::json::json_pointer ptr{std::string(k.pointer)};
-    if (k.kind != kind || !summary.contains(ptr) || !summary[ptr].is_number()) continue;
-    KeyNumber n{std::string(k.label), summary[ptr].get<double>(), "", std::nullopt, std::string(k.source)};
+    const auto value = k.kind == kind ? Lookup(summary, k.pointer) : std::nullopt;
+    if (!value) continue;
+    KeyNumber n{std::string(k.label), *value, "", std::nullopt, std::string(k.source)};
     if (!k.op.empty()) {
       n.target = fmt::format("{} {}", k.op, k.threshold);
       n.met = Meets(n.value, k.op, k.threshold);
@@ -180,10 +226,8 @@ std::vector<KeyNumber> KeyNumbers(const nlohmann::json& summary) {
 std::vector<std::string> MissingKeyNumbers(const nlohmann::json& summary) {
   std::vector<std::string> out;
   const std::string kind = summary.value("kind", "");
-  for (const KeySpec& k : kKeys) {
-    const nlohmann::json::json_pointer ptr{std::string(k.pointer)};
-    if (k.kind == kind && (!summary.contains(ptr) || !summary[ptr].is_number())) out.emplace_back(k.pointer);
-  }
+  for (const KeySpec& k : kKeys)
+    if (k.kind == kind && !k.optional && !Lookup(summary, k.pointer)) out.emplace_back(k.pointer);
   return out;
 }
 

@@ -542,9 +542,8 @@ std::expected<std::string, core::InputError> DefaultsYaml(const std::string& kin
   // A kind that reads a user's files (sequence, rover_images, vo_images) stops at the first
   // one it needs: its fields up to there, and what it needs next.
   if (loaded.error().field == "kind") return std::unexpected(loaded.error());
-  return FieldLogYaml(root->log(), true) +
-         fmt::format("# required: {}: {} (then the rest of this kind's fields)\n", loaded.error().field,
-                     loaded.error().message);
+  return FieldLogYaml(root->log(), true) + fmt::format("# required: {}: {} (this kind reads its other fields after it)\n",
+                                                       loaded.error().field, loaded.error().message);
 }
 
 LoadedScenario DefaultLoadedScenario() {

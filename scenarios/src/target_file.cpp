@@ -28,15 +28,17 @@ std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, s
       if (!std::filesystem::is_regular_file(model.cao, ec))
         return std::unexpected(m.ErrorAt("cao", fmt::format("'{}' does not exist", model.cao.string())));
     }
-    HOMING_TRY(m.Read("crease_deg", model.crease_deg));
-    if (!(model.crease_deg > 0 && model.crease_deg < 180))
-      return std::unexpected(m.ErrorAt("crease_deg", "must be in (0, 180)"));
-    HOMING_TRY(m.Read("detail_distance_m", model.detail_distance_m));
-    if (!(model.detail_distance_m >= 0 && model.detail_distance_m < 1e6))
-      return std::unexpected(m.ErrorAt("detail_distance_m", "must be in [0, 1e6) m (0: from the band)"));
-    HOMING_TRY(m.Read("min_edge_px", model.min_edge_px));
-    if (!(model.min_edge_px >= 0 && model.min_edge_px <= 1000))
-      return std::unexpected(m.ErrorAt("min_edge_px", "must be in [0, 1000]"));
+    if (allow_mesh_edges) {  // the mesh-edge fields exist only where a band may derive its edges
+      HOMING_TRY(m.Read("crease_deg", model.crease_deg));
+      if (!(model.crease_deg > 0 && model.crease_deg < 180))
+        return std::unexpected(m.ErrorAt("crease_deg", "must be in (0, 180)"));
+      HOMING_TRY(m.Read("detail_distance_m", model.detail_distance_m));
+      if (!(model.detail_distance_m >= 0 && model.detail_distance_m < 1e6))
+        return std::unexpected(m.ErrorAt("detail_distance_m", "must be in [0, 1e6) m (0: from the band)"));
+      HOMING_TRY(m.Read("min_edge_px", model.min_edge_px));
+      if (!(model.min_edge_px >= 0 && model.min_edge_px <= 1000))
+        return std::unexpected(m.ErrorAt("min_edge_px", "must be in [0, 1000]"));
+    }
     HOMING_TRY(m.Read("name", model.name));
     HOMING_TRY(m.Read("min_distance_m", model.min_distance_m));
     HOMING_TRY(m.Read("max_distance_m", model.max_distance_m));

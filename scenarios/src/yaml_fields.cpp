@@ -1,7 +1,7 @@
 #include "homing/scenarios/yaml_fields.hpp"
 
-#include "homing/core/atomic_file.hpp"
 #include "field_ranges.hpp"
+#include "homing/core/atomic_file.hpp"
 
 #include <fmt/format.h>
 
@@ -186,8 +186,6 @@ std::expected<void, core::InputError> YamlFields::ReadVec3(const std::string& ke
   }
   return {};
 }
-
-
 
 template <typename T>
 static std::expected<void, core::InputError> ReadList(const YamlFields& f, const YAML::Node& node,

@@ -10,12 +10,14 @@
 #include <algorithm>
 #include <cmath>
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/camera_io.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/scenarios/rover_images.hpp"
+#include "homing/scenarios/run_report.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/vo_images.hpp"
 #include "homing/sim/renderer.hpp"
@@ -24,6 +26,14 @@
 
 namespace homing::scenarios {
 namespace {
+
+// report.md's key numbers of these kinds resolve in their real summary.json (run_report.cpp).
+void ExpectKeyNumbers(const std::filesystem::path& summary_file) {
+  std::ifstream in(summary_file);
+  const auto summary = nlohmann::json::parse(in);
+  for (const auto& missing : MissingKeyNumbers(summary)) ADD_FAILURE() << summary["kind"] << ": no " << missing;
+  EXPECT_GE(KeyNumbers(summary).size(), 1u);
+}
 
 using core::SE3;
 using core::Vec3;
@@ -148,6 +158,7 @@ TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
     std::getline(csv, header), std::getline(csv, row);
     EXPECT_EQ(std::count(header.begin(), header.end(), ','), std::count(row.begin(), row.end(), ','));
     EXPECT_NE(header.find("p_s_x"), std::string::npos);
+    ExpectKeyNumbers(out / "summary.json");
   }
   // The same pairs through visual odometry (`kind: vo_images`), seeded by wheel odometry
   // that missed 40 % of every step (slip): the trajectory against the truth.
@@ -188,6 +199,7 @@ TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
   EXPECT_NEAR(std::sqrt(qx * qx + qy * qy + qz * qz + qw * qw), 1.0, 1e-6);
   for (const char* f : {"summary.json", "trajectory.csv", "odometry.tum"})
     EXPECT_TRUE(std::filesystem::exists(vo_out / f)) << f;
+  ExpectKeyNumbers(vo_out / "summary.json");
   // Odometry rows that do not match the pairs, and images of another size than the
   // calibration: errors naming the file.
   std::ofstream(dir / "short.csv") << "0.4,0,0,0,0,0\n";

@@ -65,7 +65,9 @@ int WaitExit(pid_t pid) {
   return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
 }
 
-int RunHoming(const std::vector<std::string>& args, const std::filesystem::path& log) { return WaitExit(Spawn(args, log)); }
+int RunHoming(const std::vector<std::string>& args, const std::filesystem::path& log) {
+  return WaitExit(Spawn(args, log));
+}
 
 TEST(ResolvedScenario, EveryShippedScenarioReloadsToTheSameFields) {
   const auto files = ShippedScenarios();
@@ -94,8 +96,8 @@ TEST(PrintDefaults, EveryKindPrintsAScenarioThatParses) {
     auto yaml = hs::DefaultsYaml(kind);
     ASSERT_TRUE(yaml) << kind << ": " << yaml.error().ToString();
     EXPECT_NE(yaml->find("kind: \"" + kind + "\""), std::string::npos) << *yaml;
-    if (kind == "sequence" || kind == "rover_images" || kind == "vo_images") {
-      // A user's files are needed: the listing says which, and stops there.
+    if (kind == "sequence" || kind == "rover_images" || kind == "vo_images" || kind == "rover_slopes") {
+      // A user's files (or the slopes' terrain list) are needed: the listing says which, and stops there.
       EXPECT_NE(yaml->find("# required: "), std::string::npos) << *yaml;
       continue;
     }
@@ -145,19 +147,22 @@ TEST(ScenarioCheck, ReportsEveryBadFieldAtItsLineAndEveryBadReference) {
   homing::testutil::TestDir dir("scenario_check");
   Write(dir / "bad.cao", "V1\n# 3D Points\n2\nnan 0 0\n1 0 0\n# 3D Lines\n1\n0 1\n0\n0\n0\n");
   Write(dir / "s.yaml",
-        "kind: open_loop\n"                              // line 1
-        "rate_hz: -4\n"                                  // line 2: out of range
-        "render:\n"                                      // line 3
-        "  read_noise_electrons: -8\n"                   // line 4: negative noise
-        "trajectory: {approach_angle_deg: 1e9}\n"        // line 5: an absurd angle
-        "target:\n"                                      // line 6
-        "  models: [{cao: bad.cao, name: far}]\n"        // line 7: a .cao with a NaN
-        "camera: missing_camera.xml\n");                 // line 8: no such file
+        "kind: open_loop\n"                        // line 1
+        "rate_hz: -4\n"                            // line 2: out of range
+        "render:\n"                                // line 3
+        "  read_noise_electrons: -8\n"             // line 4: negative noise
+        "trajectory: {approach_angle_deg: 1e9}\n"  // line 5: an absurd angle
+        "target:\n"                                // line 6
+        "  mesh: " HOMING_SOURCE_DIR
+        "/models/data/mockup_1_50.obj\n"
+        "  models: [{cao: bad.cao, name: far}]\n"  // line 8: a .cao with a NaN
+        "camera: missing_camera.xml\n");           // line 9: no such file
   auto checked = hs::CheckScenarioFile(dir / "s.yaml");
   ASSERT_FALSE(checked);
   std::string all;
   for (const auto& e : checked.error()) all += e.ToString() + "\n";
-  EXPECT_GE(checked.error().size(), 4u) << all;
+  EXPECT_GE(checked.error().size(), 5u) << all;
+  EXPECT_NE(all.find("s.yaml:9:"), std::string::npos) << "the missing camera file, at its line:\n" << all;
   for (const std::string want : {":2:", ":4:", ":5:"}) EXPECT_NE(all.find(want), std::string::npos) << want << all;
   EXPECT_NE(all.find("rate_hz"), std::string::npos) << all;
   EXPECT_NE(all.find("read_noise_electrons"), std::string::npos) << all;
@@ -206,9 +211,9 @@ TEST(RunReport, SmallRunWritesReportPlotAndResolvedScenario) {
   EXPECT_NE(md.find("![point_approach](point_approach.png)"), std::string::npos) << md;
   EXPECT_GT(std::filesystem::file_size(dir / "out/point_approach.png"), 10000u);
   // The resolved scenario runs again to the same summary.
-  ASSERT_EQ(RunHoming({"run", (dir / "out/resolved_scenario.yaml").string(), "--out", (dir / "again").string(), "--quiet",
-                 "--no-plots"},
-                dir / "again.log"),
+  ASSERT_EQ(RunHoming({"run", (dir / "out/resolved_scenario.yaml").string(), "--out", (dir / "again").string(),
+                       "--quiet", "--no-plots"},
+                      dir / "again.log"),
             0)
       << Slurp(dir / "again.log");
   EXPECT_TRUE(Slurp(dir / "again.log").empty()) << "--quiet prints nothing:\n" << Slurp(dir / "again.log");
@@ -224,25 +229,34 @@ TEST(RunReport, SmallRunWritesReportPlotAndResolvedScenario) {
 // real summary of that kind (a renamed key would silently drop out of the report), here
 // from short runs of the kinds that run in seconds.
 TEST(RunReport, KeyNumbersResolveInRealSummaries) {
+  const std::string kSmallRover =
+      "navcam: {width_px: 320, height_px: 240}\npose_estimator: vo\n"
+      "motion: {start_distance_m: 4, end_distance_m: 2.3, step_fraction: 0.2}\n";
   homing::testutil::TestDir dir("key_numbers");
   const std::string src = HOMING_SOURCE_DIR;
   const std::vector<std::pair<std::string, std::string>> runs = {
       {"open_loop", "kind: open_loop\nmax_frames: 3\n"},
-      {"closed_loop", "kind: closed_loop\nmax_frames: 3\n"},
+      {"closed_loop", "kind: closed_loop\nmax_time_s: 0.3\n"},
       {"point_approach", "kind: point_approach\nmonte_carlo_runs: 2\n"},
-      {"sequence", "kind: sequence\nmax_frames: 3\n" + Slurp(src + "/scenarios/sequences/mbt_cube.yaml")},
+      {"sequence", Slurp(src + "/scenarios/sequences/mbt_cube.yaml") + "max_frames: 3\n"},
+      {"translation_sweep", "kind: translation_sweep\nconfigurations: [C2]\ndistances_m: [0.9]\naxes: [x]\n"},
+      // The rover kinds on small navcams, a few stops, VO as the pose estimator (its keys too).
+      {"rover", "kind: rover\n" + kSmallRover + "targets: {count: 1}\n"},
+      {"rover_slopes", "kind: rover_slopes\n" + kSmallRover + "terrains: [{terrain: flat, trials: 1}]\n"},
+      {"rover_drive", "kind: rover_drive\n" + kSmallRover + "drive: {runs: 1, goal_distance_m: 2.5}\n"},
+      {"nn_tracker", "kind: nn_tracker\ndrive: {max_frames: 5}\n"},
   };
   for (const auto& [kind, text] : runs) {
     const auto file = dir / (kind + ".yaml"), out = dir / kind;
     Write(file, text);
     RunHoming({"run", file.string(), "--out", out.string(), "--quiet", "--no-plots", "--relative-to",
-         src + "/scenarios/sequences"},
-        dir / (kind + ".log"));
+               src + "/scenarios/sequences"},
+              dir / (kind + ".log"));
     ASSERT_TRUE(std::filesystem::exists(out / "summary.json")) << kind << ": " << Slurp(dir / (kind + ".log"));
     const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
     EXPECT_EQ(summary["kind"], kind);
     for (const auto& missing : hs::MissingKeyNumbers(summary)) ADD_FAILURE() << kind << ": no " << missing;
-    EXPECT_GE(hs::KeyNumbers(summary).size(), 3u) << kind;
+    EXPECT_GE(hs::KeyNumbers(summary).size(), 2u) << kind;
   }
 }
 

@@ -11,6 +11,7 @@
 #include "homing/core/atomic_file.hpp"
 #include "homing/models/cao_io.hpp"
 #include "homing/scenarios/open_loop.hpp"
+#include "homing/scenarios/target.hpp"
 #include "homing/tracker/edge/edge_tracker.hpp"
 #include "homing/visp/mb_tracker.hpp"
 
@@ -172,9 +173,27 @@ std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& 
   return peer_score;
 }
 
+// C2's bands (their distances and S, R, K) with the edges derived from the mock-up's mesh
+// instead of the .cao (issue 12: mesh_only.yaml's models), for the speed beside the .cao in
+// the same process on the same frames.
+std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> MeshOnlyLevels(
+    const scenarios::OpenLoopWorld& world, const std::vector<tracker::edge::ModelLevel>& levels) {
+  std::vector<scenarios::SequenceModel> bands;
+  for (const auto& l : levels) {
+    scenarios::SequenceModel b;
+    b.name = l.name, b.min_distance_m = l.min_distance_m, b.max_distance_m = l.max_distance_m;
+    b.sample_step_px = l.params.sample_step_px, b.search_range_px = l.params.search_range_px;
+    b.max_iterations = l.params.max_iterations;
+    bands.push_back(std::move(b));
+  }
+  return scenarios::ReadModelLevels(bands, {}, world.target().mesh.get(),
+                                    scenarios::CentralFocalPx(world.tracker_camera()));
+}
+
 struct Runs {
-  Score ours, cao_only, hybrid, tuned, peer_default;
-  int ours_found = 0, cao_only_found = 0, hybrid_found = 0, tuned_failures = 0, default_failures = 0;
+  Score ours, cao_only, hybrid, mesh_only, tuned, peer_default;
+  int ours_found = 0, cao_only_found = 0, hybrid_found = 0, mesh_only_found = 0, tuned_failures = 0,
+      default_failures = 0;
   std::vector<visp::VispMbSettings> tuned_settings;
 };
 
@@ -196,6 +215,10 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
   j["ours_cao_only"] = r.cao_only.Json();
   j["ours_cao_only"]["target_found"] = r.cao_only_found;
   j["ours_cao_only"]["visibility"] = "back-face tests on the .cao faces (no occlusion)";
+  j["ours_mesh_only"] = r.mesh_only.Json();
+  j["ours_mesh_only"]["target_found"] = r.mesh_only_found;
+  j["ours_mesh_only"]["models"] = "C2's bands derived from the mesh (creases, boundaries, circles; no .cao)";
+  j["ours_mesh_only"]["visibility"] = "ray casts on the mock-up's mesh";
   j["ours_edge_klt"] = r.hybrid.Json();
   j["ours_edge_klt"]["target_found"] = r.hybrid_found;
   j["ours_edge_klt"]["modalities"] = "edge+klt";
@@ -216,13 +239,14 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
   j["accuracy_ratio"] = j["ratios"]["ours_vs_peer_tuned"]["accuracy"];
   const double ours_ms = Score::Mean(r.ours.ms);
   j["edge_klt_cost_ratio"] = ours_ms > 0 ? Score::Mean(r.hybrid.ms) / ours_ms : 0.0;
+  j["mesh_only_cost_ratio"] = ours_ms > 0 ? Score::Mean(r.mesh_only.ms) / ours_ms : 0.0;  // issue 12
   j["reproduce"] = fmt::format("homing bench edge --visp-threshold {} --visp-mask-size {} --visp-scanline {}{}",
                                o.peer_me_threshold, o.peer_mask_size, o.peer_scanline ? "true" : "false",
                                o.stride > 1 ? fmt::format(" --stride {}", o.stride) : std::string());
   j["note"] =
       "tracked: frames within 1 % of the distance and 2 deg of the truth; ms: Track() only, single thread; "
       "ratios: speed = peer ms / ours ms, accuracy = peer err_t / ours err_t (edges alone, as the peer); "
-      "edge_klt_cost_ratio = hybrid ms / edge-only ms";
+      "edge_klt_cost_ratio = hybrid ms / edge-only ms; mesh_only_cost_ratio = mesh-derived models' ms / .cao ms";
   return j;
 }
 
@@ -269,6 +293,11 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
   if (!cao_only) return std::unexpected(cao_only.error());
   auto hybrid = TrackWithHoming(*world, levels, rendered, {true, true}, &world->scene(), runs.hybrid_found);
   if (!hybrid) return std::unexpected(hybrid.error());
+  auto mesh_levels = MeshOnlyLevels(*world, levels);
+  if (!mesh_levels) return std::unexpected(mesh_levels.error());
+  auto mesh_only =
+      TrackWithHoming(*world, std::move(*mesh_levels), rendered, {true, false}, &world->scene(), runs.mesh_only_found);
+  if (!mesh_only) return std::unexpected(mesh_only.error());
   runs.tuned_settings = {VispTuned(levels[0].params, o), VispTuned(levels[1].params, o)};
   auto tuned = TrackWithVisp(*world, levels, cao, rendered, runs.tuned_settings, runs.tuned_failures);
   if (!tuned) return std::unexpected(tuned.error());
@@ -276,6 +305,7 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
       TrackWithVisp(*world, levels, cao, rendered, {VispDefaults(), VispDefaults()}, runs.default_failures);
   if (!peer_default) return std::unexpected(peer_default.error());
   runs.ours = std::move(*ours), runs.cao_only = std::move(*cao_only), runs.hybrid = std::move(*hybrid);
+  runs.mesh_only = std::move(*mesh_only);
   runs.tuned = std::move(*tuned), runs.peer_default = std::move(*peer_default);
   nlohmann::json j = BenchJson(runs, o);
   j["frames"] = frames.size();

@@ -448,8 +448,7 @@ std::expected<void, core::InputError> ReadStereoCalibration(const YamlFields& ro
   if (right.empty()) return std::unexpected(cal->ErrorAt("right", "required (a camera file)", true));
   c.left_camera = cal->PathOf(left), c.right_camera = cal->PathOf(right);
   for (const auto& [key, path] : {std::pair{"left", &c.left_camera}, std::pair{"right", &c.right_camera}}) {
-    std::error_code ec;
-    if (!std::filesystem::is_regular_file(*path, ec))
+    if (!cal->FileExists(*path))
       return std::unexpected(cal->ErrorAt(key, fmt::format("'{}' is not a readable file", path->string())));
   }
   std::vector<double> R, T;

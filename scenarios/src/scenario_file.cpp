@@ -380,7 +380,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
                           std::filesystem::path& out) -> std::expected<void, core::InputError> {
     if (value.empty()) return std::unexpected(root.ErrorAt(key, "required", true));
     out = Resolve(root, value);
-    if (!std::filesystem::is_regular_file(out, ec))
+    if (!root.FileExists(out))
       return std::unexpected(root.ErrorAt(key, fmt::format("'{}' does not exist", out.string())));
     return {};
   };
@@ -534,16 +534,42 @@ std::expected<Scenario, core::InputError> LoadScenario(const std::filesystem::pa
   return std::move(loaded->scenario);
 }
 
+namespace {
+
+// What a kind cannot do without (a user's files, the slopes' terrain list): placeholders
+// that `--print-defaults` reads, without looking for the files, and marks "required".
+struct RequiredPlaceholder {
+  std::string_view kind, yaml;
+};
+constexpr RequiredPlaceholder kRequired[] = {
+    {"sequence",
+     "images: \"frames/%04d.png\"\ncamera: \"camera.xml\"\ninitial_pose: \"start.pos\"\n"
+     "models: [{cao: \"model.cao\"}]\n"},
+    {"rover_images",
+     "left: \"left/%04d.png\"\nright: \"right/%04d.png\"\n"
+     "calibration: {left: \"left.cahvor\", right: \"right.cahvor\"}\ndesignation: {pixel: [512, 384]}\n"},
+    {"vo_images",
+     "left: \"left/%04d.png\"\nright: \"right/%04d.png\"\n"
+     "calibration: {left: \"left.cahvor\", right: \"right.cahvor\"}\n"},
+    {"rover_slopes", "terrains: [{terrain: \"flat\"}]\n"},
+};
+
+}  // namespace
+
 std::expected<std::string, core::InputError> DefaultsYaml(const std::string& kind) {
-  auto root = LoadYamlText(fmt::format("kind: \"{}\"\n", kind), "<defaults of " + kind + ">");
+  std::string text = fmt::format("kind: \"{}\"\n", kind);
+  for (const auto& r : kRequired)
+    if (r.kind == kind) text += r.yaml;
+  auto root = LoadYamlText(text, "<defaults of " + kind + ">");
   if (!root) return std::unexpected(root.error());
+  root->SetCheckFiles(false);
   auto loaded = LoadScenarioFields(*root);
-  if (loaded) return FieldLogYaml(loaded->fields, true);
-  // A kind that reads a user's files (sequence, rover_images, vo_images) stops at the first
-  // one it needs: its fields up to there, and what it needs next.
-  if (loaded.error().field == "kind") return std::unexpected(loaded.error());
-  return FieldLogYaml(root->log(), true) + fmt::format("# required: {}: {} (this kind reads its other fields after it)\n",
-                                                       loaded.error().field, loaded.error().message);
+  if (!loaded) return std::unexpected(loaded.error());
+  for (FieldRead& f : loaded->fields) {
+    if (!f.given || f.path == "kind") continue;  // a placeholder: the only fields given
+    f.range = f.range.empty() ? "required (e.g. this)" : "required (e.g. this); " + f.range;
+  }
+  return FieldLogYaml(loaded->fields, true);
 }
 
 LoadedScenario DefaultLoadedScenario() {

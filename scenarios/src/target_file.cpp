@@ -25,7 +25,7 @@ std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, s
     if (cao.empty() && !allow_mesh_edges) return std::unexpected(m.ErrorAt("cao", "required", true));
     if (!cao.empty()) {
       model.cao = m.PathOf(cao);
-      if (!std::filesystem::is_regular_file(model.cao, ec))
+      if (!m.FileExists(model.cao))
         return std::unexpected(m.ErrorAt("cao", fmt::format("'{}' does not exist", model.cao.string())));
     }
     if (allow_mesh_edges) {  // the mesh-edge fields exist only where a band may derive its edges

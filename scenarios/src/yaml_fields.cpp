@@ -42,7 +42,13 @@ std::string Range::ToString() const {
 YamlFields YamlFields::Sub(YAML::Node node, std::string path) const {
   YamlFields f(std::move(node), file_, std::move(path), folder_);
   f.log_ = log_;
+  f.check_files_ = check_files_;
   return f;
+}
+
+bool YamlFields::FileExists(const std::filesystem::path& p) const {
+  std::error_code ec;
+  return !*check_files_ || std::filesystem::is_regular_file(p, ec);
 }
 
 void YamlFields::Log(const std::string& key, YAML::Node value, bool text, bool number) const {

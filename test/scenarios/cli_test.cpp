@@ -59,14 +59,17 @@ TEST(Cli, ValidateReportsFileLineAndField) {
   Write(bad_value, "kind: point_approach\ncamera:\n  baseline_m: -0.2\n");
   r = RunCli("validate " + bad_value.string());
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.output.find("bad_value.yaml:3:15: camera.baseline_m: must be positive"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("bad_value.yaml:3:15: camera.baseline_m: -0.2 is out of range: must be in [0.001, 10] m"),
+            std::string::npos)
+      << r.output;
 
   const auto bad_sigma = Temp("bad_sigma.yaml");
   Write(bad_sigma, "kind: rover\ntrackers:\n  - {name: a, subpixel_sigma_px: -1}\n");
   r = RunCli("validate " + bad_sigma.string());
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.output.find("bad_sigma.yaml:3:34: trackers[0].subpixel_sigma_px: must be in [0, 1000] px"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("bad_sigma.yaml:3:34: trackers[0].subpixel_sigma_px: -1 is out of range: must be in [0, 1000] px"),
+      std::string::npos)
       << r.output;
 
   // Issue 12's fields, each located at its own value.
@@ -74,28 +77,33 @@ TEST(Cli, ValidateReportsFileLineAndField) {
   Write(bad_calibration, "kind: open_loop\ncalibration_error:\n  focal_pct: 80\n");
   r = RunCli("validate " + bad_calibration.string());
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.output.find("bad_calibration.yaml:3:14: calibration_error.focal_pct: must be in [-50, 50] %"),
+  EXPECT_NE(r.output.find(
+                "bad_calibration.yaml:3:14: calibration_error.focal_pct: 80 is out of range: must be in [-50, 50] %"),
             std::string::npos)
       << r.output;
   const auto bad_blur = Temp("bad_blur.yaml");
   Write(bad_blur, "kind: closed_loop\nrender:\n  motion_blur_px: -2\n");
   r = RunCli("validate " + bad_blur.string());
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.output.find("bad_blur.yaml:3:19: render.motion_blur_px: must be in [0, 50] px"), std::string::npos)
+  EXPECT_NE(r.output.find("bad_blur.yaml:3:19: render.motion_blur_px: -2 is out of range: must be in [0, 50] px"),
+            std::string::npos)
       << r.output;
   const auto bad_starts = Temp("bad_starts.yaml");
   Write(bad_starts, "kind: open_loop\ninitial_error: {translation_pct: 2, monte_carlo_starts: -3}\n");
   r = RunCli("validate " + bad_starts.string());
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.output.find("bad_starts.yaml:2:57: initial_error.monte_carlo_starts: must be in [0, 10000]"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find(
+          "bad_starts.yaml:2:57: initial_error.monte_carlo_starts: -3 is out of range: must be in [0, 10000] starts"),
+      std::string::npos)
       << r.output;
   const auto sweep_error = Temp("sweep_error.yaml");
   Write(sweep_error, "kind: translation_sweep\ninitial_error: {rotation_deg: 200}\n");
   r = RunCli("validate " + sweep_error.string());
   EXPECT_EQ(r.code, 3);
-  EXPECT_NE(r.output.find("sweep_error.yaml:2:31: initial_error.rotation_deg: must be in [0, 180] deg"),
-            std::string::npos)
+  EXPECT_NE(
+      r.output.find("sweep_error.yaml:2:31: initial_error.rotation_deg: 200 is out of range: must be in [0, 180] deg"),
+      std::string::npos)
       << r.output;
 
   const auto not_number = Temp("nan.yaml");
@@ -166,6 +174,10 @@ TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
   EXPECT_NEAR(j["edge_klt_cost_ratio"].get<double>(),
               j["ours_edge_klt"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
   EXPECT_TRUE(std::filesystem::exists(out / "models" / "mockup_far.cao"));
+  // Issue 12: the mesh-derived models on the same frames, their cost beside the .cao's.
+  EXPECT_EQ(j["ours_mesh_only"]["tracked"], 24);
+  EXPECT_NEAR(j["mesh_only_cost_ratio"].get<double>(),
+              j["ours_mesh_only"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
   // Issue 12's fair peer rows: ViSP at its own defaults and tuned (its settings written so
   // the command reproduces it), homing with the .cao's visibility alone, and their ratios.
   for (const char* who : {"peer_default", "peer_tuned", "ours_cao_only"}) {

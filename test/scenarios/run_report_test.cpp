@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -97,8 +98,8 @@ TEST(PrintDefaults, EveryKindPrintsAScenarioThatParses) {
     ASSERT_TRUE(yaml) << kind << ": " << yaml.error().ToString();
     EXPECT_NE(yaml->find("kind: \"" + kind + "\""), std::string::npos) << *yaml;
     if (kind == "sequence" || kind == "rover_images" || kind == "vo_images" || kind == "rover_slopes") {
-      // A user's files (or the slopes' terrain list) are needed: the listing says which, and stops there.
-      EXPECT_NE(yaml->find("# required: "), std::string::npos) << *yaml;
+      // A user's files (or the slopes' terrain list) are needed: the listing marks them.
+      EXPECT_NE(yaml->find("# required (e.g. this)"), std::string::npos) << *yaml;
       continue;
     }
     auto parsed = hs::LoadScenarioText(*yaml, "defaults.yaml");
@@ -125,6 +126,17 @@ TEST(PrintDefaults, EveryNumberHasARange) {
   for (const auto& kind : hs::ScenarioKinds()) {
     auto loaded = hs::LoadScenarioText("kind: \"" + kind + "\"\n", "defaults.yaml");
     if (loaded) check(loaded->fields, kind);  // the file kinds are covered by the shipped files
+  }
+  // Every kind's listing (the file kinds' too): each scalar number line carries its range.
+  const std::regex number_line(R"(^\s*(- )?[a-z_0-9]+: -?[0-9.][0-9.e+-]*(  #.*)?$)");
+  for (const auto& kind : hs::ScenarioKinds()) {
+    auto yaml = hs::DefaultsYaml(kind);
+    ASSERT_TRUE(yaml) << kind;
+    std::istringstream lines(*yaml);
+    for (std::string line; std::getline(lines, line);)
+      if (std::regex_match(line, number_line)) {
+        EXPECT_NE(line.find("["), std::string::npos) << kind << ": " << line;
+      }
   }
   for (const auto& f : ShippedScenarios()) {
     auto loaded = hs::LoadScenarioFile(f);

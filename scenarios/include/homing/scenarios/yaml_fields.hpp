@@ -78,6 +78,11 @@ class YamlFields {
   YAML::Node Raw(const std::string& key) const;
   // Every field read so far through this map, its children and the maps it came from.
   const FieldLog& log() const { return *log_; }
+  FieldLog& log() { return *log_; }
+  // Whether a file the scenario names exists as a regular file. A schema listing
+  // (`--print-defaults`) reads placeholder names and does not look for them.
+  bool FileExists(const std::filesystem::path& p) const;
+  void SetCheckFiles(bool check) { *check_files_ = check; }
   const YAML::Node& node() const { return node_; }
   // A path given in the file: relative ones are relative to the file's folder (or the
   // folder it was loaded relative to: a campaign's generated scenarios) ("" stays "").
@@ -102,6 +107,7 @@ class YamlFields {
   std::string path_;
   std::filesystem::path folder_;
   std::shared_ptr<FieldLog> log_ = std::make_shared<FieldLog>();
+  std::shared_ptr<bool> check_files_ = std::make_shared<bool>(true);  // shared with children
 };
 
 // The largest scenario file read (a scenario is a page of settings).

@@ -412,6 +412,7 @@ std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& conf
   tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t i) {
     if (StopRequested()) return;  // Ctrl-C: the drives done so far are the result
     out.runs[i] = RunOne(config, tasks[i].surface, tasks[i].run, tasks[i].extractor);
+    if (StopRequested()) return;  // cut short by the stop: not a whole drive, dropped
     ran[i] = 1;
     CountTask();
   });

@@ -284,8 +284,11 @@ PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config
   ExpectTasks(config.monte_carlo_runs);
   for (int i = 0; i < config.monte_carlo_runs && !StopRequested(); ++i) {
     const std::uint64_t seed = config.seed + static_cast<std::uint64_t>(i);
-    out.tracked.push_back(RunPointApproach(config, seed, true));
-    out.untracked.push_back(RunPointApproach(config, seed, false));
+    auto tracked = RunPointApproach(config, seed, true);
+    auto untracked = RunPointApproach(config, seed, false);
+    if (StopRequested()) break;  // cut short by the stop: not a whole run, dropped
+    out.tracked.push_back(std::move(tracked));
+    out.untracked.push_back(std::move(untracked));
     CountTask();
   }
   return out;

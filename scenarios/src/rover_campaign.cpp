@@ -162,6 +162,7 @@ std::vector<RoverTargetRun> RunAllTargets(const RoverCampaignConfig& c, const Da
     const Job& job = jobs[j];
     runs[j] = job.tracker >= 0 ? RunTarget(c, data, c.trackers[job.tracker], job.skip, job.target, targets[job.target])
                                : RunPeerTarget(c, data, c.peers[job.peer], job.skip, job.target, targets[job.target]);
+    if (StopRequested()) return;  // cut short by the stop: not a whole run, dropped
     ran[j] = 1;
     if (counting) CountTask();
   });

@@ -352,6 +352,7 @@ std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveCon
     if (StopRequested()) return;  // Ctrl-C: the drives done so far are the result
     const int tracker = static_cast<int>(j) / c.runs, index = static_cast<int>(j) % c.runs;
     out.runs[j] = DriveRun(w, tracker == configurations - 1 ? -1 : tracker, index, render_ms[j]);
+    if (StopRequested()) return;  // cut short by the stop: not a whole drive, dropped
     ran[j] = 1;
     CountTask();
   });

@@ -106,6 +106,7 @@ std::expected<RoverSlopesRun, core::Error> RunRoverSlopes(const RoverSlopesConfi
       c.slip_mean = t.slip_mean, c.slip_sigma = t.slip_sigma;
       c.skips = {c.skips.front()};
       auto run = RunRoverCampaign(c);
+      if (StopRequested()) break;  // cut short by the stop: not a whole trial, dropped
       if (!run && run.error().kind != core::ErrorKind::kBadInput) return std::unexpected(run.error());
       if (!run) {  // e.g. the targets do not fit on this terrain's view: the others still run
         SlopeTrialResult skipped;

@@ -95,6 +95,7 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
                                                 : core::PerturbPose(truth, config.error, draw);
     ReplayKind kind(frames, start, config.coarse_prior ? &config.acquisition : nullptr, mc.starts[i]);
     auto records = RunTrackingLoop(kind, *tracker);
+    if (StopRequested()) return;  // cut short by the stop: scored as not run
     if (!records) {
       errors[i] = records.error();
       return;

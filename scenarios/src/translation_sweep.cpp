@@ -151,6 +151,7 @@ std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const Transl
     for (double d : c.distances_m) {
       for (const auto& axis : c.axes) {
         if (StopRequested()) return run;  // Ctrl-C: the limits found so far
+        const std::size_t first_trial = run.trials.size();
 
         // Double until a trial fails, then bisect between the last followed and the failed speed.
         double good = 0.0, bad = 0.0;
@@ -170,6 +171,10 @@ std::expected<TranslationSweepRun, core::Error> RunTranslationSweep(const Transl
             run.trials.push_back(t);
             (t.followed ? good : bad) = s;
           }
+        }
+        if (StopRequested()) {  // cut short by the stop: this limit's search is dropped, trials and all
+          run.trials.resize(first_trial);
+          return run;
         }
         SweepLimit l{configuration, axis, d, good, SeedTableIiLimit(configuration, d, axis)};
         const double f = FocalPx(world->camera(), axis);

@@ -291,3 +291,30 @@ TEST(RunInterrupt, SigintStopsCleanlyWithPartialResults) {
 }
 
 }  // namespace
+
+namespace {
+
+// A many-run kind stopped by Ctrl-C keeps its whole drives only: a drive cut short by the
+// stop is dropped, not scored as one that missed its goal.
+TEST(RunInterrupt, ManyRunKindKeepsOnlyWholeDrives) {
+  homing::testutil::TestDir dir("run_interrupt_drives");
+  Write(dir / "s.yaml",
+        "kind: rover_drive\nnavcam: {width_px: 320, height_px: 240}\nmotion: {start_distance_m: 4}\n"
+        "drive: {runs: 40, goal_distance_m: 2.5}\n");
+  const pid_t pid = Spawn({"run", (dir / "s.yaml").string(), "--out", (dir / "out").string(), "--no-plots"},
+                          dir / "r.log");
+  std::this_thread::sleep_for(std::chrono::seconds(4));
+  ASSERT_EQ(::kill(pid, SIGINT), 0);
+  ASSERT_EQ(WaitExit(pid), 130) << Slurp(dir / "r.log");
+  const auto summary = nlohmann::json::parse(Slurp(dir / "out/summary.json"));
+  EXPECT_EQ(summary["interrupted"], true);
+  int kept = 0;
+  for (const auto& row : summary["table"]) {
+    if (row["tracker"] != "flown") continue;
+    kept = row["runs"].get<int>();
+    EXPECT_EQ(row["reached_goal"], row["runs"]) << "a drive cut short was scored: " << row.dump();
+  }
+  EXPECT_LT(kept, 40) << "the campaign went on to its end";
+}
+
+}  // namespace

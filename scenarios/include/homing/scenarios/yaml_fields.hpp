@@ -78,7 +78,6 @@ class YamlFields {
   YAML::Node Raw(const std::string& key) const;
   // Every field read so far through this map, its children and the maps it came from.
   const FieldLog& log() const { return *log_; }
-  FieldLog& log() { return *log_; }
   // Whether a file the scenario names exists as a regular file. A schema listing
   // (`--print-defaults`) reads placeholder names and does not look for them.
   bool FileExists(const std::filesystem::path& p) const;

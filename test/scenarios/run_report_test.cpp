@@ -301,8 +301,8 @@ TEST(RunInterrupt, ManyRunKindKeepsOnlyWholeDrives) {
   Write(dir / "s.yaml",
         "kind: rover_drive\nnavcam: {width_px: 320, height_px: 240}\nmotion: {start_distance_m: 4}\n"
         "drive: {runs: 40, goal_distance_m: 2.5}\n");
-  const pid_t pid = Spawn({"run", (dir / "s.yaml").string(), "--out", (dir / "out").string(), "--no-plots"},
-                          dir / "r.log");
+  const pid_t pid =
+      Spawn({"run", (dir / "s.yaml").string(), "--out", (dir / "out").string(), "--no-plots"}, dir / "r.log");
   std::this_thread::sleep_for(std::chrono::seconds(4));
   ASSERT_EQ(::kill(pid, SIGINT), 0);
   ASSERT_EQ(WaitExit(pid), 130) << Slurp(dir / "r.log");

@@ -10,10 +10,10 @@
 #include <unistd.h>
 
 #include <chrono>
+#include <cstdlib>
 #include <filesystem>
 #include <fstream>
 #include <nlohmann/json.hpp>
-#include <regex>
 #include <sstream>
 #include <string>
 #include <thread>
@@ -68,6 +68,18 @@ int WaitExit(pid_t pid) {
 
 int RunHoming(const std::vector<std::string>& args, const std::filesystem::path& log) {
   return WaitExit(Spawn(args, log));
+}
+
+// "  key: 0.25  # default; [0, 1] m": a field whose value is one number.
+bool IsNumberLine(const std::string& line) {
+  const std::size_t colon = line.find(": ");
+  if (colon == std::string::npos) return false;
+  std::string value =
+      line.substr(colon + 2, line.find("  #") == std::string::npos ? std::string::npos : line.find("  #") - colon - 2);
+  if (value.empty()) return false;
+  char* end = nullptr;
+  std::strtod(value.c_str(), &end);
+  return end == value.c_str() + value.size();
 }
 
 TEST(ResolvedScenario, EveryShippedScenarioReloadsToTheSameFields) {
@@ -128,13 +140,12 @@ TEST(PrintDefaults, EveryNumberHasARange) {
     if (loaded) check(loaded->fields, kind);  // the file kinds are covered by the shipped files
   }
   // Every kind's listing (the file kinds' too): each scalar number line carries its range.
-  const std::regex number_line(R"(^\s*(- )?[a-z_0-9]+: -?[0-9.][0-9.e+-]*(  #.*)?$)");
   for (const auto& kind : hs::ScenarioKinds()) {
     auto yaml = hs::DefaultsYaml(kind);
     ASSERT_TRUE(yaml) << kind;
     std::istringstream lines(*yaml);
     for (std::string line; std::getline(lines, line);)
-      if (std::regex_match(line, number_line)) {
+      if (IsNumberLine(line)) {
         EXPECT_NE(line.find("["), std::string::npos) << kind << ": " << line;
       }
   }

@@ -150,15 +150,6 @@ std::expected<void, core::InputError> YamlFields::Read(const std::string& key, d
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value) const {
   return ReadScalar(key, value, "an integer");
 }
-std::expected<void, core::InputError> YamlFields::Read(const std::string& key, double& value,
-                                                       const Range& range) const {
-  if (auto ok = Read(key, value); !ok) return ok;
-  return CheckRange(key, value, range);
-}
-std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value, const Range& range) const {
-  if (auto ok = Read(key, value); !ok) return ok;
-  return CheckRange(key, value, range);
-}
 std::expected<void, core::InputError> YamlFields::Read(const std::string& key, bool& value) const {
   return ReadScalar(key, value, "a boolean");
 }

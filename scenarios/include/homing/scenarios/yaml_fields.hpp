@@ -46,9 +46,6 @@ class YamlFields {
   // Reads `key` if present (keeping `value` as the default otherwise).
   std::expected<void, core::InputError> Read(const std::string& key, double& value) const;
   std::expected<void, core::InputError> Read(const std::string& key, int& value) const;
-  // The same, and the value (the file's or the default) must lie in `range`.
-  std::expected<void, core::InputError> Read(const std::string& key, double& value, const Range& range) const;
-  std::expected<void, core::InputError> Read(const std::string& key, int& value, const Range& range) const;
   std::expected<void, core::InputError> Read(const std::string& key, bool& value) const;
   std::expected<void, core::InputError> Read(const std::string& key, std::string& value) const;
   // A list of three numbers, e.g. [0.3, 0.2, 0.9].

@@ -91,7 +91,10 @@ int LineOf(const std::string& text, std::ptrdiff_t offset) {
 namespace {
 
 std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::filesystem::path& path) {
-  if (!std::filesystem::exists(path)) return std::unexpected(Error(path, 0, "", "file does not exist"));
+  std::error_code ec;  // the non-throwing form: a name too long is an input error, not an exception
+  if (!std::filesystem::exists(path, ec)) {
+    return std::unexpected(Error(path, 0, "", ec ? ec.message() : std::string("file does not exist")));
+  }
   cv::FileStorage fs;
   try {
     // OpenCV needs its "%YAML:1.0" header; ROS camera_info files are plain YAML 1.1.

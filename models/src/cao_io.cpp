@@ -369,7 +369,9 @@ class CaoParser {
     if (auto ok = vector("tu", tu, true); !ok) return ok;
     if (auto ok = vector("t", t, false); !ok) return ok;
     const std::filesystem::path path = rel.is_absolute() ? rel : file_.parent_path() / rel;
-    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path);
+    std::error_code ec;  // a name too long or a file where a folder should be: an error, never a throw
+    const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);
+    if (ec) return Err(l, at, "load", fmt::format("{}: {}", path.string(), ec.message()));
     for (const auto& p : stack_) {
       if (p == canonical) return Err(l, at, "load", "cyclic include of " + path.string());
     }
@@ -410,7 +412,10 @@ std::string ParamText(const std::string& name, const LodSettings& lod) {
 }  // namespace
 
 std::expected<LineModel, InputError> ParseCao(std::string_view text, const std::filesystem::path& name) {
-  CaoParser parser(text, name, {std::filesystem::weakly_canonical(name)});
+  std::error_code ec;  // an unresolvable name keeps its lexical form: it only seeds the cycle check
+  std::filesystem::path canonical = std::filesystem::weakly_canonical(name, ec);
+  if (ec) canonical = name.lexically_normal();
+  CaoParser parser(text, name, {canonical});
   return parser.Parse();
 }
 

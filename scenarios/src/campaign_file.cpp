@@ -164,14 +164,16 @@ std::expected<void, core::InputError> CheckRunZero(const YamlFields& root, const
   auto draw = DrawRun(c, 0);
   if (!draw) return std::unexpected(root.ErrorAt(c.vary.empty() ? "set" : "vary", draw.error()));
   static int counter = 0;
-  const auto tmp = std::filesystem::temp_directory_path() /
+  std::error_code ec;  // TMPDIR naming no folder: fall back to /tmp rather than throw
+  auto tmp_dir = std::filesystem::temp_directory_path(ec);
+  if (ec) tmp_dir = "/tmp";
+  const auto tmp = tmp_dir /
                    fmt::format("homing-campaign-check-{}-{}.yaml", static_cast<long>(::getpid()), counter++);
   {
     std::ofstream out(tmp, std::ios::binary);
     out << draw->scenario_yaml;
   }
   auto loaded = LoadScenario(tmp, c.scenario.parent_path());
-  std::error_code ec;
   std::filesystem::remove(tmp, ec);
   if (!loaded)
     return std::unexpected(root.ErrorAt("scenario", fmt::format("run 0's scenario (the base with set and vary): {}: {}",

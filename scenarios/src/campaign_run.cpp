@@ -96,6 +96,13 @@ int ExitCodeOf(int status) { return WIFEXITED(status) ? WEXITSTATUS(status) : 12
 
 namespace {
 
+// absolute() throws only when the working folder is gone; the path as given is the fallback.
+std::filesystem::path AbsoluteOrSelf(const std::filesystem::path& p) {
+  std::error_code ec;
+  auto abs = std::filesystem::absolute(p, ec);
+  return ec ? p : abs;
+}
+
 struct Pool {
   const CampaignConfig& config;
   const std::filesystem::path& out;
@@ -123,7 +130,7 @@ struct Pool {
                                         "--out",
                                         dir.string(),
                                         "--relative-to",
-                                        std::filesystem::absolute(config.scenario).parent_path().string()};
+                                        AbsoluteOrSelf(config.scenario).parent_path().string()};
     const pid_t pid = Launch(args, dir / "log.txt");
     if (pid < 0) return std::unexpected(core::Error::Internal(fmt::format("run {}: fork failed", index)));
     running.push_back({pid, index, std::move(*draw), std::chrono::steady_clock::now()});

@@ -1,3 +1,4 @@
+#include <charconv>
 #include <string>
 #include <vector>
 
@@ -23,8 +24,9 @@ bool RemoveField(YAML::Node& tree, const std::string& path) {
     if (path[end] == '[') {  // an item of a list of maps: "[k]" then ".field"
       const std::size_t close = path.find(']', start);
       if (close == std::string::npos || !node.IsSequence()) return false;
-      const std::size_t k = std::stoul(path.substr(start, close - start));
-      if (k >= node.size()) return false;
+      std::size_t k = 0;  // from_chars: a malformed index is "not found", never an exception
+      const auto [ptr, ec] = std::from_chars(path.data() + start, path.data() + close, k);
+      if (ec != std::errc() || ptr != path.data() + close || k >= node.size()) return false;
       node.reset(node[k]);
       if (close + 1 >= path.size() || path[close + 1] != '.') return false;
       start = close + 2;

@@ -203,5 +203,12 @@ TEST(CameraIo, HugeRowsTimesColsIsAnErrorNotAnOverflow) {
   EXPECT_NE(cam.error().message.find("does not match"), std::string::npos) << cam.error().ToString();
 }
 
+// The same class as cao_fuzz's finding: a name too long for the OS is an error, not a throw.
+TEST(CameraIo, NameTooLongIsAnErrorNotAnException) {
+  const auto cam = ReadOpenCvCalibration(Temp(std::string(5000, 'c') + ".yaml"));
+  ASSERT_FALSE(cam);
+  EXPECT_FALSE(cam.error().message.empty());
+}
+
 }  // namespace
 }  // namespace homing::core

@@ -1,5 +1,6 @@
 // .cao reader/writer: the full syntax, round trips, includes with transforms, and
 // malformed files that must fail with file, line, column and field.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -143,6 +144,23 @@ TEST(Cao, MalformedFilesNameLineColumnAndField) {
     EXPECT_NE(m.error().ToString().find("bad.cao:"), std::string::npos);
   }
   EXPECT_FALSE(ReadCao(Temp("nothing_here.cao")));
+}
+
+// cao_fuzz's finding (CI of 2026-12-20): an include whose name the OS refuses (a component
+// over 255 bytes; a regular file used as a folder) threw filesystem_error out of
+// weakly_canonical and terminated the process. Now the load line's error.
+TEST(Cao, IncludeWithAnUnresolvableNameIsAnError) {
+  const auto holder = Temp("holder.cao");
+  ASSERT_TRUE(core::WriteFileAtomically(holder, "V1\n0\n0\n0\n0\n"));
+  const std::string names[] = {std::string(5000, 'a'), holder.string() + "/inside.cao"};
+  for (const std::string& name : names) {
+    const auto m = ParseCao(fmt::format("V1\nload(\"{}\")\n0\n0\n0\n0\n", name), Temp("top.cao"));
+    ASSERT_FALSE(m) << name.substr(0, 80);
+    EXPECT_EQ(m.error().line, 2) << m.error().ToString().substr(0, 200);
+    EXPECT_EQ(m.error().field, "load");
+  }
+  // The top-level name too: too long to resolve, it still parses (the name only seeds the cycle check).
+  EXPECT_TRUE(ParseCao("V1\n0\n0\n0\n0\n", std::string(5000, 'b') + ".cao"));
 }
 
 TEST(Cao, WindowsLineEndings) {

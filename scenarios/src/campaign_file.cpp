@@ -167,8 +167,7 @@ std::expected<void, core::InputError> CheckRunZero(const YamlFields& root, const
   std::error_code ec;  // TMPDIR naming no folder: fall back to /tmp rather than throw
   auto tmp_dir = std::filesystem::temp_directory_path(ec);
   if (ec) tmp_dir = "/tmp";
-  const auto tmp = tmp_dir /
-                   fmt::format("homing-campaign-check-{}-{}.yaml", static_cast<long>(::getpid()), counter++);
+  const auto tmp = tmp_dir / fmt::format("homing-campaign-check-{}-{}.yaml", static_cast<long>(::getpid()), counter++);
   {
     std::ofstream out(tmp, std::ios::binary);
     out << draw->scenario_yaml;

@@ -1,11 +1,13 @@
 #include "homing/scenarios/open_loop.hpp"
 
 #include <fmt/format.h>
+#include <utility>
 
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
+#include <utility>
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/camera_io.hpp"
@@ -167,8 +169,13 @@ class OpenLoopKind {
     return frame;
   }
 
-  std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker& tracker,
+  std::expected<bool, core::Error> Act(int k, const tracker::edge::EdgeTracker& tracker,
                                        const tracker::edge::EdgeTrackResult& r, const FrameRecord& f) {
+    // The site-match cue: found on this frame's tracking, acted on from the next frame.
+    if (const auto event = monitor_.UpdateSites(r.sites, r.found, r.level)) {
+      events_.push_back({k, *event == tracker::edge::LightLevel::kLow ? "low" : "good"});
+      pending_ = event;
+    }
     if (!video_) return true;
     video_->Write(DrawTrackedFrame(
         buffers_.image, tracker.modality(r.level), r.cMo,
@@ -183,13 +190,18 @@ class OpenLoopKind {
  private:
   // Seed 004 IV.C.3: in low light the panels vanish and the antennas carry the tracking,
   // so the near model (index 1) is used; in good light the distance decides. The event is
-  // detected from the frame's image alone (tracker::edge::IlluminationMonitor), never from
-  // the simulator's light.
+  // detected from the images alone (tracker::edge::IlluminationMonitor: this frame's flux,
+  // or the last frame's site matches), never from the simulator's light.
   void ApplyLightingEvent(int k, tracker::edge::EdgeTracker& tracker) {
     const OpenLoopConfig& c = world_.config();
-    const auto event = monitor_.Update(buffers_.image);
+    auto event = monitor_.Update(buffers_.image);
+    if (event) {
+      events_.push_back({k, *event == tracker::edge::LightLevel::kLow ? "low" : "good"});
+    } else {
+      event = std::exchange(pending_, std::nullopt);  // the last frame's site-match event
+    }
+    pending_.reset();
     if (!event) return;
-    events_.push_back({k, *event == tracker::edge::LightLevel::kLow ? "low" : "good"});
     if (!c.switch_models_on_light_change || c.configuration != "C2") return;
     if (*event == tracker::edge::LightLevel::kLow) {
       tracker.ForceLevel(1);
@@ -203,6 +215,7 @@ class OpenLoopKind {
   std::vector<AcquiredFrame>* kept_;
   sim::RenderOutput buffers_;
   tracker::edge::IlluminationMonitor monitor_;
+  std::optional<tracker::edge::LightLevel> pending_;  // a site-match event, for the next frame
   std::vector<LightEvent> events_;
 };
 

@@ -2,6 +2,8 @@
 // light, an abrupt rise its return; the slow growth of an approach is no event.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <opencv2/imgproc.hpp>
 
 #include "homing/tracker/edge/illumination_monitor.hpp"
@@ -37,6 +39,35 @@ TEST(IlluminationMonitor, AbruptFallIsLowLightAbruptRiseItsReturnSlowGrowthNothi
   EXPECT_FALSE(monitor.Update(Target(84.0, 144.0)));
   // ... and an empty frame (no target) neither crashes nor decides.
   EXPECT_FALSE(IlluminationMonitor().Update(cv::Mat()));
+}
+
+// The site-match cue on illumination_single.yaml's measured found fractions about its 74 s
+// low sun (0.91-0.92, then 0.70, 0.67, 0.66 while the flux rises 1.47x) and its 88 s return
+// (0.56-0.62, then 0.74-0.79): low on the first frame of the fall, good on the first of the
+// rise; a change of model restarts the average instead of deciding; the frame-to-frame
+// wobble (up to 0.08 measured away from the changes) is nothing.
+TEST(IlluminationMonitor, SiteMatchesTellALowSunThatRaisesTheFlux) {
+  IlluminationMonitor monitor;
+  ASSERT_FALSE(monitor.Update(Target(60.0, 120.0)));
+  const int sites = 136;
+  auto found = [&](double fraction) { return static_cast<int>(std::lround(fraction * sites)); };
+  for (int k = 0; k < 30; ++k) {
+    EXPECT_FALSE(monitor.UpdateSites(sites, found(k % 2 ? 0.92 : 0.84), 0)) << k;  // wobble of 0.08
+    EXPECT_FALSE(monitor.Update(Target(60.0, 120.0)));
+  }
+  EXPECT_FALSE(monitor.Update(Target(60.0, 176.0)));            // the low sun: more flux, no flux event ...
+  const auto low = monitor.UpdateSites(sites, found(0.70), 0);  // ... but the sites fade
+  ASSERT_TRUE(low);
+  EXPECT_EQ(*low, LightLevel::kLow);
+  for (double f : {0.67, 0.66, 0.66, 0.61, 0.56, 0.62}) EXPECT_FALSE(monitor.UpdateSites(sites, found(f), 0)) << f;
+  // A model forced in low light: its own fraction, no event from the change itself.
+  EXPECT_FALSE(monitor.UpdateSites(53, 22, 1));
+  EXPECT_FALSE(monitor.UpdateSites(53, 23, 1));
+  const auto good = monitor.UpdateSites(53, 33, 1);  // 0.42 -> 0.62: the light is back
+  ASSERT_TRUE(good);
+  EXPECT_EQ(*good, LightLevel::kGood);
+  EXPECT_EQ(monitor.level(), LightLevel::kGood);
+  EXPECT_FALSE(monitor.UpdateSites(5, 0, 1));  // too few sites to judge
 }
 
 }  // namespace

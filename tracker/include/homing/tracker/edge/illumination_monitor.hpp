@@ -8,6 +8,14 @@
 // illumination.yaml the drops are to 0.50-0.51 of the flux and the returns 1.9-2.2 times
 // it; a low sun that lights the faces toward the camera raises the flux instead (its 74 s
 // change, x 1.47), which a flux test cannot call low light.
+//
+// The second cue is the tracker's site matches (UpdateSites, the issue's "site-match
+// statistics"): the fraction of moving-edge sites that found their edge, followed by an
+// exponential average per model; a sudden fall of site_drop below it is low light (the
+// panels fade), a sudden rise of site_rise above it in low light the return. On
+// illumination_single.yaml (one model throughout) the six changes move it by 0.13-0.33 on
+// their frames and nothing else by more than 0.10 (measured 2026-12-20); the 74 s low sun
+// drops it by 0.22 while the flux rises.
 #include <optional>
 
 #include <opencv2/core.hpp>
@@ -21,6 +29,9 @@ struct IlluminationMonitorParams {
   double high_ratio = 1.4;    // flux above this multiple of the low-light average: good light again
   double average_gain = 0.2;  // weight of the newest frame in each level's average
   double min_flux_dn = 0.2;   // below this mean grey level there is no target to measure
+  double site_drop = 0.15;    // found fraction this far below its average: low light
+  double site_rise = 0.12;    // this far above it, in low light: good light again
+  int min_sites = 20;         // fewer sites sampled: no fraction to judge
 };
 
 class IlluminationMonitor {
@@ -29,6 +40,9 @@ class IlluminationMonitor {
   // The event of this frame (the level it changed to), if any. The first frame sets the
   // good-light reference: a run starts in good light.
   std::optional<LightLevel> Update(const cv::Mat& grey);
+  // The event from the frame's tracking (sites sampled and found with the model of index
+  // `model`), if any; a change of model restarts the average.
+  std::optional<LightLevel> UpdateSites(int sites, int found, int model);
   LightLevel level() const { return level_; }
   double flux_dn() const { return flux_dn_; }
 
@@ -37,6 +51,10 @@ class IlluminationMonitor {
   LightLevel level_ = LightLevel::kGood;
   double average_dn_ = -1.0;  // of the current level; < 0 before the first frame
   double flux_dn_ = 0.0;
+  double found_average_ = -1.0;  // < 0: none yet (or the model just changed)
+  int model_ = -1;
+
+  void Enter(LightLevel level);
 };
 
 }  // namespace homing::tracker::edge

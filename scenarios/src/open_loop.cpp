@@ -1,7 +1,6 @@
 #include "homing/scenarios/open_loop.hpp"
 
 #include <fmt/format.h>
-#include <utility>
 
 #include <chrono>
 #include <cmath>

@@ -100,6 +100,15 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::f
     // OpenCV needs its "%YAML:1.0" header; ROS camera_info files are plain YAML 1.1.
     auto text = ReadTextFile(path);
     if (!text) return std::unexpected(Error(path, 0, "", text.error()));
+    // OpenCV's parsers read the buffer as a C string: a NUL byte inside an XML declaration
+    // sent its XML parser past the end (SIGSEGV, camera_fuzz, 2026-12-20). No text format
+    // holds one, so it is the file's error, at its line and column.
+    if (const auto nul = text->find('\0'); nul != std::string::npos) {
+      const auto line_start = text->rfind('\n', nul);
+      const int column = static_cast<int>(nul - (line_start == std::string::npos ? 0 : line_start + 1)) + 1;
+      return std::unexpected(
+          InputError{path, LineOf(*text, static_cast<std::ptrdiff_t>(nul)), column, "", "a NUL byte: not a text file"});
+    }
     const std::string ext = path.extension().string();
     const bool yaml = ext == ".yaml" || ext == ".yml";
     if (yaml && text->rfind("%YAML", 0) != 0) *text = "%YAML:1.0\n---\n" + *text;

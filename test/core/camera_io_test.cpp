@@ -203,6 +203,21 @@ TEST(CameraIo, HugeRowsTimesColsIsAnErrorNotAnOverflow) {
   EXPECT_NE(cam.error().message.find("does not match"), std::string::npos) << cam.error().ToString();
 }
 
+// camera_fuzz's third finding (CI of 2026-12-20): a NUL byte in an XML declaration sent
+// OpenCV's XML parser past the buffer (SIGSEGV, no exception to catch). Now the file's error
+// at the byte's line and column, for XML and YAML alike.
+TEST(CameraIo, NulByteIsAnErrorAtItsLineAndColumn) {
+  const testutil::TestDir dir("camera_fuzz_nul");
+  for (const char* name : {"camera.xml", "camera.yaml"}) {
+    WriteText(dir / name, std::string("<?xml version=\"1.0\"?>\n<?xml n=") + '\0' + "<opencv_storage>\n");
+    const auto cam = ReadOpenCvCalibration(dir / name);
+    ASSERT_FALSE(cam) << name;
+    EXPECT_EQ(cam.error().line, 2) << cam.error().ToString();
+    EXPECT_EQ(cam.error().column, 9) << cam.error().ToString();
+    EXPECT_NE(cam.error().message.find("NUL"), std::string::npos) << cam.error().ToString();
+  }
+}
+
 // The same class as cao_fuzz's finding: a name too long for the OS is an error, not a throw.
 TEST(CameraIo, NameTooLongIsAnErrorNotAnException) {
   const auto cam = ReadOpenCvCalibration(Temp(std::string(5000, 'c') + ".yaml"));

@@ -91,15 +91,12 @@ int LineOf(const std::string& text, std::ptrdiff_t offset) {
 namespace {
 
 std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::filesystem::path& path) {
-  std::error_code ec;  // the non-throwing form: a name too long is an input error, not an exception
-  if (!std::filesystem::exists(path, ec)) {
-    return std::unexpected(Error(path, 0, "", ec ? ec.message() : std::string("file does not exist")));
-  }
   cv::FileStorage fs;
   try {
     // OpenCV needs its "%YAML:1.0" header; ROS camera_info files are plain YAML 1.1.
     auto text = ReadTextFile(path);
-    if (!text) return std::unexpected(Error(path, 0, "", text.error()));
+    // ReadTextFile checks existence without throwing (a name too long is its error too).
+    if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
     // OpenCV's parsers read the buffer as a C string: a NUL byte inside an XML declaration
     // sent its XML parser past the end (SIGSEGV, camera_fuzz, 2026-12-20). No text format
     // holds one, so it is the file's error, at its line and column.
@@ -320,7 +317,7 @@ std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, 
 
 std::expected<CahvModel, InputError> ReadJplCameraModel(const std::filesystem::path& path) {
   auto text = ReadTextFile(path);
-  if (!text) return std::unexpected(Error(path, 0, "", text.error()));
+  if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
   return ParseJplCameraModel(*text, path);
 }
 
@@ -370,7 +367,7 @@ std::expected<void, std::string> WriteJplCameraModel(const std::filesystem::path
 std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem::path& path,
                                                            const std::string& camera_name, bool prefer_distortion) {
   auto text = ReadTextFile(path);
-  if (!text) return std::unexpected(Error(path, 0, "", text.error()));
+  if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(text->data(), text->size());
   if (!parsed)
@@ -491,7 +488,7 @@ std::expected<PinholeCamera, InputError> ReadPinholeCamera(const std::filesystem
   const std::string ext = path.extension().string();
   if (ext == ".xml") {
     auto text = ReadTextFile(path);
-    if (!text) return std::unexpected(Error(path, 0, "", text.error()));
+    if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
     if (text->find("<opencv_storage>") != std::string::npos) return ReadOpenCvCalibration(path);
     return ReadVispCameraXml(path);
   }

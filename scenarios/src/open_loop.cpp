@@ -6,7 +6,6 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 #include <numbers>
-#include <utility>
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/camera_io.hpp"
@@ -171,10 +170,8 @@ class OpenLoopKind {
   std::expected<bool, core::Error> Act(int k, const tracker::edge::EdgeTracker& tracker,
                                        const tracker::edge::EdgeTrackResult& r, const FrameRecord& f) {
     // The site-match cue: found on this frame's tracking, acted on from the next frame.
-    if (const auto event = monitor_.UpdateSites(r.sites, r.found, r.level)) {
-      events_.push_back({k, *event == tracker::edge::LightLevel::kLow ? "low" : "good"});
-      pending_ = event;
-    }
+    pending_ = monitor_.UpdateSites(r.sites, r.found, r.level);
+    if (pending_) Record(k, *pending_);
     if (!video_) return true;
     video_->Write(DrawTrackedFrame(
         buffers_.image, tracker.modality(r.level), r.cMo,
@@ -194,11 +191,8 @@ class OpenLoopKind {
   void ApplyLightingEvent(int k, tracker::edge::EdgeTracker& tracker) {
     const OpenLoopConfig& c = world_.config();
     auto event = monitor_.Update(buffers_.image);
-    if (event) {
-      events_.push_back({k, *event == tracker::edge::LightLevel::kLow ? "low" : "good"});
-    } else {
-      event = std::exchange(pending_, std::nullopt);  // the last frame's site-match event
-    }
+    if (event) Record(k, *event);
+    if (!event) event = pending_;  // the last frame's site-match event
     pending_.reset();
     if (!event) return;
     if (!c.switch_models_on_light_change || c.configuration != "C2") return;
@@ -207,6 +201,10 @@ class OpenLoopKind {
     } else {
       tracker.ReleaseLevel();
     }
+  }
+
+  void Record(int k, tracker::edge::LightLevel level) {
+    events_.push_back({k, level == tracker::edge::LightLevel::kLow ? "low" : "good"});
   }
 
   const OpenLoopWorld& world_;

@@ -7,12 +7,14 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/video/tracking.hpp>
 #include <optional>
+#include <random>
 #include <vector>
 
 #include "homing/core/atomic_file.hpp"
@@ -44,7 +46,33 @@ SE3 MastCamera(double y_m) {
   return core::LookAt(eye, eye + ahead, Vec3(0, 0, 1));
 }
 
-std::expected<Traverse, core::Error> RenderTraverse(int width_px, const VoBenchOptions& o) {
+// Traverse `index`'s path: the first keeps the fixed pattern (a 1.5 deg turn every third stop,
+// -0.5 deg otherwise, a heading error of +0.4 / -0.3 deg), the others start elsewhere on the
+// incline and draw their turns (+-1.5 deg) and heading errors (0.2-0.5 deg, either sign) from
+// their own seed, so that the drift is measured over several independent paths.
+struct PathPlan {
+  double x_m = -8.0, y_m = 0.05, heading_rad = 0.0;
+  std::vector<double> turn_rad, error_rad;  // per step
+};
+
+PathPlan PlanPath(int index, int stops) {
+  PathPlan plan;
+  std::mt19937_64 rng(1000 + index);
+  std::uniform_real_distribution<double> turn(-1.5, 1.5), error(0.2, 0.5), start(-1.0, 1.0);
+  if (index > 0)
+    plan.x_m = -8.0 + 0.5 * start(rng), plan.y_m = 1.5 * start(rng), plan.heading_rad = 10 * kDeg * start(rng);
+  for (int k = 1; k < stops; ++k) {
+    if (index == 0) {
+      plan.turn_rad.push_back((k % 3 == 0 ? 1.5 : -0.5) * kDeg),
+          plan.error_rad.push_back((k % 2 == 0 ? 0.4 : -0.3) * kDeg);
+    } else {
+      plan.turn_rad.push_back(turn(rng) * kDeg), plan.error_rad.push_back((k % 2 == 0 ? 1 : -1) * error(rng) * kDeg);
+    }
+  }
+  return plan;
+}
+
+std::expected<Traverse, core::Error> RenderTraverse(int width_px, int index, const VoBenchOptions& o) {
   sim::RoverWorldParams wp;
   wp.terrain.size_m = 30.0, wp.terrain.type = models::TerrainType::kShallowIncline;
   wp.rocks.push_back({});
@@ -59,10 +87,11 @@ std::expected<Traverse, core::Error> RenderTraverse(int width_px, const VoBenchO
   t.rMl = MastCamera(0.1), t.rMr = MastCamera(-0.1);
   const sim::Renderer renderer{core::Camera(t.cam)};
   sim::SensorModel sensor;
-  double x = -8.0, y = 0.05, heading = 0.0;
+  const PathPlan plan = PlanPath(index, o.stops);
+  double x = plan.x_m, y = plan.y_m, heading = plan.heading_rad;
   for (int k = 0; k < o.stops; ++k) {
     if (k > 0) {  // commanded: step_m ahead, a small turn; truth: (1 - slip) of it, a heading error
-      const double turn = (k % 3 == 0 ? 1.5 : -0.5) * kDeg, error = (k % 2 == 0 ? 0.4 : -0.3) * kDeg;
+      const double turn = plan.turn_rad[k - 1], error = plan.error_rad[k - 1];
       const double moved = (1.0 - o.slip) * o.step_m;
       x += moved * std::cos(heading), y += moved * std::sin(heading), heading += turn + error;
       t.travelled_m += moved;
@@ -72,7 +101,7 @@ std::expected<Traverse, core::Error> RenderTraverse(int width_px, const VoBenchO
     t.sMr_true.push_back(world->SettledPose(x, y, heading));
     cv::Mat img[2];
     for (int side = 0; side < 2; ++side) {
-      sensor.frame_index = 2 * k + side;
+      sensor.frame_index = 2 * (k + index * o.stops) + side;
       renderer.Render(world->scene(), t.sMr_true.back() * (side == 0 ? t.rMl : t.rMr), world->lighting(), sensor)
           .image.convertTo(img[side], CV_32F, 1.0 / 255.0);
     }
@@ -84,22 +113,33 @@ std::expected<Traverse, core::Error> RenderTraverse(int width_px, const VoBenchO
   return t;
 }
 
+// One side over every traverse: update times, convergence, each traverse's drift and the
+// step errors pooled.
 struct SideResult {
-  std::vector<double> ms;
+  std::vector<double> ms, drift_pct;
   int steps = 0, converged = 0;
-  double drift_pct = 0.0, worst_step_mm = 0.0, mean_step_mm = 0.0;
+  double worst_step_mm = 0.0, step_mm_sum = 0.0;
+
+  double MeanDriftPct() const {
+    double sum = 0.0;
+    for (double d : drift_pct) sum += d;
+    return drift_pct.empty() ? 0.0 : sum / drift_pct.size();
+  }
+  double MaxDriftPct() const { return drift_pct.empty() ? 0.0 : *std::ranges::max_element(drift_pct); }
+  double MeanStepMm() const { return steps == 0 ? 0.0 : step_mm_sum / steps; }
 };
 
-// Dead-reckons the side's motions from the first true pose and scores it.
+// Dead-reckons the side's motions on one traverse from its first true pose and adds its
+// drift and step errors to r.
 void Score(const Traverse& t, const std::vector<SE3>& r1Mr0, SideResult& r) {
   SE3 sMr = t.sMr_true.front();
   for (std::size_t k = 0; k < r1Mr0.size(); ++k) {
     const SE3 truth = t.sMr_true[k + 1].Inverse() * t.sMr_true[k];
     const double step_mm = 1e3 * (r1Mr0[k] * truth.Inverse()).translation().norm();
-    r.worst_step_mm = std::max(r.worst_step_mm, step_mm), r.mean_step_mm += step_mm / r1Mr0.size();
+    r.worst_step_mm = std::max(r.worst_step_mm, step_mm), r.step_mm_sum += step_mm;
     sMr = sMr * r1Mr0[k].Inverse();
   }
-  r.drift_pct = 100.0 * (sMr.translation() - t.sMr_true.back().translation()).norm() / t.travelled_m;
+  r.drift_pct.push_back(100.0 * (sMr.translation() - t.sMr_true.back().translation()).norm() / t.travelled_m);
 }
 
 double MsSince(std::chrono::steady_clock::time_point t0) {
@@ -229,20 +269,25 @@ std::optional<SE3> PeerUpdate(const Traverse& t, std::size_t k, const cv::Mat& K
   return t.rMl * l1Ml0_peer * lMr;
 }
 
-// homing and each of `peers` stop by stop (alternating, so that the machine's noise
-// falls on all alike), each update timed as the least of `repeats` runs.
-std::pair<SideResult, std::vector<SideResult>> RunSides(const Traverse& t, const std::vector<PeerSettings>& peers,
-                                                        int repeats) {
-  const cv::Mat K = (cv::Mat_<double>(3, 3) << t.cam.fx, 0, t.cam.cx, 0, t.cam.fy, t.cam.cy, 0, 0, 1);
+// The projection matrices of a traverse's pair for triangulatePoints (left camera frame).
+std::pair<cv::Mat, cv::Mat> StereoProjections(const Traverse& t, const cv::Mat& K) {
   const SE3 rMl_to_r = t.rMr.Inverse() * t.rMl;  // left camera frame to the right camera's
   cv::Mat Rt(3, 4, CV_64F);
   for (int r = 0; r < 3; ++r) {
     for (int c = 0; c < 3; ++c) Rt.at<double>(r, c) = rMl_to_r.rotation()(r, c);
     Rt.at<double>(r, 3) = rMl_to_r.translation()[r];
   }
-  const cv::Mat P_l = K * cv::Mat::eye(3, 4, CV_64F), P_r = K * Rt;
-  HomingSide ours{t, {}, {}, {}, {}};
-  std::vector<SideResult> peer(peers.size());
+  return {K * cv::Mat::eye(3, 4, CV_64F), K * Rt};
+}
+
+// homing and each of `peers` on one traverse, stop by stop (alternating, so that the
+// machine's noise falls on all alike), each update timed as the least of `repeats` runs;
+// added to ours and peer.
+void RunSides(const Traverse& t, const std::vector<PeerSettings>& peers, int repeats, SideResult& ours_result,
+              std::vector<SideResult>& peer) {
+  const cv::Mat K = (cv::Mat_<double>(3, 3) << t.cam.fx, 0, t.cam.cx, 0, t.cam.fy, t.cam.cy, 0, 0, 1);
+  const auto [P_l, P_r] = StereoProjections(t, K);
+  HomingSide ours{t, {}, {}, {}, std::move(ours_result)};
   std::vector<std::vector<SE3>> peer_motions(peers.size());
   for (std::size_t k = 1; k < t.left.size(); ++k) {
     ours.Step(k, repeats);
@@ -255,7 +300,16 @@ std::pair<SideResult, std::vector<SideResult>> RunSides(const Traverse& t, const
   }
   Score(t, ours.motions, ours.r);
   for (std::size_t s = 0; s < peers.size(); ++s) Score(t, peer_motions[s], peer[s]);
-  return {ours.r, peer};
+  ours_result = std::move(ours.r);
+}
+
+// Both sides over every traverse.
+std::pair<SideResult, std::vector<SideResult>> RunAll(const std::vector<Traverse>& traverses,
+                                                      const std::vector<PeerSettings>& peers, int repeats) {
+  SideResult ours;
+  std::vector<SideResult> peer(peers.size());
+  for (const Traverse& t : traverses) RunSides(t, peers, repeats, ours, peer);
+  return {ours, peer};
 }
 
 double Median(std::vector<double> v) {
@@ -270,9 +324,57 @@ nlohmann::json SideJson(const SideResult& r) {
           {"ms_per_update_mean", mean},
           {"steps", r.steps},
           {"converged", r.converged},
-          {"drift_pct", r.drift_pct},
+          {"drift_pct", r.MeanDriftPct()},
+          {"drift_pct_max", r.MaxDriftPct()},
+          {"drift_pct_per_traverse", r.drift_pct},
           {"worst_step_error_mm", r.worst_step_mm},
-          {"mean_step_error_mm", r.mean_step_mm}};
+          {"mean_step_error_mm", r.MeanStepMm()}};
+}
+
+// The sweep's best: the most converged steps, then the least mean drift over the traverses.
+std::size_t BestOfSweep(const std::vector<SideResult>& swept) {
+  std::size_t best = 0;
+  for (std::size_t s = 1; s < swept.size(); ++s) {
+    if (swept[s].converged > swept[best].converged ||
+        (swept[s].converged == swept[best].converged && swept[s].MeanDriftPct() < swept[best].MeanDriftPct()))
+      best = s;
+  }
+  return best;
+}
+
+// One image size: the sweep scored on drift once per setting, then homing, the defaults
+// and the sweep's best timed together on the same traverses.
+std::expected<nlohmann::json, core::Error> RunResolution(int width, const VoBenchOptions& o) {
+  std::vector<Traverse> traverses;
+  double travelled_m = 0.0;
+  for (int i = 0; i < o.traverses; ++i) {
+    auto t = RenderTraverse(width, i, o);
+    if (!t) return std::unexpected(t.error());
+    travelled_m += t->travelled_m;
+    traverses.push_back(std::move(*t));
+  }
+  const std::vector<PeerSettings> sweep = PeerSweep();
+  const auto swept = RunAll(traverses, sweep, 1).second;
+  const std::size_t best = BestOfSweep(swept);
+  nlohmann::json sweep_json = nlohmann::json::array();
+  for (std::size_t s = 0; s < sweep.size(); ++s)
+    sweep_json.push_back(
+        {{"settings", sweep[s].Json()}, {"drift_pct", swept[s].MeanDriftPct()}, {"converged", swept[s].converged}});
+  const PeerSettings defaults = OpenCvDefaults(), tuned = sweep[best];
+  const auto [ours, peers] = RunAll(traverses, {defaults, tuned}, o.repeats);
+  const Traverse& t0 = traverses.front();
+  nlohmann::json row{{"width_px", t0.cam.width_px},      {"height_px", t0.cam.height_px},
+                     {"traverses", o.traverses},         {"travelled_m", travelled_m},
+                     {"homing", SideJson(ours)},         {"peer_default", SideJson(peers[0])},
+                     {"peer_tuned", SideJson(peers[1])}, {"peer_sweep", sweep_json}};
+  row["peer_default"]["settings"] = defaults.Json();
+  row["peer_tuned"]["settings"] = tuned.Json();
+  row["speed_ratio"] = Median(peers[1].ms) / Median(ours.ms);  // against the tuned peer
+  row["speed_ratio_default"] = Median(peers[0].ms) / Median(ours.ms);
+  row["drift_ratio"] = peers[1].MeanDriftPct() / std::max(ours.MeanDriftPct(), 1e-9);
+  row["drift_ratio_default"] = peers[0].MeanDriftPct() / std::max(ours.MeanDriftPct(), 1e-9);
+  row["step_error_ratio"] = peers[1].MeanStepMm() / std::max(ours.MeanStepMm(), 1e-9);
+  return row;
 }
 
 }  // namespace
@@ -288,40 +390,17 @@ std::expected<std::string, core::Error> RunVoBench(const std::filesystem::path& 
       "same pairs, calibration (pinhole, no distortion) and wheel prediction; the peer gets 8-bit copies "
       "made outside its timed scope; the sides alternate stop by stop and each update's time is the least of "
       "`repeats` runs of it (the same inputs, the same result); drift: final position error over the distance "
-      "travelled; peer_default: the API's defaults (corners: the OpenCV optical-flow tutorial's), peer_tuned: "
-      "the sweep's least drift among its most converged settings; ratios: peer / homing";
-  j["traverse"] = {{"stops", o.stops}, {"step_m", o.step_m}, {"slip", o.slip}};
+      "travelled, per traverse, and its mean over the traverses; peer_default: the API's defaults (corners: the OpenCV "
+      "optical-flow tutorial's), peer_tuned: "
+      "the sweep's least mean drift among its most converged settings, tuned on the same traverses it is "
+      "scored on; ratios: peer / homing";
+  j["traverse"] = {{"traverses", o.traverses}, {"stops", o.stops}, {"step_m", o.step_m}, {"slip", o.slip}};
   j["repeats"] = o.repeats;
   j["resolutions"] = nlohmann::json::array();
   for (int width : {640, 1024}) {
-    auto t = RenderTraverse(width, o);
-    if (!t) return std::unexpected(t.error());
-    // The sweep scored on drift once per setting; then homing, the defaults and the
-    // sweep's best timed together.
-    const std::vector<PeerSettings> sweep = PeerSweep();
-    const auto swept = RunSides(*t, sweep, 1).second;
-    std::size_t best = 0;
-    nlohmann::json sweep_json = nlohmann::json::array();
-    for (std::size_t s = 0; s < sweep.size(); ++s) {
-      if (swept[s].converged > swept[best].converged ||
-          (swept[s].converged == swept[best].converged && swept[s].drift_pct < swept[best].drift_pct))
-        best = s;
-      sweep_json.push_back(
-          {{"settings", sweep[s].Json()}, {"drift_pct", swept[s].drift_pct}, {"converged", swept[s].converged}});
-    }
-    const PeerSettings defaults = OpenCvDefaults(), tuned = sweep[best];
-    const auto [ours, peers] = RunSides(*t, {defaults, tuned}, o.repeats);
-    nlohmann::json row{
-        {"width_px", t->cam.width_px}, {"height_px", t->cam.height_px},      {"travelled_m", t->travelled_m},
-        {"homing", SideJson(ours)},    {"peer_default", SideJson(peers[0])}, {"peer_tuned", SideJson(peers[1])},
-        {"peer_sweep", sweep_json}};
-    row["peer_default"]["settings"] = defaults.Json();
-    row["peer_tuned"]["settings"] = tuned.Json();
-    row["speed_ratio"] = Median(peers[1].ms) / Median(ours.ms);  // against the tuned peer
-    row["speed_ratio_default"] = Median(peers[0].ms) / Median(ours.ms);
-    row["drift_ratio"] = peers[1].drift_pct / std::max(ours.drift_pct, 1e-9);
-    row["drift_ratio_default"] = peers[0].drift_pct / std::max(ours.drift_pct, 1e-9);
-    j["resolutions"].push_back(row);
+    auto row = RunResolution(width, o);
+    if (!row) return std::unexpected(row.error());
+    j["resolutions"].push_back(std::move(*row));
   }
   const std::string text = j.dump(2) + "\n";
   if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)

@@ -256,5 +256,26 @@ TEST(PointStereo, MatchesTheExactDisparityOfATexturedPlane) {
   }
 }
 
+TEST(PointStereo, TheCoarsePassOnTheCurveStillFindsAMatchOffItWithinTheTolerance) {
+  // The right image 0.7 px lower than the calibration says (a pair slightly off its
+  // calibration): the refinement's rows find it whether the coarse pass searched them or not.
+  const core::PinholeCamera cam = Navcam();
+  const double Z = 4.0, B = 0.2, disparity = cam.fx * B / Z;
+  const cv::Mat left = Texture(1024, 768, 4), right = Shift(left, -disparity, 0.7);
+  const auto L = core::PinholeToCahvor(cam, core::SE3()),
+             R = core::PinholeToCahvor(cam, core::SE3(core::Mat3::Identity(), core::Vec3(B, 0, 0)));
+  ASSERT_TRUE(L && R);
+  for (bool on_curve : {false, true}) {
+    const PointStereoMatchParams params{
+        .vertical_tolerance_px = 1, .max_disparity_px = 80, .refine_candidates = 1, .coarse_on_curve = on_curve};
+    for (const core::Vec2& px : {core::Vec2(500, 380), core::Vec2(300.3, 200.7), core::Vec2(700, 600)}) {
+      const auto m = MatchPointStereo(left, right, *L, *R, px, params);
+      ASSERT_TRUE(m) << m.error();
+      EXPECT_NEAR(m->right_px.x(), px.x() - disparity, 0.15) << on_curve;
+      EXPECT_NEAR(m->right_px.y(), px.y() + 1.0, 1e-9) << on_curve;  // the row nearest the shift
+    }
+  }
+}
+
 }  // namespace
 }  // namespace homing::tracker::target

@@ -99,7 +99,8 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
   const double inverse_hi = std::min(1.0 / params.min_range_m, inverse_lo + span_inverse);
   const int steps = std::max(2, static_cast<int>(std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m)));
   const ZeroMeanTemplate templ = Prepare(Patch(left, left_px, n));
-  std::vector<double> best_along(steps + 1, -2.0);
+  const int tol = params.vertical_tolerance_px, rows = 2 * tol + 1;
+  std::vector<double> best_along(steps + 1, -2.0), score((steps + 1) * rows, -2.0);
   std::vector<core::Vec2> where(steps + 1, core::Vec2::Zero()), on_curve(steps + 1, core::Vec2::Zero());
   std::vector<bool> valid(steps + 1, false);
   for (int k = 0; k <= steps; ++k) {
@@ -108,16 +109,19 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
   }
   auto evaluate = [&](int k, int dv) {
     if (k < 0 || k > steps || !valid[k]) return;
+    double& s = score[k * rows + dv + tol];
+    if (s > -2.0) return;  // evaluated already
     const core::Vec2 q = on_curve[k] + core::Vec2(0.0, dv);
     if (!PatchInside(right, q, n)) return;
-    const double s = NccBilinear(right, templ, q, n);
+    s = NccBilinear(right, templ, q, n);
     if (s > best_along[k]) best_along[k] = s, where[k] = q;
   };
-  // Coarse: every other sample at the tolerance's ends and middle (the texture stays
-  // correlated over a pixel or two); then every offset around the refine_candidates best.
-  const int tol = params.vertical_tolerance_px;
+  // Coarse: every other sample (the texture stays correlated over a pixel or two), at the
+  // tolerance's ends and middle or on the curve only; then every offset around the
+  // refine_candidates best.
+  const int coarse_tol = params.coarse_on_curve ? 0 : tol;
   for (int k = 0; k <= steps; k += 2) {
-    for (int dv = -tol; dv <= tol; dv += std::max(1, tol)) evaluate(k, dv);
+    for (int dv = -coarse_tol; dv <= coarse_tol; dv += std::max(1, coarse_tol)) evaluate(k, dv);
   }
   std::vector<int> order(steps + 1);
   for (int k = 0; k <= steps; ++k) order[k] = k;

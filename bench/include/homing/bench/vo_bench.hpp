@@ -16,7 +16,8 @@
 namespace homing::bench {
 
 struct VoBenchOptions {
-  int stops = 12;  // pairs per traverse
+  int traverses = 5;  // independent paths per image size (the first: the fixed pattern)
+  int stops = 12;     // pairs per traverse
   double step_m = 0.45;
   double slip = 0.3;  // fraction of each commanded step lost
   int repeats = 5;    // each update timed as the least of this many runs

@@ -19,11 +19,15 @@ struct StereoParams {
   // one (a point tracked from the last pair) spans predicted_span_px about it. Only the
   // coarse pass's best sample is searched about in full (VO's RANSAC drops the rare
   // wrong peak; the target tracker keeps three).
-  target::PointStereoMatchParams match{.template_px = 11,
+  // A 19 px template (11 px: 0.078 % drift at 1024x768 on bench vo's five traverses, 15 px:
+  // 0.048 %, 19 px: 0.034 %, 21 px: 0.039 %); the coarse pass on the curve (the pair is
+  // calibrated; 25 % less time per update).
+  target::PointStereoMatchParams match{.template_px = 19,
                                        .vertical_tolerance_px = 1,
                                        .max_disparity_px = 300.0,
                                        .min_range_m = 1.0,
-                                       .refine_candidates = 1};
+                                       .refine_candidates = 1,
+                                       .coarse_on_curve = true};
   double predicted_span_px = 24.0;
   double min_score = 0.8;       // NCC of the left template at its right match
   double max_range_m = 40.0;    // farther points constrain rotation only; dropped

@@ -88,13 +88,13 @@ TEST_F(VisualOdometryOnRenders, RecoversASlippedStepWithinMillimetres) {
               1e3 * e.translation().norm(), e.ThetaU().norm() / kDeg, u.inliers, u.matched, k0.points.size(),
               worst_sigmas);
   // Half the 1 % drift target on this 0.45 m step, and a twentieth of a degree.
-  // Measured 0.87 mm and 0.018 deg (96 inliers of 106 matched, 171 in the keyframe); the
-  // sanitizer build's other float reassociation can pick other matches (0.80 mm, 0.021 deg
-  // before the correlation kernel's change; see README).
+  // Measured 0.98 mm and 0.014 deg (95 inliers of 110 matched, 173 in the keyframe; with
+  // the 11 px stereo template 0.95 mm, 0.018 deg); the sanitizer build's other float reassociation can pick other
+  // matches (0.80 mm, 0.021 deg before the correlation kernel's change; see README).
   EXPECT_LT(e.translation().norm(), 0.00225);
   EXPECT_LT(e.ThetaU().norm(), 0.05 * kDeg);
   EXPECT_GE(u.inliers, 40);
-  // Its covariance speaks for its error: within 4 sigma on every axis (measured: 2.8 on
+  // Its covariance speaks for its error: within 4 sigma on every axis (measured: 3.1 on
   // the worst; the pixel noise is all it models, not the peaks' subpixel bias).
   const core::Twist err = e.Log();
   for (int k = 0; k < 6; ++k) EXPECT_LT(std::abs(err[k]), 4.0 * std::sqrt(u.covariance(k, k))) << k;

@@ -116,11 +116,12 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
     s = NccBilinear(right, templ, q, n);
     if (s > best_along[k]) best_along[k] = s, where[k] = q;
   };
-  // Coarse: every other sample (the texture stays correlated over a pixel or two), at the
-  // tolerance's ends and middle or on the curve only; then every offset around the
-  // refine_candidates best.
+  // Coarse: every other sample at the tolerance's ends and middle (the texture stays
+  // correlated over a pixel or two), or every sample on the curve itself (a third fewer
+  // scores; every other one there missed peaks of a 19 px template on fine regolith);
+  // then every offset around the refine_candidates best.
   const int coarse_tol = params.coarse_on_curve ? 0 : tol;
-  for (int k = 0; k <= steps; k += 2) {
+  for (int k = 0; k <= steps; k += params.coarse_on_curve ? 1 : 2) {
     for (int dv = -coarse_tol; dv <= coarse_tol; dv += std::max(1, coarse_tol)) evaluate(k, dv);
   }
   std::vector<int> order(steps + 1);

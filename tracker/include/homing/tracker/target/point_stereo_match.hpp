@@ -23,9 +23,9 @@ struct PointStereoMatchParams {
   double max_disparity_px = 80.0;  // half the 161 px search window
   double min_range_m = 0.3;        // nearest point searched along the ray
   int refine_candidates = 3;       // the coarse pass's best samples searched about in full
-  // The coarse pass on the curve itself only, the tolerance's rows searched in the
-  // refinement alone (a calibrated pair: the match lies within a pixel of the curve);
-  // otherwise at the tolerance's ends and middle too.
+  // The coarse pass at every sample of the curve itself, the tolerance's rows searched in
+  // the refinement alone (a calibrated pair: the match lies within a pixel of the curve);
+  // otherwise at every other sample, at the tolerance's ends and middle.
   bool coarse_on_curve = false;
 };
 

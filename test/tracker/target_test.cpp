@@ -8,6 +8,7 @@
 #include <cmath>
 #include <numbers>
 #include <opencv2/imgproc.hpp>
+#include <optional>
 
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/look_at.hpp"
@@ -236,13 +237,25 @@ TEST(TemplateWarp, Seed001Equations6To10GiveTheCameraMotionsScaleAndRoll) {
   EXPECT_NEAR(w->roll_rad, -7 * kDeg, 1e-3);
 }
 
+// A rectified navcam pair 20 cm apart on a fronto-parallel textured plane at Z = 4 m
+// (disparity f B / Z), the right image moved down_px lower than the calibration says.
+struct PlanePair {
+  core::PinholeCamera cam = Navcam();
+  double Z = 4.0, B = 0.2, disparity = cam.fx * B / Z;
+  cv::Mat left, right;
+  std::optional<core::CahvorCamera> L, R;
+};
+PlanePair MakePlanePair(double down_px) {
+  PlanePair p;
+  p.left = Texture(1024, 768, 4), p.right = Shift(p.left, -p.disparity, down_px);
+  if (auto l = core::PinholeToCahvor(p.cam, core::SE3())) p.L = *l;
+  if (auto r = core::PinholeToCahvor(p.cam, core::SE3(core::Mat3::Identity(), core::Vec3(p.B, 0, 0)))) p.R = *r;
+  return p;
+}
+
 TEST(PointStereo, MatchesTheExactDisparityOfATexturedPlane) {
-  // Rectified pair 20 cm apart, a fronto-parallel plane at Z = 4 m: disparity f B / Z.
-  const core::PinholeCamera cam = Navcam();
-  const double Z = 4.0, B = 0.2, disparity = cam.fx * B / Z;
-  const cv::Mat left = Texture(1024, 768, 4), right = Shift(left, -disparity, 0.0);
-  const auto L = core::PinholeToCahvor(cam, core::SE3()),
-             R = core::PinholeToCahvor(cam, core::SE3(core::Mat3::Identity(), core::Vec3(B, 0, 0)));
+  const PlanePair pair = MakePlanePair(0.0);
+  const auto& [cam, Z, B, disparity, left, right, L, R] = pair;
   ASSERT_TRUE(L && R);
   for (const core::Vec2& px : {core::Vec2(500, 380), core::Vec2(300.3, 200.7), core::Vec2(700, 600)}) {
     const auto m = MatchPointStereo(left, right, *L, *R, px, {.max_disparity_px = 80});
@@ -259,11 +272,8 @@ TEST(PointStereo, MatchesTheExactDisparityOfATexturedPlane) {
 TEST(PointStereo, TheCoarsePassOnTheCurveStillFindsAMatchOffItWithinTheTolerance) {
   // The right image 0.7 px lower than the calibration says (a pair slightly off its
   // calibration): the refinement's rows find it whether the coarse pass searched them or not.
-  const core::PinholeCamera cam = Navcam();
-  const double Z = 4.0, B = 0.2, disparity = cam.fx * B / Z;
-  const cv::Mat left = Texture(1024, 768, 4), right = Shift(left, -disparity, 0.7);
-  const auto L = core::PinholeToCahvor(cam, core::SE3()),
-             R = core::PinholeToCahvor(cam, core::SE3(core::Mat3::Identity(), core::Vec3(B, 0, 0)));
+  const PlanePair pair = MakePlanePair(0.7);
+  const auto& [cam, Z, B, disparity, left, right, L, R] = pair;
   ASSERT_TRUE(L && R);
   for (bool on_curve : {false, true}) {
     const PointStereoMatchParams params{

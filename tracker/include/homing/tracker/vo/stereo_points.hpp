@@ -21,7 +21,7 @@ struct StereoParams {
   // wrong peak; the target tracker keeps three).
   // A 19 px template (11 px: 0.078 % drift at 1024x768 on bench vo's five traverses, 15 px:
   // 0.048 %, 19 px: 0.034 %, 21 px: 0.039 %); the coarse pass on the curve (the pair is
-  // calibrated; 15-20 % less time per update).
+  // calibrated; 13-18 % less time per update on bench vo).
   target::PointStereoMatchParams match{.template_px = 19,
                                        .vertical_tolerance_px = 1,
                                        .max_disparity_px = 300.0,

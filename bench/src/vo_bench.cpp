@@ -7,7 +7,6 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
-#include <cstdlib>
 #include <nlohmann/json.hpp>
 #include <opencv2/calib3d.hpp>
 #include <opencv2/core/utility.hpp>
@@ -62,12 +61,10 @@ PathPlan PlanPath(int index, int stops) {
   if (index > 0)
     plan.x_m = -8.0 + 0.5 * start(rng), plan.y_m = 1.5 * start(rng), plan.heading_rad = 10 * kDeg * start(rng);
   for (int k = 1; k < stops; ++k) {
-    if (index == 0) {
-      plan.turn_rad.push_back((k % 3 == 0 ? 1.5 : -0.5) * kDeg),
-          plan.error_rad.push_back((k % 2 == 0 ? 0.4 : -0.3) * kDeg);
-    } else {
-      plan.turn_rad.push_back(turn(rng) * kDeg), plan.error_rad.push_back((k % 2 == 0 ? 1 : -1) * error(rng) * kDeg);
-    }
+    const double sign = k % 2 == 0 ? 1.0 : -1.0;
+    const double turn_deg = index == 0 ? (k % 3 == 0 ? 1.5 : -0.5) : turn(rng);
+    const double error_deg = index == 0 ? (k % 2 == 0 ? 0.4 : -0.3) : sign * error(rng);
+    plan.turn_rad.push_back(turn_deg * kDeg), plan.error_rad.push_back(error_deg * kDeg);
   }
   return plan;
 }

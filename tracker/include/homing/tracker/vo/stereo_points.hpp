@@ -19,9 +19,9 @@ struct StereoParams {
   // one (a point tracked from the last pair) spans predicted_span_px about it. Only the
   // coarse pass's best sample is searched about in full (VO's RANSAC drops the rare
   // wrong peak; the target tracker keeps three).
-  // A 19 px template (11 px: 0.078 % drift at 1024x768 on bench vo's five traverses, 15 px:
-  // 0.048 %, 19 px: 0.034 %, 21 px: 0.039 %); the coarse pass on the curve (the pair is
-  // calibrated; 13-18 % less time per update on bench vo).
+  // A 19 px template (bench vo's five traverses, 1024x768 mean drift with the full coarse
+  // pass: 11 px 0.078 %, 15 px 0.048 %, 19 px 0.034 %, 21 px 0.039 %); the coarse pass on
+  // the curve (the pair is calibrated; 13-18 % less time per update, drift 0.043 %).
   target::PointStereoMatchParams match{.template_px = 19,
                                        .vertical_tolerance_px = 1,
                                        .max_disparity_px = 300.0,

@@ -20,6 +20,14 @@ InputError Error(const std::filesystem::path& file, int line, std::string field,
   return InputError{file, line, 0, std::move(field), std::move(message)};
 }
 
+// A camera file's text; ReadTextFile checks existence without throwing (a name too long
+// is its error too), and its message's file prefix is the InputError's own.
+std::expected<std::string, InputError> ReadCameraText(const std::filesystem::path& path) {
+  auto text = ReadTextFile(path);
+  if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
+  return std::move(*text);
+}
+
 // ---------------------------------------------------------------- OpenCV / ROS YAML
 
 std::expected<cv::Mat, std::string> ReadMatrixNode(const cv::FileNode& node) {
@@ -94,9 +102,8 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::f
   cv::FileStorage fs;
   try {
     // OpenCV needs its "%YAML:1.0" header; ROS camera_info files are plain YAML 1.1.
-    auto text = ReadTextFile(path);
-    // ReadTextFile checks existence without throwing (a name too long is its error too).
-    if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
+    auto text = ReadCameraText(path);
+    if (!text) return std::unexpected(text.error());
     // OpenCV's parsers read the buffer as a C string: a NUL byte inside an XML declaration
     // sent its XML parser past the end (SIGSEGV, camera_fuzz, 2026-12-20). No text format
     // holds one, so it is the file's error, at its line and column.
@@ -316,8 +323,8 @@ std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, 
 }
 
 std::expected<CahvModel, InputError> ReadJplCameraModel(const std::filesystem::path& path) {
-  auto text = ReadTextFile(path);
-  if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
+  auto text = ReadCameraText(path);
+  if (!text) return std::unexpected(text.error());
   return ParseJplCameraModel(*text, path);
 }
 
@@ -366,8 +373,8 @@ std::expected<void, std::string> WriteJplCameraModel(const std::filesystem::path
 
 std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem::path& path,
                                                            const std::string& camera_name, bool prefer_distortion) {
-  auto text = ReadTextFile(path);
-  if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
+  auto text = ReadCameraText(path);
+  if (!text) return std::unexpected(text.error());
   pugi::xml_document doc;
   const pugi::xml_parse_result parsed = doc.load_buffer(text->data(), text->size());
   if (!parsed)
@@ -487,8 +494,8 @@ std::expected<void, std::string> WriteVispCameraXml(const std::filesystem::path&
 std::expected<PinholeCamera, InputError> ReadPinholeCamera(const std::filesystem::path& path) {
   const std::string ext = path.extension().string();
   if (ext == ".xml") {
-    auto text = ReadTextFile(path);
-    if (!text) return std::unexpected(Error(path, 0, "", WithoutFilePrefix(text.error(), path)));
+    auto text = ReadCameraText(path);
+    if (!text) return std::unexpected(text.error());
     if (text->find("<opencv_storage>") != std::string::npos) return ReadOpenCvCalibration(path);
     return ReadVispCameraXml(path);
   }

@@ -45,7 +45,7 @@ target_include_directories(sim_tests PRIVATE ${PROJECT_SOURCE_DIR}/sim/src)
 homing_test(NAME tracker_tests
   SOURCES tracker/edge_tracker_test.cpp tracker/illumination_monitor_test.cpp tracker/modality_test.cpp tracker/target_test.cpp
           tracker/acquisition_test.cpp tracker/visual_odometry_test.cpp tracker/patch_match_test.cpp
-          tracker/rbf_tracker_test.cpp
+          tracker/rbf_tracker_test.cpp tracker/silhouette_test.cpp
   LIBS homing::tracker homing::sim)
 
 homing_test(NAME arm_tests

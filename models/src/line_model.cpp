@@ -23,6 +23,16 @@ void LineModel::Append(const LineModel& other, const core::SE3& oMother) {
     c.center += base, c.p1 += base, c.p2 += base;
     circles.push_back(c);
   }
+  for (ModelContourEdge e : other.contour_edges) {
+    e.p1 += base, e.p2 += base, e.q1 += base, e.q2 += base;
+    contour_edges.push_back(e);
+  }
+}
+
+bool OnSilhouette(const core::Vec3& a, const core::Vec3& b, const core::Vec3& q1, const core::Vec3& q2,
+                  const core::Vec3& eye) {
+  const core::Vec3 n = (b - a).cross(eye - a);  // normal of the plane through the edge and the eye
+  return n.dot(q1 - a) * n.dot(q2 - a) > 0.0;   // both faces on one side: the surface folds away
 }
 
 std::vector<std::pair<core::Vec3, core::Vec3>> LineModel::Segments() const {

@@ -116,24 +116,35 @@ void AddRuns(const LineModel& m, const std::vector<int>& verts, LineModel& out) 
 LineModel CreaseEdges(const TriangleMesh& mesh, const CreaseParams& params) {
   LineModel out;
   const std::vector<int> w = Weld(mesh, params.weld_tolerance_m, out.points);
-  std::map<std::pair<int, int>, std::vector<Vec3>> edge_normals;  // undirected edge -> its faces' normals
+  struct Side {
+    Vec3 normal;
+    int opposite;  // the face's third vertex
+  };
+  std::map<std::pair<int, int>, std::vector<Side>> edge_faces;  // undirected edge -> its faces
   for (const auto& t : mesh.triangles) {
     const int a = w[t[0]], b = w[t[1]], c = w[t[2]];
     if (a == b || b == c || a == c) continue;  // degenerate after welding
     const Vec3 n = (out.points[b] - out.points[a]).cross(out.points[c] - out.points[a]);
     if (!(n.norm() > 0)) continue;
-    for (auto [u, v] : {std::pair{a, b}, {b, c}, {c, a}})
-      edge_normals[{std::min(u, v), std::max(u, v)}].push_back(n.normalized());
+    for (auto [u, v, o] : {std::array{a, b, c}, {b, c, a}, {c, a, b}})
+      edge_faces[{std::min(u, v), std::max(u, v)}].push_back({n.normalized(), o});
   }
   const double cos_crease = std::cos(params.crease_deg * std::numbers::pi / 180.0);
-  for (const auto& [edge, normals] : edge_normals) {
-    bool keep = normals.size() != 2;  // a boundary, or a seam of more than two faces
-    // Two faces: a crease if their normals differ by more than the angle (either winding).
-    if (normals.size() == 2) keep = std::abs(normals[0].dot(normals[1])) < cos_crease;
-    if (keep) out.lines.push_back({edge.first, edge.second, "crease", {}});
+  const double cos_flat = std::cos(params.contour_min_deg * std::numbers::pi / 180.0);
+  for (const auto& [edge, faces] : edge_faces) {
+    // Two faces: a crease if their normals differ by more than the angle (either winding),
+    // a contour edge if they still bend (a curved surface's facets); a boundary or a seam
+    // of more than two faces is always a line.
+    const double c = faces.size() == 2 ? std::abs(faces[0].normal.dot(faces[1].normal)) : -1.0;
+    if (c < cos_crease) {
+      out.lines.push_back({edge.first, edge.second, "crease", {}});
+    } else if (params.contour_edges && c < cos_flat) {
+      out.contour_edges.push_back({edge.first, edge.second, faces[0].opposite, faces[1].opposite, "contour"});
+    }
   }
   LineModel merged;
   merged.points = out.points;
+  merged.contour_edges = out.contour_edges;
   std::vector<bool> closed;
   const auto chains = Chains(out, closed);
   for (std::size_t i = 0; i < chains.size(); ++i) {
@@ -203,6 +214,9 @@ LineModel PruneForDistance(const LineModel& in, const DetailParams& p) {
     out.lines.push_back(in.lines[i]);
   }
   PruneCircles(in, min_length_m, min_sep_m, out);
+  // Contour edges: the short facets of a small curve are below the band's detail.
+  for (const ModelContourEdge& e : in.contour_edges)
+    if ((in.points[e.p2] - in.points[e.p1]).norm() >= min_length_m) out.contour_edges.push_back(e);
   return out;
 }
 

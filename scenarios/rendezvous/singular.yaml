@@ -1,6 +1,9 @@
 # Seed 004 IV.C.2: the singular orientation. The solar wings are turned 90 deg about their
 # axis, so that on the docking axis the panels are seen edge-on, as single edges (Fig. 7):
-# ambiguous contours during the first translation and the fly-around. Otherwise nominal.
+# ambiguous contours during the first translation and the fly-around. Otherwise nominal,
+# with KLT points on the model's faces beside the moving edges (ViSP's EDGE+KLT hybrid):
+# with edges alone the fly-around drifts to 2.65 deg about y with the wings edge-on, 19
+# frames past issue 12's 2 deg bound (README, "Open-loop rendezvous").
 kind: open_loop
 name: singular
 seed: 1
@@ -14,6 +17,8 @@ trajectory:
   approach_angle_deg: 35
 target:
   wing_angle_deg: 90
+tracker:
+  modalities: [edge, klt]
 render:
   supersampling: 2
   read_noise_electrons: 8

@@ -18,7 +18,9 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::
   f.phase = frame.phase;
   f.model = r.model;
   f.level = r.level;
-  f.state = std::string(core::ToString(r.status.state));
+  // Tracked, but not vouched for by its covariance: UNCERTAIN, not NORMAL (issue 12's health).
+  const bool uncertain = r.uncertain && r.status.state == core::TrackerState::kNormal;
+  f.state = uncertain ? "UNCERTAIN" : std::string(core::ToString(r.status.state));
   f.tracked = r.target_found;
   f.sites = r.sites;
   f.found = r.found;
@@ -122,12 +124,17 @@ int ModelSwitches(const std::vector<FrameRecord>& frames) {
   return switches;
 }
 
-bool FalseConfident(const FrameRecord& f) {
-  if (!f.cMo_true || f.state != "NORMAL") return false;
+namespace {
+
+bool PastTheBound(const FrameRecord& f) {
   const double t_pct = std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]);
   const double r_deg = std::hypot(f.err_deg[0], f.err_deg[1], f.err_deg[2]);
   return !(t_pct <= kFalseConfidentPct) || (f.oriented && !(r_deg <= kFalseConfidentDeg));
 }
+
+}  // namespace
+
+bool FalseConfident(const FrameRecord& f) { return f.cMo_true && f.state == "NORMAL" && PastTheBound(f); }
 
 nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   std::vector<double> e[6], ms;
@@ -144,10 +151,14 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   j["frames"] = frames.size();
   j["tracked_frames"] = tracked;
   j["model_switches"] = ModelSwitches(frames);
+  j["uncertain_frames"] = std::ranges::count_if(frames, [](const FrameRecord& f) { return f.state == "UNCERTAIN"; });
   const nlohmann::json m = StatsJson(ms, false);
   j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
   if (truth) {
     j["false_confident_frames"] = std::ranges::count_if(frames, FalseConfident);
+    // The health's false alarms: UNCERTAIN while the pose was within the bound.
+    j["uncertain_within_bound_frames"] =
+        std::ranges::count_if(frames, [](const FrameRecord& f) { return f.state == "UNCERTAIN" && !PastTheBound(f); });
     j["error"] = PoseErrorJson(e);
     if (!oriented) {  // a point target has no orientation to be wrong about
       for (const char* key : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) j["error"].erase(key);

@@ -2,6 +2,8 @@
 // shapes, and the detail a distance band can resolve.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "homing/models/mesh_edges.hpp"
 #include "homing/models/mesh_primitives.hpp"
 #include "homing/models/satellite.hpp"
@@ -44,6 +46,39 @@ TEST(MeshEdges, ARingsRimsAreCircles) {
   }
   EXPECT_EQ(inner, 2);
   EXPECT_EQ(outer, 2);
+  EXPECT_EQ(m.contour_edges.size(), 96u);  // each wall's 48 smooth edges: its silhouette candidates
+}
+
+// The silhouette at a pose: of a 48-facet cylinder's 48 smooth side edges, the two where the
+// surface turns away from the eye, each within half a facet (3.75 deg) of the analytic
+// tangent's azimuth; a box (creases and flat diagonals only) has none.
+TEST(MeshEdges, ACylindersContourEdgesAreOnItsSilhouetteFromTheEye) {
+  TriangleMesh cylinder;
+  AddCylinderBetween(cylinder, Vec3(0, 0, 0), Vec3(0, 0, 0.1), 0.02, 48, "white", "tank");
+  const LineModel m = CreaseEdges(cylinder);
+  ASSERT_EQ(m.contour_edges.size(), 48u);
+  EXPECT_EQ(m.circles.size(), 2u);
+  const Vec3 eye(0.3, 0.1, 0.05);
+  const double rho = std::hypot(eye.x(), eye.y());
+  const double tangent_a = std::atan2(eye.y(), eye.x()) + std::acos(0.02 / rho);
+  const double tangent_b = std::atan2(eye.y(), eye.x()) - std::acos(0.02 / rho);
+  int on = 0;
+  for (const auto& e : m.contour_edges) {
+    const auto& P = m.points;
+    if (!OnSilhouette(P[e.p1], P[e.p2], P[e.q1], P[e.q2], eye)) continue;
+    ++on;
+    const double az = std::atan2(P[e.p1].y(), P[e.p1].x());
+    const double off = std::min(std::abs(std::remainder(az - tangent_a, 2 * M_PI)),
+                                std::abs(std::remainder(az - tangent_b, 2 * M_PI)));
+    EXPECT_LT(off * 180 / M_PI, 3.76) << az;
+  }
+  EXPECT_EQ(on, 2);
+  TriangleMesh box;
+  AddBox(box, SE3(), Vec3(0.1, 0.2, 0.3), "white", "box");
+  EXPECT_TRUE(CreaseEdges(box).contour_edges.empty());
+  CreaseParams off;
+  off.contour_edges = false;
+  EXPECT_TRUE(CreaseEdges(cylinder, off).contour_edges.empty());
 }
 
 // Detail by distance: a thin plate's two faces 0.6 mm apart are one edge at 1.5 m, and a

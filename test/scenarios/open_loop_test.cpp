@@ -5,6 +5,8 @@
 
 #include "homing/core/so3.hpp"
 
+#include <cmath>
+#include <cstdio>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
@@ -193,6 +195,56 @@ TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
   EXPECT_EQ(run->frames[104].level, 0);  // the far model until the event ...
   EXPECT_EQ(run->frames[105].level, 1);  // ... the near one from it
   for (const FrameRecord& f : run->frames) EXPECT_TRUE(f.tracked) << f.index;
+}
+
+// Issue 12's health on a gradual excursion: in illumination.yaml's first low-light stretch
+// the near model, forced at 1.4 m, ranges more than 1 % off on some frames (the seed's own
+// z errors "at the beginning"); its covariance says so, and those frames are UNCERTAIN, not
+// NORMAL, while the good-light frames before it stay NORMAL.
+TEST(OpenLoop, ExcursionsInLowLightAreUncertainNotNormal) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/illumination.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  c.max_frames = 200;
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  int past = 0;
+  for (const FrameRecord& f : run->frames) {
+    EXPECT_TRUE(f.tracked) << f.index;
+    if (f.index < 105) {
+      EXPECT_EQ(f.state, "NORMAL") << f.index;
+    }
+    past += std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]) > kFalseConfidentPct;
+  }
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
+  std::printf("low light: %d frames past 1 %%, %d uncertain, %d within the bound\n", past,
+              j["uncertain_frames"].get<int>(), j["uncertain_within_bound_frames"].get<int>());
+  EXPECT_GE(past, 5);                         // the stretch does go past the bound ...
+  EXPECT_EQ(j["false_confident_frames"], 0);  // ... and no such frame says NORMAL
+}
+
+// singular.yaml's fly-around (seed 004 IV.C.2: wings edge-on), from its start at 0.62 m:
+// with KLT points beside the edges (the shipped setting) rotation about y stays within
+// 1 deg (measured 0.53; edges alone 2.6 deg, 18 frames past 2 deg) and no frame is
+// NORMAL while wrong; position within seed 004's results (x, y < 0.25 %, z < 1 %).
+TEST(OpenLoop, SingularFlyAroundWithKltPointsStaysWithinTheBound) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/singular.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  ASSERT_TRUE(c.modalities.edge && c.modalities.klt);
+  c.start_distance_m = c.flyaround_distance_m;
+  c.max_frames = 385;  // the fly-around's 378 frames and the final translation's first
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  const auto j = nlohmann::json::parse(OpenLoopSummaryJson(*run));
+  std::printf("singular fly-around: %s\n", j["error"].dump().c_str());
+  EXPECT_EQ(j["tracked_frames"], 385);
+  EXPECT_EQ(j["false_confident_frames"], 0);
+  EXPECT_LT(j["error"]["rot_y_deg"]["max"].get<double>(), 1.0);
+  for (const char* axis : {"rot_x_deg", "rot_z_deg"}) EXPECT_LT(j["error"][axis]["max"].get<double>(), 1.0) << axis;
+  EXPECT_LT(j["error"]["x_pct"]["max"].get<double>(), 0.25);
+  EXPECT_LT(j["error"]["y_pct"]["max"].get<double>(), 0.25);
+  EXPECT_LT(j["error"]["z_pct"]["max"].get<double>(), 1.0);
 }
 
 // The final translation through C2's switch from the far to the near model (0.43 m, left

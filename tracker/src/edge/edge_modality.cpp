@@ -63,9 +63,11 @@ std::map<std::pair<int, int>, bool> FaceEdgesInFront(const models::LineModel& mo
 }
 
 // Standalone lines and circles (chords of 5 deg) always are candidates (the ray scene
-// decides); face edges when in front. Features are numbered lines, face edges, circles.
+// decides); face edges when in front; contour edges where on the silhouette seen from eye_o
+// (issue 12: the silhouette at the predicted pose). Features are numbered lines, face
+// edges, circles, contour edges.
 std::vector<Candidate> EdgeCandidates(const models::LineModel& model,
-                                      const std::map<std::pair<int, int>, bool>& edge_front) {
+                                      const std::map<std::pair<int, int>, bool>& edge_front, const core::Vec3& eye_o) {
   std::vector<Candidate> candidates;
   int feature = 0;
   for (const auto& l : model.lines) candidates.push_back({model.points[l.p1], model.points[l.p2], feature++});
@@ -85,6 +87,12 @@ std::vector<Candidate> EdgeCandidates(const models::LineModel& model,
     }
     ++feature;
   }
+  const auto& P = model.points;
+  for (const auto& e : model.contour_edges) {
+    if (models::OnSilhouette(P[e.p1], P[e.p2], P[e.q1], P[e.q2], eye_o))
+      candidates.push_back({P[e.p1], P[e.p2], feature});
+    ++feature;
+  }
   return candidates;
 }
 
@@ -93,7 +101,7 @@ std::vector<Candidate> EdgeCandidates(const models::LineModel& model,
 std::vector<EdgeSite> EdgeModality::Sample(const core::SE3& cMo, double step_px, bool update_face_state) const {
   const core::Vec3 eye_o = cMo.Inverse().translation();
   const auto candidates =
-      EdgeCandidates(model_, FaceEdgesInFront(model_, eye_o, params_, face_visible_, update_face_state));
+      EdgeCandidates(model_, FaceEdgesInFront(model_, eye_o, params_, face_visible_, update_face_state), eye_o);
   std::vector<EdgeSite> sites;
   // Sites of one circle are spread over its chords: keep the running arc length.
   std::map<int, double> carried;

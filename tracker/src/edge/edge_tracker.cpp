@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <numbers>
 
 #include <opencv2/calib3d.hpp>
 
@@ -28,6 +29,8 @@ std::expected<void, std::string> EdgeTrackerConfig::Validate() const {
       return std::unexpected(fmt::format("levels[{}]: klt: {}", i, ok.error()));
   }
   if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(std::string("switch_hysteresis_m must be >= 0"));
+  if (!(confident_sigmas >= 0.0 && confident_position_pct > 0.0 && confident_rotation_deg > 0.0))
+    return std::unexpected(std::string("confident_sigmas must be >= 0, the bound's percent and degrees > 0"));
   if (correspondence_iterations < 1) return std::unexpected(std::string("correspondence_iterations must be >= 1"));
   if (!(max_residual_px > 0.0)) return std::unexpected(std::string("max_residual_px must be > 0"));
   if (pyramid_levels < 0 || pyramid_levels > 4) {
@@ -332,6 +335,14 @@ bool EdgeTracker::Found(const PoseSolution& sol, const core::SE3& pose, const Ed
   return finite && enough && sol.used_residuals >= 6 && sol.residual_rms <= config_.max_residual_px;
 }
 
+bool EdgeTracker::Uncertain(const core::Mat6& covariance, const core::SE3& pose) const {
+  if (!(config_.confident_sigmas > 0.0)) return false;
+  const double k = config_.confident_sigmas;
+  const double position_pct = 100.0 * std::sqrt(covariance.topLeftCorner<3, 3>().trace()) / pose.translation().norm();
+  const double rotation_deg = std::sqrt(covariance.bottomRightCorner<3, 3>().trace()) * 180.0 / std::numbers::pi;
+  return !(k * position_pct <= config_.confident_position_pct && k * rotation_deg <= config_.confident_rotation_deg);
+}
+
 double EdgeTracker::StartFitPx(const cv::Mat& gray, const core::SE3& pose) const {
   const OrientedChamfer chamfer(gray);
   return chamfer.Score(modalities_[level_].front().SampleVisibleEdges(pose, kStartFitStepPx));
@@ -384,6 +395,7 @@ EdgeTrackResult EdgeTracker::Track(const cv::Mat& image) {
     have_velocity_ = true;
     cMo_ = pose;
     out.covariance = sol.covariance;
+    out.uncertain = Uncertain(out.covariance, pose);
   } else {
     have_velocity_ = false;  // no prediction from a lost frame
   }

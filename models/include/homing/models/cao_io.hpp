@@ -22,7 +22,8 @@ std::expected<LineModel, core::InputError> ReadCao(const std::filesystem::path& 
 // Parses .cao text; `name` is used in errors and to resolve includes.
 std::expected<LineModel, core::InputError> ParseCao(std::string_view text, const std::filesystem::path& name);
 
-// V1 text: points, standalone lines, faces from points, cylinders, circles.
+// V1 text: points, standalone lines, faces from points, cylinders, circles (a mesh-derived
+// model's contour edges have no .cao element and are not written).
 std::string FormatCao(const LineModel& model);
 std::expected<void, std::string> WriteCao(const std::filesystem::path& path, const LineModel& model);
 

@@ -43,12 +43,27 @@ struct ModelCircle {
   LodSettings lod;
 };
 
+// A smooth edge of a mesh (its two faces meet at less than the crease angle): on the
+// silhouette when seen from where both faces lie on one side of the plane through the edge
+// and the eye, i.e. one face turns away (the contour generator of a curved surface).
+// Mesh-derived (models/mesh_edges.hpp); .cao files have no such element.
+struct ModelContourEdge {
+  int p1 = 0, p2 = 0;  // the edge
+  int q1 = 0, q2 = 0;  // the third vertex of each of its two faces
+  std::string name;
+};
+
+// The edge a-b with its faces' third vertices q1, q2 is on the silhouette seen from eye.
+bool OnSilhouette(const core::Vec3& a, const core::Vec3& b, const core::Vec3& q1, const core::Vec3& q2,
+                  const core::Vec3& eye);
+
 struct LineModel {
   std::vector<core::Vec3> points;
   std::vector<ModelLine> lines;  // segments that are not face edges
   std::vector<ModelFace> faces;
   std::vector<ModelCylinder> cylinders;
   std::vector<ModelCircle> circles;
+  std::vector<ModelContourEdge> contour_edges;  // sampled where OnSilhouette at the pose
 
   // Appends another model with its points transformed (the `load(...)` of .cao files).
   void Append(const LineModel& other, const core::SE3& oMother);

@@ -6,18 +6,23 @@
 // is the tracker's, by ray casts against the same mesh. PruneForDistance keeps the detail a
 // distance band can resolve: an edge projecting shorter than a few pixels is dropped, and of
 // two near-parallel edges closer than the moving-edge search range (a plate's two faces, a
-// panel gap) only the longer stays.
+// panel gap) only the longer stays. A curved surface's facets (faces meeting at less than the
+// crease angle) become contour edges: the tracker samples those on the silhouette at the
+// predicted pose (models::OnSilhouette), so a smooth body's outline is tracked too.
 #include "homing/models/line_model.hpp"
 #include "homing/models/mesh.hpp"
 
 namespace homing::models {
 
 struct CreaseParams {
-  double crease_deg = 30.0;  // faces meeting at more than this are a crease
+  double crease_deg = 30.0;      // faces meeting at more than this are a crease
+  bool contour_edges = true;     // keep the smooth edges for the silhouette at the pose
+  double contour_min_deg = 0.5;  // flatter than this: a face's own triangulation, never a contour
   double weld_tolerance_m = 1e-6;
 };
 
-// Every crease and boundary edge as a standalone line (no faces: visibility by ray casts).
+// Every crease and boundary edge as a standalone line (no faces: visibility by ray casts),
+// and every smooth edge as a contour edge.
 LineModel CreaseEdges(const TriangleMesh& mesh, const CreaseParams& params = {});
 
 struct DetailParams {

@@ -46,6 +46,14 @@ struct EdgeTrackerConfig {
   // chamfer distance (px) of the image's edges (tracker/edge/oriented_chamfer.hpp); a
   // wrong lock fails it and the health goes LOST (then FAILED), not NORMAL. 0: off.
   double verify_start_max_chamfer_px = 2.5;
+  // Health that vouches for an accuracy: a tracked pose is reported uncertain (tracking
+  // goes on; EdgeTrackResult::uncertain) when this many standard deviations of its own
+  // covariance exceed the bound, sqrt(tr cov_v) in % of the distance or sqrt(tr cov_w) in
+  // degrees. The bound is issue 12's (1 % or 2 deg); 2 sigma is the smallest multiple of
+  // 0.25 that leaves no shipped scenario's frame NORMAL while past it (README). 0: off.
+  double confident_sigmas = 2.0;
+  double confident_position_pct = 1.0;
+  double confident_rotation_deg = 2.0;
   core::TrackerStateParams state;
 
   std::expected<void, std::string> Validate() const;
@@ -67,6 +75,7 @@ struct EdgeTrackResult {
   double distance_m = 0.0;
   bool contrasts_relearnt = false;  // the sites' contrasts were learnt again this frame
   double start_fit_px = -1.0;       // the start check's chamfer distance, where it ran this frame
+  bool uncertain = false;           // tracked, but its covariance does not vouch for the bound (confident_sigmas)
 };
 
 class EdgeTracker {
@@ -121,6 +130,8 @@ class EdgeTracker {
   // The full-resolution correspondence and update iterations of the level's modalities.
   PoseSolution Refine(const cv::Mat& gray, core::SE3& pose, EdgeTrackResult& out);
   bool Found(const PoseSolution& sol, const core::SE3& pose, const EdgeTrackResult& out) const;
+  // The covariance does not vouch for the accuracy bound (confident_sigmas).
+  bool Uncertain(const core::Mat6& covariance, const core::SE3& pose) const;
   // The start check: the level's visible edges at pose against the image's edges.
   double StartFitPx(const cv::Mat& gray, const core::SE3& pose) const;
 

@@ -20,10 +20,15 @@
 namespace homing::scenarios {
 namespace {
 
-OpenLoopConfig ShortNominal() {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/nominal.yaml");
+// A shipped scenario of scenarios/rendezvous/ (name without .yaml).
+OpenLoopConfig Shipped(const std::string& name) {
+  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/" + name + ".yaml");
   EXPECT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  return loaded ? std::get<OpenLoopConfig>(*loaded) : OpenLoopConfig{};
+}
+
+OpenLoopConfig ShortNominal() {
+  OpenLoopConfig c = Shipped("nominal");
   c.start_distance_m = 0.70;  // the last 5 s of the first translation
   c.max_frames = 45;
   return c;
@@ -183,9 +188,7 @@ TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy
 // alone, on that very frame, and the multi-model solution forces the near model from it;
 // nothing before it is an event.
 TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/illumination.yaml");
-  ASSERT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  OpenLoopConfig c = Shipped("illumination");
   c.max_frames = 110;
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
@@ -202,9 +205,7 @@ TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
 // z errors "at the beginning"); its covariance says so, and those frames are UNCERTAIN, not
 // NORMAL, while the good-light frames before it stay NORMAL.
 TEST(OpenLoop, ExcursionsInLowLightAreUncertainNotNormal) {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/illumination.yaml");
-  ASSERT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  OpenLoopConfig c = Shipped("illumination");
   c.max_frames = 200;
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
@@ -228,9 +229,7 @@ TEST(OpenLoop, ExcursionsInLowLightAreUncertainNotNormal) {
 // 1 deg (measured 0.53; edges alone 2.6 deg, 18 frames past 2 deg) and no frame is
 // NORMAL while wrong; position within seed 004's results (x, y < 0.25 %, z < 1 %).
 TEST(OpenLoop, SingularFlyAroundWithKltPointsStaysWithinTheBound) {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/singular.yaml");
-  ASSERT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  OpenLoopConfig c = Shipped("singular");
   ASSERT_TRUE(c.modalities.edge && c.modalities.klt);
   c.start_distance_m = c.flyaround_distance_m;
   c.max_frames = 385;  // the fly-around's 378 frames and the final translation's first

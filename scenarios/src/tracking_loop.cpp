@@ -126,6 +126,8 @@ int ModelSwitches(const std::vector<FrameRecord>& frames) {
 
 namespace {
 
+bool Uncertain(const FrameRecord& f) { return f.state == "UNCERTAIN"; }
+
 bool PastTheBound(const FrameRecord& f) {
   const double t_pct = std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]);
   const double r_deg = std::hypot(f.err_deg[0], f.err_deg[1], f.err_deg[2]);
@@ -151,14 +153,14 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   j["frames"] = frames.size();
   j["tracked_frames"] = tracked;
   j["model_switches"] = ModelSwitches(frames);
-  j["uncertain_frames"] = std::ranges::count_if(frames, [](const FrameRecord& f) { return f.state == "UNCERTAIN"; });
+  j["uncertain_frames"] = std::ranges::count_if(frames, Uncertain);
   const nlohmann::json m = StatsJson(ms, false);
   j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
   if (truth) {
     j["false_confident_frames"] = std::ranges::count_if(frames, FalseConfident);
     // The health's false alarms: UNCERTAIN while the pose was within the bound.
     j["uncertain_within_bound_frames"] =
-        std::ranges::count_if(frames, [](const FrameRecord& f) { return f.state == "UNCERTAIN" && !PastTheBound(f); });
+        std::ranges::count_if(frames, [](const FrameRecord& f) { return Uncertain(f) && !PastTheBound(f); });
     j["error"] = PoseErrorJson(e);
     if (!oriented) {  // a point target has no orientation to be wrong about
       for (const char* key : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) j["error"].erase(key);

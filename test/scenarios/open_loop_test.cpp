@@ -10,6 +10,7 @@
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/videoio.hpp>
+#include <optional>
 
 #include "homing/core/cahv_camera.hpp"
 #include "homing/scenarios/open_loop.hpp"
@@ -20,23 +21,28 @@
 namespace homing::scenarios {
 namespace {
 
-// A shipped scenario of scenarios/rendezvous/ (name without .yaml).
-OpenLoopConfig Shipped(const std::string& name) {
+// A shipped scenario of scenarios/rendezvous/ (name without .yaml); a failure to load is
+// the test's failure, with the reader's message.
+std::optional<OpenLoopConfig> Shipped(const std::string& name) {
   auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/" + name + ".yaml");
-  EXPECT_TRUE(loaded) << loaded.error().ToString();
-  return loaded ? std::get<OpenLoopConfig>(*loaded) : OpenLoopConfig{};
+  if (!loaded) {
+    ADD_FAILURE() << loaded.error().ToString();
+    return std::nullopt;
+  }
+  return std::get<OpenLoopConfig>(*loaded);
 }
 
 OpenLoopConfig ShortNominal() {
-  OpenLoopConfig c = Shipped("nominal");
+  OpenLoopConfig c = Shipped("nominal").value_or(OpenLoopConfig{});
   c.start_distance_m = 0.70;  // the last 5 s of the first translation
   c.max_frames = 45;
   return c;
 }
 
 TEST(OpenLoop, TrajectoryFollowsTheThreePhases) {
-  const OpenLoopConfig c =
-      std::get<OpenLoopConfig>(*LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/nominal.yaml"));
+  const auto shipped = Shipped("nominal");
+  ASSERT_TRUE(shipped);
+  const OpenLoopConfig& c = *shipped;
   const auto start = OpenLoopTrajectory(c, 0.0);
   ASSERT_TRUE(start);
   EXPECT_NEAR(start->cMo.translation().norm(), 1.56, 1e-12);
@@ -114,9 +120,9 @@ TEST(OpenLoop, StartsTwoPercentAndThreeDegreesOffConvergeWithinFifteenFrames) {
 // (range 20 %, attitude 30 deg, bearing anywhere in the image) at 1.56 m, every start
 // acquires to the nominal accuracy on its first frame and the acquisition says so.
 TEST(OpenLoop, CoarsePriorsAtTheStartAcquireToTheNominalAccuracy) {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/acquisition.yaml");
-  ASSERT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  auto shipped = Shipped("acquisition");
+  ASSERT_TRUE(shipped);
+  OpenLoopConfig c = *shipped;
   ASSERT_TRUE(c.coarse_prior);
   EXPECT_DOUBLE_EQ(c.coarse_prior->attitude_deg, 30.0);
   c.max_frames = 3;
@@ -163,9 +169,9 @@ TEST(OpenLoop, WrongLocksFromABadStartAreNeverReportedNormal) {
 // own geometric bias (x: -2 px / fx, z: +0.5 % from the longer focal length) within the
 // nominal accuracy (0.04 %, 0.25 %), rotation < 1 deg, health never NORMAL while wrong.
 TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy) {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/realistic.yaml");
-  ASSERT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  auto shipped = Shipped("realistic");
+  ASSERT_TRUE(shipped);
+  OpenLoopConfig c = *shipped;
   c.start_distance_m = 0.70;
   c.max_frames = 30;
   const auto run = RunOpenLoop(c);
@@ -188,7 +194,9 @@ TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy
 // alone, on that very frame, and the multi-model solution forces the near model from it;
 // nothing before it is an event.
 TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
-  OpenLoopConfig c = Shipped("illumination");
+  auto shipped = Shipped("illumination");
+  ASSERT_TRUE(shipped);
+  OpenLoopConfig c = *shipped;
   c.max_frames = 110;
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
@@ -205,7 +213,9 @@ TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
 // z errors "at the beginning"); its covariance says so, and those frames are UNCERTAIN, not
 // NORMAL, while the good-light frames before it stay NORMAL.
 TEST(OpenLoop, ExcursionsInLowLightAreUncertainNotNormal) {
-  OpenLoopConfig c = Shipped("illumination");
+  auto shipped = Shipped("illumination");
+  ASSERT_TRUE(shipped);
+  OpenLoopConfig c = *shipped;
   c.max_frames = 200;
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
@@ -229,7 +239,9 @@ TEST(OpenLoop, ExcursionsInLowLightAreUncertainNotNormal) {
 // 1 deg (measured 0.53; edges alone 2.6 deg, 18 frames past 2 deg) and no frame is
 // NORMAL while wrong; position within seed 004's results (x, y < 0.25 %, z < 1 %).
 TEST(OpenLoop, SingularFlyAroundWithKltPointsStaysWithinTheBound) {
-  OpenLoopConfig c = Shipped("singular");
+  auto shipped = Shipped("singular");
+  ASSERT_TRUE(shipped);
+  OpenLoopConfig c = *shipped;
   ASSERT_TRUE(c.modalities.edge && c.modalities.klt);
   c.start_distance_m = c.flyaround_distance_m;
   c.max_frames = 385;  // the fly-around's 378 frames and the final translation's first
@@ -279,9 +291,9 @@ TEST(OpenLoop, ApproachAtOneMetreWithTheWingTipsOutOfViewStaysWithinTheTargets) 
 // nominal_cahvor.yaml: rendered and tracked through a CAHVOR camera whose decentred barrel
 // distortion moves the image corners by more than 10 px; the same targets as the pinhole.
 TEST(OpenLoop, ShortNominalThroughACahvorCameraMeetsTheSameTargets) {
-  auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/nominal_cahvor.yaml");
-  ASSERT_TRUE(loaded) << loaded.error().ToString();
-  OpenLoopConfig c = std::get<OpenLoopConfig>(*loaded);
+  auto shipped = Shipped("nominal_cahvor");
+  ASSERT_TRUE(shipped);
+  OpenLoopConfig c = *shipped;
   c.start_distance_m = 0.70;
   c.max_frames = 45;
   const auto world = OpenLoopWorld::Create(c);

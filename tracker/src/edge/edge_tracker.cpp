@@ -3,7 +3,6 @@
 #include <fmt/format.h>
 
 #include <cmath>
-#include <numbers>
 
 #include <opencv2/calib3d.hpp>
 
@@ -339,7 +338,7 @@ bool EdgeTracker::Uncertain(const core::Mat6& covariance, const core::SE3& pose)
   if (!(config_.confident_sigmas > 0.0)) return false;
   const double k = config_.confident_sigmas;
   const double position_pct = 100.0 * std::sqrt(covariance.topLeftCorner<3, 3>().trace()) / pose.translation().norm();
-  const double rotation_deg = std::sqrt(covariance.bottomRightCorner<3, 3>().trace()) * 180.0 / std::numbers::pi;
+  const double rotation_deg = std::sqrt(covariance.bottomRightCorner<3, 3>().trace()) / core::kDeg;
   return !(k * position_pct <= config_.confident_position_pct && k * rotation_deg <= config_.confident_rotation_deg);
 }
 

@@ -32,6 +32,7 @@ std::vector<int> Weld(const TriangleMesh& m, double tolerance_m, std::vector<Vec
 constexpr int kMinCircleSegments = 8;
 constexpr double kCircleRadiusTolerance = 0.03;  // of the mean radius
 constexpr double kCollinearCos = 0.9986;         // 3 deg
+constexpr double kAmbiguousLengthRatio = 0.8;    // of two parallel edges, "about as long"
 
 std::vector<std::vector<int>> Chains(const LineModel& m, std::vector<bool>& closed) {
   std::map<int, std::vector<int>> at;  // vertex -> its lines
@@ -154,6 +155,8 @@ LineModel CreaseEdges(const TriangleMesh& mesh, const CreaseParams& params) {
   return merged;
 }
 
+namespace {
+
 // Circles: dropped when their circumference projects shorter than the minimum length, or
 // when a larger (or, equal, nearer the approach face +z) circle about the same axis lies
 // within the separation (a ring's inner and outer rims, its top and bottom).
@@ -181,38 +184,123 @@ void PruneCircles(const LineModel& in, double min_length_m, double min_sep_m, Li
   }
 }
 
-LineModel PruneForDistance(const LineModel& in, const DetailParams& p) {
+// Union-find root with path halving.
+int Root(std::vector<int>& parent, int i) {
+  while (parent[i] != i) i = parent[i] = parent[parent[i]];
+  return i;
+}
+
+// Whether line j lies on line i's carrier within lateral_m and its span is within gap_m of i's.
+bool Joinable(const LineModel& m, const ModelLine& i, const ModelLine& j, double lateral_m, double gap_m) {
+  const Vec3 a = m.points[i.p1], d = m.points[i.p2] - a;
+  const double length = d.norm();
+  const Vec3 u = d / length, e = m.points[j.p2] - m.points[j.p1];
+  if (std::abs(u.dot(e.normalized())) < kCollinearCos) return false;
+  const Vec3 q1 = m.points[j.p1] - a, q2 = m.points[j.p2] - a;
+  if ((q1 - q1.dot(u) * u).norm() > lateral_m || (q2 - q2.dot(u) * u).norm() > lateral_m) return false;
+  const double lo = std::min(q1.dot(u), q2.dot(u)), hi = std::max(q1.dot(u), q2.dot(u));
+  return std::max(lo - length, -hi) <= gap_m;
+}
+
+// Collinear pieces become one line (a solar wing's panels across their gaps): the pieces
+// on one carrier (within lateral_m) whose gaps are under gap_m, spanning them all along the
+// longest piece. A hand-made far model draws a wing so; in pieces, each loses its ends
+// (no sites near a corner) and the wing's sites go to the smaller parts.
+LineModel JoinCollinear(const LineModel& in, double lateral_m, double gap_m) {
+  const int n = static_cast<int>(in.lines.size());
+  std::vector<int> parent(n);
+  for (int i = 0; i < n; ++i) parent[i] = i;
+  for (int i = 0; i < n; ++i)
+    for (int j = i + 1; j < n; ++j)
+      if (Joinable(in, in.lines[i], in.lines[j], lateral_m, gap_m)) parent[Root(parent, j)] = Root(parent, i);
+  std::map<int, std::vector<int>> groups;
+  for (int i = 0; i < n; ++i) groups[Root(parent, i)].push_back(i);
+  LineModel out = in;
+  out.lines.clear();
+  auto length = [&](int i) { return (in.points[in.lines[i].p2] - in.points[in.lines[i].p1]).norm(); };
+  for (const auto& [root, members] : groups) {
+    const int longest =
+        *std::max_element(members.begin(), members.end(), [&](int a, int b) { return length(a) < length(b); });
+    if (members.size() == 1) {
+      out.lines.push_back(in.lines[longest]);
+      continue;
+    }
+    const Vec3 a = in.points[in.lines[longest].p1], u = (in.points[in.lines[longest].p2] - a).normalized();
+    double lo = 0, hi = 0;
+    for (const int k : members) {
+      for (const int v : {in.lines[k].p1, in.lines[k].p2}) {
+        const double s = (in.points[v] - a).dot(u);
+        lo = std::min(lo, s), hi = std::max(hi, s);
+      }
+    }
+    const int p = static_cast<int>(out.points.size());
+    out.points.push_back(a + lo * u);
+    out.points.push_back(a + hi * u);
+    out.lines.push_back({p, p + 1, in.lines[longest].name, {}});
+  }
+  return out;
+}
+
+// The lines a band resolves, of `order` (longest first): an edge whose middle lies beside a
+// longer near-parallel one closer than the separation is dropped. Seen along the approach axis
+// (+z) closer than same_m, the two are one image edge (a plate's two faces) and the longer
+// stays; farther, and about as long (a panel gap's two sides), they are two image edges either
+// moving edge may take, and both go.
+std::vector<int> ResolvableLines(const LineModel& in, const std::vector<int>& order, double min_sep_m, double same_m,
+                                 double cos_parallel) {
+  auto length = [&](int i) { return (in.points[in.lines[i].p2] - in.points[in.lines[i].p1]).norm(); };
+  std::vector<int> kept;
+  std::vector<bool> ambiguous;  // per kept line
+  for (const int i : order) {
+    const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2], d = (b - a).normalized();
+    const Vec3 mid = 0.5 * (a + b);
+    bool shadowed = false;
+    for (std::size_t j = 0; j < kept.size() && !shadowed; ++j) {
+      const int k = kept[j];
+      const Vec3 ka = in.points[in.lines[k].p1], kb = in.points[in.lines[k].p2], kd = (kb - ka).normalized();
+      if (std::abs(d.dot(kd)) < cos_parallel) continue;
+      const double s = (mid - ka).dot(kd);
+      if (s < 0 || s > (kb - ka).norm()) continue;  // its middle is not alongside the kept edge
+      const Vec3 separation = mid - ka - s * kd;
+      if (separation.norm() >= min_sep_m) continue;
+      shadowed = true;
+      // As seen along the approach axis (+z): a plate's faces overlap, a gap's sides do not.
+      const double apparent = separation.head<2>().norm();
+      if (apparent >= same_m && length(i) >= kAmbiguousLengthRatio * length(k)) ambiguous[j] = true;
+    }
+    if (shadowed) continue;
+    kept.push_back(i);
+    ambiguous.push_back(false);
+  }
+  std::vector<int> lines;
+  for (std::size_t j = 0; j < kept.size(); ++j)
+    if (!ambiguous[j]) lines.push_back(kept[j]);
+  return lines;
+}
+
+}  // namespace
+
+LineModel PruneForDistance(const LineModel& unjoined, const DetailParams& p) {
   const double m_per_px = p.distance_m / p.focal_px;
   const double min_length_m = p.min_length_px * m_per_px, min_sep_m = p.min_separation_px * m_per_px;
   const double cos_parallel = std::cos(p.parallel_deg * std::numbers::pi / 180.0);
+  const LineModel in = JoinCollinear(unjoined, p.join_lateral_px * m_per_px, min_length_m);
   std::vector<int> order;
   for (std::size_t i = 0; i < in.lines.size(); ++i) {
     const auto& l = in.lines[i];
     if ((in.points[l.p2] - in.points[l.p1]).norm() >= min_length_m) order.push_back(static_cast<int>(i));
   }
-  auto length = [&](int i) { return (in.points[in.lines[i].p2] - in.points[in.lines[i].p1]).norm(); };
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return length(a) > length(b); });
+  // Longest first; of equal lengths (a plate's two faces), the one nearer the approach face
+  // +z, as for circles (the face a chaser sees).
+  auto key = [&](int i) {
+    const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2];
+    return std::pair{std::llround((b - a).norm() * 1e6), a.z() + b.z()};
+  };
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) > key(b); });
   LineModel out;
   out.points = in.points;
-  std::vector<int> kept;
-  for (const int i : order) {
-    const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2], d = (b - a).normalized();
-    const Vec3 mid = 0.5 * (a + b);
-    bool shadowed = false;  // by a longer near-parallel edge alongside it
-    for (const int k : kept) {
-      const Vec3 ka = in.points[in.lines[k].p1], kb = in.points[in.lines[k].p2], kd = (kb - ka).normalized();
-      if (std::abs(d.dot(kd)) < cos_parallel) continue;
-      const double s = (mid - ka).dot(kd);
-      if (s < 0 || s > (kb - ka).norm()) continue;  // its middle is not alongside the kept edge
-      if ((mid - ka - s * kd).norm() < min_sep_m) {
-        shadowed = true;
-        break;
-      }
-    }
-    if (shadowed) continue;
-    kept.push_back(i);
+  for (const int i : ResolvableLines(in, order, min_sep_m, p.same_edge_px * m_per_px, cos_parallel))
     out.lines.push_back(in.lines[i]);
-  }
   PruneCircles(in, min_length_m, min_sep_m, out);
   // Contour edges: the short facets of a small curve are below the band's detail.
   for (const ModelContourEdge& e : in.contour_edges)

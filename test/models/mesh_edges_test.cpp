@@ -91,7 +91,11 @@ TEST(MeshEdges, DetailFollowsTheBandsDistance) {
   EXPECT_EQ(all.lines.size(), 24u);
   DetailParams far{.focal_px = 880, .distance_m = 1.5, .min_length_px = 4, .min_separation_px = 6, .parallel_deg = 10};
   const LineModel pruned = PruneForDistance(all, far);
-  EXPECT_EQ(pruned.lines.size(), 4u);  // the plate's outline once; the 2 mm bolt's edges project 1.2 px
+  EXPECT_EQ(pruned.lines.size(), 4u);   // the plate's outline once; the 2 mm bolt's edges project 1.2 px
+  for (const auto& l : pruned.lines) {  // the face towards the approach side (+z), whose rim a chaser sees
+    EXPECT_NEAR(pruned.points[l.p1].z(), 0.0003, 1e-7);
+    EXPECT_NEAR(pruned.points[l.p2].z(), 0.0003, 1e-7);
+  }
   DetailParams near = far;
   near.distance_m = 0.01;  // 6 px = 0.07 mm: both faces and the bolt resolved
   EXPECT_EQ(PruneForDistance(all, near).lines.size(), 24u);
@@ -102,6 +106,35 @@ TEST(MeshEdges, DetailFollowsTheBandsDistance) {
   ASSERT_EQ(rims.circles.size(), 1u);
   EXPECT_NEAR(rims.circles.front().radius_m, 0.0125, 1e-6);
   EXPECT_NEAR(rims.points[rims.circles.front().center].z(), 0.005, 1e-9);  // the rim nearer +z
+}
+
+// A wing of five panels with 1.5 mm gaps (0.9 px at 1.5 m): each long side is one line across
+// the gaps at 1.5 m, as a hand-made far model draws it; at 0.1 m (13 px gaps) the panels stay apart.
+TEST(MeshEdges, AWingsPanelsAreOneLineAcrossGapsTheBandCannotResolve) {
+  TriangleMesh wing;
+  for (int k = 0; k < 5; ++k)
+    AddBox(wing, SE3(core::Mat3::Identity(), Vec3(0, 0.0465 * k, 0)), Vec3(0.026, 0.0225, 0.0003), "solar", "panel");
+  DetailParams far{.focal_px = 880, .distance_m = 1.5, .min_length_px = 4, .min_separation_px = 6, .parallel_deg = 10};
+  const LineModel m = PruneForDistance(CreaseEdges(wing), far);
+  int long_sides = 0;
+  for (const auto& l : m.lines) {
+    const Vec3 a = m.points[l.p1], b = m.points[l.p2];
+    if (std::abs(a.x() - b.x()) > 1e-9) continue;  // the across-wing edges
+    ++long_sides;
+    EXPECT_NEAR(std::abs(a.x()), 0.026, 1e-7);
+    EXPECT_NEAR(std::abs(b.y() - a.y()), 4 * 0.0465 + 0.045, 1e-7);  // from the first panel's end to the last's
+    EXPECT_NEAR(a.z(), 0.0003, 1e-7);
+  }
+  EXPECT_EQ(long_sides, 2);
+  DetailParams near = far;
+  near.distance_m = 0.1;
+  int pieces = 0;
+  const LineModel apart = PruneForDistance(CreaseEdges(wing), near);
+  for (const auto& l : apart.lines) {
+    const Vec3 a = apart.points[l.p1], b = apart.points[l.p2];
+    pieces += std::abs(a.x() - b.x()) < 1e-9 && std::abs((b - a).norm() - 0.045) < 1e-7;
+  }
+  EXPECT_EQ(pieces, 10);  // each panel's two long sides
 }
 
 // The mock-up: its wings' outlines, bus box, docking ring and dish lips are all found.

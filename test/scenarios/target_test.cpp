@@ -142,32 +142,42 @@ TEST(Target, RelayClosedLoopDocksWithinAMillimetre) {
   EXPECT_EQ(j["false_confident_frames"], 0);
 }
 
-// Line models from the mesh alone (mesh_only.yaml, short: the end of the first translation):
-// the mock-up given as its mesh only is tracked on every frame within seed 004 C2's targets
-// there (x, y < 0.04 %, z < 0.25 %, rotation < 1 deg); its bands hold derived lines and circles.
-TEST(Target, MockupFromItsMeshAloneIsTrackedWithinTheC2TargetsAtSeventyCentimetres) {
+// Line models from the mesh alone (mesh_only.yaml, short: the start of the approach at 1.56 m,
+// where the far band's derived edges must resolve like a hand-made far model, and the end of
+// the first translation at 0.70 m): the mock-up given as its mesh only is tracked on every frame
+// within seed 004 C2's targets (x, y < 0.04 %, z < 0.25 %, rotation < 1 deg); its bands hold
+// derived lines and circles. Before the wing's panels were joined across their gaps and a panel
+// gap's two sides dropped, the first 45 frames reached z 0.51 %.
+TEST(Target, MockupFromItsMeshAloneIsTrackedWithinTheC2TargetsFarAndNear) {
   auto c = Load<OpenLoopConfig>("scenarios/rendezvous/mesh_only.yaml");
   ASSERT_TRUE(c.target.models.front().cao.empty());
-  c.start_distance_m = 0.70;
+  ASSERT_EQ(c.start_distance_m, 1.56);
   c.max_frames = 45;
   auto world = OpenLoopWorld::Create(c);
   ASSERT_TRUE(world) << world.error().ToString();
   const auto& far = world->target().Levels("C2").front().model;
   EXPECT_GT(far.lines.size(), 20u);
   EXPECT_GE(far.circles.size(), 4u);  // at least the four dish lips
-  const auto run = RunOpenLoop(c);
-  ASSERT_TRUE(run) << run.error().ToString();
-  ExpectAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 45, 0.04, 0.25, 1.0);  // C2's targets
+  for (const double start_m : {1.56, 0.70}) {
+    c.start_distance_m = start_m;
+    const auto run = RunOpenLoop(c);
+    ASSERT_TRUE(run) << run.error().ToString();
+    ExpectAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 45, 0.04, 0.25, 1.0);  // C2's targets
+  }
 }
 
-// The relay from its mesh alone (relay_mesh_only.yaml, short), within the seed's accuracy.
-TEST(Target, RelayFromItsMeshAloneIsTrackedWithinTheSeedsAccuracy) {
+// The relay from its mesh alone (relay_mesh_only.yaml, short, far and near as above), within
+// the seed's accuracy (the first 45 frames reached z 0.66 % before the joins).
+TEST(Target, RelayFromItsMeshAloneIsTrackedWithinTheSeedsAccuracyFarAndNear) {
   auto c = Load<OpenLoopConfig>("scenarios/rendezvous/relay_mesh_only.yaml");
-  c.start_distance_m = 0.70;
+  ASSERT_EQ(c.start_distance_m, 1.56);
   c.max_frames = 45;
-  const auto run = RunOpenLoop(c);
-  ASSERT_TRUE(run) << run.error().ToString();
-  ExpectSeedAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 45);
+  for (const double start_m : {1.56, 0.70}) {
+    c.start_distance_m = start_m;
+    const auto run = RunOpenLoop(c);
+    ASSERT_TRUE(run) << run.error().ToString();
+    ExpectSeedAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 45);
+  }
 }
 
 // Bad target blocks fail at their own field.

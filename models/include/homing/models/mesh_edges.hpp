@@ -4,11 +4,14 @@
 // boundaries (a thin plate's rim, a dish's lip). CreaseEdges finds them once on the mesh
 // (vertices welded by position first, since primitives duplicate them per face); visibility
 // is the tracker's, by ray casts against the same mesh. PruneForDistance keeps the detail a
-// distance band can resolve: an edge projecting shorter than a few pixels is dropped, and of
-// two near-parallel edges closer than the moving-edge search range (a plate's two faces, a
-// panel gap) only the longer stays. A curved surface's facets (faces meeting at less than the
-// crease angle) become contour edges: the tracker samples those on the silhouette at the
-// predicted pose (models::OnSilhouette), so a smooth body's outline is tracked too.
+// distance band can resolve: collinear pieces it cannot tell apart (a wing's panels across
+// their gaps) are joined, an edge projecting shorter than a few pixels is dropped, of two
+// near-parallel edges within a pixel (a plate's two faces) the longer stays, and two about as
+// long, farther apart but closer than the moving-edge search range (a panel gap's sides),
+// both go: either would match the other's image edge. A curved surface's facets (faces
+// meeting at less than the crease angle) become contour edges: the tracker samples those on
+// the silhouette at the predicted pose (models::OnSilhouette), so a smooth body's outline is
+// tracked too.
 #include "homing/models/line_model.hpp"
 #include "homing/models/mesh.hpp"
 
@@ -31,6 +34,12 @@ struct DetailParams {
   double min_length_px = 4.0;      // shorter projections are dropped
   double min_separation_px = 6.0;  // near-parallel edges closer than this: the shorter is dropped
   double parallel_deg = 10.0;
+  // Pieces within this of one carrier (collinear), with gaps shorter than min_length_px, are one line.
+  double join_lateral_px = 0.1;
+  // Parallel edges closer than this seen along the approach axis +z are one image edge (a
+  // plate's two faces: the longer stays); farther but within min_separation_px and about as
+  // long (a panel gap's sides), both are dropped.
+  double same_edge_px = 1.0;
 };
 LineModel PruneForDistance(const LineModel& lines, const DetailParams& params);
 

@@ -1,5 +1,8 @@
 # The closed-loop rendezvous of strong_light.yaml flown on the relay satellite (issue 12's
-# second target): its mesh and materials in the lab, its .cao bands in the tracker.
+# second target): its mesh and materials in the lab, its .cao bands in the tracker. The far
+# band adds KLT points (as singular.yaml): the fly-around ends with the wing edge-on to the
+# camera, where edges alone leave the pose's covariance too wide to vouch for it (UNCERTAIN),
+# and the planner ends a phase only on poses the tracker vouches for.
 kind: closed_loop
 name: relay
 seed: 1
@@ -16,9 +19,10 @@ max_rotation_deg_s: 3
 max_time_s: 600
 target:
   mesh: ../../models/data/relay_1_50.obj
-  models:   # as relay_nominal.yaml
+  models:   # as relay_nominal.yaml, KLT points added on the far band
     - {cao: ../../models/data/relay_far.cao, name: far, min_distance_m: 0.43,
-       search_range_px: 6, sample_step_px: 5, max_iterations: 5}
+       search_range_px: 6, sample_step_px: 5, max_iterations: 5,
+       modalities: [edge, klt]}
     - {cao: ../../models/data/relay_near.cao, name: near, max_distance_m: 0.43,
        search_range_px: 11, sample_step_px: 8, max_iterations: 5}
 render:

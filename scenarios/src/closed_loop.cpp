@@ -275,7 +275,9 @@ std::expected<bool, core::Error> ClosedLoopKind::Act(int k, const tracker::edge:
   if (chaser_video_ && k % kVideoEvery == 0) WriteVideoFrames(k, tracker, r, f);
   run_.frames.push_back(f);
   ++phase_frames_;
-  if (!planner_.Update(r.cMo, r.target_found)) return true;  // phase switching on the tracked pose
+  // Phase switching on the tracked pose, only where the tracker vouches for it: an UNCERTAIN
+  // frame keeps the servo going but never ends a phase (nor declares the docking).
+  if (!planner_.Update(r.cMo, r.target_found && !r.uncertain)) return true;
   run_.phases.push_back({record.phase, phase_frames_, to_goal.translation_m, to_goal.rotation_rad / kDeg});
   phase_frames_ = 0;
   run_.converged = planner_.done();

@@ -23,11 +23,11 @@ ApproachPlanner::ApproachPlanner(const ApproachGeometry& g) : settle_frames_(g.s
   };
 }
 
-bool ApproachPlanner::Update(const core::SE3& cMo, bool tracked) {
+bool ApproachPlanner::Update(const core::SE3& cMo, bool confident) {
   if (done_) return false;
   const ApproachPhase& p = phases_[index_];
   const core::PoseError e = core::PoseDifference(cMo, p.cdMo);
-  settled_ = tracked && e.translation_m < p.tolerance_m && e.rotation_rad < p.tolerance_rad ? settled_ + 1 : 0;
+  settled_ = confident && e.translation_m < p.tolerance_m && e.rotation_rad < p.tolerance_rad ? settled_ + 1 : 0;
   if (settled_ < settle_frames_) return false;
   settled_ = 0;
   if (index_ + 1 == phases_.size()) {

@@ -14,6 +14,7 @@
 #include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 
+#include "closed_loop_checks.hpp"
 #include "test_dir.hpp"
 
 namespace homing::scenarios {
@@ -60,6 +61,7 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
     EXPECT_GT(margin, 0.0) << law;
     EXPECT_TRUE(run->target_always_in_view) << law;
     EXPECT_EQ(j["tracked_frames"], j["frames"]) << law;
+    testutil::ExpectPhasesEndOnConfidentFrames(*run);
     // The approach speed cap holds on every frame.
     for (const auto& f : run->frames) ASSERT_LE(f.v.head<3>().norm(), Short(law).max_speed_lab_m_s() + 1e-12);
   }
@@ -90,6 +92,7 @@ TEST(ClosedLoop, RealisticCameraAndStartStillDockWithinAMillimetre) {
   EXPECT_LT(run->final_r_deg, 0.5);
   EXPECT_EQ(j["tracked_frames"], j["frames"]);
   EXPECT_EQ(j["false_confident_frames"], 0);
+  testutil::ExpectPhasesEndOnConfidentFrames(*run);
 }
 
 // Seed 004's own start (1.56 m, 35 deg off the docking axis) in seed_approach.yaml's lab:

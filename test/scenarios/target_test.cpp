@@ -14,6 +14,7 @@
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/target.hpp"
 
+#include "closed_loop_checks.hpp"
 #include "test_dir.hpp"
 
 namespace homing::scenarios {
@@ -140,6 +141,7 @@ TEST(Target, RelayClosedLoopDocksWithinAMillimetre) {
   EXPECT_LT(run->final_r_deg, 0.5);
   EXPECT_EQ(j["tracked_frames"], j["frames"]);
   EXPECT_EQ(j["false_confident_frames"], 0);
+  testutil::ExpectPhasesEndOnConfidentFrames(*run);
 }
 
 // Line models from the mesh alone (mesh_only.yaml, short: the start of the approach at 1.56 m,

@@ -78,7 +78,8 @@ TEST(ApproachPlanner, WalksThePhasesOnTheTrackedPose) {
   const core::SE3& goal = planner.phase().cdMo;
   EXPECT_NEAR(goal.translation().norm(), g.flyaround_distance_m, 1e-12);
   EXPECT_NEAR(goal.translation().x(), 0.0, 1e-12);  // the centre on the optical axis
-  // Two frames at the goal, one lost, then three: the phase ends on the third settled frame.
+  // Two frames at the goal, one the tracker does not vouch for (lost or uncertain), then three:
+  // the phase ends on the third settled frame.
   EXPECT_FALSE(planner.Update(goal, true));
   EXPECT_FALSE(planner.Update(goal, true));
   EXPECT_FALSE(planner.Update(goal, false));

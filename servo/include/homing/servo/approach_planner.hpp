@@ -39,9 +39,11 @@ class ApproachPlanner {
   int phase_index() const { return static_cast<int>(index_); }
   const std::vector<ApproachPhase>& phases() const { return phases_; }
   bool done() const { return done_; }
-  // After a frame: advances when the tracked pose has stayed within the phase's
-  // tolerances for settle_frames; returns true on the frame a phase ends.
-  bool Update(const core::SE3& cMo_tracked, bool tracked);
+  // After a frame: advances when the estimated pose has stayed within the phase's
+  // tolerances for settle_frames frames in a row on which the tracker vouched for it
+  // (`confident`: tracked, and not uncertain by its own covariance); returns true on the
+  // frame a phase ends.
+  bool Update(const core::SE3& cMo_estimated, bool confident);
 
  private:
   std::vector<ApproachPhase> phases_;

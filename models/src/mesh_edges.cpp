@@ -184,6 +184,10 @@ void PruneCircles(const LineModel& in, double min_length_m, double min_sep_m, Li
   }
 }
 
+double LineLength(const LineModel& m, int line) {
+  return (m.points[m.lines[line].p2] - m.points[m.lines[line].p1]).norm();
+}
+
 // Union-find root with path halving.
 int Root(std::vector<int>& parent, int i) {
   while (parent[i] != i) i = parent[i] = parent[parent[i]];
@@ -217,10 +221,9 @@ LineModel JoinCollinear(const LineModel& in, double lateral_m, double gap_m) {
   for (int i = 0; i < n; ++i) groups[Root(parent, i)].push_back(i);
   LineModel out = in;
   out.lines.clear();
-  auto length = [&](int i) { return (in.points[in.lines[i].p2] - in.points[in.lines[i].p1]).norm(); };
   for (const auto& [root, members] : groups) {
-    const int longest =
-        *std::max_element(members.begin(), members.end(), [&](int a, int b) { return length(a) < length(b); });
+    const int longest = *std::max_element(members.begin(), members.end(),
+                                          [&](int a, int b) { return LineLength(in, a) < LineLength(in, b); });
     if (members.size() == 1) {
       out.lines.push_back(in.lines[longest]);
       continue;
@@ -248,7 +251,6 @@ LineModel JoinCollinear(const LineModel& in, double lateral_m, double gap_m) {
 // moving edge may take, and both go.
 std::vector<int> ResolvableLines(const LineModel& in, const std::vector<int>& order, double min_sep_m, double same_m,
                                  double cos_parallel) {
-  auto length = [&](int i) { return (in.points[in.lines[i].p2] - in.points[in.lines[i].p1]).norm(); };
   std::vector<int> kept;
   std::vector<bool> ambiguous;  // per kept line
   for (const int i : order) {
@@ -266,7 +268,7 @@ std::vector<int> ResolvableLines(const LineModel& in, const std::vector<int>& or
       shadowed = true;
       // As seen along the approach axis (+z): a plate's faces overlap, a gap's sides do not.
       const double apparent = separation.head<2>().norm();
-      if (apparent >= same_m && length(i) >= kAmbiguousLengthRatio * length(k)) ambiguous[j] = true;
+      if (apparent >= same_m && LineLength(in, i) >= kAmbiguousLengthRatio * LineLength(in, k)) ambiguous[j] = true;
     }
     if (shadowed) continue;
     kept.push_back(i);
@@ -286,15 +288,13 @@ LineModel PruneForDistance(const LineModel& unjoined, const DetailParams& p) {
   const double cos_parallel = std::cos(p.parallel_deg * std::numbers::pi / 180.0);
   const LineModel in = JoinCollinear(unjoined, p.join_lateral_px * m_per_px, min_length_m);
   std::vector<int> order;
-  for (std::size_t i = 0; i < in.lines.size(); ++i) {
-    const auto& l = in.lines[i];
-    if ((in.points[l.p2] - in.points[l.p1]).norm() >= min_length_m) order.push_back(static_cast<int>(i));
-  }
+  for (int i = 0; i < static_cast<int>(in.lines.size()); ++i)
+    if (LineLength(in, i) >= min_length_m) order.push_back(i);
   // Longest first; of equal lengths (a plate's two faces), the one nearer the approach face
   // +z, as for circles (the face a chaser sees).
   auto key = [&](int i) {
-    const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2];
-    return std::pair{std::llround((b - a).norm() * 1e6), a.z() + b.z()};
+    return std::pair{std::llround(LineLength(in, i) * 1e6),
+                     in.points[in.lines[i].p1].z() + in.points[in.lines[i].p2].z()};
   };
   std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) > key(b); });
   LineModel out;

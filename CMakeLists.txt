@@ -41,6 +41,7 @@ add_library(homing_warnings INTERFACE)
 target_compile_options(homing_warnings INTERFACE -Wall -Wextra -Werror)
 
 include(cmake/HomingLibrary.cmake)
+include(cmake/HomingBuildSpeed.cmake)
 
 add_subdirectory(core)
 add_subdirectory(models)

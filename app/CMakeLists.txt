@@ -7,4 +7,5 @@ add_executable(homing main.cpp progress_line.cpp)
 target_compile_definitions(homing PRIVATE HOMING_VERSION="${PROJECT_VERSION}"
                                           HOMING_SCRIPTS_DIR="${PROJECT_SOURCE_DIR}/scripts")
 target_link_libraries(homing PRIVATE homing::scenarios homing::bench CLI11::CLI11 TBB::tbb homing_warnings)
+homing_speed_up(homing)
 install(TARGETS homing RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -5,6 +5,9 @@ target_include_directories(homing_bench PUBLIC include)
 target_link_libraries(homing_bench PUBLIC homing::sim PRIVATE homing::scenarios homing::tracker homing_warnings nlohmann_json::nlohmann_json
   opencv_video opencv_calib3d opencv_tracking fmt::fmt)
 add_library(homing::bench ALIAS homing_bench)
+# Position independent like the other libraries, so it shares their precompiled header.
+set_target_properties(homing_bench PROPERTIES POSITION_INDEPENDENT_CODE ON)
+homing_speed_up(homing_bench PCH homing_pch_library)
 
 if(HOMING_WITH_VISP)
   # The edge benchmark: homing's tracker against the ViSP peer on the same frames.

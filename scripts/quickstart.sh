@@ -14,10 +14,11 @@ esac
 
 scripts/install-deps.sh
 cmake --preset release >/dev/null
-cmake --build --preset release
-
 if [ "$mode" = run ]; then
+  # The tool alone: the suite's targets are built by `test` (or a plain build).
+  cmake --build --preset release --target homing
   exec build/bin/homing run "$@"
 else
+  cmake --build --preset release
   exec ctest --preset release
 fi

@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+if(HOMING_PCH)
+  homing_pch_source(NAME homing_pch_test HEADERS <gtest/gtest.h> DEPS GTest::gtest)
+endif()
 
 # homing_test(NAME name SOURCES ... LIBS ... [CXX17])
 # CXX17 marks a ViSP oracle test: ViSP 3.5's headers do not compile as C++20+.
@@ -11,6 +14,9 @@ function(homing_test)
   target_include_directories(${HT_NAME} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/common)
   if(HT_CXX17)
     set_target_properties(${HT_NAME} PROPERTIES CXX_STANDARD 17)
+    homing_speed_up(${HT_NAME})
+  else()
+    homing_speed_up(${HT_NAME} PCH homing_pch_test)
   endif()
   gtest_discover_tests(${HT_NAME} DISCOVERY_MODE PRE_TEST DISCOVERY_TIMEOUT 60
                        PROPERTIES TIMEOUT 600)

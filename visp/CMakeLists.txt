@@ -8,3 +8,4 @@ target_link_libraries(homing_visp PUBLIC Eigen3::Eigen
                       PRIVATE visp_core visp_vision visp_me visp_mbt visp_klt visp_robot visp_vs visp_visual_features visp_tt
                               homing_warnings)
 add_library(homing::visp ALIAS homing_visp)
+homing_speed_up(homing_visp)  # C++17: no shared PCH, batched only

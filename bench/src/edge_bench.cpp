@@ -20,7 +20,7 @@ namespace {
 
 using Clock = std::chrono::steady_clock;
 
-struct Score {
+struct PoseScore {
   std::vector<double> ms, err_t_mm, err_r_deg;
   int tracked = 0;  // frames within 1 % of the distance and 2 deg of the truth
 
@@ -103,17 +103,17 @@ struct Frames {
 // Track() timed alone (the same scope as the peer's). scene: the mesh for visibility by
 // ray casts, or nullptr for the .cao's own faces' back-face tests (less than ViSP's
 // scan-line visibility on the same faces: no occlusion).
-std::expected<Score, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld& world,
-                                                  std::vector<tracker::edge::ModelLevel> levels, const Frames& f,
-                                                  tracker::edge::ModalitySet modalities, const models::RayScene* scene,
-                                                  int& target_found) {
+std::expected<PoseScore, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld& world,
+                                                      std::vector<tracker::edge::ModelLevel> levels, const Frames& f,
+                                                      tracker::edge::ModalitySet modalities,
+                                                      const models::RayScene* scene, int& target_found) {
   tracker::edge::EdgeTrackerConfig tc;
   for (auto& l : levels) l.modalities = modalities;
   tc.levels = std::move(levels);
   auto ours = tracker::edge::EdgeTracker::Create(tc, world.tracker_camera(), scene);
   if (!ours) return std::unexpected(core::Error::BadInput(ours.error()));
   ours->Initialize(f.truth.front());
-  Score score;
+  PoseScore score;
   target_found = 0;
   for (std::size_t k = 0; k < f.images.size(); ++k) {
     const auto t0 = Clock::now();
@@ -127,10 +127,11 @@ std::expected<Score, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld
 // ViSP's vpMbGenericTracker on the same frames from the same pose, switching its model
 // where homing's hysteresis does (far -> near below 0.41 m); peer_failures counts the
 // frames where it threw and kept its last pose. settings: one per level.
-std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& world,
-                                                const std::vector<tracker::edge::ModelLevel>& levels,
-                                                const std::vector<std::string>& cao, const Frames& f,
-                                                const std::vector<visp::VispMbSettings>& settings, int& peer_failures) {
+std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& world,
+                                                    const std::vector<tracker::edge::ModelLevel>& levels,
+                                                    const std::vector<std::string>& cao, const Frames& f,
+                                                    const std::vector<visp::VispMbSettings>& settings,
+                                                    int& peer_failures) {
   const auto* pinhole = world.tracker_camera().As<core::PinholeCamera>();
   if (pinhole == nullptr || !pinhole->distortion.IsZero())
     return std::unexpected(
@@ -148,7 +149,7 @@ std::expected<Score, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& 
   if (!visp.Initialize(f0.data, f0.cols, f0.rows, static_cast<int>(f0.step), truth.front().Matrix())) {
     return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
   }
-  Score peer_score;
+  PoseScore peer_score;
   peer_failures = 0;
   core::SE3 peer_pose = truth.front();
   for (std::size_t k = 0; k < frames.size(); ++k) {
@@ -191,17 +192,17 @@ std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> MeshOnlyLevel
 }
 
 struct Runs {
-  Score ours, cao_only, hybrid, mesh_only, tuned, peer_default;
+  PoseScore ours, cao_only, hybrid, mesh_only, tuned, peer_default;
   int ours_found = 0, cao_only_found = 0, hybrid_found = 0, mesh_only_found = 0, tuned_failures = 0,
       default_failures = 0;
   std::vector<visp::VispMbSettings> tuned_settings;
 };
 
 // {speed, accuracy} of `ours` against `peer`: peer ms / ours ms, peer err_t / ours err_t.
-nlohmann::json Ratios(const Score& ours, const Score& peer) {
-  const double ms = Score::Mean(ours.ms), t = Score::Mean(ours.err_t_mm);
-  return {{"speed", ms > 0 ? Score::Mean(peer.ms) / ms : 0.0},
-          {"accuracy", t > 0 ? Score::Mean(peer.err_t_mm) / t : 0.0}};
+nlohmann::json Ratios(const PoseScore& ours, const PoseScore& peer) {
+  const double ms = PoseScore::Mean(ours.ms), t = PoseScore::Mean(ours.err_t_mm);
+  return {{"speed", ms > 0 ? PoseScore::Mean(peer.ms) / ms : 0.0},
+          {"accuracy", t > 0 ? PoseScore::Mean(peer.err_t_mm) / t : 0.0}};
 }
 
 nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
@@ -237,9 +238,9 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
                  {"ours_cao_only_vs_peer_default", Ratios(r.cao_only, r.peer_default)}};
   j["speed_ratio"] = j["ratios"]["ours_vs_peer_tuned"]["speed"];
   j["accuracy_ratio"] = j["ratios"]["ours_vs_peer_tuned"]["accuracy"];
-  const double ours_ms = Score::Mean(r.ours.ms);
-  j["edge_klt_cost_ratio"] = ours_ms > 0 ? Score::Mean(r.hybrid.ms) / ours_ms : 0.0;
-  j["mesh_only_cost_ratio"] = ours_ms > 0 ? Score::Mean(r.mesh_only.ms) / ours_ms : 0.0;  // issue 12
+  const double ours_ms = PoseScore::Mean(r.ours.ms);
+  j["edge_klt_cost_ratio"] = ours_ms > 0 ? PoseScore::Mean(r.hybrid.ms) / ours_ms : 0.0;
+  j["mesh_only_cost_ratio"] = ours_ms > 0 ? PoseScore::Mean(r.mesh_only.ms) / ours_ms : 0.0;  // issue 12
   j["reproduce"] = fmt::format("homing bench edge --visp-threshold {} --visp-mask-size {} --visp-scanline {}{}",
                                o.peer_me_threshold, o.peer_mask_size, o.peer_scanline ? "true" : "false",
                                o.stride > 1 ? fmt::format(" --stride {}", o.stride) : std::string());

@@ -159,7 +159,7 @@ std::vector<KcfSetting> KcfSweep() {
 }
 
 // A side's accuracy against the truth and its time per update (the least over the replays).
-struct Score {
+struct ReplayScore {
   double ms_mean = 0, ms_median = 0, ms_p95 = 0, error_px_mean = 0, error_px_max = 0;
   int updates = 0, wrong = 0, lost = 0, first_wrong_frame = -1;
   std::string error;
@@ -177,8 +177,9 @@ struct Score {
   }
 };
 
-Score ScoreReplay(const scenarios::NnDriveRecording& rec, const Replay& r, std::vector<double> ms, double wrong_px) {
-  Score s;
+ReplayScore ScoreReplay(const scenarios::NnDriveRecording& rec, const Replay& r, std::vector<double> ms,
+                        double wrong_px) {
+  ReplayScore s;
   s.updates = static_cast<int>(r.px.size()), s.error = r.error;
   int scored = 0;
   for (std::size_t i = 0; i < r.px.size(); ++i) {
@@ -204,7 +205,8 @@ Score ScoreReplay(const scenarios::NnDriveRecording& rec, const Replay& r, std::
 
 // Every side replayed `repeats` times, the sides alternating; each update's time is its
 // least over the replays (the same frames give the same states and results).
-std::vector<Score> RunSides(const BenchDrive& drive, const std::vector<Side>& sides, int repeats, double wrong_px) {
+std::vector<ReplayScore> RunSides(const BenchDrive& drive, const std::vector<Side>& sides, int repeats,
+                                  double wrong_px) {
   std::vector<Replay> first(sides.size());
   std::vector<std::vector<double>> least(sides.size());
   for (int r = 0; r < repeats; ++r)
@@ -214,13 +216,13 @@ std::vector<Score> RunSides(const BenchDrive& drive, const std::vector<Side>& si
       for (std::size_t i = 0; i < least[s].size() && i < replay.ms.size(); ++i)
         least[s][i] = std::min(least[s][i], replay.ms[i]);
     }
-  std::vector<Score> out;
+  std::vector<ReplayScore> out;
   for (std::size_t s = 0; s < sides.size(); ++s) out.push_back(ScoreReplay(drive.rec, first[s], least[s], wrong_px));
   return out;
 }
 
 // Better: fewer wrong updates, then the smaller mean error.
-bool Better(const Score& a, const Score& b) {
+bool Better(const ReplayScore& a, const ReplayScore& b) {
   return a.wrong != b.wrong ? a.wrong < b.wrong : a.error_px_mean < b.error_px_mean;
 }
 
@@ -243,11 +245,11 @@ std::pair<KcfSetting, nlohmann::json> TuneKcf(const std::vector<BenchDrive>& dri
   const auto sweep = KcfSweep();
   nlohmann::json rows = nlohmann::json::array();
   std::size_t best = 0;
-  Score best_score;
+  ReplayScore best_score;
   for (std::size_t i = 0; i < sweep.size(); ++i) {
-    Score total;
+    ReplayScore total;
     for (const auto& d : drives) {
-      const Score s = ScoreReplay(d.rec, ReplayKcf(d, sweep[i]), {}, wrong_px);
+      const ReplayScore s = ScoreReplay(d.rec, ReplayKcf(d, sweep[i]), {}, wrong_px);
       total.wrong += s.wrong, total.error_px_mean += s.error_px_mean / drives.size();
       if (!s.error.empty()) total.error = s.error;
     }
@@ -298,7 +300,7 @@ std::expected<std::string, core::Error> RunRbfBench(const std::filesystem::path&
     const auto scores = RunSides(drive, sides, o.repeats, o.wrong_px);
     nlohmann::json row{{"surface", rec.run.surface}, {"frames", rec.frames.size()}, {"end", rec.run.end_reason}};
     for (std::size_t s = 0; s < sides.size(); ++s) row[sides[s].name] = scores[s].Json();
-    const Score& ours = scores[1];
+    const ReplayScore& ours = scores[1];
     row["speed_ratio"] = scores[4].ms_median / std::max(ours.ms_median, 1e-9);
     row["speed_ratio_default"] = scores[3].ms_median / std::max(ours.ms_median, 1e-9);
     row["hvmean_under_target"] = ours.ms_p95 < 2.0;

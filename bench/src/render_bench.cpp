@@ -1,5 +1,6 @@
 #include "homing/bench/render_bench.hpp"
 
+#include "median_time.hpp"
 #include "navcam_scene.hpp"
 
 #include <algorithm>
@@ -17,19 +18,6 @@
 
 namespace homing::bench {
 namespace {
-
-template <typename F>
-double MedianMs(int frames, F&& f) {
-  for (int i = 0; i < 3; ++i) f(i);
-  std::vector<double> ms;
-  for (int i = 0; i < frames; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f(i);
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
-}
 
 // Issue 11's throughput target: a navcam stereo pair (2 x 1024x768, the textured Mars
 // yard with its large rock, sun with shadows) as the rover campaigns render it (one

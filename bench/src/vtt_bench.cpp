@@ -1,5 +1,6 @@
 #include "homing/bench/vtt_bench.hpp"
 
+#include "median_time.hpp"
 #include "navcam_scene.hpp"
 
 #include <algorithm>
@@ -18,19 +19,6 @@
 
 namespace homing::bench {
 namespace {
-
-template <typename F>
-double MedianMs(int n, F&& f) {
-  for (int i = 0; i < 3; ++i) f();
-  std::vector<double> ms;
-  for (int i = 0; i < n; ++i) {
-    const auto t0 = std::chrono::steady_clock::now();
-    f();
-    ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-  }
-  std::nth_element(ms.begin(), ms.begin() + ms.size() / 2, ms.end());
-  return ms[ms.size() / 2];
-}
 
 struct Pair {
   tracker::target::StereoStop stop;

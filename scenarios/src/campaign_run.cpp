@@ -21,15 +21,15 @@
 namespace homing::scenarios {
 namespace {
 
-volatile std::sig_atomic_t g_stop = 0;
-void OnStopSignal(int) { g_stop = 1; }
+volatile std::sig_atomic_t g_campaign_stop = 0;
+void OnStopSignal(int) { g_campaign_stop = 1; }
 
 // SIGINT and SIGTERM set the stop flag while the campaign runs (no SA_RESTART: waitpid
 // returns), the previous handlers come back after.
 class StopSignals {
  public:
   StopSignals() {
-    g_stop = 0;
+    g_campaign_stop = 0;
     struct sigaction sa {};
     sa.sa_handler = OnStopSignal;
     sigemptyset(&sa.sa_mask);
@@ -143,7 +143,7 @@ struct Pool {
     running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
     // A run the stop killed (or that died of the terminal's Ctrl-C) is redone next time; one
     // that ended on its own before the stop reached it keeps its row.
-    if (g_stop && WIFSIGNALED(status)) return {};
+    if (g_campaign_stop && WIFSIGNALED(status)) return {};
     const int code = ExitCodeOf(status);
     if (code == kExitInterrupted) {  // the run stopped itself on a signal: partial, so no row; redone next time
       result.interrupted = true;
@@ -192,12 +192,12 @@ std::expected<CampaignResult, core::Error> RunCampaign(const CampaignConfig& con
   std::reverse(pending.begin(), pending.end());  // popped from the back: index order
   StopSignals signals;
   bool killed = false;
-  while ((!pending.empty() && !g_stop) || !pool.running.empty()) {
-    while (!g_stop && !pending.empty() && static_cast<int>(pool.running.size()) < options.jobs) {
+  while ((!pending.empty() && !g_campaign_stop) || !pool.running.empty()) {
+    while (!g_campaign_stop && !pending.empty() && static_cast<int>(pool.running.size()) < options.jobs) {
       if (auto ok = pool.Start(pending.back()); !ok) return std::unexpected(ok.error());
       pending.pop_back();
     }
-    if (g_stop && !killed) {
+    if (g_campaign_stop && !killed) {
       for (const auto& r : pool.running) ::kill(r.pid, SIGTERM);
       killed = true;
     }
@@ -214,7 +214,7 @@ std::expected<CampaignResult, core::Error> RunCampaign(const CampaignConfig& con
         break;
       }
   }
-  pool.result.interrupted = g_stop != 0;
+  pool.result.interrupted = g_campaign_stop != 0;
   if (options.shards == 1) {
     auto table = MergeCampaign({out_dir}, out_dir);
     if (!table) return std::unexpected(table.error());

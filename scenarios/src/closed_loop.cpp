@@ -138,8 +138,6 @@ std::vector<Vec3> IbvsCorners(const ClosedLoopConfig& c, const Target& target) {
   return corners;
 }
 
-}  // namespace
-
 // The closed-loop kind on the one frame loop: each frame rendered from the arm's camera
 // pose, then the servo law on the tracked pose, the arm's joints integrated, the phase
 // switched on the tracked pose (what the chaser knows).
@@ -312,6 +310,8 @@ std::expected<ClosedLoopRun, core::Error> ClosedLoopKind::Finish() {
   run_.final_r_deg = final_error.rotation_rad / kDeg;
   return std::move(run_);
 }
+
+}  // namespace
 
 std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& c,
                                                         const std::filesystem::path& video_dir) {

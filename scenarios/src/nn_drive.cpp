@@ -27,10 +27,10 @@
 namespace homing::scenarios {
 namespace {
 
+using core::kDeg;
 using core::SE3;
 using core::Vec2;
 using core::Vec3;
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 // The body-fixed forward camera: its model, its pose on the body, its frames (CV_8U).
 struct ForwardCamera {

@@ -37,7 +37,7 @@ Mat3 BodyToCamera() {
   return R;
 }
 
-SE3 PlanarPose(double x, double y, double heading_rad) {
+SE3 PlanarMotion(double x, double y, double heading_rad) {
   return SE3(core::ExpSO3(Vec3(0, 0, heading_rad)), Vec3(x, y, 0));
 }
 
@@ -149,8 +149,8 @@ class PointApproachKind {
     std::normal_distribution<double> heading(0.0, c_.heading_sigma_deg * kDeg);
     const double actual = step_m * std::clamp(1.0 - slip(rng_), 0.0, 1.0);
     const double actual_turn = turn + heading(rng_);
-    wMr_true_ = wMr_true_ * PlanarPose(0, 0, actual_turn) * PlanarPose(actual, 0, 0);
-    odometry_increment_ = PlanarPose(0, 0, turn) * PlanarPose(step_m, 0, 0);
+    wMr_true_ = wMr_true_ * PlanarMotion(0, 0, actual_turn) * PlanarMotion(actual, 0, 0);
+    odometry_increment_ = PlanarMotion(0, 0, turn) * PlanarMotion(step_m, 0, 0);
   }
 
   // Simple (aligned) pointing: the mast head looks at the point; the stop's CAHVOR pair.

@@ -39,7 +39,7 @@ template <typename Tracker>
 struct TargetRunKind {
   const DataSet& data;
   const std::vector<int>& order;
-  const Target& target;
+  const PickedTarget& target;
   std::vector<tracker::target::VisualTargetUpdate>& updates;
 
   std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, Tracker& t) {
@@ -74,7 +74,7 @@ std::vector<int> StopOrder(int stops, int skip) {
 }
 
 RoverTargetRun NewRun(const RoverCampaignConfig& c, const std::string& name, bool peer, int skip, int index,
-                      const Target& target) {
+                      const PickedTarget& target) {
   RoverTargetRun run;
   run.tracker = name, run.peer = peer, run.skip = skip, run.target = index, run.boundary = target.boundary;
   run.designated_px = target.designated_px;
@@ -86,7 +86,7 @@ RoverTargetRun NewRun(const RoverCampaignConfig& c, const std::string& name, boo
 // Tracks one target through the subsequence and scores the final estimate (scoring only).
 template <typename Tracker>
 void TrackAndScore(const RoverCampaignConfig& c, const DataSet& data, const std::vector<int>& order,
-                   const Target& target, Tracker& tracker, RoverTargetRun& run) {
+                   const PickedTarget& target, Tracker& tracker, RoverTargetRun& run) {
   TargetRunKind<Tracker> kind{data, order, target, run.updates};
   auto frames = RunTrackingLoop(kind, tracker);
   if (frames) run.frames = std::move(*frames);
@@ -109,7 +109,7 @@ void TrackAndScore(const RoverCampaignConfig& c, const DataSet& data, const std:
 
 // A designated tracker's run, or the designation's failure.
 template <typename Tracker>
-RoverTargetRun StartedRun(const RoverCampaignConfig& c, const DataSet& data, int skip, const Target& target,
+RoverTargetRun StartedRun(const RoverCampaignConfig& c, const DataSet& data, int skip, const PickedTarget& target,
                           std::expected<Tracker, std::string>& tracker, RoverTargetRun run) {
   if (!tracker) {
     run.failed = true;
@@ -121,7 +121,7 @@ RoverTargetRun StartedRun(const RoverCampaignConfig& c, const DataSet& data, int
 }
 
 RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverTrackerConfig& cfg, int skip,
-                         int index, const Target& target) {
+                         int index, const PickedTarget& target) {
   RoverTargetRun run = NewRun(c, cfg.name, false, skip, index, target);
   auto tracker =
       c.designation == RoverCampaignConfig::Designation::kPixel
@@ -132,7 +132,7 @@ RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, cons
 }
 
 RoverTargetRun RunPeerTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverPeerConfig& cfg, int skip,
-                             int index, const Target& target) {
+                             int index, const PickedTarget& target) {
   RoverTargetRun run = NewRun(c, cfg.name, true, skip, index, target);
   auto tracker = PeerTracker::Create(cfg, data.stops[0].stop.left, target.designated_px);
   return StartedRun(c, data, skip, target, tracker, std::move(run));
@@ -141,7 +141,7 @@ RoverTargetRun RunPeerTarget(const RoverCampaignConfig& c, const DataSet& data, 
 // Every (configuration or peer, skip, target) run: independent, so they run in parallel
 // (each on one core: the per-update times stay single-threaded), in a fixed order.
 std::vector<RoverTargetRun> RunAllTargets(const RoverCampaignConfig& c, const DataSet& data,
-                                          const std::vector<Target>& targets) {
+                                          const std::vector<PickedTarget>& targets) {
   struct Job {
     int tracker = -1, peer = -1, skip = 0, target = 0;
   };
@@ -228,7 +228,7 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
   if (!data) return std::unexpected(data.error());
   RoverCampaignRun out;
   out.config = c, out.stops = static_cast<int>(data->stops.size()), out.render_ms_per_pair = data->render_ms_per_pair;
-  const std::vector<Target> targets = PickTargets(c, *world, *data, c.trackers.front().params.template_px);
+  const std::vector<PickedTarget> targets = PickTargets(c, *world, *data, c.trackers.front().params.template_px);
   if (static_cast<int>(targets.size()) < c.targets + c.boundary_targets) {
     return std::unexpected(
         core::Error::BadInput(fmt::format("only {} of {} targets fit on rock {} in the first image", targets.size(),

@@ -309,22 +309,22 @@ bool OnFaceAtTheEnd(const sim::RoverWorld& world, const core::CahvorCamera& last
 
 // The boundary target: straight above the rock's image centre, the first row whose
 // template's upper half leaves the rock (the template straddles the silhouette).
-std::optional<Target> BoundaryTarget(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
-                                     const Vec2& centre_px, double radius_px, double half_px) {
+std::optional<PickedTarget> BoundaryTarget(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
+                                           const Vec2& centre_px, double radius_px, double half_px) {
   for (double dv = 0.0; dv < 1.5 * radius_px; dv += 1.0) {
     const Vec2 px = centre_px - Vec2(0.0, dv);
     const auto p = OnRock(world, cam, rock, px);
     if (!p) return std::nullopt;  // left the rock before the template reached its edge
     if (!OnRock(world, cam, rock, px - Vec2(0.0, half_px)))
-      return Target{.designated_px = px, .p_s = *p, .designated_s = *p, .boundary = true};
+      return PickedTarget{.designated_px = px, .p_s = *p, .designated_s = *p, .boundary = true};
   }
   return std::nullopt;
 }
 
 }  // namespace
 
-std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
-                                int template_px) {
+std::vector<PickedTarget> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
+                                      int template_px) {
   const DataStop& first = data.stops.front();
   const core::CahvorCamera& cam = first.left_true;
   const auto centre = cam.Project(world.RockCentre(c.target_rock));
@@ -332,11 +332,11 @@ std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWo
   const double radius_px = c.navcam.FocalPx() * c.world.rocks[c.target_rock].rock.radii_m.y() / first.distance_m;
   const double h = 0.5 * template_px + 2.0;
   const DataStop& last = data.stops.back();  // the template keeps its pixel size: h there too
-  std::vector<Target> out;
+  std::vector<PickedTarget> out;
   for (int line = 0; line < 2; ++line) {
     const int wanted = line == 0 ? (c.targets + 1) / 2 : c.targets / 2;
     const double v = centre->pixel.y() + (line == 0 ? -0.12 : 0.18) * radius_px;
-    std::vector<Target> valid;  // a fine sweep across the face, then evenly spaced picks
+    std::vector<PickedTarget> valid;  // a fine sweep across the face, then evenly spaced picks
     for (int i = 0; i <= 200; ++i) {
       const Vec2 px(centre->pixel.x() + radius_px * (-0.9 + 1.8 * i / 200.0), v);
       auto p = OnRock(world, cam, c.target_rock, px);
@@ -355,7 +355,7 @@ std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWo
     if (auto t = BoundaryTarget(world, cam, c.target_rock, shifted, radius_px, 0.5 * template_px)) out.push_back(*t);
   }
   for (std::size_t i = 0; i < out.size(); ++i) {
-    Target& t = out[i];
+    PickedTarget& t = out[i];
     t.designated_s = t.p_s;
     if (c.designation != RoverCampaignConfig::Designation::kSitePoint) continue;
     // The given point is off by the map's error; what the tracker then follows is the

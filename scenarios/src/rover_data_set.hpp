@@ -113,7 +113,7 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
 // A target the scientist picks in the first left image. Picking uses the simulator's ray
 // casts (scenario input, like the seed's hand-picked targets): each target's 3-D point is
 // the truth it is scored against.
-struct Target {
+struct PickedTarget {
   core::Vec2 designated_px = core::Vec2::Zero();
   core::Vec3 p_s = core::Vec3::Zero();  // the surface point seen at designated_px (scoring)
   // A site-point designation's given point: p_s plus the map's error, drawn once per
@@ -127,8 +127,8 @@ struct Target {
 // guideline applied to the whole traverse: a ledge that turns into a silhouette as the
 // view steepens is no place for a target); then c.boundary_targets points whose template straddles the rock's
 // top silhouette (the badly selected target of seed 001 Fig. 9).
-std::vector<Target> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
-                                int template_px);
+std::vector<PickedTarget> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
+                                      int template_px);
 
 // The step a skip gives (seed 001 5.1: skipping N images makes a straight step
 // 1 - (1 - f)^(N + 1) of the distance; a crab or turn step is N + 1 base steps).

@@ -18,7 +18,7 @@ std::filesystem::path Temp(const std::string& name) {
 
 void WriteText(const std::filesystem::path& p, const std::string& s) { ASSERT_TRUE(WriteFileAtomically(p, s)); }
 
-PinholeCamera Camera() {
+PinholeCamera FilePinhole() {
   PinholeCamera c;
   c.width_px = 752;
   c.height_px = 480;
@@ -43,10 +43,10 @@ void ExpectSameCamera(const PinholeCamera& a, const PinholeCamera& b) {
 TEST(CameraIo, OpenCvYamlAndXmlRoundTrip) {
   for (const char* name : {"cam.yaml", "cam.xml"}) {
     const auto path = Temp(name);
-    ASSERT_TRUE(WriteOpenCvCalibration(path, Camera()));
+    ASSERT_TRUE(WriteOpenCvCalibration(path, FilePinhole()));
     const auto back = ReadPinholeCamera(path);
     ASSERT_TRUE(back) << back.error().ToString();
-    ExpectSameCamera(*back, Camera());
+    ExpectSameCamera(*back, FilePinhole());
   }
 }
 
@@ -148,7 +148,7 @@ TEST(CameraIo, JplErrorsNameLineAndField) {
 }
 
 TEST(CameraIo, VispXmlRoundTripAndErrors) {
-  PinholeCamera cam = Camera();
+  PinholeCamera cam = FilePinhole();
   cam.distortion = Distortion{};
   cam.distortion.k1 = -0.17;
   const auto path = Temp("visp.xml");
@@ -156,7 +156,7 @@ TEST(CameraIo, VispXmlRoundTripAndErrors) {
   const auto back = ReadVispCameraXml(path, "chaser");
   ASSERT_TRUE(back) << back.error().ToString();
   ExpectSameCamera(*back, cam);
-  EXPECT_FALSE(WriteVispCameraXml(Temp("more.xml"), Camera()));  // has k2, p1, ...
+  EXPECT_FALSE(WriteVispCameraXml(Temp("more.xml"), FilePinhole()));  // has k2, p1, ...
   EXPECT_FALSE(ReadVispCameraXml(path, "nobody"));
   WriteText(path,
             "<?xml version=\"1.0\"?>\n<root>\n  <camera>\n    <name>c</name>\n    <image_width>640</image_width>\n"
@@ -220,7 +220,9 @@ TEST(CameraIo, NulByteIsAnErrorAtItsLineAndColumn) {
 
 // The same class as cao_fuzz's finding: a name too long for the OS is an error, not a throw.
 TEST(CameraIo, NameTooLongIsAnErrorNotAnException) {
-  const auto cam = ReadOpenCvCalibration(Temp(std::string(5000, 'c') + ".yaml"));
+  std::string name(5000, 'c');
+  name += ".yaml";  // appended, not operator+: GCC 12 at -O3 warns falsely on that temporary
+  const auto cam = ReadOpenCvCalibration(Temp(name));
   ASSERT_FALSE(cam);
   EXPECT_FALSE(cam.error().message.empty());
 }

@@ -15,7 +15,7 @@
 namespace homing::models {
 namespace {
 
-std::filesystem::path Temp(const std::string& name) {
+std::filesystem::path CaoTemp(const std::string& name) {
   static const testutil::TestDir dir("cao");  // removed when the test process exits
   return dir / name;
 }
@@ -85,9 +85,9 @@ TEST(Cao, RoundTripIsExact) {
 }
 
 TEST(Cao, IncludesApplyTheirTransform) {
-  const auto part = Temp("part.cao");
+  const auto part = CaoTemp("part.cao");
   ASSERT_TRUE(core::WriteFileAtomically(part, "V1\n2\n1 0 0\n0 1 0\n1\n0 1\n0\n0\n0\n0\n"));
-  const auto top = Temp("top.cao");
+  const auto top = CaoTemp("top.cao");
   ASSERT_TRUE(core::WriteFileAtomically(
       top, "V1\nload(\"part.cao\", t=[0.5; 0; 0], tu=[0; 0; 90deg])\nload(\"part.cao\")\n1\n0 0 3\n0\n0\n0\n0\n0\n"));
   const auto m = ReadCao(top);
@@ -103,7 +103,7 @@ TEST(Cao, IncludesApplyTheirTransform) {
 }
 
 TEST(Cao, CyclicIncludeIsAnError) {
-  const auto a = Temp("a.cao"), b = Temp("b.cao");
+  const auto a = CaoTemp("a.cao"), b = CaoTemp("b.cao");
   ASSERT_TRUE(core::WriteFileAtomically(a, "V1\nload(\"b.cao\")\n0\n0\n0\n0\n"));
   ASSERT_TRUE(core::WriteFileAtomically(b, "V1\nload(\"a.cao\")\n0\n0\n0\n0\n"));
   const auto m = ReadCao(a);
@@ -143,24 +143,26 @@ TEST(Cao, MalformedFilesNameLineColumnAndField) {
     EXPECT_NE(m.error().message.find(c.message), std::string::npos) << m.error().ToString();
     EXPECT_NE(m.error().ToString().find("bad.cao:"), std::string::npos);
   }
-  EXPECT_FALSE(ReadCao(Temp("nothing_here.cao")));
+  EXPECT_FALSE(ReadCao(CaoTemp("nothing_here.cao")));
 }
 
 // cao_fuzz's finding (CI of 2026-12-20): an include whose name the OS refuses (a component
 // over 255 bytes; a regular file used as a folder) threw filesystem_error out of
 // weakly_canonical and terminated the process. Now the load line's error.
 TEST(Cao, IncludeWithAnUnresolvableNameIsAnError) {
-  const auto holder = Temp("holder.cao");
+  const auto holder = CaoTemp("holder.cao");
   ASSERT_TRUE(core::WriteFileAtomically(holder, "V1\n0\n0\n0\n0\n"));
   const std::string names[] = {std::string(5000, 'a'), holder.string() + "/inside.cao"};
   for (const std::string& name : names) {
-    const auto m = ParseCao(fmt::format("V1\nload(\"{}\")\n0\n0\n0\n0\n", name), Temp("top.cao"));
+    const auto m = ParseCao(fmt::format("V1\nload(\"{}\")\n0\n0\n0\n0\n", name), CaoTemp("top.cao"));
     ASSERT_FALSE(m) << name.substr(0, 80);
     EXPECT_EQ(m.error().line, 2) << m.error().ToString().substr(0, 200);
     EXPECT_EQ(m.error().field, "load");
   }
   // The top-level name too: too long to resolve, it still parses (the name only seeds the cycle check).
-  EXPECT_TRUE(ParseCao("V1\n0\n0\n0\n0\n", std::string(5000, 'b') + ".cao"));
+  std::string top(5000, 'b');
+  top += ".cao";  // appended, not operator+: GCC 12 at -O3 warns falsely on that temporary
+  EXPECT_TRUE(ParseCao("V1\n0\n0\n0\n0\n", top));
 }
 
 TEST(Cao, WindowsLineEndings) {

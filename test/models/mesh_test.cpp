@@ -17,7 +17,7 @@ namespace {
 
 using core::Vec3;
 
-std::filesystem::path Temp(const std::string& name) {
+std::filesystem::path MeshTemp(const std::string& name) {
   static const testutil::TestDir dir("mesh");  // removed when the test process exits
   return dir / name;
 }
@@ -33,7 +33,7 @@ double Area(const TriangleMesh& m) {
 TEST(Mesh, ObjRoundTripKeepsGeometryPartsAndMaterials) {
   const TriangleMesh sat = BuildSatelliteMesh(SatelliteParams{});
   ASSERT_TRUE(sat.Validate());
-  const auto path = Temp("sat.obj");
+  const auto path = MeshTemp("sat.obj");
   ASSERT_TRUE(WriteObj(path, sat));
   const auto back = LoadMesh(path);
   ASSERT_TRUE(back) << back.error().ToString();
@@ -49,7 +49,7 @@ TEST(Mesh, ObjRoundTripKeepsGeometryPartsAndMaterials) {
 }
 
 TEST(Mesh, LoadsStlAndPlyWithScale) {
-  const auto stl = Temp("tri.stl");
+  const auto stl = MeshTemp("tri.stl");
   ASSERT_TRUE(core::WriteFileAtomically(stl,
                                         "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1000 0 0\n"
                                         "vertex 0 1000 0\nendloop\nendfacet\nendsolid t\n"));
@@ -57,7 +57,7 @@ TEST(Mesh, LoadsStlAndPlyWithScale) {
   ASSERT_TRUE(m) << m.error().ToString();
   EXPECT_EQ(m->triangles.size(), 1u);
   EXPECT_NEAR(Area(*m), 0.5, 1e-9);
-  const auto ply = Temp("quad.ply");
+  const auto ply = MeshTemp("quad.ply");
   ASSERT_TRUE(core::WriteFileAtomically(ply,
                                         "ply\nformat ascii 1.0\nelement vertex 4\nproperty float x\nproperty float y\n"
                                         "property float z\nelement face 1\nproperty list uchar int vertex_indices\n"
@@ -70,7 +70,7 @@ TEST(Mesh, LoadsStlAndPlyWithScale) {
 
 TEST(Mesh, LoadsGltf) {
   // A one-triangle glTF with an embedded base64 buffer (3 float3 positions, 3 uint16 indices).
-  const auto path = Temp("tri.gltf");
+  const auto path = MeshTemp("tri.gltf");
   ASSERT_TRUE(core::WriteFileAtomically(
       path,
       R"({"asset":{"version":"2.0"},"scene":0,"scenes":[{"nodes":[0]}],"nodes":[{"mesh":0,"name":"panel"}],)"
@@ -86,15 +86,15 @@ TEST(Mesh, LoadsGltf) {
 }
 
 TEST(Mesh, MissingEmptyAndBrokenFilesAreClearErrors) {
-  const auto missing = LoadMesh(Temp("nope.obj"));
+  const auto missing = LoadMesh(MeshTemp("nope.obj"));
   ASSERT_FALSE(missing);
   EXPECT_NE(missing.error().ToString().find("nope.obj"), std::string::npos);
   EXPECT_NE(missing.error().message.find("does not exist"), std::string::npos);
-  const auto empty = Temp("empty.obj");
+  const auto empty = MeshTemp("empty.obj");
   ASSERT_TRUE(core::WriteFileAtomically(empty, "# nothing\nv 0 0 0\n"));
   const auto e = LoadMesh(empty);
   ASSERT_FALSE(e);
-  const auto junk = Temp("junk.ply");
+  const auto junk = MeshTemp("junk.ply");
   ASSERT_TRUE(core::WriteFileAtomically(junk, "ply\nthis is not a ply file\n"));
   EXPECT_FALSE(LoadMesh(junk));
 }

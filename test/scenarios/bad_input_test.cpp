@@ -16,11 +16,12 @@
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/validate_file.hpp"
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace homing {
 namespace {
 
-void Write(const std::filesystem::path& p, const std::string& s) { std::ofstream(p, std::ios::binary) << s; }
+using testutil::Write;
 
 // a + b + c by appends (GCC 12's -Wrestrict misfires on operator+ chains of temporaries).
 std::string Cat(std::string a, const std::string& b, const std::string& c = "") {

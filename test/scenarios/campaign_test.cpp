@@ -14,17 +14,12 @@
 
 #include "homing/scenarios/campaign.hpp"
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace homing::scenarios {
 namespace {
 
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
+using testutil::Slurp;
 // Eight short runs of the nominal approach (4 frames, no supersampling), the start error,
 // light and noise drawn per run.
 std::filesystem::path WriteCampaign(const testutil::TestDir& dir, const std::string& extra = "") {

@@ -9,6 +9,7 @@
 #include <sstream>
 
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace {
 
@@ -32,7 +33,7 @@ std::filesystem::path Temp(const std::string& name) {
   return dir / name;
 }
 
-void Write(const std::filesystem::path& p, const std::string& s) { std::ofstream(p) << s; }
+using homing::testutil::Write;
 
 TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(RunCli("--version").code, 0);

@@ -16,7 +16,7 @@
 namespace homing::scenarios {
 namespace {
 
-NnDriveConfig ShortDrive() {
+NnDriveConfig ShortNnDrive() {
   NnDriveConfig c;
   c.world.terrain.size_m = 16.0;
   sim::RockPlacement rock;
@@ -31,7 +31,7 @@ NnDriveConfig ShortDrive() {
 }
 
 TEST(NnDrive, TheRbfTrackerSteersToTheRockAndSeesTheSlip) {
-  const auto campaign = RunNnDrive(ShortDrive());
+  const auto campaign = RunNnDrive(ShortNnDrive());
   ASSERT_TRUE(campaign) << campaign.error().ToString();
   ASSERT_EQ(campaign->runs.size(), 4u);
   for (const auto& r : campaign->runs) {
@@ -66,7 +66,7 @@ TEST(NnDrive, TheRbfTrackerSteersToTheRockAndSeesTheSlip) {
 // tracker, sharing one reduced frame between the two features (RbfFrame) as the drive
 // does, they put the features where the drive's frames say, frame by frame.
 TEST(NnDrive, ARecordingReplaysToTheSameTracks) {
-  NnDriveConfig c = ShortDrive();
+  NnDriveConfig c = ShortNnDrive();
   c.extractors = {"HVMean"};
   const auto rec = RecordNnDrive(c, 0, 0, "HVMean");
   ASSERT_TRUE(rec) << rec.error().ToString();
@@ -93,7 +93,7 @@ TEST(NnDrive, ARecordingReplaysToTheSameTracks) {
 // drive there, `back_up` reverses each frame (the rock's true distance grows by the step
 // while the encoders count it) until max_lost_frames.
 TEST(NnDrive, TheLostReactionIsCarriedOut) {
-  NnDriveConfig c = ShortDrive();
+  NnDriveConfig c = ShortNnDrive();
   c.extractors = {"HVMean"};
   c.surfaces.resize(1);
   c.rbf.weak_hits = 5000, c.rbf.strong_hits = 6000;  // never found

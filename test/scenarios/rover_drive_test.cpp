@@ -17,7 +17,7 @@
 namespace homing::scenarios {
 namespace {
 
-RoverDriveConfig ShortDrive() {
+RoverDriveConfig ShortRoverDrive() {
   RoverDriveConfig c;
   c.base.world.terrain.size_m = 20.0;
   sim::RockPlacement rock;
@@ -32,7 +32,7 @@ RoverDriveConfig ShortDrive() {
 }
 
 TEST(RoverDrive, TrackingHoldsTheGoalWhereDeadReckoningDrifts) {
-  const auto campaign = RunRoverDrive(ShortDrive());
+  const auto campaign = RunRoverDrive(ShortRoverDrive());
   ASSERT_TRUE(campaign) << campaign.error().ToString();
   ASSERT_EQ(campaign->runs.size(), 2u);
   const RoverDriveRun& flown = campaign->runs[0];
@@ -147,7 +147,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
 // last): its pose holds through the 5 % slip the wheels miss, the dead-reckoned twin
 // (no images) does not.
 TEST(RoverDrive, VisualOdometryHoldsThePoseThroughSlip) {
-  RoverDriveConfig c = ShortDrive();
+  RoverDriveConfig c = ShortRoverDrive();
   c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
   const auto campaign = RunRoverDrive(c);
   ASSERT_TRUE(campaign) << campaign.error().ToString();

@@ -22,19 +22,14 @@
 #include "homing/scenarios/run_report.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace hs = homing::scenarios;
 
 namespace {
 
-std::string Slurp(const std::filesystem::path& p) {
-  std::ifstream in(p);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-void Write(const std::filesystem::path& p, const std::string& s) { std::ofstream(p) << s; }
+using homing::testutil::Slurp;
+using homing::testutil::Write;
 
 std::vector<std::filesystem::path> ShippedScenarios() {
   std::vector<std::filesystem::path> out;

@@ -21,7 +21,7 @@
 namespace homing::tracker::target {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kDeg;
 
 // Natural-looking low-contrast texture: blurred noise at two scales.
 cv::Mat Texture(int w, int h, int seed) {

@@ -17,9 +17,9 @@
 namespace homing::tracker::vo {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
+using core::kDeg;
 
-core::PinholeCamera Navcam() {
+core::PinholeCamera VoNavcam() {
   core::PinholeCamera p;
   p.width_px = 1024, p.height_px = 768;
   p.fx = p.fy = 1290.0;
@@ -49,7 +49,7 @@ class VisualOdometryOnRenders : public ::testing::Test {
   }
 
   StereoFrame Pair(const core::SE3& sMr, std::uint64_t frame) const {
-    return Pair(sMr, frame, Navcam(), CameraOnMast(0.1), CameraOnMast(-0.1));
+    return Pair(sMr, frame, VoNavcam(), CameraOnMast(0.1), CameraOnMast(-0.1));
   }
   StereoFrame Pair(const core::SE3& sMr, std::uint64_t frame, const core::PinholeCamera& cam, const core::SE3& rMl,
                    const core::SE3& rMr) const {
@@ -145,8 +145,8 @@ TEST_F(VisualOdometryOnRenders, FallsBackToThePredictionWhenThePairShowsNothing)
 }
 
 TEST(StereoMotionModality, JacobianMatchesFiniteDifferences) {
-  const StereoCameras cams{{core::Camera(Navcam()), CameraOnMast(0.1).Inverse()},
-                           {core::Camera(Navcam()), CameraOnMast(-0.1).Inverse()}};
+  const StereoCameras cams{{core::Camera(VoNavcam()), CameraOnMast(0.1).Inverse()},
+                           {core::Camera(VoNavcam()), CameraOnMast(-0.1).Inverse()}};
   const core::SE3 r1Mr0(core::ExpSO3(core::Vec3(0.01, -0.02, 0.05)), core::Vec3(-0.4, 0.03, 0.01));
   std::vector<MotionMatch> matches;
   for (const core::Vec3& p0 : {core::Vec3(3.0, 0.5, 0.0), core::Vec3(4.0, -1.0, 0.2), core::Vec3(2.5, 0.1, -0.1)}) {

@@ -12,13 +12,15 @@ case "$mode" in
   *) echo "usage: $0 run [homing run args...] | test" >&2; exit 2 ;;
 esac
 
-scripts/install-deps.sh
-cmake --preset release >/dev/null
 if [ "$mode" = run ]; then
-  # The tool alone: the suite's targets are built by `test` (or a plain build).
+  # The tool alone: the suite's packages and targets come with `test`, which reuses this build.
+  scripts/install-deps.sh --tool
+  cmake --preset release -DHOMING_BUILD_TESTS=OFF >/dev/null
   cmake --build --preset release --target homing
   exec build/bin/homing run "$@"
 else
+  scripts/install-deps.sh
+  cmake --preset release -DHOMING_BUILD_TESTS=ON >/dev/null
   cmake --build --preset release
   exec ctest --preset release
 fi

@@ -19,5 +19,6 @@ homing_library(NAME core
     src/so3.cpp
     src/stereo.cpp
     src/subpixel_peak.cpp
+    src/svd.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc fmt::fmt OpenMP::OpenMP_CXX
   PRIVATE_DEPS PkgConfig::PUGIXML)

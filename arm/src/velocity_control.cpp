@@ -2,9 +2,10 @@
 
 #include <fmt/format.h>
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+
+#include "homing/core/svd.hpp"
 
 namespace homing::arm {
 
@@ -13,7 +14,7 @@ JointCommand ToolTwistToJointVelocities(const SerialChain& chain, const JointVec
   JointCommand out;
   const Jacobian J = ToolJacobian(chain, q);
   const int n = chain.dof();
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const core::SvdX svd(J, Eigen::ComputeThinU | Eigen::ComputeThinV);
   const Eigen::VectorXd s = svd.singularValues();
   out.min_singular_value = s.size() > 0 ? s[s.size() - 1] : 0.0;
   // Damped least squares: lambda^2 = max^2 (1 - (s_min / threshold)^2) below the threshold.

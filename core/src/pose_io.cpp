@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "homing/core/so3.hpp"
+#include "homing/core/svd.hpp"
 
 namespace homing::core {
 
@@ -66,7 +67,7 @@ std::expected<SE3, InputError> ParsePose(std::string_view text, const std::files
           fmt::format("the 3 x 3 block is not a rotation (|R^T R - I| = {:.2g}, det {:.4f})", orth, R.determinant())});
     }
     // Re-orthonormalise what a text file rounded.
-    const Eigen::JacobiSVD<Mat3> svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
+    const Svd3 svd(R, Eigen::ComputeFullU | Eigen::ComputeFullV);
     return SE3(svd.matrixU() * svd.matrixV().transpose(), t);
   }
   return std::unexpected(InputError{

@@ -1,8 +1,8 @@
 #include "homing/core/so3.hpp"
 
-#include <Eigen/SVD>
 #include <algorithm>
 #include <cmath>
+#include "homing/core/svd.hpp"
 
 namespace homing::core {
 namespace {
@@ -74,7 +74,7 @@ Mat3 LeftJacobianInverseSO3(const Vec3& phi) {
 }
 
 Mat3 NearestRotation(const Mat3& M) {
-  Eigen::JacobiSVD<Mat3> svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
+  const Svd3 svd(M, Eigen::ComputeFullU | Eigen::ComputeFullV);
   Mat3 D = Mat3::Identity();
   D(2, 2) = (svd.matrixU() * svd.matrixV().transpose()).determinant() < 0.0 ? -1.0 : 1.0;
   return svd.matrixU() * D * svd.matrixV().transpose();

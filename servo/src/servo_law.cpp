@@ -1,7 +1,7 @@
 #include "homing/servo/servo_law.hpp"
 
-#include <Eigen/SVD>
 #include <cmath>
+#include "homing/core/svd.hpp"
 
 namespace homing::servo {
 
@@ -16,7 +16,7 @@ ServoOutput ServoLaw(const Interaction& L, const Eigen::VectorXd& error, const G
   out.L = L;
   out.error = error;
   out.lambda = gain.At(error.size() > 0 ? error.cwiseAbs().maxCoeff() : 0.0);
-  const Eigen::JacobiSVD<Eigen::MatrixXd> svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
+  const core::SvdX svd(L, Eigen::ComputeThinU | Eigen::ComputeThinV);
   out.v = -out.lambda * svd.solve(error);
   return out;
 }

@@ -10,6 +10,7 @@
 #include <opencv2/imgproc.hpp>
 #include <tuple>
 
+#include "homing/core/svd.hpp"  // Umeyama decomposes with core's 3 x 3 instantiation
 #include "homing/tracker/pose_optimizer.hpp"
 #include "homing/tracker/vo/patch_match.hpp"
 #include "homing/tracker/vo/stereo_motion_modality.hpp"
@@ -227,8 +228,11 @@ VoFailure FailureTest(const VoUpdate& u, const core::SE3& predicted, const VoPar
       correction.ThetaU().norm() > params.max_correction_deg * std::numbers::pi / 180.0) {
     return VoFailure::kCorrectionTooLarge;
   }
-  const double sigma_m = std::sqrt(u.covariance.topLeftCorner<3, 3>().eigenvalues().real().maxCoeff());
-  const double sigma_rad = std::sqrt(u.covariance.bottomRightCorner<3, 3>().eigenvalues().real().maxCoeff());
+  // The covariance is symmetric: its blocks' largest eigenvalue by the self-adjoint solver.
+  const double sigma_m =
+      std::sqrt(u.covariance.topLeftCorner<3, 3>().selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff());
+  const double sigma_rad =
+      std::sqrt(u.covariance.bottomRightCorner<3, 3>().selfadjointView<Eigen::Lower>().eigenvalues().maxCoeff());
   if (!(sigma_m <= params.max_sigma_m) || !(sigma_rad <= params.max_sigma_deg * std::numbers::pi / 180.0)) {
     return VoFailure::kCovarianceTooWide;
   }

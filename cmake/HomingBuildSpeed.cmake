@@ -20,7 +20,8 @@ if(HOMING_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
 endif()
 
 # The headers every C++23 target shares. The list is the same for libraries and executables;
-# only position independence differs (GCC refuses a PCH built with other -fpic/-fpie settings).
+# only position independence may differ (GCC's manual asks that -f options match between the
+# build of a PCH and its use; -Winvalid-pch below makes a refused one an error).
 set(HOMING_PCH_HEADERS
     <algorithm> <array> <chrono> <cmath> <cstdint> <expected> <filesystem> <fstream> <functional>
     <limits> <map> <memory> <numbers> <optional> <random> <span> <sstream> <string> <string_view>
@@ -37,8 +38,8 @@ target_link_libraries(homing_pch_deps INTERFACE Eigen3::Eigen opencv_core opencv
 function(homing_pch_source)
   cmake_parse_arguments(HP "PIC" "NAME" "HEADERS;DEPS" ${ARGN})
   set(stub ${CMAKE_BINARY_DIR}/pch/${HP_NAME}.cpp)
-  file(WRITE ${stub}.in "// Only here to give the precompiled header a target.\n")
-  configure_file(${stub}.in ${stub} COPYONLY)
+  # Written only when it changes, so a re-configure does not rebuild the PCH.
+  file(CONFIGURE OUTPUT ${stub} CONTENT "// Only here to give the precompiled header a target.\n")
   add_library(${HP_NAME} OBJECT ${stub})
   target_link_libraries(${HP_NAME} PRIVATE homing_pch_deps ${HP_DEPS})
   target_compile_options(${HP_NAME} PRIVATE ${HOMING_WARNING_FLAGS} -Winvalid-pch)

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+
 #include "homing/core/svd.hpp"
 
 namespace homing::core {

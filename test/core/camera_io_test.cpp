@@ -7,6 +7,7 @@
 #include "homing/core/camera_io.hpp"
 
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace homing::core {
 namespace {
@@ -181,9 +182,8 @@ namespace {
 // plain list (here a byte before its '['), outside the parse's try: it terminated the
 // process. Now the file's error.
 TEST(CameraIo, OpenCvNodeReadThatThrowsIsAnError) {
-  std::ifstream in(std::string(HOMING_SOURCE_DIR) + "/test/fuzz/corpus/camera/regression-readraw-on-map.in",
-                   std::ios::binary);
-  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string bytes =
+      testutil::Slurp(std::string(HOMING_SOURCE_DIR) + "/test/fuzz/corpus/camera/regression-readraw-on-map.in");
   ASSERT_GT(bytes.size(), 1u);
   const testutil::TestDir dir("camera_fuzz_regression");
   WriteText(dir / "camera.yaml", bytes.substr(1));  // the first byte chose the format: YAML

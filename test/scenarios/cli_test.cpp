@@ -232,12 +232,10 @@ TEST(Cli, CommittedMockupFilesMatchTheGenerator) {
        {"mockup_1_50.obj", "mockup_1_50.mtl", "mockup_far.cao", "mockup_near.cao", "mockup_detailed.cao",
         "relay_1_50.obj", "relay_1_50.mtl", "relay_far.cao", "relay_near.cao", "relay_detailed.cao",
         "relay_edge_on_1_50.obj", "relay_edge_on_far.cao", "relay_edge_on_near.cao"}) {
-    std::ifstream a(out / f), b(std::filesystem::path(HOMING_SOURCE_DIR) / "models/data" / f);
-    ASSERT_TRUE(a && b) << f;
-    std::stringstream sa, sb;
-    sa << a.rdbuf();
-    sb << b.rdbuf();
-    EXPECT_EQ(sa.str(), sb.str()) << f << " differs: regenerate with `homing models --out models/data`";
+    const auto committed = std::filesystem::path(HOMING_SOURCE_DIR) / "models/data" / f;
+    ASSERT_TRUE(std::filesystem::is_regular_file(out / f) && std::filesystem::is_regular_file(committed)) << f;
+    EXPECT_EQ(homing::testutil::Slurp(out / f), homing::testutil::Slurp(committed))
+        << f << " differs: regenerate with `homing models --out models/data`";
   }
 }
 

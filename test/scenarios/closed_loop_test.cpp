@@ -16,6 +16,7 @@
 
 #include "closed_loop_checks.hpp"
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -124,8 +125,7 @@ TEST(ClosedLoop, SeedApproachStartsOnTheSeedsApproachLineWithinReach) {
   EXPECT_NE(far.error().message().find("out of the arm's reach"), std::string::npos) << far.error().ToString();
 
   const testutil::TestDir dir("cl_lab");
-  std::ifstream in(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/seed_approach.yaml");
-  std::string text((std::istreambuf_iterator<char>(in)), {});
+  std::string text = testutil::Slurp(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/seed_approach.yaml");
   text.replace(text.find("rail_length_m: 1.6"), 18, "rail_length_m: -1");
   std::ofstream(dir / "bad.yaml") << text;
   const auto bad = LoadScenario(dir / "bad.yaml");

@@ -19,6 +19,7 @@
 #include "homing/sim/renderer.hpp"
 
 #include "test_dir.hpp"
+#include "text_file.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -110,8 +111,7 @@ TEST(Sequence, BadInputNamesTheFileAndField) {
   const testutil::TestDir dir("sequence");
   const auto file = WriteCubeSequence(dir.path());
   auto rewrite = [&](const std::string& from, const std::string& to) {
-    std::ifstream in(file);
-    std::string text((std::istreambuf_iterator<char>(in)), {});
+    std::string text = testutil::Slurp(file);
     text.replace(text.find(from), from.size(), to);
     std::ofstream(file) << text;
   };

@@ -3,11 +3,16 @@ homing_library(NAME tracker
     src/edge/acquisition.cpp
     src/edge/edge_modality.cpp
     src/edge/edge_params.cpp
-    src/edge/edge_tracker.cpp
+    src/edge/edge_pyramid_modality.cpp
     src/edge/illumination_monitor.cpp
     src/edge/moving_edge.cpp
     src/edge/oriented_chamfer.cpp
+    src/edge/presets.cpp
+    src/health_policy.cpp
+    src/klt/klt_entry.cpp
     src/klt/klt_modality.cpp
+    src/modality_registry.cpp
+    src/model_tracker.cpp
     src/pose_optimizer.cpp
     src/target/affine_refiner.cpp
     src/target/ncc.cpp

@@ -12,7 +12,7 @@
 #include "homing/models/cao_io.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/target.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "homing/visp/mb_tracker.hpp"
 
 namespace homing::bench {
@@ -104,13 +104,13 @@ struct Frames {
 // ray casts, or nullptr for the .cao's own faces' back-face tests (less than ViSP's
 // scan-line visibility on the same faces: no occlusion).
 std::expected<PoseScore, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld& world,
-                                                      std::vector<tracker::edge::ModelLevel> levels, const Frames& f,
-                                                      tracker::edge::ModalitySet modalities,
+                                                      std::vector<tracker::ModelLevel> levels, const Frames& f,
+                                                      std::vector<std::string> modalities,
                                                       const models::RayScene* scene, int& target_found) {
-  tracker::edge::EdgeTrackerConfig tc;
+  tracker::ModelTrackerConfig tc;
   for (auto& l : levels) l.modalities = modalities;
   tc.levels = std::move(levels);
-  auto ours = tracker::edge::EdgeTracker::Create(tc, world.tracker_camera(), scene);
+  auto ours = tracker::ModelTracker::Create(tc, world.tracker_camera(), scene);
   if (!ours) return std::unexpected(core::Error::BadInput(ours.error()));
   ours->Initialize(f.truth.front());
   PoseScore score;
@@ -128,7 +128,7 @@ std::expected<PoseScore, core::Error> TrackWithHoming(const scenarios::OpenLoopW
 // where homing's hysteresis does (far -> near below 0.41 m); peer_failures counts the
 // frames where it threw and kept its last pose. settings: one per level.
 std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& world,
-                                                    const std::vector<tracker::edge::ModelLevel>& levels,
+                                                    const std::vector<tracker::ModelLevel>& levels,
                                                     const std::vector<std::string>& cao, const Frames& f,
                                                     const std::vector<visp::VispMbSettings>& settings,
                                                     int& peer_failures) {
@@ -144,7 +144,7 @@ std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWor
     return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
   const std::vector<cv::Mat>& frames = f.images;
   const std::vector<core::SE3>& truth = f.truth;
-  const double switch_hysteresis_m = tracker::edge::EdgeTrackerConfig{}.switch_hysteresis_m;
+  const double switch_hysteresis_m = tracker::ModelTrackerConfig{}.switch_hysteresis_m;
   const cv::Mat& f0 = frames.front();
   if (!visp.Initialize(f0.data, f0.cols, f0.rows, static_cast<int>(f0.step), truth.front().Matrix())) {
     return std::unexpected(core::Error::Internal("ViSP: " + visp.error()));
@@ -177,8 +177,8 @@ std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWor
 // C2's bands (their distances and S, R, K) with the edges derived from the mock-up's mesh
 // instead of the .cao (issue 12: mesh_only.yaml's models), for the speed beside the .cao in
 // the same process on the same frames.
-std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> MeshOnlyLevels(
-    const scenarios::OpenLoopWorld& world, const std::vector<tracker::edge::ModelLevel>& levels) {
+std::expected<std::vector<tracker::ModelLevel>, core::Error> MeshOnlyLevels(
+    const scenarios::OpenLoopWorld& world, const std::vector<tracker::ModelLevel>& levels) {
   std::vector<scenarios::SequenceModel> bands;
   for (const auto& l : levels) {
     scenarios::SequenceModel b;
@@ -288,16 +288,16 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
   // homing: edges alone with the mesh's visibility, with the .cao's alone (the information
   // ViSP has), then edges + KLT; ViSP tuned and at its own defaults.
   Runs runs;
-  auto ours = TrackWithHoming(*world, levels, rendered, {true, false}, &world->scene(), runs.ours_found);
+  auto ours = TrackWithHoming(*world, levels, rendered, {"edge"}, &world->scene(), runs.ours_found);
   if (!ours) return std::unexpected(ours.error());
-  auto cao_only = TrackWithHoming(*world, levels, rendered, {true, false}, nullptr, runs.cao_only_found);
+  auto cao_only = TrackWithHoming(*world, levels, rendered, {"edge"}, nullptr, runs.cao_only_found);
   if (!cao_only) return std::unexpected(cao_only.error());
-  auto hybrid = TrackWithHoming(*world, levels, rendered, {true, true}, &world->scene(), runs.hybrid_found);
+  auto hybrid = TrackWithHoming(*world, levels, rendered, {"edge", "klt"}, &world->scene(), runs.hybrid_found);
   if (!hybrid) return std::unexpected(hybrid.error());
   auto mesh_levels = MeshOnlyLevels(*world, levels);
   if (!mesh_levels) return std::unexpected(mesh_levels.error());
   auto mesh_only =
-      TrackWithHoming(*world, std::move(*mesh_levels), rendered, {true, false}, &world->scene(), runs.mesh_only_found);
+      TrackWithHoming(*world, std::move(*mesh_levels), rendered, {"edge"}, &world->scene(), runs.mesh_only_found);
   if (!mesh_only) return std::unexpected(mesh_only.error());
   runs.tuned_settings = {VispTuned(levels[0].params, o), VispTuned(levels[1].params, o)};
   auto tuned = TrackWithVisp(*world, levels, cao, rendered, runs.tuned_settings, runs.tuned_failures);

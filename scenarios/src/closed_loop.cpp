@@ -22,7 +22,7 @@
 #include "homing/servo/approach_planner.hpp"
 #include "homing/servo/servo_law.hpp"
 #include "homing/sim/renderer.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "run_summary.hpp"
 
 namespace homing::scenarios {
@@ -164,9 +164,9 @@ class ClosedLoopKind {
   }
 
   std::expected<void, core::Error> OpenVideos(const std::filesystem::path& dir);
-  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker& tracker);
-  std::expected<bool, core::Error> Act(int k, const tracker::edge::EdgeTracker& tracker,
-                                       const tracker::edge::EdgeTrackResult& r, const FrameRecord& record);
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::ModelTracker& tracker);
+  std::expected<bool, core::Error> Act(int k, const tracker::ModelTracker& tracker, const tracker::TrackResult& r,
+                                       const FrameRecord& record);
   // The run: per-frame records with the loop's own columns, phases, final error.
   std::expected<ClosedLoopRun, core::Error> Finish();
 
@@ -185,8 +185,8 @@ class ClosedLoopKind {
     ApplyBlur(c_.imperfect_camera, sensor);
     return sensor;
   }
-  core::Twist ServoTwist(const tracker::edge::EdgeTrackResult& r, ClosedLoopFrame& f) const;
-  void WriteVideoFrames(int k, const tracker::edge::EdgeTracker& tracker, const tracker::edge::EdgeTrackResult& r,
+  core::Twist ServoTwist(const tracker::TrackResult& r, ClosedLoopFrame& f) const;
+  void WriteVideoFrames(int k, const tracker::ModelTracker& tracker, const tracker::TrackResult& r,
                         const ClosedLoopFrame& f);
 
   static constexpr int kVideoEvery = 5;
@@ -219,7 +219,7 @@ std::expected<void, core::Error> ClosedLoopKind::OpenVideos(const std::filesyste
 }
 
 std::expected<std::optional<AcquiredFrame>, core::Error> ClosedLoopKind::Acquire(int k,
-                                                                                 tracker::edge::EdgeTracker& tracker) {
+                                                                                 tracker::ModelTracker& tracker) {
   const double t = k / c_.rate_hz;
   if (t > c_.max_time_s) return std::nullopt;
   frame_start_ = std::chrono::steady_clock::now();
@@ -232,7 +232,7 @@ std::expected<std::optional<AcquiredFrame>, core::Error> ClosedLoopKind::Acquire
   return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, cMo_, std::nullopt};
 }
 
-core::Twist ClosedLoopKind::ServoTwist(const tracker::edge::EdgeTrackResult& r, ClosedLoopFrame& f) const {
+core::Twist ClosedLoopKind::ServoTwist(const tracker::TrackResult& r, ClosedLoopFrame& f) const {
   const servo::ApproachPhase& ph = planner_.phase();
   const servo::ServoOutput s = c_.law == "2.5d"   ? servo::TwoHalfDServo(r.cMo, ph.cdMo, Vec3::Zero(), gain_)
                                : c_.law == "pbvs" ? servo::PositionBasedServo(r.cMo, ph.cdMo, gain_)
@@ -244,9 +244,8 @@ core::Twist ClosedLoopKind::ServoTwist(const tracker::edge::EdgeTrackResult& r, 
   return v;
 }
 
-std::expected<bool, core::Error> ClosedLoopKind::Act(int k, const tracker::edge::EdgeTracker& tracker,
-                                                     const tracker::edge::EdgeTrackResult& r,
-                                                     const FrameRecord& record) {
+std::expected<bool, core::Error> ClosedLoopKind::Act(int k, const tracker::ModelTracker& tracker,
+                                                     const tracker::TrackResult& r, const FrameRecord& record) {
   ClosedLoopFrame f;
   f.record = record;
   f.v = ServoTwist(r, f);
@@ -282,10 +281,10 @@ std::expected<bool, core::Error> ClosedLoopKind::Act(int k, const tracker::edge:
   return !run_.converged;
 }
 
-void ClosedLoopKind::WriteVideoFrames(int k, const tracker::edge::EdgeTracker& tracker,
-                                      const tracker::edge::EdgeTrackResult& r, const ClosedLoopFrame& f) {
+void ClosedLoopKind::WriteVideoFrames(int k, const tracker::ModelTracker& tracker, const tracker::TrackResult& r,
+                                      const ClosedLoopFrame& f) {
   chaser_video_->Write(
-      DrawTrackedFrame(buffers_.image, tracker.modality(r.level), r.cMo,
+      DrawTrackedFrame(buffers_.image, tracker, r.level, r.cMo,
                        fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.record.t_s, f.record.phase,
                                    f.record.model, f.record.state, 1e3 * f.err_t_m, f.err_r_deg)));
   sim::SensorModel sensor = Sensor(k);
@@ -336,9 +335,9 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   if (auto ok = target_scene->AddObject(target->mesh, SE3()); !ok)
     return std::unexpected(core::Error::BadInput(ok.error()));
   target_scene->Commit();
-  tracker::edge::EdgeTrackerConfig tc;
+  tracker::ModelTrackerConfig tc;
   tc.levels = target->Levels("C2");
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, *tracker_camera, &*target_scene);
+  auto tracker = tracker::ModelTracker::Create(tc, *tracker_camera, &*target_scene);
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto q0 = StartJoints(c, chain, wMo);
   if (!q0) return std::unexpected(q0.error());

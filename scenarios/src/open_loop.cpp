@@ -15,8 +15,8 @@
 #include "homing/scenarios/run_progress.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/renderer.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
 #include "homing/tracker/edge/illumination_monitor.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "run_summary.hpp"
 
 namespace homing::scenarios {
@@ -152,7 +152,7 @@ class OpenLoopKind {
   OpenLoopKind(const OpenLoopWorld& world, std::optional<OverlayVideo> video, std::vector<AcquiredFrame>* kept)
       : world_(world), video_(std::move(video)), kept_(kept) {}
 
-  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker& tracker) {
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::ModelTracker& tracker) {
     const OpenLoopConfig& c = world_.config();
     const double t = k / c.rate_hz;
     const auto point = OpenLoopTrajectory(c, t);
@@ -167,14 +167,14 @@ class OpenLoopKind {
     return frame;
   }
 
-  std::expected<bool, core::Error> Act(int k, const tracker::edge::EdgeTracker& tracker,
-                                       const tracker::edge::EdgeTrackResult& r, const FrameRecord& f) {
+  std::expected<bool, core::Error> Act(int k, const tracker::ModelTracker& tracker, const tracker::TrackResult& r,
+                                       const FrameRecord& f) {
     // The site-match cue: found on this frame's tracking, acted on from the next frame.
-    pending_ = monitor_.UpdateSites(r.sites, r.found, r.level);
+    pending_ = monitor_.UpdateSites(f.sites, f.found, r.level);
     if (pending_) Record(k, *pending_);
     if (!video_) return true;
     video_->Write(DrawTrackedFrame(
-        buffers_.image, tracker.modality(r.level), r.cMo,
+        buffers_.image, tracker, r.level, r.cMo,
         fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f}% {:.3f}% {:.3f}% {:.2f} deg", f.t_s, f.distance_m,
                     f.phase, f.model, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2], std::abs(f.err_deg[1]))));
     return true;
@@ -188,7 +188,7 @@ class OpenLoopKind {
   // so the near model (index 1) is used; in good light the distance decides. The event is
   // detected from the images alone (tracker::edge::IlluminationMonitor: this frame's flux,
   // or the last frame's site matches), never from the simulator's light.
-  void ApplyLightingEvent(int k, tracker::edge::EdgeTracker& tracker) {
+  void ApplyLightingEvent(int k, tracker::ModelTracker& tracker) {
     const OpenLoopConfig& c = world_.config();
     auto event = monitor_.Update(buffers_.image);
     if (event) Record(k, *event);
@@ -222,13 +222,13 @@ namespace {
 
 // The target's levels for the configuration; the scenario's tracker.modalities apply to the
 // built-in mock-up's presets (a file's bands carry their own).
-tracker::edge::EdgeTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, const Target& target) {
-  tracker::edge::EdgeTrackerConfig tc;
+tracker::ModelTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, const Target& target) {
+  tracker::ModelTrackerConfig tc;
   tc.levels = target.Levels(c.configuration);
   for (auto& level : tc.levels) {
     if (c.target.builtin()) level.modalities = c.modalities;
-    level.klt = c.klt;
   }
+  tc.modality_options = c.modality_options;
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   return tc;
@@ -239,8 +239,8 @@ tracker::edge::EdgeTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, 
 std::expected<OpenLoopRun, core::Error> RunOpenLoop(const OpenLoopConfig& c, const std::filesystem::path& video_path) {
   auto world = OpenLoopWorld::Create(c);
   if (!world) return std::unexpected(world.error());
-  const tracker::edge::EdgeTrackerConfig tc = OpenLoopTrackerConfig(c, world->target());
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, world->tracker_camera(), &world->scene());
+  const tracker::ModelTrackerConfig tc = OpenLoopTrackerConfig(c, world->target());
+  auto tracker = tracker::ModelTracker::Create(tc, world->tracker_camera(), &world->scene());
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   std::optional<OverlayVideo> video;
   if (!video_path.empty()) {

@@ -47,11 +47,17 @@ void DrawCaption(cv::Mat& bgr, const std::string& text) {
   cv::putText(bgr, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
 }
 
-cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::edge::EdgeModality& modality, const core::SE3& cMo,
+cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::ModelTracker& tracker, int level, const core::SE3& cMo,
                          const std::string& caption) {
   cv::Mat canvas = ToBgr8(image);
-  DrawEdgeModel(canvas, modality, cMo, cv::Scalar(255, 200, 0));
-  DrawSites(canvas, modality.sites());
+  if (const auto* edges = tracker::edge::EdgesOf(tracker.modalities(level))) {
+    DrawEdgeModel(canvas, *edges, cMo, cv::Scalar(255, 200, 0));
+    DrawSites(canvas, edges->sites());
+  } else {  // the band's model alone, with back-face visibility
+    const tracker::ModelLevel& band = tracker.config().levels.at(level);
+    DrawEdgeModel(canvas, tracker::edge::EdgeModality(band.model, band.params, tracker.camera()), cMo,
+                  cv::Scalar(255, 200, 0));
+  }
   DrawCaption(canvas, caption);
   return canvas;
 }

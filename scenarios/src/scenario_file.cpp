@@ -1,6 +1,7 @@
 #include "homing/scenarios/scenario_file.hpp"
 
 #include "homing/core/pose_perturbation.hpp"
+#include "homing/tracker/modality_registry.hpp"
 
 #include "homing_try.hpp"
 
@@ -15,21 +16,20 @@
 
 namespace homing::scenarios {
 
-// modalities: [edge, klt] (either or both; absent: edges only).
-std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set) {
-  std::vector<std::string> names;
-  HOMING_TRY(f.Read("modalities", names));
-  if (names.empty()) return {};
-  set = {false, false};
-  for (const std::string& n : names) {
-    if (n == "edge") {
-      set.edge = true;
-    } else if (n == "klt") {
-      set.klt = true;
-    } else {
-      return std::unexpected(f.ErrorAt("modalities", fmt::format("unknown modality '{}' (edge, klt)", n)));
-    }
+// modalities: [edge, klt] (any registered modalities; absent: edges only).
+std::expected<void, core::InputError> ReadModalities(const YamlFields& f, std::vector<std::string>& names) {
+  std::vector<std::string> read;
+  HOMING_TRY(f.Read("modalities", read));
+  if (read.empty()) return {};
+  const auto& registry = tracker::ModalityRegistry::Global();
+  for (const std::string& n : read) {
+    if (registry.Find(n) == nullptr)
+      return std::unexpected(
+          f.ErrorAt("modalities", fmt::format("unknown modality '{}' ({})", core::ShownInput(n), registry.NameList())));
+    if (std::count(read.begin(), read.end(), n) > 1)
+      return std::unexpected(f.ErrorAt("modalities", fmt::format("'{}' is named twice", n)));
   }
+  names = std::move(read);
   return {};
 }
 
@@ -140,39 +140,52 @@ std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, c
   return {};
 }
 
-// klt: {max_points, quality, min_distance_px, window_px, pyramid_levels, ...} (KltParams).
-std::expected<void, core::InputError> ReadKlt(const YamlFields& tracker, tracker::klt::KltParams& p) {
-  auto klt = tracker.Child("klt");
-  if (!klt) return std::unexpected(klt.error());
-  HOMING_TRY(klt->AllowOnly({"max_points", "quality", "min_distance_px", "window_px", "pyramid_levels",
-                             "mask_border_px", "redetect_fraction", "max_residual_px", "forward_backward_px",
-                             "sigma_px", "reproject_every_frame"}));
-  HOMING_TRY(klt->Read("max_points", p.max_points));
-  HOMING_TRY(klt->Read("quality", p.quality));
-  HOMING_TRY(klt->Read("min_distance_px", p.min_distance_px));
-  HOMING_TRY(klt->Read("window_px", p.window_px));
-  HOMING_TRY(klt->Read("pyramid_levels", p.pyramid_levels));
-  HOMING_TRY(klt->Read("mask_border_px", p.mask_border_px));
-  HOMING_TRY(klt->Read("redetect_fraction", p.redetect_fraction));
-  HOMING_TRY(klt->Read("max_residual_px", p.max_residual_px));
-  HOMING_TRY(klt->Read("forward_backward_px", p.forward_backward_px));
-  HOMING_TRY(klt->Read("sigma_px", p.sigma_px));
-  HOMING_TRY(klt->Read("reproject_every_frame", p.reproject_every_frame));
-  if (auto ok = p.Validate(); !ok) return std::unexpected(tracker.ErrorAt("klt", ok.error()));
+// tracker.<modality>: each registered modality's own fields, with the ranges it declares.
+std::expected<void, core::InputError> ReadModalityOptions(const YamlFields& tracker,
+                                                          const tracker::ModalityEntry& entry,
+                                                          core::OptionValues& values) {
+  auto f = tracker.Child(entry.name);
+  if (!f) return std::unexpected(f.error());
+  std::vector<std::string> names;
+  for (const core::OptionField& field : entry.fields) names.push_back(field.name);
+  HOMING_TRY(f->AllowOnly(names));
+  for (const core::OptionField& field : entry.fields) {
+    const Range range{field.min, field.max, field.unit};
+    double value = field.default_value;
+    if (field.type == core::OptionType::kBoolean) {
+      bool b = value != 0.0;
+      HOMING_TRY(f->Read(field.name, b));
+      value = b ? 1.0 : 0.0;
+    } else if (field.type == core::OptionType::kInteger) {
+      int i = static_cast<int>(value);
+      HOMING_TRY(f->Read(field.name, i, range));
+      value = i;
+    } else {
+      HOMING_TRY(f->Read(field.name, value, range));
+    }
+    if (value != field.default_value) values[field.name] = value;
+  }
   return {};
 }
 
-// tracker: {constant_velocity, pyramid_levels, modalities, klt}.
-std::expected<void, core::InputError> ReadLargeMotionOptions(const YamlFields& root, bool& constant_velocity,
-                                                             int& pyramid_levels,
-                                                             tracker::edge::ModalitySet* modalities = nullptr,
-                                                             tracker::klt::KltParams* klt = nullptr) {
+// tracker: {constant_velocity, pyramid_levels[, modalities, <modality>: {...} for each registered one]}.
+std::expected<void, core::InputError> ReadLargeMotionOptions(
+    const YamlFields& root, bool& constant_velocity, int& pyramid_levels,
+    std::vector<std::string>* modalities = nullptr,
+    std::map<std::string, core::OptionValues, std::less<>>* options = nullptr) {
   auto tracker = root.Child("tracker");
   if (!tracker) return std::unexpected(tracker.error());
   if (modalities != nullptr) {
-    HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels", "modalities", "klt"}));
+    const auto& registry = tracker::ModalityRegistry::Global();
+    std::vector<std::string> allowed{"constant_velocity", "pyramid_levels", "modalities"};
+    for (const std::string& name : registry.Names()) allowed.push_back(name);
+    HOMING_TRY(tracker->AllowOnly(allowed));
     HOMING_TRY(ReadModalities(*tracker, *modalities));
-    HOMING_TRY(ReadKlt(*tracker, *klt));
+    for (const std::string& name : registry.Names()) {
+      core::OptionValues values;
+      HOMING_TRY(ReadModalityOptions(*tracker, *registry.Find(name), values));
+      if (!values.empty()) (*options)[name] = std::move(values);
+    }
   } else {
     HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
   }
@@ -315,7 +328,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(root.Read("max_frames", c.max_frames));
   HOMING_TRY(ReadInitialError(root, c.initial_error, &c));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
-  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.klt));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.modality_options));
   std::string camera;
   HOMING_TRY(root.Read("camera", camera));
   if (!camera.empty()) {

@@ -25,7 +25,7 @@
 #include "homing/scenarios/overlay.hpp"
 #include "homing/scenarios/target.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "image_files.hpp"
 #include "run_summary.hpp"
 
@@ -163,7 +163,7 @@ class SequenceKind {
         height_px_(height_px),
         video_path_(std::move(video_path)) {}
 
-  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker&) {
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::ModelTracker&) {
     cv::Mat grey;
     int index = 0;
     auto more = frames_.Next(grey, index);
@@ -183,8 +183,8 @@ class SequenceKind {
     return frame;
   }
 
-  std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker& tracker,
-                                       const tracker::edge::EdgeTrackResult& r, const FrameRecord& f) {
+  std::expected<bool, core::Error> Act(int, const tracker::ModelTracker& tracker, const tracker::TrackResult& r,
+                                       const FrameRecord& f) {
     if (video_path_.empty()) return true;
     if (!video_) {
       auto v = OverlayVideo::Open(video_path_, c_.rate_hz, image_.size());
@@ -192,7 +192,7 @@ class SequenceKind {
       video_.emplace(std::move(*v));
     }
     video_->Write(
-        DrawTrackedFrame(image_, tracker.modality(r.level), r.cMo,
+        DrawTrackedFrame(image_, tracker, r.level, r.cMo,
                          fmt::format("frame {}  {}  {}  {}/{} sites", f.index, f.model, f.state, f.found, f.sites)));
     return true;
   }
@@ -258,7 +258,7 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   auto camera = core::ReadCamera(c.camera);
   if (!camera) return std::unexpected(core::Error::BadInput(camera.error()));
-  tracker::edge::EdgeTrackerConfig tc;
+  tracker::ModelTrackerConfig tc;
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
   const models::LineModel* most_faces = nullptr;
@@ -285,7 +285,7 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
     have_scene = true;
   }
   scene->Commit();
-  auto tracker = tracker::edge::EdgeTracker::Create(tc, *camera, have_scene ? &*scene : nullptr);
+  auto tracker = tracker::ModelTracker::Create(tc, *camera, have_scene ? &*scene : nullptr);
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto start = core::ReadPoseFile(c.initial_pose);
   if (!start) return std::unexpected(core::Error::BadInput(start.error()));

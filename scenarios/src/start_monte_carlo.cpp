@@ -32,7 +32,7 @@ class ReplayKind {
              const tracker::edge::AcquisitionParams* acquisition, StartOutcome& outcome)
       : frames_(frames), start_(start), acquisition_(acquisition), outcome_(outcome) {}
 
-  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker& tracker) {
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::ModelTracker& tracker) {
     if (k >= static_cast<int>(frames_.size())) return std::nullopt;
     if (k == 0 && acquisition_ == nullptr) tracker.Initialize(start_);
     if (k == 0 && acquisition_ != nullptr) {
@@ -44,7 +44,7 @@ class ReplayKind {
     }
     return frames_[k];
   }
-  std::expected<bool, core::Error> Act(int, const tracker::edge::EdgeTracker&, const tracker::edge::EdgeTrackResult&,
+  std::expected<bool, core::Error> Act(int, const tracker::ModelTracker&, const tracker::TrackResult&,
                                        const FrameRecord&) {
     return true;
   }
@@ -72,7 +72,7 @@ void Score(int draw, const std::vector<FrameRecord>& records, int within, StartO
 
 std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteCarloConfig& config,
                                                                const std::vector<AcquiredFrame>& frames,
-                                                               const tracker::edge::EdgeTrackerConfig& tracker_config,
+                                                               const tracker::ModelTrackerConfig& tracker_config,
                                                                const core::Camera& camera,
                                                                const models::RayScene* scene) {
   if (config.starts < 1) return std::unexpected(core::Error::BadInput("monte_carlo_starts must be >= 1"));
@@ -84,7 +84,7 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
   if (counting) ExpectTasks(config.starts);
   tbb::parallel_for(0, config.starts, [&](int i) {
     if (StopRequested()) return;  // Ctrl-C: a start not run stays unconverged; the run says interrupted
-    auto tracker = tracker::edge::EdgeTracker::Create(tracker_config, camera, scene);
+    auto tracker = tracker::ModelTracker::Create(tracker_config, camera, scene);
     if (!tracker) {
       errors[i] = core::Error::BadInput(tracker.error());
       return;

@@ -8,7 +8,7 @@
 #include "homing/models/mesh_edges.hpp"
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/satellite.hpp"
-#include "homing/tracker/edge/edge_params.hpp"
+#include "homing/tracker/edge/presets.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -57,10 +57,11 @@ std::expected<models::LineModel, core::Error> MeshLevel(const SequenceModel& m, 
 
 }  // namespace
 
-std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLevels(
-    const std::vector<SequenceModel>& bands, const core::SE3& dMo, const models::TriangleMesh* mesh_d,
-    double focal_px) {
-  std::vector<tracker::edge::ModelLevel> levels;
+std::expected<std::vector<tracker::ModelLevel>, core::Error> ReadModelLevels(const std::vector<SequenceModel>& bands,
+                                                                             const core::SE3& dMo,
+                                                                             const models::TriangleMesh* mesh_d,
+                                                                             double focal_px) {
+  std::vector<tracker::ModelLevel> levels;
   for (const SequenceModel& m : bands) {
     auto model =
         m.cao.empty() ? MeshLevel(m, mesh_d, focal_px) : [&]() -> std::expected<models::LineModel, core::Error> {
@@ -70,7 +71,7 @@ std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLeve
     }();
     if (!model) return std::unexpected(model.error());
     const std::string name = !m.name.empty() ? m.name : m.cao.empty() ? "mesh_edges" : m.cao.stem().string();
-    tracker::edge::ModelLevel level{name, std::move(*model), m.min_distance_m, m.max_distance_m, {}, m.modalities, {}};
+    tracker::ModelLevel level{name, std::move(*model), m.min_distance_m, m.max_distance_m, {}, m.modalities};
     level.params.sample_step_px = m.sample_step_px;
     level.params.search_range_px = m.search_range_px;
     level.params.max_iterations = m.max_iterations;

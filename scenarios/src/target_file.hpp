@@ -12,7 +12,7 @@
 namespace homing::scenarios {
 
 // modalities: [edge, klt] (either or both; absent: edges only).
-std::expected<void, core::InputError> ReadModalities(const YamlFields& f, tracker::edge::ModalitySet& set);
+std::expected<void, core::InputError> ReadModalities(const YamlFields& f, std::vector<std::string>& names);
 // models: [{cao, name, min_distance_m, max_distance_m, sample_step_px, search_range_px,
 // max_iterations, modalities}, ...] of `parent` (absent: empty); with allow_mesh_edges (a
 // target's bands) `cao` may be left out, the edges then derived from the mesh, with

@@ -11,7 +11,7 @@
 
 namespace homing::scenarios {
 
-FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::EdgeTrackResult& r, double track_ms) {
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& r, double track_ms) {
   FrameRecord f;
   f.index = frame.source_index >= 0 ? frame.source_index : k;
   f.t_s = frame.t_s;
@@ -22,9 +22,8 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::
   const bool uncertain = r.uncertain && r.status.state == core::TrackerState::kNormal;
   f.state = uncertain ? "UNCERTAIN" : std::string(core::ToString(r.status.state));
   f.tracked = r.target_found;
-  f.sites = r.sites;
-  f.found = r.found;
-  f.klt_points = r.klt_points;
+  if (const auto* edges = r.ReportOf("edge")) f.sites = edges->candidates, f.found = edges->used;
+  if (const auto* klt = r.ReportOf("klt")) f.klt_points = klt->used;
   f.cMo_est = r.cMo;
   f.cMo_true = frame.cMo_true;
   f.track_ms = track_ms;

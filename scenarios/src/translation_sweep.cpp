@@ -15,7 +15,7 @@
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/run_progress.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -30,9 +30,9 @@ constexpr TableIiEntry kTableIi[] = {
     {"C2", 0.3, 8.1, 7.9}, {"C2", 0.5, 6.0, 5.9}, {"C2", 0.9, 5.8, 5.8}, {"C2", 1.3, 5.4, 6.0},
 };
 
-tracker::edge::EdgeTrackerConfig TrackerFor(const std::string& configuration, const Target& target,
-                                            const TranslationSweepConfig& c) {
-  tracker::edge::EdgeTrackerConfig tc;
+tracker::ModelTrackerConfig TrackerFor(const std::string& configuration, const Target& target,
+                                       const TranslationSweepConfig& c) {
+  tracker::ModelTrackerConfig tc;
   tc.levels = target.Levels(configuration);
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
@@ -56,13 +56,13 @@ struct TrialKind {
   PoseAt pose_at;
   sim::RenderOutput buffers;
 
-  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::edge::EdgeTracker&) {
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, tracker::ModelTracker&) {
     if (k > moving_frames) return std::nullopt;
     const core::SE3 truth = pose_at(k);
     world.Render(k, truth, buffers);
     return AcquiredFrame{buffers.image, 0.0, -1, "", truth, std::nullopt};
   }
-  std::expected<bool, core::Error> Act(int k, tracker::edge::EdgeTracker&, const tracker::edge::EdgeTrackResult& r,
+  std::expected<bool, core::Error> Act(int k, tracker::ModelTracker&, const tracker::TrackResult& r,
                                        const FrameRecord& f) {
     const core::SE3& truth = *f.cMo_true;
     const double err_pct = 100.0 * (r.cMo.translation() - truth.translation()).norm() / distance_m;
@@ -93,7 +93,7 @@ SweepTrial RunTrial(const OpenLoopWorld& world, const TranslationSweepConfig& c,
     const double offset_px = 0.5 * c.travel_px - speed_px * k;
     return core::SE3(cMo0.rotation(), cMo0.translation() + offset_px * m_per_px * dir);
   };
-  auto tracker = tracker::edge::EdgeTracker::Create(TrackerFor(configuration, world.target(), c), cam, &world.scene());
+  auto tracker = tracker::ModelTracker::Create(TrackerFor(configuration, world.target(), c), cam, &world.scene());
   if (!tracker) return trial;
   tracker->Initialize(core::PerturbPose(pose_at(0), c.initial_error, 0));  // every trial the same draw
   trial.followed = true;

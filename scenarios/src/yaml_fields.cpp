@@ -2,6 +2,7 @@
 
 #include "field_ranges.hpp"
 #include "homing/core/atomic_file.hpp"
+#include "homing_try.hpp"
 
 #include <fmt/format.h>
 
@@ -251,6 +252,30 @@ std::vector<std::string> YamlFields::Keys() const {
   if (!node_.IsMap()) return keys;
   for (const auto& kv : node_) keys.push_back(kv.first.as<std::string>());
   return keys;
+}
+
+std::expected<void, core::InputError> YamlFields::AllowOnly(const std::vector<std::string>& allowed) const {
+  if (!node_.IsMap()) return {};
+  for (const auto& kv : node_) {
+    const std::string key = kv.first.as<std::string>();
+    if (std::find(allowed.begin(), allowed.end(), key) == allowed.end()) {
+      std::string list;
+      for (const std::string& a : allowed) list += (list.empty() ? "" : ", ") + a;
+      return std::unexpected(ErrorAt(key, fmt::format("unknown field (expected one of: {})", list), true));
+    }
+  }
+  return {};
+}
+
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, double& value,
+                                                       const Range& range) const {
+  HOMING_TRY(ReadScalar(key, value, "a number"));
+  return CheckRange(key, value, range);
+}
+
+std::expected<void, core::InputError> YamlFields::Read(const std::string& key, int& value, const Range& range) const {
+  HOMING_TRY(ReadScalar(key, value, "an integer"));
+  return CheckRange(key, value, range);
 }
 
 std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_list<const char*> allowed) const {

@@ -18,7 +18,7 @@
 #include "homing/models/cao_io.hpp"
 #include "homing/models/face_mesh.hpp"
 #include "homing/models/ray_scene.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "homing/visp/mb_tracker.hpp"
 
 namespace homing {
@@ -40,9 +40,9 @@ TEST(MbtCubeOracle, PosFileReadsAsViSPReadsIt) {
 // One of homing's configurations on the cube, scored against the oracle frame by frame.
 struct CubeRun {
   const char* name;
-  tracker::edge::ModalitySet modalities;
+  std::vector<std::string> modalities;
   bool anchored = false;  // KLT points keep their detection-time model point (not the default)
-  std::optional<tracker::edge::EdgeTracker> tracker{};
+  std::optional<tracker::ModelTracker> tracker{};
   int tracked = 0;
   double worst_rms = 0.0, sum_rms = 0.0;
   std::vector<double> rms{};
@@ -81,19 +81,19 @@ TEST(MbtCubeOracle, EdgeAndHybridTrackersAgreeWithViSPEdgeKltOnEveryFrame) {
   const auto start = core::ReadPoseFile(kMbt / "cube.0.pos");
   ASSERT_TRUE(start) << start.error().ToString();
 
-  CubeRun runs[] = {{.name = "edge", .modalities = {true, false}},
-                    {.name = "klt", .modalities = {false, true}},
-                    {.name = "edge+klt", .modalities = {true, true}},
-                    {.name = "edge+klt anchored (ViSP's design)", .modalities = {true, true}, .anchored = true}};
+  CubeRun runs[] = {{.name = "edge", .modalities = {"edge"}},
+                    {.name = "klt", .modalities = {"klt"}},
+                    {.name = "edge+klt", .modalities = {"edge", "klt"}},
+                    {.name = "edge+klt anchored (ViSP's design)", .modalities = {"edge", "klt"}, .anchored = true}};
   for (CubeRun& run : runs) {
-    tracker::edge::EdgeTrackerConfig config;
-    tracker::edge::ModelLevel level{"cube", *model, 0.0, 1e9, {}, run.modalities, {}};
+    tracker::ModelTrackerConfig config;
+    tracker::ModelLevel level{"cube", *model, 0.0, 1e9, {}, run.modalities};
     level.params.sample_step_px = 4.0;  // cube.xml's vpMe settings: step 4, range 7
     level.params.search_range_px = 7;
     level.params.max_iterations = 30;
-    if (run.anchored) level.klt.reproject_every_frame = false;
+    if (run.anchored) config.modality_options["klt"]["reproject_every_frame"] = 0;
     config.levels = {level};
-    auto t = tracker::edge::EdgeTracker::Create(config, camera, &*scene);
+    auto t = tracker::ModelTracker::Create(config, camera, &*scene);
     ASSERT_TRUE(t) << t.error();
     t->Initialize(*start);
     run.tracker.emplace(std::move(*t));

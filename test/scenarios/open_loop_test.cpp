@@ -242,7 +242,7 @@ TEST(OpenLoop, SingularFlyAroundWithKltPointsStaysWithinTheBound) {
   auto shipped = Shipped("singular");
   ASSERT_TRUE(shipped);
   OpenLoopConfig c = *shipped;
-  ASSERT_TRUE(c.modalities.edge && c.modalities.klt);
+  ASSERT_EQ(c.modalities, (std::vector<std::string>{"edge", "klt"}));
   c.start_distance_m = c.flyaround_distance_m;
   c.max_frames = 385;  // the fly-around's 378 frames and the final translation's first
   const auto run = RunOpenLoop(c);
@@ -314,7 +314,7 @@ TEST(OpenLoop, ShortNominalThroughACahvorCameraMeetsTheSameTargets) {
 // the targets, with the points in the update.
 TEST(OpenLoop, ShortNominalWithEdgesAndKltPointsMeetsTheTargets) {
   OpenLoopConfig c = ShortNominal();
-  c.modalities = {true, true};
+  c.modalities = {"edge", "klt"};
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
   int with_points = 0;

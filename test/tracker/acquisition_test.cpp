@@ -7,11 +7,18 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/tracker/edge/acquisition.hpp"
+#include "homing/tracker/edge/edge_pyramid_modality.hpp"
 #include "homing/tracker/edge/oriented_chamfer.hpp"
+#include "homing/tracker/edge/presets.hpp"
 #include "satellite_world.hpp"
+#include "track_report.hpp"
 
 namespace homing::tracker::edge {
 namespace {
+
+using test_report::FoundFractionOf;
+using test_report::FoundOf;
+using test_report::SitesOf;
 
 using core::SE3;
 using core::Vec2;
@@ -64,12 +71,12 @@ struct Rendered {
   cv::Mat image = test::RenderSatellite(world, camera, truth, 2);
 };
 
-EdgeTracker MakeTracker(const Rendered& r, double verify_px = 2.5) {
-  EdgeTrackerConfig config;
+ModelTracker MakeTracker(const Rendered& r, double verify_px = 2.5) {
+  ModelTrackerConfig config;
   config.levels =
       PresetC2(models::BuildSatelliteFarModel(r.world.params), models::BuildSatelliteNearModel(r.world.params));
-  config.verify_start_max_chamfer_px = verify_px;
-  return std::move(*EdgeTracker::Create(config, r.camera, &r.world.scene));
+  config.modality_options["edge"]["verify_start_max_chamfer_px"] = verify_px;
+  return std::move(*ModelTracker::Create(config, r.camera, &r.world.scene));
 }
 
 bool WithinNominal(const SE3& est, const SE3& truth) {
@@ -84,7 +91,7 @@ TEST(Acquisition, CoarsePriorsAcquireToTheNominalAccuracy) {
   const Rendered r;
   const core::CoarsePrior prior{.range_pct = 20, .attitude_deg = 30, .anywhere_in_image = true, .seed = 5};
   for (std::uint64_t draw = 0; draw < 4; ++draw) {
-    EdgeTracker tracker = MakeTracker(r);
+    ModelTracker tracker = MakeTracker(r);
     const SE3 start = core::DrawCoarsePrior(r.truth, r.camera, prior, draw);
     const AcquisitionResult a = Acquire(tracker, r.image, start);
     EXPECT_TRUE(a.acquired) << "draw " << draw << " fit " << a.score_px;
@@ -102,10 +109,10 @@ TEST(Acquisition, StartCheckTurnsAWrongLockIntoLostNotNormal) {
   int wrong_and_normal_without = 0;
   for (std::uint64_t draw = 0; draw < 6; ++draw) {
     for (const double verify : {2.5, 0.0}) {
-      EdgeTracker tracker = MakeTracker(r, verify);
+      ModelTracker tracker = MakeTracker(r, verify);
       tracker.Initialize(core::PerturbPose(r.truth, error, draw));
       for (int k = 0; k < 4; ++k) {
-        const EdgeTrackResult t = tracker.Track(r.image);
+        const TrackResult t = tracker.Track(r.image);
         const bool wrong = !WithinNominal(t.cMo, r.truth);
         const bool normal = t.status.state == core::TrackerState::kNormal;
         if (verify > 0) {

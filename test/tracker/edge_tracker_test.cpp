@@ -14,12 +14,19 @@
 #include "homing/core/so3.hpp"
 #include "homing/models/satellite.hpp"
 #include "homing/sim/renderer.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/edge/edge_pyramid_modality.hpp"
 #include "homing/tracker/edge/moving_edge.hpp"
+#include "homing/tracker/edge/presets.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "satellite_world.hpp"
+#include "track_report.hpp"
 
 namespace homing::tracker::edge {
 namespace {
+
+using test_report::FoundFractionOf;
+using test_report::FoundOf;
+using test_report::SitesOf;
 
 using core::SE3;
 using core::Vec2;
@@ -95,19 +102,19 @@ models::LineModel CubeModel(double side) {  // like ViSP's mbt/cube.cao
 
 struct PoseRecovery {
   core::PoseError error;
-  EdgeTrackResult result;
+  TrackResult result;
 };
 
 PoseRecovery Recover(const models::RayScene& scene, const models::LineModel& model, const SE3& truth,
                      const cv::Mat& image, double sample_step_px = 5.0) {
-  EdgeTrackerConfig config;
+  ModelTrackerConfig config;
   config.levels = PresetC1(model);
   config.levels[0].params.sample_step_px = sample_step_px;
-  auto tracker = EdgeTracker::Create(config, Camera(), &scene);
+  auto tracker = ModelTracker::Create(config, Camera(), &scene);
   EXPECT_TRUE(tracker) << tracker.error();
   const SE3 start = SE3::Exp((core::Twist() << 0.002, -0.0015, 0.004, 0.004, -0.003, 0.005).finished()) * truth;
   tracker->Initialize(start);
-  EdgeTrackResult r;
+  TrackResult r;
   for (int frame = 0; frame < 3; ++frame) r = tracker->Track(image);
   return {core::PoseDifference(r.cMo, truth), r};
 }
@@ -182,7 +189,7 @@ TEST(EdgeModality, VisibilityAgreesWithTheRenderedRangeImage) {
   EXPECT_GE(agree_hidden, 0.97 * hidden);
 }
 
-TEST(EdgeTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
+TEST(ModelTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
   auto scene = models::RayScene::Create();
   ASSERT_TRUE(scene->AddObject(std::make_shared<const models::TriangleMesh>(models::BuildCubeMesh(0.084)), SE3()));
   scene->Commit();
@@ -199,7 +206,7 @@ TEST(EdgeTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
   // Sites every 2 px: this checks the update itself, not C1's sampling density.
   const PoseRecovery p = Recover(*scene, CubeModel(0.084), truth, image, 2.0);
   std::printf("cube pose recovery: %.4f mm, %.4f deg, %d/%d sites, residual %.3f px\n", p.error.translation_m * 1e3,
-              p.error.rotation_rad * 180 / M_PI, p.result.found, p.result.sites, p.result.residual_rms_px);
+              p.error.rotation_rad * 180 / M_PI, FoundOf(p.result), SitesOf(p.result), p.result.residual_rms_px);
   ASSERT_TRUE(p.result.target_found);
   EXPECT_LT(p.error.translation_m, 1e-4);
   EXPECT_LT(p.error.rotation_rad * 180 / M_PI, 0.01);
@@ -209,24 +216,24 @@ TEST(EdgeTracker, RecoversAPerturbedPoseOnANoiseFreeRenderOfAnExactModel) {
   EXPECT_LT(p.error.translation_m, 5.0 * sigma_t);
 }
 
-TEST(EdgeTracker, RecoversAPerturbedPoseOnTheMockup) {
+TEST(ModelTracker, RecoversAPerturbedPoseOnTheMockup) {
   // The detailed line model ignores the panels' 1.2 mm thickness and the MLI's glints:
   // the error is that of a real simplified model, reported here.
   const World w = MakeWorld();
   const SE3 truth = CameraLookingAt(Vec3(0.05, -0.08, 0.5), Vec3(0, 0, 0.02));
   const PoseRecovery p = Recover(w.scene, models::BuildSatelliteDetailedModel(w.params), truth, Render(w, truth));
   std::printf("mock-up pose recovery: %.4f mm, %.4f deg, %d/%d sites, residual %.3f px\n", p.error.translation_m * 1e3,
-              p.error.rotation_rad * 180 / M_PI, p.result.found, p.result.sites, p.result.residual_rms_px);
+              p.error.rotation_rad * 180 / M_PI, FoundOf(p.result), SitesOf(p.result), p.result.residual_rms_px);
   ASSERT_TRUE(p.result.target_found);
   EXPECT_LT(p.error.translation_m / truth.translation().norm(), 0.0004);  // 0.04 % of the distance
   EXPECT_LT(p.error.rotation_rad * 180 / M_PI, 0.1);
 }
 
-TEST(EdgeTracker, SwitchesModelsByDistanceWithHysteresis) {
+TEST(ModelTracker, SwitchesModelsByDistanceWithHysteresis) {
   const World w = MakeWorld();
-  EdgeTrackerConfig config;
+  ModelTrackerConfig config;
   config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
-  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  auto tracker = ModelTracker::Create(config, Camera(), &w.scene);
   ASSERT_TRUE(tracker);
   // Bands: far [0.43, inf), near [0, 0.43); hysteresis 0.02 m: far is left below 0.41 m and
   // near at 0.45 m and above.
@@ -235,9 +242,9 @@ TEST(EdgeTracker, SwitchesModelsByDistanceWithHysteresis) {
   auto pose_at = [&](double d) { return CameraLookingAt(Vec3(0.02, -0.03, 0.0) + Vec3(0, 0, d), Vec3(0, 0, 0)); };
   tracker->Initialize(pose_at(0.48));
   for (int i = 0; i < 11; ++i) {
-    const EdgeTrackResult r = tracker->Track(Render(w, pose_at(distances[i]), 2));
+    const TrackResult r = tracker->Track(Render(w, pose_at(distances[i]), 2));
     std::printf("frame %d d=%.3f model=%s found=%d/%d frac=%.2f res=%.3f err=%.3f mm\n", i, distances[i],
-                r.model.c_str(), r.found, r.sites, r.found_fraction, r.residual_rms_px,
+                r.model.c_str(), FoundOf(r), SitesOf(r), FoundFractionOf(r), r.residual_rms_px,
                 1e3 * core::PoseDifference(r.cMo, pose_at(distances[i])).translation_m);
     EXPECT_TRUE(r.target_found) << "frame " << i;
     // The level is chosen from the pose at the start of the frame (the previous estimate).
@@ -250,23 +257,25 @@ TEST(EdgeTracker, SwitchesModelsByDistanceWithHysteresis) {
 // Seed 004 Table II's situation: the target jumps 24 px in the image between two frames,
 // four times C2's far range R = 6. Full resolution alone cannot follow; the coarse-to-
 // fine search can, and the constant-velocity prediction then carries a steady motion.
-TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
+TEST(ModelTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
   const World w = MakeWorld();
   const SE3 truth = CameraLookingAt(Vec3(0.0, 0.0, 0.9), Vec3(0, 0, 0));
   const double m_per_px = 0.9 / Camera().fx;
   auto shifted = [&](double px) { return SE3(truth.rotation(), truth.translation() + Vec3(px * m_per_px, 0, 0)); };
   const cv::Mat image = Render(w, truth, 2);
   for (const int levels : {0, 2}) {
-    EdgeTrackerConfig config;
+    ModelTrackerConfig config;
     config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
     config.pyramid_levels = levels;
-    config.acquisition_pyramid_levels = 0;  // the per-frame search, not the first frame's from a prior
-    auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+    config.modality_options["edge"]["acquisition_pyramid_levels"] =
+        0;  // the per-frame search, not the first frame's from a prior
+    auto tracker = ModelTracker::Create(config, Camera(), &w.scene);
     ASSERT_TRUE(tracker);
     tracker->Initialize(shifted(24.0));  // the previous frame's pose: 24 px to the side
-    const EdgeTrackResult r = tracker->Track(image);
+    const TrackResult r = tracker->Track(image);
     const double err_px = (r.cMo.translation() - truth.translation()).head<2>().norm() / m_per_px;  // lateral
-    std::printf("pyramid levels %d: error after one frame %.2f px (found %d/%d)\n", levels, err_px, r.found, r.sites);
+    std::printf("pyramid levels %d: error after one frame %.2f px (found %d/%d)\n", levels, err_px, FoundOf(r),
+                SitesOf(r));
     if (levels == 0) {
       EXPECT_GT(err_px, 5.0);
     } else {
@@ -276,17 +285,17 @@ TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
   }
   // Constant velocity: a 20 px first step, then a steady 30 px/frame (beyond what the
   // pyramid alone covers) that the prediction carries.
-  EdgeTrackerConfig config;
+  ModelTrackerConfig config;
   config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
   config.pyramid_levels = 2;
   config.constant_velocity = true;
-  config.acquisition_pyramid_levels = 0;
-  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  config.modality_options["edge"]["acquisition_pyramid_levels"] = 0;
+  auto tracker = ModelTracker::Create(config, Camera(), &w.scene);
   ASSERT_TRUE(tracker);
   tracker->Initialize(shifted(-50.0));
   for (int k = -1; k <= 2; ++k) {
     const SE3 pose = shifted(30.0 * k);
-    const EdgeTrackResult r = tracker->Track(Render(w, pose, 1));
+    const TrackResult r = tracker->Track(Render(w, pose, 1));
     EXPECT_TRUE(r.target_found) << k;
     EXPECT_LT((r.cMo.translation() - pose.translation()).head<2>().norm() / m_per_px, 0.5) << k;
   }
@@ -295,21 +304,21 @@ TEST(EdgeTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
 // The first frame's search from an uncertain prior (issue 12): from 2 % / 3 deg off the
 // truth in ten random directions at 1.2 m, the first frame lands within the nominal
 // accuracy every time; without it (the per-frame search only) some starts stay off.
-TEST(EdgeTracker, FirstFrameSearchPullsInATwoPercentThreeDegreePrior) {
+TEST(ModelTracker, FirstFrameSearchPullsInATwoPercentThreeDegreePrior) {
   const World w = MakeWorld();
   const SE3 truth = CameraLookingAt(Vec3(0.3, 0.1, 1.15), Vec3(0, 0, 0));
   const cv::Mat image = Render(w, truth, 2);
   const core::InitialPoseError error{.translation_pct = 2.0, .rotation_deg = 3.0, .seed = 7};
   int off_without = 0;
   for (const int acquisition : {2, 0}) {
-    EdgeTrackerConfig config;
+    ModelTrackerConfig config;
     config.levels = PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
-    config.acquisition_pyramid_levels = acquisition;
+    config.modality_options["edge"]["acquisition_pyramid_levels"] = acquisition;
     for (std::uint64_t draw = 0; draw < 10; ++draw) {
-      auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+      auto tracker = ModelTracker::Create(config, Camera(), &w.scene);
       ASSERT_TRUE(tracker);
       tracker->Initialize(core::PerturbPose(truth, error, draw));
-      const EdgeTrackResult r = tracker->Track(image);
+      const TrackResult r = tracker->Track(image);
       const Vec3 dt_pct = 100.0 * (r.cMo.translation() - truth.translation()) / truth.translation().norm();
       const double rot_deg = core::LogSO3(r.cMo.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
       const bool within = r.target_found && std::abs(dt_pct.x()) < 0.04 && std::abs(dt_pct.y()) < 0.04 &&
@@ -326,11 +335,11 @@ TEST(EdgeTracker, FirstFrameSearchPullsInATwoPercentThreeDegreePrior) {
 
 // Re-initialisation from 2D-3D correspondences after a loss: eight mock-up corners
 // clicked with 0.5 px of noise give a start pose the edge tracker then refines.
-TEST(EdgeTracker, ReinitialisesFromCorrespondencesBySolvePnP) {
+TEST(ModelTracker, ReinitialisesFromCorrespondencesBySolvePnP) {
   const World w = MakeWorld();
-  EdgeTrackerConfig config;
+  ModelTrackerConfig config;
   config.levels = PresetC1(models::BuildSatelliteDetailedModel(w.params));
-  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  auto tracker = ModelTracker::Create(config, Camera(), &w.scene);
   ASSERT_TRUE(tracker);
   const SE3 truth = CameraLookingAt(Vec3(0.1, -0.06, 0.55), Vec3(0, 0, 0));
   const models::LineModel detailed = models::BuildSatelliteDetailedModel(w.params);
@@ -350,7 +359,7 @@ TEST(EdgeTracker, ReinitialisesFromCorrespondencesBySolvePnP) {
   const auto e0 = core::PoseDifference(*start, truth);
   std::printf("solvePnP start: %.2f mm, %.3f deg\n", e0.translation_m * 1e3, e0.rotation_rad * 180 / M_PI);
   EXPECT_LT(e0.translation_m, 0.01);
-  const EdgeTrackResult r = tracker->Track(Render(w, truth));
+  const TrackResult r = tracker->Track(Render(w, truth));
   ASSERT_TRUE(r.target_found);
   const auto e1 = core::PoseDifference(r.cMo, truth);
   std::printf("after one frame: %.3f mm, %.3f deg\n", e1.translation_m * 1e3, e1.rotation_rad * 180 / M_PI);
@@ -365,18 +374,18 @@ TEST(EdgeTracker, ReinitialisesFromCorrespondencesBySolvePnP) {
   EXPECT_FALSE(tracker->InitializeFromCorrespondences(points, wrong));  // mismatched clicks: large reprojection error
 }
 
-TEST(EdgeTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {
+TEST(ModelTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {
   const World w = MakeWorld();
-  EdgeTrackerConfig config;
+  ModelTrackerConfig config;
   config.levels = PresetC1(models::BuildSatelliteDetailedModel(w.params));
-  auto tracker = EdgeTracker::Create(config, Camera(), &w.scene);
+  auto tracker = ModelTracker::Create(config, Camera(), &w.scene);
   ASSERT_TRUE(tracker);
   const SE3 truth = CameraLookingAt(Vec3(0.0, -0.05, 0.6), Vec3(0, 0, 0));
   tracker->Initialize(truth);
   const cv::Mat black(480, 640, CV_8U, cv::Scalar(0));
   EXPECT_EQ(tracker->Track(black).status.state, core::TrackerState::kLost);
   EXPECT_EQ(tracker->Track(black).status.state, core::TrackerState::kLost);
-  const EdgeTrackResult failed = tracker->Track(black);
+  const TrackResult failed = tracker->Track(black);
   EXPECT_EQ(failed.status.state, core::TrackerState::kFailed);
   EXPECT_FALSE(failed.target_found);
   EXPECT_TRUE(failed.cMo.IsApprox(truth));  // the last good pose is kept
@@ -391,9 +400,9 @@ TEST(EdgeTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {
   EXPECT_EQ(tracker->Track(Render(w, truth, 1)).status.state, core::TrackerState::kLost);
   // The target far outside the view: no sites.
   tracker->Initialize(SE3(R, Vec3(5.0, 0, 1)));
-  const EdgeTrackResult away = tracker->Track(Render(w, truth, 1));
+  const TrackResult away = tracker->Track(Render(w, truth, 1));
   EXPECT_FALSE(away.target_found);
-  EXPECT_EQ(away.sites, 0);
+  EXPECT_EQ(SitesOf(away), 0);
 }
 
 }  // namespace

@@ -102,7 +102,7 @@ TEST(KltModality, TracksTheTrueMotionAndRecoversThePose) {
   ASSERT_GT(errors.size(), 40u);
   std::nth_element(errors.begin(), errors.begin() + errors.size() / 2, errors.end());
   const double median = errors[errors.size() / 2];
-  Modality* const one[] = {&m};
+  const ResidualBlock* const one[] = {&m};
   const PoseSolution s = OptimizePose(one, cMo0, {.max_iterations = 20, .convergence_px = 1e-4});
   const auto e = core::PoseDifference(s.cMo, cMo1);
   // The rotation error against the optimizer's own covariance (3 sigma of its worst axis).
@@ -117,19 +117,16 @@ TEST(KltModality, TracksTheTrueMotionAndRecoversThePose) {
   EXPECT_LT(e.rotation_rad, 3.0 * sigma_rad);
 }
 
-// A modality whose Jacobian is not finite: the optimizer reports a failure.
-class BrokenModality final : public Modality {
+// A residual block whose Jacobian is not finite: the optimizer reports a failure.
+class BrokenModality final : public ResidualBlock {
  public:
   std::string_view Name() const override { return "broken"; }
-  void ComputeCorrespondences(const cv::Mat&, const SE3&) override {}
   void Linearize(const SE3&, Eigen::VectorXd& r, PoseJacobian& J) const override {
     r = Eigen::VectorXd::Ones(12);
     J = PoseJacobian::Constant(12, 6, std::numeric_limits<double>::infinity());
   }
   const core::MEstimatorParams& Estimator() const override { return estimator_; }
   double StandardDeviation() const override { return 1.0; }
-  void EndFrame(const cv::Mat&, const SE3&) override {}
-  void Reset() override {}
   int CorrespondenceCount() const override { return 12; }
 
  private:
@@ -138,7 +135,7 @@ class BrokenModality final : public Modality {
 
 TEST(PoseOptimizer, ANonFiniteJacobianIsNeverConverged) {
   BrokenModality broken;
-  Modality* const one[] = {&broken};
+  const ResidualBlock* const one[] = {&broken};
   const SE3 cMo(core::Mat3::Identity(), Vec3(0, 0, 1));
   const PoseSolution s = OptimizePose(one, cMo, {});
   EXPECT_FALSE(s.converged);

@@ -11,11 +11,18 @@
 #include "homing/models/mesh_edges.hpp"
 #include "homing/models/mesh_primitives.hpp"
 #include "homing/sim/renderer.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/edge/edge_pyramid_modality.hpp"
+#include "homing/tracker/edge/presets.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "satellite_world.hpp"
+#include "track_report.hpp"
 
 namespace homing::tracker::edge {
 namespace {
+
+using test_report::FoundFractionOf;
+using test_report::FoundOf;
+using test_report::SitesOf;
 
 using core::SE3;
 using core::Vec3;
@@ -66,7 +73,7 @@ models::TriangleMesh Tank() {
 
 struct Recovered {
   core::PoseError error;
-  EdgeTrackResult result;
+  TrackResult result;
   int contour_sites = 0, contour_found = 0;
   double contour_residual_rms_px = 0.0;  // found contour sites' distance to their projection
 };
@@ -92,10 +99,10 @@ Recovered RecoverTank(bool contour_edges) {
   creases.contour_edges = contour_edges;
   const models::DetailParams detail{.focal_px = 880, .distance_m = 0.33, .min_length_px = 4, .min_separation_px = 6};
   const models::LineModel model = models::PruneForDistance(models::CreaseEdges(*mesh, creases), detail);
-  EdgeTrackerConfig config;
+  ModelTrackerConfig config;
   config.levels = PresetC1(model);
   config.levels[0].params.sample_step_px = 5.0;
-  auto tracker = EdgeTracker::Create(config, camera, &*scene);
+  auto tracker = ModelTracker::Create(config, camera, &*scene);
   EXPECT_TRUE(tracker) << tracker.error();
   tracker->Initialize(SE3::Exp((core::Twist() << 0.002, -0.0015, 0.003, 0.004, -0.003, 0.005).finished()) * truth);
   Recovered out;
@@ -104,7 +111,7 @@ Recovered RecoverTank(bool contour_edges) {
   // Features are numbered lines, face edges (none here), circles, then contour edges.
   const int first_contour = static_cast<int>(model.lines.size() + model.circles.size());
   double sum2 = 0.0;
-  for (const EdgeSite& s : tracker->modality(0).sites()) {
+  for (const EdgeSite& s : (*EdgesOf(tracker->modalities(0))).sites()) {
     if (s.feature < first_contour) continue;
     ++out.contour_sites;
     if (!s.found) continue;
@@ -125,7 +132,7 @@ Recovered RecoverTank(bool contour_edges) {
 TEST(Silhouette, ASmoothBodysOutlineIsTrackedAtThePredictedPose) {
   const Recovered r = RecoverTank(true);
   std::printf("tank with contours: %.4f mm, %.4f deg, %d/%d sites, contour %d/%d, %.3f px rms\n",
-              r.error.translation_m * 1e3, r.error.rotation_rad * 180 / M_PI, r.result.found, r.result.sites,
+              r.error.translation_m * 1e3, r.error.rotation_rad * 180 / M_PI, FoundOf(r.result), SitesOf(r.result),
               r.contour_found, r.contour_sites, r.contour_residual_rms_px);
   ASSERT_TRUE(r.result.target_found);
   EXPECT_GT(r.contour_sites, 80);
@@ -136,11 +143,11 @@ TEST(Silhouette, ASmoothBodysOutlineIsTrackedAtThePredictedPose) {
   EXPECT_FALSE(r.result.uncertain);
   const Recovered without = RecoverTank(false);
   std::printf("tank without contour edges: %.4f mm, %.4f deg, %d/%d sites, uncertain %d\n",
-              without.error.translation_m * 1e3, without.error.rotation_rad * 180 / M_PI, without.result.found,
-              without.result.sites, int(without.result.uncertain));
+              without.error.translation_m * 1e3, without.error.rotation_rad * 180 / M_PI, FoundOf(without.result),
+              SitesOf(without.result), int(without.result.uncertain));
   EXPECT_EQ(without.contour_sites, 0);
   EXPECT_TRUE(without.result.uncertain);  // its covariance does not vouch for 1 % / 2 deg: not NORMAL
-  EXPECT_LT(without.result.sites, r.result.sites - 80);
+  EXPECT_LT(SitesOf(without.result), SitesOf(r.result) - 80);
 }
 
 }  // namespace

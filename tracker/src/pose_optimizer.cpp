@@ -11,7 +11,7 @@ namespace {
 // The stacked modalities as a core::LeastSquaresProblem on SE(3).
 struct PoseProblem {
   using State = core::SE3;
-  std::span<Modality* const> modalities;
+  std::span<const ResidualBlock* const> modalities;
   Eigen::Matrix<bool, 6, 1> free_dof;
   // Each modality's row count in the last Evaluate: the weights follow the rows the
   // modalities really returned, not what CorrespondenceCount() promised.
@@ -59,11 +59,11 @@ struct PoseProblem {
 
 }  // namespace
 
-PoseSolution OptimizePose(std::span<Modality* const> modalities, const core::SE3& cMo,
+PoseSolution OptimizePose(std::span<const ResidualBlock* const> modalities, const core::SE3& cMo,
                           const PoseOptimizerOptions& options) {
   PoseSolution out;
   out.cMo = cMo;
-  for (const Modality* m : modalities) out.used_residuals += m->CorrespondenceCount();
+  for (const ResidualBlock* m : modalities) out.used_residuals += m->CorrespondenceCount();
   if (out.used_residuals < 6) return out;
   core::IrlsOptions irls;
   irls.max_iterations = options.max_iterations;

@@ -7,7 +7,8 @@
 #include "homing/models/satellite.hpp"
 #include "homing/models/space_scaling.hpp"
 #include "homing/sim/renderer.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/edge/presets.hpp"
+#include "homing/tracker/model_tracker.hpp"
 
 int main() {
   using namespace homing;
@@ -21,10 +22,10 @@ int main() {
   light.ambient = 0.03;
   light.suns.push_back({core::Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
   const cv::Mat image = sim::Renderer(camera).Render(*scene, cMo.Inverse(), light, sim::SensorModel{}).image;
-  tracker::edge::EdgeTrackerConfig config;
+  tracker::ModelTrackerConfig config;
   config.levels =
       tracker::edge::PresetC2(models::BuildSatelliteFarModel(params), models::BuildSatelliteNearModel(params));
-  auto tracker = tracker::edge::EdgeTracker::Create(config, camera, &*scene);
+  auto tracker = tracker::ModelTracker::Create(config, camera, &*scene);
   if (!tracker) return std::fprintf(stderr, "tracker: %s\n", tracker.error().c_str()), 2;
   tracker->Initialize(core::SE3(cMo.rotation(), cMo.translation() + core::Vec3(0.002, -0.001, 0.0)));
   int found = 0;

@@ -80,14 +80,14 @@ bool Distinct(const SE3& a, const std::vector<Hypothesis>& chosen) {
   return true;
 }
 
-const ModelLevel& LevelAt(const EdgeTrackerConfig& config, double distance_m) {
+const ModelLevel& LevelAt(const ModelTrackerConfig& config, double distance_m) {
   for (const ModelLevel& l : config.levels)
     if (distance_m >= l.min_distance_m && distance_m < l.max_distance_m) return l;
   return config.levels.front();
 }
 
 // Every hypothesis scored, the best `refine_rounds refine_best` distinct ones kept, best first.
-std::vector<Hypothesis> BestHypotheses(const EdgeTracker& tracker, const OrientedChamfer& chamfer, const SE3& prior,
+std::vector<Hypothesis> BestHypotheses(const ModelTracker& tracker, const OrientedChamfer& chamfer, const SE3& prior,
                                        const Vec3& bearing, const AcquisitionParams& p, int& scored) {
   const double range0 = prior.translation().norm();
   const ModelLevel& level = LevelAt(tracker.config(), range0);
@@ -117,8 +117,12 @@ std::vector<Hypothesis> BestHypotheses(const EdgeTracker& tracker, const Oriente
   return best;
 }
 
-double FitScore(const EdgeTracker& tracker, const OrientedChamfer& chamfer, const EdgeTrackResult& r) {
-  return chamfer.Score(tracker.modality(r.level).SampleVisibleEdges(r.cMo, kFitStepPx));
+// The band's own moving edges (their visibility state), for scoring a tracked pose.
+const EdgeModality* BandEdges(const ModelTracker& tracker, int level) { return EdgesOf(tracker.modalities(level)); }
+
+double FitScore(const ModelTracker& tracker, const OrientedChamfer& chamfer, const TrackResult& r) {
+  const EdgeModality* edges = BandEdges(tracker, r.level);
+  return edges != nullptr ? chamfer.Score(edges->SampleVisibleEdges(r.cMo, kFitStepPx)) : 1e300;
 }
 
 }  // namespace
@@ -136,7 +140,7 @@ std::optional<Vec2> BrightCentroid(const cv::Mat& gray) {
   return Vec2(m.m10 / m.m00, m.m01 / m.m00);
 }
 
-AcquisitionResult Acquire(EdgeTracker& tracker, const cv::Mat& image, const SE3& prior, const AcquisitionParams& p) {
+AcquisitionResult Acquire(ModelTracker& tracker, const cv::Mat& image, const SE3& prior, const AcquisitionParams& p) {
   AcquisitionResult out;
   const OrientedChamfer chamfer(image, p.chamfer);
   Vec3 bearing = prior.translation().normalized();
@@ -151,7 +155,7 @@ AcquisitionResult Acquire(EdgeTracker& tracker, const cv::Mat& image, const SE3&
     if (i > 0 && static_cast<int>(i) % p.refine_best == 0 && best_fit <= p.acquired_max_score_px) break;
     const Hypothesis& h = best[i];
     tracker.Initialize(h.cMo, false);  // scored here, by the same fit
-    const EdgeTrackResult r = tracker.Track(image);
+    const TrackResult r = tracker.Track(image);
     if (!r.target_found) continue;
     const double fit = FitScore(tracker, chamfer, r);
     if (fit < best_fit) best_fit = fit, chosen = r.cMo;
@@ -159,7 +163,9 @@ AcquisitionResult Acquire(EdgeTracker& tracker, const cv::Mat& image, const SE3&
   tracker.Initialize(chosen);
   out.track = tracker.Track(image);
   out.cMo = out.track.cMo;
-  const std::vector<EdgeSite> sites = tracker.modality(out.track.level).SampleVisibleEdges(out.cMo, kFitStepPx);
+  const EdgeModality* edges = BandEdges(tracker, out.track.level);
+  if (edges == nullptr) return out;  // a band without moving edges cannot be scored: not acquired
+  const std::vector<EdgeSite> sites = edges->SampleVisibleEdges(out.cMo, kFitStepPx);
   out.score_px = chamfer.Score(sites);
   out.coverage = chamfer.Coverage(sites, 2.0);
   out.acquired = out.track.target_found && out.score_px <= p.acquired_max_score_px;

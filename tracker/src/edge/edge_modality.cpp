@@ -240,6 +240,16 @@ int EdgeModality::found_count() const {
   return n;
 }
 
+ModalityReport EdgeModality::Report() const {
+  ModalityReport r{.name = "edge",
+                   .candidates = static_cast<int>(sites_.size()),
+                   .used = found_count(),
+                   .found_fraction = FoundFraction()};
+  r.enough = r.found_fraction >= params_.min_valid_fraction;
+  r.anchors_pose = true;
+  return r;
+}
+
 double EdgeModality::FoundFraction() const { return sites_.empty() ? 0.0 : double(found_count()) / sites_.size(); }
 
 }  // namespace homing::tracker::edge

@@ -22,24 +22,10 @@ cv::Mat To8Bit(const cv::Mat& image) {
 }  // namespace
 
 std::expected<void, std::string> KltParams::Validate() const {
-  if (max_points < 1) return std::unexpected(fmt::format("max_points must be >= 1 (got {})", max_points));
-  if (!(quality > 0.0 && quality < 1.0))
-    return std::unexpected(fmt::format("quality must be in (0, 1) (got {})", quality));
-  if (!(min_distance_px >= 1.0))
-    return std::unexpected(fmt::format("min_distance_px must be >= 1 (got {})", min_distance_px));
-  if (window_px < 3 || window_px % 2 == 0 || window_px > 101)
-    return std::unexpected(fmt::format("window_px must be odd, in [3, 101] (got {})", window_px));
-  if (pyramid_levels < 0 || pyramid_levels > 6)
-    return std::unexpected(fmt::format("pyramid_levels must be in [0, 6] (got {})", pyramid_levels));
-  if (mask_border_px < 0 || mask_border_px > 100)
-    return std::unexpected(fmt::format("mask_border_px must be in [0, 100] (got {})", mask_border_px));
-  if (!(redetect_fraction >= 0.0 && redetect_fraction <= 1.0))
-    return std::unexpected(fmt::format("redetect_fraction must be in [0, 1] (got {})", redetect_fraction));
-  if (!(max_residual_px > 0.0))
-    return std::unexpected(fmt::format("max_residual_px must be > 0 (got {})", max_residual_px));
-  if (!(forward_backward_px > 0.0))
-    return std::unexpected(fmt::format("forward_backward_px must be > 0 (got {})", forward_backward_px));
-  if (!(sigma_px > 0.0)) return std::unexpected(fmt::format("sigma_px must be > 0 (got {})", sigma_px));
+  // The ranges are declared once, with the fields (KltFields, klt_entry.cpp).
+  if (auto ok = KltFields().CheckValues(*this); !ok)
+    return std::unexpected(ok.error().field + " " + ok.error().message);
+  if (window_px % 2 == 0) return std::unexpected(fmt::format("window_px must be odd (got {})", window_px));
   return estimator.Validate();
 }
 
@@ -122,6 +108,13 @@ void KltModality::EndFrame(const cv::Mat& image, const core::SE3& cMo) {
   }
   if (points_.size() < params_.redetect_fraction * detected_ || detected_ == 0) Detect(current, cMo);
   previous_ = current.clone();
+}
+
+ModalityReport KltModality::Report() const {
+  ModalityReport r{.name = "klt", .candidates = detected_, .used = static_cast<int>(tracked_.size())};
+  r.found_fraction = detected_ > 0 ? double(r.used) / detected_ : 0.0;
+  r.enough = r.used >= 6;  // six residual pairs over-determine the six DOF
+  return r;
 }
 
 std::optional<core::Vec3> KltModality::BackProject(const core::Vec2& pixel, const core::SE3& oMc,

@@ -326,7 +326,7 @@ VoUpdate UpdateVisualOdometry(const VoKeyframe& previous, const StereoFrame& cur
       for (int i : inliers) used.push_back(matches[i]);
       StereoMotionModality modality(previous.cams, {current.left_cam, current.right_cam}, std::move(used),
                                     params.pixel_sigma_px, params.estimator);
-      Modality* m[] = {&modality};
+      const ResidualBlock* const m[] = {&modality};
       // Converged when a step moves the residuals' rms by under 1e-3 (of a sigma): 4-6
       // iterations from the least-squares fit.
       const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-3});

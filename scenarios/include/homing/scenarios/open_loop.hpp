@@ -54,8 +54,10 @@ struct OpenLoopConfig {
   std::optional<core::CoarsePrior> coarse_prior;
   bool constant_velocity = false;  // the tracker's large-motion options (off: seed 004)
   int pyramid_levels = 0;
-  tracker::edge::ModalitySet modalities;  // of every level: edges, KLT points or both
-  tracker::klt::KltParams klt;
+  // The modalities of the built-in target's bands (registry names), and each modality's
+  // fields by name (`tracker.<name>`), for every band.
+  std::vector<std::string> modalities{"edge"};
+  std::map<std::string, core::OptionValues, std::less<>> modality_options;
   std::filesystem::path camera_file;  // any camera file (pinhole, CAHVOR, ...); empty: the lab pinhole
   ImperfectCamera imperfect_camera;   // lens distortion, blur, the tracker's calibration error
 

@@ -15,7 +15,8 @@
 
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
-#include "homing/tracker/edge/edge_modality.hpp"
+#include "homing/tracker/edge/edge_pyramid_modality.hpp"
+#include "homing/tracker/model_tracker.hpp"
 
 namespace homing::scenarios {
 
@@ -29,8 +30,9 @@ void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, co
 void DrawSites(cv::Mat& bgr, const std::vector<tracker::edge::EdgeSite>& sites);
 // A line of text at the top left (frame time, model, state).
 void DrawCaption(cv::Mat& bgr, const std::string& text);
-// The camera image with the tracked model at the result's pose, its sites and a caption.
-cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::edge::EdgeModality& modality, const core::SE3& cMo,
+// The camera image with the band's model at the pose, its edge sites (where the band
+// has the edge modality) and a caption.
+cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::ModelTracker& tracker, int level, const core::SE3& cMo,
                          const std::string& caption);
 
 class OverlayVideo {

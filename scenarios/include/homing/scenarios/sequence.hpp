@@ -19,7 +19,7 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
-#include "homing/tracker/edge/edge_params.hpp"
+#include "homing/tracker/model_level.hpp"
 
 namespace homing::scenarios {
 
@@ -27,10 +27,10 @@ struct SequenceModel {
   std::filesystem::path cao;  // empty in a target's band: the edges are derived from its mesh (issue 12)
   std::string name;           // default: the file's stem
   double min_distance_m = 0.0, max_distance_m = 1e9;
-  double sample_step_px = 5.0;            // S
-  int search_range_px = 6;                // R
-  int max_iterations = 30;                // K
-  tracker::edge::ModalitySet modalities;  // modalities: [edge, klt]
+  double sample_step_px = 5.0;                  // S
+  int search_range_px = 6;                      // R
+  int max_iterations = 30;                      // K
+  std::vector<std::string> modalities{"edge"};  // modalities: [edge, klt] (registry names)
   // A band without .cao: crease edges above crease_deg, the detail for detail_distance_m
   // (0: the band's far end, or twice its near end when open), shorter than min_edge_px dropped.
   double crease_deg = 30.0;

@@ -17,7 +17,7 @@
 #include "homing/models/ray_scene.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/tracker/edge/acquisition.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 
 namespace homing::scenarios {
 
@@ -59,7 +59,7 @@ struct StartMonteCarlo {
 // tracker built from `tracker_config`, the camera and the visibility scene.
 std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteCarloConfig& config,
                                                                const std::vector<AcquiredFrame>& frames,
-                                                               const tracker::edge::EdgeTrackerConfig& tracker_config,
+                                                               const tracker::ModelTrackerConfig& tracker_config,
                                                                const core::Camera& camera,
                                                                const models::RayScene* scene);
 

@@ -16,7 +16,7 @@
 #include "homing/core/se3.hpp"
 #include "homing/models/mesh.hpp"
 #include "homing/scenarios/sequence.hpp"
-#include "homing/tracker/edge/edge_params.hpp"
+#include "homing/tracker/model_level.hpp"
 
 namespace homing::scenarios {
 
@@ -35,12 +35,12 @@ struct TargetSpec {
 struct Target {
   std::string name;                                  // "mockup" or the mesh file's stem
   std::shared_ptr<const models::TriangleMesh> mesh;  // rendered, and the tracker's visibility
-  std::vector<tracker::edge::ModelLevel> c1, c2;     // built-in: seed 004 Table I; a file: its bands
+  std::vector<tracker::ModelLevel> c1, c2;           // built-in: seed 004 Table I; a file: its bands
   core::SE3 dMo;                                     // the file's frame in the docking frame
   double approach_face_z_m = 0.0;                    // the mesh's largest z in the docking frame
 
   // The tracker's levels for seed 004's configuration C1 or C2 (a file's target: its bands both ways).
-  const std::vector<tracker::edge::ModelLevel>& Levels(const std::string& configuration) const {
+  const std::vector<tracker::ModelLevel>& Levels(const std::string& configuration) const {
     return configuration == "C1" ? c1 : c2;
   }
 };
@@ -53,7 +53,7 @@ std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec, const core
 // The tracker's levels of .cao bands (S, R, K and modalities of each), their points moved by
 // dMo; a band without .cao derives its edges from mesh_d (the mesh in the docking frame) for
 // a camera of focal length focal_px (models/mesh_edges.hpp).
-std::expected<std::vector<tracker::edge::ModelLevel>, core::Error> ReadModelLevels(
+std::expected<std::vector<tracker::ModelLevel>, core::Error> ReadModelLevels(
     const std::vector<SequenceModel>& bands, const core::SE3& dMo = {}, const models::TriangleMesh* mesh_d = nullptr,
     double focal_px = 0.0);
 // Pixels per unit of normalised image coordinate at the image centre along x (axis 0) or y

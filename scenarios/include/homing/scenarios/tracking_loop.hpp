@@ -21,7 +21,7 @@
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/run_progress.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/model_tracker.hpp"
 #include "homing/tracker/target/point_stereo_tracker.hpp"
 #include "homing/tracker/target/visual_target_tracker.hpp"
 
@@ -85,8 +85,7 @@ concept TrackingRunKind = requires(R& run, int k, T& tracker, const TrackResultO
 
 // The record of one tracked frame (errors against the truth where there is one), one
 // overload per tracker result.
-FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::edge::EdgeTrackResult& result,
-                        double track_ms);
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& result, double track_ms);
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::PointStereoUpdate& result,
                         double track_ms);
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& result,

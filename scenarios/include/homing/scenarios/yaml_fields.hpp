@@ -61,6 +61,10 @@ class YamlFields {
   std::vector<std::string> Keys() const;
   // Fails on any key not in `allowed`.
   std::expected<void, core::InputError> AllowOnly(std::initializer_list<const char*> allowed) const;
+  std::expected<void, core::InputError> AllowOnly(const std::vector<std::string>& allowed) const;
+  // Reads a number whose range its reader declares (a registered component's field).
+  std::expected<void, core::InputError> Read(const std::string& key, double& value, const Range& range) const;
+  std::expected<void, core::InputError> Read(const std::string& key, int& value, const Range& range) const;
 
   // A config's Validate() message names its field first ("rate_hz must be ...",
   // "camera.baseline_m: ..."): the error points at that field's value where the file has

@@ -1,49 +1,44 @@
 #pragma once
-// A modality: one source of pose information for the model-based tracker (M3T's split).
-// Each frame the tracker asks every modality of the current model level to find its
-// correspondences in the image at the predicted pose, then the one optimizer
-// (pose_optimizer.hpp) refines the pose from all of their residuals, each block weighted
-// by the modality's own M-estimator and scale; finally each modality learns from the
-// refined pose. Adding a modality (edges, KLT points, a depth or VO reprojection term)
-// touches neither the optimizer nor the other modalities.
-#include <string_view>
+// A modality of the model tracker (model_tracker.hpp): a residual block (residual_block.hpp)
+// with a per-frame lifecycle. Each frame the tracker asks every modality of the current
+// model band to find its correspondences in the image at the predicted pose, the one
+// optimizer refines the pose from all of their residuals, each modality then learns from
+// the refined pose and reports what it found; the tracker's health policy
+// (health_policy.hpp) reads the reports, never a modality's own state. Modalities are
+// built by name from the registry (modality_registry.hpp).
+#include <string>
 
-#include <Eigen/Core>
 #include <opencv2/core.hpp>
 
-#include "homing/core/robust_weights.hpp"
-#include "homing/core/se3.hpp"
+#include "homing/tracker/residual_block.hpp"
 
 namespace homing::tracker {
 
-using PoseJacobian = Eigen::Matrix<double, Eigen::Dynamic, 6>;
+// What a modality found this frame, in terms every modality can fill.
+struct ModalityReport {
+  std::string name;
+  int candidates = 0;           // correspondences it looked for (edge sites sampled, points tracked)
+  int used = 0;                 // correspondences it gave the update (sites matched, points kept)
+  double found_fraction = 0.0;  // used / candidates where that means something, else 0
+  // Its own minimum for a tracked frame is met (a fraction of sites found, a point count).
+  bool enough = false;
+  // It measures the pose against the model (edges), not only the motion since the last
+  // frame (KLT points carry the estimate's own error forward): see health_policy.hpp.
+  bool anchors_pose = false;
+  bool relearnt = false;  // it learnt its appearance (contrasts, templates) again this frame
+};
 
-class Modality {
+class Modality : public ResidualBlock {
  public:
-  virtual ~Modality() = default;
-
-  virtual std::string_view Name() const = 0;
   // Finds this frame's correspondences (grey image, CV_32F) for the predicted pose cMo
-  // and freezes them for the update iterations that follow.
+  // and freezes them for the update iterations that follow; called once or more a frame.
   virtual void ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) = 0;
-  // Residuals at cMo and their Jacobian with respect to a left perturbation of cMo,
-  // cMo' = exp(delta) cMo with delta = (v, w) in the camera frame. The rows are the same
-  // correspondences at any pose (CorrespondenceCount() of them); a row that has no
-  // value there (a point gone behind the camera) is NaN with a zero Jacobian row: the
-  // optimizer gives it no weight, and rejects a step that would lose a weighted row.
-  virtual void Linearize(const core::SE3& cMo, Eigen::VectorXd& residuals, PoseJacobian& jacobian) const = 0;
-  // The robust estimator of this modality's residuals (its own units and scale).
-  virtual const core::MEstimatorParams& Estimator() const = 0;
-  // The standard deviation of one residual (its units; model error included): the
-  // optimizer weights this block by 1 / sigma^2 (M3T's standard deviations), so
-  // modalities of different units and reliability combine as a maximum likelihood.
-  virtual double StandardDeviation() const = 0;
   // After the pose update: what the modality keeps for the next frame.
   virtual void EndFrame(const cv::Mat& image, const core::SE3& cMo) = 0;
-  // Forgets what it learnt from past frames (a re-initialisation or a model switch).
+  // Forgets what it learnt from past frames (a re-initialisation or a band switch).
   virtual void Reset() = 0;
-  // Correspondences found this frame (the residual count before robust weighting).
-  virtual int CorrespondenceCount() const = 0;
+  // What it found this frame (valid after EndFrame).
+  virtual ModalityReport Report() const = 0;
 };
 
 }  // namespace homing::tracker

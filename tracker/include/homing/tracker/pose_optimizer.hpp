@@ -7,7 +7,7 @@
 
 #include "homing/core/se3.hpp"
 #include "homing/core/types.hpp"
-#include "homing/tracker/modality.hpp"
+#include "homing/tracker/residual_block.hpp"
 
 namespace homing::tracker {
 
@@ -31,9 +31,9 @@ struct PoseOptimizerOptions {
   Eigen::Matrix<bool, 6, 1> free_dof = Eigen::Matrix<bool, 6, 1>::Constant(true);
 };
 
-// Refines cMo from the modalities' frozen correspondences. Fewer than 6 residuals in
+// Refines cMo from the blocks' frozen correspondences. Fewer than 6 residuals in
 // all: no update (iterations 0).
-PoseSolution OptimizePose(std::span<Modality* const> modalities, const core::SE3& cMo,
+PoseSolution OptimizePose(std::span<const ResidualBlock* const> modalities, const core::SE3& cMo,
                           const PoseOptimizerOptions& options = {});
 
 }  // namespace homing::tracker

@@ -1,5 +1,5 @@
 #pragma once
-// Acquisition from a coarse prior (issue 12): the range known within some 20 %, the
+// Acquisition from a coarse prior: the range known within some 20 %, the
 // attitude within some 30 deg, the target anywhere in the image. The bearing comes from
 // the image (the centroid of the pixels brighter than Otsu's threshold: a lit target on
 // black space); hypotheses over attitude (a quasi-random ball of rotations about the
@@ -14,8 +14,9 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/se3.hpp"
-#include "homing/tracker/edge/edge_tracker.hpp"
+#include "homing/tracker/edge/edge_pyramid_modality.hpp"
 #include "homing/tracker/edge/oriented_chamfer.hpp"
+#include "homing/tracker/model_tracker.hpp"
 
 namespace homing::tracker::edge {
 
@@ -38,7 +39,7 @@ struct AcquisitionResult {
   double score_px = 0.0;  // mean oriented chamfer distance of the refined pose's visible edges
   double coverage = 0.0;  // their fraction within 2 px of an image edge of their orientation
   int hypotheses = 0;     // scored
-  EdgeTrackResult track;  // the tracker's result on the image from the chosen pose
+  TrackResult track;      // the tracker's result on the image from the chosen pose
 };
 
 // The target's bearing in the image (centroid of the pixels above Otsu's threshold);
@@ -46,8 +47,8 @@ struct AcquisitionResult {
 std::optional<core::Vec2> BrightCentroid(const cv::Mat& gray);
 
 // Acquires the target in `image` from the coarse prior; the tracker ends initialised on the
-// chosen pose with the image tracked.
-AcquisitionResult Acquire(EdgeTracker& tracker, const cv::Mat& image, const core::SE3& prior_cMo,
+// chosen pose with the image tracked. The bands need the edge modality.
+AcquisitionResult Acquire(ModelTracker& tracker, const cv::Mat& image, const core::SE3& prior_cMo,
                           const AcquisitionParams& params = {});
 
 }  // namespace homing::tracker::edge

@@ -58,6 +58,9 @@ class EdgeModality final : public Modality {
     face_visible_.clear();
   }
   int CorrespondenceCount() const override { return found_count(); }
+  // Sites sampled and matched; enough when the found fraction reaches min_valid_fraction
+  // (seed 004); edges anchor the pose to the model.
+  ModalityReport Report() const override;
 
   // The visible model edges at cMo sampled every step_px (no search): the sites of a
   // frame, or a dense polyline for drawing.

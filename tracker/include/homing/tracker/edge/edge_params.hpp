@@ -1,15 +1,13 @@
 #pragma once
 // Parameters of the moving-edge tracker (seed 004 section II): sample step S, search
 // range R, at most K virtual-visual-servoing iterations, the robust estimator, and the
-// moving-edge likelihood test. A ModelLevel pairs one line model with the distance band
-// it is used in and its own S, R, K (seed 004 Table I).
+// moving-edge likelihood test. A band of the model tracker (tracker/model_level.hpp) has
+// its own (seed 004 Table I; presets.hpp).
 #include <expected>
 #include <string>
 #include <vector>
 
 #include "homing/core/robust_weights.hpp"
-#include "homing/models/line_model.hpp"
-#include "homing/tracker/klt/klt_modality.hpp"
 
 namespace homing::tracker::edge {
 
@@ -38,28 +36,5 @@ struct EdgeTrackerParams {
 
   std::expected<void, std::string> Validate() const;
 };
-
-// Which modalities a level's pose update uses (at least one): the moving edges, KLT
-// points on the model's surfaces, or both (ViSP's EDGE+KLT hybrid).
-struct ModalitySet {
-  bool edge = true;
-  bool klt = false;
-};
-
-struct ModelLevel {
-  std::string name;
-  models::LineModel model;
-  double min_distance_m = 0.0;  // used while min <= camera-target distance < max
-  double max_distance_m = 1e9;
-  EdgeTrackerParams params;
-  ModalitySet modalities;
-  klt::KltParams klt;
-};
-
-// Seed 004 Table I. C1: one detailed model, R 6, S 5, K 30. C2: far model above 0.43 m
-// (R 6, S 10, K 5), near model below (R 11, S 8, K 5).
-std::vector<ModelLevel> PresetC1(const models::LineModel& detailed);
-std::vector<ModelLevel> PresetC2(const models::LineModel& far, const models::LineModel& near,
-                                 double switch_distance_m = 0.43);
 
 }  // namespace homing::tracker::edge

@@ -14,8 +14,10 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/camera.hpp"
+#include "homing/core/option_table.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/tracker/modality.hpp"
+#include "homing/tracker/modality_registry.hpp"
 
 namespace homing::tracker::klt {
 
@@ -60,6 +62,8 @@ class KltModality final : public Modality {
   void EndFrame(const cv::Mat& image, const core::SE3& cMo) override;
   void Reset() override;
   int CorrespondenceCount() const override { return 2 * static_cast<int>(tracked_.size()); }
+  // KLT measures the motion since the last frame, not the pose: it never anchors it.
+  ModalityReport Report() const override;
 
   // The points tracked into this frame (their pixels in it).
   const std::vector<KltPoint>& points() const { return tracked_; }
@@ -81,5 +85,12 @@ class KltModality final : public Modality {
   bool tracked_this_frame_ = false;  // ComputeCorrespondences tracks once per frame
   int detected_ = 0;
 };
+
+// The fields of `tracker.klt` in scenario files.
+const core::OptionTable<KltParams>& KltFields();
+
+// The registry's "klt" entry: points back-projected onto the scene, or onto the band's own
+// .cao faces where there is no mesh.
+ModalityEntry KltModalityEntry();
 
 }  // namespace homing::tracker::klt

@@ -1,0 +1,246 @@
+#include "homing/tracker/model_tracker.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include <opencv2/calib3d.hpp>
+
+#include "homing/core/so3.hpp"
+#include "homing/tracker/modality_registry.hpp"
+#include "homing/tracker/pose_search.hpp"
+
+namespace homing::tracker {
+
+std::expected<void, std::string> ModelTrackerConfig::Validate() const {
+  if (levels.empty()) return std::unexpected(std::string("levels: at least one line model is needed"));
+  for (std::size_t i = 0; i < levels.size(); ++i) {
+    if (auto ok = levels[i].params.Validate(); !ok)
+      return std::unexpected(fmt::format("levels[{}]: {}", i, ok.error()));
+    if (!(levels[i].min_distance_m < levels[i].max_distance_m))
+      return std::unexpected(fmt::format("levels[{}]: min_distance_m must be below max_distance_m", i));
+    if (levels[i].model.points.empty()) return std::unexpected(fmt::format("levels[{}]: the line model is empty", i));
+    if (levels[i].modalities.empty())
+      return std::unexpected(
+          fmt::format("levels[{}]: modalities: at least one ({})", i, ModalityRegistry::Global().NameList()));
+    for (const std::string& name : levels[i].modalities)
+      if (ModalityRegistry::Global().Find(name) == nullptr)
+        return std::unexpected(fmt::format("levels[{}]: modalities: unknown modality '{}' ({})", i, name,
+                                           ModalityRegistry::Global().NameList()));
+  }
+  for (const auto& [name, values] : modality_options)
+    if (ModalityRegistry::Global().Find(name) == nullptr)
+      return std::unexpected(
+          fmt::format("modality_options: unknown modality '{}' ({})", name, ModalityRegistry::Global().NameList()));
+  if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(std::string("switch_hysteresis_m must be >= 0"));
+  if (correspondence_iterations < 1) return std::unexpected(std::string("correspondence_iterations must be >= 1"));
+  if (pyramid_levels < 0 || pyramid_levels > 4)
+    return std::unexpected(fmt::format("pyramid_levels must be in [0, 4] (got {})", pyramid_levels));
+  return health.Validate();
+}
+
+const ModalityReport* TrackResult::ReportOf(std::string_view name) const {
+  for (const ModalityReport& r : modalities)
+    if (r.name == name) return &r;
+  return nullptr;
+}
+
+ModelTracker::ModelTracker(ModelTrackerConfig config, core::Camera camera)
+    : config_(std::move(config)), camera_(std::move(camera)) {}
+
+std::expected<ModelTracker, std::string> ModelTracker::Create(ModelTrackerConfig config, core::Camera camera,
+                                                              const models::RayScene* scene) {
+  if (auto ok = config.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = camera.Validate(); !ok) return std::unexpected("camera: " + ok.error());
+  ModelTracker tracker(std::move(config), std::move(camera));
+  static const core::OptionValues kNone;
+  for (std::size_t i = 0; i < tracker.config_.levels.size(); ++i) {
+    const ModelLevel& level = tracker.config_.levels[i];
+    tracker.modalities_.emplace_back();
+    for (const std::string& name : level.modalities) {
+      const auto options = tracker.config_.modality_options.find(name);
+      const ModalityBuild build{level, tracker.camera_, scene, tracker.config_.pyramid_levels,
+                                options != tracker.config_.modality_options.end() ? options->second : kNone};
+      auto m = ModalityRegistry::Global().Find(name)->make(build);
+      if (!m) return std::unexpected(fmt::format("levels[{}]: {}: {}", i, m.error().field, m.error().message));
+      tracker.modalities_.back().push_back(std::move(*m));
+    }
+  }
+  return tracker;
+}
+
+void ModelTracker::Initialize(const core::SE3& cMo, bool verify_start) {
+  cMo_ = cMo;
+  status_ = core::ClearTrackerStatus();
+  initialized_ = true;
+  first_frame_ = true;
+  verify_start_ = verify_start;
+  forced_level_ = -1;
+  have_velocity_ = false;
+  velocity_.setZero();
+  ResetModalities();
+  level_ = LevelFor(cMo.translation().norm());
+}
+
+std::expected<core::SE3, std::string> ModelTracker::InitializeFromCorrespondences(
+    const std::vector<core::Vec3>& points_o, const std::vector<core::Vec2>& pixels, double max_rms_px) {
+  if (points_o.size() != pixels.size())
+    return std::unexpected(fmt::format("{} object points but {} pixels", points_o.size(), pixels.size()));
+  if (points_o.size() < 4)
+    return std::unexpected(fmt::format("need at least 4 correspondences (got {})", points_o.size()));
+  std::vector<cv::Point3d> object;
+  for (std::size_t i = 0; i < points_o.size(); ++i) {
+    if (!points_o[i].allFinite() || !pixels[i].allFinite())
+      return std::unexpected(fmt::format("correspondence {} is not finite", i));
+    object.emplace_back(points_o[i].x(), points_o[i].y(), points_o[i].z());
+  }
+  // Any camera model: the pixels become rays, and solvePnP sees their normalised
+  // coordinates through an identity camera (a central model's rays all start at 0).
+  std::vector<cv::Point2d> normalised;
+  for (std::size_t i = 0; i < pixels.size(); ++i) {
+    const auto ray = camera_.Unproject(pixels[i]);
+    if (!ray || !(ray->direction.z() > 1e-9))
+      return std::unexpected(fmt::format("pixel {} has no ray in front of the camera", i));
+    normalised.emplace_back(ray->direction.x() / ray->direction.z(), ray->direction.y() / ray->direction.z());
+  }
+  const cv::Matx33d K = cv::Matx33d::eye();
+  const std::vector<double> dist;
+  cv::Mat rvec, tvec;
+  bool ok = false;
+  try {
+    ok = cv::solvePnP(object, normalised, K, dist, rvec, tvec, false, cv::SOLVEPNP_SQPNP);
+    if (ok) cv::solvePnPRefineLM(object, normalised, K, dist, rvec, tvec);
+  } catch (const cv::Exception& e) {
+    return std::unexpected(std::string("solvePnP: ") + e.what());
+  }
+  if (!ok) return std::unexpected(std::string("solvePnP found no pose (degenerate correspondences?)"));
+  const core::Vec3 tu(rvec.at<double>(0), rvec.at<double>(1), rvec.at<double>(2));
+  const core::SE3 cMo(core::ExpSO3(tu), core::Vec3(tvec.at<double>(0), tvec.at<double>(1), tvec.at<double>(2)));
+  double ss = 0.0;
+  for (std::size_t i = 0; i < points_o.size(); ++i) {
+    const core::Vec3 p_c = cMo * points_o[i];
+    if (p_c.z() <= 0.0) return std::unexpected(fmt::format("the solution puts point {} behind the camera", i));
+    const auto p = camera_.ProjectPoint(p_c);
+    if (!p) return std::unexpected(fmt::format("point {} does not project", i));
+    ss += (*p - pixels[i]).squaredNorm();
+  }
+  const double rms = std::sqrt(ss / points_o.size());
+  if (!(rms <= max_rms_px))
+    return std::unexpected(fmt::format("reprojection error {:.2f} px rms is above {:.2f} px", rms, max_rms_px));
+  Initialize(cMo);
+  return cMo;
+}
+
+void ModelTracker::ForceLevel(int level) {
+  if (level < 0 || level >= static_cast<int>(modalities_.size())) return;
+  forced_level_ = level;
+  ResetModalities();
+}
+
+void ModelTracker::ResetModalities() {
+  for (auto& band : modalities_)
+    for (auto& m : band) m->Reset();
+}
+
+int ModelTracker::LevelFor(double d) const {
+  for (std::size_t i = 0; i < config_.levels.size(); ++i) {
+    if (d >= config_.levels[i].min_distance_m && d < config_.levels[i].max_distance_m) return static_cast<int>(i);
+  }
+  return 0;
+}
+
+bool ModelTracker::SwitchLevel(double distance_m) {
+  const ModelLevel& current = config_.levels[level_];
+  int next = level_;
+  if (forced_level_ >= 0) {
+    next = forced_level_;
+  } else if (distance_m < current.min_distance_m - config_.switch_hysteresis_m ||
+             distance_m >= current.max_distance_m + config_.switch_hysteresis_m) {
+    next = LevelFor(distance_m);
+  }
+  if (next == level_) return false;
+  level_ = next;
+  for (auto& m : modalities_[level_]) m->Reset();
+  return true;
+}
+
+PoseSolution ModelTracker::Refine(const cv::Mat& gray, core::SE3& pose, TrackResult& out) {
+  const edge::EdgeTrackerParams& p = config_.levels[level_].params;
+  std::vector<const ResidualBlock*> blocks;
+  for (const auto& m : modalities_[level_]) blocks.push_back(m.get());
+  PoseSolution sol;
+  for (int c = 0; c < config_.correspondence_iterations; ++c) {
+    for (auto& m : modalities_[level_]) m->ComputeCorrespondences(gray, pose);
+    sol = OptimizePose(blocks, pose, {.max_iterations = p.max_iterations, .convergence_px = p.convergence_px});
+    pose = sol.cMo;
+  }
+  for (auto& m : modalities_[level_]) {
+    m->EndFrame(gray, pose);
+    out.modalities.push_back(m->Report());
+  }
+  return sol;
+}
+
+bool ModelTracker::PassesStartCheck(const cv::Mat& gray, const core::SE3& pose, TrackResult& out) {
+  for (const auto& m : modalities_[level_]) {
+    const auto* check = dynamic_cast<const StartCheck*>(m.get());
+    if (check == nullptr) continue;
+    const StartVerdict verdict = check->CheckStart(gray, pose);
+    out.start_fit_px = verdict.score;
+    // A start that fails searches wide again next frame from the same prior.
+    verify_start_ = !verdict.passes;
+    first_frame_ = verify_start_;
+    return verdict.passes;
+  }
+  return true;  // no modality of this band checks a start: the check waits for one that does
+}
+
+TrackResult ModelTracker::Track(const cv::Mat& image) {
+  TrackResult out;
+  out.cMo = cMo_;
+  out.level = level_;
+  out.model = config_.levels[level_].name;
+  const bool pose_ok =
+      initialized_ && cMo_.translation().allFinite() && cMo_.rotation().allFinite() && cMo_.translation().z() > 0.0;
+  if (image.empty() || image.channels() != 1 || !pose_ok || status_.state == core::TrackerState::kFailed) {
+    status_ = core::UpdateTrackerStatus(status_, false, config_.state);
+    out.status = status_;
+    return out;
+  }
+  cv::Mat gray;
+  image.convertTo(gray, CV_32F);
+  // Distance-based model switching with hysteresis (seed 004 Table I, d_s).
+  out.distance_m = cMo_.translation().norm();
+  out.switched = SwitchLevel(out.distance_m);
+  out.level = level_;
+  out.model = config_.levels[level_].name;
+  // Constant-velocity prediction from the last two tracked poses, then the band's search.
+  core::SE3 pose = config_.constant_velocity && have_velocity_ ? core::SE3::Exp(velocity_) * cMo_ : cMo_;
+  for (const auto& m : modalities_[level_]) {
+    if (auto* search = dynamic_cast<PoseSearch*>(m.get())) {
+      pose = search->Search(gray, pose, first_frame_ ? SearchStart::kPrior : SearchStart::kLastFrame);
+      break;
+    }
+  }
+  first_frame_ = false;
+  const PoseSolution sol = Refine(gray, pose, out);
+  out.residual_rms_px = sol.residual_rms;
+  out.iterations = sol.iterations;
+  out.target_found = FrameTracked(config_.health, sol, pose, out.modalities);
+  if (verify_start_ && out.target_found) out.target_found = PassesStartCheck(gray, pose, out);
+  status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
+  out.status = status_;
+  if (out.target_found) {
+    velocity_ = (pose * cMo_.Inverse()).Log();
+    have_velocity_ = true;
+    cMo_ = pose;
+    out.covariance = sol.covariance;
+    out.uncertain = Uncertain(config_.health, out.covariance, pose);
+  } else {
+    have_velocity_ = false;  // no prediction from a lost frame
+  }
+  out.cMo = cMo_;
+  return out;
+}
+
+}  // namespace homing::tracker

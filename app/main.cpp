@@ -24,6 +24,7 @@
 #include "homing/scenarios/campaign.hpp"
 #include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/gallery.hpp"
+#include "homing/scenarios/kind.hpp"
 #include "homing/scenarios/model_export.hpp"
 #include "homing/scenarios/run_progress.hpp"
 #include "homing/scenarios/run_report.hpp"
@@ -57,103 +58,13 @@ int Fail(const homing::core::Error& e) {
 // What a kind's run left: the error that stopped it (no outputs then), or its goal and files.
 struct RunOutcome {
   std::optional<int> failed;  // an exit code: nothing was written
-  bool goal_met = false;
-  std::string files;  // the kind's outputs beside summary.json, "a, b, c"
+  hs::KindOutcome outcome;
 };
 
-// A job's result written atomically; whether it met its goal (exit 1 when it ran but missed it).
-template <typename Run, typename Write, typename GoalMet>
-RunOutcome Written(const std::expected<Run, homing::core::Error>& run, const std::string& out_dir, Write write,
-                   const std::string& files, GoalMet goal_met) {
-  if (!run) return {Fail(run.error()), false, ""};
-  if (auto ok = write(*run, out_dir); !ok) return {Fail(homing::core::Error::Io(ok.error())), false, ""};
-  return {std::nullopt, goal_met(*run), files};
-}
-
-std::filesystem::path VideoPath(const std::string& out_dir, bool video) {
-  return video ? std::filesystem::path(out_dir) / "overlay.mp4" : std::filesystem::path();
-}
-
-template <typename Run>
-bool AllTracked(const Run& run) {
-  return std::all_of(run.frames.begin(), run.frames.end(), [](const auto& f) { return f.tracked; });
-}
-
 RunOutcome RunScenario(const hs::Scenario& scenario, const std::string& out_dir, bool video) {
-  const std::string with_video = video ? ", overlay.mp4" : "";
-  if (const auto* p = std::get_if<hs::PointApproachConfig>(&scenario)) {
-    return Written(std::expected<hs::PointApproachCampaign, homing::core::Error>(hs::RunPointApproachCampaign(*p)),
-                   out_dir, hs::WritePointApproachOutputs, "runs.csv, frames.csv", [](const auto& campaign) {
-                     return std::all_of(campaign.tracked.begin(), campaign.tracked.end(), [](const auto& r) {
-                       return r.outcome == homing::core::MissionOutcome::kReachedGoal;
-                     });
-                   });
-  }
-  if (const auto* p = std::get_if<hs::ClosedLoopConfig>(&scenario)) {
-    return Written(hs::RunClosedLoop(*p, video ? std::filesystem::path(out_dir) : std::filesystem::path()), out_dir,
-                   hs::WriteClosedLoopOutputs, std::string("frames.csv") + (video ? ", overlay.mp4, lab.mp4" : ""),
-                   [](const auto& r) { return r.converged; });
-  }
-  if (const auto* p = std::get_if<hs::SequenceConfig>(&scenario)) {
-    return Written(hs::RunSequence(*p, VideoPath(out_dir, video)), out_dir, hs::WriteSequenceOutputs,
-                   "frames.csv" + with_video, [](const auto& r) { return AllTracked(r); });
-  }
-  if (const auto* p = std::get_if<hs::RoverCampaignConfig>(&scenario)) {
-    return Written(
-        hs::RunRoverCampaign(*p), out_dir, hs::WriteRoverCampaignOutputs, "targets.csv, frames.csv", [](const auto& r) {
-          return std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
-            // every target of the flown rows, but those picked on an occluding boundary
-            return row.tracker != "flown" || row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
-          });
-        });
-  }
-  if (const auto* p = std::get_if<hs::RoverSlopesConfig>(&scenario)) {
-    return Written(hs::RunRoverSlopes(*p), out_dir, hs::WriteRoverSlopesOutputs, "trials.csv", [](const auto& r) {
-      return std::all_of(r.table.begin(), r.table.end(),
-                         [](const auto& row) { return row.tracker != "flown" || row.failures == 0; });
-    });
-  }
-  if (const auto* p = std::get_if<hs::RoverDriveConfig>(&scenario)) {
-    return Written(hs::RunRoverDrive(*p), out_dir, hs::WriteRoverDriveOutputs,
-                   "runs.csv, stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
-                     // seed 001 Table I: every flown run reaches the goal, tracked, and beats dead reckoning
-                     const auto none = std::find_if(r.table.begin(), r.table.end(),
-                                                    [](const auto& row) { return row.tracker == "none"; });
-                     return std::all_of(r.table.begin(), r.table.end(), [&](const auto& row) {
-                       return row.tracker != "flown" || (row.runs == r.config.runs && row.tracked == row.runs &&
-                                                         row.error_cm_3sigma < none->error_cm_3sigma);
-                     });
-                   });
-  }
-  if (const auto* p = std::get_if<hs::NnDriveConfig>(&scenario)) {
-    return Written(hs::RunNnDrive(*p), out_dir, hs::WriteNnDriveOutputs, "runs.csv, frames.csv", [](const auto& r) {
-      // every run of the seed's best extractor reaches the rock
-      return std::all_of(r.runs.begin(), r.runs.end(),
-                         [](const auto& run) { return run.extractor != "HVMean" || run.reached_target; });
-    });
-  }
-  if (const auto* p = std::get_if<hs::VoImagesConfig>(&scenario)) {
-    return Written(hs::RunVoImages(*p), out_dir, hs::WriteVoImagesOutputs,
-                   "trajectory.csv, trajectory.tum" + std::string(p->odometry.empty() ? "" : ", odometry.tum"),
-                   [](const auto&) { return true; });  // a failed step falls back and is reported, not fatal
-  }
-  if (const auto* p = std::get_if<hs::RoverImagesConfig>(&scenario)) {
-    return Written(hs::RunRoverImages(*p), out_dir, hs::WriteRoverImagesOutputs,
-                   "stops.csv, designation.png, final_*.png, subframes_*.png", [](const auto& r) {
-                     // every configuration kept the target to the last pair
-                     return std::all_of(r.tracks.begin(), r.tracks.end(),
-                                        [](const auto& t) { return t.final_state != "FAILED"; });
-                   });
-  }
-  if (const auto* p = std::get_if<hs::TranslationSweepConfig>(&scenario)) {
-    return Written(
-        hs::RunTranslationSweep(*p), out_dir, hs::WriteTranslationSweepOutputs, "trials.csv", [](const auto& r) {
-          return std::all_of(r.limits.begin(), r.limits.end(),
-                             [](const auto& l) { return l.seed_px == 0.0 || l.limit_px >= 2.0 * l.seed_px; });
-        });
-  }
-  return Written(hs::RunOpenLoop(std::get<hs::OpenLoopConfig>(scenario), VideoPath(out_dir, video)), out_dir,
-                 hs::WriteOpenLoopOutputs, "frames.csv" + with_video, [](const auto& r) { return AllTracked(r); });
+  auto outcome = hs::RunKind(scenario, {out_dir, video});
+  if (!outcome) return {Fail(outcome.error()), {}};
+  return {std::nullopt, std::move(*outcome)};
 }
 
 struct RunArgs {
@@ -195,21 +106,17 @@ int RunCommand(const RunArgs& a) {
   const char* scripts = std::getenv("HOMING_SCRIPTS");
   hs::RunReportInput in{a.out_dir,
                         &loaded.fields,
-                        outcome.goal_met,
+                        outcome.outcome.goal.met,
                         hs::StopRequested(),
                         !a.no_plots,
                         scripts != nullptr ? scripts : HOMING_SCRIPTS_DIR,
-                        {}};
-  for (std::size_t b = 0; b < outcome.files.size();) {
-    const std::size_t e = std::min(outcome.files.find(", ", b), outcome.files.size());
-    in.files.push_back(outcome.files.substr(b, e - b));
-    b = e + 2;
-  }
+                        outcome.outcome.files,
+                        outcome.outcome.goal.rule};
   auto report = hs::WriteRunReport(in);
   if (!report) return Fail(homing::core::Error::Io(report.error()));
   if (!a.quiet) fmt::print("{}", hs::TerminalSummary(*report, in));
   if (in.interrupted) return hs::kExitInterrupted;
-  return outcome.goal_met ? hs::kExitOk : hs::kExitGoalNotMet;
+  return outcome.outcome.goal.met ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
 // Every file is checked (one bad file does not stop the others); exit 3 if any is bad.

@@ -1,7 +1,12 @@
 find_package(TBB REQUIRED)
 
+# Each kind is one source in src/kinds/ (and one line in src/kinds/kind_list.inc).
+file(GLOB HOMING_KIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*.cpp)
+
 homing_library(NAME scenarios
   SOURCES
+    ${HOMING_KIND_SOURCES}
+    src/scenario_fields.cpp
     src/gallery.cpp
     src/imperfect_camera.cpp
     src/lab_fixtures.cpp
@@ -31,6 +36,7 @@ homing_library(NAME scenarios
     src/sequence.cpp
     src/start_monte_carlo.cpp
     src/stereo_sequence.cpp
+    src/stereo_sequence_file.cpp
     src/vo_images.cpp
     src/tracking_loop.cpp
     src/translation_sweep.cpp

@@ -286,7 +286,7 @@ void ClosedLoopKind::WriteVideoFrames(int k, const tracker::ModelTracker& tracke
   chaser_video_->Write(
       DrawTrackedFrame(buffers_.image, tracker, r.level, r.cMo,
                        fmt::format("t {:.0f} s  {}  {}  {}  goal {:.1f} mm {:.2f} deg", f.record.t_s, f.record.phase,
-                                   f.record.model, f.record.state, 1e3 * f.err_t_m, f.err_r_deg)));
+                                   f.record.model, ToString(f.record.state), 1e3 * f.err_t_m, f.err_r_deg)));
   sim::SensorModel sensor = Sensor(k);
   sensor.frame_index += 1000000;  // its own noise
   sim::Lighting lab_light = lab_.lighting.entries[lab_.lighting.IndexAt(f.record.t_s)].lighting;

@@ -176,7 +176,7 @@ class DriveKind {
       const Vec3 p_r = poses_.sMr_est.Inverse() * target_s;
       const core::StopDecision d = core::DecideAtStop(params_, {}, {true, p_r.head<2>().norm()});
       RoverDriveStop s;
-      s.record.index = k, s.record.phase = "approach", s.record.state = "NORMAL";
+      s.record.index = k, s.record.phase = "approach", s.record.state = FrameState::kNormal;
       s.true_distance_m = TrueDistance(), s.estimated_distance_m = p_r.head<2>().norm();
       s.target_error_cm = 100.0 * (p_r - poses_.TrueSMr(w_.world).Inverse() * p_true_).norm();
       s.step = d.step;

@@ -77,14 +77,14 @@ std::expected<RoverImagesTrack, core::Error> TrackPairs(const StereoSequence& pa
   if (c.odometry.empty()) params.point.slip_mean = 1.0, params.point.slip_sigma = 0.0;
   auto t = VisualTargetTracker::Designate(first, c.designated_px, params);
   if (!t) {
-    track.designation_error = t.error(), track.final_state = "FAILED";
+    track.designation_error = t.error(), track.final_state = core::TrackerState::kFailed;
     return track;
   }
   track.designated_p_s = t->target_s();
   ImagesKind kind{pairs, !c.odometry.empty(), c.max_step_m, track, {}, {}};
   auto frames = RunTrackingLoop(kind, *t);
   if (!frames) return std::unexpected(frames.error());
-  track.final_state = std::string(core::ToString(t->status().state));
+  track.final_state = t->status().state;
   track.subframe_strip = SubframeStrip(kind.subframes, cfg.params.template_px);
   return track;
 }
@@ -144,7 +144,7 @@ std::string RoverImagesSummaryJson(const RoverImagesRun& run) {
     nlohmann::json r = {{"tracker", t.tracker},
                         {"updates", t.updates},
                         {"found", t.found},
-                        {"final_state", t.final_state},
+                        {"final_state", core::ToString(t.final_state)},
                         {"designation_error", t.designation_error},
                         {"designated_p_s_m", {t.designated_p_s.x(), t.designated_p_s.y(), t.designated_p_s.z()}}};
     if (!t.steps.empty()) {
@@ -169,8 +169,8 @@ std::string ImagesStopsCsv(const RoverImagesRun& run) {
     for (const auto& s : t.steps) {
       const auto& u = s.update;
       csv += fmt::format("{},{},\"{}\",{},{},{},{:.4f},{:.4f},{:.4f},{:.3f}\n", t.tracker, s.pair,
-                         s.left_file.filename().string(), s.record.state, u.target_found ? 1 : 0, UpdateCsvColumns(u),
-                         u.p_s.x(), u.p_s.y(), u.p_s.z(), s.record.track_ms);
+                         s.left_file.filename().string(), ToString(s.record.state), u.target_found ? 1 : 0,
+                         UpdateCsvColumns(u), u.p_s.x(), u.p_s.y(), u.p_s.z(), s.record.track_ms);
     }
   }
   return csv;
@@ -188,7 +188,7 @@ std::expected<void, std::string> WriteRoverImagesOutputs(const RoverImagesRun& r
     return ok;
   for (const auto& t : run.tracks) {
     const core::Vec2 px = t.steps.empty() ? run.config.designated_px : t.steps.back().update.left_px;
-    const bool ok_state = t.final_state != "FAILED";
+    const bool ok_state = t.final_state != core::TrackerState::kFailed;
     const auto image = WithCrosses(t.final_left, {{px, ok_state ? cv::Scalar(0, 255, 0) : cv::Scalar(0, 0, 255)}});
     if (auto ok = WritePngAtomically(out_dir / fmt::format("final_{}.png", t.tracker), image); !ok) return ok;
     if (t.subframe_strip.empty()) continue;

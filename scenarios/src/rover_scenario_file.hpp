@@ -20,6 +20,8 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
 std::expected<VoImagesConfig, core::InputError> ParseVoImages(const YamlFields& root);
 // world: {...}, the rover world of the rover kinds and nn_tracker.
 std::expected<void, core::InputError> ReadRoverWorld(const YamlFields& root, sim::RoverWorldParams& world);
+// trackers: [...], the rover trackers' configurations (rover kinds, rover_images).
+std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out);
 // vo: {...}, the visual odometry's settings of the rover kinds and vo_images.
 std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, tracker::vo::VoParams& params);
 

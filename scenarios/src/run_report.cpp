@@ -192,7 +192,8 @@ std::string ReportMarkdown(const RunReport& r, const RunReportInput& in) {
   const std::string kind = r.summary.value("kind", "?"), name = r.summary.value("name", "");
   std::string md = fmt::format("# {}: {}\n\n", kind, name);
   md += in.interrupted ? "**Interrupted** (Ctrl-C / SIGTERM): the numbers cover what was done.\n\n"
-                       : fmt::format("Goal: **{}**.\n\n", in.goal_met ? "met" : "not met");
+                       : fmt::format("Goal: **{}**{}.\n\n", in.goal_met ? "met" : "not met",
+                                     in.goal_rule.empty() ? "" : " (" + in.goal_rule + ")");
   md += "| number | measured | target | met | source |\n|---|---|---|---|---|\n";
   for (const KeyNumber& k : r.numbers)
     md += fmt::format("| {} | {:.6g} | {} | {} | {} |\n", k.label, k.value, k.target.empty() ? "-" : k.target,
@@ -258,9 +259,10 @@ std::expected<RunReport, std::string> WriteRunReport(const RunReportInput& in) {
 }
 
 std::string TerminalSummary(const RunReport& r, const RunReportInput& in) {
-  std::string s =
-      fmt::format("{} {}: {}\n", r.summary.value("kind", "?"), r.summary.value("name", ""),
-                  in.interrupted ? "INTERRUPTED (partial results)" : (in.goal_met ? "goal met" : "GOAL NOT MET"));
+  std::string s = fmt::format("{} {}: {}\n", r.summary.value("kind", "?"), r.summary.value("name", ""),
+                              in.interrupted ? "INTERRUPTED (partial results)"
+                                             : (in.goal_met ? "goal met" : "GOAL NOT MET") +
+                                                   (in.goal_rule.empty() ? std::string() : " (" + in.goal_rule + ")"));
   for (const KeyNumber& k : r.numbers) {
     s += fmt::format("  {:<42} {:>12.6g}", k.label, k.value);
     if (k.met) s += fmt::format("   target {} {}", k.target, *k.met ? "ok" : "MISSED");

@@ -111,18 +111,18 @@ void CheckStereo(const YamlFields& root, const StereoSequenceSpec& spec, Errors&
 
 std::vector<core::InputError> CheckReferences(const YamlFields& root, const Scenario& scenario) {
   Errors out;
-  if (const auto* c = std::get_if<OpenLoopConfig>(&scenario)) {
+  if (const auto* c = scenario.As<OpenLoopConfig>()) {
     CheckTarget(root, c->target, out);
     if (!c->camera_file.empty()) (void)CheckCamera(root, "camera", c->camera_file, out);
-  } else if (const auto* c = std::get_if<ClosedLoopConfig>(&scenario)) {
+  } else if (const auto* c = scenario.As<ClosedLoopConfig>()) {
     CheckTarget(root, c->target, out);
-  } else if (const auto* c = std::get_if<TranslationSweepConfig>(&scenario)) {
+  } else if (const auto* c = scenario.As<TranslationSweepConfig>()) {
     CheckTarget(root, c->target, out);
-  } else if (const auto* c = std::get_if<SequenceConfig>(&scenario)) {
+  } else if (const auto* c = scenario.As<SequenceConfig>()) {
     CheckSequence(root, *c, out);
-  } else if (const auto* c = std::get_if<RoverImagesConfig>(&scenario)) {
+  } else if (const auto* c = scenario.As<RoverImagesConfig>()) {
     CheckStereo(root, *c, out);
-  } else if (const auto* c = std::get_if<VoImagesConfig>(&scenario)) {
+  } else if (const auto* c = scenario.As<VoImagesConfig>()) {
     CheckStereo(root, *c, out);
   }
   return out;

@@ -191,9 +191,9 @@ class SequenceKind {
       if (!v) return std::unexpected(core::Error::Io(v.error()));
       video_.emplace(std::move(*v));
     }
-    video_->Write(
-        DrawTrackedFrame(image_, tracker, r.level, r.cMo,
-                         fmt::format("frame {}  {}  {}  {}/{} sites", f.index, f.model, f.state, f.found, f.sites)));
+    video_->Write(DrawTrackedFrame(
+        image_, tracker, r.level, r.cMo,
+        fmt::format("frame {}  {}  {}  {}/{} sites", f.index, f.model, ToString(f.state), f.found, f.sites)));
     return true;
   }
 

@@ -155,8 +155,8 @@ std::string StartsCsv(const StartMonteCarlo& mc) {
     const FrameRecord& f = s.last;
     out += fmt::format("{},{},{},{:.3f},{:.3f},{},{},{},{:.5f},{:.5f},{:.5f},{:.4f},{:.4f},{:.4f}\n", s.draw,
                        s.converged ? 1 : 0, s.frames_to_converge, s.first_frame_ms, s.acquire_ms,
-                       s.self_acquired ? 1 : 0, f.tracked ? 1 : 0, f.state, f.err_pct[0], f.err_pct[1], f.err_pct[2],
-                       f.err_deg[0], f.err_deg[1], f.err_deg[2]);
+                       s.self_acquired ? 1 : 0, f.tracked ? 1 : 0, ToString(f.state), f.err_pct[0], f.err_pct[1],
+                       f.err_pct[2], f.err_deg[0], f.err_deg[1], f.err_deg[2]);
   }
   return out;
 }

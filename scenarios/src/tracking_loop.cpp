@@ -11,6 +11,32 @@
 
 namespace homing::scenarios {
 
+std::string_view ToString(FrameState state) {
+  switch (state) {
+    case FrameState::kNormal:
+      return "NORMAL";
+    case FrameState::kUncertain:
+      return "UNCERTAIN";
+    case FrameState::kLost:
+      return "LOST";
+    case FrameState::kFailed:
+      return "FAILED";
+  }
+  return "FAILED";
+}
+
+FrameState FrameStateOf(core::TrackerState state, bool uncertain) {
+  switch (state) {
+    case core::TrackerState::kNormal:
+      return uncertain ? FrameState::kUncertain : FrameState::kNormal;
+    case core::TrackerState::kLost:
+      return FrameState::kLost;
+    case core::TrackerState::kFailed:
+      return FrameState::kFailed;
+  }
+  return FrameState::kFailed;
+}
+
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& r, double track_ms) {
   FrameRecord f;
   f.index = frame.source_index >= 0 ? frame.source_index : k;
@@ -20,7 +46,7 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackR
   f.level = r.level;
   // Tracked, but not vouched for by its covariance: UNCERTAIN, not NORMAL (issue 12's health).
   const bool uncertain = r.uncertain && r.status.state == core::TrackerState::kNormal;
-  f.state = uncertain ? "UNCERTAIN" : std::string(core::ToString(r.status.state));
+  f.state = FrameStateOf(r.status.state, uncertain);
   f.tracked = r.target_found;
   if (const auto* edges = r.ReportOf("edge")) f.sites = edges->candidates, f.found = edges->used;
   if (const auto* klt = r.ReportOf("klt")) f.klt_points = klt->used;
@@ -44,7 +70,7 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target
   f.t_s = frame.t_s;
   f.phase = frame.phase;
   f.model = "point_stereo";
-  f.state = std::string(core::ToString(u.status.state));
+  f.state = FrameStateOf(u.status.state);
   f.tracked = u.target_found;
   f.sites = frame.stereo_px_simulated_from_truth ? 1 : 0;
   f.found = u.target_found ? 1 : 0;
@@ -91,7 +117,7 @@ std::string RotationCells(const FrameRecord& f, const core::Vec3& r, int digits 
 
 std::string FrameCsvColumns(const FrameRecord& f) {
   std::string row = fmt::format("{},{:.4f},{},{:.6f},{},{},{},{},{},{},{},", f.index, f.t_s, f.phase, f.distance_m,
-                                f.model, f.level, f.tracked ? 1 : 0, f.state, f.sites, f.found, f.klt_points);
+                                f.model, f.level, f.tracked ? 1 : 0, ToString(f.state), f.sites, f.found, f.klt_points);
   if (f.cMo_true) {
     const core::Vec3 g = f.cMo_true->translation(), gu = f.cMo_true->ThetaU();
     row += fmt::format("{:.7f},{:.7f},{:.7f},", g.x(), g.y(), g.z()) + RotationCells(f, gu);
@@ -125,7 +151,7 @@ int ModelSwitches(const std::vector<FrameRecord>& frames) {
 
 namespace {
 
-bool Uncertain(const FrameRecord& f) { return f.state == "UNCERTAIN"; }
+bool Uncertain(const FrameRecord& f) { return f.state == FrameState::kUncertain; }
 
 bool PastTheBound(const FrameRecord& f) {
   const double t_pct = std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]);
@@ -135,7 +161,7 @@ bool PastTheBound(const FrameRecord& f) {
 
 }  // namespace
 
-bool FalseConfident(const FrameRecord& f) { return f.cMo_true && f.state == "NORMAL" && PastTheBound(f); }
+bool FalseConfident(const FrameRecord& f) { return f.cMo_true && f.state == FrameState::kNormal && PastTheBound(f); }
 
 nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   std::vector<double> e[6], ms;

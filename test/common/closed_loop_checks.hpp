@@ -15,7 +15,8 @@ inline void ExpectPhasesEndOnConfidentFrames(const scenarios::ClosedLoopRun& run
   for (const auto& p : run.phases) {
     end += p.frames;
     ASSERT_LE(end, static_cast<int>(run.frames.size()));
-    for (int k = end - settle; k < end; ++k) EXPECT_EQ(run.frames[k].record.state, "NORMAL") << p.name << " " << k;
+    for (int k = end - settle; k < end; ++k)
+      EXPECT_EQ(run.frames[k].record.state, homing::scenarios::FrameState::kNormal) << p.name << " " << k;
   }
 }
 

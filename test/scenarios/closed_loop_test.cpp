@@ -13,6 +13,7 @@
 
 #include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "scenario_config.hpp"
 
 #include "closed_loop_checks.hpp"
 #include "test_dir.hpp"
@@ -24,7 +25,7 @@ namespace {
 ClosedLoopConfig Short(const std::string& law) {
   auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/strong_light.yaml");
   EXPECT_TRUE(loaded) << loaded.error().ToString();
-  ClosedLoopConfig c = std::get<ClosedLoopConfig>(*loaded);
+  ClosedLoopConfig c = testutil::ConfigOf<ClosedLoopConfig>(*loaded);
   c.law = law;
   c.start_distance_m = 0.70;
   c.approach_angle_deg = 8.0;
@@ -75,7 +76,7 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
 TEST(ClosedLoop, RealisticCameraAndStartStillDockWithinAMillimetre) {
   auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/realistic.yaml");
   ASSERT_TRUE(loaded) << loaded.error().ToString();
-  const ClosedLoopConfig realistic = std::get<ClosedLoopConfig>(*loaded);
+  const ClosedLoopConfig realistic = testutil::ConfigOf<ClosedLoopConfig>(*loaded);
   EXPECT_DOUBLE_EQ(realistic.imperfect_camera.calibration.focal_pct, 0.5);
   EXPECT_DOUBLE_EQ(realistic.imperfect_camera.calibration.k1_pct, 10.0);
   EXPECT_DOUBLE_EQ(realistic.initial_error.rotation_deg, 3.0);
@@ -103,7 +104,7 @@ TEST(ClosedLoop, RealisticCameraAndStartStillDockWithinAMillimetre) {
 TEST(ClosedLoop, SeedApproachStartsOnTheSeedsApproachLineWithinReach) {
   auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/closed_loop/seed_approach.yaml");
   ASSERT_TRUE(loaded) << loaded.error().ToString();
-  ClosedLoopConfig c = std::get<ClosedLoopConfig>(*loaded);
+  ClosedLoopConfig c = testutil::ConfigOf<ClosedLoopConfig>(*loaded);
   EXPECT_TRUE(c.mockup_position_m.isApprox(core::Vec3(0.45, 0.6, 2.2)));
   c.max_time_s = 3.0;
   const auto run = RunClosedLoop(c);

@@ -11,6 +11,7 @@
 
 #include "homing/scenarios/nn_drive.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "scenario_config.hpp"
 #include "test_dir.hpp"
 
 namespace homing::scenarios {
@@ -124,7 +125,7 @@ TEST(NnDrive, ScenarioFileErrorsNameTheField) {
   };
   auto ok = load("kind: nn_tracker\nextractors: [HV, NCC]\nrbf: {lost_reaction: stop}\ndrive: {k1: 0.3}\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
-  const auto& c = std::get<NnDriveConfig>(*ok);
+  const auto& c = testutil::ConfigOf<NnDriveConfig>(*ok);
   EXPECT_EQ(c.extractors.size(), 2u);
   EXPECT_EQ(c.rbf.lost_reaction, tracker::target::LostReaction::kStop);
   EXPECT_EQ(c.k1, 0.3);

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "homing/core/so3.hpp"
+#include "scenario_config.hpp"
 
 #include <cmath>
 #include <cstdio>
@@ -29,7 +30,7 @@ std::optional<OpenLoopConfig> Shipped(const std::string& name) {
     ADD_FAILURE() << loaded.error().ToString();
     return std::nullopt;
   }
-  return std::get<OpenLoopConfig>(*loaded);
+  return testutil::ConfigOf<OpenLoopConfig>(*loaded);
 }
 
 OpenLoopConfig ShortNominal() {
@@ -157,7 +158,7 @@ TEST(OpenLoop, WrongLocksFromABadStartAreNeverReportedNormal) {
   for (const StartOutcome& s : run->monte_carlo->starts) {
     if (s.converged) continue;
     ++wrong;
-    EXPECT_NE(s.last.state, "NORMAL") << "draw " << s.draw;
+    EXPECT_NE(s.last.state, FrameState::kNormal) << "draw " << s.draw;
   }
   EXPECT_GE(wrong, 1);
   EXPECT_LE(wrong, 3);
@@ -223,7 +224,7 @@ TEST(OpenLoop, ExcursionsInLowLightAreUncertainNotNormal) {
   for (const FrameRecord& f : run->frames) {
     EXPECT_TRUE(f.tracked) << f.index;
     if (f.index < 105) {
-      EXPECT_EQ(f.state, "NORMAL") << f.index;
+      EXPECT_EQ(f.state, FrameState::kNormal) << f.index;
     }
     past += std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]) > kFalseConfidentPct;
   }

@@ -11,6 +11,7 @@
 
 #include "homing/scenarios/rover_campaign.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "scenario_config.hpp"
 #include "test_dir.hpp"
 
 namespace homing::scenarios {
@@ -239,7 +240,7 @@ TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
   auto ok =
       load("kind: rover\nmotion:\n  step_fraction: 0.08\n  skips: [0, 2]\ntrackers:\n  - {name: f, warp: scale}\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
-  const auto& c = std::get<RoverCampaignConfig>(*ok);
+  const auto& c = testutil::ConfigOf<RoverCampaignConfig>(*ok);
   EXPECT_EQ(c.step_fraction, 0.08);
   EXPECT_EQ(c.skips, (std::vector<int>{0, 2}));
   ASSERT_EQ(c.trackers.size(), 1u);
@@ -259,7 +260,7 @@ TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
       "kind: rover\nmotion:\n  type: crab\n  start_distance_m: 7\n  arc_deg: 70\n  step_deg: 5\n"
       "targets:\n  count: 11\n  boundary: 1\npeers:\n  - {name: k, type: kcf, box_px: 31, tuned: true}\n");
   ASSERT_TRUE(crab) << crab.error().ToString();
-  const auto& cc = std::get<RoverCampaignConfig>(*crab);
+  const auto& cc = testutil::ConfigOf<RoverCampaignConfig>(*crab);
   EXPECT_EQ(cc.motion, RoverMotion::kCrab);
   EXPECT_EQ(cc.boundary_targets, 1);
   ASSERT_EQ(cc.peers.size(), 1u);

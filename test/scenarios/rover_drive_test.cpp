@@ -12,6 +12,7 @@
 
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "scenario_config.hpp"
 #include "test_dir.hpp"
 
 namespace homing::scenarios {
@@ -86,7 +87,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   };
   auto ok = load("kind: rover_drive\ndrive:\n  runs: 3\n  goal_distance_m: 2.5\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
-  const auto& c = std::get<RoverDriveConfig>(*ok);
+  const auto& c = testutil::ConfigOf<RoverDriveConfig>(*ok);
   EXPECT_EQ(c.runs, 3);
   EXPECT_EQ(c.goal_distance_m, 2.5);
   ASSERT_EQ(c.base.trackers.size(), 1u);  // flown alone by default
@@ -107,8 +108,9 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   // The pose estimator and its VO settings (issue 13), each error at its own field.
   auto vo = load("kind: rover_drive\npose_estimator: vo\nvo:\n  min_inliers: 30\n");
   ASSERT_TRUE(vo) << vo.error().ToString();
-  EXPECT_EQ(std::get<RoverDriveConfig>(*vo).base.pose_estimator, RoverCampaignConfig::PoseEstimator::kVisualOdometry);
-  EXPECT_EQ(std::get<RoverDriveConfig>(*vo).base.vo.min_inliers, 30);
+  EXPECT_EQ(testutil::ConfigOf<RoverDriveConfig>(*vo).base.pose_estimator,
+            RoverCampaignConfig::PoseEstimator::kVisualOdometry);
+  EXPECT_EQ(testutil::ConfigOf<RoverDriveConfig>(*vo).base.vo.min_inliers, 30);
   auto estimator = load("kind: rover_drive\npose_estimator: visual\n");
   ASSERT_FALSE(estimator);
   EXPECT_EQ(estimator.error().field, "pose_estimator");
@@ -121,7 +123,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
       "kind: rover_drive\npose_estimator: vo\nvo_cameras: hazcams\nhazcam: {tilt_deg: 30}\n"
       "vo:\n  stereo_min_range_m: 0.4\n");
   ASSERT_TRUE(hazcams) << hazcams.error().ToString();
-  const RoverCampaignConfig& h = std::get<RoverDriveConfig>(*hazcams).base;
+  const RoverCampaignConfig& h = testutil::ConfigOf<RoverDriveConfig>(*hazcams).base;
   EXPECT_EQ(h.vo_cameras, RoverCampaignConfig::VoCameras::kHazcams);
   EXPECT_EQ(h.hazcam.tilt_deg, 30.0);
   EXPECT_EQ(h.vo.stereo.match.min_range_m, 0.4);

@@ -22,6 +22,7 @@
 #include "homing/scenarios/vo_images.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/rover_world.hpp"
+#include "scenario_config.hpp"
 #include "test_dir.hpp"
 
 namespace homing::scenarios {
@@ -122,7 +123,7 @@ std::expected<RoverImagesRun, std::string> RunFile(const testutil::TestDir& dir,
       s.designated_px.x(), s.designated_px.y(), extra);
   const auto scenario = LoadScenario(dir / "s.yaml");
   if (!scenario) return std::unexpected(scenario.error().ToString());
-  auto run = RunRoverImages(std::get<RoverImagesConfig>(*scenario));
+  auto run = RunRoverImages(testutil::ConfigOf<RoverImagesConfig>(*scenario));
   if (!run) return std::unexpected(run.error().ToString());
   return std::move(*run);
 }
@@ -174,7 +175,7 @@ TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
                                     "calibration: {left: left.cahvor, right: right.cahvor}\nodometry: slipped.csv\n";
   const auto vo_scenario = LoadScenario(dir / "vo.yaml");
   ASSERT_TRUE(vo_scenario) << vo_scenario.error().ToString();
-  const auto vo = RunVoImages(std::get<VoImagesConfig>(*vo_scenario));
+  const auto vo = RunVoImages(testutil::ConfigOf<VoImagesConfig>(*vo_scenario));
   ASSERT_TRUE(vo) << vo.error().ToString();
   ASSERT_EQ(vo->steps.size(), static_cast<std::size_t>(kPairs));
   for (int k = 1; k < kPairs; ++k) {
@@ -241,7 +242,7 @@ TEST(RoverImages, BadInputNamesTheFile) {
       "kind: rover_images\nleft: l\nright: l\ncalibration: {left: cam.cahvor, right: cam.cahvor}\n"
       "designation: {pixel: [1, 2]}\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
-  const auto run = RunRoverImages(std::get<RoverImagesConfig>(*ok));
+  const auto run = RunRoverImages(testutil::ConfigOf<RoverImagesConfig>(*ok));
   ASSERT_FALSE(run);  // an empty folder
   EXPECT_NE(run.error().ToString().find("no images"), std::string::npos) << run.error().ToString();
 }

@@ -92,7 +92,7 @@ TEST(ResolvedScenario, EveryShippedScenarioReloadsToTheSameFields) {
     ASSERT_TRUE(again) << f << ": " << again.error().ToString() << "\n" << yaml;
     // The same fields and values; only the "# default" marks go (the copy gives every field).
     EXPECT_EQ(hs::FieldLogYaml(again->fields, false), hs::FieldLogYaml(first->fields, false)) << f;
-    EXPECT_EQ(again->scenario.index(), first->scenario.index()) << f;
+    EXPECT_EQ(again->scenario.kind(), first->scenario.kind()) << f;
     for (const auto& field : again->fields) EXPECT_TRUE(field.given) << f << ": " << field.path << " not written";
   }
 }

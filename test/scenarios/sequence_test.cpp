@@ -17,6 +17,7 @@
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/sim/renderer.hpp"
+#include "scenario_config.hpp"
 
 #include "test_dir.hpp"
 #include "text_file.hpp"
@@ -90,7 +91,7 @@ TEST(Sequence, TracksFramesOnDiskAgainstTheirGroundTruth) {
   const auto file = WriteCubeSequence(dir.path());
   auto loaded = LoadScenario(file);
   ASSERT_TRUE(loaded) << loaded.error().ToString();
-  const auto run = RunSequence(std::get<SequenceConfig>(*loaded));
+  const auto run = RunSequence(testutil::ConfigOf<SequenceConfig>(*loaded));
   ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->frames.size(), 20u);
   EXPECT_TRUE(run->has_ground_truth);
@@ -125,13 +126,13 @@ TEST(Sequence, BadInputNamesTheFileAndField) {
   std::ofstream(dir / "start.txt") << "1 0 0 0\n0 1 0 0\n0 0 1 -0.5\n0 0 0 1\n";
   loaded = LoadScenario(file);
   ASSERT_TRUE(loaded) << loaded.error().ToString();
-  const auto run = RunSequence(std::get<SequenceConfig>(*loaded));
+  const auto run = RunSequence(testutil::ConfigOf<SequenceConfig>(*loaded));
   ASSERT_FALSE(run);
   EXPECT_EQ(run.error().kind, core::ErrorKind::kBadInput);
   EXPECT_NE(run.error().message().find("behind the camera"), std::string::npos) << run.error().ToString();
   // A pose file that is not a pose.
   std::ofstream(dir / "start.txt") << "1 2 three\n";
-  const auto bad = RunSequence(std::get<SequenceConfig>(*loaded));
+  const auto bad = RunSequence(testutil::ConfigOf<SequenceConfig>(*loaded));
   ASSERT_FALSE(bad);
   EXPECT_EQ(bad.error().kind, core::ErrorKind::kBadInput);
   EXPECT_NE(bad.error().ToString().find("start.txt:1:5"), std::string::npos) << bad.error().ToString();

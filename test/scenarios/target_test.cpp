@@ -13,6 +13,7 @@
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/target.hpp"
+#include "scenario_config.hpp"
 
 #include "closed_loop_checks.hpp"
 #include "test_dir.hpp"
@@ -26,7 +27,7 @@ template <typename Config>
 Config Load(const std::string& relative) {
   auto loaded = LoadScenario(kSource + "/" + relative);
   EXPECT_TRUE(loaded) << loaded.error().ToString();
-  return std::get<Config>(*loaded);
+  return testutil::ConfigOf<Config>(*loaded);
 }
 
 const models::Material& MaterialNamed(const models::TriangleMesh& m, const std::string& name) {

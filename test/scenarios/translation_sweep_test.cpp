@@ -7,6 +7,7 @@
 
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
+#include "scenario_config.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -14,7 +15,7 @@ namespace {
 TEST(TranslationSweep, ShortSweepFollowsTwiceTheSeedsLimit) {
   auto loaded = LoadScenario(std::string(HOMING_SOURCE_DIR) + "/scenarios/rendezvous/translation_sweep.yaml");
   ASSERT_TRUE(loaded) << loaded.error().ToString();
-  TranslationSweepConfig c = std::get<TranslationSweepConfig>(*loaded);
+  TranslationSweepConfig c = testutil::ConfigOf<TranslationSweepConfig>(*loaded);
   c.configurations = {"C2"};
   c.distances_m = {0.5};
   c.axes = {"x"};

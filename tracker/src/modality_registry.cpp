@@ -3,17 +3,21 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include "homing/tracker/edge/edge_pyramid_modality.hpp"
-#include "homing/tracker/klt/klt_modality.hpp"
-
 namespace homing::tracker {
+
+#define HOMING_MODALITY(ns, entry) \
+  namespace ns {                   \
+  ModalityEntry entry();           \
+  }
+#include "modality_list.inc"
+#undef HOMING_MODALITY
 
 ModalityRegistry& ModalityRegistry::Global() {
   static ModalityRegistry registry = [] {
     ModalityRegistry r;
-    // The built-in modalities, one line each (docs/extending.md).
-    (void)r.Add(edge::EdgeModalityEntry());
-    (void)r.Add(klt::KltModalityEntry());
+#define HOMING_MODALITY(ns, entry) (void)r.Add(ns::entry());
+#include "modality_list.inc"
+#undef HOMING_MODALITY
     return r;
   }();
   return registry;

@@ -48,7 +48,7 @@ struct RoverImagesTrack {
   std::string designation_error;  // why the designation failed ("" when it did not)
   core::Vec3 designated_p_s = core::Vec3::Zero();
   int updates = 0, found = 0;
-  std::string final_state;
+  core::TrackerState final_state = core::TrackerState::kNormal;
   std::vector<RoverImagesStep> steps;
   cv::Mat final_left, subframe_strip;
 };

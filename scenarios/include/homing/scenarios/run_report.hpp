@@ -36,6 +36,7 @@ struct RunReportInput {
   bool plots = true;
   std::filesystem::path scripts_dir;  // the plot scripts (scripts/ of the source tree)
   std::vector<std::string> files;     // the kind's outputs, for the report's list
+  std::string goal_rule;              // what the goal checked (the kind's rule)
 };
 
 struct RunReport {

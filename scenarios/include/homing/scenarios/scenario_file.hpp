@@ -4,7 +4,6 @@
 #include <expected>
 #include <filesystem>
 #include <string>
-#include <variant>
 #include <vector>
 
 #include "homing/core/input_error.hpp"
@@ -16,16 +15,13 @@
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
+#include "homing/scenarios/scenario.hpp"
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/translation_sweep.hpp"
 #include "homing/scenarios/vo_images.hpp"
 #include "homing/scenarios/yaml_fields.hpp"
 
 namespace homing::scenarios {
-
-using Scenario = std::variant<PointApproachConfig, OpenLoopConfig, TranslationSweepConfig, SequenceConfig,
-                              ClosedLoopConfig, RoverCampaignConfig, RoverSlopesConfig, RoverDriveConfig,
-                              RoverImagesConfig, VoImagesConfig, NnDriveConfig>;
 
 // relative_to: the folder the file's relative paths point from (empty: the file's own
 // folder; a campaign's generated scenario points from its base scenario's).

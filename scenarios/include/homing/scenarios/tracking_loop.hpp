@@ -27,13 +27,20 @@
 
 namespace homing::scenarios {
 
+// The state of a frame's estimate: the tracker's NORMAL / LOST / FAILED, and UNCERTAIN for
+// a tracked frame whose own covariance does not vouch for the health policy's bound.
+enum class FrameState { kNormal, kUncertain, kLost, kFailed };
+std::string_view ToString(FrameState state);  // "NORMAL", "UNCERTAIN", "LOST", "FAILED"
+FrameState FrameStateOf(core::TrackerState state, bool uncertain = false);
+
 // One frame of any run: the same fields, frames.csv columns and summary keys for all.
 struct FrameRecord {
   int index = 0;
   double t_s = 0.0;
   std::string phase;        // the run's phase ("" where a kind has none)
   double distance_m = 0.0;  // camera-target distance: the truth's where known, else the estimate's
-  std::string model, state;
+  std::string model;
+  FrameState state = FrameState::kNormal;
   int level = 0;
   bool tracked = false;
   int sites = 0, found = 0, klt_points = 0;

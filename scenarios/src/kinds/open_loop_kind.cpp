@@ -1,0 +1,66 @@
+#include <fmt/format.h>
+#include "../target_file.hpp"
+#include "homing/scenarios/open_loop.hpp"
+
+#include "../homing_try.hpp"
+#include "../scenario_fields.hpp"
+#include "kind_run.hpp"
+
+namespace homing::scenarios::kinds {
+namespace {
+
+std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& root) {
+  OpenLoopConfig c;
+  HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "configuration", "rate_hz", "speed_m_s", "trajectory", "target",
+                             "render", "max_frames", "initial_error", "calibration_error", "lighting",
+                             "switch_models_on_light_change", "tracker", "camera"}));
+  HOMING_TRY(root.Read("name", c.name));
+  HOMING_TRY(ReadSeed(root, c.seed));
+  HOMING_TRY(root.Read("configuration", c.configuration));
+  HOMING_TRY(root.Read("rate_hz", c.rate_hz));
+  HOMING_TRY(root.Read("speed_m_s", c.speed_m_s));
+  HOMING_TRY(root.Read("max_frames", c.max_frames));
+  HOMING_TRY(ReadInitialError(root, c.initial_error, &c));
+  HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.modality_options));
+  std::string camera;
+  HOMING_TRY(root.Read("camera", camera));
+  if (!camera.empty()) {
+    c.camera_file = Resolve(root, camera);
+    if (std::error_code ec; !std::filesystem::is_regular_file(c.camera_file, ec))
+      return std::unexpected(root.ErrorAt("camera", fmt::format("'{}' does not exist", c.camera_file.string())));
+  }
+  auto traj = root.Child("trajectory");
+  if (!traj) return std::unexpected(traj.error());
+  HOMING_TRY(traj->AllowOnly({"start_distance_m", "flyaround_distance_m", "final_distance_m", "approach_angle_deg"}));
+  HOMING_TRY(traj->Read("start_distance_m", c.start_distance_m));
+  HOMING_TRY(traj->Read("flyaround_distance_m", c.flyaround_distance_m));
+  HOMING_TRY(traj->Read("final_distance_m", c.final_distance_m));
+  HOMING_TRY(traj->Read("approach_angle_deg", c.approach_angle_deg));
+  HOMING_TRY(ReadTarget(root, c.target));
+  HOMING_TRY(
+      ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness, &c.imperfect_camera));
+  HOMING_TRY(ParseLighting(root, c.lighting));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  return c;
+}
+
+}  // namespace
+
+Kind OpenLoopKind() {
+  Kind k{"open_loop", "the tracker on a rendered approach against ground truth (seed 004 IV.C)", "", {}, {}};
+  k.parse = [](const YamlFields& root) { return AsScenario("open_loop", ParseOpenLoop(root)); };
+  k.run = [](const Scenario& s, const RunContext& c) {
+    std::vector<std::string> files{"frames.csv"};
+    if (c.video) files.push_back("overlay.mp4");
+    return Written(
+        RunOpenLoop(*s.As<OpenLoopConfig>(), VideoPath(c)), c, WriteOpenLoopOutputs,
+        [](const OpenLoopRun& r) {
+          return GoalVerdict{AllTracked(r), "every frame tracked"};
+        },
+        files);
+  };
+  return k;
+}
+
+}  // namespace homing::scenarios::kinds

@@ -96,7 +96,7 @@ add_test(NAME package.find_package_and_link
                  "${CMAKE_CXX_FLAGS}" "${CMAKE_EXE_LINKER_FLAGS}" ${CMAKE_BUILD_TYPE})
 set_tests_properties(package.find_package_and_link PROPERTIES TIMEOUT 600)
 
-# Issue 15: a campaign as a Slurm job array on a one-node cluster on this machine, merged,
+# a campaign as a Slurm job array on a one-node cluster on this machine, merged,
 # equal to a local run (skipped, with the reason, where Slurm cannot start).
 add_test(NAME slurm_campaign
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign_test.sh $<TARGET_FILE:homing> ${PROJECT_SOURCE_DIR})

@@ -175,7 +175,7 @@ std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWor
 }
 
 // C2's bands (their distances and S, R, K) with the edges derived from the mock-up's mesh
-// instead of the .cao (issue 12: mesh_only.yaml's models), for the speed beside the .cao in
+// instead of the .cao (mesh_only.yaml's models), for the speed beside the .cao in
 // the same process on the same frames.
 std::expected<std::vector<tracker::ModelLevel>, core::Error> MeshOnlyLevels(
     const scenarios::OpenLoopWorld& world, const std::vector<tracker::ModelLevel>& levels) {
@@ -231,7 +231,7 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
   j["peer_default"]["name"] = "ViSP 3.5 vpMbGenericTracker (EDGE_TRACKER), its defaults";
   j["peer_default"]["exceptions"] = r.default_failures;
   j["peer_default"]["settings"] = SettingsJson(VispDefaults());
-  j["peer"] = j["peer_tuned"];  // the row issue 4 compared with
+  j["peer"] = j["peer_tuned"];  // the row the speed target is set against
   j["ratios"] = {{"ours_vs_peer_tuned", Ratios(r.ours, r.tuned)},
                  {"ours_vs_peer_default", Ratios(r.ours, r.peer_default)},
                  {"ours_cao_only_vs_peer_tuned", Ratios(r.cao_only, r.tuned)},
@@ -240,7 +240,7 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
   j["accuracy_ratio"] = j["ratios"]["ours_vs_peer_tuned"]["accuracy"];
   const double ours_ms = PoseScore::Mean(r.ours.ms);
   j["edge_klt_cost_ratio"] = ours_ms > 0 ? PoseScore::Mean(r.hybrid.ms) / ours_ms : 0.0;
-  j["mesh_only_cost_ratio"] = ours_ms > 0 ? PoseScore::Mean(r.mesh_only.ms) / ours_ms : 0.0;  // issue 12
+  j["mesh_only_cost_ratio"] = ours_ms > 0 ? PoseScore::Mean(r.mesh_only.ms) / ours_ms : 0.0;
   j["reproduce"] = fmt::format("homing bench edge --visp-threshold {} --visp-mask-size {} --visp-scanline {}{}",
                                o.peer_me_threshold, o.peer_mask_size, o.peer_scanline ? "true" : "false",
                                o.stride > 1 ? fmt::format(" --stride {}", o.stride) : std::string());

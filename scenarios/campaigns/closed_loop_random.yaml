@@ -1,7 +1,7 @@
 # The closed-loop rendezvous (seed 004 IV.E, strong light) from randomized starts: the
 # tracker's first pose up to 2 % / 3 deg off the truth, the calibration the tracker is
 # given off the renderer's (focal, principal point, k1), the sun's irradiance; success:
-# docked within 1 mm and 0.5 deg (issue 12's closed-loop target). A run flies the whole
+# docked within 1 mm and 0.5 deg (the closed-loop target). A run flies the whole
 # approach (several CPU-minutes): 50 runs are an overnight job on a small machine, or a
 # job array (slurm/submit.sh).
 campaign: closed_loop_random

@@ -1,4 +1,4 @@
-# The closed-loop rendezvous of strong_light.yaml with issue 12's imperfect camera and
+# The closed-loop rendezvous of strong_light.yaml with the imperfect camera and
 # start: renders through a distorted lens (radial and tangential), defocus (sigma 0.7 px)
 # and a 1.5 px motion blur; the tracker told a calibration 0.5 % off in focal length,
 # 2 px in principal point and 10 % in k1; its first pose 2 % and 3 deg off the truth. The

@@ -1,4 +1,4 @@
-# The closed-loop rendezvous of strong_light.yaml flown on the relay satellite (issue 12's
+# The closed-loop rendezvous of strong_light.yaml flown on the relay satellite (the
 # second target): its mesh and materials in the lab, its .cao bands in the tracker. The far
 # band adds KLT points (as singular.yaml): the fly-around ends with the wing edge-on to the
 # camera, where edges alone leave the pose's covariance too wide to vouch for it (UNCERTAIN),

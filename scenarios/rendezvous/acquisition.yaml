@@ -1,4 +1,4 @@
-# Issue 12's acquisition from a coarse prior: at the start of the nominal approach (1.56 m),
+# The acquisition from a coarse prior: at the start of the nominal approach (1.56 m),
 # 100 priors each with the range off by up to 20 %, the attitude by up to 30 deg and a
 # bearing anywhere in the image (core::DrawCoarsePrior); the tracker acquires from each on
 # the first frame (tracker/edge/acquisition.hpp: hypotheses from its own line model scored

@@ -1,4 +1,4 @@
-# Issue 12's imperfect start on seed 004's nominal approach: the tracker's first pose is
+# The imperfect start on seed 004's nominal approach: the tracker's first pose is
 # 2 % of the distance and 3 deg off the truth, in random directions; the first 30 frames
 # (2 s from 1.56 m) are tracked again from 100 such starts (draws 0-99 of seed 1), each
 # scored against the truth: converged when every frame from one before frame 15 on is

@@ -1,4 +1,4 @@
-# Issue 12's line models from the mesh alone: nominal.yaml's approach around the shipped
+# The line models from the mesh alone: nominal.yaml's approach around the shipped
 # mock-up given as its mesh file only, no .cao: each band's edges are the mesh's creases
 # (faces meeting at more than 30 deg) and open boundaries, closed coplanar chains turned
 # into circles, the detail chosen for the band's distance (edges under 4 px dropped; of

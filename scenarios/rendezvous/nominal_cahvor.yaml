@@ -1,6 +1,6 @@
 # Seed 004 IV.B, the nominal approach (nominal.yaml) rendered and tracked through a CAHVOR camera
 # with visible, decentred radial distortion (lab_cahvor.cahvor): the renderer traces its rays
-# and the tracker projects through the same model; issue 10 asks for the same C2 targets.
+# and the tracker projects through the same model; the same C2 targets apply.
 kind: open_loop
 name: nominal_cahvor
 seed: 1

@@ -1,8 +1,8 @@
-# Issue 12's realistic camera on seed 004's nominal approach: the renders come through a
+# The realistic camera on seed 004's nominal approach: the renders come through a
 # lens with radial and tangential distortion, a defocused optic (Gaussian, sigma 0.7 px)
 # and a 1.5 px motion blur; the tracker is told a calibration that is off the renderer's
 # by 0.5 % in focal length, 2 px in principal point and 10 % in k1; and its first pose is
-# 2 % of the distance and 3 deg off the truth. Reported beside nominal in the README.
+# 2 % of the distance and 3 deg off the truth. Reported beside nominal in docs/results/rendezvous.md.
 kind: open_loop
 name: realistic
 seed: 1

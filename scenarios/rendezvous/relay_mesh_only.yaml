@@ -1,4 +1,4 @@
-# Issue 12's second satellite from its mesh alone: relay_nominal.yaml's approach, the relay
+# The second satellite from its mesh alone: relay_nominal.yaml's approach, the relay
 # given as its mesh file only, each band's edges derived from the mesh (as mesh_only.yaml).
 kind: open_loop
 name: relay_mesh_only

@@ -3,7 +3,7 @@
 # ambiguous contours during the first translation and the fly-around. Otherwise nominal,
 # with KLT points on the model's faces beside the moving edges (ViSP's EDGE+KLT hybrid):
 # with edges alone the fly-around drifts to 2.65 deg about y with the wings edge-on, 19
-# frames past issue 12's 2 deg bound (README, "Open-loop rendezvous").
+# frames past the 2 deg bound (docs/results/rendezvous.md).
 kind: open_loop
 name: singular
 seed: 1

@@ -1,5 +1,5 @@
 # Seed 000's fault table and seed 001 4.6, 5.5 on one straight traverse (10 m to 2.3 m in
-# 10 % steps: stops 0-14, four targets). Each fault ends in its documented state (README,
+# 10 % steps: stops 0-14, four targets). Each fault ends in its documented state (docs/results/rover.md,
 # "Faults"), never a crash, never a false success. With N = 2, two updates in a row
 # without the target are survived and a third fails (the test suite runs that case):
 #  - right image lost at stops 2-3: no stereo (criterion 2): LOST twice, the 2-D track

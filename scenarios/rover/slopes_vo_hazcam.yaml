@@ -1,6 +1,6 @@
 # Seed 001 section 5.5 and Table II as slopes_vo.yaml (the same 26 trials, seeds and slip
 # draws), with visual odometry on the body-fixed hazcam pair instead of the mast's navcams
-# (issue 13: VO on the wide, near-field cameras): 640x480, 100 deg across, 12 cm apart,
+# (VO on the wide, near-field cameras): 640x480, 100 deg across, 12 cm apart,
 # 0.6 m up and 0.45 m ahead of the body's centre, 45 deg down at the ground in front of
 # the wheels. The pair is rendered at each stop for VO only; the targets are still
 # tracked on the navcams, pointed through VO's pose.

@@ -1,7 +1,7 @@
 #pragma once
 // The allowed interval of every number a scenario or campaign file holds, by the field's
 // path ("render.read_noise_electrons", "surfaces[].slip": list indices dropped). One table
-// for every kind, so that no number reaches a run unchecked (issue 15: negative noise,
+// for every kind, so that no number reaches a run unchecked (negative noise,
 // 1e9-degree angles and 1e300 lens terms were accepted): YamlFields looks each number up
 // as it reads it. The bounds are physical or operational limits (what a sensor, a mission
 // or a run of reasonable size can be), not the shipped values; the kinds' own checks add

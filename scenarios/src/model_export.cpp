@@ -24,7 +24,7 @@ std::expected<std::vector<std::filesystem::path>, std::string> ExportModels(cons
     if (auto ok = models::WriteCao(out_dir / name, model); !ok) return std::unexpected(ok.error());
     written.push_back(out_dir / name);
   }
-  // The second satellite (issue 12), of another layout, and its singular variant (the
+  // The second satellite, of another layout, and its singular variant (the
   // wing turned edge-on to the approach axis, as seed 004 IV.C.2 turns the mock-up's).
   models::RelaySatelliteParams edge_on;
   edge_on.wing_angle_rad = std::numbers::pi / 2;

@@ -1,5 +1,5 @@
 #pragma once
-// The scenario fields of a rendezvous target and of .cao distance bands (issue 12), shared
+// The scenario fields of a rendezvous target and of .cao distance bands, shared
 // by the open-loop, translation-sweep, closed-loop and sequence readers.
 #include <expected>
 #include <vector>

@@ -44,7 +44,7 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackR
   f.phase = frame.phase;
   f.model = r.model;
   f.level = r.level;
-  // Tracked, but not vouched for by its covariance: UNCERTAIN, not NORMAL (issue 12's health).
+  // Tracked, but not vouched for by its covariance: UNCERTAIN, not NORMAL (the health).
   const bool uncertain = r.uncertain && r.status.state == core::TrackerState::kNormal;
   f.state = FrameStateOf(r.status.state, uncertain);
   f.tracked = r.target_found;

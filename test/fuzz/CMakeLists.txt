@@ -1,4 +1,4 @@
-# libFuzzer targets for homing's readers of user input (issue 15): .cao line models,
+# libFuzzer targets for homing's readers of user input: .cao line models,
 # scenario YAML (the reading layer every scenario kind parses through), camera files
 # and pose files. A standalone project built with clang 16 (Debian's clang-16 and
 # libclang-rt-16-dev): clang 14 cannot compile libstdc++ 12's std::expected (it lacks

@@ -1,4 +1,4 @@
-// Line models from a mesh alone (issue 12): creases, boundaries and circles found on known
+// Line models from a mesh alone: creases, boundaries and circles found on known
 // shapes, and the detail a distance band can resolve.
 #include <gtest/gtest.h>
 

@@ -122,11 +122,11 @@ TEST(MbtCubeOracle, EdgeAndHybridTrackersAgreeWithViSPEdgeKltOnEveryFrame) {
                 frames, run.tracked, run.sum_rms / std::max(1, frames), run.worst_rms);
   }
   EXPECT_EQ(frames, 218);
-  // Edges, alone or with KLT points, on every frame within 3 px of the oracle (README).
+  // Edges, alone or with KLT points, on every frame within 3 px of the oracle (docs/results/rendezvous.md).
   // Edges alone and the anchored hybrid (ViSP's own design) on every frame within 3 px of
   // ViSP's EDGE+KLT, the hybrid closer than edges alone; the default hybrid (points
   // re-projected every frame, better against ground truth on the nominal approach)
-  // tracks every frame too (README: its agreement with ViSP is reported, not asserted).
+  // tracks every frame too (docs/results/rendezvous.md: its agreement with ViSP is reported, not asserted).
   for (const CubeRun* run : {&runs[0], &runs[3]}) {
     for (int k = 0; k < frames; ++k) EXPECT_LT(run->rms[k], 3.0) << run->name << " frame " << k;
   }

@@ -1,4 +1,4 @@
-// Issue 15's bad-input classes, each closed where inputs are read (not per instance):
+// The bad-input classes, each closed where inputs are read (not per instance):
 // bounded reads of regular files only, a .cao line of any whitespace, a budget for
 // .cao includes, YAML that yaml-cpp would silently misread (a second document, an
 // indented first key, duplicate or non-scalar keys, deep nesting), user text quoted

@@ -73,7 +73,7 @@ TEST(Cli, ValidateReportsFileLineAndField) {
       std::string::npos)
       << r.output;
 
-  // Issue 12's fields, each located at its own value.
+  // The fields, each located at its own value.
   const auto bad_calibration = Temp("bad_calibration.yaml");
   Write(bad_calibration, "kind: open_loop\ncalibration_error:\n  focal_pct: 80\n");
   r = RunCli("validate " + bad_calibration.string());
@@ -147,7 +147,7 @@ TEST(Cli, RunWritesSummaryAndTables) {
   }
 }
 
-// A short `homing bench edge`: the keys issue 4 names, both trackers on the same frames,
+// A short `homing bench edge`: the keys its report has, both trackers on the same frames,
 // and homing's tracker on every frame within its ground-truth tolerance.
 TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
 #ifndef HOMING_HAVE_EDGE_BENCH
@@ -175,11 +175,11 @@ TEST(Cli, EdgeBenchWritesBothTrackersOnTheSameFrames) {
   EXPECT_NEAR(j["edge_klt_cost_ratio"].get<double>(),
               j["ours_edge_klt"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
   EXPECT_TRUE(std::filesystem::exists(out / "models" / "mockup_far.cao"));
-  // Issue 12: the mesh-derived models on the same frames, their cost beside the .cao's.
+  // the mesh-derived models on the same frames, their cost beside the .cao's.
   EXPECT_EQ(j["ours_mesh_only"]["tracked"], 24);
   EXPECT_NEAR(j["mesh_only_cost_ratio"].get<double>(),
               j["ours_mesh_only"]["ms_per_frame"].get<double>() / j["ours"]["ms_per_frame"].get<double>(), 1e-9);
-  // Issue 12's fair peer rows: ViSP at its own defaults and tuned (its settings written so
+  // The fair peer rows: ViSP at its own defaults and tuned (its settings written so
   // the command reproduces it), homing with the .cao's visibility alone, and their ratios.
   for (const char* who : {"peer_default", "peer_tuned", "ours_cao_only"}) {
     EXPECT_GT(j[who]["ms_per_frame"].get<double>(), 0.0) << who;

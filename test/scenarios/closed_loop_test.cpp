@@ -69,7 +69,7 @@ TEST(ClosedLoop, ConvergesThroughTheThreePhases) {
   }
 }
 
-// Issue 12: the short closed loop under realistic.yaml's imperfections (distorted lens,
+// the short closed loop under realistic.yaml's imperfections (distorted lens,
 // defocus, motion blur, a calibration 0.5 % / 2 px / 10 % k1 off, a start 2 % and 3 deg
 // off) still docks within 1 mm and 0.5 deg of the true docking pose, and the tracker's
 // health never says NORMAL while its pose is wrong.

@@ -1,5 +1,5 @@
 // Short versions of scenarios/rendezvous/nominal.yaml against ground truth: every frame
-// tracked, and the errors (seed 004's measure, % of distance and degrees) within issue 4's
+// tracked, and the errors (seed 004's measure, % of distance and degrees) within the accuracy
 // targets, half the seed's own results: x, y < 0.04 %, z < 0.25 %, rotation < 1 deg.
 #include <gtest/gtest.h>
 
@@ -63,7 +63,7 @@ TEST(OpenLoop, TrajectoryFollowsTheThreePhases) {
   EXPECT_FALSE(OpenLoopTrajectory(c, t_end + 1.0));
 }
 
-// Issue 4's targets, half the seed's errors: x, y < 0.04 %, z < 0.25 % of the distance,
+// The targets, half the seed's errors: x, y < 0.04 %, z < 0.25 % of the distance,
 // rotation < 1 deg on every axis, on every frame.
 TEST(OpenLoop, ShortNominalTracksEveryFrameWithinTheTargets) {
   const auto run = RunOpenLoop(ShortNominal());
@@ -88,7 +88,7 @@ void ExpectWithinTargets(const OpenLoopRun& run) {
   for (const char* r : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) EXPECT_LT(j["error"][r]["max"].get<double>(), 1.0) << r;
 }
 
-// Issue 12's imperfect start, a short version of its 100-start Monte Carlo
+// The imperfect start, a short version of its 100-start Monte Carlo
 // (scenarios/rendezvous/initial_error.yaml): from 2 % / 3 deg off the truth in random
 // directions, every start converges to the nominal accuracy (x, y < 0.04 %, z < 0.25 %,
 // rotation < 1 deg) within 15 frames and stays there.
@@ -117,7 +117,7 @@ TEST(OpenLoop, StartsTwoPercentAndThreeDegreesOffConvergeWithinFifteenFrames) {
   }
 }
 
-// Issue 12's acquisition (scenarios/rendezvous/acquisition.yaml, short): from coarse priors
+// The acquisition (scenarios/rendezvous/acquisition.yaml, short): from coarse priors
 // (range 20 %, attitude 30 deg, bearing anywhere in the image) at 1.56 m, every start
 // acquires to the nominal accuracy on its first frame and the acquisition says so.
 TEST(OpenLoop, CoarsePriorsAtTheStartAcquireToTheNominalAccuracy) {
@@ -142,7 +142,7 @@ TEST(OpenLoop, CoarsePriorsAtTheStartAcquireToTheNominalAccuracy) {
   EXPECT_EQ(j["initial_error_monte_carlo"]["self_reported_acquired"], 8);
 }
 
-// Issue 12's health on a bad start: from 5 % / 5 deg (beyond the 2 % / 3 deg the search is
+// The health on a bad start: from 5 % / 5 deg (beyond the 2 % / 3 deg the search is
 // built for) some starts lock onto a wrong pose; none of them reports NORMAL while wrong
 // (the start check sends them to LOST, then FAILED), and the rest converge.
 TEST(OpenLoop, WrongLocksFromABadStartAreNeverReportedNormal) {
@@ -164,7 +164,7 @@ TEST(OpenLoop, WrongLocksFromABadStartAreNeverReportedNormal) {
   EXPECT_LE(wrong, 3);
 }
 
-// Issue 12's imperfect camera (scenarios/rendezvous/realistic.yaml, short): through the
+// The imperfect camera (scenarios/rendezvous/realistic.yaml, short): through the
 // distorted, defocused, motion-blurred renders and a calibration 0.5 % / 2 px / 10 % k1
 // off, from a 2 % / 3 deg start, every frame is tracked and the error is the calibration's
 // own geometric bias (x: -2 px / fx, z: +0.5 % from the longer focal length) within the
@@ -191,7 +191,7 @@ TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy
   EXPECT_EQ(nlohmann::json::parse(OpenLoopSummaryJson(*run))["false_confident_frames"], 0);
 }
 
-// Issue 12: illumination.yaml's first light change (7 s, frame 105) is found in the image
+// illumination.yaml's first light change (7 s, frame 105) is found in the image
 // alone, on that very frame, and the multi-model solution forces the near model from it;
 // nothing before it is an event.
 TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
@@ -209,7 +209,7 @@ TEST(OpenLoop, IlluminationChangeIsDetectedFromTheImageOnItsFrame) {
   for (const FrameRecord& f : run->frames) EXPECT_TRUE(f.tracked) << f.index;
 }
 
-// Issue 12's health on a gradual excursion: in illumination.yaml's first low-light stretch
+// The health on a gradual excursion: in illumination.yaml's first low-light stretch
 // the near model, forced at 1.4 m, ranges more than 1 % off on some frames (the seed's own
 // z errors "at the beginning"); its covariance says so, and those frames are UNCERTAIN, not
 // NORMAL, while the good-light frames before it stay NORMAL.

@@ -105,7 +105,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   auto peers = load("kind: rover_drive\npeers:\n  - {name: k, type: kcf}\n");
   ASSERT_FALSE(peers);
   EXPECT_EQ(peers.error().field, "peers");
-  // The pose estimator and its VO settings (issue 13), each error at its own field.
+  // The pose estimator and its VO settings, each error at its own field.
   auto vo = load("kind: rover_drive\npose_estimator: vo\nvo:\n  min_inliers: 30\n");
   ASSERT_TRUE(vo) << vo.error().ToString();
   EXPECT_EQ(testutil::ConfigOf<RoverDriveConfig>(*vo).base.pose_estimator,
@@ -145,7 +145,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   EXPECT_EQ(near.error().field, "vo.stereo_min_range_m");
 }
 
-// Issue 13: the same drive on visual odometry (the navcam pair of each stop against the
+// the same drive on visual odometry (the navcam pair of each stop against the
 // last): its pose holds through the 5 % slip the wheels miss, the dead-reckoned twin
 // (no images) does not.
 TEST(RoverDrive, VisualOdometryHoldsThePoseThroughSlip) {

@@ -50,7 +50,7 @@ TEST(RoverSlopes, SlipShowsAsOdometryDriftAndEveryTrialIsScored) {
   EXPECT_FALSE(j.contains("vo"));
 }
 
-// Issue 13: visual odometry on the navcam pairs sees the slip the wheels miss. Seed 000
+// visual odometry on the navcam pairs sees the slip the wheels miss. Seed 000
 // quotes 2-3 % of the distance for its VO, the target is under 1 %, converged on at
 // least 97 % of the steps (MER: 95-97 %).
 TEST(RoverSlopes, VisualOdometryHoldsThePoseWhereTheWheelsSlip) {
@@ -75,7 +75,7 @@ TEST(RoverSlopes, VisualOdometryHoldsThePoseWhereTheWheelsSlip) {
   EXPECT_GT(j["wheel"]["drift_pct_mean"].get<double>(), 10.0);
 }
 
-// Issue 13: VO on the body-fixed hazcam pair (wide, near field) with a VO pair at least
+// VO on the body-fixed hazcam pair (wide, near field) with a VO pair at least
 // every 0.4 m between the stops: the same targets on the steep trial's heavy slip.
 TEST(RoverSlopes, HazcamVisualOdometryHoldsThePoseOnTheSteepIncline) {
   RoverSlopesConfig c = ShortSlopes();

@@ -1,4 +1,4 @@
-// What a run leaves beside its results (issue 15): the resolved scenario reloads to the
+// What a run leaves beside its results: the resolved scenario reloads to the
 // same scenario, every kind's defaults print as a scenario that parses, every number has a
 // range, the check reports every bad field at its own line, report.md and the plots are
 // written, the key numbers are read from real summary.json files, and Ctrl-C stops a run
@@ -117,7 +117,7 @@ TEST(PrintDefaults, EveryKindPrintsAScenarioThatParses) {
   }
 }
 
-// Issue 15: "ranges on every number". Every scalar number any kind reads carries its range
+// "ranges on every number". Every scalar number any kind reads carries its range
 // (what --print-defaults prints, what the check enforces), in the defaults and in every
 // shipped file (which read the optional blocks the defaults leave out).
 TEST(PrintDefaults, EveryNumberHasARange) {

@@ -1,4 +1,4 @@
-// Issue 12's "any target": a user's mesh with its own materials (the file's Kd/Ks/Ns, a
+// The "any target": a user's mesh with its own materials (the file's Kd/Ks/Ns, a
 // class marked in the scenario), its docking axis and its .cao bands, through every
 // rendezvous kind; and the second satellite shipped with homing (the relay, of another
 // layout), tracked on its nominal and singular approaches and flown to docking in closed loop.

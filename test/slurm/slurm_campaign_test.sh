@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Issue 15's Slurm test: an 8-run campaign submitted as a 4-task job array (submit.sh:
+# The Slurm test: an 8-run campaign submitted as a 4-task job array (submit.sh:
 # the array, then the merge job after it) on a one-node cluster brought up on this
 # machine (local_cluster.sh); the merged table must equal, byte for byte, a local
 # `homing campaign --jobs 2` run of the same campaign. Skipped (exit 77, ctest's SKIP)

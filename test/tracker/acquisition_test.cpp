@@ -1,4 +1,4 @@
-// Issue 12's oriented chamfer score, acquisition from a coarse prior and the start check,
+// The oriented chamfer score, acquisition from a coarse prior and the start check,
 // on synthetic images and the rendered mock-up.
 #include <gtest/gtest.h>
 

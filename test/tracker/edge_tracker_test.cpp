@@ -122,7 +122,7 @@ PoseRecovery Recover(const models::RayScene& scene, const models::LineModel& mod
 // Exact visibility against the renderer's range image: sites the occlusion rays keep lie
 // on the visible surface (the rendered range at their pixel is theirs), and the front-
 // facing sites they drop lie behind something nearer.
-// Issue 15: a .cao circle of radius 10 km (one of the bad inputs tried) was stepped
+// a .cao circle of radius 10 km (one of the bad inputs tried) was stepped
 // site by site along its whole projection, over a minute per frame; its sites now thin
 // out beyond a few image perimeters, and a model that fits the image is sampled as before.
 TEST(EdgeModality, AHugeCircleIsSampledInBoundedTime) {
@@ -301,7 +301,7 @@ TEST(ModelTracker, CoarseToFineFollowsAJumpBeyondTheSearchRange) {
   }
 }
 
-// The first frame's search from an uncertain prior (issue 12): from 2 % / 3 deg off the
+// The first frame's search from an uncertain prior: from 2 % / 3 deg off the
 // truth in ten random directions at 1.2 m, the first frame lands within the nominal
 // accuracy every time; without it (the per-frame search only) some starts stay off.
 TEST(ModelTracker, FirstFrameSearchPullsInATwoPercentThreeDegreePrior) {

@@ -1,4 +1,4 @@
-// Issue 12's silhouette at the predicted pose: a smooth body has no crease along its side,
+// The silhouette at the predicted pose: a smooth body has no crease along its side,
 // so a line model from its mesh alone tracks its outline through contour edges (the facets'
 // smooth edges, sampled where the surface turns away at the pose). Oracles: a noise-free
 // render of a faceted cylinder with a fin, and the true pose.

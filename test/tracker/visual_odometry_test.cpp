@@ -90,7 +90,7 @@ TEST_F(VisualOdometryOnRenders, RecoversASlippedStepWithinMillimetres) {
   // Half the 1 % drift target on this 0.45 m step, and a twentieth of a degree.
   // Measured 0.98 mm and 0.014 deg (95 inliers of 110 matched, 173 in the keyframe; with
   // the 11 px stereo template 0.95 mm, 0.018 deg); the sanitizer build's other float reassociation can pick other
-  // matches (0.80 mm, 0.021 deg before the correlation kernel's change; see README).
+  // matches (0.80 mm, 0.021 deg before the correlation kernel's change).
   EXPECT_LT(e.translation().norm(), 0.00225);
   EXPECT_LT(e.ThetaU().norm(), 0.05 * kDeg);
   EXPECT_GE(u.inliers, 40);

@@ -64,7 +64,7 @@ std::map<std::pair<int, int>, bool> FaceEdgesInFront(const models::LineModel& mo
 
 // Standalone lines and circles (chords of 5 deg) always are candidates (the ray scene
 // decides); face edges when in front; contour edges where on the silhouette seen from eye_o
-// (issue 12: the silhouette at the predicted pose). Features are numbered lines, face
+// (the silhouette at the predicted pose). Features are numbered lines, face
 // edges, circles, contour edges.
 std::vector<Candidate> EdgeCandidates(const models::LineModel& model,
                                       const std::map<std::pair<int, int>, bool>& edge_front, const core::Vec3& eye_o) {

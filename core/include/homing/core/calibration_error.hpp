@@ -1,5 +1,5 @@
 #pragma once
-// An imperfect calibration (issue 12): the camera a tracker is told it has, off the one
+// An imperfect calibration: the camera a tracker is told it has, off the one
 // that made the images by a relative focal-length error, a principal-point offset and a
 // relative error of the first radial distortion term, as a calibration leaves them.
 #include <expected>

@@ -1,5 +1,5 @@
 #pragma once
-// An imperfect start (issue 12): the first pose a tracker is given, off the truth by an
+// An imperfect start: the first pose a tracker is given, off the truth by an
 // exact translation (a percentage of the camera-target distance, seed 004's error
 // measure) and an exact rotation, in directions drawn uniformly on the sphere. Draws are
 // counter-based (seed, draw index), so a Monte Carlo run k sees the same start however
@@ -27,7 +27,7 @@ struct InitialPoseError {
 // uniform camera-frame axis through the object origin (cRo' = Exp(angle axis) cRo).
 SE3 PerturbPose(const SE3& cMo, const InitialPoseError& error, std::uint64_t draw);
 
-// A coarse prior for acquisition (issue 12): the range off by up to range_pct (uniform),
+// A coarse prior for acquisition: the range off by up to range_pct (uniform),
 // the attitude by up to attitude_deg (uniform in the ball of rotations), and, with
 // anywhere_in_image, a bearing that says nothing of where the target is: a pixel drawn
 // uniformly over the central 80 % of the image.

@@ -1,5 +1,5 @@
 #pragma once
-// Line models from a mesh alone (issue 12): the edges a camera sees on a machined target are
+// Line models from a mesh alone: the edges a camera sees on a machined target are
 // its creases (two faces meeting at a dihedral angle above a threshold) and its open
 // boundaries (a thin plate's rim, a dish's lip). CreaseEdges finds them once on the mesh
 // (vertices welded by position first, since primitives duplicate them per face); visibility

@@ -1,5 +1,5 @@
 #pragma once
-// homing's second satellite, of a layout unlike the mock-up's (issue 12): a squat relay
+// homing's second satellite, of a layout unlike the mock-up's: a squat relay
 // satellite at 1/50 scale with one solar wing of two panels on +x only, one large
 // reflector on a boom off the -x face, a sensor mast protruding along -y with a box at its
 // tip, and a docking ring centred on the +z approach face. Object frame: origin at the bus

@@ -28,8 +28,8 @@ struct ClosedLoopConfig {
   std::uint64_t seed = 1;
   std::string law = "2.5d";              // 2.5d | pbvs | ibvs
   double lambda = 0.6;                   // servo gain (1/s)
-  core::InitialPoseError initial_error;  // the tracker's first pose, off the truth (issue 12)
-  TargetSpec target;                     // the mock-up or a mesh with its .cao bands (issue 12)
+  core::InitialPoseError initial_error;  // the tracker's first pose, off the truth
+  TargetSpec target;                     // the mock-up or a mesh with its .cao bands
   double rate_hz = 15.0;
   double start_distance_m = 1.2;
   double approach_angle_deg = 20.0;
@@ -49,7 +49,7 @@ struct ClosedLoopConfig {
   core::Vec3 mockup_position_m{0.2, 0.74, 1.83};
   int supersampling = 1;
   double read_noise_electrons = 8.0;
-  ImperfectCamera imperfect_camera;  // lens distortion, blur, the tracker's calibration error (issue 12)
+  ImperfectCamera imperfect_camera;  // lens distortion, blur, the tracker's calibration error
   bool shot_noise = true;
   sim::LightingSchedule lighting;  // empty: strong sun
 

@@ -1,5 +1,5 @@
 #pragma once
-// An imperfect camera for the rendezvous scenarios (issue 12): the renderer's lens
+// An imperfect camera for the rendezvous scenarios: the renderer's lens
 // distortion, the optics' defocus and a motion blur applied by the sensor, and the
 // calibration error between the camera that renders and the one the tracker is given.
 // All zero: the ideal pinhole the tracker knows exactly (seed 004's lab).

@@ -1,5 +1,5 @@
 #pragma once
-// The closed-loop lab's fixed furniture (issue 12), so that the third-person view looks
+// The closed-loop lab's fixed furniture, so that the third-person view looks
 // like the seed 004 lab: a dark floor under the rail, the target on a black support from
 // its back face down to the floor, and the sun simulator, a large open-fronted lamp tube
 // on a stand, placed back along the (first) sun direction. The lamp's tube is wider than

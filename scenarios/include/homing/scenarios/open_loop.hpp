@@ -45,7 +45,7 @@ struct OpenLoopConfig {
   int max_frames = 0;                          // 0: the whole trajectory
   sim::LightingSchedule lighting;              // empty: the nominal sun
   bool switch_models_on_light_change = false;  // seed 004 IV.C.3's multi-model solution
-  core::InitialPoseError initial_error;        // of the first pose given to the tracker (issue 12)
+  core::InitialPoseError initial_error;        // of the first pose given to the tracker
   // > 0: after the run, its frames are tracked again from this many starts drawn with
   // initial_error (draw 0 is the run's own start); the run then needs max_frames.
   int monte_carlo_starts = 0;
@@ -64,7 +64,7 @@ struct OpenLoopConfig {
   std::expected<void, std::string> Validate() const;
 };
 
-// An illumination event the tracker side detected from the image (issue 12).
+// An illumination event the tracker side detected from the image.
 struct LightEvent {
   int frame = 0;
   std::string level;  // "low" or "good"

@@ -52,7 +52,7 @@ struct NavcamConfig {  // seed 000 / 001: Rocky 8 navcams on the mast
 };
 
 // A body-fixed hazcam pair (the wide, near-field cameras low on the front of the body;
-// issue 13 runs VO on them as well as on the navcams): pinhole without distortion,
+// VO runs on them as well as on the navcams): pinhole without distortion,
 // looking ahead and down at the ground in front of the wheels.
 struct HazcamConfig {
   int width_px = 640, height_px = 480;

@@ -24,7 +24,7 @@
 namespace homing::scenarios {
 
 struct SequenceModel {
-  std::filesystem::path cao;  // empty in a target's band: the edges are derived from its mesh (issue 12)
+  std::filesystem::path cao;  // empty in a target's band: the edges are derived from its mesh
   std::string name;           // default: the file's stem
   double min_distance_m = 0.0, max_distance_m = 1e9;
   double sample_step_px = 5.0;                  // S
@@ -44,7 +44,7 @@ struct SequenceConfig {
   std::filesystem::path camera;
   std::vector<SequenceModel> models;
   std::filesystem::path initial_pose;
-  core::InitialPoseError initial_error;  // initial_pose perturbed by this (issue 12)
+  core::InitialPoseError initial_error;  // initial_pose perturbed by this
   std::string ground_truth;              // optional: pattern/folder of pose files, or a .csv
   std::filesystem::path mesh;            // optional: a mesh file (assimp) in the object frame
   int first_frame = 0;                   // first index of a pattern

@@ -1,5 +1,5 @@
 #pragma once
-// Monte Carlo over an imperfect start (issue 12): the same rendered frames tracked again
+// Monte Carlo over an imperfect start: the same rendered frames tracked again
 // from many starting poses (or acquired from many coarse priors), each off the truth by the initial error's exact
 // translation and rotation in its own random directions (core::PerturbPose, draw = start index), and scored against the
 // truth: a start has converged once every frame from then on is tracked within the nominal accuracy (seed 004's C2

@@ -1,5 +1,5 @@
 #pragma once
-// The rendezvous target (issue 12): the built-in mock-up, or any mesh assimp reads with
+// The rendezvous target: the built-in mock-up, or any mesh assimp reads with
 // its own materials and the user's .cao line models in distance bands, as every
 // rendezvous kind's `target:` gives it. The loaded target is expressed in its docking
 // frame: the file's frame rotated so +z is the docking axis (the approach trajectories,

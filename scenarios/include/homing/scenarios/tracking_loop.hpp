@@ -63,8 +63,8 @@ struct AcquiredFrame {
   std::string phase;
   std::optional<core::SE3> cMo_true;
   // The rover approach without rendered images: the target's pixels in the stereo pair,
-  // projected from the true target through the exact cameras plus noise (issue 11
-  // replaces them with image tracking).
+  // projected from the true target through the exact cameras plus noise (the rendered
+  // rover kinds track the target in images instead).
   std::optional<tracker::target::StereoPixels> stereo_px_simulated_from_truth;
 };
 
@@ -117,7 +117,7 @@ std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, T& 
   return records;
 }
 
-// Health that is wrong (issue 12): the tracker says NORMAL while its pose is off the
+// Health that is wrong: the tracker says NORMAL while its pose is off the
 // truth by more than 1 % of the distance or 2 deg (the rotation only where oriented).
 inline constexpr double kFalseConfidentPct = 1.0;
 inline constexpr double kFalseConfidentDeg = 2.0;

@@ -27,7 +27,7 @@ struct TranslationSweepConfig {
   std::vector<std::string> axes{"x", "y"};
   TargetSpec target;  // the mock-up or a mesh with its .cao bands (then C1 and C2 both use them)
   double rate_hz = 15.0;
-  core::InitialPoseError initial_error;  // the tracker's first pose, off the truth (issue 12)
+  core::InitialPoseError initial_error;  // the tracker's first pose, off the truth
   double travel_px = 160.0;              // image distance the target covers in one trial
   double max_speed_px = 96.0;            // the search stops here
   double resolution_px = 0.25;

@@ -1,5 +1,5 @@
 #pragma once
-// A user's own stereo sequence through visual odometry (`kind: vo_images`, issue 13): the
+// A user's own stereo sequence through visual odometry (`kind: vo_images`): the
 // pairs, calibration and optional wheel odometry of stereo_sequence.hpp; each pair's
 // motion from the last by tracker/vo, seeded by the odometry (without it, by standing
 // still: the tracking window must then hold the motion), falling back to the odometry on a

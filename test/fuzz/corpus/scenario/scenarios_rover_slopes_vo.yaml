@@ -2,7 +2,7 @@
 # in the seed (flat 11, shallow 4, steep 6, oblique 5). Each trial: a straight traverse
 # at the large rock from 10 m to 2.3 m in steps of 10 % of the distance (seed 001 5.4),
 # four targets, its own seed and slip draws. As the seed ran it: the pose estimate is
-# stereo visual odometry on the navcam pair of each stop (issue 13, tracker/vo), seeded by
+# stereo visual odometry on the navcam pair of each stop (tracker/vo), seeded by
 # wheels and IMU and falling back to them on a failed step; summary.json's "vo" block
 # beside "wheel", the wheels-and-IMU estimate on the same draws (slopes.yaml runs that).
 kind: rover_slopes

@@ -1,5 +1,5 @@
 #pragma once
-// Illumination events from the image alone (issue 12; seed 004 IV.C.3's multi-model
+// Illumination events from the image alone (seed 004 IV.C.3's multi-model
 // solution needs to know when the light drops): the image's mean grey level, the target's
 // reflected flux, followed frame by frame. An abrupt fall below low_ratio of the good-light
 // level is a change to low light; an abrupt rise above high_ratio of the low-light level is

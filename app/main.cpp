@@ -186,6 +186,116 @@ int RunBench(const std::string& name, const std::string& out_dir, const homing::
   return hs::kExitUsage;
 }
 
+// Every subcommand's options, filled by CLI11.
+struct CliArgs {
+  RunArgs run;
+  int threads = 0;
+  CampaignArgs campaign;
+  std::vector<std::string> merge_dirs;
+  std::string merge_out = "out/campaign";
+  std::vector<std::string> validate_files;
+  std::string bench_name, bench_out = "out/bench";
+  homing::bench::EdgeBenchOptions edge{};
+  std::string gallery_out = "docs/gallery", models_out = "models/data";
+};
+
+struct Subcommands {
+  CLI::App *run, *campaign, *merge, *validate, *bench, *gallery, *models;
+};
+
+CLI::App* AddRun(CLI::App& app, CliArgs& a) {
+  CLI::App* run = app.add_subcommand(
+      "run", "Run a scenario file (or the built-in default): DIR/summary.json, the kind's tables, report.md, plots");
+  run->add_option("file", a.run.file, "Scenario YAML (default: the built-in default scenario)");
+  run->add_option("--out", a.run.out_dir, "Output directory")->capture_default_str();
+  run->add_flag("--video", a.run.video, "Also write DIR/overlay.mp4: the tracked model drawn on every frame");
+  run->add_option("--relative-to", a.run.relative_to,
+                  "Resolve the scenario's relative paths from this folder (a campaign's generated scenarios)");
+  run->add_flag("--quiet", a.run.quiet, "No progress line and no summary (the files are written as always)");
+  run->add_flag("--no-plots", a.run.no_plots, "Skip the PNG plots (report.md says so)");
+  run->add_option("--print-defaults", a.run.print_defaults,
+                  "Print KIND's fields with their defaults and ranges as YAML, and exit");
+  return run;
+}
+
+CLI::App* AddCampaign(CLI::App& app, CliArgs& a) {
+  CLI::App* campaign = app.add_subcommand(
+      "campaign", "Run (or resume) a Monte Carlo campaign: DIR/results.csv, summary.json, report.md");
+  campaign->add_option("file", a.campaign.file, "Campaign YAML")->required();
+  campaign->add_option("--out", a.campaign.out_dir, "Output directory")->capture_default_str();
+  campaign->add_option("--jobs", a.campaign.jobs, "Runs at once")->capture_default_str()->check(CLI::Range(1, 256));
+  campaign->add_option("--threads-per-run", a.campaign.threads_per_run, "Each run's threads (0: the cores / jobs)")
+      ->check(CLI::Range(0, 1024));
+  campaign->add_option("--shard", a.campaign.shard, "Run only shard K of N (i % N == K - 1), e.g. 2/4")
+      ->capture_default_str();
+  campaign->add_flag("--quiet", a.campaign.quiet, "No progress lines");
+  return campaign;
+}
+
+CLI::App* AddBench(CLI::App& app, CliArgs& a) {
+  CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
+  bench->add_option("name", a.bench_name, "render | edge | closedloop | vtt | vo | rbf")->required();
+  bench->add_option("--out", a.bench_out, "Output directory")->capture_default_str();
+  bench
+      ->add_option("--visp-threshold,--peer-threshold", a.edge.peer_me_threshold,
+                   "edge: the tuned ViSP peer's vpMe likelihood threshold")
+      ->capture_default_str()
+      ->check(CLI::Range(1.0, 1e7));
+  bench->add_option("--visp-mask-size", a.edge.peer_mask_size, "edge: the tuned ViSP peer's vpMe mask size (odd)")
+      ->capture_default_str()
+      ->check(CLI::Range(3, 15));
+  bench->add_option("--visp-scanline", a.edge.peer_scanline, "edge: the tuned ViSP peer's scan-line visibility")
+      ->capture_default_str();
+  bench->add_option("--frames", a.edge.max_frames, "edge: at most this many frames (0: the whole approach)");
+  bench->add_option("--stride", a.edge.stride, "edge: every n-th frame of the approach (larger motion per frame)");
+  return bench;
+}
+
+Subcommands AddSubcommands(CLI::App& app, CliArgs& a) {
+  Subcommands s{};
+  s.run = AddRun(app, a);
+  app.add_option("--threads", a.threads, "Threads for the job (0: all cores)")->check(CLI::Range(0, 1024));
+  s.campaign = AddCampaign(app, a);
+  s.merge = app.add_subcommand("merge", "Combine campaign shard folders into one table");
+  s.merge->add_option("dirs", a.merge_dirs, "Campaign folders (each with campaign.json and runs/)")->required();
+  s.merge->add_option("--out", a.merge_out, "Output directory")->capture_default_str();
+  s.validate = app.add_subcommand(
+      "validate", "Check input files (scenarios, campaigns, .cao, cameras, poses) without running them");
+  s.validate
+      ->add_option("files", a.validate_files, "Scenario, campaign, .cao, camera (.yaml .xml .cahvor ...) or pose files")
+      ->required();
+  s.bench = AddBench(app, a);
+  s.gallery = app.add_subcommand("gallery", "Render the satellite mock-up gallery (far, mid, near, low light) as PNG");
+  s.gallery->add_option("--out", a.gallery_out, "Output directory")->capture_default_str();
+  s.models = app.add_subcommand("models", "Write the mock-up mesh (OBJ+MTL) and its .cao line models");
+  s.models->add_option("--out", a.models_out, "Output directory")->capture_default_str();
+  return s;
+}
+
+// The parsed command, run.
+int Dispatch(const Subcommands& s, const CliArgs& a) {
+  if (*s.validate) return ValidateFiles(a.validate_files);
+  if (*s.campaign) return RunCampaignCommand(a.campaign);
+  if (*s.merge) {
+    std::vector<std::filesystem::path> dirs(a.merge_dirs.begin(), a.merge_dirs.end());
+    auto table = hs::MergeCampaign(dirs, a.merge_out);
+    if (!table) return Fail(table.error());
+    fmt::print("wrote {} (summary.json, report.md beside it)\n", table->string());
+    return hs::kExitOk;
+  }
+  if (*s.bench) return RunBench(a.bench_name, a.bench_out, a.edge);
+  // Commands that write files: list them, or say why they could not be written.
+  auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
+    if (!written) return Fail(homing::core::Error::Io(written.error()));
+    for (const auto& f : *written) fmt::print("{}\n", f.string());
+    return int{hs::kExitOk};
+  };
+  if (*s.models) return report(hs::ExportModels(a.models_out));
+  if (*s.gallery) return report(hs::WriteGallery(a.gallery_out));
+  // `homing` alone and `homing run` without a file both run the built-in default.
+  return RunCommand(a.run);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -197,79 +307,9 @@ int main(int argc, char** argv) {
   app.require_subcommand(0, 1);
   app.footer(
       "Exit codes: 0 ok, 1 goal not met (outputs written) or unreachable, 2 usage, 3 bad input file, 4 output not "
-      "written, "
-      "5 internal error.");
-
-  RunArgs run_args;
-  CLI::App* run = app.add_subcommand(
-      "run", "Run a scenario file (or the built-in default): DIR/summary.json, the kind's tables, report.md, plots");
-  run->add_option("file", run_args.file, "Scenario YAML (default: the built-in default scenario)");
-  run->add_option("--out", run_args.out_dir, "Output directory")->capture_default_str();
-  run->add_flag("--video", run_args.video, "Also write DIR/overlay.mp4: the tracked model drawn on every frame");
-  run->add_option("--relative-to", run_args.relative_to,
-                  "Resolve the scenario's relative paths from this folder (a campaign's generated scenarios)");
-  run->add_flag("--quiet", run_args.quiet, "No progress line and no summary (the files are written as always)");
-  run->add_flag("--no-plots", run_args.no_plots, "Skip the PNG plots (report.md says so)");
-  run->add_option("--print-defaults", run_args.print_defaults,
-                  "Print KIND's fields with their defaults and ranges as YAML, and exit");
-  int threads = 0;
-  app.add_option("--threads", threads, "Threads for the job (0: all cores)")->check(CLI::Range(0, 1024));
-
-  CampaignArgs campaign_args;
-  CLI::App* campaign = app.add_subcommand(
-      "campaign", "Run (or resume) a Monte Carlo campaign: DIR/results.csv, summary.json, report.md");
-  campaign->add_option("file", campaign_args.file, "Campaign YAML")->required();
-  campaign->add_option("--out", campaign_args.out_dir, "Output directory")->capture_default_str();
-  campaign->add_option("--jobs", campaign_args.jobs, "Runs at once")->capture_default_str()->check(CLI::Range(1, 256));
-  campaign->add_option("--threads-per-run", campaign_args.threads_per_run, "Each run's threads (0: the cores / jobs)")
-      ->check(CLI::Range(0, 1024));
-  campaign->add_option("--shard", campaign_args.shard, "Run only shard K of N (i % N == K - 1), e.g. 2/4")
-      ->capture_default_str();
-  campaign->add_flag("--quiet", campaign_args.quiet, "No progress lines");
-
-  std::vector<std::string> merge_dirs;
-  std::string merge_out = "out/campaign";
-  CLI::App* merge = app.add_subcommand("merge", "Combine campaign shard folders into one table");
-  merge->add_option("dirs", merge_dirs, "Campaign folders (each with campaign.json and runs/)")->required();
-  merge->add_option("--out", merge_out, "Output directory")->capture_default_str();
-
-  std::vector<std::string> validate_files;
-  CLI::App* validate = app.add_subcommand(
-      "validate", "Check input files (scenarios, campaigns, .cao, cameras, poses) without running them");
-  validate
-      ->add_option("files", validate_files, "Scenario, campaign, .cao, camera (.yaml .xml .cahvor ...) or pose files")
-      ->required();
-
-  std::string bench_name, bench_out = "out/bench";
-  CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
-  bench->add_option("name", bench_name, "render | edge | closedloop | vtt | vo")->required();
-  bench->add_option("--out", bench_out, "Output directory")->capture_default_str();
-  int bench_frames = 0, bench_stride = 1;
-  double bench_peer_threshold = 2000.0;
-  int bench_peer_mask_size = 3;
-  bool bench_peer_scanline = true;
-  bench
-      ->add_option("--visp-threshold,--peer-threshold", bench_peer_threshold,
-                   "edge: the tuned ViSP peer's vpMe likelihood threshold")
-      ->capture_default_str()
-      ->check(CLI::Range(1.0, 1e7));
-  bench->add_option("--visp-mask-size", bench_peer_mask_size, "edge: the tuned ViSP peer's vpMe mask size (odd)")
-      ->capture_default_str()
-      ->check(CLI::Range(3, 15));
-  bench->add_option("--visp-scanline", bench_peer_scanline, "edge: the tuned ViSP peer's scan-line visibility")
-      ->capture_default_str();
-  bench->add_option("--frames", bench_frames, "edge: at most this many frames (0: the whole approach)");
-  bench->add_option("--stride", bench_stride, "edge: every n-th frame of the approach (larger motion per frame)");
-
-  std::string gallery_out = "docs/gallery";
-  CLI::App* gallery =
-      app.add_subcommand("gallery", "Render the satellite mock-up gallery (far, mid, near, low light) as PNG");
-  gallery->add_option("--out", gallery_out, "Output directory")->capture_default_str();
-
-  std::string models_out = "models/data";
-  CLI::App* export_models = app.add_subcommand("models", "Write the mock-up mesh (OBJ+MTL) and its .cao line models");
-  export_models->add_option("--out", models_out, "Output directory")->capture_default_str();
-
+      "written, 5 internal error.");
+  CliArgs args;
+  const Subcommands commands = AddSubcommands(app, args);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -280,40 +320,18 @@ int main(int argc, char** argv) {
     app.exit(e);
     return hs::kExitUsage;
   }
-
-  for (const std::string* out : {&run_args.out_dir, &bench_out, &campaign_args.out_dir, &merge_out})
+  for (const std::string* out : {&args.run.out_dir, &args.bench_out, &args.campaign.out_dir, &args.merge_out})
     if (out->empty()) {
       fmt::print(stderr, "homing: --out must name a folder (got an empty string)\n");
       return hs::kExitUsage;
     }
   std::unique_ptr<tbb::global_control> thread_limit;
-  if (threads > 0) {
-    thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, threads);
-    cv::setNumThreads(threads);
+  if (args.threads > 0) {
+    thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, args.threads);
+    cv::setNumThreads(args.threads);
   }
   try {
-    if (*validate) return ValidateFiles(validate_files);
-    if (*campaign) return RunCampaignCommand(campaign_args);
-    if (*merge) {
-      std::vector<std::filesystem::path> dirs(merge_dirs.begin(), merge_dirs.end());
-      auto table = hs::MergeCampaign(dirs, merge_out);
-      if (!table) return Fail(table.error());
-      fmt::print("wrote {} (summary.json, report.md beside it)\n", table->string());
-      return hs::kExitOk;
-    }
-    if (*bench)
-      return RunBench(bench_name, bench_out,
-                      {bench_frames, bench_stride, bench_peer_threshold, bench_peer_mask_size, bench_peer_scanline});
-    // Commands that write files: list them, or say why they could not be written.
-    auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
-      if (!written) return Fail(homing::core::Error::Io(written.error()));
-      for (const auto& f : *written) fmt::print("{}\n", f.string());
-      return int{hs::kExitOk};
-    };
-    if (*export_models) return report(hs::ExportModels(models_out));
-    if (*gallery) return report(hs::WriteGallery(gallery_out));
-    // `homing` alone and `homing run` without a file both run the built-in default.
-    return RunCommand(run_args);
+    return Dispatch(commands, args);
   } catch (const std::exception& e) {
     return Fail(homing::core::Error::Internal(e.what()));
   }

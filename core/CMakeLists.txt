@@ -5,6 +5,8 @@ homing_library(NAME core
     src/camera.cpp
     src/camera_conversion.cpp
     src/camera_io.cpp
+    src/camera_io_jpl.cpp
+    src/camera_text.cpp
     src/camera_ray.cpp
     src/image_pyramid.cpp
     src/input_error.cpp

@@ -251,6 +251,21 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
   return j;
 }
 
+// Every frame of the approach rendered once (8-bit grey), with its ground truth.
+Frames RenderFrames(const scenarios::OpenLoopWorld& world, const scenarios::OpenLoopConfig& config,
+                    const EdgeBenchOptions& o) {
+  Frames rendered;
+  sim::RenderOutput buffers;
+  for (int k = 0;; k += o.stride) {
+    const auto point = scenarios::OpenLoopTrajectory(config, k / config.rate_hz);
+    if (!point || (o.max_frames > 0 && static_cast<int>(rendered.images.size()) >= o.max_frames)) break;
+    world.Render(k, point->cMo, buffers);
+    rendered.images.push_back(buffers.image.clone());
+    rendered.truth.push_back(point->cMo);
+  }
+  return rendered;
+}
+
 }  // namespace
 
 std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path& out_dir, const EdgeBenchOptions& o) {
@@ -271,19 +286,8 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
     cao.push_back(path.string());
   }
 
-  // Render every frame once (8-bit grey), with its ground truth.
-  Frames rendered;
-  std::vector<cv::Mat>& frames = rendered.images;
-  std::vector<core::SE3>& truth = rendered.truth;
-  sim::RenderOutput buffers;
-  for (int k = 0;; k += o.stride) {
-    const auto point = scenarios::OpenLoopTrajectory(config, k / config.rate_hz);
-    if (!point || (o.max_frames > 0 && static_cast<int>(frames.size()) >= o.max_frames)) break;
-    world->Render(k, point->cMo, buffers);
-    frames.push_back(buffers.image.clone());
-    truth.push_back(point->cMo);
-  }
-  if (frames.empty()) return std::unexpected(core::Error::BadInput(std::string("no frames")));
+  const Frames rendered = RenderFrames(*world, config, o);
+  if (rendered.images.empty()) return std::unexpected(core::Error::BadInput(std::string("no frames")));
 
   // homing: edges alone with the mesh's visibility, with the .cao's alone (the information
   // ViSP has), then edges + KLT; ViSP tuned and at its own defaults.
@@ -309,7 +313,7 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
   runs.mesh_only = std::move(*mesh_only);
   runs.tuned = std::move(*tuned), runs.peer_default = std::move(*peer_default);
   nlohmann::json j = BenchJson(runs, o);
-  j["frames"] = frames.size();
+  j["frames"] = rendered.images.size();
   const std::string text = j.dump(2) + "\n";
   if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
     return std::unexpected(core::Error::Io(ok.error()));

@@ -57,6 +57,22 @@ std::expected<nlohmann::json, core::Error> RoverPairBench(int frames) {
   return j;
 }
 
+// On the +z axis looking back at the approach face.
+core::SE3 BenchCameraPose(double distance_m) {
+  core::Mat3 R;
+  R.col(0) = core::Vec3(1, 0, 0);
+  R.col(1) = core::Vec3(0, -1, 0);
+  R.col(2) = core::Vec3(0, 0, -1);
+  return core::SE3(R, core::Vec3(0.02, -0.01, distance_m));
+}
+
+sim::Lighting BenchLighting() {
+  sim::Lighting light;
+  light.ambient = 0.03;
+  light.suns.push_back({core::Vec3(0.4, 0.3, 0.866).normalized(), 1.0, true});
+  return light;
+}
+
 }  // namespace
 
 std::expected<std::string, core::Error> RunRenderBench(const std::filesystem::path& out_dir,
@@ -66,14 +82,8 @@ std::expected<std::string, core::Error> RunRenderBench(const std::filesystem::pa
   if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
   core::PinholeCamera cam = models::SpaceScaling{}.LabCamera();
   cam.distortion.k1 = -0.05;
-  core::Mat3 R;  // on the +z axis looking back at the approach face
-  R.col(0) = core::Vec3(1, 0, 0);
-  R.col(1) = core::Vec3(0, -1, 0);
-  R.col(2) = core::Vec3(0, 0, -1);
-  const core::SE3 wMc(R, core::Vec3(0.02, -0.01, o.distance_m));
-  sim::Lighting light;
-  light.ambient = 0.03;
-  light.suns.push_back({core::Vec3(0.4, 0.3, 0.866).normalized(), 1.0, true});
+  const core::SE3 wMc = BenchCameraPose(o.distance_m);
+  const sim::Lighting light = BenchLighting();
   sim::SensorModel sensor;
 
   sim::RenderOptions all, one;

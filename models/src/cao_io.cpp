@@ -90,11 +90,42 @@ class CaoParser {
     while (index_ < lines_.size() && lines_[index_].tokens[0].text.rfind("load", 0) == 0) {
       if (auto ok = ParseLoad(lines_[index_++], model); !ok) return std::unexpected(ok.error());
     }
-    const int base = static_cast<int>(model.points.size());
-    auto n_points = Count("points");
-    if (!n_points) return std::unexpected(n_points.error());
-    for (int k = 0; k < *n_points; ++k) {
-      auto l = Next(fmt::format("point {} of {}", k, *n_points));
+    Block block;
+    block.base = static_cast<int>(model.points.size());
+    if (auto ok = ParsePoints(model, block); !ok) return std::unexpected(ok.error());
+    if (auto ok = ParseLines(model, block); !ok) return std::unexpected(ok.error());
+    if (auto ok = ParseFacesFromLines(model, block); !ok) return std::unexpected(ok.error());
+    // Lines that bound a face are its edges, not standalone lines (as ViSP does).
+    for (auto it = block.lines_in_faces.rbegin(); it != block.lines_in_faces.rend(); ++it)
+      model.lines.erase(model.lines.begin() + *it);
+    if (auto ok = ParseFacesFromPoints(model, block); !ok) return std::unexpected(ok.error());
+    // Cylinders and circles are optional at the end of old files.
+    if (index_ < lines_.size())
+      if (auto ok = ParseCylinders(model, block); !ok) return std::unexpected(ok.error());
+    if (index_ < lines_.size())
+      if (auto ok = ParseCircles(model, block); !ok) return std::unexpected(ok.error());
+    if (index_ < lines_.size()) {
+      const Line& l = lines_[index_];
+      return Err(l, l.tokens[0], "", "unexpected content after the circles block");
+    }
+    return model;
+  }
+
+ private:
+  // This file's own block: its first point in the model, its counts, its lines' points and
+  // the lines that bound a face.
+  struct Block {
+    int base = 0, n_points = 0, n_lines = 0, line_base = 0;
+    std::vector<std::pair<int, int>> line_points;
+    std::set<int> lines_in_faces;
+  };
+
+  std::expected<void, InputError> ParsePoints(LineModel& model, Block& block) {
+    auto n = Count("points");
+    if (!n) return std::unexpected(n.error());
+    block.n_points = *n;
+    for (int k = 0; k < *n; ++k) {
+      auto l = Next(fmt::format("point {} of {}", k, *n));
       if (!l) return std::unexpected(l.error());
       core::Vec3 p;
       for (int c = 0; c < 3; ++c) {
@@ -106,28 +137,35 @@ class CaoParser {
         return Err(*l, l->tokens.back(), fmt::format("point[{}]", k), "V2 points need x y z i j");
       model.points.push_back(p);
     }
-    std::vector<std::pair<int, int>> line_points;
-    std::set<int> lines_in_faces;
-    auto n_lines = Count("lines");
-    if (!n_lines) return std::unexpected(n_lines.error());
-    for (int k = 0; k < *n_lines; ++k) {
-      auto l = Next(fmt::format("line {} of {}", k, *n_lines));
+    return {};
+  }
+
+  std::expected<void, InputError> ParseLines(LineModel& model, Block& block) {
+    auto n = Count("lines");
+    if (!n) return std::unexpected(n.error());
+    for (int k = 0; k < *n; ++k) {
+      auto l = Next(fmt::format("line {} of {}", k, *n));
       if (!l) return std::unexpected(l.error());
       const std::string field = fmt::format("line[{}]", k);
-      auto a = Index(*l, 0, *n_points, base, field);
+      auto a = Index(*l, 0, block.n_points, block.base, field);
       if (!a) return std::unexpected(a.error());
-      auto b = Index(*l, 1, *n_points, base, field);
+      auto b = Index(*l, 1, block.n_points, block.base, field);
       if (!b) return std::unexpected(b.error());
       ModelLine ml{*a, *b, "", {}};
       if (auto ok = Params(*l, 2, field, ml.name, ml.lod); !ok) return std::unexpected(ok.error());
       model.lines.push_back(ml);
-      line_points.emplace_back(*a, *b);
+      block.line_points.emplace_back(*a, *b);
     }
-    const int line_base = static_cast<int>(model.lines.size()) - *n_lines;
-    auto n_face_lines = Count("faces from lines");
-    if (!n_face_lines) return std::unexpected(n_face_lines.error());
-    for (int k = 0; k < *n_face_lines; ++k) {
-      auto l = Next(fmt::format("face from lines {} of {}", k, *n_face_lines));
+    block.n_lines = *n;
+    block.line_base = static_cast<int>(model.lines.size()) - *n;
+    return {};
+  }
+
+  std::expected<void, InputError> ParseFacesFromLines(LineModel& model, Block& block) {
+    auto n_faces = Count("faces from lines");
+    if (!n_faces) return std::unexpected(n_faces.error());
+    for (int k = 0; k < *n_faces; ++k) {
+      auto l = Next(fmt::format("face from lines {} of {}", k, *n_faces));
       if (!l) return std::unexpected(l.error());
       const std::string field = fmt::format("face_from_lines[{}]", k);
       auto n = Int(*l, 0, field);
@@ -135,19 +173,20 @@ class CaoParser {
       if (*n < 3) return Err(*l, l->tokens[0], field, fmt::format("a face needs at least 3 lines (got {})", *n));
       std::vector<std::pair<int, int>> edges;
       for (int e = 0; e < *n; ++e) {
-        auto li = Index(*l, 1 + e, *n_lines, 0, field);
+        auto li = Index(*l, 1 + e, block.n_lines, 0, field);
         if (!li) return std::unexpected(li.error());
-        edges.push_back(line_points[*li]);
-        lines_in_faces.insert(line_base + *li);
+        edges.push_back(block.line_points[*li]);
+        block.lines_in_faces.insert(block.line_base + *li);
       }
       ModelFace face;
       face.points = ChainEdges(edges);
       if (auto ok = Params(*l, 1 + *n, field, face.name, face.lod); !ok) return std::unexpected(ok.error());
       model.faces.push_back(face);
     }
-    // Lines that bound a face are its edges, not standalone lines (as ViSP does).
-    for (auto it = lines_in_faces.rbegin(); it != lines_in_faces.rend(); ++it)
-      model.lines.erase(model.lines.begin() + *it);
+    return {};
+  }
+
+  std::expected<void, InputError> ParseFacesFromPoints(LineModel& model, const Block& block) {
     auto n_faces = Count("faces from points");
     if (!n_faces) return std::unexpected(n_faces.error());
     for (int k = 0; k < *n_faces; ++k) {
@@ -159,64 +198,62 @@ class CaoParser {
       if (*n < 3) return Err(*l, l->tokens[0], field, fmt::format("a face needs at least 3 points (got {})", *n));
       ModelFace face;
       for (int e = 0; e < *n; ++e) {
-        auto pi = Index(*l, 1 + e, *n_points, base, field);
+        auto pi = Index(*l, 1 + e, block.n_points, block.base, field);
         if (!pi) return std::unexpected(pi.error());
         face.points.push_back(*pi);
       }
       if (auto ok = Params(*l, 1 + *n, field, face.name, face.lod); !ok) return std::unexpected(ok.error());
       model.faces.push_back(face);
     }
-    // Cylinders and circles are optional at the end of old files.
-    if (index_ < lines_.size()) {
-      auto n_cyl = Count("cylinders");
-      if (!n_cyl) return std::unexpected(n_cyl.error());
-      for (int k = 0; k < *n_cyl; ++k) {
-        auto l = Next(fmt::format("cylinder {} of {}", k, *n_cyl));
-        if (!l) return std::unexpected(l.error());
-        const std::string field = fmt::format("cylinder[{}]", k);
-        ModelCylinder c;
-        auto a = Index(*l, 0, *n_points, base, field);
-        if (!a) return std::unexpected(a.error());
-        auto b = Index(*l, 1, *n_points, base, field);
-        if (!b) return std::unexpected(b.error());
-        auto r = Number(*l, 2, field + ".radius");
-        if (!r) return std::unexpected(r.error());
-        if (!(*r > 0)) return Err(*l, l->tokens[2], field + ".radius", "must be positive");
-        c.p1 = *a, c.p2 = *b, c.radius_m = *r;
-        if (auto ok = Params(*l, 3, field, c.name, c.lod); !ok) return std::unexpected(ok.error());
-        model.cylinders.push_back(c);
-      }
-    }
-    if (index_ < lines_.size()) {
-      auto n_circ = Count("circles");
-      if (!n_circ) return std::unexpected(n_circ.error());
-      for (int k = 0; k < *n_circ; ++k) {
-        auto l = Next(fmt::format("circle {} of {}", k, *n_circ));
-        if (!l) return std::unexpected(l.error());
-        const std::string field = fmt::format("circle[{}]", k);
-        ModelCircle c;
-        auto r = Number(*l, 0, field + ".radius");
-        if (!r) return std::unexpected(r.error());
-        if (!(*r > 0)) return Err(*l, l->tokens[0], field + ".radius", "must be positive");
-        int idx[3];
-        for (int e = 0; e < 3; ++e) {
-          auto pi = Index(*l, 1 + e, *n_points, base, field);
-          if (!pi) return std::unexpected(pi.error());
-          idx[e] = *pi;
-        }
-        c.radius_m = *r, c.center = idx[0], c.p1 = idx[1], c.p2 = idx[2];
-        if (auto ok = Params(*l, 4, field, c.name, c.lod); !ok) return std::unexpected(ok.error());
-        model.circles.push_back(c);
-      }
-    }
-    if (index_ < lines_.size()) {
-      const Line& l = lines_[index_];
-      return Err(l, l.tokens[0], "", "unexpected content after the circles block");
-    }
-    return model;
+    return {};
   }
 
- private:
+  std::expected<void, InputError> ParseCylinders(LineModel& model, const Block& block) {
+    auto n_cyl = Count("cylinders");
+    if (!n_cyl) return std::unexpected(n_cyl.error());
+    for (int k = 0; k < *n_cyl; ++k) {
+      auto l = Next(fmt::format("cylinder {} of {}", k, *n_cyl));
+      if (!l) return std::unexpected(l.error());
+      const std::string field = fmt::format("cylinder[{}]", k);
+      ModelCylinder c;
+      auto a = Index(*l, 0, block.n_points, block.base, field);
+      if (!a) return std::unexpected(a.error());
+      auto b = Index(*l, 1, block.n_points, block.base, field);
+      if (!b) return std::unexpected(b.error());
+      auto r = Number(*l, 2, field + ".radius");
+      if (!r) return std::unexpected(r.error());
+      if (!(*r > 0)) return Err(*l, l->tokens[2], field + ".radius", "must be positive");
+      c.p1 = *a, c.p2 = *b, c.radius_m = *r;
+      if (auto ok = Params(*l, 3, field, c.name, c.lod); !ok) return std::unexpected(ok.error());
+      model.cylinders.push_back(c);
+    }
+    return {};
+  }
+
+  std::expected<void, InputError> ParseCircles(LineModel& model, const Block& block) {
+    auto n_circ = Count("circles");
+    if (!n_circ) return std::unexpected(n_circ.error());
+    for (int k = 0; k < *n_circ; ++k) {
+      auto l = Next(fmt::format("circle {} of {}", k, *n_circ));
+      if (!l) return std::unexpected(l.error());
+      const std::string field = fmt::format("circle[{}]", k);
+      ModelCircle c;
+      auto r = Number(*l, 0, field + ".radius");
+      if (!r) return std::unexpected(r.error());
+      if (!(*r > 0)) return Err(*l, l->tokens[0], field + ".radius", "must be positive");
+      int idx[3];
+      for (int e = 0; e < 3; ++e) {
+        auto pi = Index(*l, 1 + e, block.n_points, block.base, field);
+        if (!pi) return std::unexpected(pi.error());
+        idx[e] = *pi;
+      }
+      c.radius_m = *r, c.center = idx[0], c.p1 = idx[1], c.p2 = idx[2];
+      if (auto ok = Params(*l, 4, field, c.name, c.lod); !ok) return std::unexpected(ok.error());
+      model.circles.push_back(c);
+    }
+    return {};
+  }
+
   std::unexpected<InputError> Err(const Line& l, const Token& t, std::string field, std::string msg) const {
     return std::unexpected(InputError{file_, l.number, t.column, std::move(field), std::move(msg)});
   }
@@ -326,6 +363,38 @@ class CaoParser {
     return poly;
   }
 
+  // load(...)'s t=[x;y;z] or tu=[a;b;c] (angles may carry deg or rad), if present.
+  std::expected<void, InputError> LoadVector(const Line& l, const std::string& inner, const std::string& key,
+                                             core::Vec3& out, bool angles) const {
+    const Token& at = l.tokens[0];
+    const auto k = inner.find(key + "=[");
+    if (k == std::string::npos) return {};
+    const auto end = inner.find(']', k);
+    if (end == std::string::npos) return Err(l, at, "load." + key, "missing ']'");
+    std::string body = inner.substr(k + key.size() + 2, end - k - key.size() - 2);
+    int c = 0;
+    std::size_t pos = 0;
+    while (c < 3) {
+      const auto semi = body.find(';', pos);
+      std::string v = body.substr(pos, semi == std::string::npos ? std::string::npos : semi - pos);
+      double scale = 1.0;
+      if (angles && v.find("deg") != std::string::npos) scale = M_PI / 180.0, v = v.substr(0, v.find("deg"));
+      if (angles && v.find("rad") != std::string::npos) v = v.substr(0, v.find("rad"));
+      while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.erase(v.begin());
+      while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
+      double x = 0;
+      auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
+      if (ec != std::errc() || ptr != v.data() + v.size() || !std::isfinite(x)) {
+        return Err(l, at, "load." + key, "'" + v + "' is not a number");
+      }
+      out[c++] = x * scale;
+      if (semi == std::string::npos) break;
+      pos = semi + 1;
+    }
+    if (c != 3) return Err(l, at, "load." + key, "needs 3 values separated by ';'");
+    return {};
+  }
+
   std::expected<void, InputError> ParseLoad(const Line& l, LineModel& model) {
     const std::string& s = l.text;
     const auto open = s.find('('), close = s.rfind(')');
@@ -338,36 +407,8 @@ class CaoParser {
     if (q1 == std::string::npos || q2 == std::string::npos) return Err(l, at, "load", "the file name must be quoted");
     const std::filesystem::path rel = inner.substr(q1 + 1, q2 - q1 - 1);
     core::Vec3 t = core::Vec3::Zero(), tu = core::Vec3::Zero();
-    auto vector = [&](const std::string& key, core::Vec3& out, bool angles) -> std::expected<void, InputError> {
-      const auto k = inner.find(key + "=[");
-      if (k == std::string::npos) return {};
-      const auto end = inner.find(']', k);
-      if (end == std::string::npos) return Err(l, at, "load." + key, "missing ']'");
-      std::string body = inner.substr(k + key.size() + 2, end - k - key.size() - 2);
-      int c = 0;
-      std::size_t pos = 0;
-      while (c < 3) {
-        const auto semi = body.find(';', pos);
-        std::string v = body.substr(pos, semi == std::string::npos ? std::string::npos : semi - pos);
-        double scale = 1.0;
-        if (angles && v.find("deg") != std::string::npos) scale = M_PI / 180.0, v = v.substr(0, v.find("deg"));
-        if (angles && v.find("rad") != std::string::npos) v = v.substr(0, v.find("rad"));
-        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.front()))) v.erase(v.begin());
-        while (!v.empty() && std::isspace(static_cast<unsigned char>(v.back()))) v.pop_back();
-        double x = 0;
-        auto [ptr, ec] = std::from_chars(v.data(), v.data() + v.size(), x);
-        if (ec != std::errc() || ptr != v.data() + v.size() || !std::isfinite(x)) {
-          return Err(l, at, "load." + key, "'" + v + "' is not a number");
-        }
-        out[c++] = x * scale;
-        if (semi == std::string::npos) break;
-        pos = semi + 1;
-      }
-      if (c != 3) return Err(l, at, "load." + key, "needs 3 values separated by ';'");
-      return {};
-    };
-    if (auto ok = vector("tu", tu, true); !ok) return ok;
-    if (auto ok = vector("t", t, false); !ok) return ok;
+    if (auto ok = LoadVector(l, inner, "tu", tu, true); !ok) return ok;
+    if (auto ok = LoadVector(l, inner, "t", t, false); !ok) return ok;
     const std::filesystem::path path = rel.is_absolute() ? rel : file_.parent_path() / rel;
     std::error_code ec;  // a name too long or a file where a folder should be: an error, never a throw
     const std::filesystem::path canonical = std::filesystem::weakly_canonical(path, ec);

@@ -56,6 +56,45 @@ inline double Poisson(double lambda, std::uint64_t& state) {  // Knuth, exact fo
   return k;
 }
 
+// A linear streak of the given length and angle, centred: the segment is sampled densely
+// and splatted bilinearly into the kernel, which is then normalised.
+cv::Mat MotionBlurKernel(double length_px, double angle_rad) {
+  const int half = static_cast<int>(std::ceil(length_px / 2.0)) + 1;
+  const int n = 2 * half + 1;
+  cv::Mat k = cv::Mat::zeros(n, n, CV_32F);
+  const int samples = static_cast<int>(std::ceil(length_px * 8.0));
+  for (int i = 0; i <= samples; ++i) {
+    const double t = (double(i) / samples - 0.5) * length_px;
+    const double x = half + t * std::cos(angle_rad), y = half + t * std::sin(angle_rad);
+    const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
+    const float fx = float(x - x0), fy = float(y - y0);
+    k.at<float>(y0, x0) += (1 - fx) * (1 - fy);
+    k.at<float>(y0, x0 + 1) += fx * (1 - fy);
+    k.at<float>(y0 + 1, x0) += (1 - fx) * fy;
+    k.at<float>(y0 + 1, x0 + 1) += fx * fy;
+  }
+  k /= cv::sum(k)[0];
+  return k;
+}
+
+// The irradiance after the optics' blur, in electrons once multiplied by `scale`. Without
+// blur the radiance is read in place (scale: electrons per radiance); a blurred copy never
+// shares radiance's buffer, so the input stays untouched.
+cv::Mat BlurredIrradiance(const cv::Mat& radiance, const SensorModel& s, double& scale) {
+  if (!(s.defocus_sigma_px > 0.0 || s.motion_blur_px >= 1.0)) {
+    scale = s.electrons_per_radiance;
+    return radiance;
+  }
+  cv::Mat e;
+  radiance.convertTo(e, CV_32F, s.electrons_per_radiance);
+  scale = 1.0;
+  if (s.defocus_sigma_px > 0.0) cv::GaussianBlur(e, e, cv::Size(), s.defocus_sigma_px);
+  if (s.motion_blur_px >= 1.0)
+    cv::filter2D(e, e, -1, MotionBlurKernel(s.motion_blur_px, s.motion_blur_angle_rad), cv::Point(-1, -1), 0,
+                 cv::BORDER_REPLICATE);
+  return e;
+}
+
 }  // namespace
 
 std::expected<void, std::string> SensorModel::Validate() const {
@@ -81,37 +120,8 @@ cv::Mat ApplySensor(const cv::Mat& radiance, const SensorModel& s) {
 
 void ApplySensor(const cv::Mat& radiance, const SensorModel& s, cv::Mat& out) {
   CV_Assert(radiance.type() == CV_32F);
-  // Optics blur acts on the irradiance; without blur the radiance is read in place.
-  // (e must not share radiance's buffer when it is blurred: the input stays untouched.)
-  cv::Mat e;
-  double scale = s.electrons_per_radiance;
-  if (s.defocus_sigma_px > 0.0 || s.motion_blur_px >= 1.0) {
-    radiance.convertTo(e, CV_32F, s.electrons_per_radiance);
-    scale = 1.0;
-  } else {
-    e = radiance;
-  }
-  if (s.defocus_sigma_px > 0.0) cv::GaussianBlur(e, e, cv::Size(), s.defocus_sigma_px);
-  if (s.motion_blur_px >= 1.0) {
-    // A linear streak of the given length and angle, centred: the segment is sampled
-    // densely and splatted bilinearly into the kernel, which is then normalised.
-    const int half = static_cast<int>(std::ceil(s.motion_blur_px / 2.0)) + 1;
-    const int n = 2 * half + 1;
-    cv::Mat k = cv::Mat::zeros(n, n, CV_32F);
-    const int samples = static_cast<int>(std::ceil(s.motion_blur_px * 8.0));
-    for (int i = 0; i <= samples; ++i) {
-      const double t = (double(i) / samples - 0.5) * s.motion_blur_px;
-      const double x = half + t * std::cos(s.motion_blur_angle_rad), y = half + t * std::sin(s.motion_blur_angle_rad);
-      const int x0 = int(std::floor(x)), y0 = int(std::floor(y));
-      const float fx = float(x - x0), fy = float(y - y0);
-      k.at<float>(y0, x0) += (1 - fx) * (1 - fy);
-      k.at<float>(y0, x0 + 1) += fx * (1 - fy);
-      k.at<float>(y0 + 1, x0) += (1 - fx) * fy;
-      k.at<float>(y0 + 1, x0 + 1) += fx * fy;
-    }
-    k /= cv::sum(k)[0];
-    cv::filter2D(e, e, -1, k, cv::Point(-1, -1), 0, cv::BORDER_REPLICATE);
-  }
+  double scale = 1.0;
+  const cv::Mat e = BlurredIrradiance(radiance, s, scale);
   const int depth = s.format == PixelFormat::kU8 ? CV_8U : s.format == PixelFormat::kU16 ? CV_16U : CV_32F;
   const double max_dn = s.format == PixelFormat::kU8 ? 255.0 : s.format == PixelFormat::kU16 ? 65535.0 : 1e30;
   out.create(e.size(), depth);

@@ -16,6 +16,37 @@ float SampleBilinear(const cv::Mat& img, double x, double y) {
   return (1 - fy) * ((1 - fx) * r0[x0] + fx * r0[x0 + 1]) + fy * ((1 - fx) * r1[x0] + fx * r1[x0 + 1]);
 }
 
+namespace {
+
+// The edge of a derivative peak at profile index `best` (value d), to subpixel: by the
+// area (first-moment) rule on the profile 2 px either side: with levels a and b at the
+// window's ends, the edge sits at hi + 1/2 - sum (p_k - a) / (b - a). This is exact for a
+// step edge whose blur (pixel area, bilinear sampling, optics) fits in the window, where a
+// parabola through the derivative is biased by up to a tenth of a pixel; the parabola is
+// the fallback. The profile has 2 px of margin beyond the search range.
+EdgeMatch LocateEdge(const float* profile, int best, double d, const EdgeTrackerParams& p) {
+  auto derivative = [&](int k) { return 0.5 * (profile[k + 1] - profile[k - 1]); };
+  EdgeMatch m{static_cast<double>(best), d};
+  const int lo = best - 2, hi = best + 2;
+  const double a = profile[lo], b = profile[hi];
+  if (std::abs(b - a) >= p.min_contrast) {
+    double bright = 0.0;
+    for (int k = lo; k <= hi; ++k) bright += (profile[k] - a) / (b - a);
+    const double edge = hi + 0.5 - bright;
+    if (std::abs(edge - best) <= 1.0) {
+      m.offset_px = edge;
+      return m;
+    }
+  }
+  if (const auto off =
+          core::ParabolaPeakOffset(std::abs(derivative(best - 1)), std::abs(d), std::abs(derivative(best + 1)))) {
+    m.offset_px += *off;
+  }
+  return m;
+}
+
+}  // namespace
+
 std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,
                                          int range_px, double expected_contrast, const EdgeTrackerParams& p,
                                          int max_hypotheses) {
@@ -56,34 +87,7 @@ std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2&
   }
   std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return std::abs(a.d) > std::abs(b.d); });
   if (static_cast<int>(peaks.size()) > max_hypotheses) peaks.resize(std::max(0, max_hypotheses));
-  for (const Peak& peak : peaks) {
-    const int best = peak.k;
-    EdgeMatch m{static_cast<double>(best), peak.d};
-    // Subpixel by the area (first-moment) rule on the profile 2 px either side: with
-    // levels a and b at the window's ends, the edge sits at hi + 1/2 - sum (p_k - a) / (b - a).
-    // This is exact for a step edge whose blur (pixel area, bilinear sampling, optics)
-    // fits in the window, where a parabola through the derivative is biased by up to a
-    // tenth of a pixel.
-    const int lo = best - 2, hi = best + 2;  // within the profile, which has 2 px of margin
-    const double a = profile[lo], b = profile[hi];
-    bool located = false;
-    if (std::abs(b - a) >= p.min_contrast) {
-      double bright = 0.0;
-      for (int k = lo; k <= hi; ++k) bright += (profile[k] - a) / (b - a);
-      const double edge = hi + 0.5 - bright;
-      if (std::abs(edge - best) <= 1.0) {
-        m.offset_px = edge;
-        located = true;
-      }
-    }
-    if (!located) {
-      if (const auto off = core::ParabolaPeakOffset(std::abs(derivative(best - 1)), std::abs(peak.d),
-                                                    std::abs(derivative(best + 1)))) {
-        m.offset_px += *off;
-      }
-    }
-    out.push_back(m);
-  }
+  for (const Peak& peak : peaks) out.push_back(LocateEdge(profile, peak.k, peak.d, p));
   return out;
 }
 

@@ -71,6 +71,47 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
                           predicted_range_m);
 }
 
+namespace {
+
+// The samples of the epipolar curve to search: inverse ranges [lo, hi] at about one pixel
+// a step, a span of max_disparity_px (centred on the predicted range where there is one).
+struct CurveSpan {
+  double inverse_lo, inverse_hi;
+  int steps;
+};
+CurveSpan SearchSpan(double px_per_inverse_m, const PointStereoMatchParams& params,
+                     std::optional<double> predicted_range_m) {
+  const double span_inverse = params.max_disparity_px / px_per_inverse_m;
+  double inverse_lo = 0.0;
+  if (predicted_range_m && *predicted_range_m > params.min_range_m) {
+    inverse_lo = std::max(0.0, 1.0 / *predicted_range_m - 0.5 * span_inverse);
+  }
+  const double inverse_hi = std::min(1.0 / params.min_range_m, inverse_lo + span_inverse);
+  const int steps = std::max(2, static_cast<int>(std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m)));
+  return {inverse_lo, inverse_hi, steps};
+}
+
+// The best sample along the curve, refined between its neighbours by a parabola.
+std::expected<PointStereoMatch, std::string> BestOnCurve(const std::vector<double>& best_along,
+                                                         const std::vector<core::Vec2>& where,
+                                                         const core::Vec2& at_infinity) {
+  const int steps = static_cast<int>(best_along.size()) - 1;
+  const auto best = std::max_element(best_along.begin(), best_along.end());
+  if (*best < -1.0) return std::unexpected(std::string("the epipolar search leaves the right image"));
+  const int k = static_cast<int>(best - best_along.begin());
+  PointStereoMatch m{where[k], *best, (where[k] - at_infinity).norm()};
+  if (k > 0 && k < steps && best_along[k - 1] > -1.0 && best_along[k + 1] > -1.0) {
+    if (auto off = core::ParabolaPeakOffset(best_along[k - 1], best_along[k], best_along[k + 1]); off) {
+      const core::Vec2 next = *off > 0 ? where[k + 1] : where[k - 1];
+      m.right_px = where[k] + std::abs(*off) * (next - where[k]);
+      m.disparity_px = (m.right_px - at_infinity).norm();
+    }
+  }
+  return m;
+}
+
+}  // namespace
+
 std::expected<PointStereoMatch, std::string> MatchPointStereo(
     const cv::Mat& left, const cv::Mat& right, const core::PlacedCamera& left_cam, const core::PlacedCamera& right_cam,
     const core::Vec2& left_px, const PointStereoMatchParams& params, std::optional<double> predicted_range_m) {
@@ -91,13 +132,7 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
   // over [inverse_lo, inverse_hi], a span of max_disparity_px.
   const double px_per_inverse_m = (*nearest - *at_infinity).norm() * params.min_range_m;
   if (!(px_per_inverse_m > 1e-9)) return std::unexpected(std::string("the cameras have no baseline"));
-  const double span_inverse = params.max_disparity_px / px_per_inverse_m;
-  double inverse_lo = 0.0;
-  if (predicted_range_m && *predicted_range_m > params.min_range_m) {
-    inverse_lo = std::max(0.0, 1.0 / *predicted_range_m - 0.5 * span_inverse);
-  }
-  const double inverse_hi = std::min(1.0 / params.min_range_m, inverse_lo + span_inverse);
-  const int steps = std::max(2, static_cast<int>(std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m)));
+  const auto [inverse_lo, inverse_hi, steps] = SearchSpan(px_per_inverse_m, params, predicted_range_m);
   const ZeroMeanTemplate templ = Prepare(Patch(left, left_px, n));
   const int tol = params.vertical_tolerance_px, rows = 2 * tol + 1;
   std::vector<double> best_along(steps + 1, -2.0), score((steps + 1) * rows, -2.0);
@@ -135,18 +170,7 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
     for (int k = centre - 2; k <= centre + 2; ++k)
       for (int dv = -tol; dv <= tol; ++dv) evaluate(k, dv);
   }
-  const auto best = std::max_element(best_along.begin(), best_along.end());
-  if (*best < -1.0) return std::unexpected(std::string("the epipolar search leaves the right image"));
-  const int k = static_cast<int>(best - best_along.begin());
-  PointStereoMatch m{where[k], *best, (where[k] - *at_infinity).norm()};
-  if (k > 0 && k < steps && best_along[k - 1] > -1.0 && best_along[k + 1] > -1.0) {
-    if (auto off = core::ParabolaPeakOffset(best_along[k - 1], best_along[k], best_along[k + 1]); off) {
-      const core::Vec2 next = *off > 0 ? where[k + 1] : where[k - 1];
-      m.right_px = where[k] + std::abs(*off) * (next - where[k]);
-      m.disparity_px = (m.right_px - *at_infinity).norm();
-    }
-  }
-  return m;
+  return BestOnCurve(best_along, where, *at_infinity);
 }
 
 }  // namespace homing::tracker::target

@@ -267,6 +267,34 @@ VoKeyframe NextKeyframe(const StereoFrame& current, const std::vector<MotionMatc
   return next;
 }
 
+// The motion from the matches: RANSAC of 3-point fits, then the robust ML refinement of
+// the inliers' reprojections through the one optimizer, then the failure test. Returns
+// the inliers; fills u's motion, covariance and failure.
+std::vector<int> EstimateMotion(const StereoCameras& cams0, const StereoCameras& cams1,
+                                const std::vector<MotionMatch>& matches, const core::SE3& r1Mr0_predicted,
+                                const VoParams& params, VoUpdate& u) {
+  if (u.matched < std::max(3, params.min_inliers)) {
+    u.failure = VoFailure::kTooFewPoints;
+    return {};
+  }
+  auto [ls, inliers] = RansacMotion(cams1, matches, params);
+  u.inliers = static_cast<int>(inliers.size());
+  if (u.inliers < 3) {
+    u.failure = VoFailure::kTooFewInliers;
+    return inliers;
+  }
+  std::vector<MotionMatch> used;
+  for (int i : inliers) used.push_back(matches[i]);
+  StereoMotionModality modality(cams0, cams1, std::move(used), params.pixel_sigma_px, params.estimator);
+  const ResidualBlock* const m[] = {&modality};
+  // Converged when a step moves the residuals' rms by under 1e-3 (of a sigma).
+  const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-3});
+  u.r1Mr0 = sol.failed ? ls : sol.cMo;
+  u.covariance = sol.covariance, u.iterations = sol.iterations, u.residual_rms_px = sol.residual_rms;
+  u.failure = sol.failed ? VoFailure::kNotConverged : FailureTest(u, r1Mr0_predicted, params);
+  return inliers;
+}
+
 }  // namespace
 
 VoKeyframe MakeKeyframe(const StereoFrame& frame, const VoParams& params) {
@@ -314,29 +342,7 @@ VoUpdate UpdateVisualOdometry(const VoKeyframe& previous, const StereoFrame& cur
                   params.track_search_px, params.track_levels, order, n, found, matches, u.tracked);
   }
   u.matched = static_cast<int>(matches.size());
-  std::vector<int> inliers;
-  if (u.matched < std::max(3, params.min_inliers)) {
-    u.failure = VoFailure::kTooFewPoints;
-  } else {
-    auto [ls, in] = RansacMotion(cams1, matches, params);
-    inliers = std::move(in);
-    u.inliers = static_cast<int>(inliers.size());
-    if (u.inliers >= 3) {
-      std::vector<MotionMatch> used;
-      for (int i : inliers) used.push_back(matches[i]);
-      StereoMotionModality modality(previous.cams, {current.left_cam, current.right_cam}, std::move(used),
-                                    params.pixel_sigma_px, params.estimator);
-      const ResidualBlock* const m[] = {&modality};
-      // Converged when a step moves the residuals' rms by under 1e-3 (of a sigma): 4-6
-      // iterations from the least-squares fit.
-      const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-3});
-      u.r1Mr0 = sol.failed ? ls : sol.cMo;
-      u.covariance = sol.covariance, u.iterations = sol.iterations, u.residual_rms_px = sol.residual_rms;
-      u.failure = sol.failed ? VoFailure::kNotConverged : FailureTest(u, r1Mr0_predicted, params);
-    } else {
-      u.failure = VoFailure::kTooFewInliers;
-    }
-  }
+  const std::vector<int> inliers = EstimateMotion(previous.cams, cams1, matches, r1Mr0_predicted, params, u);
   u.converged = u.failure == VoFailure::kNone;
   if (!u.converged) u.r1Mr0 = r1Mr0_predicted;
   // A failed step still leaves a keyframe (the pair is kept, its points triangulated afresh).

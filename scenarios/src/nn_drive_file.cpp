@@ -27,25 +27,30 @@ std::expected<void, core::InputError> ReadCamera(const YamlFields& root, Forward
   return {};
 }
 
+// drive: {...}: NnDriveFields(), each read with its declared range.
 std::expected<void, core::InputError> ReadDrive(const YamlFields& root, NnDriveConfig& c) {
   auto d = root.Child("drive");
   if (!d) return std::unexpected(d.error());
-  HOMING_TRY(d->AllowOnly({"frame_rate_hz", "speed_m_s", "k1", "max_steering_deg", "start_distance_m",
-                           "start_bearing_deg", "goal_distance_m", "goal_tolerance_m", "heading_sigma_deg",
-                           "max_frames", "max_lost_frames", "feature_half_separation_m"}));
-  for (auto [key, v] : {std::pair{"frame_rate_hz", &c.frame_rate_hz},
-                        {"speed_m_s", &c.speed_m_s},
-                        {"k1", &c.k1},
-                        {"max_steering_deg", &c.max_steering_deg},
-                        {"start_distance_m", &c.start_distance_m},
-                        {"start_bearing_deg", &c.start_bearing_deg},
-                        {"goal_distance_m", &c.goal_distance_m},
-                        {"goal_tolerance_m", &c.goal_tolerance_m},
-                        {"heading_sigma_deg", &c.heading_sigma_deg},
-                        {"feature_half_separation_m", &c.feature_half_separation_m}})
-    HOMING_TRY(d->Read(key, *v));
-  HOMING_TRY(d->Read("max_frames", c.max_frames));
-  HOMING_TRY(d->Read("max_lost_frames", c.max_lost_frames));
+  const std::vector<core::OptionField> fields = NnDriveFields().Fields();
+  std::vector<std::string> names;
+  for (const core::OptionField& f : fields) names.push_back(f.name);
+  HOMING_TRY(d->AllowOnly(names));
+  core::OptionValues values;
+  for (const core::OptionField& f : fields) {
+    const Range range{f.min, f.max, f.unit};
+    if (f.type == core::OptionType::kInteger) {
+      int v = static_cast<int>(f.default_value);
+      HOMING_TRY(d->Read(f.name, v, range));
+      values[f.name] = v;
+    } else {
+      double v = f.default_value;
+      HOMING_TRY(d->Read(f.name, v, range));
+      values[f.name] = v;
+    }
+  }
+  auto applied = NnDriveFields().Apply(values, c, "drive.");
+  if (!applied) return std::unexpected(d->ErrorAtField(applied.error()));
+  c = std::move(*applied);
   return {};
 }
 
@@ -101,23 +106,6 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, NnDri
   return {};
 }
 
-// Validate's message names its field first ("rbf.weak_hits ...", "speed_m_s must ..."):
-// the file's key for it, where it is in the file.
-core::InputError AtField(const YamlFields& root, const std::string& m) {
-  const std::string first = m.substr(0, m.find_first_of(" :"));
-  for (const char* section : {"rbf", "camera", "surfaces", "extractors", "ncc", "world"})
-    if (first.starts_with(section)) return root.ErrorAt(section, m, true);
-  for (const char* key : {"frame_rate_hz", "speed_m_s", "k1", "max_steering_deg", "start_distance_m",
-                          "start_bearing_deg", "goal_distance_m", "goal_tolerance_m", "heading_sigma_deg", "max_frames",
-                          "max_lost_frames", "feature_half_separation_m"})
-    if (first == key) {
-      if (auto d = root.Child("drive"); d && std::ranges::count(d->Keys(), std::string(key)) > 0)
-        return d->ErrorAt(key, m);
-      return root.ErrorAt("drive", m, true);
-    }
-  return root.ValidationError(m);
-}
-
 }  // namespace
 
 std::expected<NnDriveConfig, core::InputError> ParseNnDrive(const YamlFields& root) {
@@ -137,8 +125,8 @@ std::expected<NnDriveConfig, core::InputError> ParseNnDrive(const YamlFields& ro
   HOMING_TRY(ReadDrive(root, c));
   HOMING_TRY(ReadSurfaces(root, c));
   HOMING_TRY(ReadTrackers(root, c));
-  HOMING_TRY(root.Read("wrong_px", c.wrong_px));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(AtField(root, ok.error()));
+  HOMING_TRY(root.Read("wrong_px", c.wrong_px, Range{NnDriveConfig::kMinWrongPx, NnDriveConfig::kMaxWrongPx, "px"}));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

@@ -74,17 +74,9 @@ core::InputError YamlFields::ErrorAt(const std::string& key, std::string message
                           FieldPath(key), std::move(message)};
 }
 
-core::InputError YamlFields::ValidationError(const std::string& message) const {
-  std::string path = message.substr(0, message.find(' '));
-  while (!path.empty() && (path.back() == ':' || path.back() == ',')) path.pop_back();
-  const bool named =
-      !path.empty() &&
-      path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") == std::string::npos;
-  std::string rest = named ? message.substr(std::min(message.size(), message.find(' ') + 1)) : message;
-  if (!named) return ErrorAt("kind", message);
+bool YamlFields::MarkOf(const std::string& path, YAML::Mark& mark) const {
   // Walk the path's map keys as far as the file has them ("surfaces[1].slip" -> surfaces, slip).
   YAML::Node node = node_;
-  YAML::Mark mark;
   bool found = false;
   std::size_t start = 0;
   while (start < path.size()) {
@@ -100,10 +92,27 @@ core::InputError YamlFields::ValidationError(const std::string& message) const {
     if (start == std::string::npos) break;
     ++start;
   }
+  return found;
+}
+
+core::InputError YamlFields::ValidationError(const std::string& message) const {
+  std::string path = message.substr(0, message.find(' '));
+  while (!path.empty() && (path.back() == ':' || path.back() == ',')) path.pop_back();
+  const bool named =
+      !path.empty() &&
+      path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") == std::string::npos;
+  if (!named) return ErrorAt("kind", message);
+  YAML::Mark mark;
   // A leading plain word the file does not have ("need ...", "distances ...") is prose, not a field.
-  if (!found && path.find_first_of("_.[") == std::string::npos) return ErrorAt("kind", message);
+  if (!MarkOf(path, mark) && path.find_first_of("_.[") == std::string::npos) return ErrorAt("kind", message);
+  return ErrorAtField({{}, 0, 0, path, message.substr(std::min(message.size(), message.find(' ') + 1))});
+}
+
+core::InputError YamlFields::ErrorAtField(const core::InputError& field_error) const {
+  YAML::Mark mark;
+  const bool found = MarkOf(field_error.field, mark);
   core::InputError e = found ? core::InputError{file_, mark.line + 1, mark.column + 1, "", ""} : ErrorAt("kind", "");
-  e.field = FieldPath(path), e.message = rest;
+  e.field = FieldPath(field_error.field), e.message = field_error.message;
   return e;
 }
 

@@ -147,5 +147,30 @@ TEST(NnDrive, ScenarioFileErrorsNameTheField) {
   EXPECT_EQ(terrain.error().field, "surfaces[0].terrain");
 }
 
+// One range per field, declared with the field: the reader and Validate() say the same,
+// and Validate() of a configuration built in code names the field as a typed error.
+TEST(NnDrive, EachDriveFieldHasOneRange) {
+  const testutil::TestDir dir("nn_drive_ranges");
+  std::ofstream(dir / "s.yaml") << "kind: nn_tracker\ndrive:\n  frame_rate_hz: 200\n";
+  const auto read = LoadScenario(dir / "s.yaml");
+  ASSERT_FALSE(read);
+  EXPECT_EQ(read.error().field, "drive.frame_rate_hz");
+  EXPECT_EQ(read.error().line, 3);
+  EXPECT_NE(read.error().message.find("[0.1, 100] Hz"), std::string::npos) << read.error().message;
+  NnDriveConfig valid;
+  valid.world.rocks = {sim::RockPlacement{}};  // the target rock, as the reader adds it
+  ASSERT_TRUE(valid.Validate()) << valid.Validate().error().ToString();
+  NnDriveConfig c = valid;
+  c.frame_rate_hz = 200.0;
+  const auto checked = c.Validate();
+  ASSERT_FALSE(checked);
+  EXPECT_EQ(checked.error().field, "drive.frame_rate_hz");
+  EXPECT_NE(checked.error().message.find("[0.1, 100] Hz"), std::string::npos) << checked.error().message;
+  c = valid;
+  c.goal_distance_m = 7.0;  // beyond the start: a rule between two fields, at the one that breaks it
+  ASSERT_FALSE(c.Validate());
+  EXPECT_EQ(c.Validate().error().field, "drive.goal_distance_m");
+}
+
 }  // namespace
 }  // namespace homing::scenarios

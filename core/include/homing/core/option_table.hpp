@@ -5,6 +5,7 @@
 // component, `--print-defaults` can list them, and values set by name are applied to the
 // typed struct with a field error (never text) for an unknown name or a value out of range.
 #include <cmath>
+#include <cstdio>
 #include <expected>
 #include <map>
 #include <optional>
@@ -103,19 +104,15 @@ class OptionTable {
     if (f.type == OptionType::kBoolean && v != 0.0 && v != 1.0) return "must be a boolean";
     if (f.type == OptionType::kInteger && v != std::floor(v)) return "must be an integer";
     if (!(v >= f.min && v <= f.max)) {
-      return std::to_string(v) + " is out of range: must be in [" + Shown(f.min) + ", " + Shown(f.max) + "]" +
+      return Shown(v) + " is out of range: must be in [" + Shown(f.min) + ", " + Shown(f.max) + "]" +
              (f.unit.empty() ? "" : " " + f.unit);
     }
     return std::nullopt;
   }
   static std::string Shown(double v) {
-    std::string s = std::to_string(v);
-    while (s.find('.') != std::string::npos && (s.back() == '0' || s.back() == '.')) {
-      const bool dot = s.back() == '.';
-      s.pop_back();
-      if (dot) break;
-    }
-    return s;
+    char text[32];
+    std::snprintf(text, sizeof text, "%.6g", v);
+    return text;
   }
   const Entry* Find(std::string_view name) const {
     for (const Entry& e : entries_)

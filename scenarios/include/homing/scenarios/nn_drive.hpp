@@ -19,6 +19,8 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
+#include "homing/core/option_table.hpp"
 #include "homing/core/types.hpp"
 #include "homing/models/terrain.hpp"
 #include "homing/sim/rover_world.hpp"
@@ -69,9 +71,16 @@ struct NnDriveConfig {
   int max_frames = 400;
   int max_lost_frames = 25;  // lost this many frames in a row: the drive ends (enlarge_search)
   double wrong_px = 5.0;     // scoring: a tracked feature this far from its true projection is wrong
+  static constexpr double kMinWrongPx = 0.1, kMaxWrongPx = 1000.0;
 
-  std::expected<void, std::string> Validate() const;
+  // The first field out of its range or inconsistent, as a field error (its path from
+  // the scenario's root: "drive.speed_m_s", "rbf", "surfaces").
+  std::expected<void, core::InputError> Validate() const;
 };
+
+// The drive's fields (`drive:` in scenario files), each with its range, declared once: the
+// reader checks them as it reads, Validate checks a configuration built in code.
+const core::OptionTable<NnDriveConfig>& NnDriveFields();
 
 struct NnDriveFrame {
   int frame = 0;

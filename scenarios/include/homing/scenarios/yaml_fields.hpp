@@ -71,6 +71,10 @@ class YamlFields {
   // it (the deepest part of the path it has), else at `kind` with the field named; the
   // field leaves the message.
   core::InputError ValidationError(const std::string& message) const;
+  // A typed field error (its field a path from this map: "drive.goal_distance_m",
+  // "surfaces[1].slip_mean") at that field's value where the file has it, else at the
+  // deepest part of the path it has.
+  core::InputError ErrorAtField(const core::InputError& field_error) const;
 
   // Points at the key's value (or, with at_key, at the key itself).
   core::InputError ErrorAt(const std::string& key, std::string message, bool at_key = false) const;
@@ -93,6 +97,8 @@ class YamlFields {
   }
 
  private:
+  // The mark of the deepest part of a dotted path the file has; false where it has none.
+  bool MarkOf(const std::string& path, YAML::Mark& mark) const;
   template <typename T>
   std::expected<void, core::InputError> ReadScalar(const std::string& key, T& value, const char* type_name) const;
   std::string FieldPath(const std::string& key) const { return path_.empty() ? key : path_ + "." + key; }

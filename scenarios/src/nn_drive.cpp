@@ -2,6 +2,7 @@
 
 #include <tbb/parallel_for.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -408,6 +409,10 @@ std::expected<void, core::InputError> NnDriveConfig::Validate() const {
     if (e != "NCC" && !tracker::target::ParseProfileExtractor(e))
       return std::unexpected(
           FieldError("extractors", fmt::format("unknown '{}' (HV, HVMean, HVMeanGradient, NCC)", e)));
+  if (std::find(extractors.begin(), extractors.end(), goal_extractor) == extractors.end())
+    return std::unexpected(FieldError("goal_extractor", fmt::format("'{}' is not one of the extractors: name the one "
+                                                                    "the goal judges",
+                                                                    goal_extractor)));
   if (auto ok = rbf.Validate(); !ok) return std::unexpected(FieldError("rbf", ok.error()));
   if (ncc_template_px < 5 || ncc_template_px > 101 || ncc_template_px % 2 == 0)
     return std::unexpected(FieldError("ncc.template_px", "must be odd, in 5..101"));
@@ -441,6 +446,7 @@ std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& conf
   tbb::parallel_for(std::size_t{0}, tasks.size(), [&](std::size_t i) {
     if (StopRequested()) return;  // Ctrl-C: the drives done so far are the result
     out.runs[i] = RunOne(config, tasks[i].surface, tasks[i].run, tasks[i].extractor);
+    out.runs[i].goal = tasks[i].extractor == config.goal_extractor;
     if (StopRequested()) return;  // cut short by the stop: not a whole drive, dropped
     ran[i] = 1;
     CountTask();

@@ -113,7 +113,7 @@ std::expected<NnDriveConfig, core::InputError> ParseNnDrive(const YamlFields& ro
   c.world.rocks = {sim::RockPlacement{}};
   c.world.rocks[0].rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "target_rock", "camera", "drive", "surfaces",
-                             "extractors", "rbf", "ncc", "wrong_px"}));
+                             "extractors", "goal_extractor", "rbf", "ncc", "wrong_px"}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -125,6 +125,7 @@ std::expected<NnDriveConfig, core::InputError> ParseNnDrive(const YamlFields& ro
   HOMING_TRY(ReadDrive(root, c));
   HOMING_TRY(ReadSurfaces(root, c));
   HOMING_TRY(ReadTrackers(root, c));
+  HOMING_TRY(root.Read("goal_extractor", c.goal_extractor));
   HOMING_TRY(root.Read("wrong_px", c.wrong_px, Range{NnDriveConfig::kMinWrongPx, NnDriveConfig::kMaxWrongPx, "px"}));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;

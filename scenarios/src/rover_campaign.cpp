@@ -176,6 +176,7 @@ RoverTableRow Row(const RoverCampaignConfig& c, const std::string& name, bool pe
   RoverTableRow row;
   const StepSize step = StepOf(c, skip);
   row.tracker = name, row.peer = peer, row.step_pct = step.pct, row.step_deg = step.deg;
+  row.goal = !peer && name == c.goal_tracker;
   int updates = 0;
   for (const auto& r : runs) {
     if (r.tracker != name || r.skip != skip) continue;

@@ -1,5 +1,7 @@
 #include <fmt/format.h>
+
 #include <fmt/ranges.h>
+#include <algorithm>
 
 #include <cmath>
 #include <set>
@@ -170,6 +172,9 @@ std::expected<void, std::string> RoverCampaignConfig::Validate() const {
     return std::unexpected(fmt::format("vo_step_m must be in [0, 10] (got {})", vo_step_m));
   if (targets < 1 || targets > 100)
     return std::unexpected(fmt::format("targets.count must be in [1, 100] (got {})", targets));
+  if (!trackers.empty() &&
+      std::none_of(trackers.begin(), trackers.end(), [&](const auto& t) { return t.name == goal_tracker; }))
+    return std::unexpected(fmt::format("goal_tracker '{}' is not one of the trackers", goal_tracker));
   if (boundary_targets < 0 || boundary_targets > 4)
     return std::unexpected(fmt::format("targets.boundary must be in [0, 4] (got {})", boundary_targets));
   if (navcam.width_px < 64 || navcam.height_px < 64 || navcam.width_px > 8192 || navcam.height_px > 8192 ||

@@ -239,7 +239,7 @@ void ScoreRun(const DriveWorld& w, const DriveKind& kind, const Vec3& p_true, Ro
     run.final_error_surface_cm = 100.0 * run.final_error_px * range_m / w.c.base.navcam.FocalPx();
   }
   // Seed 000's criterion, for a tracker's runs (the dead-reckoned twin tracks nothing).
-  run.tracked = run.tracker != "none" && run.outcome == core::MissionOutcome::kReachedGoal &&
+  run.tracked = !run.dead_reckoning && run.outcome == core::MissionOutcome::kReachedGoal &&
                 last.update.status.state != core::TrackerState::kFailed && run.final_error_surface_cm <= 1.0;
 }
 
@@ -248,6 +248,7 @@ void ScoreRun(const DriveWorld& w, const DriveKind& kind, const Vec3& p_true, Ro
 RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& render_ms) {
   RoverDriveRun run;
   run.tracker = tracker >= 0 ? w.c.base.trackers[tracker].name : "none";
+  run.dead_reckoning = tracker < 0;
   run.run = index, run.seed = w.c.base.seed + static_cast<std::uint64_t>(index);
   std::mt19937_64 rng(run.seed * 7919 + 3);
   const RoverPoses start = RoverPoses::Start(w.world, StartOfRun(w, rng));
@@ -295,12 +296,15 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
   return run;
 }
 
-RoverDriveRow Row(const std::string& tracker, const std::vector<RoverDriveRun>& runs) {
+// Runs of configuration `tracker` (index into base.trackers; -1: dead reckoning).
+RoverDriveRow Row(const RoverDriveConfig& c, int tracker, const std::vector<RoverDriveRun>& runs) {
   RoverDriveRow row;
-  row.tracker = tracker;
+  row.dead_reckoning = tracker < 0;
+  row.tracker = row.dead_reckoning ? "none" : c.base.trackers[tracker].name;
+  row.goal = !row.dead_reckoning && row.tracker == c.base.goal_tracker;
   int updates = 0;
   for (const auto& r : runs) {
-    if (r.tracker != tracker || !r.failure.empty()) continue;
+    if (r.dead_reckoning != row.dead_reckoning || r.tracker != row.tracker || !r.failure.empty()) continue;
     ++row.runs;
     row.reached_goal += r.outcome == core::MissionOutcome::kReachedGoal ? 1 : 0;
     row.tracked += r.tracked ? 1 : 0;
@@ -364,9 +368,9 @@ std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveCon
   int rendered = 0, designated = 0;
   for (std::size_t j = 0; j < out.runs.size(); ++j) {
     const auto& r = out.runs[j];
-    if (render_ms[j] > 0 && r.tracker != "none") out.render_ms_per_pair += render_ms[j], ++rendered;
+    if (render_ms[j] > 0 && !r.dead_reckoning) out.render_ms_per_pair += render_ms[j], ++rendered;
     out.vo_steps += r.vo_steps, out.vo_converged += r.vo_converged;
-    if (r.tracker != "none" || !r.failure.empty()) continue;
+    if (!r.dead_reckoning || !r.failure.empty()) continue;
     out.designation_error_cm_rms += r.designation_error_cm * r.designation_error_cm, ++designated;
     out.odometry_drift_pct_mean += r.odometry_drift_pct;
   }
@@ -378,8 +382,8 @@ std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveCon
   out.designation_error_cm_3sigma = 3.0 * out.designation_error_cm_rms;
   out.budget = core::ComputeApproachErrorBudget(c.base.navcam.baseline_m, c.base.navcam.FocalPx(),
                                                 c.base.start_distance_m, c.goal_distance_m, 1.0, 0.02);
-  for (const auto& t : c.base.trackers) out.table.push_back(Row(t.name, out.runs));
-  out.table.push_back(Row("none", out.runs));
+  for (int t = 0; t < static_cast<int>(c.base.trackers.size()); ++t) out.table.push_back(Row(c, t, out.runs));
+  out.table.push_back(Row(c, -1, out.runs));
   return out;
 }
 

@@ -58,7 +58,7 @@ std::expected<void, std::string> WriteDriveImages(const RoverDriveCampaign& camp
                                                   const std::filesystem::path& out_dir) {
   for (const auto& r : campaign.runs) {
     if (r.run != 0 || r.first_left.empty()) continue;
-    if (r.tracker == "none") {
+    if (r.dead_reckoning) {
       if (auto ok = WritePngAtomically(out_dir / "designation.png",
                                        WithCrosses(r.first_left, {{r.designated_px, cv::Scalar(0, 255, 255)}}));
           !ok)
@@ -100,7 +100,7 @@ std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign) {
     double drift = 0.0;
     int n = 0;
     for (const auto& r : campaign.runs)
-      if (r.tracker != "none" && r.failure.empty()) drift += r.odometry_drift_pct, ++n;
+      if (!r.dead_reckoning && r.failure.empty()) drift += r.odometry_drift_pct, ++n;
     j["vo"] = {{"drift_pct_mean", n > 0 ? drift / n : 0.0},
                {"steps", campaign.vo_steps},
                {"converged", campaign.vo_converged},

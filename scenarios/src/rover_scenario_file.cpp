@@ -315,13 +315,29 @@ std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, track
 
 namespace {
 
+// goal_tracker: the configuration the kind's goal judges, one of the trackers: a goal that
+// names no configuration would judge nothing and pass.
+std::expected<void, core::InputError> ReadGoalTracker(const YamlFields& root, RoverCampaignConfig& c) {
+  HOMING_TRY(root.Read("goal_tracker", c.goal_tracker));
+  std::string names;
+  for (const auto& t : c.trackers) {
+    if (t.name == c.goal_tracker) return {};
+    names += (names.empty() ? "" : ", ") + t.name;
+  }
+  const bool given = std::ranges::count(root.Keys(), std::string("goal_tracker")) > 0;
+  return std::unexpected(root.ErrorAt(
+      given ? "goal_tracker" : "trackers",
+      fmt::format("goal_tracker '{}' is not one of the trackers ({}): name the configuration the goal judges",
+                  core::ShownInput(c.goal_tracker), names)));
+}
+
 // The fields every rover kind shares (the slopes campaign adds its terrains).
 // extra: the kind's own top-level key.
 std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
   RoverCampaignConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "pose_estimator", "vo", "vo_cameras",
-                             "hazcam", "vo_step_m", "targets", "trackers", "peers", "faults", extra}));
+                             "hazcam", "vo_step_m", "targets", "trackers", "goal_tracker", "peers", "faults", extra}));
   HOMING_TRY(root.Read("name", c.name));
   int seed = 1;
   HOMING_TRY(root.Read("seed", seed));
@@ -352,6 +368,7 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const Yaml
   HOMING_TRY(ReadPeers(root, c.peers));
   HOMING_TRY(ReadFaults(root, c.faults));
   if (c.trackers.empty()) c.trackers = DefaultRoverTrackers();
+  HOMING_TRY(ReadGoalTracker(root, c));
   return c;
 }
 

@@ -48,7 +48,7 @@ std::vector<SlopeRow> Table(const RoverSlopesRun& run) {
   for (const auto& t : run.config.terrains) {
     for (const auto& cfg : run.config.base.trackers) {
       SlopeRow row;
-      row.terrain = t.type, row.tracker = cfg.name;
+      row.terrain = t.type, row.tracker = cfg.name, row.goal = cfg.name == run.config.base.goal_tracker;
       for (const auto& trial : run.trials) {
         if (trial.terrain != t.type) continue;
         if (!trial.not_run.empty()) {

@@ -123,8 +123,12 @@ TEST(NnDrive, ScenarioFileErrorsNameTheField) {
     std::ofstream(dir / "s.yaml") << text;
     return LoadScenario(dir / "s.yaml");
   };
-  auto ok = load("kind: nn_tracker\nextractors: [HV, NCC]\nrbf: {lost_reaction: stop}\ndrive: {k1: 0.3}\n");
+  auto ok = load(
+      "kind: nn_tracker\nextractors: [HV, NCC]\ngoal_extractor: HV\nrbf: {lost_reaction: stop}\ndrive: {k1: 0.3}\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
+  auto unjudged = load("kind: nn_tracker\nextractors: [HV, NCC]\n");  // the goal's HVMean is not run
+  ASSERT_FALSE(unjudged);
+  EXPECT_EQ(unjudged.error().field, "goal_extractor");
   const auto& c = testutil::ConfigOf<NnDriveConfig>(*ok);
   EXPECT_EQ(c.extractors.size(), 2u);
   EXPECT_EQ(c.rbf.lost_reaction, tracker::target::LostReaction::kStop);

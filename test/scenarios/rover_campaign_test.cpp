@@ -237,10 +237,22 @@ TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
     std::ofstream(dir / "s.yaml") << text;
     return LoadScenario(dir / "s.yaml");
   };
-  auto ok =
-      load("kind: rover\nmotion:\n  step_fraction: 0.08\n  skips: [0, 2]\ntrackers:\n  - {name: f, warp: scale}\n");
+  auto ok = load(
+      "kind: rover\nmotion:\n  step_fraction: 0.08\n  skips: [0, 2]\ntrackers:\n  - {name: f, warp: scale}\n"
+      "goal_tracker: f\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
   const auto& c = testutil::ConfigOf<RoverCampaignConfig>(*ok);
+  EXPECT_EQ(c.goal_tracker, "f");
+  // A goal that names no configuration would judge nothing and pass: an error at the list.
+  auto unjudged = load("kind: rover\ntrackers:\n  - {name: f, warp: scale}\n");
+  ASSERT_FALSE(unjudged);
+  EXPECT_EQ(unjudged.error().field, "trackers");
+  EXPECT_NE(unjudged.error().message.find("goal_tracker 'flown' is not one of the trackers (f)"), std::string::npos)
+      << unjudged.error().message;
+  auto misnamed = load("kind: rover\ngoal_tracker: flwn\n");
+  ASSERT_FALSE(misnamed);
+  EXPECT_EQ(misnamed.error().field, "goal_tracker");
+  EXPECT_EQ(misnamed.error().line, 2);
   EXPECT_EQ(c.step_fraction, 0.08);
   EXPECT_EQ(c.skips, (std::vector<int>{0, 2}));
   ASSERT_EQ(c.trackers.size(), 1u);

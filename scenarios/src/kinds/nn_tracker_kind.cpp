@@ -1,5 +1,7 @@
+#include <fmt/format.h>
 #include "../nn_drive_file.hpp"
 #include "homing/scenarios/nn_drive.hpp"
+
 #include "kind_run.hpp"
 
 namespace homing::scenarios::kinds {

@@ -1,5 +1,7 @@
+#include <fmt/format.h>
 #include "../rover_scenario_file.hpp"
 #include "homing/scenarios/rover_campaign.hpp"
+
 #include "kind_run.hpp"
 
 namespace homing::scenarios::kinds {
@@ -8,15 +10,16 @@ Kind RoverKind() {
   Kind k{"rover", "rover targeted driving: the trackers over a traverse of stops (seed 000, seed 001)", "", {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("rover", ParseRoverCampaign(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
-    return Written(
-        RunRoverCampaign(*s.As<RoverCampaignConfig>()), c, WriteRoverCampaignOutputs,
-        [](const RoverCampaignRun& r) {
-          const bool met = std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
-            return row.tracker != "flown" || row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
-          });
-          return GoalVerdict{met, "the flown tracker keeps every target not picked on an occluding boundary"};
-        },
-        {"targets.csv", "frames.csv"});
+    return Written(RunRoverCampaign(*s.As<RoverCampaignConfig>()), c, WriteRoverCampaignOutputs,
+                   [](const RoverCampaignRun& r) {
+                     const bool met = std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
+                       return !row.goal || row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
+                     });
+                     return GoalVerdict{
+                         met, fmt::format("{} keeps every target not picked on an occluding boundary, at every step",
+                                          r.config.goal_tracker)};
+                   },
+                   {"targets.csv", "frames.csv"});
   };
   return k;
 }

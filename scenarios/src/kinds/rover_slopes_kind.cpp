@@ -1,5 +1,7 @@
+#include <fmt/format.h>
 #include "../rover_scenario_file.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
+
 #include "kind_run.hpp"
 
 namespace homing::scenarios::kinds {

@@ -55,6 +55,7 @@ struct NnDriveConfig {
   ForwardCameraConfig camera;
   std::vector<NnDriveSurface> surfaces{{}, {"sandy_slope", models::TerrainType::kShallowIncline, 8.0, 0.25, 0.1, 5}};
   std::vector<std::string> extractors{"HV", "HVMean", "HVMeanGradient", "NCC"};
+  std::string goal_extractor = "HVMean";  // the extractor the goal judges: one of `extractors`
   tracker::target::RbfTrackerParams rbf;
   int ncc_template_px = 21;    // NCC: the template (replaced each tracked frame) and
   double ncc_min_score = 0.7;  // the score under which the target is lost (seed 001)
@@ -100,6 +101,7 @@ struct NnDriveFrame {
 
 struct NnDriveRun {
   std::string extractor, surface;
+  bool goal = false;  // a run of the extractor the goal judges (goal_extractor)
   int run = 0;
   std::uint64_t seed = 0;
   std::vector<NnDriveFrame> frames;

@@ -144,6 +144,8 @@ struct RoverCampaignConfig {
   HazcamConfig hazcam;
   double vo_step_m = 0.0;  // hazcams: a VO pair at least every this far between stops (0: only at stops)
   std::vector<RoverTrackerConfig> trackers;  // empty: DefaultRoverTrackers()
+  // The configuration the kind's goal judges (one of `trackers`, checked when read).
+  std::string goal_tracker = "flown";
   std::vector<RoverPeerConfig> peers;
   std::vector<RoverFault> faults;
 
@@ -178,6 +180,7 @@ struct RoverTargetRun {
 struct RoverTableRow {
   std::string tracker;
   bool peer = false;
+  bool goal = false;  // the configuration the goal judges (goal_tracker)
   double step_pct = 0.0, step_deg = 0.0;
   int targets = 0, tracked = 0;
   int boundary_targets = 0, boundary_tracked = 0;              // of those, on the occluding boundary

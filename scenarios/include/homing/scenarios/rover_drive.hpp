@@ -54,7 +54,8 @@ struct RoverDriveStop {
 };
 
 struct RoverDriveRun {
-  std::string tracker;  // "none": the goal from the designation alone
+  std::string tracker;          // "none" where dead reckoning
+  bool dead_reckoning = false;  // no tracker: the goal from the designation alone
   int run = 0;
   std::uint64_t seed = 0;
   core::MissionOutcome outcome = core::MissionOutcome::kCycleLimit;
@@ -75,6 +76,8 @@ struct RoverDriveRun {
 // Seed 001 Table I's columns for one configuration, over the runs that started.
 struct RoverDriveRow {
   std::string tracker;
+  bool goal = false;            // the configuration the goal judges (goal_tracker)
+  bool dead_reckoning = false;  // the row of the runs without a tracker
   int runs = 0, reached_goal = 0, tracked = 0;
   double error_cm_rms = 0.0, error_cm_max = 0.0, error_cm_3sigma = 0.0;  // 3 sigma = 3 x rms
   double stops_mean = 0.0, ms_per_update_mean = 0.0;

@@ -52,6 +52,7 @@ struct SlopeTrialResult {
 struct SlopeRow {
   models::TerrainType terrain = models::TerrainType::kFlat;
   std::string tracker;
+  bool goal = false;  // the configuration the goal judges (goal_tracker)
   int trials = 0, failures = 0;
   int not_run = 0;  // trials that could not run (their reasons listed too)
   std::vector<std::string> reasons;

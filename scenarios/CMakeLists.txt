@@ -16,8 +16,8 @@ homing_library(NAME scenarios
     src/open_loop.cpp
     src/overlay.cpp
     src/point_approach.cpp
-    src/rover_campaign.cpp
-    src/rover_campaign_config.cpp
+    src/rover.cpp
+    src/rover_config.cpp
     src/rover_data_set.cpp
     src/rover_drive.cpp
     src/rover_drive_outputs.cpp

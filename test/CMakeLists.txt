@@ -67,7 +67,7 @@ homing_test(NAME servo_tests
 homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
           scenarios/translation_sweep_test.cpp scenarios/sequence_test.cpp scenarios/closed_loop_test.cpp
-          scenarios/rover_campaign_test.cpp scenarios/rover_slopes_test.cpp
+          scenarios/rover_test.cpp scenarios/rover_slopes_test.cpp
           scenarios/rover_drive_test.cpp scenarios/rover_images_test.cpp scenarios/target_test.cpp
           scenarios/nn_drive_test.cpp scenarios/campaign_test.cpp
           scenarios/bad_input_test.cpp scenarios/run_report_test.cpp

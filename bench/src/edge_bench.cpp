@@ -179,9 +179,9 @@ std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWor
 // the same process on the same frames.
 std::expected<std::vector<tracker::ModelLevel>, core::Error> MeshOnlyLevels(
     const scenarios::OpenLoopWorld& world, const std::vector<tracker::ModelLevel>& levels) {
-  std::vector<scenarios::SequenceModel> bands;
+  std::vector<scenarios::ModelBand> bands;
   for (const auto& l : levels) {
-    scenarios::SequenceModel b;
+    scenarios::ModelBand b;
     b.name = l.name, b.min_distance_m = l.min_distance_m, b.max_distance_m = l.max_distance_m;
     b.sample_step_px = l.params.sample_step_px, b.search_range_px = l.params.search_range_px;
     b.max_iterations = l.params.max_iterations;

@@ -20,7 +20,7 @@ namespace homing::bench {
 namespace {
 
 // The throughput target: a navcam stereo pair (2 x 1024x768, the textured Mars
-// yard with its large rock, sun with shadows) as the rover campaigns render it (one
+// yard with its large rock, sun with shadows) as the rover kinds render it (one
 // sample per pixel), and the same pair's primary rays alone (the Embree ceiling).
 std::expected<nlohmann::json, core::Error> RoverPairBench(int frames) {
   auto world = NavcamBenchWorld();

@@ -2,7 +2,7 @@
 
 #include <memory>
 
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/visp/template_tracker.hpp"
 
 namespace homing::bench {

@@ -10,7 +10,7 @@
 
 #include "homing/core/pinhole_camera.hpp"
 #include "homing/core/se3.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/rover_world.hpp"
 #include "homing/tracker/vo/stereo_frame.hpp"

@@ -428,9 +428,9 @@ std::expected<void, core::InputError> NnDriveConfig::Validate() const {
   return {};
 }
 
-std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& config) {
+std::expected<NnDriveRuns, core::Error> RunNnDrive(const NnDriveConfig& config) {
   if (auto ok = config.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
-  NnDriveCampaign out{config, {}};
+  NnDriveRuns out{config, {}};
   struct Task {
     std::string extractor;
     std::size_t surface;

@@ -27,7 +27,7 @@ struct FlagScore {
 };
 
 template <typename Flag>
-FlagScore Score(const NnDriveCampaign& c, const std::string& extractor, Flag flag) {
+FlagScore Score(const NnDriveRuns& c, const std::string& extractor, Flag flag) {
   FlagScore s;
   for (const auto& r : c.runs) {
     if (r.extractor != extractor) continue;
@@ -40,7 +40,7 @@ FlagScore Score(const NnDriveCampaign& c, const std::string& extractor, Flag fla
   return s;
 }
 
-nlohmann::json ExtractorTable(const NnDriveCampaign& c) {
+nlohmann::json ExtractorTable(const NnDriveRuns& c) {
   nlohmann::json table = nlohmann::json::array();
   for (const auto& e : c.config.extractors) {
     int runs = 0, reached = 0, lost = 0, frames = 0, neurons = 0;
@@ -67,7 +67,7 @@ nlohmann::json ExtractorTable(const NnDriveCampaign& c) {
   return table;
 }
 
-nlohmann::json SlipJson(const NnDriveCampaign& c) {
+nlohmann::json SlipJson(const NnDriveRuns& c) {
   nlohmann::json out = nlohmann::json::array();
   for (const auto& s : c.config.surfaces) {
     double wheel = 0, vision = 0, truth = 0;
@@ -89,8 +89,8 @@ nlohmann::json SlipJson(const NnDriveCampaign& c) {
 
 }  // namespace
 
-std::string NnDriveSummaryJson(const NnDriveCampaign& campaign) {
-  const auto& c = campaign.config;
+std::string NnDriveSummaryJson(const NnDriveRuns& result) {
+  const auto& c = result.config;
   nlohmann::json j;
   j["kind"] = "nn_tracker";
   j["name"] = c.name;
@@ -102,7 +102,7 @@ std::string NnDriveSummaryJson(const NnDriveCampaign& campaign) {
       "wrong: a feature farther than wrong_px from its true projection (scoring only); the designation's distance "
       "and the accelerometer's roll are simulated from the truth";
   j["extractors"] = nlohmann::json::array();
-  for (const auto& r : campaign.runs) {
+  for (const auto& r : result.runs) {
     j["extractors"].push_back({{"name", r.extractor},
                                {"surface", r.surface},
                                {"run", r.run},
@@ -116,13 +116,12 @@ std::string NnDriveSummaryJson(const NnDriveCampaign& campaign) {
                                {"slip_pct", r.slip_pct_mean},
                                {"ms_per_update", r.ms_per_update_mean}});
   }
-  j["table"] = ExtractorTable(campaign);
-  j["slip"] = SlipJson(campaign);
+  j["table"] = ExtractorTable(result);
+  j["slip"] = SlipJson(result);
   return j.dump(2) + "\n";
 }
 
-std::expected<void, std::string> WriteNnDriveOutputs(const NnDriveCampaign& campaign,
-                                                     const std::filesystem::path& out_dir) {
+std::expected<void, std::string> WriteNnDriveOutputs(const NnDriveRuns& result, const std::filesystem::path& out_dir) {
   std::string runs =
       "extractor,surface,run,seed,frames,lost,neurons,reached_target,end,final_distance_m,"
       "final_d_star_m,slip_pct,ms_per_update\n";
@@ -130,7 +129,7 @@ std::expected<void, std::string> WriteNnDriveOutputs(const NnDriveCampaign& camp
       "extractor,surface,run,frame,x1_px,y1_px,x2_px,y2_px,hits1,hits2,lost,dx_px,dy_px,dy_slope_px,"
       "roll_residual_px,roll_deg,d_star_m,steering_rad,wheel_distance_m,vision_distance_m,true_distance_m,"
       "true_travelled_m,error1_px,error2_px,neurons\n";
-  for (const auto& r : campaign.runs) {
+  for (const auto& r : result.runs) {
     runs += fmt::format("{},{},{},{},{},{},{},{},\"{}\",{:.3f},{:.3f},{:.2f},{:.3f}\n", r.extractor, r.surface, r.run,
                         r.seed, r.frames.size(), r.lost_frames, r.neurons, r.reached_target ? 1 : 0, r.end_reason,
                         r.final_true_distance_m, r.final_d_star_m, r.slip_pct_mean, r.ms_per_update_mean);
@@ -145,7 +144,7 @@ std::expected<void, std::string> WriteNnDriveOutputs(const NnDriveCampaign& camp
     }
   }
   for (const auto& [name, text] :
-       {std::pair{"summary.json", NnDriveSummaryJson(campaign)}, {"runs.csv", runs}, {"frames.csv", frames}}) {
+       {std::pair{"summary.json", NnDriveSummaryJson(result)}, {"runs.csv", runs}, {"frames.csv", frames}}) {
     if (auto ok = core::WriteFileAtomically(out_dir / name, text); !ok) return std::unexpected(ok.error());
   }
   return {};

@@ -279,8 +279,8 @@ PointApproachRun RunPointApproach(const PointApproachConfig& config, std::uint64
   return run;
 }
 
-PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config) {
-  PointApproachCampaign out{config, {}, {}};
+PointApproachRuns RunPointApproachRuns(const PointApproachConfig& config) {
+  PointApproachRuns out{config, {}, {}};
   ExpectTasks(config.monte_carlo_runs);
   for (int i = 0; i < config.monte_carlo_runs && !StopRequested(); ++i) {
     const std::uint64_t seed = config.seed + static_cast<std::uint64_t>(i);
@@ -294,8 +294,8 @@ PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config
   return out;
 }
 
-std::string PointApproachSummaryJson(const PointApproachCampaign& campaign) {
-  const PointApproachConfig& c = campaign.config;
+std::string PointApproachSummaryJson(const PointApproachRuns& result) {
+  const PointApproachConfig& c = result.config;
   const core::ApproachErrorBudget budget =
       core::ComputeApproachErrorBudget(c.baseline_m, c.FocalPx(), c.target_range_m, c.goal_distance_m, 1.0, 0.02);
   auto collect = [](const std::vector<PointApproachRun>& runs, auto field) {
@@ -317,8 +317,8 @@ std::string PointApproachSummaryJson(const PointApproachCampaign& campaign) {
                                          {"tracking_1px_drift", budget.TrackingError(1.0)},
                                          {"tracking_10px_drift", budget.TrackingError(10.0)}};
   j["designation_error_m"] =
-      ToJson(Summarise(collect(campaign.tracked, [](const auto& r) { return r.designation_error_m; })));
-  for (auto [key, runs] : {std::pair{"tracking", &campaign.tracked}, {"no_tracking", &campaign.untracked}}) {
+      ToJson(Summarise(collect(result.tracked, [](const auto& r) { return r.designation_error_m; })));
+  for (auto [key, runs] : {std::pair{"tracking", &result.tracked}, {"no_tracking", &result.untracked}}) {
     j[key] = {
         {"reached_goal", reached(*runs)},
         {"stops", ToJson(Summarise(collect(*runs, [](const auto& r) { return double(r.stops); })))},
@@ -332,11 +332,11 @@ std::string PointApproachSummaryJson(const PointApproachCampaign& campaign) {
   return j.dump(2) + "\n";
 }
 
-std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCampaign& campaign,
+std::expected<void, std::string> WritePointApproachOutputs(const PointApproachRuns& result,
                                                            const std::filesystem::path& out_dir) {
-  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", PointApproachSummaryJson(campaign)); !ok) return ok;
+  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", PointApproachSummaryJson(result)); !ok) return ok;
   std::string runs = "seed,tracking,outcome,stops,designation_error_m,final_distance_m,final_target_error_m\n";
-  for (const auto* list : {&campaign.tracked, &campaign.untracked}) {
+  for (const auto* list : {&result.tracked, &result.untracked}) {
     for (const auto& r : *list) {
       runs += fmt::format("{},{},{},{},{:.6f},{:.6f},{:.6f}\n", r.seed, r.tracking ? 1 : 0, core::ToString(r.outcome),
                           r.stops, r.designation_error_m, r.final_distance_m, r.final_target_error_m);
@@ -344,8 +344,8 @@ std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCa
   }
   if (auto ok = core::WriteFileAtomically(out_dir / "runs.csv", runs); !ok) return ok;
   std::string frames = FrameCsvHeader() + ",true_distance_m,target_error_m,step_m,step_limited_by\n";
-  if (!campaign.tracked.empty()) {
-    for (const auto& cy : campaign.tracked.front().cycles) {
+  if (!result.tracked.empty()) {
+    for (const auto& cy : result.tracked.front().cycles) {
       frames +=
           FrameCsvColumns(cy.record) + fmt::format(",{:.6f},{:.6f},{:.6f},{}\n", cy.true_distance_m, cy.target_error_m,
                                                    cy.step.step_m, core::ToString(cy.step.limited_by));

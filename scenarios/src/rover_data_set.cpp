@@ -22,7 +22,7 @@ using core::Vec3;
 // Where the traverse starts (truth and estimate alike): straight and turn in place at
 // start_distance_m in front of (turn: beside, the rock at +arc/2 off the heading) the
 // rock; crab on the circle of that radius at azimuth -arc/2, facing the rock.
-PlanarPose StartPose(const RoverCampaignConfig& c, const Vec3& rock) {
+PlanarPose StartPose(const RoverConfig& c, const Vec3& rock) {
   const double half_arc = 0.5 * c.arc_deg * core::kDeg;
   switch (c.motion) {
     case RoverMotion::kStraight:
@@ -40,7 +40,7 @@ PlanarPose StartPose(const RoverCampaignConfig& c, const Vec3& rock) {
 // steps of step_fraction of the estimated distance down to end_distance_m; crab steps of
 // step_deg around the rock at the estimated distance, turning to keep facing it (seed
 // 001 5.2); turns in place of step_deg (5.3).
-std::optional<RoverCommand> NextCommand(const RoverCampaignConfig& c, const SE3& sMr_est, const Vec3& rock, int k) {
+std::optional<RoverCommand> NextCommand(const RoverConfig& c, const SE3& sMr_est, const Vec3& rock, int k) {
   const double estimated = (rock - sMr_est.translation()).head<2>().norm();
   const int arc_steps = static_cast<int>(std::lround(c.arc_deg / c.step_deg));
   const double d = c.step_deg * core::kDeg;
@@ -61,7 +61,7 @@ std::optional<RoverCommand> NextCommand(const RoverCampaignConfig& c, const SE3&
 
 // The faults active at stop k, applied to its pair after rendering (a cloud is applied
 // before: it changes the lighting the pair is rendered under).
-sim::Lighting LightingAt(const RoverCampaignConfig& c, const sim::RoverWorld& world, int k) {
+sim::Lighting LightingAt(const RoverConfig& c, const sim::RoverWorld& world, int k) {
   sim::Lighting l = world.lighting();
   for (const auto& f : c.faults)
     if (f.kind == RoverFault::Kind::kCloud && k >= f.first_stop && k <= f.last_stop)
@@ -69,7 +69,7 @@ sim::Lighting LightingAt(const RoverCampaignConfig& c, const sim::RoverWorld& wo
   return l;
 }
 
-void ApplyImageFaults(const RoverCampaignConfig& c, const sim::RoverWorld& world, const core::CahvorCamera& left_true,
+void ApplyImageFaults(const RoverConfig& c, const sim::RoverWorld& world, const core::CahvorCamera& left_true,
                       const core::CahvorCamera& right_true, double distance_m, int k, cv::Mat& left, cv::Mat& right) {
   for (const auto& f : c.faults) {
     if (k < f.first_stop || k > f.last_stop) continue;
@@ -137,7 +137,7 @@ std::expected<tracker::vo::StereoFrame, core::Error> NavcamVoFrame(const NavcamR
   return tracker::vo::StereoFrame{left, right, {core::Camera(body->first)}, {core::Camera(body->second)}};
 }
 
-std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const tracker::vo::StereoFrame& frame,
+std::expected<void, core::Error> StepVisualOdometry(const RoverConfig& c, const tracker::vo::StereoFrame& frame,
                                                     int stop, VoTrack& vo, RoverPoses& poses, VoLog& log) {
   const auto t0 = std::chrono::steady_clock::now();
   if (!vo.keyframe) {
@@ -160,15 +160,15 @@ std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c
   return {};
 }
 
-std::optional<HazcamView> MakeHazcams(const RoverCampaignConfig& c) {
+std::optional<HazcamView> MakeHazcams(const RoverConfig& c) {
   std::optional<HazcamView> hazcams;
-  if (c.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry &&
-      c.vo_cameras == RoverCampaignConfig::VoCameras::kHazcams)
+  if (c.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry &&
+      c.vo_cameras == RoverConfig::VoCameras::kHazcams)
     hazcams.emplace(c.hazcam, c.navcam);
   return hazcams;
 }
 
-std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverCampaignConfig& c, const NavcamRig& rig,
+std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverConfig& c, const NavcamRig& rig,
                                                              std::optional<HazcamView>& hazcams,
                                                              const arm::MastAngles& angles, const cv::Mat& left,
                                                              const cv::Mat& right, const sim::RoverWorld& world,
@@ -185,14 +185,14 @@ std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverCampaign
 // VO on the hazcams splits it into parts of at most vo_step_m with a hazcam pair and a VO
 // update after each but the last (MER's practice: the near field must overlap from pair
 // to pair), the slip and heading error shared out over the parts.
-std::expected<double, core::Error> DriveWithVoStops(const RoverCampaignConfig& c, const sim::RoverWorld& world,
+std::expected<double, core::Error> DriveWithVoStops(const RoverConfig& c, const sim::RoverWorld& world,
                                                     const RoverCommand& command, double slip, double turn_error, int k,
                                                     std::optional<HazcamView>& hazcams, VoTrack& vo, RoverPoses& poses,
                                                     RoverPoses& wheel_twin, DataSet& data, double& render_ms) {
   const double step_m = std::hypot(command.forward_m, command.left_m);
   const int parts = hazcams && c.vo_step_m > 0.0 ? std::max(1, int(std::ceil(step_m / c.vo_step_m - 1e-9))) : 1;
   const RoverCommand part{command.forward_m / parts, command.left_m / parts, command.turn_rad / parts};
-  const bool imu = c.pose_estimator != RoverCampaignConfig::PoseEstimator::kWheels;
+  const bool imu = c.pose_estimator != RoverConfig::PoseEstimator::kWheels;
   double moved = 0.0;
   for (int i = 0; i < parts; ++i) {
     moved = ExecuteCommand(world, part, slip, turn_error / parts, poses, imu);
@@ -208,7 +208,7 @@ std::expected<double, core::Error> DriveWithVoStops(const RoverCampaignConfig& c
   return moved;
 }
 
-std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
+std::expected<DataSet, core::Error> CollectDataSet(const RoverConfig& c, const sim::RoverWorld& world,
                                                    const NavcamRig& rig) {
   std::optional<HazcamView> hazcams = MakeHazcams(c);
   const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});
@@ -218,7 +218,7 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
   RoverPoses poses = RoverPoses::Start(world, StartPose(c, rock));  // the estimate starts exact
   RoverPoses wheel_twin = poses;                                    // wheels and IMU on the same draws, never corrected
   const SE3& sMr_est = poses.sMr_est;
-  using Estimator = RoverCampaignConfig::PoseEstimator;
+  using Estimator = RoverConfig::PoseEstimator;
   VoTrack vo;
   DataSet data;
   double commanded_m = 0.0, render_ms = 0.0;
@@ -267,7 +267,7 @@ std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c,
   return data;
 }
 
-StepSize StepOf(const RoverCampaignConfig& c, int skip) {
+StepSize StepOf(const RoverConfig& c, int skip) {
   const double n = skip + 1;
   switch (c.motion) {
     case RoverMotion::kStraight:
@@ -323,7 +323,7 @@ std::optional<PickedTarget> BoundaryTarget(const sim::RoverWorld& world, const c
 
 }  // namespace
 
-std::vector<PickedTarget> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
+std::vector<PickedTarget> PickTargets(const RoverConfig& c, const sim::RoverWorld& world, const DataSet& data,
                                       int template_px) {
   const DataStop& first = data.stops.front();
   const core::CahvorCamera& cam = first.left_true;
@@ -357,7 +357,7 @@ std::vector<PickedTarget> PickTargets(const RoverCampaignConfig& c, const sim::R
   for (std::size_t i = 0; i < out.size(); ++i) {
     PickedTarget& t = out[i];
     t.designated_s = t.p_s;
-    if (c.designation != RoverCampaignConfig::Designation::kSitePoint) continue;
+    if (c.designation != RoverConfig::Designation::kSitePoint) continue;
     // The given point is off by the map's error; what the tracker then follows is the
     // surface point where it projects (the scored truth).
     std::mt19937_64 rng(c.seed * 7919 + i);

@@ -1,5 +1,5 @@
 #pragma once
-// A rover campaign's data set (private to scenarios/): the stereo pairs of one traverse
+// A rover run's data set (private to scenarios/): the stereo pairs of one traverse
 // (straight at the rock, crab around it, or turn in place beside it, seed 001 5.1-5.3),
 // what the tracker gets at each stop (images, models placed by the pose estimate) and,
 // for scoring only, the truth; and the targets picked in the first image.
@@ -9,7 +9,7 @@
 
 #include "hazcam_rig.hpp"
 #include "homing/core/error.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/sim/rover_world.hpp"
 #include "rover_rig.hpp"
 
@@ -68,16 +68,16 @@ struct VoTrack {
 // poses.sMr_est; on success the estimate becomes VO's, else it stays the prediction
 // (logged). The frame's cameras are placed in the rover frame (the navcams' at this
 // stop's mast angles, known from the encoders, or the body-fixed hazcams').
-std::expected<void, core::Error> StepVisualOdometry(const RoverCampaignConfig& c, const tracker::vo::StereoFrame& frame,
+std::expected<void, core::Error> StepVisualOdometry(const RoverConfig& c, const tracker::vo::StereoFrame& frame,
                                                     int stop, VoTrack& vo, RoverPoses& poses, VoLog& log);
 // The navcam pair as VO's frame, in the rover frame at these mast angles.
 std::expected<tracker::vo::StereoFrame, core::Error> NavcamVoFrame(const NavcamRig& rig, const arm::MastAngles& angles,
                                                                    const cv::Mat& left, const cv::Mat& right);
 // The hazcams a VO run on them keeps (empty unless pose_estimator is vo on hazcams).
-std::optional<HazcamView> MakeHazcams(const RoverCampaignConfig& c);
+std::optional<HazcamView> MakeHazcams(const RoverConfig& c);
 // The pair VO runs on at stop k: the navcams' just taken, or a hazcam pair rendered now
 // from the truth (its time added to render_ms).
-std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverCampaignConfig& c, const NavcamRig& rig,
+std::expected<tracker::vo::StereoFrame, core::Error> VoFrame(const RoverConfig& c, const NavcamRig& rig,
                                                              std::optional<HazcamView>& hazcams,
                                                              const arm::MastAngles& angles, const cv::Mat& left,
                                                              const cv::Mat& right, const sim::RoverWorld& world,
@@ -107,7 +107,7 @@ struct DataSet {
 // tracker steers it). The pose estimate: odometry (commanded motion), with pitch and
 // roll from the IMU simulated from the truth (gravity is observable at a stop); the
 // truth: the command with slip along the motion and a heading error per step.
-std::expected<DataSet, core::Error> CollectDataSet(const RoverCampaignConfig& c, const sim::RoverWorld& world,
+std::expected<DataSet, core::Error> CollectDataSet(const RoverConfig& c, const sim::RoverWorld& world,
                                                    const NavcamRig& rig);
 
 // A target the scientist picks in the first left image. Picking uses the simulator's ray
@@ -127,7 +127,7 @@ struct PickedTarget {
 // guideline applied to the whole traverse: a ledge that turns into a silhouette as the
 // view steepens is no place for a target); then c.boundary_targets points whose template straddles the rock's
 // top silhouette (the badly selected target of seed 001 Fig. 9).
-std::vector<PickedTarget> PickTargets(const RoverCampaignConfig& c, const sim::RoverWorld& world, const DataSet& data,
+std::vector<PickedTarget> PickTargets(const RoverConfig& c, const sim::RoverWorld& world, const DataSet& data,
                                       int template_px);
 
 // The step a skip gives (seed 001 5.1: skipping N images makes a straight step
@@ -136,6 +136,6 @@ struct StepSize {
   double pct = 0.0;  // of the target distance (straight: along track; crab: the chord)
   double deg = 0.0;  // heading change (crab, turn in place)
 };
-StepSize StepOf(const RoverCampaignConfig& c, int skip);
+StepSize StepOf(const RoverConfig& c, int skip);
 
 }  // namespace homing::scenarios

@@ -25,7 +25,7 @@ using core::Vec3;
 using tracker::target::VisualTargetTracker;
 using tracker::target::VisualTargetUpdate;
 
-// What every run of the campaign shares (read-only, so runs may go in parallel).
+// What every run of the run shares (read-only, so runs may go in parallel).
 struct DriveWorld {
   const RoverDriveConfig& c;
   const sim::RoverWorld& world;
@@ -77,7 +77,7 @@ void DriveToward(const DriveWorld& w, const Vec3& p_r, double step_m, std::mt199
   std::normal_distribution<double> slip(w.c.base.slip_mean, w.c.base.slip_sigma);
   std::normal_distribution<double> heading(0.0, w.c.base.heading_sigma_deg * core::kDeg);
   const double turn_error = heading(rng);
-  const bool imu = w.c.base.pose_estimator != RoverCampaignConfig::PoseEstimator::kWheels;
+  const bool imu = w.c.base.pose_estimator != RoverConfig::PoseEstimator::kWheels;
   ExecuteCommand(w.world, {0.0, 0.0, std::atan2(p_r.y(), p_r.x())}, 0.0, turn_error, poses, imu);
   ExecuteCommand(w.world, {step_m, 0.0, 0.0}, slip(rng), 0.0, poses, imu);
 }
@@ -90,6 +90,11 @@ core::StopAndTrackParams LoopParams(const RoverDriveConfig& c) {
   p.max_cycles = c.max_stops;
   return p;
 }
+
+// The dead-reckoned twin's "tracker": the designated point in the site frame, never updated.
+struct DeadReckoner {
+  Vec3 target_s;
+};
 
 // The drive as a kind of the one frame loop: Acquire points the mast at the tracker's
 // target through the pose estimate and renders the pair from the truth; Track updates
@@ -118,7 +123,7 @@ class DriveKind {
     auto [left, right] = w_.rig.Render(renderer_, w_.world, w_.world.lighting(), poses_.TrueSMr(w_.world), angles_,
                                        seed_, k, buffers_, exposure_);
     render_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count(), ++pairs_;
-    if (w_.c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+    if (w_.c.base.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry) {
       auto frame =
           VoFrame(w_.c.base, w_.rig, hazcams_, angles_, left, right, w_.world, poses_.TrueSMr(w_.world), k, render_ms_);
       if (!frame) return std::unexpected(frame.error());
@@ -169,24 +174,32 @@ class DriveKind {
     return true;
   }
 
-  // The untracked twin's drive: no images after the designation, the goal where the
-  // designation put it.
-  void DeadReckon(const Vec3& target_s) {
-    for (int k = 0; k < w_.c.max_stops; ++k) {
-      const Vec3 p_r = poses_.sMr_est.Inverse() * target_s;
-      const core::StopDecision d = core::DecideAtStop(params_, {}, {true, p_r.head<2>().norm()});
-      RoverDriveStop s;
-      s.record.index = k, s.record.phase = "approach", s.record.state = FrameState::kNormal;
-      s.true_distance_m = TrueDistance(), s.estimated_distance_m = p_r.head<2>().norm();
-      s.target_error_cm = 100.0 * (p_r - poses_.TrueSMr(w_.world).Inverse() * p_true_).norm();
-      s.step = d.step;
-      run_.stops.push_back(s);
-      if (d.outcome) {
-        run_.outcome = *d.outcome;
-        return;
-      }
-      Step(p_r, d.step.step_m);
+  // The untracked twin's drive, on the same loop: no image after the designation (nothing
+  // is rendered), the goal where the designation put it, carried by the pose estimate.
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, const DeadReckoner&) {
+    if (k >= w_.c.max_stops) return std::nullopt;
+    AcquiredFrame f;
+    f.phase = "approach";
+    return f;
+  }
+  DeadReckonedPoint Track(const DeadReckoner& d, const AcquiredFrame&) {
+    return {poses_.sMr_est.Inverse() * d.target_s};
+  }
+  std::expected<bool, core::Error> Act(int, const DeadReckoner&, const DeadReckonedPoint& e,
+                                       const FrameRecord& record) {
+    const core::StopDecision d = core::DecideAtStop(params_, {}, {true, e.p_r.head<2>().norm()});
+    RoverDriveStop s;
+    s.record = record;
+    s.true_distance_m = TrueDistance(), s.estimated_distance_m = e.p_r.head<2>().norm();
+    s.target_error_cm = 100.0 * (e.p_r - poses_.TrueSMr(w_.world).Inverse() * p_true_).norm();
+    s.step = d.step;
+    run_.stops.push_back(s);
+    if (d.outcome) {
+      run_.outcome = *d.outcome;
+      return false;
     }
+    Step(e.p_r, d.step.step_m);
+    return true;
   }
 
   void Step(const Vec3& p_r, double step_m) {
@@ -280,7 +293,8 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
   kind.SetTargetTruth(pick->p_true);
   run.first_left = stop0.left;
   if (tracker < 0) {
-    kind.DeadReckon(t->target_s());
+    DeadReckoner reckoner{t->target_s()};
+    if (auto loop = RunTrackingLoop(kind, reckoner, w.c.max_stops); !loop) run.failure = loop.error().ToString();
   } else {
     // The first step from the designation, then stop and track.
     const Vec3 p_r = start.sMr_est.Inverse() * t->target_s();
@@ -337,7 +351,7 @@ std::expected<void, std::string> RoverDriveConfig::Validate() const {
   return {};
 }
 
-std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveConfig& config) {
+std::expected<RoverDriveRuns, core::Error> RunRoverDrive(const RoverDriveConfig& config) {
   RoverDriveConfig c = config;
   if (c.base.trackers.empty()) c.base.trackers = {FlownTracker()};
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
@@ -346,7 +360,7 @@ std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveCon
   const NavcamRig rig(c.base.navcam);
   const DriveWorld w{c, *world, rig};
   const int configurations = static_cast<int>(c.base.trackers.size()) + 1;
-  RoverDriveCampaign out;
+  RoverDriveRuns out;
   out.config = c;
   out.runs.resize(static_cast<std::size_t>(configurations * c.runs));
   std::vector<double> render_ms(out.runs.size(), 0.0);

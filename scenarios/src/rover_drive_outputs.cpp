@@ -22,12 +22,12 @@ nlohmann::json RowJson(const RoverDriveRow& r) {
           {"ms_per_update_mean", r.ms_per_update_mean}};
 }
 
-std::string RunsCsv(const RoverDriveCampaign& campaign) {
+std::string RunsCsv(const RoverDriveRuns& result) {
   std::string csv =
       "tracker,run,seed,outcome,failure,stops,designated_px_x,designated_px_y,designation_range_m,"
       "designation_error_cm,final_distance_m,final_target_error_cm,final_error_px,final_error_surface_cm,tracked,"
       "travelled_m,odometry_drift_pct\n";
-  for (const auto& r : campaign.runs) {
+  for (const auto& r : result.runs) {
     csv += fmt::format(
         "{},{},{},{},\"{}\",{},{:.2f},{:.2f},{:.3f},{:.3f},{:.4f},{:.3f},{:.3f},{:.3f},{},{:.3f},{:.3f}\n", r.tracker,
         r.run, r.seed, core::ToString(r.outcome), r.failure, r.stops.size(), r.designated_px.x(), r.designated_px.y(),
@@ -37,11 +37,11 @@ std::string RunsCsv(const RoverDriveCampaign& campaign) {
   return csv;
 }
 
-std::string StopsCsv(const RoverDriveCampaign& campaign) {
+std::string StopsCsv(const RoverDriveRuns& result) {
   std::string csv =
       "tracker,run," + FrameCsvHeader() + "," + UpdateCsvHeader() +
       ",true_px_x,true_px_y,true_distance_m,estimated_distance_m,target_error_cm,step_m,step_limited_by\n";
-  for (const auto& r : campaign.runs) {
+  for (const auto& r : result.runs) {
     for (const auto& s : r.stops) {
       csv += fmt::format("{},{},{},{},{:.3f},{:.3f},{:.4f},{:.4f},{:.3f},{:.4f},{}\n", r.tracker, r.run,
                          FrameCsvColumns(s.record), UpdateCsvColumns(s.update), s.truth_px.x(), s.truth_px.y(),
@@ -54,9 +54,8 @@ std::string StopsCsv(const RoverDriveCampaign& campaign) {
 
 // Run 0 of each configuration: the designation, the final image (tracked point green,
 // the true point blue) and the subframe strip.
-std::expected<void, std::string> WriteDriveImages(const RoverDriveCampaign& campaign,
-                                                  const std::filesystem::path& out_dir) {
-  for (const auto& r : campaign.runs) {
+std::expected<void, std::string> WriteDriveImages(const RoverDriveRuns& result, const std::filesystem::path& out_dir) {
+  for (const auto& r : result.runs) {
     if (r.run != 0 || r.first_left.empty()) continue;
     if (r.dead_reckoning) {
       if (auto ok = WritePngAtomically(out_dir / "designation.png",
@@ -80,9 +79,9 @@ std::expected<void, std::string> WriteDriveImages(const RoverDriveCampaign& camp
 
 }  // namespace
 
-std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign) {
-  const auto& c = campaign.config;
-  const auto& b = campaign.budget;
+std::string RoverDriveSummaryJson(const RoverDriveRuns& result) {
+  const auto& c = result.config;
+  const auto& b = result.budget;
   nlohmann::json j;
   j["kind"] = "rover_drive";
   j["name"] = c.name;
@@ -92,23 +91,23 @@ std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign) {
   j["goal_distance_m"] = c.goal_distance_m;
   j["slip"] = {{"mean", c.base.slip_mean}, {"sigma", c.base.slip_sigma}};
   j["pose_estimator"] = ToString(c.base.pose_estimator);
-  if (c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry)
+  if (c.base.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry)
     j["vo_cameras"] = ToString(c.base.vo_cameras), j["vo_step_m"] = c.base.vo_step_m;
-  j["wheel"] = {{"drift_pct_mean", campaign.odometry_drift_pct_mean},
+  j["wheel"] = {{"drift_pct_mean", result.odometry_drift_pct_mean},
                 {"note", "the dead-reckoned runs (tracker none): no images, so the wheels (and IMU) alone"}};
-  if (c.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+  if (c.base.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry) {
     double drift = 0.0;
     int n = 0;
-    for (const auto& r : campaign.runs)
+    for (const auto& r : result.runs)
       if (!r.dead_reckoning && r.failure.empty()) drift += r.odometry_drift_pct, ++n;
     j["vo"] = {{"drift_pct_mean", n > 0 ? drift / n : 0.0},
-               {"steps", campaign.vo_steps},
-               {"converged", campaign.vo_converged},
-               {"converged_pct", campaign.vo_steps > 0 ? 100.0 * campaign.vo_converged / campaign.vo_steps : 0.0}};
+               {"steps", result.vo_steps},
+               {"converged", result.vo_converged},
+               {"converged_pct", result.vo_steps > 0 ? 100.0 * result.vo_converged / result.vo_steps : 0.0}};
   }
-  j["render_ms_per_stereo_pair"] = campaign.render_ms_per_pair;
-  j["designation_error_cm"] = {{"rms", campaign.designation_error_cm_rms},
-                               {"3sigma", campaign.designation_error_cm_3sigma}};
+  j["render_ms_per_stereo_pair"] = result.render_ms_per_pair;
+  j["designation_error_cm"] = {{"rms", result.designation_error_cm_rms},
+                               {"3sigma", result.designation_error_cm_3sigma}};
   j["seed001_table1_model_3sigma_cm"] = {{"designation", 100.0 * b.designation_error_m},
                                          {"no_tracking", 100.0 * b.no_tracking_error_m},
                                          {"tracking_1px_drift", 100.0 * b.TrackingError(1.0)},
@@ -117,16 +116,16 @@ std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign) {
       "|estimated - true| target position in the rover frame at the goal; 3sigma = 3 x rms over the runs; tracker "
       "'none' keeps the designation's goal and dead reckons on the same draws";
   j["table"] = nlohmann::json::array();
-  for (const auto& r : campaign.table) j["table"].push_back(RowJson(r));
+  for (const auto& r : result.table) j["table"].push_back(RowJson(r));
   return j.dump(2) + "\n";
 }
 
-std::expected<void, std::string> WriteRoverDriveOutputs(const RoverDriveCampaign& campaign,
+std::expected<void, std::string> WriteRoverDriveOutputs(const RoverDriveRuns& result,
                                                         const std::filesystem::path& out_dir) {
-  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", RoverDriveSummaryJson(campaign)); !ok) return ok;
-  if (auto ok = core::WriteFileAtomically(out_dir / "runs.csv", RunsCsv(campaign)); !ok) return ok;
-  if (auto ok = core::WriteFileAtomically(out_dir / "stops.csv", StopsCsv(campaign)); !ok) return ok;
-  return WriteDriveImages(campaign, out_dir);
+  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", RoverDriveSummaryJson(result)); !ok) return ok;
+  if (auto ok = core::WriteFileAtomically(out_dir / "runs.csv", RunsCsv(result)); !ok) return ok;
+  if (auto ok = core::WriteFileAtomically(out_dir / "stops.csv", StopsCsv(result)); !ok) return ok;
+  return WriteDriveImages(result, out_dir);
 }
 
 }  // namespace homing::scenarios

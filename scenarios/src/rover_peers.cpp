@@ -114,7 +114,7 @@ std::expected<PeerTracker, std::string> PeerTracker::Create(const RoverPeerConfi
 tracker::target::VisualTargetUpdate PeerTracker::Update(const cv::Mat& left) {
   tracker::target::VisualTargetUpdate u;
   u.predicted_px = last_px_;
-  const auto px = step_(ToGrey8(left));  // a peer's internal failure is its loss, not the campaign's
+  const auto px = step_(ToGrey8(left));  // a peer's internal failure is its loss, not the run's
   if (px) last_px_ = *px;
   status_ = core::UpdateTrackerStatus(status_, px.has_value());
   u.target_found = px.has_value();

@@ -1,5 +1,5 @@
 #pragma once
-// The rover campaign's peers (private to scenarios/, never part of homing's pipeline):
+// The rover kinds' peers (private to scenarios/, never part of homing's pipeline):
 // OpenCV contrib's CSRT and KCF, and any registered type (ViSP's template tracker). They
 // get the same left images as homing's configurations, 8-bit, and the designated pixel;
 // they cannot take the pose estimate's prediction or a stereo pair (their APIs have no
@@ -11,7 +11,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/tracker_state.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/tracker/target/visual_target_tracker.hpp"
 
 namespace homing::scenarios {

@@ -12,7 +12,7 @@
 #include "homing/arm/mast_pointing.hpp"
 #include "homing/core/cahv_camera.hpp"
 #include "homing/core/pinhole_camera.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/rover_world.hpp"
 

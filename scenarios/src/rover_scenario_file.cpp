@@ -143,7 +143,7 @@ std::expected<void, core::InputError> ReadFaults(const YamlFields& root, std::ve
   return {};
 }
 
-std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCampaignConfig& c) {
+std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverConfig& c) {
   auto motion = root.Child("motion");
   if (!motion) return std::unexpected(motion.error());
   HOMING_TRY(motion->AllowOnly({"type", "start_distance_m", "end_distance_m", "step_fraction", "arc_deg", "step_deg",
@@ -175,14 +175,13 @@ std::expected<void, core::InputError> ReadMotion(const YamlFields& root, RoverCa
 }
 
 // vo_cameras: navcams | hazcams, and hazcam: {...} (the body-fixed pair VO may run on).
-std::expected<void, core::InputError> ReadVoCameras(const YamlFields& root, RoverCampaignConfig& c) {
+std::expected<void, core::InputError> ReadVoCameras(const YamlFields& root, RoverConfig& c) {
   std::string cameras(ToString(c.vo_cameras));
   HOMING_TRY(root.Read("vo_cameras", cameras));
   if (cameras != "navcams" && cameras != "hazcams")
     return std::unexpected(
         root.ErrorAt("vo_cameras", fmt::format("unknown cameras '{}' (one of: navcams, hazcams)", cameras)));
-  c.vo_cameras =
-      cameras == "hazcams" ? RoverCampaignConfig::VoCameras::kHazcams : RoverCampaignConfig::VoCameras::kNavcams;
+  c.vo_cameras = cameras == "hazcams" ? RoverConfig::VoCameras::kHazcams : RoverConfig::VoCameras::kNavcams;
   HOMING_TRY(root.Read("vo_step_m", c.vo_step_m));
   if (!(c.vo_step_m >= 0.0 && c.vo_step_m <= 10.0))
     return std::unexpected(root.ErrorAt("vo_step_m", fmt::format("must be in [0, 10] (got {})", c.vo_step_m)));
@@ -208,10 +207,10 @@ std::expected<void, core::InputError> ReadVoCameras(const YamlFields& root, Rove
 }
 
 // pose_estimator: wheels | wheels_imu | vo, and vo: {...} (tracker/vo/visual_odometry.hpp).
-std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, RoverCampaignConfig& c) {
+std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, RoverConfig& c) {
   std::string name(ToString(c.pose_estimator));
   HOMING_TRY(root.Read("pose_estimator", name));
-  using E = RoverCampaignConfig::PoseEstimator;
+  using E = RoverConfig::PoseEstimator;
   bool known = false;
   for (E e : {E::kWheels, E::kWheelsImu, E::kVisualOdometry})
     if (name == ToString(e)) c.pose_estimator = e, known = true;
@@ -317,7 +316,7 @@ namespace {
 
 // goal_tracker: the configuration the kind's goal judges, one of the trackers: a goal that
 // names no configuration would judge nothing and pass.
-std::expected<void, core::InputError> ReadGoalTracker(const YamlFields& root, RoverCampaignConfig& c) {
+std::expected<void, core::InputError> ReadGoalTracker(const YamlFields& root, RoverConfig& c) {
   HOMING_TRY(root.Read("goal_tracker", c.goal_tracker));
   std::string names;
   for (const auto& t : c.trackers) {
@@ -331,10 +330,10 @@ std::expected<void, core::InputError> ReadGoalTracker(const YamlFields& root, Ro
                   core::ShownInput(c.goal_tracker), names)));
 }
 
-// The fields every rover kind shares (the slopes campaign adds its terrains).
+// The fields every rover kind shares (rover_slopes adds its terrains).
 // extra: the kind's own top-level key.
-std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
-  RoverCampaignConfig c;
+std::expected<RoverConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
+  RoverConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "pose_estimator", "vo", "vo_cameras",
                              "hazcam", "vo_step_m", "targets", "trackers", "goal_tracker", "peers", "faults", extra}));
@@ -353,7 +352,7 @@ std::expected<RoverCampaignConfig, core::InputError> ParseRoverFields(const Yaml
   std::string designation = "pixel";
   HOMING_TRY(targets->Read("designation", designation));
   if (designation == "site_point") {
-    c.designation = RoverCampaignConfig::Designation::kSitePoint;
+    c.designation = RoverConfig::Designation::kSitePoint;
   } else if (designation != "pixel") {
     return std::unexpected(targets->ErrorAt(
         "designation", fmt::format("unknown designation '{}' (one of: pixel, site_point)", designation)));
@@ -402,7 +401,7 @@ std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::
 
 }  // namespace
 
-std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root) {
+std::expected<RoverConfig, core::InputError> ParseRover(const YamlFields& root) {
   auto c = ParseRoverFields(root, "kind");
   if (!c) return c;
   if (auto ok = c->Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));

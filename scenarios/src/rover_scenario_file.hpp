@@ -4,7 +4,7 @@
 #include <expected>
 
 #include "homing/core/input_error.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"
@@ -13,7 +13,7 @@
 
 namespace homing::scenarios {
 
-std::expected<RoverCampaignConfig, core::InputError> ParseRoverCampaign(const YamlFields& root);
+std::expected<RoverConfig, core::InputError> ParseRover(const YamlFields& root);
 std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFields& root);
 std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFields& root);
 std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFields& root);

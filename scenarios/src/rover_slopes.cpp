@@ -22,7 +22,7 @@ std::string FailureReason(const RoverTargetRun& r) {
   return fmt::format("target {} drifted {:.2f} cm", r.target, r.final_error_cm);
 }
 
-SlopeTrialResult Score(const SlopeTerrain& t, int trial, const RoverCampaignRun& run) {
+SlopeTrialResult Score(const SlopeTerrain& t, int trial, const RoverRun& run) {
   SlopeTrialResult out;
   out.terrain = t.type, out.trial = trial;
   out.slip_pct_mean = run.slip_pct_mean, out.slip_pct_max = run.slip_pct_max;
@@ -98,14 +98,14 @@ std::expected<RoverSlopesRun, core::Error> RunRoverSlopes(const RoverSlopesConfi
   for (std::size_t i = 0; i < out.config.terrains.size(); ++i) {
     const SlopeTerrain& t = out.config.terrains[i];
     for (int trial = 0; trial < t.trials && !StopRequested(); ++trial) {
-      RoverCampaignConfig c = out.config.base;
+      RoverConfig c = out.config.base;
       c.name = fmt::format("{}_{}_{}", config.name, models::ToString(t.type), trial);
       c.world.terrain.type = t.type, c.world.terrain.slope_deg = t.slope_deg;
       c.world.terrain.seed = config.base.world.terrain.seed + 17 * trial;
       c.seed = config.base.seed + 1000 * i + trial;
       c.slip_mean = t.slip_mean, c.slip_sigma = t.slip_sigma;
       c.skips = {c.skips.front()};
-      auto run = RunRoverCampaign(c);
+      auto run = RunRover(c);
       if (StopRequested()) break;  // cut short by the stop: not a whole trial, dropped
       if (!run && run.error().kind != core::ErrorKind::kBadInput) return std::unexpected(run.error());
       if (!run) {  // e.g. the targets do not fit on this terrain's view: the others still run
@@ -139,7 +139,7 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
                           {"slip_pct_max", r.slip_pct_max}});
   }
   j["pose_estimator"] = ToString(run.config.base.pose_estimator);
-  if (run.config.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry)
+  if (run.config.base.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry)
     j["vo_cameras"] = ToString(run.config.base.vo_cameras), j["vo_step_m"] = run.config.base.vo_step_m;
   std::vector<double> wheel, estimate;
   int steps = 0, converged = 0;
@@ -152,7 +152,7 @@ std::string RoverSlopesSummaryJson(const RoverSlopesRun& run) {
   j["wheel"] = {{"drift_pct_mean", w["mean"]}, {"drift_pct_max", w["max"]}};
   j["drift_note"] =
       "final position error over the distance travelled, per trial; wheel: wheels and IMU on the same draws";
-  if (run.config.base.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+  if (run.config.base.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry) {
     j["vo"] = {{"drift_pct_mean", e["mean"]},
                {"drift_pct_max", e["max"]},
                {"converged_pct", steps > 0 ? 100.0 * converged / steps : 0.0},

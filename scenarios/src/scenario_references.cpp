@@ -23,8 +23,8 @@ void At(const YamlFields& root, const std::string& field, const std::string& mes
   out.push_back(root.ValidationError(field + " " + message));
 }
 
-void CheckBands(const std::vector<SequenceModel>& bands, Errors& out) {
-  for (const SequenceModel& band : bands) {
+void CheckBands(const std::vector<ModelBand>& bands, Errors& out) {
+  for (const ModelBand& band : bands) {
     if (band.cao.empty()) continue;                                        // derived from the mesh
     if (auto m = models::ReadCao(band.cao); !m) out.push_back(m.error());  // at the .cao's own line
   }

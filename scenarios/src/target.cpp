@@ -39,7 +39,7 @@ double CentralFocalPx(const core::Camera& camera, int axis) {
 namespace {
 
 // A band's edges from the mesh: its creases at the detail of the band's distance.
-std::expected<models::LineModel, core::Error> MeshLevel(const SequenceModel& m, const models::TriangleMesh* mesh_d,
+std::expected<models::LineModel, core::Error> MeshLevel(const ModelBand& m, const models::TriangleMesh* mesh_d,
                                                         double focal_px) {
   if (mesh_d == nullptr || !(focal_px > 0))
     return std::unexpected(core::Error::BadInput(
@@ -57,12 +57,12 @@ std::expected<models::LineModel, core::Error> MeshLevel(const SequenceModel& m, 
 
 }  // namespace
 
-std::expected<std::vector<tracker::ModelLevel>, core::Error> ReadModelLevels(const std::vector<SequenceModel>& bands,
+std::expected<std::vector<tracker::ModelLevel>, core::Error> ReadModelLevels(const std::vector<ModelBand>& bands,
                                                                              const core::SE3& dMo,
                                                                              const models::TriangleMesh* mesh_d,
                                                                              double focal_px) {
   std::vector<tracker::ModelLevel> levels;
-  for (const SequenceModel& m : bands) {
+  for (const ModelBand& m : bands) {
     auto model =
         m.cao.empty() ? MeshLevel(m, mesh_d, focal_px) : [&]() -> std::expected<models::LineModel, core::Error> {
       auto cao = models::ReadCao(m.cao);

@@ -6,7 +6,7 @@
 
 namespace homing::scenarios {
 
-std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, std::vector<SequenceModel>& bands,
+std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, std::vector<ModelBand>& bands,
                                                      bool allow_mesh_edges) {
   auto list = parent.Items("models");
   if (!list) return std::unexpected(list.error());
@@ -19,7 +19,7 @@ std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, s
       HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
                               "max_iterations", "modalities"}));
     }
-    SequenceModel model;
+    ModelBand model;
     std::string cao;
     HOMING_TRY(m.Read("cao", cao));
     if (cao.empty() && !allow_mesh_edges) return std::unexpected(m.ErrorAt("cao", "required", true));

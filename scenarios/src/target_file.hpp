@@ -17,7 +17,7 @@ std::expected<void, core::InputError> ReadModalities(const YamlFields& f, std::v
 // max_iterations, modalities}, ...] of `parent` (absent: empty); with allow_mesh_edges (a
 // target's bands) `cao` may be left out, the edges then derived from the mesh, with
 // {crease_deg, detail_distance_m, min_edge_px}.
-std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, std::vector<SequenceModel>& bands,
+std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, std::vector<ModelBand>& bands,
                                                      bool allow_mesh_edges = false);
 // target: {mesh, scale, docking_axis, materials: {name: class}, models: [...], wing_angle_deg};
 // paths relative to the scenario's folder; checked against TargetSpec::Validate at the block.

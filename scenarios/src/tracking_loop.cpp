@@ -87,6 +87,15 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target
   return f;
 }
 
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const DeadReckonedPoint& d, double track_ms) {
+  tracker::target::PointStereoUpdate p;  // a point record, never found: nothing is measured
+  p.status = {core::TrackerState::kNormal, 0};
+  p.p_r = d.p_r;
+  FrameRecord f = RecordFrame(k, frame, p, track_ms);
+  f.model = "dead_reckoning";
+  return f;
+}
+
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& u,
                         double track_ms) {
   tracker::target::PointStereoUpdate p;  // the same 3-D record as the point tracker's

@@ -1,4 +1,4 @@
-// ViSP's ZNCC template tracker through the adapter, the rover campaigns' affine peer: on a
+// ViSP's ZNCC template tracker through the adapter, the rover kinds' affine peer: on a
 // smooth random texture shifted by a known subpixel amount (and then also magnified by
 // 5 %, seed 001's step), the template centre it reports moves by that amount. Checks
 // the adapter's corner order and centre (ViSP's (i, j) against homing's (u, v)) and its

@@ -241,10 +241,10 @@ TEST(Cli, CommittedMockupFilesMatchTheGenerator) {
 
 }  // namespace
 
-// ViSP's template tracker as a rover campaign peer (registered by the app): its rows in
+// ViSP's template tracker as a rover-kind peer (registered by the app): its rows in
 // the same table, on the same targets as homing's configuration; a build without ViSP
 // rejects the type by name.
-TEST(Cli, RoverCampaignRunsTheVispTemplatePeer) {
+TEST(Cli, RoverRunsTheVispTemplatePeer) {
   const auto scenario = Temp("visp_peer.yaml");
   Write(scenario,
         "kind: rover\nworld: {size_m: 16, rocks: [{x_m: 0, y_m: 0, radii_m: [0.45, 0.65, 0.42], seed: 3}]}\n"

@@ -108,8 +108,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
   // The pose estimator and its VO settings, each error at its own field.
   auto vo = load("kind: rover_drive\npose_estimator: vo\nvo:\n  min_inliers: 30\n");
   ASSERT_TRUE(vo) << vo.error().ToString();
-  EXPECT_EQ(testutil::ConfigOf<RoverDriveConfig>(*vo).base.pose_estimator,
-            RoverCampaignConfig::PoseEstimator::kVisualOdometry);
+  EXPECT_EQ(testutil::ConfigOf<RoverDriveConfig>(*vo).base.pose_estimator, RoverConfig::PoseEstimator::kVisualOdometry);
   EXPECT_EQ(testutil::ConfigOf<RoverDriveConfig>(*vo).base.vo.min_inliers, 30);
   auto estimator = load("kind: rover_drive\npose_estimator: visual\n");
   ASSERT_FALSE(estimator);
@@ -123,8 +122,8 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
       "kind: rover_drive\npose_estimator: vo\nvo_cameras: hazcams\nhazcam: {tilt_deg: 30}\n"
       "vo:\n  stereo_min_range_m: 0.4\n");
   ASSERT_TRUE(hazcams) << hazcams.error().ToString();
-  const RoverCampaignConfig& h = testutil::ConfigOf<RoverDriveConfig>(*hazcams).base;
-  EXPECT_EQ(h.vo_cameras, RoverCampaignConfig::VoCameras::kHazcams);
+  const RoverConfig& h = testutil::ConfigOf<RoverDriveConfig>(*hazcams).base;
+  EXPECT_EQ(h.vo_cameras, RoverConfig::VoCameras::kHazcams);
   EXPECT_EQ(h.hazcam.tilt_deg, 30.0);
   EXPECT_EQ(h.vo.stereo.match.min_range_m, 0.4);
   auto cameras = load("kind: rover_drive\nvo_cameras: mastcams\n");
@@ -150,7 +149,7 @@ TEST(RoverDrive, ScenarioFileErrorsNameTheField) {
 // (no images) does not.
 TEST(RoverDrive, VisualOdometryHoldsThePoseThroughSlip) {
   RoverDriveConfig c = ShortRoverDrive();
-  c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
+  c.base.pose_estimator = RoverConfig::PoseEstimator::kVisualOdometry;
   const auto campaign = RunRoverDrive(c);
   ASSERT_TRUE(campaign) << campaign.error().ToString();
   const RoverDriveRun& flown = campaign->runs[0];

@@ -55,7 +55,7 @@ TEST(RoverSlopes, SlipShowsAsOdometryDriftAndEveryTrialIsScored) {
 // least 97 % of the steps (MER: 95-97 %).
 TEST(RoverSlopes, VisualOdometryHoldsThePoseWhereTheWheelsSlip) {
   RoverSlopesConfig c = ShortSlopes();
-  c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
+  c.base.pose_estimator = RoverConfig::PoseEstimator::kVisualOdometry;
   const auto run = RunRoverSlopes(c);
   ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->trials.size(), 2u);
@@ -80,8 +80,8 @@ TEST(RoverSlopes, VisualOdometryHoldsThePoseWhereTheWheelsSlip) {
 TEST(RoverSlopes, HazcamVisualOdometryHoldsThePoseOnTheSteepIncline) {
   RoverSlopesConfig c = ShortSlopes();
   c.terrains.erase(c.terrains.begin());  // the steep trial
-  c.base.pose_estimator = RoverCampaignConfig::PoseEstimator::kVisualOdometry;
-  c.base.vo_cameras = RoverCampaignConfig::VoCameras::kHazcams;
+  c.base.pose_estimator = RoverConfig::PoseEstimator::kVisualOdometry;
+  c.base.vo_cameras = RoverConfig::VoCameras::kHazcams;
   c.base.vo_step_m = 0.4;
   c.base.vo.stereo.match.min_range_m = 0.4;
   const auto run = RunRoverSlopes(c);

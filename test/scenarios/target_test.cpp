@@ -41,7 +41,7 @@ const models::Material& MaterialNamed(const models::TriangleMesh& m, const std::
 TEST(Target, AUserMeshKeepsItsMaterialsAndIsTurnedOntoItsDockingAxis) {
   TargetSpec spec;
   spec.mesh = kSource + "/models/data/relay_1_50.obj";
-  SequenceModel band;
+  ModelBand band;
   band.cao = kSource + "/models/data/relay_far.cao";
   spec.models.push_back(band);
   spec.material_classes["white_sensor"] = models::MaterialClass::kMli;

@@ -11,7 +11,7 @@ Kind NnTrackerKind() {
   k.parse = [](const YamlFields& root) { return AsScenario("nn_tracker", ParseNnDrive(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
     return Written(RunNnDrive(*s.As<NnDriveConfig>()), c, WriteNnDriveOutputs,
-                   [](const NnDriveCampaign& r) {
+                   [](const NnDriveRuns& r) {
                      const bool met = std::all_of(r.runs.begin(), r.runs.end(), [](const auto& run) {
                        return run.extractor != "HVMean" || run.reached_target;
                      });

@@ -87,15 +87,15 @@ Kind PointApproachKind() {
   Kind k{"point_approach", "a rover's point approach with point stereo, Monte Carlo", "", {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("point_approach", ParsePointApproach(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
-    return Written(
-        std::expected<PointApproachCampaign, core::Error>(RunPointApproachCampaign(*s.As<PointApproachConfig>())), c,
-        WritePointApproachOutputs,
-        [](const PointApproachCampaign& campaign) {
-          const bool met = std::all_of(campaign.tracked.begin(), campaign.tracked.end(),
-                                       [](const auto& r) { return r.outcome == core::MissionOutcome::kReachedGoal; });
-          return GoalVerdict{met, "every tracked run reaches the goal"};
-        },
-        {"runs.csv", "frames.csv"});
+    return Written(std::expected<PointApproachRuns, core::Error>(RunPointApproachRuns(*s.As<PointApproachConfig>())), c,
+                   WritePointApproachOutputs,
+                   [](const PointApproachRuns& result) {
+                     const bool met = std::all_of(result.tracked.begin(), result.tracked.end(), [](const auto& r) {
+                       return r.outcome == core::MissionOutcome::kReachedGoal;
+                     });
+                     return GoalVerdict{met, "every tracked run reaches the goal"};
+                   },
+                   {"runs.csv", "frames.csv"});
   };
   return k;
 }

@@ -12,7 +12,7 @@ Kind RoverDriveKind() {
   k.run = [](const Scenario& s, const RunContext& c) {
     return Written(
         RunRoverDrive(*s.As<RoverDriveConfig>()), c, WriteRoverDriveOutputs,
-        [](const RoverDriveCampaign& r) {
+        [](const RoverDriveRuns& r) {
           const auto none =
               std::find_if(r.table.begin(), r.table.end(), [](const auto& row) { return row.dead_reckoning; });
           const bool met = std::all_of(r.table.begin(), r.table.end(), [&](const auto& row) {

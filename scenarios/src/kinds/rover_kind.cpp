@@ -1,6 +1,6 @@
 #include <fmt/format.h>
 #include "../rover_scenario_file.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 
 #include "kind_run.hpp"
 
@@ -8,10 +8,10 @@ namespace homing::scenarios::kinds {
 
 Kind RoverKind() {
   Kind k{"rover", "rover targeted driving: the trackers over a traverse of stops (seed 000, seed 001)", "", {}, {}};
-  k.parse = [](const YamlFields& root) { return AsScenario("rover", ParseRoverCampaign(root)); };
+  k.parse = [](const YamlFields& root) { return AsScenario("rover", ParseRover(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
-    return Written(RunRoverCampaign(*s.As<RoverCampaignConfig>()), c, WriteRoverCampaignOutputs,
-                   [](const RoverCampaignRun& r) {
+    return Written(RunRover(*s.As<RoverConfig>()), c, WriteRoverOutputs,
+                   [](const RoverRun& r) {
                      const bool met = std::all_of(r.table.begin(), r.table.end(), [](const auto& row) {
                        return !row.goal || row.tracked - row.boundary_tracked == row.targets - row.boundary_targets;
                      });

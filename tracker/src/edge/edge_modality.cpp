@@ -138,9 +138,9 @@ void EdgeModality::AddSites(const core::Vec3& a, const core::Vec3& b, int featur
     // which would make the pose error jump with the sampling.
     if (!chord && (s_px < end_margin_px || s_px > length_px - end_margin_px)) continue;
     const core::Vec3 X = a + s_px / length_px * (b - a);
-    const core::Vec3 Xc = cMo * X;
-    if (Xc.z() < kNearPlaneM) continue;
-    const auto proj = camera_.Project(Xc);
+    const core::Vec3 p_c = cMo * X;
+    if (p_c.z() < kNearPlaneM) continue;
+    const auto proj = camera_.Project(p_c);
     if (!proj) continue;
     const core::Vec2 px = proj->pixel;
     if (px.x() < border || px.y() < border || px.x() > camera_.width_px() - 1 - border ||
@@ -218,8 +218,8 @@ void EdgeModality::Linearize(const core::SE3& cMo, Eigen::VectorXd& r, PoseJacob
   for (const EdgeSite& s : sites_) {
     if (!s.found) continue;
     Eigen::Matrix<double, 3, 6> J_pc;
-    const core::Vec3 Xc = cMo.Act(s.point_o, &J_pc);
-    const auto proj = camera_.Project(Xc);
+    const core::Vec3 p_c = cMo.Act(s.point_o, &J_pc);
+    const auto proj = camera_.Project(p_c);
     if (!proj) {  // the point went behind the camera: no value here (see Modality::Linearize)
       r[k] = std::numeric_limits<double>::quiet_NaN();
       J.row(k).setZero();

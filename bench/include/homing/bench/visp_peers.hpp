@@ -1,5 +1,5 @@
 #pragma once
-// ViSP's peers for the rover campaigns, registered from outside homing's pipeline (the
+// ViSP's peers for the rover kinds, registered from outside homing's pipeline (the
 // app calls this when built with ViSP): peer type "visp_zncc", ViSP's
 // vpTemplateTrackerZNCCForwardAdditional with an affine warp on the designation's fixed
 // template (the peer of seed 000's affine stage).

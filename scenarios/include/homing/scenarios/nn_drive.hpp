@@ -113,12 +113,12 @@ struct NnDriveRun {
   double ms_per_update_mean = 0.0;  // both features' tracker updates, per frame
 };
 
-struct NnDriveCampaign {
+struct NnDriveRuns {
   NnDriveConfig config;
   std::vector<NnDriveRun> runs;  // extractor-major, then surface, then run
 };
 
-std::expected<NnDriveCampaign, core::Error> RunNnDrive(const NnDriveConfig& config);
+std::expected<NnDriveRuns, core::Error> RunNnDrive(const NnDriveConfig& config);
 
 // The frames one run saw, so that other trackers replay exactly them (`homing bench rbf`).
 struct NnDriveRecording {
@@ -131,9 +131,8 @@ struct NnDriveRecording {
 std::expected<NnDriveRecording, core::Error> RecordNnDrive(const NnDriveConfig& config, std::size_t surface_index,
                                                            int run, const std::string& extractor);
 
-std::string NnDriveSummaryJson(const NnDriveCampaign& campaign);
+std::string NnDriveSummaryJson(const NnDriveRuns& result);
 // summary.json, runs.csv, frames.csv (every frame of every run: the plots' data).
-std::expected<void, std::string> WriteNnDriveOutputs(const NnDriveCampaign& campaign,
-                                                     const std::filesystem::path& out_dir);
+std::expected<void, std::string> WriteNnDriveOutputs(const NnDriveRuns& result, const std::filesystem::path& out_dir);
 
 }  // namespace homing::scenarios

@@ -4,7 +4,7 @@
 // (CAHVOR models), wheel odometry that does not see slip, and point-stereo updates
 // with the distance-tolerance loss criterion (seed 001 sections 4.2, 4.6, 5.4). It
 // measures what seed 001 Table I predicts: the approach error with and without
-// visual tracking, over a Monte-Carlo campaign.
+// visual tracking, over a Monte-Carlo result.
 #include <cstdint>
 #include <expected>
 #include <filesystem>
@@ -74,18 +74,18 @@ struct PointApproachRun {
 
 PointApproachRun RunPointApproach(const PointApproachConfig& config, std::uint64_t seed, bool tracking);
 
-struct PointApproachCampaign {
+struct PointApproachRuns {
   PointApproachConfig config;
   std::vector<PointApproachRun> tracked;
   std::vector<PointApproachRun> untracked;
 };
-PointApproachCampaign RunPointApproachCampaign(const PointApproachConfig& config);
+PointApproachRuns RunPointApproachRuns(const PointApproachConfig& config);
 
 // summary.json, runs.csv and frames.csv (every stop of the first tracked run: the common
 // frame columns plus true_distance_m, target_error_m, step_m, step_limited_by) in out_dir, each atomically.
-std::expected<void, std::string> WritePointApproachOutputs(const PointApproachCampaign& campaign,
+std::expected<void, std::string> WritePointApproachOutputs(const PointApproachRuns& result,
                                                            const std::filesystem::path& out_dir);
 // The summary as JSON text (also printed by the CLI).
-std::string PointApproachSummaryJson(const PointApproachCampaign& campaign);
+std::string PointApproachSummaryJson(const PointApproachRuns& result);
 
 }  // namespace homing::scenarios

@@ -22,7 +22,7 @@
 #include "homing/core/error.hpp"
 #include "homing/core/stereo.hpp"
 #include "homing/core/stop_and_track.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 
 namespace homing::scenarios {
 
@@ -30,7 +30,7 @@ struct RoverDriveConfig {
   std::string name = "drive";
   // world, navcam, motion.start_distance_m (rover to rock centre), slip and heading
   // noise, targets.rock, trackers (each flies its own runs).
-  RoverCampaignConfig base;
+  RoverConfig base;
   int runs = 8;
   double start_bearing_deg = 15.0;  // each run starts at a bearing in [-this, +this] off the rock's -x axis
   double goal_distance_m = 2.0;     // horizontal, rover to target (seed 001 5.4)
@@ -83,7 +83,7 @@ struct RoverDriveRow {
   double stops_mean = 0.0, ms_per_update_mean = 0.0;
 };
 
-struct RoverDriveCampaign {
+struct RoverDriveRuns {
   RoverDriveConfig config;
   double render_ms_per_pair = 0.0;
   double designation_error_cm_rms = 0.0, designation_error_cm_3sigma = 0.0;
@@ -94,12 +94,12 @@ struct RoverDriveCampaign {
   std::vector<RoverDriveRow> table;
 };
 
-std::expected<RoverDriveCampaign, core::Error> RunRoverDrive(const RoverDriveConfig& config);
-std::string RoverDriveSummaryJson(const RoverDriveCampaign& campaign);
+std::expected<RoverDriveRuns, core::Error> RunRoverDrive(const RoverDriveConfig& config);
+std::string RoverDriveSummaryJson(const RoverDriveRuns& result);
 // summary.json, runs.csv (one row per run), stops.csv (every stop of every run: 2-D, 3-D,
 // covariance, scores, scale, roll, state, step), designation.png, final_<tracker>.png
 // and subframes_<tracker>.png (run 0), each atomically.
-std::expected<void, std::string> WriteRoverDriveOutputs(const RoverDriveCampaign& campaign,
+std::expected<void, std::string> WriteRoverDriveOutputs(const RoverDriveRuns& result,
                                                         const std::filesystem::path& out_dir);
 
 }  // namespace homing::scenarios

@@ -19,7 +19,7 @@
 
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/scenarios/stereo_sequence.hpp"
 
 namespace homing::scenarios {

@@ -13,7 +13,7 @@
 
 #include "homing/core/error.hpp"
 #include "homing/models/terrain.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 
 namespace homing::scenarios {
 
@@ -26,7 +26,7 @@ struct SlopeTerrain {
 
 struct RoverSlopesConfig {
   std::string name = "slopes";
-  RoverCampaignConfig base;  // world (its terrain type replaced), navcam, motion, targets, trackers
+  RoverConfig base;  // world (its terrain type replaced), navcam, motion, targets, trackers
   std::vector<SlopeTerrain> terrains;
 
   std::expected<void, std::string> Validate() const;

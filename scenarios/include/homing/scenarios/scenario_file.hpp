@@ -11,7 +11,7 @@
 #include "homing/scenarios/nn_drive.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/point_approach.hpp"
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/scenarios/rover_drive.hpp"
 #include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/rover_slopes.hpp"

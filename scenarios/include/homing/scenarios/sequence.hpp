@@ -19,30 +19,15 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
-#include "homing/tracker/model_level.hpp"
+#include "homing/scenarios/model_band.hpp"
 
 namespace homing::scenarios {
-
-struct SequenceModel {
-  std::filesystem::path cao;  // empty in a target's band: the edges are derived from its mesh
-  std::string name;           // default: the file's stem
-  double min_distance_m = 0.0, max_distance_m = 1e9;
-  double sample_step_px = 5.0;                  // S
-  int search_range_px = 6;                      // R
-  int max_iterations = 30;                      // K
-  std::vector<std::string> modalities{"edge"};  // modalities: [edge, klt] (registry names)
-  // A band without .cao: crease edges above crease_deg, the detail for detail_distance_m
-  // (0: the band's far end, or twice its near end when open), shorter than min_edge_px dropped.
-  double crease_deg = 30.0;
-  double detail_distance_m = 0.0;
-  double min_edge_px = 4.0;
-};
 
 struct SequenceConfig {
   std::string name = "sequence";
   std::string images;  // pattern with a printf integer, a folder, or a video file
   std::filesystem::path camera;
-  std::vector<SequenceModel> models;
+  std::vector<ModelBand> models;
   std::filesystem::path initial_pose;
   core::InitialPoseError initial_error;  // initial_pose perturbed by this
   std::string ground_truth;              // optional: pattern/folder of pose files, or a .csv

@@ -15,7 +15,7 @@
 #include "homing/core/error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/mesh.hpp"
-#include "homing/scenarios/sequence.hpp"
+#include "homing/scenarios/model_band.hpp"
 #include "homing/tracker/model_level.hpp"
 
 namespace homing::scenarios {
@@ -23,7 +23,7 @@ namespace homing::scenarios {
 struct TargetSpec {
   std::filesystem::path mesh;         // empty: the built-in mock-up (models/data/mockup_1_50.obj)
   double scale = 1.0;                 // the file's units to metres
-  std::vector<SequenceModel> models;  // .cao bands; required with a mesh
+  std::vector<ModelBand> models;  // .cao bands; required with a mesh
   std::map<std::string, models::MaterialClass> material_classes;  // by material name: mli, solar, ...
   core::Vec3 docking_axis_o{0, 0, 1};                             // in the file's frame
   double wing_angle_deg = 0.0;                                    // the built-in mock-up's only
@@ -54,7 +54,7 @@ std::expected<Target, core::Error> LoadTarget(const TargetSpec& spec, const core
 // dMo; a band without .cao derives its edges from mesh_d (the mesh in the docking frame) for
 // a camera of focal length focal_px (models/mesh_edges.hpp).
 std::expected<std::vector<tracker::ModelLevel>, core::Error> ReadModelLevels(
-    const std::vector<SequenceModel>& bands, const core::SE3& dMo = {}, const models::TriangleMesh* mesh_d = nullptr,
+    const std::vector<ModelBand>& bands, const core::SE3& dMo = {}, const models::TriangleMesh* mesh_d = nullptr,
     double focal_px = 0.0);
 // Pixels per unit of normalised image coordinate at the image centre along x (axis 0) or y
 // (axis 1): fx or fy for a pinhole, the local scale of any other model; 0 where it does not project.

@@ -93,6 +93,12 @@ concept TrackingRunKind = requires(R& run, int k, T& tracker, const TrackResultO
 // The record of one tracked frame (errors against the truth where there is one), one
 // overload per tracker result.
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& result, double track_ms);
+// A point target carried by the pose estimate alone, with no image (dead reckoning): its
+// position in the vehicle frame, never measured.
+struct DeadReckonedPoint {
+  core::Vec3 p_r = core::Vec3::Zero();
+};
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const DeadReckonedPoint& result, double track_ms);
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::PointStereoUpdate& result,
                         double track_ms);
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& result,

@@ -1,7 +1,7 @@
 #pragma once
 // ViSP's template tracker (vpTemplateTrackerZNCCForwardAdditional, an affine or a
 // translation warp) behind a C++17 boundary: the peer of homing's affine stage (seed 000
-// 5.4) in the rover campaigns. Only std and Eigen types cross this header.
+// 5.4) in the rover kinds. Only std and Eigen types cross this header.
 #include <Eigen/Core>
 #include <cstdint>
 #include <memory>

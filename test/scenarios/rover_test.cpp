@@ -1,4 +1,4 @@
-// The rover campaign end to end on rendered images: a short straight traverse at the
+// kind: rover end to end on rendered images: a short straight traverse at the
 // large rock (6 m to 3.5 m), the flown tracker (template scale and roll) against pure
 // NCC on the same images, scored against the true projection of each target.
 #include <gtest/gtest.h>
@@ -9,7 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "scenario_config.hpp"
 #include "test_dir.hpp"
@@ -17,8 +17,8 @@
 namespace homing::scenarios {
 namespace {
 
-RoverCampaignConfig ShortStraight() {
-  RoverCampaignConfig c;
+RoverConfig ShortStraight() {
+  RoverConfig c;
   c.world.terrain.size_m = 20.0;
   sim::RockPlacement rock;
   rock.rock.radii_m = core::Vec3(0.45, 0.65, 0.42);
@@ -33,10 +33,10 @@ RoverCampaignConfig ShortStraight() {
   return c;
 }
 
-TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
+  RoverConfig c = ShortStraight();
   c.peers = {RoverPeerConfig{.name = "kcf", .type = "kcf", .box_px = 21, .tuned = false}};  // the peer's path
-  const auto run = RunRoverCampaign(c);
+  const auto run = RunRover(c);
   ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_GE(run->stops, 6);
   int flown = 0;
@@ -51,7 +51,7 @@ TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
     EXPECT_NEAR(r.updates.front().scale, 1.0 / 0.9, 0.03);  // eq. 6 for 10 % steps
   }
   EXPECT_EQ(flown, 4);
-  const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
+  const auto j = nlohmann::json::parse(RoverSummaryJson(*run));
   EXPECT_EQ(j["kind"], "rover");
   // ncc, ncc_scale, flown, fdd, flown_affine, flown_fit, flown_fit_affine, then the peer
   ASSERT_EQ(j["table"].size(), 8u);
@@ -68,15 +68,15 @@ TEST(RoverCampaign, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
 // Seed 001 5.2 in short: a crab arc of 20 deg at 5 m in 10 deg steps, facing the rock;
 // four face targets and one on the occluding boundary, flown and flown_affine; CSRT as the
 // peer on the same images.
-TEST(RoverCampaign, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
+  RoverConfig c = ShortStraight();
   c.motion = RoverMotion::kCrab;
   c.start_distance_m = 5.0;
   c.arc_deg = 20.0, c.step_deg = 10.0;
   c.boundary_targets = 1;
   c.trackers = {DefaultRoverTrackers()[2], DefaultRoverTrackers()[4]};  // flown, flown_affine
   c.peers = {RoverPeerConfig{.name = "csrt", .type = "csrt", .box_px = 21, .tuned = false}};
-  const auto run = RunRoverCampaign(c);
+  const auto run = RunRover(c);
   ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_EQ(run->stops, 3);
   ASSERT_EQ(c.trackers[1].name, "flown_affine");
@@ -104,7 +104,7 @@ TEST(RoverCampaign, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
   }
   EXPECT_EQ(boundary, 2);
   EXPECT_EQ(peer, 5);
-  const auto j = nlohmann::json::parse(RoverCampaignSummaryJson(*run));
+  const auto j = nlohmann::json::parse(RoverSummaryJson(*run));
   EXPECT_EQ(j["motion"], "crab");
   ASSERT_EQ(j["table"].size(), 3u);
   EXPECT_EQ(j["table"][0]["boundary_targets"], 1);
@@ -113,13 +113,13 @@ TEST(RoverCampaign, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
 
 // Seed 001 5.3 in short: turning in place 30 deg in 15 deg steps, the mast's pan
 // compensating, the image barely changes: every target tracked, its template roll small.
-TEST(RoverCampaign, TurnInPlaceIsCompensatedByThePan) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, TurnInPlaceIsCompensatedByThePan) {
+  RoverConfig c = ShortStraight();
   c.motion = RoverMotion::kTurnInPlace;
   c.start_distance_m = 5.0;
   c.arc_deg = 30.0, c.step_deg = 15.0;
   c.trackers = {DefaultRoverTrackers()[2]};
-  const auto run = RunRoverCampaign(c);
+  const auto run = RunRover(c);
   ASSERT_TRUE(run) << run.error().ToString();
   EXPECT_EQ(run->stops, 3);
   for (const auto& r : run->runs) {
@@ -138,14 +138,14 @@ TEST(RoverCampaign, TurnInPlaceIsCompensatedByThePan) {
 // the sun to 15 % at stops 2-3: with subframe control the target's subframe stays at its
 // level (the exposure rises instead) and the flown tracker keeps both targets; with a
 // fixed exposure the subframe darkens to under half its level.
-TEST(RoverCampaign, SubframeExposureHoldsTheTargetLevelThroughACloud) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, SubframeExposureHoldsTheTargetLevelThroughACloud) {
+  RoverConfig c = ShortStraight();
   c.targets = 2;
   c.trackers = {FlownTracker()};
   c.faults = {{.kind = RoverFault::Kind::kCloud, .first_stop = 2, .last_stop = 3, .sun_fraction = 0.15}};
   c.navcam.bit_depth = 12;
   c.navcam.subframe_exposure = true;
-  const auto controlled = RunRoverCampaign(c);
+  const auto controlled = RunRover(c);
   ASSERT_TRUE(controlled) << controlled.error().ToString();
   const auto& level = controlled->subframe_fraction;
   const auto& exposure = controlled->exposure_electrons_per_radiance;
@@ -162,21 +162,21 @@ TEST(RoverCampaign, SubframeExposureHoldsTheTargetLevelThroughACloud) {
 
   c.navcam.subframe_exposure = false;
   c.navcam.bit_depth = 8;
-  const auto fixed = RunRoverCampaign(c);
+  const auto fixed = RunRover(c);
   ASSERT_TRUE(fixed) << fixed.error().ToString();
   EXPECT_LT(fixed->subframe_fraction[2], 0.5 * fixed->subframe_fraction[1]);
   EXPECT_EQ(fixed->exposure_electrons_per_radiance[2], fixed->exposure_electrons_per_radiance[1]);
 }
 
-TEST(RoverCampaign, FaultsEndInTheirDocumentedStates) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, FaultsEndInTheirDocumentedStates) {
+  RoverConfig c = ShortStraight();
   c.start_distance_m = 7.0;
   c.targets = 2;
   c.trackers = {DefaultRoverTrackers()[2]};  // flown
   c.faults = {{.kind = RoverFault::Kind::kRightDropout, .first_stop = 1, .last_stop = 1},
               {.kind = RoverFault::Kind::kLeftDropout, .first_stop = 3, .last_stop = 3},
               {.kind = RoverFault::Kind::kOcclusion, .first_stop = 5, .last_stop = 7}};
-  const auto run = RunRoverCampaign(c);
+  const auto run = RunRover(c);
   ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_EQ(run->stops, 9);
   ASSERT_EQ(run->runs.size(), 2u);
@@ -205,13 +205,13 @@ TEST(RoverCampaign, FaultsEndInTheirDocumentedStates) {
 
 // Seed 001 section 3's 3-D designation: a site-frame point from a map 2 cm off; the
 // tracker projects it, cuts its template there and follows that surface point.
-TEST(RoverCampaign, SitePointDesignationTracksWhereThePointProjects) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, SitePointDesignationTracksWhereThePointProjects) {
+  RoverConfig c = ShortStraight();
   c.trackers = {DefaultRoverTrackers()[2]};  // flown
-  const auto by_pixel = RunRoverCampaign(c);
-  c.designation = RoverCampaignConfig::Designation::kSitePoint;
+  const auto by_pixel = RunRover(c);
+  c.designation = RoverConfig::Designation::kSitePoint;
   c.designation_sigma_m = 0.02;
-  const auto by_point = RunRoverCampaign(c);
+  const auto by_point = RunRover(c);
   ASSERT_TRUE(by_pixel && by_point);
   ASSERT_EQ(by_point->runs.size(), by_pixel->runs.size());
   for (std::size_t i = 0; i < by_point->runs.size(); ++i) {
@@ -222,16 +222,16 @@ TEST(RoverCampaign, SitePointDesignationTracksWhereThePointProjects) {
   }
 }
 
-TEST(RoverCampaign, BadConfigurationsAreRejected) {
-  RoverCampaignConfig c = ShortStraight();
+TEST(Rover, BadConfigurationsAreRejected) {
+  RoverConfig c = ShortStraight();
   c.target_rock = 3;
-  EXPECT_EQ(RunRoverCampaign(c).error().kind, core::ErrorKind::kBadInput);
+  EXPECT_EQ(RunRover(c).error().kind, core::ErrorKind::kBadInput);
   c = ShortStraight();
   c.end_distance_m = 7.0;
-  EXPECT_EQ(RunRoverCampaign(c).error().kind, core::ErrorKind::kBadInput);
+  EXPECT_EQ(RunRover(c).error().kind, core::ErrorKind::kBadInput);
 }
 
-TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
+TEST(Rover, ScenarioFileErrorsNameLineColumnAndField) {
   const testutil::TestDir dir("rover_yaml");
   auto load = [&](const std::string& text) {
     std::ofstream(dir / "s.yaml") << text;
@@ -241,7 +241,7 @@ TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
       "kind: rover\nmotion:\n  step_fraction: 0.08\n  skips: [0, 2]\ntrackers:\n  - {name: f, warp: scale}\n"
       "goal_tracker: f\n");
   ASSERT_TRUE(ok) << ok.error().ToString();
-  const auto& c = testutil::ConfigOf<RoverCampaignConfig>(*ok);
+  const auto& c = testutil::ConfigOf<RoverConfig>(*ok);
   EXPECT_EQ(c.goal_tracker, "f");
   // A goal that names no configuration would judge nothing and pass: an error at the list.
   auto unjudged = load("kind: rover\ntrackers:\n  - {name: f, warp: scale}\n");
@@ -272,7 +272,7 @@ TEST(RoverCampaign, ScenarioFileErrorsNameLineColumnAndField) {
       "kind: rover\nmotion:\n  type: crab\n  start_distance_m: 7\n  arc_deg: 70\n  step_deg: 5\n"
       "targets:\n  count: 11\n  boundary: 1\npeers:\n  - {name: k, type: kcf, box_px: 31, tuned: true}\n");
   ASSERT_TRUE(crab) << crab.error().ToString();
-  const auto& cc = testutil::ConfigOf<RoverCampaignConfig>(*crab);
+  const auto& cc = testutil::ConfigOf<RoverConfig>(*crab);
   EXPECT_EQ(cc.motion, RoverMotion::kCrab);
   EXPECT_EQ(cc.boundary_targets, 1);
   ASSERT_EQ(cc.peers.size(), 1u);

@@ -64,7 +64,7 @@ struct HazcamConfig {
   std::expected<void, std::string> Validate() const;
 };
 
-// A tracker configuration of the campaign's table.
+// A tracker configuration of the run's table.
 struct RoverTrackerConfig {
   std::string name;  // e.g. "ncc", "ncc_scale", "flown"
   tracker::target::VisualTargetTrackerParams params;
@@ -109,7 +109,7 @@ struct RoverFault {
 };
 std::string_view ToString(RoverFault::Kind kind);
 
-struct RoverCampaignConfig {
+struct RoverConfig {
   std::string name = "straight";
   std::uint64_t seed = 1;
   sim::RoverWorldParams world;
@@ -151,8 +151,8 @@ struct RoverCampaignConfig {
 
   std::expected<void, std::string> Validate() const;
 };
-std::string_view ToString(RoverCampaignConfig::PoseEstimator estimator);
-std::string_view ToString(RoverCampaignConfig::VoCameras cameras);
+std::string_view ToString(RoverConfig::PoseEstimator estimator);
+std::string_view ToString(RoverConfig::VoCameras cameras);
 
 // The seed's comparison: pure NCC, NCC with template scale, and the flown tracker.
 std::vector<RoverTrackerConfig> DefaultRoverTrackers();
@@ -188,8 +188,8 @@ struct RoverTableRow {
   double ms_per_update_mean = 0.0;
 };
 
-struct RoverCampaignRun {
-  RoverCampaignConfig config;
+struct RoverRun {
+  RoverConfig config;
   int stops = 0;
   double render_ms_per_pair = 0.0;
   // The traverse's truth against its odometry: slip per step (1 - true / commanded
@@ -213,14 +213,13 @@ struct RoverCampaignRun {
   cv::Mat first_left, final_left, subframe_strip;
 };
 
-std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaignConfig& config);
-std::string RoverCampaignSummaryJson(const RoverCampaignRun& run);
+std::expected<RoverRun, core::Error> RunRover(const RoverConfig& config);
+std::string RoverSummaryJson(const RoverRun& run);
 // summary.json, targets.csv (one row per target run), frames.csv (every update of every
 // run: the common frame columns plus the tracker's own), designation.png (the first
 // image, a cross at each designated target), final_<tracker>.png (the last image, a
 // cross at each target's final estimate without skips: green tracked, red not) and
 // subframes.png, each atomically.
-std::expected<void, std::string> WriteRoverCampaignOutputs(const RoverCampaignRun& run,
-                                                           const std::filesystem::path& out_dir);
+std::expected<void, std::string> WriteRoverOutputs(const RoverRun& run, const std::filesystem::path& out_dir);
 
 }  // namespace homing::scenarios

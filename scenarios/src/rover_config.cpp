@@ -6,24 +6,24 @@
 #include <cmath>
 #include <set>
 
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 
 namespace homing::scenarios {
 
-std::string_view ToString(RoverCampaignConfig::PoseEstimator estimator) {
+std::string_view ToString(RoverConfig::PoseEstimator estimator) {
   switch (estimator) {
-    case RoverCampaignConfig::PoseEstimator::kWheels:
+    case RoverConfig::PoseEstimator::kWheels:
       return "wheels";
-    case RoverCampaignConfig::PoseEstimator::kWheelsImu:
+    case RoverConfig::PoseEstimator::kWheelsImu:
       return "wheels_imu";
-    case RoverCampaignConfig::PoseEstimator::kVisualOdometry:
+    case RoverConfig::PoseEstimator::kVisualOdometry:
       return "vo";
   }
   return "?";
 }
 
-std::string_view ToString(RoverCampaignConfig::VoCameras cameras) {
-  return cameras == RoverCampaignConfig::VoCameras::kHazcams ? "hazcams" : "navcams";
+std::string_view ToString(RoverConfig::VoCameras cameras) {
+  return cameras == RoverConfig::VoCameras::kHazcams ? "hazcams" : "navcams";
 }
 
 std::expected<void, std::string> HazcamConfig::Validate() const {
@@ -112,7 +112,7 @@ std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
 
 namespace {
 
-std::expected<void, std::string> ValidateMotion(const RoverCampaignConfig& c) {
+std::expected<void, std::string> ValidateMotion(const RoverConfig& c) {
   const double limit_m = 0.45 * c.world.terrain.size_m;
   if (c.motion == RoverMotion::kStraight) {
     if (!(c.end_distance_m > 0.5 && c.start_distance_m > c.end_distance_m && c.start_distance_m < limit_m)) {
@@ -139,7 +139,7 @@ std::expected<void, std::string> ValidateMotion(const RoverCampaignConfig& c) {
   return {};
 }
 
-std::expected<void, std::string> ValidateTrackers(const RoverCampaignConfig& c) {
+std::expected<void, std::string> ValidateTrackers(const RoverConfig& c) {
   std::set<std::string> names;
   for (const auto& t : c.trackers) {
     if (auto ok = t.params.Validate(); !ok) return std::unexpected(fmt::format("trackers.{}: {}", t.name, ok.error()));
@@ -159,7 +159,7 @@ std::expected<void, std::string> ValidateTrackers(const RoverCampaignConfig& c) 
 
 }  // namespace
 
-std::expected<void, std::string> RoverCampaignConfig::Validate() const {
+std::expected<void, std::string> RoverConfig::Validate() const {
   if (auto ok = world.Validate(); !ok) return std::unexpected("world." + ok.error());
   if (target_rock < 0 || target_rock >= static_cast<int>(world.rocks.size())) {
     return std::unexpected(

@@ -1,4 +1,4 @@
-#include "homing/scenarios/rover_campaign.hpp"
+#include "homing/scenarios/rover.hpp"
 
 #include <fmt/format.h>
 
@@ -73,7 +73,7 @@ std::vector<int> StopOrder(int stops, int skip) {
   return order;
 }
 
-RoverTargetRun NewRun(const RoverCampaignConfig& c, const std::string& name, bool peer, int skip, int index,
+RoverTargetRun NewRun(const RoverConfig& c, const std::string& name, bool peer, int skip, int index,
                       const PickedTarget& target) {
   RoverTargetRun run;
   run.tracker = name, run.peer = peer, run.skip = skip, run.target = index, run.boundary = target.boundary;
@@ -85,8 +85,8 @@ RoverTargetRun NewRun(const RoverCampaignConfig& c, const std::string& name, boo
 
 // Tracks one target through the subsequence and scores the final estimate (scoring only).
 template <typename Tracker>
-void TrackAndScore(const RoverCampaignConfig& c, const DataSet& data, const std::vector<int>& order,
-                   const PickedTarget& target, Tracker& tracker, RoverTargetRun& run) {
+void TrackAndScore(const RoverConfig& c, const DataSet& data, const std::vector<int>& order, const PickedTarget& target,
+                   Tracker& tracker, RoverTargetRun& run) {
   TargetRunKind<Tracker> kind{data, order, target, run.updates};
   auto frames = RunTrackingLoop(kind, tracker);
   if (frames) run.frames = std::move(*frames);
@@ -109,7 +109,7 @@ void TrackAndScore(const RoverCampaignConfig& c, const DataSet& data, const std:
 
 // A designated tracker's run, or the designation's failure.
 template <typename Tracker>
-RoverTargetRun StartedRun(const RoverCampaignConfig& c, const DataSet& data, int skip, const PickedTarget& target,
+RoverTargetRun StartedRun(const RoverConfig& c, const DataSet& data, int skip, const PickedTarget& target,
                           std::expected<Tracker, std::string>& tracker, RoverTargetRun run) {
   if (!tracker) {
     run.failed = true;
@@ -120,19 +120,19 @@ RoverTargetRun StartedRun(const RoverCampaignConfig& c, const DataSet& data, int
   return run;
 }
 
-RoverTargetRun RunTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverTrackerConfig& cfg, int skip,
-                         int index, const PickedTarget& target) {
+RoverTargetRun RunTarget(const RoverConfig& c, const DataSet& data, const RoverTrackerConfig& cfg, int skip, int index,
+                         const PickedTarget& target) {
   RoverTargetRun run = NewRun(c, cfg.name, false, skip, index, target);
   auto tracker =
-      c.designation == RoverCampaignConfig::Designation::kPixel
+      c.designation == RoverConfig::Designation::kPixel
           ? tracker::target::VisualTargetTracker::Designate(data.stops[0].stop, target.designated_px, cfg.params)
           : tracker::target::VisualTargetTracker::DesignatePoint(data.stops[0].stop, target.designated_s,
                                                                  c.designation_sigma_m, cfg.params);
   return StartedRun(c, data, skip, target, tracker, std::move(run));
 }
 
-RoverTargetRun RunPeerTarget(const RoverCampaignConfig& c, const DataSet& data, const RoverPeerConfig& cfg, int skip,
-                             int index, const PickedTarget& target) {
+RoverTargetRun RunPeerTarget(const RoverConfig& c, const DataSet& data, const RoverPeerConfig& cfg, int skip, int index,
+                             const PickedTarget& target) {
   RoverTargetRun run = NewRun(c, cfg.name, true, skip, index, target);
   auto tracker = PeerTracker::Create(cfg, data.stops[0].stop.left, target.designated_px);
   return StartedRun(c, data, skip, target, tracker, std::move(run));
@@ -140,7 +140,7 @@ RoverTargetRun RunPeerTarget(const RoverCampaignConfig& c, const DataSet& data, 
 
 // Every (configuration or peer, skip, target) run: independent, so they run in parallel
 // (each on one core: the per-update times stay single-threaded), in a fixed order.
-std::vector<RoverTargetRun> RunAllTargets(const RoverCampaignConfig& c, const DataSet& data,
+std::vector<RoverTargetRun> RunAllTargets(const RoverConfig& c, const DataSet& data,
                                           const std::vector<PickedTarget>& targets) {
   struct Job {
     int tracker = -1, peer = -1, skip = 0, target = 0;
@@ -171,7 +171,7 @@ std::vector<RoverTargetRun> RunAllTargets(const RoverCampaignConfig& c, const Da
   return runs;
 }
 
-RoverTableRow Row(const RoverCampaignConfig& c, const std::string& name, bool peer, int skip,
+RoverTableRow Row(const RoverConfig& c, const std::string& name, bool peer, int skip,
                   const std::vector<RoverTargetRun>& runs) {
   RoverTableRow row;
   const StepSize step = StepOf(c, skip);
@@ -194,7 +194,7 @@ RoverTableRow Row(const RoverCampaignConfig& c, const std::string& name, bool pe
   return row;
 }
 
-std::vector<RoverTableRow> Table(const RoverCampaignConfig& c, const std::vector<RoverTargetRun>& runs) {
+std::vector<RoverTableRow> Table(const RoverConfig& c, const std::vector<RoverTargetRun>& runs) {
   std::vector<RoverTableRow> rows;
   for (const auto& t : c.trackers)
     for (int skip : c.skips) rows.push_back(Row(c, t.name, false, skip, runs));
@@ -218,8 +218,8 @@ cv::Mat CampaignStrip(const DataSet& data, const std::vector<RoverTargetRun>& ru
 
 }  // namespace
 
-std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaignConfig& config) {
-  RoverCampaignConfig c = config;
+std::expected<RoverRun, core::Error> RunRover(const RoverConfig& config) {
+  RoverConfig c = config;
   if (c.trackers.empty()) c.trackers = DefaultRoverTrackers();
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
   auto world = sim::RoverWorld::Create(c.world);
@@ -227,7 +227,7 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
   const NavcamRig rig(c.navcam);
   auto data = CollectDataSet(c, *world, rig);
   if (!data) return std::unexpected(data.error());
-  RoverCampaignRun out;
+  RoverRun out;
   out.config = c, out.stops = static_cast<int>(data->stops.size()), out.render_ms_per_pair = data->render_ms_per_pair;
   const std::vector<PickedTarget> targets = PickTargets(c, *world, *data, c.trackers.front().params.template_px);
   if (static_cast<int>(targets.size()) < c.targets + c.boundary_targets) {
@@ -262,7 +262,7 @@ std::expected<RoverCampaignRun, core::Error> RunRoverCampaign(const RoverCampaig
 
 namespace {
 
-std::expected<void, std::string> WriteRoverImages(const RoverCampaignRun& run, const std::filesystem::path& out_dir) {
+std::expected<void, std::string> WriteRoverImages(const RoverRun& run, const std::filesystem::path& out_dir) {
   if (run.first_left.empty()) return {};
   std::vector<std::pair<core::Vec2, cv::Scalar>> designated;
   for (const auto& r : run.runs)
@@ -288,7 +288,7 @@ std::expected<void, std::string> WriteRoverImages(const RoverCampaignRun& run, c
 
 }  // namespace
 
-std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
+std::string RoverSummaryJson(const RoverRun& run) {
   nlohmann::json j;
   j["kind"] = "rover";
   j["name"] = run.config.name;
@@ -297,10 +297,10 @@ std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
   j["render_ms_per_stereo_pair"] = run.render_ms_per_pair;
   j["slip_pct"] = {{"mean", run.slip_pct_mean}, {"max", run.slip_pct_max}};
   j["pose_estimator"] = ToString(run.config.pose_estimator);
-  if (run.config.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry)
+  if (run.config.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry)
     j["vo_cameras"] = ToString(run.config.vo_cameras), j["vo_step_m"] = run.config.vo_step_m;
   j["wheel"] = {{"travelled_m", run.travelled_m}, {"drift_pct", run.wheel_drift_pct}};
-  if (run.config.pose_estimator == RoverCampaignConfig::PoseEstimator::kVisualOdometry) {
+  if (run.config.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry) {
     j["vo"] = {{"drift_pct", run.odometry_drift_pct},
                {"steps", run.vo_steps},
                {"converged", run.vo_converged},
@@ -338,9 +338,8 @@ std::string RoverCampaignSummaryJson(const RoverCampaignRun& run) {
   return j.dump(2) + "\n";
 }
 
-std::expected<void, std::string> WriteRoverCampaignOutputs(const RoverCampaignRun& run,
-                                                           const std::filesystem::path& out_dir) {
-  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", RoverCampaignSummaryJson(run)); !ok) return ok;
+std::expected<void, std::string> WriteRoverOutputs(const RoverRun& run, const std::filesystem::path& out_dir) {
+  if (auto ok = core::WriteFileAtomically(out_dir / "summary.json", RoverSummaryJson(run)); !ok) return ok;
   std::string targets =
       "tracker,peer,step_pct,step_deg,target,boundary,tracked,failed,updates,final_error_px,final_error_cm,"
       "final_3d_error_cm\n";

@@ -96,6 +96,23 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const DeadReckonedPoi
   return f;
 }
 
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::vo::VoUpdate& u, double track_ms) {
+  FrameRecord f;
+  f.index = frame.source_index >= 0 ? frame.source_index : k;
+  f.t_s = frame.t_s;
+  f.phase = frame.phase;
+  f.model = "vo";
+  f.state = u.converged ? FrameState::kNormal : FrameState::kLost;
+  f.tracked = u.converged;
+  f.sites = u.keyframe_points, f.found = u.inliers;
+  f.cMo_est = u.r1Mr0;
+  f.cMo_true = frame.cMo_true;
+  f.track_ms = track_ms;
+  for (int i = 0; i < 6; ++i) f.cov_diag[i] = u.covariance(i, i);
+  f.distance_m = u.r1Mr0.translation().norm();  // the step's length
+  return f;
+}
+
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& u,
                         double track_ms) {
   tracker::target::PointStereoUpdate p;  // the same 3-D record as the point tracker's

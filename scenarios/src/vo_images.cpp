@@ -12,6 +12,7 @@
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/types.hpp"
 #include "homing/scenarios/run_progress.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 
 namespace homing::scenarios {
 namespace {
@@ -57,6 +58,61 @@ std::string TumLine(double t, const SE3& sMr) {
 
 }  // namespace
 
+namespace {
+
+// VO's state between pairs: the last keyframe, updated from every pair.
+struct VoTracker {
+  tracker::vo::VoKeyframe keyframe;
+  const tracker::vo::VoParams& params;
+};
+
+// The user's pairs as a kind of the one frame loop: frame k is pair k + 1 (pair 0 is the
+// first keyframe); Track runs VO from the odometry's prediction; Act keeps the step and
+// the next keyframe.
+class VoImagesKind {
+ public:
+  VoImagesKind(const StereoSequence& s, const std::vector<double>& times, VoImagesRun& run)
+      : s_(s), times_(times), run_(run) {}
+
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, const VoTracker&) {
+    const std::size_t pair = static_cast<std::size_t>(k) + 1;
+    if (pair >= s_.left.size()) return std::nullopt;
+    auto images = ReadStereoPair(s_, pair);
+    if (!images) return std::unexpected(images.error());
+    frame_ = Frame(s_, std::move(*images));
+    AcquiredFrame f;
+    f.image = frame_.left;
+    f.t_s = times_[pair];
+    f.source_index = static_cast<int>(pair);
+    return f;
+  }
+  tracker::vo::VoUpdate Track(VoTracker& t, const AcquiredFrame& f) {
+    const std::size_t k = static_cast<std::size_t>(f.source_index);
+    const SE3 r1Mr0_predicted = s_.sMr[k].Inverse() * s_.sMr[k - 1];
+    return tracker::vo::UpdateVisualOdometry(t.keyframe, frame_, r1Mr0_predicted, t.params);
+  }
+  std::expected<bool, core::Error> Act(int, VoTracker& t, const tracker::vo::VoUpdate& u, const FrameRecord& record) {
+    VoImagesStep step;
+    step.ms = record.track_ms;
+    step.pair = record.index, step.left_file = s_.left[record.index], step.t_s = record.t_s;
+    step.sMr = run_.steps.back().sMr * u.r1Mr0.Inverse();
+    step.sMr_odometry = s_.sMr[record.index];
+    t.keyframe = u.next;
+    step.update = u;
+    step.update.next = {};
+    run_.steps.push_back(std::move(step));
+    return true;
+  }
+
+ private:
+  const StereoSequence& s_;
+  const std::vector<double>& times_;
+  VoImagesRun& run_;
+  tracker::vo::StereoFrame frame_;
+};
+
+}  // namespace
+
 std::expected<VoImagesRun, core::Error> RunVoImages(const VoImagesConfig& config) {
   VoImagesRun run;
   run.config = config;
@@ -69,27 +125,12 @@ std::expected<VoImagesRun, core::Error> RunVoImages(const VoImagesConfig& config
   run.pairs = static_cast<int>(s.left.size()), run.odometry = s.odometry;
   auto first = ReadStereoPair(s, 0);
   if (!first) return std::unexpected(first.error());
-  tracker::vo::VoKeyframe keyframe = tracker::vo::MakeKeyframe(Frame(s, std::move(*first)), config.vo);
+  VoTracker vo{tracker::vo::MakeKeyframe(Frame(s, std::move(*first)), config.vo), config.vo};
   run.steps.push_back({0, s.left[0], (*times)[0], SE3(), SE3(), {}, 0.0});
   ExpectFrames(static_cast<std::int64_t>(s.left.size()) - 1);
-  for (std::size_t k = 1; k < s.left.size() && !StopRequested(); ++k) {
-    auto pair = ReadStereoPair(s, k);
-    if (!pair) return std::unexpected(pair.error());
-    const SE3 r1Mr0_predicted = s.sMr[k].Inverse() * s.sMr[k - 1];
-    const auto t0 = std::chrono::steady_clock::now();
-    tracker::vo::VoUpdate u =
-        tracker::vo::UpdateVisualOdometry(keyframe, Frame(s, std::move(*pair)), r1Mr0_predicted, config.vo);
-    VoImagesStep step;
-    step.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    step.pair = static_cast<int>(k), step.left_file = s.left[k], step.t_s = (*times)[k];
-    step.sMr = run.steps.back().sMr * u.r1Mr0.Inverse();
-    step.sMr_odometry = s.sMr[k];
-    keyframe = std::move(u.next);
-    u.next = {};
-    step.update = std::move(u);
-    run.steps.push_back(std::move(step));
-    CountFrame();
-  }
+  VoImagesKind kind(s, *times, run);
+  auto frames = RunTrackingLoop(kind, vo);
+  if (!frames) return std::unexpected(frames.error());
   return run;
 }
 

@@ -24,6 +24,7 @@
 #include "homing/tracker/model_tracker.hpp"
 #include "homing/tracker/target/point_stereo_tracker.hpp"
 #include "homing/tracker/target/visual_target_tracker.hpp"
+#include "homing/tracker/vo/visual_odometry.hpp"
 
 namespace homing::scenarios {
 
@@ -99,6 +100,10 @@ struct DeadReckonedPoint {
   core::Vec3 p_r = core::Vec3::Zero();
 };
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const DeadReckonedPoint& result, double track_ms);
+// A stereo VO step: its motion r1Mr0 as the estimate (the pose of pair k-1's rig frame in
+// pair k's), its covariance, NORMAL when it passed the failure test, else LOST (the
+// prediction stands in).
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::vo::VoUpdate& result, double track_ms);
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::PointStereoUpdate& result,
                         double track_ms);
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& result,

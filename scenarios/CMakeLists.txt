@@ -28,6 +28,7 @@ homing_library(NAME scenarios
     src/hazcam_rig.cpp
     src/rover_scenario_file.cpp
     src/nn_drive.cpp
+    src/nn_drive_config.cpp
     src/nn_drive_file.cpp
     src/nn_drive_outputs.cpp
     src/rover_slopes.cpp

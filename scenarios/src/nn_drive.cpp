@@ -20,6 +20,7 @@
 #include "homing/core/pinhole_camera.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/scenarios/run_progress.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/servo/proportional_steering.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/tracker/target/ncc.hpp"
@@ -272,6 +273,121 @@ void Record(NnDriveRecording* record, const cv::Mat& img, const ForwardCamera& c
   record->true2_px.push_back(cam.Project(sMr, d.p2_s).value_or(none));
 }
 
+// The two features' trackers, updated on every frame.
+struct FeaturePair {
+  std::unique_ptr<PointTrack> t1, t2;
+};
+
+// One frame's tracking: the two features' results and their indicators.
+struct NnStep {
+  NnDriveFrame frame;
+  int found = 0;  // features found (of 2)
+  const std::string* extractor = nullptr;
+};
+
+// The one recorder's record of a drive frame: the range D* to the features as the point
+// estimate (along the camera's axis, no rotation), both features found or not.
+FrameRecord RecordFrame(int k, const AcquiredFrame& acquired, const NnStep& step, double track_ms) {
+  const NnDriveFrame& n = step.frame;
+  FrameRecord f;
+  f.index = acquired.source_index >= 0 ? acquired.source_index : k;
+  f.t_s = acquired.t_s;
+  f.phase = acquired.phase;
+  f.model = *step.extractor;
+  f.state = n.lost ? FrameState::kLost : FrameState::kNormal;
+  f.tracked = !n.lost;
+  f.sites = 2;
+  f.found = step.found;
+  f.cMo_est = SE3(core::Mat3::Identity(), Vec3(0.0, 0.0, n.d_star_m));
+  f.oriented = false;
+  f.distance_m = n.true_distance_m;  // scoring: the truth's
+  f.err_pct[2] = n.d_star_m > 0 ? 100.0 * (n.d_star_m - n.true_distance_m) / n.true_distance_m : 0.0;
+  f.track_ms = track_ms;
+  return f;
+}
+
+// A continuous drive as a kind of the one frame loop: Acquire carries out the last
+// command (steering and step, with slip) and renders the frame; Track updates both
+// features and measures dX, dY and D*; Act steers, and ends the drive at the goal, on a
+// loss it cannot recover, or on a stop reaction.
+class NnDriveKind {
+ public:
+  struct Start {
+    const sim::RoverWorld& world;
+    ForwardCamera& cam;  // renders (its buffers are reused)
+    const Designation& d;
+    const tracker::target::TwoFeatureRange& range;
+    double k2;
+  };
+  NnDriveKind(const NnDriveConfig& c, const NnDriveSurface& s, const std::string& extractor, Start start, Drive drive,
+              std::mt19937_64& rng, NnDriveRecording* record, NnDriveRun& out)
+      : c_(c), s_(s), extractor_(extractor), w_(start), drive_(drive), rng_(rng), record_(record), out_(out) {
+    const NnDriveFrame& f0 = out_.frames.back();
+    steer_ = servo::ProportionalSteeringRad(std::vector<Vec2>{f0.p1_px, f0.p2_px}, w_.cam.pinhole.cx, c_.k1, w_.k2);
+    out_.frames.back().steering_rad = steer_;
+    step_ = c_.speed_m_s / c_.frame_rate_hz;
+  }
+
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, const FeaturePair&) {
+    if (k >= c_.max_frames) return std::nullopt;
+    Move(drive_, steer_, step_, w_.world.params().body.wheelbase_m, rng_, s_, c_);
+    sMr_ = w_.world.SettledPose(drive_.x, drive_.y, drive_.heading);
+    AcquiredFrame f;
+    f.image = w_.cam.Frame(w_.world, sMr_, out_.seed, k + 1);
+    f.source_index = k + 1;
+    f.t_s = (k + 1) / c_.frame_rate_hz;
+    f.phase = "drive";
+    Record(record_, f.image, w_.cam, sMr_, w_.d);
+    return f;
+  }
+
+  NnStep Track(FeaturePair& t, const AcquiredFrame& f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    // The target's growth since the designation, from the last D* (vision only).
+    const double last_d = out_.frames.back().d_star_m > 0 ? out_.frames.back().d_star_m : 0.0;
+    scale_ = last_d > 0 ? std::max(1.0, w_.d.distance_m / last_d) : scale_;
+    TrackFrame frame(f.image, scale_);
+    const auto a = t.t1->Update(frame), b = t.t2->Update(frame);
+    update_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    return {Measure(f.source_index, a, b, sMr_, w_.cam, w_.d, w_.range, drive_, &out_.frames.back()),
+            int{a.found} + int{b.found}, &extractor_};
+  }
+
+  std::expected<bool, core::Error> Act(int, FeaturePair&, const NnStep& step, const FrameRecord&) {
+    out_.frames.push_back(step.frame);
+    const NnDriveFrame& f = out_.frames.back();
+    out_.lost_frames += f.lost;
+    steer_ = f.lost
+                 ? 0.0
+                 : servo::ProportionalSteeringRad(std::vector<Vec2>{f.p1_px, f.p2_px}, w_.cam.pinhole.cx, c_.k1, w_.k2);
+    out_.frames.back().steering_rad = steer_;
+    step_ = c_.speed_m_s / c_.frame_rate_hz;
+    if (f.lost && c_.rbf.lost_reaction == tracker::target::LostReaction::kStop)
+      return out_.end_reason = "stopped: a feature lost", false;
+    if (f.lost && c_.rbf.lost_reaction == tracker::target::LostReaction::kBackUp) step_ = -step_;
+    lost_run_ = f.lost ? lost_run_ + 1 : 0;
+    if (lost_run_ >= c_.max_lost_frames) return out_.end_reason = "lost", false;
+    if (!f.lost && f.d_star_m > 0 && f.d_star_m <= c_.goal_distance_m) return out_.end_reason = "goal", false;
+    return true;
+  }
+
+  double update_ms() const { return update_ms_; }
+  const Drive& drive() const { return drive_; }
+
+ private:
+  const NnDriveConfig& c_;
+  const NnDriveSurface& s_;
+  const std::string& extractor_;
+  Start w_;
+  Drive drive_;
+  std::mt19937_64& rng_;
+  NnDriveRecording* record_;
+  NnDriveRun& out_;
+  SE3 sMr_;
+  double steer_ = 0.0, step_ = 0.0, scale_ = 1.0, update_ms_ = 0.0;
+  int lost_run_ = 0;
+};
+
 NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, const std::string& extractor,
                   NnDriveRecording* record = nullptr) {
   const NnDriveSurface& s = c.surfaces[surface_index];
@@ -283,8 +399,7 @@ NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, co
   if (!setup) return out.end_reason = setup.error().ToString(), out;
   const sim::RoverWorld& world = setup->world;
   ForwardCamera cam(c.camera);
-  Drive drive = setup->start;
-  const SE3 sMr0 = world.SettledPose(drive.x, drive.y, drive.heading);
+  const SE3 sMr0 = world.SettledPose(setup->start.x, setup->start.y, setup->start.heading);
   const cv::Mat first = cam.Frame(world, sMr0, out.seed, 0);
   const auto d = Designate(world, cam, sMr0, c);
   if (!d) return out.end_reason = "designation: a feature is not on the rock in the first frame", out;
@@ -297,136 +412,22 @@ NnDriveRun RunOne(const NnDriveConfig& c, std::size_t surface_index, int run, co
     record->px1 = d->px1, record->px2 = d->px2, record->designated_distance_m = d->distance_m, record->k2 = k2;
   Record(record, first, cam, sMr0, *d);
   const PointTrack::Result r1{true, d->px1, 0, 0}, r2{true, d->px2, 0, 0};
-  out.frames.push_back(Measure(0, r1, r2, sMr0, cam, *d, *range, drive, nullptr));
-  double steer = servo::ProportionalSteeringRad(std::vector<Vec2>{d->px1, d->px2}, cam.pinhole.cx, c.k1, k2);
-  out.frames.back().steering_rad = steer;
-  double update_ms = 0.0, step = c.speed_m_s / c.frame_rate_hz, scale = 1.0;
-  int lost_run = 0;
-  for (int k = 1; k <= c.max_frames; ++k) {
-    Move(drive, steer, step, world.params().body.wheelbase_m, rng, s, c);
-    const SE3 sMr = world.SettledPose(drive.x, drive.y, drive.heading);
-    const cv::Mat img = cam.Frame(world, sMr, out.seed, k);
-    Record(record, img, cam, sMr, *d);
-    const auto t0 = std::chrono::steady_clock::now();
-    // The target's growth since the designation, from the last D* (vision only).
-    const double last_d = out.frames.back().d_star_m > 0 ? out.frames.back().d_star_m : 0.0;
-    scale = last_d > 0 ? std::max(1.0, d->distance_m / last_d) : scale;
-    TrackFrame frame(img, scale);
-    const auto a = (*t1)->Update(frame), b = (*t2)->Update(frame);
-    update_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    out.frames.push_back(Measure(k, a, b, sMr, cam, *d, *range, drive, &out.frames.back()));
-    const NnDriveFrame& f = out.frames.back();
-    out.lost_frames += f.lost;
-    steer = f.lost ? 0.0 : servo::ProportionalSteeringRad(std::vector<Vec2>{a.px, b.px}, cam.pinhole.cx, c.k1, k2);
-    out.frames.back().steering_rad = steer;
-    step = c.speed_m_s / c.frame_rate_hz;
-    if (f.lost && c.rbf.lost_reaction == tracker::target::LostReaction::kStop) {
-      out.end_reason = "stopped: a feature lost";
-      break;
-    }
-    if (f.lost && c.rbf.lost_reaction == tracker::target::LostReaction::kBackUp) step = -step;
-    lost_run = f.lost ? lost_run + 1 : 0;
-    if (lost_run >= c.max_lost_frames) {
-      out.end_reason = "lost";
-      break;
-    }
-    if (!f.lost && f.d_star_m > 0 && f.d_star_m <= c.goal_distance_m) {
-      out.end_reason = "goal";
-      break;
-    }
-  }
+  out.frames.push_back(Measure(0, r1, r2, sMr0, cam, *d, *range, setup->start, nullptr));
+  FeaturePair features{std::move(*t1), std::move(*t2)};
+  NnDriveKind kind(c, s, extractor, {world, cam, *d, *range, k2}, setup->start, rng, record, out);
+  if (auto loop = RunTrackingLoop(kind, features, c.max_frames); !loop) out.end_reason = loop.error().ToString();
   if (out.end_reason.empty()) out.end_reason = "frame limit";
   const NnDriveFrame& last = out.frames.back();
   out.neurons = last.neurons, out.final_true_distance_m = last.true_distance_m, out.final_d_star_m = last.d_star_m;
   out.reached_target =
       out.end_reason == "goal" && std::abs(last.true_distance_m - c.goal_distance_m) <= c.goal_tolerance_m;
-  out.ms_per_update_mean = out.frames.size() > 1 ? update_ms / (out.frames.size() - 1) : 0.0;
+  out.ms_per_update_mean = out.frames.size() > 1 ? kind.update_ms() / (out.frames.size() - 1) : 0.0;
+  const Drive& drive = kind.drive();
   out.slip_pct_mean = drive.wheel_m > 0 ? 100.0 * (1.0 - drive.true_m / drive.wheel_m) : 0.0;
   return out;
 }
 
 }  // namespace
-
-const core::OptionTable<NnDriveConfig>& NnDriveFields() {
-  static const core::OptionTable<NnDriveConfig> table = [] {
-    core::OptionTable<NnDriveConfig> t;
-    t.Real("frame_rate_hz", &NnDriveConfig::frame_rate_hz, 0.1, 100.0, "Hz", "the camera's frame rate");
-    t.Real("speed_m_s", &NnDriveConfig::speed_m_s, 0.001, 5.0, "m/s", "the rover's speed");
-    t.Real("k1", &NnDriveConfig::k1, 0.0, 100.0, "", "the steering gain (seed 003 k1)");
-    t.Real("max_steering_deg", &NnDriveConfig::max_steering_deg, 1.0, 60.0, "deg", "the steering angle limit");
-    t.Real("start_distance_m", &NnDriveConfig::start_distance_m, 0.5, 100.0, "m", "camera to the features' centroid");
-    t.Real("start_bearing_deg", &NnDriveConfig::start_bearing_deg, 0.0, 30.0, "deg",
-           "each run starts with the rock up to this off its heading");
-    t.Real("goal_distance_m", &NnDriveConfig::goal_distance_m, 0.2, 100.0, "m", "the drive ends when D* reaches it");
-    t.Real("goal_tolerance_m", &NnDriveConfig::goal_tolerance_m, 0.0, 10.0, "m",
-           "reached: the true distance within this of the goal");
-    t.Real("heading_sigma_deg", &NnDriveConfig::heading_sigma_deg, 0.0, 10.0, "deg",
-           "per frame, the steering's execution error");
-    t.Integer("max_frames", &NnDriveConfig::max_frames, 1, 100000, "frames", "a drive's frames at most");
-    t.Integer("max_lost_frames", &NnDriveConfig::max_lost_frames, 1, 100000, "frames",
-              "lost this many frames in a row: the drive ends");
-    t.Real("feature_half_separation_m", &NnDriveConfig::feature_half_separation_m, 0.01, 10.0, "m",
-           "the two features: this left and right of the rock's centre");
-    return t;
-  }();
-  return table;
-}
-
-namespace {
-
-core::InputError FieldError(std::string field, std::string message) {
-  return core::InputError{{}, 0, 0, std::move(field), std::move(message)};
-}
-
-std::expected<void, core::InputError> ValidateCameraAndSurfaces(const NnDriveConfig& c) {
-  const auto& k = c.camera;
-  if (k.width_px < 64 || k.height_px < 48 || k.width_px > 4096 || k.height_px > 4096 || !(k.hfov_deg >= 5.0) ||
-      !(k.hfov_deg <= 120.0) || !(k.height_m > 0.05 && k.height_m < 5.0) || !(std::abs(k.tilt_deg) <= 60.0))
-    return std::unexpected(
-        FieldError("camera", "size 64x48..4096 px, hfov_deg in [5, 120], height_m in (0.05, 5), tilt_deg within 60"));
-  if (c.surfaces.empty() || c.surfaces.size() > 20) return std::unexpected(FieldError("surfaces", "1..20 needed"));
-  for (std::size_t i = 0; i < c.surfaces.size(); ++i) {
-    const auto& s = c.surfaces[i];
-    if (s.runs < 1 || s.runs > 200 || !(s.slip_mean >= 0.0 && s.slip_mean < 1.0) ||
-        !(s.slip_sigma >= 0.0 && s.slip_sigma <= 1.0) || !(s.slope_deg >= 0.0 && s.slope_deg <= 30.0))
-      return std::unexpected(FieldError(fmt::format("surfaces[{}]", i),
-                                        fmt::format("{}: runs 1..200, slip_mean in [0, 1), slip_sigma in [0, 1], "
-                                                    "slope_deg in [0, 30]",
-                                                    s.name)));
-  }
-  return {};
-}
-
-}  // namespace
-
-std::expected<void, core::InputError> NnDriveConfig::Validate() const {
-  if (auto ok = world.Validate(); !ok) return std::unexpected(FieldError("world", ok.error()));
-  if (target_rock < 0 || target_rock >= static_cast<int>(world.rocks.size()))
-    return std::unexpected(FieldError("target_rock", fmt::format("must index world.rocks (got {})", target_rock)));
-  if (auto ok = ValidateCameraAndSurfaces(*this); !ok) return ok;
-  if (extractors.empty()) return std::unexpected(FieldError("extractors", "at least one"));
-  for (const auto& e : extractors)
-    if (e != "NCC" && !tracker::target::ParseProfileExtractor(e))
-      return std::unexpected(
-          FieldError("extractors", fmt::format("unknown '{}' (HV, HVMean, HVMeanGradient, NCC)", e)));
-  if (std::find(extractors.begin(), extractors.end(), goal_extractor) == extractors.end())
-    return std::unexpected(FieldError("goal_extractor", fmt::format("'{}' is not one of the extractors: name the one "
-                                                                    "the goal judges",
-                                                                    goal_extractor)));
-  if (auto ok = rbf.Validate(); !ok) return std::unexpected(FieldError("rbf", ok.error()));
-  if (ncc_template_px < 5 || ncc_template_px > 101 || ncc_template_px % 2 == 0)
-    return std::unexpected(FieldError("ncc.template_px", "must be odd, in 5..101"));
-  if (!(ncc_min_score > -1.0 && ncc_min_score < 1.0))
-    return std::unexpected(FieldError("ncc.min_score", "must be in (-1, 1)"));
-  if (auto ok = NnDriveFields().CheckValues(*this, "drive."); !ok) return ok;
-  if (!(wrong_px >= kMinWrongPx && wrong_px <= kMaxWrongPx))
-    return std::unexpected(
-        FieldError("wrong_px", fmt::format("must be in [{}, {}] px (got {})", kMinWrongPx, kMaxWrongPx, wrong_px)));
-  if (!(goal_distance_m < start_distance_m))
-    return std::unexpected(
-        FieldError("drive.goal_distance_m", fmt::format("must be under start_distance_m (got {})", goal_distance_m)));
-  return {};
-}
 
 std::expected<NnDriveRuns, core::Error> RunNnDrive(const NnDriveConfig& config) {
   if (auto ok = config.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));

@@ -18,8 +18,8 @@
 #include "homing/core/input_error.hpp"
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
-#include "homing/scenarios/tracking_loop.hpp"
 #include "homing/scenarios/model_band.hpp"
+#include "homing/scenarios/tracking_loop.hpp"
 
 namespace homing::scenarios {
 

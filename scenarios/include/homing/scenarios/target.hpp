@@ -21,8 +21,8 @@
 namespace homing::scenarios {
 
 struct TargetSpec {
-  std::filesystem::path mesh;         // empty: the built-in mock-up (models/data/mockup_1_50.obj)
-  double scale = 1.0;                 // the file's units to metres
+  std::filesystem::path mesh;     // empty: the built-in mock-up (models/data/mockup_1_50.obj)
+  double scale = 1.0;             // the file's units to metres
   std::vector<ModelBand> models;  // .cao bands; required with a mesh
   std::map<std::string, models::MaterialClass> material_classes;  // by material name: mli, solar, ...
   core::Vec3 docking_axis_o{0, 0, 1};                             // in the file's frame

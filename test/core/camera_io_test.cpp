@@ -203,7 +203,7 @@ TEST(CameraIo, HugeRowsTimesColsIsAnErrorNotAnOverflow) {
   EXPECT_NE(cam.error().message.find("does not match"), std::string::npos) << cam.error().ToString();
 }
 
-// camera_fuzz's third finding (CI of 2026-12-20): a NUL byte in an XML declaration sent
+// camera_fuzz's third finding: a NUL byte in an XML declaration sent
 // OpenCV's XML parser past the buffer (SIGSEGV, no exception to catch). Now the file's error
 // at the byte's line and column, for XML and YAML alike.
 TEST(CameraIo, NulByteIsAnErrorAtItsLineAndColumn) {

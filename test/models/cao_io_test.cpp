@@ -146,7 +146,7 @@ TEST(Cao, MalformedFilesNameLineColumnAndField) {
   EXPECT_FALSE(ReadCao(CaoTemp("nothing_here.cao")));
 }
 
-// cao_fuzz's finding (CI of 2026-12-20): an include whose name the OS refuses (a component
+// cao_fuzz's finding: an include whose name the OS refuses (a component
 // over 255 bytes; a regular file used as a folder) threw filesystem_error out of
 // weakly_canonical and terminated the process. Now the load line's error.
 TEST(Cao, IncludeWithAnUnresolvableNameIsAnError) {

@@ -9,13 +9,12 @@
 // it; a low sun that lights the faces toward the camera raises the flux instead (its 74 s
 // change, x 1.47), which a flux test cannot call low light.
 //
-// The second cue is the tracker's site matches (UpdateSites, the issue's "site-match
-// statistics"): the fraction of moving-edge sites that found their edge, followed by an
-// exponential average per model; a sudden fall of site_drop below it is low light (the
-// panels fade), a sudden rise of site_rise above it in low light the return. On
-// illumination_single.yaml (one model throughout) the six changes move it by 0.13-0.33 on
-// their frames and nothing else by more than 0.10 (measured 2026-12-20); the 74 s low sun
-// drops it by 0.22 while the flux rises.
+// The second cue is the tracker's site matches (UpdateSites, site-match statistics): the
+// fraction of moving-edge sites that found their edge, followed by an exponential average
+// per model; a sudden fall of site_drop below it is low light (the panels fade), a sudden
+// rise of site_rise above it in low light the return. A light change moves it far more
+// than the frames between changes do, and a low sun drops it while the flux rises
+// (docs/results/rendezvous.md).
 #include <optional>
 
 #include <opencv2/core.hpp>

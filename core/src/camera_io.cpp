@@ -129,11 +129,18 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::f
   cam.cx = k(0, 2);
   cam.cy = k(1, 2);
   if (auto ok = ReadDistortionNode(fs, path, cam); !ok) return std::unexpected(ok.error());
-  const cv::FileNode w = fs["image_width"], h = fs["image_height"];
-  if (w.empty()) return std::unexpected(FileError(path, 0, "image_width", "missing"));
-  if (h.empty()) return std::unexpected(FileError(path, 0, "image_height", "missing"));
-  cam.width_px = static_cast<int>(w);
-  cam.height_px = static_cast<int>(h);
+  for (auto [tag, side] : {std::pair{"image_width", &cam.width_px}, {"image_height", &cam.height_px}}) {
+    const cv::FileNode n = fs[tag];
+    if (n.empty()) return std::unexpected(FileError(path, 0, tag, "missing"));
+    if (!n.isInt() && !n.isReal()) return std::unexpected(FileError(path, 0, tag, "must be a whole number of px"));
+    // Read as a double and checked before the conversion: OpenCV's own int conversion
+    // saturates a number beyond int's range.
+    const double v = static_cast<double>(n);
+    if (!(v >= 0.0 && v <= camera_text::kMaxImageSidePx) || v != std::floor(v))
+      return std::unexpected(FileError(
+          path, 0, tag, fmt::format("{} is not a whole number in [0, {}] px", v, camera_text::kMaxImageSidePx)));
+    *side = static_cast<int>(v);
+  }
   if (auto ok = cam.Validate(); !ok) return std::unexpected(FileError(path, 0, "", ok.error()));
   return cam;
 }
@@ -233,6 +240,11 @@ std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem
   if (!w) return std::unexpected(w.error());
   auto h = XmlNumber(path, *text, camera, "image_height");
   if (!h) return std::unexpected(h.error());
+  for (auto [tag, v] : {std::pair{"image_width", *w}, {"image_height", *h}}) {
+    if (!(v >= 0.0 && v <= camera_text::kMaxImageSidePx))  // checked before the conversion to int
+      return std::unexpected(
+          FileError(path, 0, tag, fmt::format("{} is not in [0, {}] px", v, camera_text::kMaxImageSidePx)));
+  }
   cam.width_px = static_cast<int>(*w);
   cam.height_px = static_cast<int>(*h);
   auto chosen = VispModel(path, *text, camera, prefer_distortion);

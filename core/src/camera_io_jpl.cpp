@@ -74,6 +74,12 @@ std::expected<CahvCamera, InputError> JplCahv(JplValues& values, const std::file
     if (d.size() != 2 || d[0] < 0 || d[1] < 0 || d[0] != std::floor(d[0]) || d[1] != std::floor(d[1])) {
       return std::unexpected(FileError(name, it->second.second, "Dimensions", "needs two non-negative integers"));
     }
+    // Checked before the conversion: a double beyond int's range does not convert.
+    if (d[0] > camera_text::kMaxImageSidePx || d[1] > camera_text::kMaxImageSidePx) {
+      return std::unexpected(
+          FileError(name, it->second.second, "Dimensions",
+                    fmt::format("{} x {}: at most {} px a side", d[0], d[1], camera_text::kMaxImageSidePx)));
+    }
     cahv.width_px = static_cast<int>(d[0]);
     cahv.height_px = static_cast<int>(d[1]);
   }

@@ -11,6 +11,9 @@
 
 namespace homing::core::camera_text {
 
+// The largest image side a camera file may give (a larger one is a damaged file).
+inline constexpr int kMaxImageSidePx = 65535;
+
 // An error in a camera file, at a line (0: unknown) and field.
 InputError FileError(const std::filesystem::path& file, int line, std::string field, std::string message);
 // A camera file's text; ReadTextFile checks existence without throwing (a name too long is

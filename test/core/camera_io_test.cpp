@@ -218,6 +218,38 @@ TEST(CameraIo, NulByteIsAnErrorAtItsLineAndColumn) {
   }
 }
 
+// camera_fuzz's fourth finding: an image side beyond int's range was converted before it
+// was checked (undefined behaviour). Every format checks the side first.
+TEST(CameraIo, AnImageSideBeyondRangeIsAnError) {
+  const testutil::TestDir dir("camera_huge_side");
+  WriteText(dir / "huge.cahvor",
+            "Dimensions = 32077777777777777777777777 480\nC = 0 0 0\nA = 0 0 1\nH = 600 0 319.5\nV = 0 600 239.5\n"
+            "O = 0 0 1\nR = 0 0 0\n");
+  const auto jpl = ReadJplCameraModel(dir / "huge.cahvor");
+  ASSERT_FALSE(jpl);
+  EXPECT_EQ(jpl.error().field, "Dimensions");
+  EXPECT_EQ(jpl.error().line, 1);
+  WriteText(dir / "huge.yaml",
+            "image_width: 99999999999\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, dt: d,\n"
+            "  data: [600, 0, 319.5, 0, 600, 239.5, 0, 0, 1]}\n");
+  const auto yaml = ReadOpenCvCalibration(dir / "huge.yaml");
+  ASSERT_FALSE(yaml);
+  EXPECT_EQ(yaml.error().field, "image_width");
+  WriteText(dir / "text.yaml",
+            "image_width: abc\nimage_height: 480\ncamera_matrix: {rows: 3, cols: 3, dt: d,\n"
+            "  data: [600, 0, 319.5, 0, 600, 239.5, 0, 0, 1]}\n");
+  const auto text = ReadOpenCvCalibration(dir / "text.yaml");
+  ASSERT_FALSE(text);
+  EXPECT_EQ(text.error().field, "image_width");
+  WriteText(dir / "huge.xml",
+            "<?xml version=\"1.0\"?>\n<root><camera><name>c</name><image_width>1e30</image_width>"
+            "<image_height>480</image_height><model><type>perspectiveProjWithoutDistortion</type><px>600</px>"
+            "<py>600</py><u0>320</u0><v0>240</v0></model></camera></root>\n");
+  const auto xml = ReadVispCameraXml(dir / "huge.xml", "c", false);
+  ASSERT_FALSE(xml);
+  EXPECT_EQ(xml.error().field, "image_width");
+}
+
 // The same class as cao_fuzz's finding: a name too long for the OS is an error, not a throw.
 TEST(CameraIo, NameTooLongIsAnErrorNotAnException) {
   std::string name(5000, 'c');

@@ -1,4 +1,5 @@
 #include "nn_drive_file.hpp"
+#include "scenario_fields.hpp"
 
 #include <fmt/format.h>
 
@@ -31,23 +32,8 @@ std::expected<void, core::InputError> ReadCamera(const YamlFields& root, Forward
 std::expected<void, core::InputError> ReadDrive(const YamlFields& root, NnDriveConfig& c) {
   auto d = root.Child("drive");
   if (!d) return std::unexpected(d.error());
-  const std::vector<core::OptionField> fields = NnDriveFields().Fields();
-  std::vector<std::string> names;
-  for (const core::OptionField& f : fields) names.push_back(f.name);
-  HOMING_TRY(d->AllowOnly(names));
   core::OptionValues values;
-  for (const core::OptionField& f : fields) {
-    const Range range{f.min, f.max, f.unit};
-    if (f.type == core::OptionType::kInteger) {
-      int v = static_cast<int>(f.default_value);
-      HOMING_TRY(d->Read(f.name, v, range));
-      values[f.name] = v;
-    } else {
-      double v = f.default_value;
-      HOMING_TRY(d->Read(f.name, v, range));
-      values[f.name] = v;
-    }
-  }
+  HOMING_TRY(ReadOptionFields(*d, NnDriveFields().Fields(), values));
   auto applied = NnDriveFields().Apply(values, c, "drive.");
   if (!applied) return std::unexpected(d->ErrorAtField(applied.error()));
   c = std::move(*applied);

@@ -144,22 +144,28 @@ std::expected<void, core::InputError> ReadModalityOptions(const YamlFields& trac
                                                           core::OptionValues& values) {
   auto f = tracker.Child(entry.name);
   if (!f) return std::unexpected(f.error());
+  return ReadOptionFields(*f, entry.fields, values);
+}
+
+std::expected<void, core::InputError> ReadOptionFields(const YamlFields& f,
+                                                       const std::vector<core::OptionField>& fields,
+                                                       core::OptionValues& values) {
   std::vector<std::string> names;
-  for (const core::OptionField& field : entry.fields) names.push_back(field.name);
-  HOMING_TRY(f->AllowOnly(names));
-  for (const core::OptionField& field : entry.fields) {
+  for (const core::OptionField& field : fields) names.push_back(field.name);
+  HOMING_TRY(f.AllowOnly(names));
+  for (const core::OptionField& field : fields) {
     const Range range{field.min, field.max, field.unit};
     double value = field.default_value;
     if (field.type == core::OptionType::kBoolean) {
       bool b = value != 0.0;
-      HOMING_TRY(f->Read(field.name, b));
+      HOMING_TRY(f.Read(field.name, b));
       value = b ? 1.0 : 0.0;
     } else if (field.type == core::OptionType::kInteger) {
       int i = static_cast<int>(value);
-      HOMING_TRY(f->Read(field.name, i, range));
+      HOMING_TRY(f.Read(field.name, i, range));
       value = i;
     } else {
-      HOMING_TRY(f->Read(field.name, value, range));
+      HOMING_TRY(f.Read(field.name, value, range));
     }
     if (value != field.default_value) values[field.name] = value;
   }

@@ -36,6 +36,12 @@ std::expected<void, core::InputError> ReadCoarsePrior(const YamlFields& initial_
 std::expected<void, core::InputError> ReadInitialError(const YamlFields& root, core::InitialPoseError& e,
                                                        OpenLoopConfig* monte_carlo = nullptr);
 
+// A map of declared fields (core::OptionTable::Fields): unknown keys rejected, each read
+// with its range; `values` gets the fields the file sets to other than their defaults.
+std::expected<void, core::InputError> ReadOptionFields(const YamlFields& f,
+                                                       const std::vector<core::OptionField>& fields,
+                                                       core::OptionValues& values);
+
 // tracker.<modality>: each registered modality's own fields, with the ranges it declares.
 std::expected<void, core::InputError> ReadModalityOptions(const YamlFields& tracker,
                                                           const tracker::ModalityEntry& entry,

@@ -14,6 +14,7 @@
 #include <string>
 #include <vector>
 
+#include "gallery.hpp"
 #include "homing/bench/closedloop_bench.hpp"
 #include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/rbf_bench.hpp"
@@ -23,14 +24,13 @@
 #include "homing/bench/vtt_bench.hpp"
 #include "homing/scenarios/campaign.hpp"
 #include "homing/scenarios/exit_codes.hpp"
-#include "homing/scenarios/gallery.hpp"
 #include "homing/scenarios/kind.hpp"
-#include "homing/scenarios/model_export.hpp"
 #include "homing/scenarios/run_progress.hpp"
-#include "homing/scenarios/run_report.hpp"
 #include "homing/scenarios/scenario_file.hpp"
-#include "homing/scenarios/validate_file.hpp"
+#include "model_export.hpp"
 #include "progress_line.hpp"
+#include "run_report.hpp"
+#include "validate_file.hpp"
 
 #ifndef HOMING_VERSION
 #define HOMING_VERSION "unknown"
@@ -104,17 +104,17 @@ int RunCommand(const RunArgs& a) {
   }
   if (outcome.failed) return *outcome.failed;
   const char* scripts = std::getenv("HOMING_SCRIPTS");
-  hs::RunReportInput in{a.out_dir,
-                        &loaded.fields,
-                        outcome.outcome.goal.met,
-                        hs::StopRequested(),
-                        !a.no_plots,
-                        scripts != nullptr ? scripts : HOMING_SCRIPTS_DIR,
-                        outcome.outcome.files,
-                        outcome.outcome.goal.rule};
-  auto report = hs::WriteRunReport(in);
+  homing::app::RunReportInput in{a.out_dir,
+                                 &loaded.fields,
+                                 outcome.outcome.goal.met,
+                                 hs::StopRequested(),
+                                 !a.no_plots,
+                                 scripts != nullptr ? scripts : HOMING_SCRIPTS_DIR,
+                                 outcome.outcome.files,
+                                 outcome.outcome.goal.rule};
+  auto report = homing::app::WriteRunReport(in);
   if (!report) return Fail(homing::core::Error::Io(report.error()));
-  if (!a.quiet) fmt::print("{}", hs::TerminalSummary(*report, in));
+  if (!a.quiet) fmt::print("{}", homing::app::TerminalSummary(*report, in));
   if (in.interrupted) return hs::kExitInterrupted;
   return outcome.outcome.goal.met ? hs::kExitOk : hs::kExitGoalNotMet;
 }
@@ -123,7 +123,7 @@ int RunCommand(const RunArgs& a) {
 int ValidateFiles(const std::vector<std::string>& files) {
   int rc = hs::kExitOk;
   for (const auto& f : files) {
-    if (auto what = hs::ValidateFile(f); !what) {
+    if (auto what = homing::app::ValidateFile(f); !what) {
       for (const auto& e : what.error()) rc = Fail(homing::core::Error::BadInput(e));
     } else {
       fmt::print("{}: ok: {}\n", f, *what);
@@ -290,8 +290,8 @@ int Dispatch(const Subcommands& s, const CliArgs& a) {
     for (const auto& f : *written) fmt::print("{}\n", f.string());
     return int{hs::kExitOk};
   };
-  if (*s.models) return report(hs::ExportModels(a.models_out));
-  if (*s.gallery) return report(hs::WriteGallery(a.gallery_out));
+  if (*s.models) return report(homing::app::ExportModels(a.models_out));
+  if (*s.gallery) return report(homing::app::WriteGallery(a.gallery_out));
   // `homing` alone and `homing run` without a file both run the built-in default.
   return RunCommand(a.run);
 }

@@ -5,7 +5,7 @@ include(GNUInstallDirs)
 set(HOMING_WARNING_FLAGS -Wall -Wextra -Werror)
 
 function(homing_library)
-  cmake_parse_arguments(HL "" "NAME" "SOURCES;DEPS;PRIVATE_DEPS" ${ARGN})
+  cmake_parse_arguments(HL "" "NAME" "SOURCES;DEPS;PRIVATE_DEPS;INCLUDE_DIRS" ${ARGN})
   set(target homing_${HL_NAME})
   add_library(${target} STATIC ${HL_SOURCES})
   target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -18,4 +18,9 @@ function(homing_library)
   homing_speed_up(${target} PCH homing_pch_library)
   install(TARGETS ${target} EXPORT homingTargets ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
   install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  # More public header folders (a kinds library's one per kind, `<kind>/include`).
+  foreach(dir ${HL_INCLUDE_DIRS})
+    target_include_directories(${target} PUBLIC $<BUILD_INTERFACE:${dir}>)
+    install(DIRECTORY ${dir}/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  endforeach()
 endfunction()

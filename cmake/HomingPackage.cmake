@@ -1,5 +1,7 @@
 # The installed CMake package: find_package(homing) gives homing::core, homing::models,
-# homing::sim, homing::tracker, homing::servo, homing::arm and homing::scenarios, each
+# homing::sim, homing::tracker, homing::servo, homing::arm, the scenario libraries
+# (homing::fixtures, scenario_config, loop, rendezvous_kinds, rover_kinds, scenarios,
+# campaign), each
 # carrying its dependencies (OpenMP included: ViSP's config compiles everything with it).
 include(CMakePackageConfigHelpers)
 install(EXPORT homingTargets NAMESPACE homing:: DESTINATION ${CMAKE_INSTALL_LIBDIR}/cmake/homing)

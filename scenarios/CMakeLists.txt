@@ -1,60 +1,25 @@
+# scenarios/: the scenario files users run (rendezvous/, closed_loop/, rover/, sequences/,
+# campaigns/) and the libraries that run them, bottom to top: the fixtures (worlds, rigs,
+# targets), reading scenario files, the one frame loop and its recorder, the rendezvous and
+# rover kinds (one folder per kind), the registry that finds kinds by name and reads a
+# file, and the campaign engine.
 find_package(TBB REQUIRED)
 
-# Each kind is one source in src/kinds/ (and one line in src/kinds/kind_list.inc).
-file(GLOB HOMING_KIND_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/kinds/*.cpp)
+# A kinds library: every `<kind>/` folder's sources and its `<kind>/include` headers, plus
+# the library's shared `src/`. Adding a kind is a folder here and one line in
+# registry/src/kind_list.inc.
+function(homing_kinds_library)
+  cmake_parse_arguments(HK "" "NAME" "DEPS;PRIVATE_DEPS" ${ARGN})
+  file(GLOB_RECURSE sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*.cpp)
+  file(GLOB kind_includes LIST_DIRECTORIES true CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/*/include)
+  homing_library(NAME ${HK_NAME} SOURCES ${sources} INCLUDE_DIRS ${kind_includes}
+                 DEPS ${HK_DEPS} PRIVATE_DEPS ${HK_PRIVATE_DEPS})
+endfunction()
 
-homing_library(NAME scenarios
-  SOURCES
-    ${HOMING_KIND_SOURCES}
-    src/scenario_fields.cpp
-    src/gallery.cpp
-    src/imperfect_camera.cpp
-    src/lab_fixtures.cpp
-    src/arm_scene.cpp
-    src/closed_loop.cpp
-    src/model_export.cpp
-    src/open_loop.cpp
-    src/overlay.cpp
-    src/point_approach.cpp
-    src/rover.cpp
-    src/rover_config.cpp
-    src/rover_data_set.cpp
-    src/rover_drive.cpp
-    src/rover_drive_outputs.cpp
-    src/rover_images.cpp
-    src/rover_peers.cpp
-    src/rover_products.cpp
-    src/rover_rig.cpp
-    src/hazcam_rig.cpp
-    src/rover_scenario_file.cpp
-    src/nn_drive.cpp
-    src/nn_drive_config.cpp
-    src/nn_drive_file.cpp
-    src/nn_drive_outputs.cpp
-    src/rover_slopes.cpp
-    src/run_summary.cpp
-    src/scenario_file.cpp
-    src/sequence.cpp
-    src/start_monte_carlo.cpp
-    src/stereo_sequence.cpp
-    src/stereo_sequence_file.cpp
-    src/vo_images.cpp
-    src/tracking_loop.cpp
-    src/translation_sweep.cpp
-    src/target.cpp
-    src/target_file.cpp
-    src/yaml_fields.cpp
-    src/field_log_yaml.cpp
-    src/field_ranges.cpp
-    src/run_progress.cpp
-    src/run_report.cpp
-    src/scenario_references.cpp
-    src/scenario_check.cpp
-    src/campaign_file.cpp
-    src/campaign_run.cpp
-    src/campaign_table.cpp
-    src/validate_file.cpp
-  DEPS homing::core homing::models homing::sim homing::tracker homing::servo homing::arm yaml-cpp
-       nlohmann_json::nlohmann_json fmt::fmt opencv_imgcodecs opencv_imgproc opencv_videoio opencv_tracking
-  PRIVATE_DEPS TBB::tbb)
-
+add_subdirectory(fixtures)
+add_subdirectory(config)
+add_subdirectory(loop)
+add_subdirectory(rendezvous_kinds)
+add_subdirectory(rover_kinds)
+add_subdirectory(registry)
+add_subdirectory(campaign_engine)

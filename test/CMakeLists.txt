@@ -71,7 +71,7 @@ homing_test(NAME scenario_tests
           scenarios/rover_drive_test.cpp scenarios/rover_images_test.cpp scenarios/target_test.cpp
           scenarios/nn_drive_test.cpp scenarios/campaign_test.cpp
           scenarios/bad_input_test.cpp scenarios/run_report_test.cpp
-  LIBS homing::scenarios opencv_imgcodecs)
+  LIBS homing::scenarios homing::campaign homing::app opencv_imgcodecs)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")
 if(HOMING_WITH_VISP)

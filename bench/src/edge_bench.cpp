@@ -10,7 +10,7 @@
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/models/cao_io.hpp"
-#include "homing/scenarios/open_loop.hpp"
+#include "homing/scenarios/rendezvous_world.hpp"
 #include "homing/scenarios/target.hpp"
 #include "homing/tracker/model_tracker.hpp"
 #include "homing/visp/mb_tracker.hpp"
@@ -103,7 +103,7 @@ struct Frames {
 // Track() timed alone (the same scope as the peer's). scene: the mesh for visibility by
 // ray casts, or nullptr for the .cao's own faces' back-face tests (less than ViSP's
 // scan-line visibility on the same faces: no occlusion).
-std::expected<PoseScore, core::Error> TrackWithHoming(const scenarios::OpenLoopWorld& world,
+std::expected<PoseScore, core::Error> TrackWithHoming(const scenarios::RendezvousWorld& world,
                                                       std::vector<tracker::ModelLevel> levels, const Frames& f,
                                                       std::vector<std::string> modalities,
                                                       const models::RayScene* scene, int& target_found) {
@@ -127,7 +127,7 @@ std::expected<PoseScore, core::Error> TrackWithHoming(const scenarios::OpenLoopW
 // ViSP's vpMbGenericTracker on the same frames from the same pose, switching its model
 // where homing's hysteresis does (far -> near below 0.41 m); peer_failures counts the
 // frames where it threw and kept its last pose. settings: one per level.
-std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWorld& world,
+std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::RendezvousWorld& world,
                                                     const std::vector<tracker::ModelLevel>& levels,
                                                     const std::vector<std::string>& cao, const Frames& f,
                                                     const std::vector<visp::VispMbSettings>& settings,
@@ -178,7 +178,7 @@ std::expected<PoseScore, core::Error> TrackWithVisp(const scenarios::OpenLoopWor
 // instead of the .cao (mesh_only.yaml's models), for the speed beside the .cao in
 // the same process on the same frames.
 std::expected<std::vector<tracker::ModelLevel>, core::Error> MeshOnlyLevels(
-    const scenarios::OpenLoopWorld& world, const std::vector<tracker::ModelLevel>& levels) {
+    const scenarios::RendezvousWorld& world, const std::vector<tracker::ModelLevel>& levels) {
   std::vector<scenarios::ModelBand> bands;
   for (const auto& l : levels) {
     scenarios::ModelBand b;
@@ -252,12 +252,12 @@ nlohmann::json BenchJson(const Runs& r, const EdgeBenchOptions& o) {
 }
 
 // Every frame of the approach rendered once (8-bit grey), with its ground truth.
-Frames RenderFrames(const scenarios::OpenLoopWorld& world, const scenarios::OpenLoopConfig& config,
+Frames RenderFrames(const scenarios::RendezvousWorld& world, const scenarios::ApproachPath& path,
                     const EdgeBenchOptions& o) {
   Frames rendered;
   sim::RenderOutput buffers;
   for (int k = 0;; k += o.stride) {
-    const auto point = scenarios::OpenLoopTrajectory(config, k / config.rate_hz);
+    const auto point = scenarios::ApproachPose(path, k / world.spec().rate_hz);
     if (!point || (o.max_frames > 0 && static_cast<int>(rendered.images.size()) >= o.max_frames)) break;
     world.Render(k, point->cMo, buffers);
     rendered.images.push_back(buffers.image.clone());
@@ -270,9 +270,9 @@ Frames RenderFrames(const scenarios::OpenLoopWorld& world, const scenarios::Open
 
 std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path& out_dir, const EdgeBenchOptions& o) {
   if (o.stride < 1) return std::unexpected(core::Error::BadInput(std::string("stride must be >= 1")));
-  scenarios::OpenLoopConfig config;  // the built-in values are nominal.yaml's
-  config.configuration = "C2";
-  auto world = scenarios::OpenLoopWorld::Create(config);
+  // The fixture's defaults are nominal.yaml's world and approach.
+  const scenarios::ApproachPath path;
+  auto world = scenarios::RendezvousWorld::Create(scenarios::RendezvousWorldSpec{});
   if (!world) return std::unexpected(world.error());
   const auto& levels = world->target().Levels("C2");
 
@@ -286,7 +286,7 @@ std::expected<std::string, core::Error> RunEdgeBench(const std::filesystem::path
     cao.push_back(path.string());
   }
 
-  const Frames rendered = RenderFrames(*world, config, o);
+  const Frames rendered = RenderFrames(*world, path, o);
   if (rendered.images.empty()) return std::unexpected(core::Error::BadInput(std::string("no frames")));
 
   // homing: edges alone with the mesh's visibility, with the .cao's alone (the information

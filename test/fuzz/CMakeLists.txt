@@ -24,10 +24,10 @@ add_link_options(-fsanitize=fuzzer,address,undefined)
 
 file(GLOB CORE_SOURCES ${HOMING_ROOT}/core/src/*.cpp)
 add_library(fuzz_readers STATIC ${CORE_SOURCES} ${HOMING_ROOT}/models/src/line_model.cpp
-            ${HOMING_ROOT}/models/src/cao_io.cpp ${HOMING_ROOT}/scenarios/src/yaml_fields.cpp
-            ${HOMING_ROOT}/scenarios/src/field_ranges.cpp)
+            ${HOMING_ROOT}/models/src/cao_io.cpp ${HOMING_ROOT}/scenarios/config/src/yaml_fields.cpp
+            ${HOMING_ROOT}/scenarios/config/src/field_ranges.cpp)
 target_include_directories(fuzz_readers PUBLIC ${HOMING_ROOT}/core/include ${HOMING_ROOT}/models/include
-                           ${HOMING_ROOT}/scenarios/include)
+                           ${HOMING_ROOT}/scenarios/config/include)
 find_package(OpenCV REQUIRED COMPONENTS core imgproc)
 target_link_libraries(fuzz_readers PUBLIC Eigen3::Eigen opencv_core opencv_imgproc yaml-cpp fmt::fmt pugixml)
 

@@ -9,14 +9,14 @@
 #include <chrono>
 #include <fstream>
 
-#include "../../scenarios/src/image_files.hpp"
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/input_error.hpp"
 #include "homing/models/cao_io.hpp"
+#include "homing/scenarios/image_files.hpp"
 #include "homing/scenarios/scenario_file.hpp"
-#include "homing/scenarios/validate_file.hpp"
 #include "test_dir.hpp"
 #include "text_file.hpp"
+#include "validate_file.hpp"
 
 namespace homing {
 namespace {
@@ -170,7 +170,7 @@ TEST(BadInput, ValidateKnowsEveryInputFile) {
   const std::string src = HOMING_SOURCE_DIR;
   for (const char* f : {"/scenarios/rendezvous/nominal.yaml", "/scenarios/campaigns/nominal_random.yaml",
                         "/scenarios/rendezvous/lab_cahvor.cahvor", "/models/data/mockup_far.cao"}) {
-    const auto what = scenarios::ValidateFile(src + f);
+    const auto what = app::ValidateFile(src + f);
     EXPECT_TRUE(what) << f << ": " << (what ? "" : what.error().front().ToString());
   }
 }

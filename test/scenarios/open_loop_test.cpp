@@ -44,23 +44,23 @@ TEST(OpenLoop, TrajectoryFollowsTheThreePhases) {
   const auto shipped = Shipped("nominal");
   ASSERT_TRUE(shipped);
   const OpenLoopConfig& c = *shipped;
-  const auto start = OpenLoopTrajectory(c, 0.0);
+  const auto start = ApproachPose(c, 0.0);
   ASSERT_TRUE(start);
   EXPECT_NEAR(start->cMo.translation().norm(), 1.56, 1e-12);
   EXPECT_EQ(start->phase, "first_translation");
   // 0.94 m at 0.015 m/s: the fly-around starts at 62.7 s, 0.62 m from the centre.
-  const auto fly = OpenLoopTrajectory(c, 63.0);
+  const auto fly = ApproachPose(c, 63.0);
   ASSERT_TRUE(fly);
   EXPECT_EQ(fly->phase, "fly_around");
   EXPECT_NEAR(fly->cMo.translation().norm(), 0.62, 1e-12);
   const double t_end = (1.56 - 0.62) / 0.015 + 0.62 * 35.0 * M_PI / 180.0 / 0.015 + (0.62 - 0.135) / 0.015;
-  const auto last = OpenLoopTrajectory(c, t_end - 1e-6);
+  const auto last = ApproachPose(c, t_end - 1e-6);
   ASSERT_TRUE(last);
   EXPECT_EQ(last->phase, "final_translation");
   EXPECT_NEAR(last->cMo.translation().norm(), 0.135, 1e-6);
   // On the docking axis at the end: the camera looks straight down -z of the mock-up.
   EXPECT_NEAR((last->cMo.rotation().transpose() * core::Vec3::UnitZ()).z(), -1.0, 1e-9);
-  EXPECT_FALSE(OpenLoopTrajectory(c, t_end + 1.0));
+  EXPECT_FALSE(ApproachPose(c, t_end + 1.0));
 }
 
 // The targets, half the seed's errors: x, y < 0.04 %, z < 0.25 % of the distance,
@@ -109,7 +109,7 @@ TEST(OpenLoop, StartsTwoPercentAndThreeDegreesOffConvergeWithinFifteenFrames) {
   EXPECT_EQ(j["initial_error_monte_carlo"]["converged"], 24);
   // Draw 0 is the run's own start, and the starts really were off by the exact error.
   EXPECT_EQ(run->frames.front().tracked, run->monte_carlo->starts.front().last.tracked);
-  const core::SE3 truth = OpenLoopTrajectory(c, 0.0)->cMo;
+  const core::SE3 truth = ApproachPose(c, 0.0)->cMo;
   for (std::uint64_t draw : {0u, 5u}) {
     const core::SE3 start = core::PerturbPose(truth, c.initial_error, draw);
     EXPECT_NEAR((start.translation() - truth.translation()).norm(), 0.02 * 0.70, 1e-9);
@@ -177,7 +177,7 @@ TEST(OpenLoop, RealisticCameraErrorIsTheCalibrationsBiasWithinTheNominalAccuracy
   c.max_frames = 30;
   const auto run = RunOpenLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
-  const auto world = OpenLoopWorld::Create(c);
+  const auto world = MakeOpenLoopWorld(c);
   ASSERT_TRUE(world);
   const double fx = world->camera().As<core::PinholeCamera>()->fx;
   const double bias_x_pct = -100.0 * c.imperfect_camera.calibration.principal_point_px.x() / fx;
@@ -297,7 +297,7 @@ TEST(OpenLoop, ShortNominalThroughACahvorCameraMeetsTheSameTargets) {
   OpenLoopConfig c = *shipped;
   c.start_distance_m = 0.70;
   c.max_frames = 45;
-  const auto world = OpenLoopWorld::Create(c);
+  const auto world = MakeOpenLoopWorld(c);
   ASSERT_TRUE(world) << world.error().ToString();
   ASSERT_NE(world->camera().As<core::CahvorCamera>(), nullptr);
   // The corner ray of the ideal pinhole lands well inside the corner through this lens.

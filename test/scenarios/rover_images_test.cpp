@@ -17,11 +17,11 @@
 #include "homing/core/camera_io.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/scenarios/rover_images.hpp"
-#include "homing/scenarios/run_report.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/vo_images.hpp"
 #include "homing/sim/renderer.hpp"
 #include "homing/sim/rover_world.hpp"
+#include "run_report.hpp"
 #include "scenario_config.hpp"
 #include "test_dir.hpp"
 
@@ -32,8 +32,8 @@ namespace {
 void ExpectKeyNumbers(const std::filesystem::path& summary_file) {
   std::ifstream in(summary_file);
   const auto summary = nlohmann::json::parse(in);
-  for (const auto& missing : MissingKeyNumbers(summary)) ADD_FAILURE() << summary["kind"] << ": no " << missing;
-  EXPECT_GE(KeyNumbers(summary).size(), 1u);
+  for (const auto& missing : app::MissingKeyNumbers(summary)) ADD_FAILURE() << summary["kind"] << ": no " << missing;
+  EXPECT_GE(app::KeyNumbers(summary).size(), 1u);
 }
 
 using core::SE3;

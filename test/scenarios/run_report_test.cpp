@@ -19,8 +19,8 @@
 #include <thread>
 
 #include "homing/scenarios/run_progress.hpp"
-#include "homing/scenarios/run_report.hpp"
 #include "homing/scenarios/scenario_file.hpp"
+#include "run_report.hpp"
 #include "test_dir.hpp"
 #include "text_file.hpp"
 
@@ -273,8 +273,8 @@ TEST(RunReport, KeyNumbersResolveInRealSummaries) {
     ASSERT_TRUE(std::filesystem::exists(out / "summary.json")) << kind << ": " << Slurp(dir / (kind + ".log"));
     const auto summary = nlohmann::json::parse(Slurp(out / "summary.json"));
     EXPECT_EQ(summary["kind"], kind);
-    for (const auto& missing : hs::MissingKeyNumbers(summary)) ADD_FAILURE() << kind << ": no " << missing;
-    EXPECT_GE(hs::KeyNumbers(summary).size(), 2u) << kind;
+    for (const auto& missing : homing::app::MissingKeyNumbers(summary)) ADD_FAILURE() << kind << ": no " << missing;
+    EXPECT_GE(homing::app::KeyNumbers(summary).size(), 2u) << kind;
   }
 }
 

@@ -156,7 +156,7 @@ TEST(Target, MockupFromItsMeshAloneIsTrackedWithinTheC2TargetsFarAndNear) {
   ASSERT_TRUE(c.target.models.front().cao.empty());
   ASSERT_EQ(c.start_distance_m, 1.56);
   c.max_frames = 45;
-  auto world = OpenLoopWorld::Create(c);
+  auto world = MakeOpenLoopWorld(c);
   ASSERT_TRUE(world) << world.error().ToString();
   const auto& far = world->target().Levels("C2").front().model;
   EXPECT_GT(far.lines.size(), 20u);

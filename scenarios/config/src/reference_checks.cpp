@@ -1,0 +1,59 @@
+#include "homing/scenarios/reference_checks.hpp"
+
+#include <fmt/format.h>
+
+#include "homing/core/camera_io.hpp"
+#include "homing/models/cao_io.hpp"
+#include "homing/models/mesh_io.hpp"
+#include "homing/scenarios/image_files.hpp"
+
+namespace homing::scenarios {
+
+// An error at the scenario's field (its line), the referenced file's problem as the message.
+void AtField(const YamlFields& root, const std::string& field, const std::string& message, InputErrors& out) {
+  out.push_back(root.ValidationError(field + " " + message));
+}
+
+void CheckBands(const std::vector<ModelBand>& bands, InputErrors& out) {
+  for (const ModelBand& band : bands) {
+    if (band.cao.empty()) continue;                                        // derived from the mesh
+    if (auto m = models::ReadCao(band.cao); !m) out.push_back(m.error());  // at the .cao's own line
+  }
+}
+
+void CheckTarget(const YamlFields& root, const TargetSpec& t, InputErrors& out) {
+  if (t.builtin()) return;
+  if (auto m = models::LoadMesh(t.mesh, {t.scale}); !m) {
+    core::InputError e = m.error();
+    if (e.line == 0) e = root.ValidationError("target.mesh " + e.ToString());
+    out.push_back(e);
+  }
+  CheckBands(t.models, out);
+}
+
+std::optional<core::Camera> CheckCamera(const YamlFields& root, const std::string& field,
+                                        const std::filesystem::path& file, InputErrors& out) {
+  auto camera = core::ReadCamera(file);
+  if (camera) return *camera;
+  core::InputError e = camera.error();
+  if (e.line == 0) e = root.ValidationError(field + " " + e.ToString());
+  out.push_back(e);
+  return std::nullopt;
+}
+
+void CheckImages(const YamlFields& root, const std::string& field, const std::vector<std::filesystem::path>& files,
+                 const std::optional<core::Camera>& camera, InputErrors& out) {
+  int bad = 0;
+  for (const auto& f : files) {
+    auto image = ReadImage(f);
+    std::string problem = image ? "" : image.error();
+    if (image && camera && (image->cols != camera->width_px() || image->rows != camera->height_px()))
+      problem = fmt::format("{}: {}x{} px, but the camera is {}x{}", f.string(), image->cols, image->rows,
+                            camera->width_px(), camera->height_px());
+    if (problem.empty()) continue;
+    if (++bad <= 5) AtField(root, field, problem, out);  // the first five; the count says the rest
+  }
+  if (bad > 5) AtField(root, field, fmt::format("{} images in all are unreadable or of the wrong size", bad), out);
+}
+
+}  // namespace homing::scenarios

@@ -1,0 +1,56 @@
+#pragma once
+// A user's stereo sequence as the rover kinds read it (`kind: rover_images`, `kind:
+// vo_images`): left and right images (printf patterns or folders, any bit depth: 8- or
+// 16-bit, float; colour turned grey), a stereo calibration (two JPL CAHV/CAHVOR files in
+// the rover frame, or two pinhole files of any format homing reads with the right
+// camera's pose from OpenCV's stereo convention p_right = R p_left + T, the left camera
+// mounted level at a height), and optional odometry (the rover's pose change from each
+// pair to the next: dx_m,dy_m,dz_m,droll_deg,dpitch_deg,dyaw_deg).
+#include <expected>
+#include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include <opencv2/core.hpp>
+
+#include "homing/core/cahv_camera.hpp"
+#include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
+#include "homing/core/se3.hpp"
+#include "homing/scenarios/yaml_fields.hpp"
+
+namespace homing::scenarios {
+
+struct StereoSequenceSpec {
+  std::string left, right;  // printf patterns (left/%04d.png) or folders (their images in name order)
+  int first_pair = 0;       // the first index of a pattern
+  int max_pairs = 100000;
+  std::filesystem::path left_camera, right_camera;
+  // For pinhole files: the right camera from the left (OpenCV's stereoCalibrate R, T:
+  // p_right = R p_left + T) and the left camera's mount (level, facing the rover's x).
+  core::Mat3 right_R = core::Mat3::Identity();
+  core::Vec3 right_T_m = core::Vec3(-0.2, 0.0, 0.0);
+  double mount_height_m = 1.5, mount_tilt_deg = 0.0;
+  std::filesystem::path odometry;  // optional CSV, one row per step (pairs - 1)
+};
+
+struct StereoSequence {
+  std::vector<std::filesystem::path> left, right;
+  std::vector<core::SE3> sMr;          // the rover at each pair by the odometry (identity without it)
+  core::CahvorCamera left_r, right_r;  // in the rover frame
+  bool odometry = false;
+};
+
+// Lists the images and reads the calibration and odometry; every problem an exit-3 error
+// naming the file (and line).
+std::expected<StereoSequence, core::Error> OpenStereoSequence(const StereoSequenceSpec& spec);
+// Pair k, grey CV_32F in [0, 1] of its type's range; the calibration's size is required.
+std::expected<std::pair<cv::Mat, cv::Mat>, core::Error> ReadStereoPair(const StereoSequence& s, std::size_t k);
+// A CAHVOR model moved by sMr: its vectors rotated, its centre moved (seed 001 4.3).
+core::CahvorCamera PlaceCahvor(const core::SE3& sMr, core::CahvorCamera m);
+// Kind::check_files of the stereo-pair kinds: the calibration opens and every pair reads
+// at its size (the first five problems, then a count), at the scenario's `left` field.
+std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, const StereoSequenceSpec& spec);
+
+}  // namespace homing::scenarios

@@ -1,0 +1,23 @@
+#include <fmt/format.h>
+
+#include "homing/scenarios/reference_checks.hpp"
+#include "homing/scenarios/stereo_sequence.hpp"
+
+namespace homing::scenarios {
+
+std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, const StereoSequenceSpec& spec) {
+  InputErrors out;
+  auto s = OpenStereoSequence(spec);
+  if (!s) {
+    AtField(root, "left", s.error().ToString(), out);
+    return out;
+  }
+  int bad = 0;
+  for (std::size_t k = 0; k < s->left.size(); ++k) {
+    if (auto pair = ReadStereoPair(*s, k); !pair && ++bad <= 5) AtField(root, "left", pair.error().ToString(), out);
+  }
+  if (bad > 5) AtField(root, "left", fmt::format("{} pairs in all are unreadable or of the wrong size", bad), out);
+  return out;
+}
+
+}  // namespace homing::scenarios

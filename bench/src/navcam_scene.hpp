@@ -1,6 +1,6 @@
 #pragma once
 // The rover scene the rover benchmarks share (private to bench/): the Mars yard with its
-// large rock (the campaigns' default terrain) and a navcam (1024x768, f = 6 mm, 4.65 um).
+// large rock (the rover kinds' default terrain) and a navcam (1024x768, f = 6 mm, 4.65 um).
 #include <expected>
 
 #include "homing/core/error.hpp"

@@ -23,7 +23,7 @@ namespace {
 using core::Vec2;
 namespace tt = tracker::target;
 
-// The drives: the nn_tracker campaign's scene (scenarios/rover/nn_tracker.yaml), run 0 of
+// The drives: the nn_tracker scenario's scene (scenarios/rover/nn_tracker.yaml), run 0 of
 // each surface, steered by HVMean.
 scenarios::NnDriveConfig DriveConfig() {
   scenarios::NnDriveConfig c;

@@ -9,8 +9,8 @@ namespace {
 
 constexpr double kUnitTolerance = 1e-6;
 
-std::expected<void, std::string> CheckVector(const char* name, const Vec3& v) {
-  if (!v.allFinite()) return std::unexpected(fmt::format("{} has a non-finite component", name));
+std::expected<void, InputError> CheckVector(const char* name, const Vec3& v) {
+  if (!v.allFinite()) return std::unexpected(FieldError(name, "has a non-finite component"));
   return {};
 }
 
@@ -53,18 +53,19 @@ std::expected<double, ProjectionError> SolveRadial(const Vec3& R, double target)
 
 }  // namespace
 
-std::expected<void, std::string> CahvCamera::Validate() const {
+std::expected<void, core::InputError> CahvCamera::Validate() const {
   if (width_px < 0 || height_px < 0) {
-    return std::unexpected(fmt::format("image size must not be negative (got {}x{})", width_px, height_px));
+    return std::unexpected(
+        core::FieldError("image", fmt::format("size must not be negative (got {}x{})", width_px, height_px)));
   }
   for (auto [name, v] : {std::pair{"C", C}, {"A", A}, {"H", H}, {"V", V}}) {
     if (auto ok = CheckVector(name, v); !ok) return ok;
   }
   if (std::abs(A.norm() - 1.0) > kUnitTolerance) {
-    return std::unexpected(fmt::format("A must be a unit vector (|A| = {:.9g})", A.norm()));
+    return std::unexpected(core::FieldError("A", fmt::format("must be a unit vector (|A| = {:.9g})", A.norm())));
   }
-  if (!(Hs() > 0.0)) return std::unexpected(std::string("H is parallel to A (hs = 0)"));
-  if (!(Vs() > 0.0)) return std::unexpected(std::string("V is parallel to A (vs = 0)"));
+  if (!(Hs() > 0.0)) return std::unexpected(core::FieldError("H", "is parallel to A (hs = 0)"));
+  if (!(Vs() > 0.0)) return std::unexpected(core::FieldError("V", "is parallel to A (vs = 0)"));
   return {};
 }
 
@@ -79,14 +80,14 @@ std::expected<Ray, ProjectionError> CahvCamera::Unproject(const Vec2& pixel) con
   return Ray{C, *d};
 }
 
-std::expected<void, std::string> CahvorCamera::Validate() const {
+std::expected<void, core::InputError> CahvorCamera::Validate() const {
   if (auto ok = cahv.Validate(); !ok) return ok;
   if (auto ok = CheckVector("O", O); !ok) return ok;
   if (auto ok = CheckVector("R", R); !ok) return ok;
   if (std::abs(O.norm() - 1.0) > kUnitTolerance) {
-    return std::unexpected(fmt::format("O must be a unit vector (|O| = {:.9g})", O.norm()));
+    return std::unexpected(core::FieldError("O", fmt::format("must be a unit vector (|O| = {:.9g})", O.norm())));
   }
-  if (O.dot(cahv.A) <= 0.0) return std::unexpected(std::string("O points away from A"));
+  if (O.dot(cahv.A) <= 0.0) return std::unexpected(core::FieldError("O", "points away from A"));
   return {};
 }
 
@@ -146,10 +147,10 @@ std::expected<double, std::string> CahvoreLinearity(int model_type, double param
   }
 }
 
-std::expected<void, std::string> CahvoreCamera::Validate() const {
+std::expected<void, core::InputError> CahvoreCamera::Validate() const {
   if (auto ok = cahvor.Validate(); !ok) return ok;
   if (auto ok = CheckVector("E", E); !ok) return ok;
-  if (!std::isfinite(linearity)) return std::unexpected(std::string("linearity is not finite"));
+  if (!std::isfinite(linearity)) return std::unexpected(core::FieldError("linearity", "is not finite"));
   return {};
 }
 

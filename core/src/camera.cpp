@@ -34,7 +34,7 @@ std::pair<int, int> Camera::SizePx() const {
       model_);
 }
 
-std::expected<void, std::string> Camera::Validate() const {
+std::expected<void, core::InputError> Camera::Validate() const {
   return std::visit([](const auto& m) { return m.Validate(); }, model_);
 }
 

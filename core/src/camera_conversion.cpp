@@ -6,7 +6,7 @@
 namespace homing::core {
 
 std::expected<CahvCamera, std::string> PinholeToCahv(const PinholeCamera& camera, const SE3& wMc) {
-  if (auto ok = camera.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = camera.Validate(); !ok) return std::unexpected(ok.error().ToString());
   if (!camera.distortion.IsZero()) {
     return std::unexpected(std::string("pinhole camera has distortion; CAHV cannot hold it (use CAHVOR)"));
   }
@@ -36,7 +36,7 @@ std::expected<CahvorCamera, std::string> PinholeToCahvor(const PinholeCamera& ca
 }
 
 std::expected<PinholeFromCahv, std::string> CahvToPinhole(const CahvCamera& cahv, double max_skew_rad) {
-  if (auto ok = cahv.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = cahv.Validate(); !ok) return std::unexpected(ok.error().ToString());
   const Vec3 h = cahv.HorizontalAxis();
   const Vec3 v = cahv.VerticalAxis();
   const double skew = std::asin(std::clamp(h.dot(v), -1.0, 1.0));

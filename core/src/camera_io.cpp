@@ -141,7 +141,7 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibrationNodes(const std::f
           path, 0, tag, fmt::format("{} is not a whole number in [0, {}] px", v, camera_text::kMaxImageSidePx)));
     *side = static_cast<int>(v);
   }
-  if (auto ok = cam.Validate(); !ok) return std::unexpected(FileError(path, 0, "", ok.error()));
+  if (auto ok = cam.Validate(); !ok) return std::unexpected(FileError(path, 0, ok.error().field, ok.error().message));
   return cam;
 }
 
@@ -161,7 +161,7 @@ std::expected<PinholeCamera, InputError> ReadOpenCvCalibration(const std::filesy
 
 std::expected<void, std::string> WriteOpenCvCalibration(const std::filesystem::path& path,
                                                         const PinholeCamera& camera) {
-  if (auto ok = camera.Validate(); !ok) return ok;
+  if (auto ok = camera.Validate(); !ok) return std::unexpected(ok.error().ToString());
   try {
     cv::FileStorage fs(path.extension() == ".xml" ? ".xml" : ".yml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
     fs << "image_width" << camera.width_px << "image_height" << camera.height_px;
@@ -261,7 +261,8 @@ std::expected<PinholeCamera, InputError> ReadVispCameraXml(const std::filesystem
     cam.distortion.k1 = *kud;
   }
   if (auto ok = cam.Validate(); !ok)
-    return std::unexpected(FileError(path, LineOf(*text, chosen->offset_debug()), "", ok.error()));
+    return std::unexpected(
+        FileError(path, LineOf(*text, chosen->offset_debug()), ok.error().field, ok.error().message));
   return cam;
 }
 
@@ -287,7 +288,7 @@ double FitVispKdu(const PinholeCamera& camera) {
 
 std::expected<void, std::string> WriteVispCameraXml(const std::filesystem::path& path, const PinholeCamera& camera,
                                                     const std::string& camera_name) {
-  if (auto ok = camera.Validate(); !ok) return ok;
+  if (auto ok = camera.Validate(); !ok) return std::unexpected(ok.error().ToString());
   const Distortion& d = camera.distortion;
   if (d.k2 != 0 || d.p1 != 0 || d.p2 != 0 || d.k3 != 0 || d.k4 != 0 || d.k5 != 0 || d.k6 != 0) {
     return std::unexpected(

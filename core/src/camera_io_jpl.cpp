@@ -83,7 +83,8 @@ std::expected<CahvCamera, InputError> JplCahv(JplValues& values, const std::file
     cahv.width_px = static_cast<int>(d[0]);
     cahv.height_px = static_cast<int>(d[1]);
   }
-  if (auto ok = cahv.Validate(); !ok) return std::unexpected(FileError(name, values["A"].second, "", ok.error()));
+  if (auto ok = cahv.Validate(); !ok)
+    return std::unexpected(FileError(name, values["A"].second, ok.error().field, ok.error().message));
   return cahv;
 }
 
@@ -140,7 +141,8 @@ std::expected<CahvModel, InputError> ParseJplCameraModel(std::string_view text, 
     if (*has_e) return std::unexpected(FileError(name, values["E"].second, "E", "CAHVORE needs O and R too"));
     return CahvModel{*cahv};
   }
-  if (auto ok = cahvor.Validate(); !ok) return std::unexpected(FileError(name, values["O"].second, "", ok.error()));
+  if (auto ok = cahvor.Validate(); !ok)
+    return std::unexpected(FileError(name, values["O"].second, ok.error().field, ok.error().message));
   if (!*has_e) return CahvModel{cahvor};
   auto lin = JplLinearity(values, name);
   if (!lin) return std::unexpected(lin.error());

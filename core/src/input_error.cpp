@@ -6,6 +6,7 @@
 namespace homing::core {
 
 std::string InputError::ToString() const {
+  if (file.empty() && line == 0) return field.empty() ? message : field + ": " + message;  // not placed yet
   std::string out = file.empty() ? std::string("<input>") : file.string();
   if (line > 0) {
     out += fmt::format(":{}", line);
@@ -15,6 +16,13 @@ std::string InputError::ToString() const {
   if (!field.empty()) out += field + ": ";
   out += message;
   return out;
+}
+
+InputError Within(std::string_view parent, InputError error) {
+  std::string field(parent);
+  if (!error.field.empty()) field += (error.field.front() == '[' ? "" : ".") + error.field;
+  error.field = std::move(field);
+  return error;
 }
 
 std::string ShownInput(std::string_view text, std::size_t max_chars) {

@@ -12,20 +12,22 @@ bool Distortion::IsZero() const {
   return true;
 }
 
-std::expected<void, std::string> PinholeCamera::Validate() const {
-  if (width_px <= 0) return std::unexpected(fmt::format("width_px must be positive (got {})", width_px));
-  if (height_px <= 0) return std::unexpected(fmt::format("height_px must be positive (got {})", height_px));
+std::expected<void, core::InputError> PinholeCamera::Validate() const {
+  if (width_px <= 0)
+    return std::unexpected(core::FieldError("width_px", fmt::format("must be positive (got {})", width_px)));
+  if (height_px <= 0)
+    return std::unexpected(core::FieldError("height_px", fmt::format("must be positive (got {})", height_px)));
   if (!(std::isfinite(fx) && fx > 0))
-    return std::unexpected(fmt::format("fx must be positive and finite (got {})", fx));
+    return std::unexpected(core::FieldError("fx", fmt::format("must be positive and finite (got {})", fx)));
   if (!(std::isfinite(fy) && fy > 0))
-    return std::unexpected(fmt::format("fy must be positive and finite (got {})", fy));
-  if (!std::isfinite(cx)) return std::unexpected(fmt::format("cx must be finite (got {})", cx));
-  if (!std::isfinite(cy)) return std::unexpected(fmt::format("cy must be finite (got {})", cy));
+    return std::unexpected(core::FieldError("fy", fmt::format("must be positive and finite (got {})", fy)));
+  if (!std::isfinite(cx)) return std::unexpected(core::FieldError("cx", fmt::format("must be finite (got {})", cx)));
+  if (!std::isfinite(cy)) return std::unexpected(core::FieldError("cy", fmt::format("must be finite (got {})", cy)));
   const char* names[] = {"k1", "k2", "p1", "p2", "k3", "k4", "k5", "k6"};
   const auto d = distortion.ToArray();
   for (int i = 0; i < 8; ++i) {
     if (!std::isfinite(d[i]))
-      return std::unexpected(fmt::format("distortion {} must be finite (got {})", names[i], d[i]));
+      return std::unexpected(core::FieldError("distortion", fmt::format("{} must be finite (got {})", names[i], d[i])));
   }
   return {};
 }

@@ -32,11 +32,12 @@ Vec3 UniformDirection(std::uint64_t& state) {
 
 }  // namespace
 
-std::expected<void, std::string> InitialPoseError::Validate() const {
+std::expected<void, core::InputError> InitialPoseError::Validate() const {
   if (!(translation_pct >= 0.0 && translation_pct <= 100.0))
-    return std::unexpected(fmt::format("translation_pct must be in [0, 100] (got {})", translation_pct));
+    return std::unexpected(
+        core::FieldError("translation_pct", fmt::format("must be in [0, 100] (got {})", translation_pct)));
   if (!(rotation_deg >= 0.0 && rotation_deg <= 180.0))
-    return std::unexpected(fmt::format("rotation_deg must be in [0, 180] (got {})", rotation_deg));
+    return std::unexpected(core::FieldError("rotation_deg", fmt::format("must be in [0, 180] (got {})", rotation_deg)));
   return {};
 }
 
@@ -48,11 +49,11 @@ SE3 PerturbPose(const SE3& cMo, const InitialPoseError& error, std::uint64_t dra
   return SE3(R, t);
 }
 
-std::expected<void, std::string> CoarsePrior::Validate() const {
+std::expected<void, core::InputError> CoarsePrior::Validate() const {
   if (!(range_pct >= 0.0 && range_pct < 100.0))
-    return std::unexpected(fmt::format("range_pct must be in [0, 100) (got {})", range_pct));
+    return std::unexpected(core::FieldError("range_pct", fmt::format("must be in [0, 100) (got {})", range_pct)));
   if (!(attitude_deg >= 0.0 && attitude_deg <= 180.0))
-    return std::unexpected(fmt::format("attitude_deg must be in [0, 180] (got {})", attitude_deg));
+    return std::unexpected(core::FieldError("attitude_deg", fmt::format("must be in [0, 180] (got {})", attitude_deg)));
   return {};
 }
 

@@ -7,12 +7,13 @@
 
 namespace homing::core {
 
-std::expected<void, std::string> MEstimatorParams::Validate() const {
+std::expected<void, core::InputError> MEstimatorParams::Validate() const {
   for (auto [name, v] : {std::pair{"tukey_c", tukey_c}, {"huber_c", huber_c}, {"cauchy_c", cauchy_c}}) {
-    if (!(std::isfinite(v) && v > 0)) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
+    if (!(std::isfinite(v) && v > 0))
+      return std::unexpected(core::FieldError(name, fmt::format("must be positive (got {})", v)));
   }
   if (!(std::isfinite(scale_floor) && scale_floor > 0)) {
-    return std::unexpected(fmt::format("scale_floor must be positive (got {})", scale_floor));
+    return std::unexpected(core::FieldError("scale_floor", fmt::format("must be positive (got {})", scale_floor)));
   }
   return {};
 }

@@ -23,17 +23,18 @@ std::string_view ToString(StepLimit limit) {
   return "unknown";
 }
 
-std::expected<void, std::string> StepPolicy::Validate() const {
+std::expected<void, core::InputError> StepPolicy::Validate() const {
   if (!(tracker_fraction_of_distance > 0.0 && tracker_fraction_of_distance < 1.0)) {
-    return std::unexpected(
-        fmt::format("tracker_fraction_of_distance must be in (0, 1) (got {})", tracker_fraction_of_distance));
+    return std::unexpected(core::FieldError("tracker_fraction_of_distance",
+                                            fmt::format("must be in (0, 1) (got {})", tracker_fraction_of_distance)));
   }
   if (!(navigator_max_step_m > 0.0)) {
-    return std::unexpected(fmt::format("navigator_max_step_m must be positive (got {})", navigator_max_step_m));
+    return std::unexpected(
+        core::FieldError("navigator_max_step_m", fmt::format("must be positive (got {})", navigator_max_step_m)));
   }
   if (!(pose_estimator_max_step_m > 0.0)) {
-    return std::unexpected(
-        fmt::format("pose_estimator_max_step_m must be positive (got {})", pose_estimator_max_step_m));
+    return std::unexpected(core::FieldError("pose_estimator_max_step_m",
+                                            fmt::format("must be positive (got {})", pose_estimator_max_step_m)));
   }
   return {};
 }
@@ -49,12 +50,12 @@ StepDecision NextStep(const StepPolicy& policy, double distance_to_target_m, dou
 
 double MagnificationAfterStep(double fraction_of_distance) { return 1.0 / (1.0 - fraction_of_distance); }
 
-std::expected<void, std::string> ExitCriterion::Validate() const {
+std::expected<void, core::InputError> ExitCriterion::Validate() const {
   if (!(goal_distance_m >= 0.0 && std::isfinite(goal_distance_m))) {
-    return std::unexpected(fmt::format("goal_distance_m must be >= 0 (got {})", goal_distance_m));
+    return std::unexpected(core::FieldError("goal_distance_m", fmt::format("must be >= 0 (got {})", goal_distance_m)));
   }
   if (!(tolerance_m >= 0.0 && std::isfinite(tolerance_m))) {
-    return std::unexpected(fmt::format("tolerance_m must be >= 0 (got {})", tolerance_m));
+    return std::unexpected(core::FieldError("tolerance_m", fmt::format("must be >= 0 (got {})", tolerance_m)));
   }
   return {};
 }
@@ -110,13 +111,15 @@ StopDecision DecideAtStop(const StopAndTrackParams& params, const TrackerStatus&
   return {std::nullopt, NextStep(params.step, report.distance_to_target_m, params.exit.goal_distance_m)};
 }
 
-std::expected<void, std::string> StopAndTrackParams::Validate() const {
-  if (auto ok = step.Validate(); !ok) return std::unexpected("step: " + ok.error());
-  if (auto ok = exit.Validate(); !ok) return std::unexpected("exit: " + ok.error());
+std::expected<void, core::InputError> StopAndTrackParams::Validate() const {
+  if (auto ok = step.Validate(); !ok) return std::unexpected(core::Within("step", ok.error()));
+  if (auto ok = exit.Validate(); !ok) return std::unexpected(core::Within("exit", ok.error()));
   if (tracker.max_lost_updates < 0) {
-    return std::unexpected(fmt::format("tracker.max_lost_updates must be >= 0 (got {})", tracker.max_lost_updates));
+    return std::unexpected(
+        core::FieldError("tracker.max_lost_updates", fmt::format("must be >= 0 (got {})", tracker.max_lost_updates)));
   }
-  if (max_cycles < 1) return std::unexpected(fmt::format("max_cycles must be >= 1 (got {})", max_cycles));
+  if (max_cycles < 1)
+    return std::unexpected(core::FieldError("max_cycles", fmt::format("must be >= 1 (got {})", max_cycles)));
   return {};
 }
 

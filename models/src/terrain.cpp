@@ -57,16 +57,17 @@ std::string_view ToString(TerrainType type) {
   return "unknown";
 }
 
-std::expected<void, std::string> TerrainParams::Validate() const {
+std::expected<void, core::InputError> TerrainParams::Validate() const {
   if (!(size_m > 1.0 && size_m <= 500.0))
-    return std::unexpected(fmt::format("size_m must be in (1, 500] (got {})", size_m));
+    return std::unexpected(core::FieldError("size_m", fmt::format("must be in (1, 500] (got {})", size_m)));
   if (!(cell_m > 0.005 && size_m / cell_m <= 4000.0)) {
-    return std::unexpected(fmt::format("cell_m must be > 0.005 and give at most 4000 cells a side (got {})", cell_m));
+    return std::unexpected(
+        core::FieldError("cell_m", fmt::format("must be > 0.005 and give at most 4000 cells a side (got {})", cell_m)));
   }
   if (!(slope_deg >= 0.0 && slope_deg < 45.0))
-    return std::unexpected(fmt::format("slope_deg must be in [0, 45) (got {})", slope_deg));
+    return std::unexpected(core::FieldError("slope_deg", fmt::format("must be in [0, 45) (got {})", slope_deg)));
   if (!(undulation_m >= 0.0 && undulation_m < 2.0)) {
-    return std::unexpected(fmt::format("undulation_m must be in [0, 2) (got {})", undulation_m));
+    return std::unexpected(core::FieldError("undulation_m", fmt::format("must be in [0, 2) (got {})", undulation_m)));
   }
   return {};
 }

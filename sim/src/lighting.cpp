@@ -6,21 +6,24 @@
 
 namespace homing::sim {
 
-std::expected<void, std::string> Lighting::Validate() const {
+std::expected<void, core::InputError> Lighting::Validate() const {
   if (!(ambient >= 0.0 && std::isfinite(ambient)))
-    return std::unexpected(fmt::format("ambient must be >= 0 (got {})", ambient));
+    return std::unexpected(core::FieldError("ambient", fmt::format("must be >= 0 (got {})", ambient)));
   for (std::size_t i = 0; i < suns.size(); ++i) {
     if (std::abs(suns[i].direction_w.norm() - 1.0) > 1e-6)
-      return std::unexpected(fmt::format("suns[{}].direction must be a unit vector", i));
-    if (!(suns[i].irradiance >= 0.0)) return std::unexpected(fmt::format("suns[{}].irradiance must be >= 0", i));
+      return std::unexpected(core::FieldError(fmt::format("suns[{}].direction", i), "must be a unit vector"));
+    if (!(suns[i].irradiance >= 0.0))
+      return std::unexpected(core::FieldError(fmt::format("suns[{}].irradiance", i), "must be >= 0"));
   }
   for (std::size_t i = 0; i < spots.size(); ++i) {
     const SpotLight& s = spots[i];
     if (std::abs(s.axis_w.norm() - 1.0) > 1e-6)
-      return std::unexpected(fmt::format("spots[{}].axis must be a unit vector", i));
-    if (!(s.intensity >= 0.0)) return std::unexpected(fmt::format("spots[{}].intensity must be >= 0", i));
+      return std::unexpected(core::FieldError(fmt::format("spots[{}].axis", i), "must be a unit vector"));
+    if (!(s.intensity >= 0.0))
+      return std::unexpected(core::FieldError(fmt::format("spots[{}].intensity", i), "must be >= 0"));
     if (!(s.inner_half_angle_rad >= 0.0 && s.inner_half_angle_rad < s.outer_half_angle_rad)) {
-      return std::unexpected(fmt::format("spots[{}]: need 0 <= inner_half_angle < outer_half_angle", i));
+      return std::unexpected(
+          core::FieldError(fmt::format("spots[{}]", i), "need 0 <= inner_half_angle < outer_half_angle"));
     }
   }
   return {};

@@ -12,25 +12,27 @@ namespace {
 constexpr double kDeg = std::numbers::pi / 180.0;
 }
 
-std::expected<void, std::string> RoverWorldParams::Validate() const {
-  if (auto ok = terrain.Validate(); !ok) return std::unexpected("terrain: " + ok.error());
+std::expected<void, core::InputError> RoverWorldParams::Validate() const {
+  if (auto ok = terrain.Validate(); !ok) return std::unexpected(core::Within("terrain", ok.error()));
   for (std::size_t i = 0; i < rocks.size(); ++i) {
     const auto& r = rocks[i].rock;
     if (!(r.radii_m.minCoeff() > 0.005 && r.radii_m.maxCoeff() < 20.0)) {
-      return std::unexpected(fmt::format("rocks[{}].radii_m must be in (0.005, 20) m", i));
+      return std::unexpected(core::FieldError(fmt::format("rocks[{}].radii_m", i), "must be in (0.005, 20) m"));
     }
     if (!(r.bumpiness >= 0.0 && r.bumpiness < 0.8) || r.subdivisions < 1 || r.subdivisions > 6) {
-      return std::unexpected(fmt::format("rocks[{}]: bumpiness in [0, 0.8), subdivisions in [1, 6]", i));
+      return std::unexpected(
+          core::FieldError(fmt::format("rocks[{}]", i), "bumpiness in [0, 0.8), subdivisions in [1, 6]"));
     }
     if (!(std::abs(rocks[i].x_m) < 0.5 * terrain.size_m && std::abs(rocks[i].y_m) < 0.5 * terrain.size_m)) {
-      return std::unexpected(fmt::format("rocks[{}] lies outside the terrain", i));
+      return std::unexpected(core::FieldError(fmt::format("rocks[{}]", i), "lies outside the terrain"));
     }
   }
   if (!(sun_elevation_deg > 0.0 && sun_elevation_deg <= 90.0)) {
-    return std::unexpected(fmt::format("sun_elevation_deg must be in (0, 90] (got {})", sun_elevation_deg));
+    return std::unexpected(
+        core::FieldError("sun_elevation_deg", fmt::format("must be in (0, 90] (got {})", sun_elevation_deg)));
   }
   if (!(ambient >= 0.0 && ambient < 1.0))
-    return std::unexpected(fmt::format("ambient must be in [0, 1) (got {})", ambient));
+    return std::unexpected(core::FieldError("ambient", fmt::format("must be in [0, 1) (got {})", ambient)));
   return {};
 }
 
@@ -44,7 +46,7 @@ RoverWorld::RoverWorld(RoverWorldParams params, std::unique_ptr<models::RayScene
 }
 
 std::expected<RoverWorld, std::string> RoverWorld::Create(const RoverWorldParams& params) {
-  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error().ToString());
   auto scene = models::RayScene::Create();
   if (!scene) return std::unexpected(scene.error());
   auto holder = std::make_unique<models::RayScene>(std::move(*scene));

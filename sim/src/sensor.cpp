@@ -97,17 +97,19 @@ cv::Mat BlurredIrradiance(const cv::Mat& radiance, const SensorModel& s, double&
 
 }  // namespace
 
-std::expected<void, std::string> SensorModel::Validate() const {
+std::expected<void, core::InputError> SensorModel::Validate() const {
   for (auto [name, v] : {std::pair{"electrons_per_radiance", electrons_per_radiance},
                          {"gain_dn_per_electron", gain_dn_per_electron},
                          {"full_well_electrons", full_well_electrons}}) {
-    if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
+    if (!(v > 0.0 && std::isfinite(v)))
+      return std::unexpected(core::FieldError(name, fmt::format("must be positive (got {})", v)));
   }
   for (auto [name, v] : {std::pair{"read_noise_electrons", read_noise_electrons},
                          {"black_level_dn", black_level_dn},
                          {"defocus_sigma_px", defocus_sigma_px},
                          {"motion_blur_px", motion_blur_px}}) {
-    if (!(v >= 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be >= 0 (got {})", name, v));
+    if (!(v >= 0.0 && std::isfinite(v)))
+      return std::unexpected(core::FieldError(name, fmt::format("must be >= 0 (got {})", v)));
   }
   return {};
 }

@@ -87,10 +87,10 @@ TEST(PinholeCamera, BehindCameraAndNaNAreReportedNotProjected) {
 TEST(PinholeCamera, ValidateNamesTheBadField) {
   PinholeCamera cam;
   cam.fy = -3;
-  EXPECT_NE(cam.Validate().error().find("fy"), std::string::npos);
+  EXPECT_NE(cam.Validate().error().ToString().find("fy"), std::string::npos);
   cam = PinholeCamera{};
   cam.distortion.k2 = std::nan("");
-  EXPECT_NE(cam.Validate().error().find("k2"), std::string::npos);
+  EXPECT_NE(cam.Validate().error().ToString().find("k2"), std::string::npos);
   EXPECT_TRUE(PinholeCamera{}.Validate());
 }
 

@@ -161,10 +161,10 @@ TEST(Irls, ReportedCovarianceMatchesTheMonteCarloSpread) {
 TEST(Irls, ValidateNamesTheBadOption) {
   IrlsOptions o;
   o.max_iterations = 0;
-  EXPECT_NE(o.Validate().error().find("max_iterations"), std::string::npos);
+  EXPECT_NE(o.Validate().error().ToString().find("max_iterations"), std::string::npos);
   o = IrlsOptions{};
   o.estimator.tukey_c = -1;
-  EXPECT_NE(o.Validate().error().find("tukey_c"), std::string::npos);
+  EXPECT_NE(o.Validate().error().ToString().find("tukey_c"), std::string::npos);
 }
 
 }  // namespace

@@ -30,7 +30,7 @@ TEST(StepPolicy, TheSmallestBoundWinsAndTheGoalIsNeverPassed) {
   EXPECT_NEAR(last.step_m, 0.05, 1e-12);
   EXPECT_DOUBLE_EQ(NextStep(p, 1.9, 2.0).step_m, 0.0);
   p.tracker_fraction_of_distance = 1.2;
-  EXPECT_NE(p.Validate().error().find("tracker_fraction_of_distance"), std::string::npos);
+  EXPECT_NE(p.Validate().error().ToString().find("tracker_fraction_of_distance"), std::string::npos);
 }
 
 TEST(TrackerState, LostForAtMostNUpdatesThenFailedUntilCleared) {

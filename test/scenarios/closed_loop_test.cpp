@@ -110,7 +110,7 @@ TEST(ClosedLoop, SeedApproachStartsOnTheSeedsApproachLineWithinReach) {
   const auto run = RunClosedLoop(c);
   ASSERT_TRUE(run) << run.error().ToString();
   ASSERT_GE(run->frames.size(), 45u);
-  const core::SE3 oMc = run->frames.front().record.cMo_true->Inverse();
+  const core::SE3 oMc = run->frames.front().record.truth->pose.Inverse();
   EXPECT_NEAR(oMc.translation().norm(), 1.56, 0.01);
   EXPECT_NEAR(std::atan2(oMc.translation().x(), oMc.translation().z()) * 180 / M_PI, 35.0, 0.5);
   for (const auto& f : run->frames) ASSERT_TRUE(f.record.tracked) << f.record.t_s;

@@ -348,7 +348,7 @@ TEST(OpenLoop, BadConfigurationsAreRejected) {
   EXPECT_FALSE(RunOpenLoop(c));
   c = ShortNominal();
   c.final_distance_m = 0.01;  // inside the bus
-  EXPECT_NE(c.Validate().error().find("final_distance_m"), std::string::npos);
+  EXPECT_NE(c.Validate().error().ToString().find("final_distance_m"), std::string::npos);
 }
 
 }  // namespace

@@ -9,7 +9,9 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "homing/scenarios/navcam_rig.hpp"
 #include "homing/scenarios/rover.hpp"
+#include "homing/scenarios/rover_data_set.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "scenario_config.hpp"
 #include "test_dir.hpp"
@@ -68,6 +70,34 @@ TEST(Rover, FlownTrackerFollowsEveryTargetWithinOneCentimetre) {
 // Seed 001 5.2 in short: a crab arc of 20 deg at 5 m in 10 deg steps, facing the rock;
 // four face targets and one on the occluding boundary, flown and flown_affine; CSRT as the
 // peer on the same images.
+// The traverse runs on the one loop: one record per stop, the rock's frame in the rover's
+// against the truth. The first stop's estimate is exact; with slip and no heading error on
+// level ground the attitude stays exact, so the record's position error is the rover's
+// odometry error (an independent sum of the same traverse).
+TEST(Rover, TheTraverseRecordsThePoseEstimateAtEveryStop) {
+  RoverConfig c = ShortStraight();
+  c.slip_mean = 0.2, c.slip_sigma = 0.0, c.heading_sigma_deg = 0.0;
+  auto world = sim::RoverWorld::Create(c.world);
+  ASSERT_TRUE(world.has_value());
+  const NavcamRig rig(c.navcam);
+  auto data = CollectDataSet(c, *world, rig);
+  ASSERT_TRUE(data.has_value()) << data.error().message();
+  ASSERT_GE(data->stops.size(), 3u);
+  ASSERT_EQ(data->traverse.size(), data->stops.size());
+  for (const FrameRecord& f : data->traverse) {
+    ASSERT_TRUE(f.truth.has_value());
+    EXPECT_EQ(f.state, FrameState::kNormal);
+    EXPECT_TRUE(f.estimate.oriented());
+  }
+  const FrameRecord& first = data->traverse.front();
+  EXPECT_LT((first.estimate.position() - first.truth->position()).norm(), 1e-9);
+  const FrameRecord& last = data->traverse.back();
+  const core::Vec3 err_pct(last.err_pct[0], last.err_pct[1], last.err_pct[2]);
+  EXPECT_GT(data->odometry_error_m, 0.05);  // 20 % slip over metres
+  EXPECT_NEAR(err_pct.norm() * last.distance_m / 100.0, data->odometry_error_m, 1e-3 * data->odometry_error_m);
+  EXPECT_NEAR(last.distance_m, (last.truth->position()).norm(), 1e-12);
+}
+
 TEST(Rover, CrabArcKeepsFaceTargetsAndFlagsTheBoundaryOne) {
   RoverConfig c = ShortStraight();
   c.motion = RoverMotion::kCrab;

@@ -197,7 +197,7 @@ TEST(Target, BadTargetFieldsAreRejectedAtTheirLine) {
     int line;
   } cases[] = {
       {"  mesh: nowhere.obj\n", "target.mesh", 3},
-      {"  mesh: " + relay + "\n", "target", 2},  // no .cao bands
+      {"  mesh: " + relay + "\n", "target.models", 2},  // no .cao bands: at the block that lacks them
       {"  mesh: " + relay + "\n  materials: {solar_cell: glossy}\n", "target.materials.solar_cell", 4},
       {"  mesh: " + relay + "\n  docking_axis: [0, 0, 0]\n", "target.docking_axis", 4},
       {"  models:\n    - {cao: " + kSource + "/models/data/relay_far.cao}\n", "target", 2},  // bands without a mesh

@@ -64,7 +64,7 @@ TEST(Sensor, FramesDifferSeedsRepeat) {
   s.frame_index = 1;
   EXPECT_GT(cv::norm(a, ApplySensor(flat, s), cv::NORM_L1), 0.0);
   s.read_noise_electrons = -1;
-  EXPECT_NE(s.Validate().error().find("read_noise_electrons"), std::string::npos);
+  EXPECT_NE(s.Validate().error().ToString().find("read_noise_electrons"), std::string::npos);
 }
 
 TEST(Sensor, BlurSpreadsAPointAndKeepsItsFlux) {

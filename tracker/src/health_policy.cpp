@@ -4,11 +4,11 @@
 
 namespace homing::tracker {
 
-std::expected<void, std::string> HealthPolicy::Validate() const {
-  if (!(max_residual_px > 0.0)) return std::unexpected(std::string("max_residual_px must be > 0"));
-  if (min_residuals < 6) return std::unexpected(std::string("min_residuals must be >= 6"));
+std::expected<void, core::InputError> HealthPolicy::Validate() const {
+  if (!(max_residual_px > 0.0)) return std::unexpected(core::FieldError("max_residual_px", "must be > 0"));
+  if (min_residuals < 6) return std::unexpected(core::FieldError("min_residuals", "must be >= 6"));
   if (!(confident_sigmas >= 0.0 && confident_position_pct > 0.0 && confident_rotation_deg > 0.0))
-    return std::unexpected(std::string("confident_sigmas must be >= 0, the bound's percent and degrees > 0"));
+    return std::unexpected(core::FieldError("confident_sigmas", "must be >= 0, the bound's percent and degrees > 0"));
   return {};
 }
 

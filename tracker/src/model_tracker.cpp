@@ -12,30 +12,35 @@
 
 namespace homing::tracker {
 
-std::expected<void, std::string> ModelTrackerConfig::Validate() const {
-  if (levels.empty()) return std::unexpected(std::string("levels: at least one line model is needed"));
+std::expected<void, core::InputError> ModelTrackerConfig::Validate() const {
+  if (levels.empty()) return std::unexpected(core::FieldError("levels", "at least one line model is needed"));
   for (std::size_t i = 0; i < levels.size(); ++i) {
     if (auto ok = levels[i].params.Validate(); !ok)
-      return std::unexpected(fmt::format("levels[{}]: {}", i, ok.error()));
+      return std::unexpected(core::Within(fmt::format("levels[{}]", i), ok.error()));
     if (!(levels[i].min_distance_m < levels[i].max_distance_m))
-      return std::unexpected(fmt::format("levels[{}]: min_distance_m must be below max_distance_m", i));
-    if (levels[i].model.points.empty()) return std::unexpected(fmt::format("levels[{}]: the line model is empty", i));
-    if (levels[i].modalities.empty())
       return std::unexpected(
-          fmt::format("levels[{}]: modalities: at least one ({})", i, ModalityRegistry::Global().NameList()));
+          core::FieldError(fmt::format("levels[{}].min_distance_m", i), "must be below max_distance_m"));
+    if (levels[i].model.points.empty())
+      return std::unexpected(core::FieldError(fmt::format("levels[{}]", i), "the line model is empty"));
+    if (levels[i].modalities.empty())
+      return std::unexpected(core::FieldError(fmt::format("levels[{}].modalities", i),
+                                              fmt::format("at least one ({})", ModalityRegistry::Global().NameList())));
     for (const std::string& name : levels[i].modalities)
       if (ModalityRegistry::Global().Find(name) == nullptr)
-        return std::unexpected(fmt::format("levels[{}]: modalities: unknown modality '{}' ({})", i, name,
-                                           ModalityRegistry::Global().NameList()));
+        return std::unexpected(
+            core::FieldError(fmt::format("levels[{}].modalities", i),
+                             fmt::format("unknown modality '{}' ({})", name, ModalityRegistry::Global().NameList())));
   }
   for (const auto& [name, values] : modality_options)
     if (ModalityRegistry::Global().Find(name) == nullptr)
-      return std::unexpected(
-          fmt::format("modality_options: unknown modality '{}' ({})", name, ModalityRegistry::Global().NameList()));
-  if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(std::string("switch_hysteresis_m must be >= 0"));
-  if (correspondence_iterations < 1) return std::unexpected(std::string("correspondence_iterations must be >= 1"));
+      return std::unexpected(core::FieldError(
+          "modality_options", fmt::format("unknown modality '{}' ({})", name, ModalityRegistry::Global().NameList())));
+  if (!(switch_hysteresis_m >= 0.0)) return std::unexpected(core::FieldError("switch_hysteresis_m", "must be >= 0"));
+  if (correspondence_iterations < 1)
+    return std::unexpected(core::FieldError("correspondence_iterations", "must be >= 1"));
   if (pyramid_levels < 0 || pyramid_levels > 4)
-    return std::unexpected(fmt::format("pyramid_levels must be in [0, 4] (got {})", pyramid_levels));
+    return std::unexpected(
+        core::FieldError("pyramid_levels", fmt::format("must be in [0, 4] (got {})", pyramid_levels)));
   return health.Validate();
 }
 
@@ -50,8 +55,8 @@ ModelTracker::ModelTracker(ModelTrackerConfig config, core::Camera camera)
 
 std::expected<ModelTracker, std::string> ModelTracker::Create(ModelTrackerConfig config, core::Camera camera,
                                                               const models::RayScene* scene) {
-  if (auto ok = config.Validate(); !ok) return std::unexpected(ok.error());
-  if (auto ok = camera.Validate(); !ok) return std::unexpected("camera: " + ok.error());
+  if (auto ok = config.Validate(); !ok) return std::unexpected(ok.error().ToString());
+  if (auto ok = camera.Validate(); !ok) return std::unexpected(core::Within("camera", ok.error()).ToString());
   ModelTracker tracker(std::move(config), std::move(camera));
   static const core::OptionValues kNone;
   for (std::size_t i = 0; i < tracker.config_.levels.size(); ++i) {

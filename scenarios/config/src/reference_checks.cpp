@@ -11,7 +11,7 @@ namespace homing::scenarios {
 
 // An error at the scenario's field (its line), the referenced file's problem as the message.
 void AtField(const YamlFields& root, const std::string& field, const std::string& message, InputErrors& out) {
-  out.push_back(root.ValidationError(field + " " + message));
+  out.push_back(root.ErrorAtField(core::FieldError(field, message)));
 }
 
 void CheckBands(const std::vector<ModelBand>& bands, InputErrors& out) {
@@ -25,7 +25,7 @@ void CheckTarget(const YamlFields& root, const TargetSpec& t, InputErrors& out) 
   if (t.builtin()) return;
   if (auto m = models::LoadMesh(t.mesh, {t.scale}); !m) {
     core::InputError e = m.error();
-    if (e.line == 0) e = root.ValidationError("target.mesh " + e.ToString());
+    if (e.line == 0) e = root.ErrorAtField(core::FieldError("target.mesh", e.ToString()));
     out.push_back(e);
   }
   CheckBands(t.models, out);
@@ -36,7 +36,7 @@ std::optional<core::Camera> CheckCamera(const YamlFields& root, const std::strin
   auto camera = core::ReadCamera(file);
   if (camera) return *camera;
   core::InputError e = camera.error();
-  if (e.line == 0) e = root.ValidationError(field + " " + e.ToString());
+  if (e.line == 0) e = root.ErrorAtField(core::FieldError(field, e.ToString()));
   out.push_back(e);
   return std::nullopt;
 }

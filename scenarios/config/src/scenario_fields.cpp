@@ -227,7 +227,7 @@ std::expected<void, core::InputError> ParseLighting(const YamlFields& root, sim:
       return std::unexpected(l.ErrorAt("sun_irradiance", "must be in [0, 100] (1: the lab's sun)"));
     if (!(e.start_s >= 0 && e.start_s <= 1e6)) return std::unexpected(l.ErrorAt("at_s", "must be in [0, 1e6] s"));
     if (irradiance > 0) e.lighting.suns.push_back({dir.normalized(), irradiance, true});
-    if (auto ok = e.lighting.Validate(); !ok) return std::unexpected(l.ErrorAt("ambient", ok.error()));
+    if (auto ok = e.lighting.Validate(); !ok) return std::unexpected(l.ErrorAtField(ok.error()));
     if (!schedule.entries.empty() && e.start_s <= schedule.entries.back().start_s) {
       return std::unexpected(l.ErrorAt("at_s", "lighting entries must be in increasing time"));
     }

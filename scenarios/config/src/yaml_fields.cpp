@@ -83,8 +83,9 @@ bool YamlFields::MarkOf(const std::string& path, YAML::Mark& mark) const {
     const std::size_t end = path.find_first_of(".[", start);
     const std::string key = path.substr(start, end == std::string::npos ? std::string::npos : end - start);
     if (!node.IsMap() || key.empty() || !node[key]) break;
+    // A scalar's own position; a block's (a map or a list) where its key stands.
     for (const auto& kv : node)
-      if (kv.first.Scalar() == key) mark = kv.second.Mark();
+      if (kv.first.Scalar() == key) mark = kv.second.IsScalar() ? kv.second.Mark() : kv.first.Mark();
     node.reset(node[key]);
     found = true;
     if (end == std::string::npos) break;
@@ -93,19 +94,6 @@ bool YamlFields::MarkOf(const std::string& path, YAML::Mark& mark) const {
     ++start;
   }
   return found;
-}
-
-core::InputError YamlFields::ValidationError(const std::string& message) const {
-  std::string path = message.substr(0, message.find(' '));
-  while (!path.empty() && (path.back() == ':' || path.back() == ',')) path.pop_back();
-  const bool named =
-      !path.empty() &&
-      path.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_.[]") == std::string::npos;
-  if (!named) return ErrorAt("kind", message);
-  YAML::Mark mark;
-  // A leading plain word the file does not have ("need ...", "distances ...") is prose, not a field.
-  if (!MarkOf(path, mark) && path.find_first_of("_.[") == std::string::npos) return ErrorAt("kind", message);
-  return ErrorAtField({{}, 0, 0, path, message.substr(std::min(message.size(), message.find(' ') + 1))});
 }
 
 core::InputError YamlFields::ErrorAtField(const core::InputError& field_error) const {

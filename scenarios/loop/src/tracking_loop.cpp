@@ -37,12 +37,43 @@ FrameState FrameStateOf(core::TrackerState state, bool uncertain) {
   return FrameState::kFailed;
 }
 
-FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& r, double track_ms) {
+Estimate Estimate::Pose(const core::SE3& pose, const core::Mat6& covariance) {
+  return {Type::kPose, pose, core::Vec3::Zero(), covariance};
+}
+
+Estimate Estimate::Point(const core::Vec3& point, const core::Mat3& covariance) {
+  Estimate e{Type::kPoint, core::SE3(), point, core::Mat6::Zero()};
+  e.covariance.topLeftCorner<3, 3>() = covariance;
+  return e;
+}
+
+namespace {
+
+FrameRecord RecordOf(int k, const AcquiredFrame& frame, std::string model, double track_ms) {
   FrameRecord f;
   f.index = frame.source_index >= 0 ? frame.source_index : k;
   f.t_s = frame.t_s;
   f.phase = frame.phase;
-  f.model = r.model;
+  f.model = std::move(model);
+  f.truth = frame.truth;
+  f.track_ms = track_ms;
+  return f;
+}
+
+}  // namespace
+
+void ScoreAgainstTruth(FrameRecord& f) {
+  f.distance_m = (f.truth ? f.truth->position() : f.estimate.position()).norm();
+  if (!f.truth) return;
+  const core::Vec3 dt = f.estimate.position() - f.truth->position();
+  for (int i = 0; i < 3; ++i) f.err_pct[i] = 100.0 * dt[i] / f.distance_m;
+  if (!f.estimate.oriented() || !f.truth->oriented) return;
+  const core::Vec3 tu = core::LogSO3(f.estimate.pose.rotation() * f.truth->pose.rotation().transpose()) / core::kDeg;
+  for (int i = 0; i < 3; ++i) f.err_deg[i] = tu[i];
+}
+
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& r, double track_ms) {
+  FrameRecord f = RecordOf(k, frame, r.model, track_ms);
   f.level = r.level;
   // Tracked, but not vouched for by its covariance: UNCERTAIN, not NORMAL (the health).
   const bool uncertain = r.uncertain && r.status.state == core::TrackerState::kNormal;
@@ -50,80 +81,49 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackR
   f.tracked = r.target_found;
   if (const auto* edges = r.ReportOf("edge")) f.sites = edges->candidates, f.found = edges->used;
   if (const auto* klt = r.ReportOf("klt")) f.klt_points = klt->used;
-  f.cMo_est = r.cMo;
-  f.cMo_true = frame.cMo_true;
-  f.track_ms = track_ms;
-  for (int i = 0; i < 6; ++i) f.cov_diag[i] = r.covariance(i, i);
-  f.distance_m = (frame.cMo_true ? *frame.cMo_true : r.cMo).translation().norm();
-  if (frame.cMo_true) {  // seed 004's measure: % of the distance, degrees per axis
-    const core::Vec3 dt = r.cMo.translation() - frame.cMo_true->translation();
-    const core::Vec3 tu = core::LogSO3(r.cMo.rotation() * frame.cMo_true->rotation().transpose()) / core::kDeg;
-    for (int i = 0; i < 3; ++i) f.err_pct[i] = 100.0 * dt[i] / f.distance_m, f.err_deg[i] = tu[i];
-  }
+  f.estimate = Estimate::Pose(r.cMo, r.covariance);
+  ScoreAgainstTruth(f);
   return f;
 }
 
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::PointStereoUpdate& u,
                         double track_ms) {
-  FrameRecord f;
-  f.index = frame.source_index >= 0 ? frame.source_index : k;
-  f.t_s = frame.t_s;
-  f.phase = frame.phase;
-  f.model = "point_stereo";
+  FrameRecord f = RecordOf(k, frame, "point_stereo", track_ms);
   f.state = FrameStateOf(u.status.state);
   f.tracked = u.target_found;
   f.sites = frame.stereo_px_simulated_from_truth ? 1 : 0;
   f.found = u.target_found ? 1 : 0;
-  f.cMo_est = core::SE3(core::Mat3::Identity(), u.p_r);
-  f.cMo_true = frame.cMo_true;
-  f.oriented = false;
-  f.track_ms = track_ms;
-  for (int i = 0; i < 3; ++i) f.cov_diag[i] = u.covariance(i, i);
-  f.distance_m = (frame.cMo_true ? *frame.cMo_true : f.cMo_est).translation().norm();
-  if (frame.cMo_true) {
-    const core::Vec3 dt = u.p_r - frame.cMo_true->translation();
-    for (int i = 0; i < 3; ++i) f.err_pct[i] = 100.0 * dt[i] / f.distance_m;
-  }
+  f.estimate = Estimate::Point(u.p_r, u.covariance);
+  ScoreAgainstTruth(f);
   return f;
 }
 
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const DeadReckonedPoint& d, double track_ms) {
-  tracker::target::PointStereoUpdate p;  // a point record, never found: nothing is measured
-  p.status = {core::TrackerState::kNormal, 0};
-  p.p_r = d.p_r;
-  FrameRecord f = RecordFrame(k, frame, p, track_ms);
-  f.model = "dead_reckoning";
+  FrameRecord f = RecordOf(k, frame, "dead_reckoning", track_ms);  // never found: nothing is measured
+  f.estimate = Estimate::Point(d.p_r, core::Mat3::Zero());
+  ScoreAgainstTruth(f);
   return f;
 }
 
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::vo::VoUpdate& u, double track_ms) {
-  FrameRecord f;
-  f.index = frame.source_index >= 0 ? frame.source_index : k;
-  f.t_s = frame.t_s;
-  f.phase = frame.phase;
-  f.model = "vo";
+  FrameRecord f = RecordOf(k, frame, "vo", track_ms);
   f.state = u.converged ? FrameState::kNormal : FrameState::kLost;
   f.tracked = u.converged;
   f.sites = u.keyframe_points, f.found = u.inliers;
-  f.cMo_est = u.r1Mr0;
-  f.cMo_true = frame.cMo_true;
-  f.track_ms = track_ms;
-  for (int i = 0; i < 6; ++i) f.cov_diag[i] = u.covariance(i, i);
+  f.estimate = Estimate::Pose(u.r1Mr0, u.covariance);
   f.distance_m = u.r1Mr0.translation().norm();  // the step's length
   return f;
 }
 
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target::VisualTargetUpdate& u,
                         double track_ms) {
-  tracker::target::PointStereoUpdate p;  // the same 3-D record as the point tracker's
-  p.target_found = u.target_found, p.status = u.status, p.p_r = u.p_c, p.covariance = u.covariance_c;
-  FrameRecord f = RecordFrame(k, frame, p, track_ms);
-  f.model = "vtt";
+  FrameRecord f = RecordOf(k, frame, "vtt", track_ms);  // range from the left camera
+  f.state = FrameStateOf(u.status.state);
+  f.tracked = u.target_found;
   f.sites = 1;
-  f.distance_m = (frame.cMo_true ? frame.cMo_true->translation() : u.p_c).norm();  // range from the left camera
-  if (frame.cMo_true) {
-    for (int i = 0; i < 3; ++i) f.err_pct[i] = 100.0 * (u.p_c[i] - frame.cMo_true->translation()[i]) / f.distance_m;
-  }
+  f.found = u.target_found ? 1 : 0;
+  f.estimate = Estimate::Point(u.p_c, u.covariance_c);
+  ScoreAgainstTruth(f);
   return f;
 }
 
@@ -135,8 +135,8 @@ std::string FrameCsvHeader() {
 
 namespace {
 // Three rotation cells, empty for a point target (no orientation), never zeros.
-std::string RotationCells(const FrameRecord& f, const core::Vec3& r, int digits = 7) {
-  if (!f.oriented) return ",,,";
+std::string RotationCells(bool oriented, const core::Vec3& r, int digits = 7) {
+  if (!oriented) return ",,,";
   return fmt::format("{:.{}f},{:.{}f},{:.{}f},", r.x(), digits, r.y(), digits, r.z(), digits);
 }
 }  // namespace
@@ -144,22 +144,24 @@ std::string RotationCells(const FrameRecord& f, const core::Vec3& r, int digits 
 std::string FrameCsvColumns(const FrameRecord& f) {
   std::string row = fmt::format("{},{:.4f},{},{:.6f},{},{},{},{},{},{},{},", f.index, f.t_s, f.phase, f.distance_m,
                                 f.model, f.level, f.tracked ? 1 : 0, ToString(f.state), f.sites, f.found, f.klt_points);
-  if (f.cMo_true) {
-    const core::Vec3 g = f.cMo_true->translation(), gu = f.cMo_true->ThetaU();
-    row += fmt::format("{:.7f},{:.7f},{:.7f},", g.x(), g.y(), g.z()) + RotationCells(f, gu);
+  const bool oriented = f.estimate.oriented() && (!f.truth || f.truth->oriented);
+  if (f.truth) {
+    const core::Vec3 g = f.truth->position(), gu = f.truth->pose.ThetaU();
+    row += fmt::format("{:.7f},{:.7f},{:.7f},", g.x(), g.y(), g.z()) + RotationCells(oriented, gu);
   } else {
     row += ",,,,,,";  // no ground truth: empty cells, never zeros
   }
-  const core::Vec3 e = f.cMo_est.translation(), eu = f.cMo_est.ThetaU();
-  row += fmt::format("{:.7f},{:.7f},{:.7f},", e.x(), e.y(), e.z()) + RotationCells(f, eu);
-  if (f.cMo_true) {
+  const core::Vec3 e = f.estimate.position(), eu = f.estimate.pose.ThetaU();
+  row += fmt::format("{:.7f},{:.7f},{:.7f},", e.x(), e.y(), e.z()) + RotationCells(oriented, eu);
+  if (f.truth) {
     row += fmt::format("{:.5f},{:.5f},{:.5f},", f.err_pct[0], f.err_pct[1], f.err_pct[2]) +
-           RotationCells(f, core::Vec3(f.err_deg[0], f.err_deg[1], f.err_deg[2]), 5);
+           RotationCells(oriented, core::Vec3(f.err_deg[0], f.err_deg[1], f.err_deg[2]), 5);
   } else {
     row += ",,,,,,";
   }
-  row += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}", f.cov_diag[0], f.cov_diag[1], f.cov_diag[2],
-                     f.cov_diag[3], f.cov_diag[4], f.cov_diag[5], f.track_ms);
+  const core::Mat6& c = f.estimate.covariance;
+  row += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}", c(0, 0), c(1, 1), c(2, 2), c(3, 3), c(4, 4),
+                     c(5, 5), f.track_ms);
   return row;
 }
 
@@ -182,12 +184,12 @@ bool Uncertain(const FrameRecord& f) { return f.state == FrameState::kUncertain;
 bool PastTheBound(const FrameRecord& f) {
   const double t_pct = std::hypot(f.err_pct[0], f.err_pct[1], f.err_pct[2]);
   const double r_deg = std::hypot(f.err_deg[0], f.err_deg[1], f.err_deg[2]);
-  return !(t_pct <= kFalseConfidentPct) || (f.oriented && !(r_deg <= kFalseConfidentDeg));
+  return !(t_pct <= kFalseConfidentPct) || (f.estimate.oriented() && !(r_deg <= kFalseConfidentDeg));
 }
 
 }  // namespace
 
-bool FalseConfident(const FrameRecord& f) { return f.cMo_true && f.state == FrameState::kNormal && PastTheBound(f); }
+bool FalseConfident(const FrameRecord& f) { return f.truth && f.state == FrameState::kNormal && PastTheBound(f); }
 
 nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   std::vector<double> e[6], ms;
@@ -197,8 +199,8 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
     for (int i = 0; i < 3; ++i) e[i].push_back(f.err_pct[i]), e[3 + i].push_back(f.err_deg[i]);
     ms.push_back(f.track_ms);
     tracked += f.tracked;
-    truth = truth && f.cMo_true.has_value();
-    oriented = oriented && f.oriented;
+    truth = truth && f.truth.has_value();
+    oriented = oriented && f.estimate.oriented();
   }
   nlohmann::json j;
   j["frames"] = frames.size();

@@ -35,28 +35,32 @@ using core::Vec3;
 
 }  // namespace
 
-std::expected<void, std::string> ClosedLoopConfig::Validate() const {
+std::expected<void, core::InputError> ClosedLoopConfig::Validate() const {
   if (law != "2.5d" && law != "pbvs" && law != "ibvs")
-    return std::unexpected(fmt::format("law must be 2.5d, pbvs or ibvs (got '{}')", law));
-  if (!(lambda > 0)) return std::unexpected(std::string("lambda must be positive"));
+    return std::unexpected(core::FieldError("law", fmt::format("must be 2.5d, pbvs or ibvs (got '{}')", law)));
+  if (!(lambda > 0)) return std::unexpected(core::FieldError("lambda", "must be positive"));
   if (auto ok = imperfect_camera.Validate(); !ok) return std::unexpected(ok.error());
-  if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
+  if (auto ok = initial_error.Validate(); !ok) return std::unexpected(core::Within("initial_error", ok.error()));
   if (!(rate_hz > 0 && rate_hz <= 1000))
-    return std::unexpected(fmt::format("rate_hz must be in (0, 1000] (got {})", rate_hz));
+    return std::unexpected(core::FieldError("rate_hz", fmt::format("must be in (0, 1000] (got {})", rate_hz)));
   if (!(std::abs(approach_angle_deg) <= 180))
-    return std::unexpected(fmt::format("approach_angle_deg must be in [-180, 180] (got {})", approach_angle_deg));
+    return std::unexpected(
+        core::FieldError("approach_angle_deg", fmt::format("must be in [-180, 180] (got {})", approach_angle_deg)));
   if (!(max_time_s > 0 && max_time_s <= 1e5))
-    return std::unexpected(fmt::format("max_time_s must be in (0, 1e5] s (got {})", max_time_s));
+    return std::unexpected(core::FieldError("max_time_s", fmt::format("must be in (0, 1e5] s (got {})", max_time_s)));
   if (!(start_distance_m > flyaround_distance_m && flyaround_distance_m > final_distance_m && final_distance_m > 0.08))
-    return std::unexpected(std::string("need start_distance_m > flyaround_distance_m > final_distance_m > 0.08"));
+    return std::unexpected(
+        core::FieldError("need", "start_distance_m > flyaround_distance_m > final_distance_m > 0.08"));
   if (!(std::abs(approach_angle_deg) <= 60.0))
-    return std::unexpected(std::string("approach_angle_deg must be within +-60"));
+    return std::unexpected(core::FieldError("approach_angle_deg", "must be within +-60"));
   if (!(rail_length_m > 0 && rail_length_m <= 10.0))
-    return std::unexpected(std::string("lab.rail_length_m must be in (0, 10]"));
-  if (!mockup_position_m.allFinite()) return std::unexpected(std::string("lab.mockup_position_m must be finite"));
-  if (!(max_speed_space_m_s > 0 && max_rotation_deg_s > 0)) return std::unexpected(std::string("speeds must be > 0"));
-  if (!(max_time_s > 0)) return std::unexpected(std::string("max_time_s must be > 0"));
-  if (supersampling < 1 || supersampling > 8) return std::unexpected(std::string("supersampling must be 1..8"));
+    return std::unexpected(core::FieldError("lab.rail_length_m", "must be in (0, 10]"));
+  if (!mockup_position_m.allFinite())
+    return std::unexpected(core::FieldError("lab.mockup_position_m", "must be finite"));
+  if (!(max_speed_space_m_s > 0 && max_rotation_deg_s > 0))
+    return std::unexpected(core::FieldError("speeds", "must be > 0"));
+  if (!(max_time_s > 0)) return std::unexpected(core::FieldError("max_time_s", "must be > 0"));
+  if (supersampling < 1 || supersampling > 8) return std::unexpected(core::FieldError("supersampling", "must be 1..8"));
   return {};
 }
 
@@ -230,7 +234,7 @@ std::expected<std::optional<AcquiredFrame>, core::Error> ClosedLoopKind::Acquire
   lab_.scene.Commit();
   if (k == 0) tracker.Initialize(core::PerturbPose(cMo_, c_.initial_error, 0));  // the seed's manual initialisation
   renderer_.Render(lab_.scene, wMc_, lab_.lighting.entries[lab_.lighting.IndexAt(t)].lighting, Sensor(k), buffers_);
-  return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, cMo_, std::nullopt};
+  return AcquiredFrame{buffers_.image, t, -1, planner_.phase().name, Truth::Pose(cMo_), std::nullopt};
 }
 
 core::Twist ClosedLoopKind::ServoTwist(const tracker::TrackResult& r, ClosedLoopFrame& f) const {
@@ -305,7 +309,7 @@ std::expected<ClosedLoopRun, core::Error> ClosedLoopKind::Finish() {
   if (run_.frames.empty()) return std::unexpected(core::Error::Internal("the closed loop ran no frame"));
   const ClosedLoopFrame& last = run_.frames.back();
   if (!run_.converged) run_.phases.push_back({planner_.phase().name, phase_frames_, last.err_t_m, last.err_r_deg});
-  const core::PoseError final_error = core::PoseDifference(*last.record.cMo_true, planner_.phases().back().cdMo);
+  const core::PoseError final_error = core::PoseDifference(last.record.truth->pose, planner_.phases().back().cdMo);
   run_.final_t_m = final_error.translation_m;
   run_.final_r_deg = final_error.rotation_rad / kDeg;
   return std::move(run_);

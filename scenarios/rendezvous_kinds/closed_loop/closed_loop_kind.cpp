@@ -58,7 +58,7 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
     return std::unexpected(lab->ErrorAt("mockup_position_m", "must be three finite numbers"));
   HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

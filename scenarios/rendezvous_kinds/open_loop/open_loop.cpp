@@ -28,37 +28,42 @@ using core::Vec3;
 
 }  // namespace
 
-std::expected<void, std::string> OpenLoopConfig::Validate() const {
+std::expected<void, core::InputError> OpenLoopConfig::Validate() const {
   // Bounded so that the frame count (distance / speed x rate) stays finite and sane.
   if (!(rate_hz > 0 && rate_hz <= 1000))
-    return std::unexpected(fmt::format("rate_hz must be in (0, 1000] (got {})", rate_hz));
+    return std::unexpected(core::FieldError("rate_hz", fmt::format("must be in (0, 1000] (got {})", rate_hz)));
   if (auto ok = ApproachPath::Validate(); !ok) return std::unexpected(ok.error());
   if (configuration != "C1" && configuration != "C2") {
-    return std::unexpected(fmt::format("configuration must be C1 or C2 (got '{}')", configuration));
+    return std::unexpected(
+        core::FieldError("configuration", fmt::format("must be C1 or C2 (got '{}')", configuration)));
   }
-  if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
+  if (auto ok = initial_error.Validate(); !ok) return std::unexpected(core::Within("initial_error", ok.error()));
   if (auto ok = imperfect_camera.Validate(); !ok) return std::unexpected(ok.error());
   if (supersampling < 1 || supersampling > 8)
-    return std::unexpected(fmt::format("supersampling must be 1..8 (got {})", supersampling));
-  if (max_frames < 0) return std::unexpected(fmt::format("max_frames must be >= 0 (got {})", max_frames));
+    return std::unexpected(core::FieldError("supersampling", fmt::format("must be 1..8 (got {})", supersampling)));
+  if (max_frames < 0)
+    return std::unexpected(core::FieldError("max_frames", fmt::format("must be >= 0 (got {})", max_frames)));
   if (pyramid_levels < 0 || pyramid_levels > 4)
-    return std::unexpected(fmt::format("tracker.pyramid_levels must be 0..4 (got {})", pyramid_levels));
-  if (monte_carlo_starts < 0 || monte_carlo_starts > 10000)
     return std::unexpected(
-        fmt::format("initial_error.monte_carlo_starts must be 0..10000 (got {})", monte_carlo_starts));
+        core::FieldError("tracker.pyramid_levels", fmt::format("must be 0..4 (got {})", pyramid_levels)));
+  if (monte_carlo_starts < 0 || monte_carlo_starts > 10000)
+    return std::unexpected(core::FieldError("initial_error.monte_carlo_starts",
+                                            fmt::format("must be 0..10000 (got {})", monte_carlo_starts)));
   if (monte_carlo_starts > 0 && (max_frames < 1 || max_frames > 2000))
     return std::unexpected(
-        std::string("initial_error.monte_carlo_starts needs max_frames in 1..2000 (the frames kept)"));
+        core::FieldError("initial_error.monte_carlo_starts", "needs max_frames in 1..2000 (the frames kept)"));
   if (monte_carlo_starts > 0 && switch_models_on_light_change)
-    return std::unexpected(std::string("initial_error.monte_carlo_starts: not with switch_models_on_light_change"));
+    return std::unexpected(
+        core::FieldError("initial_error.monte_carlo_starts", "not with switch_models_on_light_change"));
   if (coarse_prior && monte_carlo_starts < 1)
-    return std::unexpected(std::string("initial_error.coarse_prior needs monte_carlo_starts >= 1"));
+    return std::unexpected(core::FieldError("initial_error.coarse_prior", "needs monte_carlo_starts >= 1"));
   if (coarse_prior) {
-    if (auto ok = coarse_prior->Validate(); !ok) return std::unexpected("initial_error.coarse_prior: " + ok.error());
+    if (auto ok = coarse_prior->Validate(); !ok)
+      return std::unexpected(core::Within("initial_error.coarse_prior", ok.error()));
   }
   if (converge_within_frames < 1)
-    return std::unexpected(
-        fmt::format("initial_error.converge_within_frames must be >= 1 (got {})", converge_within_frames));
+    return std::unexpected(core::FieldError("initial_error.converge_within_frames",
+                                            fmt::format("must be >= 1 (got {})", converge_within_frames)));
   return {};
 }
 
@@ -91,8 +96,9 @@ class OpenLoopKind {
     }
     world_.Render(k, point->cMo, buffers_);
     ApplyLightingEvent(k, tracker);
-    AcquiredFrame frame{buffers_.image, t, -1, point->phase, point->cMo, std::nullopt};
-    if (kept_ != nullptr) kept_->push_back({frame.image.clone(), t, -1, point->phase, point->cMo, std::nullopt});
+    AcquiredFrame frame{buffers_.image, t, -1, point->phase, Truth::Pose(point->cMo), std::nullopt};
+    if (kept_ != nullptr)
+      kept_->push_back({frame.image.clone(), t, -1, point->phase, Truth::Pose(point->cMo), std::nullopt});
     return frame;
   }
 

@@ -58,7 +58,7 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(
       ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, &c.mli_roughness, &c.imperfect_camera));
   HOMING_TRY(ParseLighting(root, c.lighting));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

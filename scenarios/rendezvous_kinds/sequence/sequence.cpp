@@ -177,7 +177,7 @@ class SequenceKind {
     if (truth_.given()) {
       auto gt = truth_.At(index, k);
       if (!gt) return std::unexpected(core::Error::BadInput(gt.error()));
-      frame.cMo_true = *gt;
+      frame.truth = Truth::Pose(*gt);
     }
     image_ = grey;
     return frame;
@@ -211,13 +211,14 @@ class SequenceKind {
 
 }  // namespace
 
-std::expected<void, std::string> SequenceConfig::Validate() const {
-  if (images.empty()) return std::unexpected(std::string("images: required"));
-  if (camera.empty()) return std::unexpected(std::string("camera: required"));
-  if (models.empty()) return std::unexpected(std::string("models: at least one .cao is required"));
-  if (initial_pose.empty()) return std::unexpected(std::string("initial_pose: required"));
-  if (max_frames < 0 || first_frame < 0) return std::unexpected(std::string("first_frame, max_frames must be >= 0"));
-  if (!(rate_hz > 0)) return std::unexpected(std::string("rate_hz must be positive"));
+std::expected<void, core::InputError> SequenceConfig::Validate() const {
+  if (images.empty()) return std::unexpected(core::FieldError("images", "required"));
+  if (camera.empty()) return std::unexpected(core::FieldError("camera", "required"));
+  if (models.empty()) return std::unexpected(core::FieldError("models", "at least one .cao is required"));
+  if (initial_pose.empty()) return std::unexpected(core::FieldError("initial_pose", "required"));
+  if (max_frames < 0 || first_frame < 0)
+    return std::unexpected(core::FieldError(first_frame < 0 ? "first_frame" : "max_frames", "must be >= 0"));
+  if (!(rate_hz > 0)) return std::unexpected(core::FieldError("rate_hz", "must be positive"));
   return {};
 }
 

@@ -78,7 +78,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
   if (c.models.empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   HOMING_TRY(ReadInitialError(root, c.initial_error));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

@@ -14,7 +14,7 @@
 namespace homing::scenarios {
 
 bool WithinNominalAccuracy(const FrameRecord& f) {
-  if (!f.tracked || !f.cMo_true) return false;
+  if (!f.tracked || !f.truth) return false;
   if (!(std::abs(f.err_pct[0]) < kNominalLateralPct && std::abs(f.err_pct[1]) < kNominalLateralPct &&
         std::abs(f.err_pct[2]) < kNominalRangePct))
     return false;
@@ -76,7 +76,7 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
                                                                const core::Camera& camera,
                                                                const models::RayScene* scene) {
   if (config.starts < 1) return std::unexpected(core::Error::BadInput("monte_carlo_starts must be >= 1"));
-  if (frames.empty() || !frames.front().cMo_true)
+  if (frames.empty() || !frames.front().truth)
     return std::unexpected(core::Error::BadInput("the start Monte Carlo needs frames with ground truth"));
   StartMonteCarlo mc{config, static_cast<int>(frames.size()), std::vector<StartOutcome>(config.starts)};
   std::vector<std::optional<core::Error>> errors(config.starts);
@@ -89,7 +89,7 @@ std::expected<StartMonteCarlo, core::Error> RunStartMonteCarlo(const StartMonteC
       errors[i] = core::Error::BadInput(tracker.error());
       return;
     }
-    const core::SE3& truth = *frames.front().cMo_true;
+    const core::SE3& truth = frames.front().truth->pose;
     const auto draw = static_cast<std::uint64_t>(i);
     const core::SE3 start = config.coarse_prior ? core::DrawCoarsePrior(truth, camera, *config.coarse_prior, draw)
                                                 : core::PerturbPose(truth, config.error, draw);

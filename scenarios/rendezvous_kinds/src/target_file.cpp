@@ -88,7 +88,7 @@ std::expected<void, core::InputError> ReadTarget(const YamlFields& root, TargetS
     t.material_classes[name] = *c;
   }
   HOMING_TRY(ReadModelBands(*target, t.models, true));
-  if (auto ok = t.Validate(); !ok) return std::unexpected(root.ErrorAt("target", ok.error(), true));
+  if (auto ok = t.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return {};
 }
 

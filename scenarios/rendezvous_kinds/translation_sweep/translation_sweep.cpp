@@ -60,11 +60,11 @@ struct TrialKind {
     if (k > moving_frames) return std::nullopt;
     const core::SE3 truth = pose_at(k);
     world.Render(k, truth, buffers);
-    return AcquiredFrame{buffers.image, 0.0, -1, "", truth, std::nullopt};
+    return AcquiredFrame{buffers.image, 0.0, -1, "", Truth::Pose(truth), std::nullopt};
   }
   std::expected<bool, core::Error> Act(int k, tracker::ModelTracker&, const tracker::TrackResult& r,
                                        const FrameRecord& f) {
-    const core::SE3& truth = *f.cMo_true;
+    const core::SE3& truth = f.truth->pose;
     const double err_pct = 100.0 * (r.cMo.translation() - truth.translation()).norm() / distance_m;
     const double err_deg = core::LogSO3(r.cMo.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
     trial.frames = k + 1;
@@ -104,23 +104,29 @@ SweepTrial RunTrial(const RendezvousWorld& world, const TranslationSweepConfig& 
 
 }  // namespace
 
-std::expected<void, std::string> TranslationSweepConfig::Validate() const {
-  if (auto ok = initial_error.Validate(); !ok) return std::unexpected("initial_error: " + ok.error());
+std::expected<void, core::InputError> TranslationSweepConfig::Validate() const {
+  if (auto ok = initial_error.Validate(); !ok) return std::unexpected(core::Within("initial_error", ok.error()));
   if (configurations.empty() || distances_m.empty() || axes.empty())
-    return std::unexpected(std::string("configurations, distances_m and axes must not be empty"));
+    return std::unexpected(core::FieldError(configurations.empty() ? "configurations"
+                                            : distances_m.empty()  ? "distances_m"
+                                                                   : "axes",
+                                            "must not be empty"));
   for (const auto& cfg : configurations)
-    if (cfg != "C1" && cfg != "C2") return std::unexpected(fmt::format("configurations: '{}' is not C1 or C2", cfg));
+    if (cfg != "C1" && cfg != "C2")
+      return std::unexpected(core::FieldError("configurations", fmt::format("'{}' is not C1 or C2", cfg)));
   for (const auto& a : axes)
-    if (a != "x" && a != "y") return std::unexpected(fmt::format("axes: '{}' is not x or y", a));
+    if (a != "x" && a != "y") return std::unexpected(core::FieldError("axes", fmt::format("'{}' is not x or y", a)));
   for (double d : distances_m)
-    if (!(d > 0.12 && d < 5.0)) return std::unexpected(fmt::format("distances_m: {} is outside (0.12, 5) m", d));
-  if (!(rate_hz > 0)) return std::unexpected(std::string("rate_hz must be positive"));
-  if (!(travel_px > 0 && travel_px < 640)) return std::unexpected(std::string("travel_px must be in (0, 640)"));
+    if (!(d > 0.12 && d < 5.0))
+      return std::unexpected(core::FieldError("distances_m", fmt::format("{} is outside (0.12, 5) m", d)));
+  if (!(rate_hz > 0)) return std::unexpected(core::FieldError("rate_hz", "must be positive"));
+  if (!(travel_px > 0 && travel_px < 640)) return std::unexpected(core::FieldError("travel_px", "must be in (0, 640)"));
   if (!(resolution_px >= 1e-3 && max_speed_px > 1.0 && max_speed_px <= 1e4)) {  // bounded bisection
-    return std::unexpected(std::string("resolution_px must be >= 0.001 and max_speed_px in (1, 10000]"));
+    return std::unexpected(core::FieldError("resolution_px", "must be >= 0.001 and max_speed_px in (1, 10000]"));
   }
-  if (pyramid_levels < 0 || pyramid_levels > 4) return std::unexpected(std::string("pyramid_levels must be 0..4"));
-  if (supersampling < 1 || supersampling > 8) return std::unexpected(std::string("supersampling must be 1..8"));
+  if (pyramid_levels < 0 || pyramid_levels > 4)
+    return std::unexpected(core::FieldError("pyramid_levels", "must be 0..4"));
+  if (supersampling < 1 || supersampling > 8) return std::unexpected(core::FieldError("supersampling", "must be 1..8"));
   return {};
 }
 

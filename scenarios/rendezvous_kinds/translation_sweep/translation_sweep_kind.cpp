@@ -26,7 +26,7 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
   HOMING_TRY(root.Read("resolution_px", c.resolution_px));
   HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
   HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

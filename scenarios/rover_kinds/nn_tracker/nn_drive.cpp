@@ -298,8 +298,7 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& acquired, const NnStep& step
   f.tracked = !n.lost;
   f.sites = 2;
   f.found = step.found;
-  f.cMo_est = SE3(core::Mat3::Identity(), Vec3(0.0, 0.0, n.d_star_m));
-  f.oriented = false;
+  f.estimate = Estimate::Point(Vec3(0.0, 0.0, n.d_star_m), core::Mat3::Zero());
   f.distance_m = n.true_distance_m;  // scoring: the truth's
   f.err_pct[2] = n.d_star_m > 0 ? 100.0 * (n.d_star_m - n.true_distance_m) / n.true_distance_m : 0.0;
   f.track_ms = track_ms;

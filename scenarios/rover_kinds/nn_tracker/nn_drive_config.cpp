@@ -62,7 +62,7 @@ std::expected<void, core::InputError> ValidateCameraAndSurfaces(const NnDriveCon
 }  // namespace
 
 std::expected<void, core::InputError> NnDriveConfig::Validate() const {
-  if (auto ok = world.Validate(); !ok) return std::unexpected(FieldError("world", ok.error()));
+  if (auto ok = world.Validate(); !ok) return std::unexpected(core::Within("world", ok.error()));
   if (target_rock < 0 || target_rock >= static_cast<int>(world.rocks.size()))
     return std::unexpected(FieldError("target_rock", fmt::format("must index world.rocks (got {})", target_rock)));
   if (auto ok = ValidateCameraAndSurfaces(*this); !ok) return ok;
@@ -75,7 +75,7 @@ std::expected<void, core::InputError> NnDriveConfig::Validate() const {
     return std::unexpected(FieldError("goal_extractor", fmt::format("'{}' is not one of the extractors: name the one "
                                                                     "the goal judges",
                                                                     goal_extractor)));
-  if (auto ok = rbf.Validate(); !ok) return std::unexpected(FieldError("rbf", ok.error()));
+  if (auto ok = rbf.Validate(); !ok) return std::unexpected(core::Within("rbf", ok.error()));
   if (ncc_template_px < 5 || ncc_template_px > 101 || ncc_template_px % 2 == 0)
     return std::unexpected(FieldError("ncc.template_px", "must be odd, in 5..101"));
   if (!(ncc_min_score > -1.0 && ncc_min_score < 1.0))

@@ -95,7 +95,7 @@ class PointApproachKind {
     AcquiredFrame frame;
     frame.t_s = k;  // one stop per second of mission time
     frame.phase = "approach";
-    frame.cMo_true = SE3(Mat3::Identity(), wMr_true_.Inverse() * target_W_);
+    frame.truth = Truth::Point(wMr_true_.Inverse() * target_W_);
     if (tracking_) frame.stereo_px_simulated_from_truth = SimulatedPixels();
     return frame;
   }
@@ -223,9 +223,10 @@ nlohmann::json ToJson(const Stats& s) { return {{"mean", s.mean}, {"rms", s.rms}
 
 }  // namespace
 
-std::expected<void, std::string> PointApproachConfig::Validate() const {
-  auto positive = [](const char* name, double v) -> std::expected<void, std::string> {
-    if (!(v > 0.0 && std::isfinite(v))) return std::unexpected(fmt::format("{} must be positive (got {})", name, v));
+std::expected<void, core::InputError> PointApproachConfig::Validate() const {
+  auto positive = [](const char* name, double v) -> std::expected<void, core::InputError> {
+    if (!(v > 0.0 && std::isfinite(v)))
+      return std::unexpected(core::FieldError(name, fmt::format("must be positive (got {})", v)));
     return {};
   };
   for (auto [n, v] : {std::pair{"camera.focal_length_m", focal_length_m},
@@ -239,26 +240,31 @@ std::expected<void, std::string> PointApproachConfig::Validate() const {
     if (auto ok = positive(n, v); !ok) return ok;
   }
   if (width_px < 16 || height_px < 16)
-    return std::unexpected(fmt::format("camera.width_px and height_px must be >= 16 (got {}x{})", width_px, height_px));
+    return std::unexpected(core::FieldError(
+        "camera.width_px", fmt::format("and height_px must be >= 16 (got {}x{})", width_px, height_px)));
   if (!(pixel_noise_px >= 0.0))
-    return std::unexpected(fmt::format("camera.pixel_noise_px must be >= 0 (got {})", pixel_noise_px));
-  if (monte_carlo_runs < 1)
-    return std::unexpected(fmt::format("monte_carlo_runs must be >= 1 (got {})", monte_carlo_runs));
-  if (!(goal_distance_m > 0.0 && goal_distance_m < target_range_m)) {
     return std::unexpected(
-        fmt::format("approach.goal_distance_m must be in (0, target.range_m) (got {})", goal_distance_m));
+        core::FieldError("camera.pixel_noise_px", fmt::format("must be >= 0 (got {})", pixel_noise_px)));
+  if (monte_carlo_runs < 1)
+    return std::unexpected(
+        core::FieldError("monte_carlo_runs", fmt::format("must be >= 1 (got {})", monte_carlo_runs)));
+  if (!(goal_distance_m > 0.0 && goal_distance_m < target_range_m)) {
+    return std::unexpected(core::FieldError("approach.goal_distance_m",
+                                            fmt::format("must be in (0, target.range_m) (got {})", goal_distance_m)));
   }
   if (!(slip_mean >= 0.0 && slip_mean < 1.0))
-    return std::unexpected(fmt::format("odometry.slip_mean must be in [0, 1) (got {})", slip_mean));
+    return std::unexpected(
+        core::FieldError("odometry.slip_mean", fmt::format("must be in [0, 1) (got {})", slip_mean)));
   if (!(slip_sigma >= 0.0))
-    return std::unexpected(fmt::format("odometry.slip_sigma must be >= 0 (got {})", slip_sigma));
+    return std::unexpected(core::FieldError("odometry.slip_sigma", fmt::format("must be >= 0 (got {})", slip_sigma)));
   if (!(heading_sigma_deg >= 0.0))
-    return std::unexpected(fmt::format("odometry.heading_sigma_deg must be >= 0 (got {})", heading_sigma_deg));
+    return std::unexpected(
+        core::FieldError("odometry.heading_sigma_deg", fmt::format("must be >= 0 (got {})", heading_sigma_deg)));
   core::StopAndTrackParams p;
   p.step = {step_fraction, navigator_max_step_m, pose_estimator_max_step_m};
   p.exit = {goal_distance_m, goal_tolerance_m};
   p.tracker.max_lost_updates = max_lost_updates;
-  if (auto ok = p.Validate(); !ok) return std::unexpected("approach/tracker: " + ok.error());
+  if (auto ok = p.Validate(); !ok) return std::unexpected(ok.error());  // the approach and tracker fields it names
   return {};
 }
 

@@ -66,18 +66,7 @@ std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const Ya
   HOMING_TRY(tracker->Read("max_lost_updates", c.max_lost_updates));
   HOMING_TRY(tracker->Read("distance_tolerance_sigma", c.distance_tolerance_sigma));
 
-  if (auto ok = c.Validate(); !ok) {
-    // Validate() names the field path first ("camera.baseline_m must be ..."): point at it.
-    const std::string msg = ok.error();
-    const std::string path = msg.substr(0, msg.find(' '));
-    const auto dot = path.find('.');
-    core::InputError e = root.ErrorAt(dot == std::string::npos ? path : path.substr(0, dot), msg);
-    if (dot != std::string::npos) {
-      if (auto child = root.Child(path.substr(0, dot)); child) e = child->ErrorAt(path.substr(dot + 1), msg);
-    }
-    e.message = msg.substr(msg.find(' ') + 1);
-    return std::unexpected(e);
-  }
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

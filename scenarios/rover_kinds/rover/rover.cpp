@@ -52,8 +52,7 @@ struct TargetRunKind {
     f.t_s = k + 1;
     f.source_index = order[k + 1];
     // The truth in the true left camera's frame, as the update's p_c is in the estimated one.
-    f.cMo_true =
-        SE3(core::Mat3::Identity(), tracker::target::PointInCamera(data.stops[order[k + 1]].left_true, target.p_s));
+    f.truth = Truth::Point(tracker::target::PointInCamera(data.stops[order[k + 1]].left_true, target.p_s));
     return f;
   }
   tracker::target::VisualTargetUpdate Track(Tracker& t, const AcquiredFrame& f) {
@@ -205,7 +204,7 @@ std::vector<RoverTableRow> Table(const RoverConfig& c, const std::vector<RoverTa
 
 // Seed 001 Fig. 15/17: the 161x161 subframe around the tracked point at every update of
 // one run, side by side, the 21x21 window drawn.
-cv::Mat CampaignStrip(const DataSet& data, const std::vector<RoverTargetRun>& runs, const std::string& tracker) {
+cv::Mat TrackerSubframeStrip(const DataSet& data, const std::vector<RoverTargetRun>& runs, const std::string& tracker) {
   const auto run = std::find_if(runs.begin(), runs.end(), [&](const RoverTargetRun& r) {
     return r.tracker == tracker && r.skip == 0 && r.target == 0;
   });
@@ -254,7 +253,7 @@ std::expected<RoverRun, core::Error> RunRover(const RoverConfig& config) {
   for (const auto& e : data->exposures)
     out.exposure_electrons_per_radiance.push_back(e.electrons_per_radiance),
         out.subframe_fraction.push_back(e.subframe_fraction);
-  out.subframe_strip = CampaignStrip(*data, out.runs, c.trackers.back().name);
+  out.subframe_strip = TrackerSubframeStrip(*data, out.runs, c.trackers.back().name);
   const nlohmann::json stats = StatsJson(ms, false);
   out.ms_per_update_mean = stats["mean"], out.ms_per_update_std = stats["sd"];
   return out;

@@ -145,7 +145,7 @@ class DriveKind {
     f.image = stop_.left;
     f.t_s = k + 1;
     f.phase = "approach";
-    f.cMo_true = SE3(core::Mat3::Identity(), tracker::target::PointInCamera(left_true_, p_true_));
+    f.truth = Truth::Point(tracker::target::PointInCamera(left_true_, p_true_));
     return f;
   }
   VisualTargetUpdate Track(VisualTargetTracker& t, const AcquiredFrame&) { return t.Update(stop_); }
@@ -335,19 +335,22 @@ RoverDriveRow Row(const RoverDriveConfig& c, int tracker, const std::vector<Rove
 
 }  // namespace
 
-std::expected<void, std::string> RoverDriveConfig::Validate() const {
+std::expected<void, core::InputError> RoverDriveConfig::Validate() const {
   if (auto ok = base.Validate(); !ok) return ok;
-  if (runs < 1 || runs > 1000) return std::unexpected(fmt::format("drive.runs must be in [1, 1000] (got {})", runs));
+  if (runs < 1 || runs > 1000)
+    return std::unexpected(core::FieldError("drive.runs", fmt::format("must be in [1, 1000] (got {})", runs)));
   if (!(start_bearing_deg >= 0.0 && start_bearing_deg <= 60.0))
-    return std::unexpected(fmt::format("drive.start_bearing_deg must be in [0, 60] (got {})", start_bearing_deg));
+    return std::unexpected(
+        core::FieldError("drive.start_bearing_deg", fmt::format("must be in [0, 60] (got {})", start_bearing_deg)));
   if (!(goal_distance_m > 0.5 && goal_distance_m < base.start_distance_m - 0.5)) {
     return std::unexpected(
-        fmt::format("drive.goal_distance_m must be in (0.5, motion.start_distance_m - 0.5) (got {})", goal_distance_m));
+        core::FieldError("drive.goal_distance_m",
+                         fmt::format("must be in (0.5, motion.start_distance_m - 0.5) (got {})", goal_distance_m)));
   }
   if (max_stops < 1 || max_stops > 400)
-    return std::unexpected(fmt::format("drive.max_stops must be in [1, 400] (got {})", max_stops));
+    return std::unexpected(core::FieldError("drive.max_stops", fmt::format("must be in [1, 400] (got {})", max_stops)));
   core::StopAndTrackParams p = LoopParams(*this);
-  if (auto ok = p.Validate(); !ok) return std::unexpected("drive: " + ok.error());
+  if (auto ok = p.Validate(); !ok) return std::unexpected(core::Within("drive", ok.error()));
   return {};
 }
 

@@ -91,18 +91,21 @@ std::expected<RoverImagesTrack, core::Error> TrackPairs(const StereoSequence& pa
 
 }  // namespace
 
-std::expected<void, std::string> RoverImagesConfig::Validate() const {
-  if (left.empty() || right.empty()) return std::unexpected(std::string("left and right: required"));
+std::expected<void, core::InputError> RoverImagesConfig::Validate() const {
+  if (left.empty() || right.empty()) return std::unexpected(core::FieldError("left", "and right: required"));
   if (left_camera.empty() || right_camera.empty())
-    return std::unexpected(std::string("calibration.left and calibration.right: required"));
-  if (max_pairs < 2) return std::unexpected(fmt::format("max_pairs must be >= 2 (got {})", max_pairs));
+    return std::unexpected(core::FieldError("calibration.left", "and calibration.right: required"));
+  if (max_pairs < 2)
+    return std::unexpected(core::FieldError("max_pairs", fmt::format("must be >= 2 (got {})", max_pairs)));
   if (!(max_step_m > 0.0 && max_step_m <= 100.0))
-    return std::unexpected(fmt::format("max_step_m must be in (0, 100] (got {})", max_step_m));
+    return std::unexpected(core::FieldError("max_step_m", fmt::format("must be in (0, 100] (got {})", max_step_m)));
   if (!(std::abs(right_R.determinant() - 1.0) < 1e-6 && (right_R * right_R.transpose()).isIdentity(1e-6)))
-    return std::unexpected(std::string("calibration.R must be a rotation matrix"));
-  if (!(right_T_m.norm() > 1e-3)) return std::unexpected(std::string("calibration.T must give a baseline > 1 mm"));
+    return std::unexpected(core::FieldError("calibration.R", "must be a rotation matrix"));
+  if (!(right_T_m.norm() > 1e-3))
+    return std::unexpected(core::FieldError("calibration.T", "must give a baseline > 1 mm"));
   for (const auto& t : trackers)
-    if (auto ok = t.params.Validate(); !ok) return std::unexpected(fmt::format("tracker {}: {}", t.name, ok.error()));
+    if (auto ok = t.params.Validate(); !ok)
+      return std::unexpected(core::Within(fmt::format("trackers.{}", t.name), ok.error()));
   return {};
 }
 

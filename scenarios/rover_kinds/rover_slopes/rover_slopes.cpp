@@ -75,15 +75,16 @@ std::vector<SlopeRow> Table(const RoverSlopesRun& run) {
 
 }  // namespace
 
-std::expected<void, std::string> RoverSlopesConfig::Validate() const {
-  if (terrains.empty()) return std::unexpected(std::string("terrains must not be empty"));
+std::expected<void, core::InputError> RoverSlopesConfig::Validate() const {
+  if (terrains.empty()) return std::unexpected(core::FieldError("terrains", "must not be empty"));
   for (const auto& t : terrains) {
     if (t.trials < 1 || t.trials > 50)
-      return std::unexpected(fmt::format("terrains: trials in [1, 50] (got {})", t.trials));
+      return std::unexpected(core::FieldError("terrains", fmt::format("trials in [1, 50] (got {})", t.trials)));
     if (!(t.slip_mean >= 0.0 && t.slip_mean <= 1.0) || !(t.slip_sigma >= 0.0 && t.slip_sigma < 0.5))
-      return std::unexpected(std::string("terrains: slip_mean in [0, 1], slip_sigma in [0, 0.5)"));
+      return std::unexpected(core::FieldError("terrains", "slip_mean in [0, 1], slip_sigma in [0, 0.5)"));
   }
-  if (base.motion != RoverMotion::kStraight) return std::unexpected(std::string("motion.type must be straight"));
+  if (base.motion != RoverMotion::kStraight)
+    return std::unexpected(core::FieldError("motion.type", "must be straight"));
   return base.Validate();
 }
 

@@ -97,81 +97,98 @@ std::vector<RoverTrackerConfig> DefaultRoverTrackers() {
 
 namespace {
 
-std::expected<void, std::string> ValidateMotion(const RoverConfig& c) {
+std::expected<void, core::InputError> ValidateMotion(const RoverConfig& c) {
   const double limit_m = 0.45 * c.world.terrain.size_m;
   if (c.motion == RoverMotion::kStraight) {
     if (!(c.end_distance_m > 0.5 && c.start_distance_m > c.end_distance_m && c.start_distance_m < limit_m)) {
-      return std::unexpected(
-          fmt::format("motion: need 0.5 < end_distance_m < start_distance_m < 0.45 terrain size (got {}, {})",
-                      c.end_distance_m, c.start_distance_m));
+      return std::unexpected(core::FieldError(
+          "motion.end_distance_m", fmt::format("need 0.5 < end_distance_m < start_distance_m < 0.45 terrain size (got "
+                                               "{}, {})",
+                                               c.end_distance_m, c.start_distance_m)));
     }
     if (!(c.step_fraction > 0.005 && c.step_fraction < 0.5))
-      return std::unexpected(fmt::format("motion.step_fraction must be in (0.005, 0.5) (got {})", c.step_fraction));
+      return std::unexpected(
+          core::FieldError("motion.step_fraction", fmt::format("must be in (0.005, 0.5) (got {})", c.step_fraction)));
   } else {
     if (!(c.start_distance_m > 1.0 && c.start_distance_m < limit_m))
-      return std::unexpected(fmt::format("motion.start_distance_m must be in (1, {:.1f}) m", limit_m));
+      return std::unexpected(
+          core::FieldError("motion.start_distance_m", fmt::format("must be in (1, {:.1f}) m", limit_m)));
     if (!(c.step_deg > 0.1 && c.step_deg <= 90.0) || !(c.arc_deg >= c.step_deg && c.arc_deg <= 180.0))
-      return std::unexpected(std::string("motion: need 0.1 < step_deg <= 90 and step_deg <= arc_deg <= 180"));
+      return std::unexpected(
+          core::FieldError(c.step_deg > 0.1 && c.step_deg <= 90.0 ? "motion.arc_deg" : "motion.step_deg",
+                           "need 0.1 < step_deg <= 90 and step_deg <= arc_deg <= 180"));
   }
-  if (c.skips.empty()) return std::unexpected(std::string("motion.skips must not be empty"));
+  if (c.skips.empty()) return std::unexpected(core::FieldError("motion.skips", "must not be empty"));
   for (int s : c.skips)
-    if (s < 0 || s > 20) return std::unexpected(fmt::format("motion.skips must be in [0, 20] (got {})", s));
+    if (s < 0 || s > 20)
+      return std::unexpected(core::FieldError("motion.skips", fmt::format("must be in [0, 20] (got {})", s)));
   if (!(c.slip_mean >= 0.0 && c.slip_mean <= 1.0) || !(c.slip_sigma >= 0.0 && c.slip_sigma < 0.5) ||
       !(c.heading_sigma_deg >= 0.0 && c.heading_sigma_deg < 10.0)) {
+    const char* field = !(c.slip_mean >= 0.0 && c.slip_mean <= 1.0)    ? "motion.slip_mean"
+                        : !(c.slip_sigma >= 0.0 && c.slip_sigma < 0.5) ? "motion.slip_sigma"
+                                                                       : "motion.heading_sigma_deg";
     return std::unexpected(
-        std::string("motion: slip_mean must be in [0, 1], slip_sigma in [0, 0.5), heading_sigma_deg in [0, 10)"));
+        core::FieldError(field, "slip_mean must be in [0, 1], slip_sigma in [0, 0.5), heading_sigma_deg in [0, 10)"));
   }
   return {};
 }
 
-std::expected<void, std::string> ValidateTrackers(const RoverConfig& c) {
+std::expected<void, core::InputError> ValidateTrackers(const RoverConfig& c) {
   std::set<std::string> names;
   for (const auto& t : c.trackers) {
-    if (auto ok = t.params.Validate(); !ok) return std::unexpected(fmt::format("trackers.{}: {}", t.name, ok.error()));
-    if (!names.insert(t.name).second) return std::unexpected(fmt::format("trackers: '{}' named twice", t.name));
+    if (auto ok = t.params.Validate(); !ok)
+      return std::unexpected(core::Within(fmt::format("trackers.{}", t.name), ok.error()));
+    if (!names.insert(t.name).second)
+      return std::unexpected(core::FieldError("trackers", fmt::format("'{}' named twice", t.name)));
   }
   for (const auto& p : c.peers) {
     if (!IsRoverPeerType(p.type)) {
       return std::unexpected(
-          fmt::format("peers.{}: unknown type '{}' (one of: {})", p.name, p.type, fmt::join(RoverPeerTypes(), ", ")));
+          core::FieldError(fmt::format("peers.{}", p.name),
+                           fmt::format("unknown type '{}' (one of: {})", p.type, fmt::join(RoverPeerTypes(), ", "))));
     }
     if (p.box_px < 5 || p.box_px > 201)
-      return std::unexpected(fmt::format("peers.{}: box_px must be in [5, 201] (got {})", p.name, p.box_px));
-    if (!names.insert(p.name).second) return std::unexpected(fmt::format("peers: '{}' named twice", p.name));
+      return std::unexpected(core::FieldError(fmt::format("peers.{}.box_px", p.name),
+                                              fmt::format("must be in [5, 201] (got {})", p.box_px)));
+    if (!names.insert(p.name).second)
+      return std::unexpected(core::FieldError("peers", fmt::format("'{}' named twice", p.name)));
   }
   return {};
 }
 
 }  // namespace
 
-std::expected<void, std::string> RoverConfig::Validate() const {
-  if (auto ok = world.Validate(); !ok) return std::unexpected("world." + ok.error());
+std::expected<void, core::InputError> RoverConfig::Validate() const {
+  if (auto ok = world.Validate(); !ok) return std::unexpected(core::Within("world", ok.error()));
   if (target_rock < 0 || target_rock >= static_cast<int>(world.rocks.size())) {
-    return std::unexpected(
-        fmt::format("targets.rock must index world.rocks (got {} of {})", target_rock, world.rocks.size()));
+    return std::unexpected(core::FieldError(
+        "targets.rock", fmt::format("must index world.rocks (got {} of {})", target_rock, world.rocks.size())));
   }
   if (auto ok = ValidateMotion(*this); !ok) return ok;
-  if (auto ok = vo.Validate(); !ok) return std::unexpected("vo." + ok.error());
+  if (auto ok = vo.Validate(); !ok) return std::unexpected(core::Within("vo", ok.error()));
   if (auto ok = hazcam.Validate(); !ok) return ok;
   if (!(vo_step_m >= 0.0 && vo_step_m <= 10.0))
-    return std::unexpected(fmt::format("vo_step_m must be in [0, 10] (got {})", vo_step_m));
+    return std::unexpected(core::FieldError("vo_step_m", fmt::format("must be in [0, 10] (got {})", vo_step_m)));
   if (targets < 1 || targets > 100)
-    return std::unexpected(fmt::format("targets.count must be in [1, 100] (got {})", targets));
+    return std::unexpected(core::FieldError("targets.count", fmt::format("must be in [1, 100] (got {})", targets)));
   if (!trackers.empty() &&
       std::none_of(trackers.begin(), trackers.end(), [&](const auto& t) { return t.name == goal_tracker; }))
-    return std::unexpected(fmt::format("goal_tracker '{}' is not one of the trackers", goal_tracker));
+    return std::unexpected(
+        core::FieldError("goal_tracker", fmt::format("'{}' is not one of the trackers", goal_tracker)));
   if (boundary_targets < 0 || boundary_targets > 4)
-    return std::unexpected(fmt::format("targets.boundary must be in [0, 4] (got {})", boundary_targets));
+    return std::unexpected(
+        core::FieldError("targets.boundary", fmt::format("must be in [0, 4] (got {})", boundary_targets)));
   if (navcam.width_px < 64 || navcam.height_px < 64 || navcam.width_px > 8192 || navcam.height_px > 8192 ||
       !(navcam.FocalPx() > 10.0) || !(navcam.baseline_m > 0.0) || navcam.supersampling < 1 ||
       navcam.supersampling > 4) {
-    return std::unexpected(
-        std::string("navcam: size in [64, 8192] px, focal length > 10 px, baseline > 0, supersampling in [1, 4]"));
+    return std::unexpected(core::FieldError(
+        "navcam", "size in [64, 8192] px, focal length > 10 px, baseline > 0, supersampling in [1, 4]"));
   }
   for (const auto& f : faults) {
     if (f.first_stop < 0 || f.last_stop < f.first_stop || f.last_stop > 400 ||
         !(f.sun_fraction >= 0.0 && f.sun_fraction <= 1.0)) {
-      return std::unexpected(std::string("faults: need 0 <= first_stop <= last_stop <= 400, sun_fraction in [0, 1]"));
+      return std::unexpected(
+          core::FieldError("faults", "need 0 <= first_stop <= last_stop <= 400, sun_fraction in [0, 1]"));
     }
   }
   return ValidateTrackers(*this);

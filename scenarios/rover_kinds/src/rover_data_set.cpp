@@ -208,63 +208,163 @@ std::expected<double, core::Error> DriveWithVoStops(const RoverConfig& c, const 
   return moved;
 }
 
-std::expected<DataSet, core::Error> CollectDataSet(const RoverConfig& c, const sim::RoverWorld& world,
-                                                   const NavcamRig& rig) {
-  std::optional<HazcamView> hazcams = MakeHazcams(c);
-  const sim::Renderer renderer(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling});
-  const Vec3 rock = world.RockCentre(c.target_rock);
-  std::mt19937_64 rng(c.seed);
-  std::normal_distribution<double> slip(c.slip_mean, c.slip_sigma), heading(0.0, c.heading_sigma_deg * core::kDeg);
-  RoverPoses poses = RoverPoses::Start(world, StartPose(c, rock));  // the estimate starts exact
-  RoverPoses wheel_twin = poses;                                    // wheels and IMU on the same draws, never corrected
-  const SE3& sMr_est = poses.sMr_est;
-  using Estimator = RoverConfig::PoseEstimator;
+namespace {
+
+// The estimator a traverse runs: the pose estimate, its wheels-and-IMU twin on the same
+// draws (never corrected), and VO's state between stops.
+struct TraverseEstimator {
+  RoverPoses poses;
+  RoverPoses wheel_twin;
   VoTrack vo;
-  DataSet data;
-  double commanded_m = 0.0, render_ms = 0.0;
-  sim::RenderOutput buffers;
-  NavcamExposure exposure;
-  for (int k = 0; k < 400; ++k) {
-    const SE3 sMr_true = poses.TrueSMr(world);
-    const auto angles = rig.Point(sMr_est, rock);  // pointed through the wheels' prediction
+};
+
+// A stop's pose estimate as the loop records it: the rock centre's frame (site axes) in the
+// rover's, rMo = sMr^-1 sMo, so that its error is seed 004's measure, % of the distance to
+// the rock, beside the attitude's; NORMAL, or LOST when VO ran and failed (the prediction
+// stands in).
+struct TraverseStop {
+  SE3 rMo;
+  bool vo_failed = false;
+};
+
+SE3 RockInRover(const SE3& sMr, const Vec3& rock_s) { return sMr.Inverse() * SE3(core::Mat3::Identity(), rock_s); }
+
+// The traverse on the one frame loop: Acquire renders stop k's pair with the mast aimed
+// through the estimate (and the faults); Track runs the pose estimator (VO when it is the
+// estimator) and keeps the stop; Act commands the next step and drives it with slip.
+class DataSetTraverse {
+ public:
+  DataSetTraverse(const RoverConfig& c, const sim::RoverWorld& world, const NavcamRig& rig)
+      : c_(c),
+        world_(world),
+        rig_(rig),
+        hazcams_(MakeHazcams(c)),
+        renderer_(core::Camera(rig.pinhole()), {.supersampling = c.navcam.supersampling}),
+        rock_(world.RockCentre(c.target_rock)),
+        rng_(c.seed),
+        slip_(c.slip_mean, c.slip_sigma),
+        heading_(0.0, c.heading_sigma_deg * core::kDeg) {}
+
+  TraverseEstimator Start() const {
+    TraverseEstimator e{RoverPoses::Start(world_, StartPose(c_, rock_)), {}, {}};  // the estimate starts exact
+    e.wheel_twin = e.poses;
+    return e;
+  }
+
+  std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, TraverseEstimator& e) {
+    if (k >= 400) return std::nullopt;
+    sMr_true_ = e.poses.TrueSMr(world_);
+    auto angles = rig_.Point(e.poses.sMr_est, rock_);  // pointed through the wheels' prediction
     if (!angles) return std::unexpected(core::Error::Internal("mast pointing: " + angles.error()));
-    auto true_models = rig.Models(sMr_true, *angles);
+    angles_ = *angles;
+    auto true_models = rig_.Models(sMr_true_, angles_);
     if (!true_models) return std::unexpected(core::Error::Internal("camera models"));
+    left_true_ = true_models->first;
     const auto t0 = std::chrono::steady_clock::now();
-    auto [left, right] =
-        rig.Render(renderer, world, LightingAt(c, world, k), sMr_true, *angles, c.seed, k, buffers, exposure);
-    data.exposures.push_back(exposure);
-    render_ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    const double distance_m = (rock - sMr_true.translation()).head<2>().norm();
-    ApplyImageFaults(c, world, true_models->first, true_models->second, distance_m, k, left, right);
-    if (c.pose_estimator == Estimator::kVisualOdometry) {
-      auto frame = VoFrame(c, rig, hazcams, *angles, left, right, world, sMr_true, k, render_ms);
+    std::tie(left_, right_) =
+        rig_.Render(renderer_, world_, LightingAt(c_, world_, k), sMr_true_, angles_, c_.seed, k, buffers_, exposure_);
+    data_.exposures.push_back(exposure_);
+    render_ms_ += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+    distance_m_ = (rock_ - sMr_true_.translation()).head<2>().norm();
+    ApplyImageFaults(c_, world_, true_models->first, true_models->second, distance_m_, k, left_, right_);
+    AcquiredFrame f;
+    f.image = left_;
+    f.t_s = k;
+    f.phase = std::string(ToString(c_.motion));
+    f.truth = Truth::Pose(RockInRover(sMr_true_, rock_));  // scoring only
+    return f;
+  }
+
+  std::expected<TraverseStop, core::Error> Track(TraverseEstimator& e, const AcquiredFrame&) {
+    const int failures = static_cast<int>(data_.vo.failures.size());
+    if (c_.pose_estimator == RoverConfig::PoseEstimator::kVisualOdometry) {
+      auto frame = VoFrame(c_, rig_, hazcams_, angles_, left_, right_, world_, sMr_true_, stop(), render_ms_);
       if (!frame) return std::unexpected(frame.error());
-      if (auto ok = StepVisualOdometry(c, *frame, k, vo, poses, data.vo); !ok) return std::unexpected(ok.error());
+      if (auto ok = StepVisualOdometry(c_, *frame, stop(), e.vo, e.poses, data_.vo); !ok)
+        return std::unexpected(ok.error());
     }
-    auto models = rig.Models(sMr_est, *angles);  // the tracker's prediction: the pose estimate's
+    auto models = rig_.Models(e.poses.sMr_est, angles_);  // the tracker's prediction: the pose estimate's
     if (!models) return std::unexpected(core::Error::Internal("camera models"));
-    DataStop stop;
-    stop.stop = {left, right, models->first, models->second};
-    stop.left_true = true_models->first, stop.commanded_since_last_m = commanded_m;
-    stop.distance_m = distance_m;
-    data.stops.push_back(std::move(stop));
-    data.odometry_error_m = (sMr_est.translation() - sMr_true.translation()).norm();
-    data.wheel_error_m = (wheel_twin.sMr_est.translation() - sMr_true.translation()).norm();
-    const auto command = NextCommand(c, sMr_est, rock, k);
-    if (!command) break;
-    const double turn_error = heading(rng);  // drawn in this order since the first campaigns
-    const double slip_draw = slip(rng);
-    auto moved =
-        DriveWithVoStops(c, world, *command, slip_draw, turn_error, k, hazcams, vo, poses, wheel_twin, data, render_ms);
+    DataStop s;
+    s.stop = {left_, right_, models->first, models->second};
+    s.left_true = left_true_, s.commanded_since_last_m = commanded_m_;
+    s.distance_m = distance_m_;
+    data_.stops.push_back(std::move(s));
+    data_.odometry_error_m = (e.poses.sMr_est.translation() - sMr_true_.translation()).norm();
+    data_.wheel_error_m = (e.wheel_twin.sMr_est.translation() - sMr_true_.translation()).norm();
+    return TraverseStop{RockInRover(e.poses.sMr_est, rock_), static_cast<int>(data_.vo.failures.size()) > failures};
+  }
+
+  std::expected<bool, core::Error> Act(int k, TraverseEstimator& e, const std::expected<TraverseStop, core::Error>& r,
+                                       const FrameRecord&) {
+    if (!r) return std::unexpected(r.error());
+    const auto command = NextCommand(c_, e.poses.sMr_est, rock_, k);
+    if (!command) return false;
+    const double turn_error = heading_(rng_);  // drawn in this order: the shipped results depend on it
+    const double slip_draw = slip_(rng_);
+    auto moved = DriveWithVoStops(c_, world_, *command, slip_draw, turn_error, k, hazcams_, e.vo, e.poses, e.wheel_twin,
+                                  data_, render_ms_);
     if (!moved) return std::unexpected(moved.error());
     const double commanded_step_m = std::hypot(command->forward_m, command->left_m);
     if (commanded_step_m > 1e-9)
-      data.slip_pct.push_back(100.0 * (1.0 - *moved)), data.travelled_m += *moved * commanded_step_m;
-    commanded_m = std::hypot(command->forward_m, command->left_m);
+      data_.slip_pct.push_back(100.0 * (1.0 - *moved)), data_.travelled_m += *moved * commanded_step_m;
+    commanded_m_ = commanded_step_m;
+    return true;
   }
-  data.render_ms_per_pair = render_ms / data.stops.size();
-  return data;
+
+  DataSet Finish(std::vector<FrameRecord> records) {
+    data_.render_ms_per_pair = render_ms_ / data_.stops.size();
+    data_.traverse = std::move(records);
+    return std::move(data_);
+  }
+
+ private:
+  int stop() const { return static_cast<int>(data_.stops.size()); }
+
+  const RoverConfig& c_;
+  const sim::RoverWorld& world_;
+  const NavcamRig& rig_;
+  std::optional<HazcamView> hazcams_;
+  const sim::Renderer renderer_;
+  const Vec3 rock_;
+  std::mt19937_64 rng_;
+  std::normal_distribution<double> slip_, heading_;
+  DataSet data_;
+  double commanded_m_ = 0.0, render_ms_ = 0.0, distance_m_ = 0.0;
+  sim::RenderOutput buffers_;
+  NavcamExposure exposure_;
+  SE3 sMr_true_;
+  arm::MastAngles angles_;
+  core::CahvorCamera left_true_;
+  cv::Mat left_, right_;
+};
+
+FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const std::expected<TraverseStop, core::Error>& r,
+                        double track_ms) {
+  FrameRecord f;
+  f.index = k;
+  f.t_s = frame.t_s;
+  f.phase = frame.phase;
+  f.model = "pose_estimate";
+  f.truth = frame.truth;
+  f.track_ms = track_ms;
+  if (!r) return f;
+  f.state = r->vo_failed ? FrameState::kLost : FrameState::kNormal;
+  f.tracked = true;
+  f.estimate = Estimate::Pose(r->rMo, core::Mat6::Zero());
+  ScoreAgainstTruth(f);
+  return f;
+}
+
+}  // namespace
+
+std::expected<DataSet, core::Error> CollectDataSet(const RoverConfig& c, const sim::RoverWorld& world,
+                                                   const NavcamRig& rig) {
+  DataSetTraverse traverse(c, world, rig);
+  TraverseEstimator estimator = traverse.Start();
+  auto records = RunTrackingLoop(traverse, estimator);
+  if (!records) return std::unexpected(records.error());
+  return traverse.Finish(std::move(*records));
 }
 
 StepSize StepOf(const RoverConfig& c, int skip) {
@@ -278,96 +378,6 @@ StepSize StepOf(const RoverConfig& c, int skip) {
       return {0.0, n * c.step_deg};
   }
   return {};
-}
-
-namespace {
-
-// p_s seen, unoccluded and inside the image, from the camera (a crab arc turns faces away).
-bool VisibleFrom(const sim::RoverWorld& world, const core::CahvorCamera& cam, const Vec3& p_s, int margin_px) {
-  const auto px = cam.Project(p_s);
-  if (!px || px->pixel.x() < margin_px || px->pixel.y() < margin_px ||
-      px->pixel.x() > cam.cahv.width_px - 1 - margin_px || px->pixel.y() > cam.cahv.height_px - 1 - margin_px) {
-    return false;
-  }
-  const Vec3 dir = (p_s - cam.cahv.C).normalized();
-  const auto hit = world.Intersect(cam.cahv.C, dir);
-  return hit && (hit->p_s - p_s).norm() < 5e-3;
-}
-
-// The operating guideline (seed 001 5.2) at the traverse's end too: p_s visible from the
-// last stop's camera with its whole template on the rock there (a face that turns to a
-// ledge or a silhouette as the view steepens is no place for a target).
-bool OnFaceAtTheEnd(const sim::RoverWorld& world, const core::CahvorCamera& last, int rock, const Vec3& p_s,
-                    double half_px) {
-  if (!VisibleFrom(world, last, p_s, static_cast<int>(half_px) + 2)) return false;
-  const auto px = last.Project(p_s);
-  for (const Vec2& d :
-       {Vec2(half_px, half_px), Vec2(-half_px, half_px), Vec2(half_px, -half_px), Vec2(-half_px, -half_px)})
-    if (!OnRock(world, last, rock, px->pixel + d)) return false;
-  return true;
-}
-
-// The boundary target: straight above the rock's image centre, the first row whose
-// template's upper half leaves the rock (the template straddles the silhouette).
-std::optional<PickedTarget> BoundaryTarget(const sim::RoverWorld& world, const core::CahvorCamera& cam, int rock,
-                                           const Vec2& centre_px, double radius_px, double half_px) {
-  for (double dv = 0.0; dv < 1.5 * radius_px; dv += 1.0) {
-    const Vec2 px = centre_px - Vec2(0.0, dv);
-    const auto p = OnRock(world, cam, rock, px);
-    if (!p) return std::nullopt;  // left the rock before the template reached its edge
-    if (!OnRock(world, cam, rock, px - Vec2(0.0, half_px)))
-      return PickedTarget{.designated_px = px, .p_s = *p, .designated_s = *p, .boundary = true};
-  }
-  return std::nullopt;
-}
-
-}  // namespace
-
-std::vector<PickedTarget> PickTargets(const RoverConfig& c, const sim::RoverWorld& world, const DataSet& data,
-                                      int template_px) {
-  const DataStop& first = data.stops.front();
-  const core::CahvorCamera& cam = first.left_true;
-  const auto centre = cam.Project(world.RockCentre(c.target_rock));
-  if (!centre) return {};
-  const double radius_px = c.navcam.FocalPx() * c.world.rocks[c.target_rock].rock.radii_m.y() / first.distance_m;
-  const double h = 0.5 * template_px + 2.0;
-  const DataStop& last = data.stops.back();  // the template keeps its pixel size: h there too
-  std::vector<PickedTarget> out;
-  for (int line = 0; line < 2; ++line) {
-    const int wanted = line == 0 ? (c.targets + 1) / 2 : c.targets / 2;
-    const double v = centre->pixel.y() + (line == 0 ? -0.12 : 0.18) * radius_px;
-    std::vector<PickedTarget> valid;  // a fine sweep across the face, then evenly spaced picks
-    for (int i = 0; i <= 200; ++i) {
-      const Vec2 px(centre->pixel.x() + radius_px * (-0.9 + 1.8 * i / 200.0), v);
-      auto p = OnRock(world, cam, c.target_rock, px);
-      for (const Vec2& d : {Vec2(h, h), Vec2(-h, h), Vec2(h, -h), Vec2(-h, -h)})
-        p = p && OnRock(world, cam, c.target_rock, px + d) ? p : std::nullopt;
-      if (p && !OnFaceAtTheEnd(world, last.left_true, c.target_rock, *p, h)) p = std::nullopt;
-      if (p) valid.push_back({.designated_px = px, .p_s = *p, .designated_s = *p, .boundary = false});
-    }
-    for (int j = 0; j < wanted && !valid.empty(); ++j) {  // the central 70 % of the face, evenly
-      const double f = wanted == 1 ? 0.5 : 0.15 + 0.7 * j / (wanted - 1);
-      out.push_back(valid[static_cast<std::size_t>(std::lround(f * (valid.size() - 1)))]);
-    }
-  }
-  for (int b = 0; b < c.boundary_targets; ++b) {
-    const Vec2 shifted = centre->pixel + Vec2((b - 0.5 * (c.boundary_targets - 1)) * 2.0 * h, 0.0);
-    if (auto t = BoundaryTarget(world, cam, c.target_rock, shifted, radius_px, 0.5 * template_px)) out.push_back(*t);
-  }
-  for (std::size_t i = 0; i < out.size(); ++i) {
-    PickedTarget& t = out[i];
-    t.designated_s = t.p_s;
-    if (c.designation != RoverConfig::Designation::kSitePoint) continue;
-    // The given point is off by the map's error; what the tracker then follows is the
-    // surface point where it projects (the scored truth).
-    std::mt19937_64 rng(c.seed * 7919 + i);
-    std::normal_distribution<double> n(0.0, c.designation_sigma_m);
-    t.designated_s = t.p_s + Vec3(n(rng), n(rng), n(rng));
-    const auto px = cam.Project(t.designated_s);
-    const auto hit = px ? OnRock(world, cam, c.target_rock, px->pixel) : std::nullopt;
-    if (hit) t.designated_px = px->pixel, t.p_s = *hit;
-  }
-  return out;
 }
 
 }  // namespace homing::scenarios

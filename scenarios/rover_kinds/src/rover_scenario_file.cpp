@@ -52,7 +52,7 @@ std::expected<void, core::InputError> ReadWorld(const YamlFields& root, sim::Rov
     HOMING_TRY(ReadRock(r, p));
     w.rocks.push_back(p);
   }
-  if (auto ok = w.Validate(); !ok) return std::unexpected(world->ErrorAt("terrain", ok.error(), true));
+  if (auto ok = w.Validate(); !ok) return std::unexpected(world->ErrorAtField(ok.error()));
   return {};
 }
 
@@ -197,12 +197,7 @@ std::expected<void, core::InputError> ReadVoCameras(const YamlFields& root, Rove
                         {"height_m", &hc.height_m},
                         {"tilt_deg", &hc.tilt_deg}})
     HOMING_TRY(h->Read(key, *v));
-  if (auto ok = hc.Validate(); !ok) {
-    std::string key = "width_px";
-    for (const char* k : {"hfov_deg", "baseline_m", "forward_m", "height_m", "tilt_deg"})
-      if (ok.error().find(k) != std::string::npos) key = k;
-    return std::unexpected(h->ErrorAt(key, ok.error()));
-  }
+  if (auto ok = hc.Validate(); !ok) return std::unexpected(h->ErrorAtField(ok.error()));
   return {};
 }
 
@@ -258,7 +253,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
                                                                         tracker::target::kMaxSubpixelSigmaPx)));
     }
     if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
-    if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAt("name", ok.error(), true));
+    if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAtField(ok.error()));
     out.push_back(c);
   }
   return {};
@@ -297,17 +292,17 @@ std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, track
   HOMING_TRY(vo->Read("max_range_m", p.stereo.max_range_m));
   HOMING_TRY(vo->Read("stereo_min_range_m", p.stereo.match.min_range_m));
   if (auto ok = p.Validate(); !ok) {
-    // At the field the message names (VoParams' names, some nested, to the file's keys).
-    const std::string& m = ok.error();
-    std::string key = m.substr(0, m.find(' '));
-    for (const auto& [prefix, file_key] : {std::pair{"features: per_block", "points_per_block"},
-                                           {"features: grid", "grid"},
-                                           {"stereo: min_score", "stereo_min_score"},
-                                           {"stereo: max_range_m", "max_range_m"},
-                                           {"stereo: min_range_m", "stereo_min_range_m"}}) {
-      if (m.starts_with(prefix)) key = file_key;
+    // VoParams' nested fields to the file's keys (the rest are the same).
+    core::InputError e = ok.error();
+    for (const auto& [param, file_key] : {std::pair{"features.per_block", "points_per_block"},
+                                          {"features.grid", "grid"},
+                                          {"stereo.min_score", "stereo_min_score"},
+                                          {"stereo.max_range_m", "max_range_m"},
+                                          {"stereo.match.min_range_m", "stereo_min_range_m"},
+                                          {"stereo.min_range_m", "stereo_min_range_m"}}) {
+      if (e.field == param) e.field = file_key;
     }
-    return std::unexpected(vo->ErrorAt(key, m));
+    return std::unexpected(vo->ErrorAtField(e));
   }
   return {};
 }
@@ -404,7 +399,7 @@ std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::
 std::expected<RoverConfig, core::InputError> ParseRover(const YamlFields& root) {
   auto c = ParseRoverFields(root, "kind");
   if (!c) return c;
-  if (auto ok = c->Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c->Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 
@@ -414,7 +409,7 @@ std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFi
   RoverSlopesConfig c;
   c.name = base->name, c.base = *base;
   HOMING_TRY(ReadTerrains(root, c.terrains));
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 
@@ -441,12 +436,7 @@ std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFiel
     return std::unexpected(root.ErrorAt(c.base.peers.empty() ? "faults" : "peers", "not used by rover_drive"));
   if (c.base.vo_step_m > 0.0)  // its VO pairs are the stops' (rover and rover_slopes add pairs between them)
     return std::unexpected(root.ErrorAt("vo_step_m", "not used by rover_drive (VO pairs at its stops only)"));
-  if (auto ok = c.Validate(); !ok) {
-    // Validate names the field first ("drive.runs must be ..."): point at it.
-    const std::string& m = ok.error();
-    if (m.starts_with("drive.")) return std::unexpected(drive->ErrorAt(m.substr(6, m.find(' ') - 6), m));
-    return std::unexpected(root.ValidationError(m));
-  }
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

@@ -90,7 +90,7 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
   c.designated_px = core::Vec2(px[0], px[1]);
   HOMING_TRY(ReadTrackers(root, c.trackers));
   if (c.trackers.empty()) c.trackers = {FlownTracker()};
-  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ValidationError(ok.error()));
+  if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 

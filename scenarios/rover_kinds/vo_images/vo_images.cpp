@@ -116,7 +116,8 @@ class VoImagesKind {
 std::expected<VoImagesRun, core::Error> RunVoImages(const VoImagesConfig& config) {
   VoImagesRun run;
   run.config = config;
-  if (auto ok = config.vo.Validate(); !ok) return std::unexpected(core::Error::BadInput("vo." + ok.error()));
+  if (auto ok = config.vo.Validate(); !ok)
+    return std::unexpected(core::Error::BadInput(core::Within("vo", ok.error())));
   auto sequence = OpenStereoSequence(config);
   if (!sequence) return std::unexpected(sequence.error());
   const StereoSequence& s = *sequence;

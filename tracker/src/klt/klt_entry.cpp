@@ -53,7 +53,7 @@ ModalityEntry KltModalityEntry() {
   e.make = [](const ModalityBuild& b) -> std::expected<std::unique_ptr<Modality>, core::InputError> {
     auto params = KltFields().Apply(b.options, {}, "klt.");
     if (!params) return std::unexpected(params.error());
-    if (auto ok = params->Validate(); !ok) return std::unexpected(core::InputError{{}, 0, 0, "klt", ok.error()});
+    if (auto ok = params->Validate(); !ok) return std::unexpected(core::Within("klt", ok.error()));
     auto scene = KltScene(b.scene, b.level.model);
     if (!scene) return std::unexpected(core::InputError{{}, 0, 0, "klt", "no ray scene for back-projection"});
     return std::make_unique<KltModality>(*params, b.camera, std::move(scene));

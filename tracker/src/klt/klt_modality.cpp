@@ -21,11 +21,11 @@ cv::Mat To8Bit(const cv::Mat& image) {
 
 }  // namespace
 
-std::expected<void, std::string> KltParams::Validate() const {
+std::expected<void, core::InputError> KltParams::Validate() const {
   // The ranges are declared once, with the fields (KltFields, klt_entry.cpp).
-  if (auto ok = KltFields().CheckValues(*this); !ok)
-    return std::unexpected(ok.error().field + " " + ok.error().message);
-  if (window_px % 2 == 0) return std::unexpected(fmt::format("window_px must be odd (got {})", window_px));
+  if (auto ok = KltFields().CheckValues(*this); !ok) return std::unexpected(ok.error());
+  if (window_px % 2 == 0)
+    return std::unexpected(core::FieldError("window_px", fmt::format("must be odd (got {})", window_px)));
   return estimator.Validate();
 }
 

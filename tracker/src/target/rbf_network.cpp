@@ -7,14 +7,17 @@
 
 namespace homing::tracker::target {
 
-std::expected<void, std::string> RbfNetworkParams::Validate() const {
-  if (!(max_influence > 0.0f)) return std::unexpected(fmt::format("max_influence must be > 0 (got {})", max_influence));
+std::expected<void, core::InputError> RbfNetworkParams::Validate() const {
+  if (!(max_influence > 0.0f))
+    return std::unexpected(core::FieldError("max_influence", fmt::format("must be > 0 (got {})", max_influence)));
   if (!(min_influence >= 0.0f && min_influence < max_influence))
-    return std::unexpected(fmt::format("min_influence must be in [0, max_influence) (got {})", min_influence));
+    return std::unexpected(
+        core::FieldError("min_influence", fmt::format("must be in [0, max_influence) (got {})", min_influence)));
   if (max_neurons < 1 || max_neurons > 100000)
-    return std::unexpected(fmt::format("max_neurons must be 1..100000 (got {})", max_neurons));
+    return std::unexpected(core::FieldError("max_neurons", fmt::format("must be 1..100000 (got {})", max_neurons)));
   if (max_counter_examples < 0 || max_counter_examples > 100000)
-    return std::unexpected(fmt::format("max_counter_examples must be 0..100000 (got {})", max_counter_examples));
+    return std::unexpected(
+        core::FieldError("max_counter_examples", fmt::format("must be 0..100000 (got {})", max_counter_examples)));
   return {};
 }
 

@@ -27,21 +27,26 @@ std::string_view ToString(LostReaction reaction) {
   return "?";
 }
 
-std::expected<void, std::string> RbfTrackerParams::Validate() const {
+std::expected<void, core::InputError> RbfTrackerParams::Validate() const {
   if (roi_width_px < 4 || roi_height_px < 4 || roi_width_px > 128 || roi_height_px > 128)
-    return std::unexpected(fmt::format("roi must be 4..128 px each way (got {}x{})", roi_width_px, roi_height_px));
-  if (search_radius_px < 1 || search_radius_px > 200)
-    return std::unexpected(fmt::format("search_radius_px must be 1..200 (got {})", search_radius_px));
-  if (counter_example_px < 1 || counter_example_px > 100)
-    return std::unexpected(fmt::format("counter_example_px must be 1..100 (got {})", counter_example_px));
-  if (weak_hits < 1 || strong_hits <= weak_hits || strong_hits > 100000)
-    return std::unexpected(fmt::format("need 1 <= weak_hits < strong_hits (got {}, {})", weak_hits, strong_hits));
-  if (!(enlarge_factor >= 1.0 && enlarge_factor <= 10.0))
-    return std::unexpected(fmt::format("enlarge_factor must be in [1, 10] (got {})", enlarge_factor));
-  if (max_search_radius_px < search_radius_px || max_search_radius_px > 400)
     return std::unexpected(
-        fmt::format("max_search_radius_px must be in [search_radius_px, 400] (got {})", max_search_radius_px));
-  if (auto ok = network.Validate(); !ok) return std::unexpected("network: " + ok.error());
+        core::FieldError("roi", fmt::format("must be 4..128 px each way (got {}x{})", roi_width_px, roi_height_px)));
+  if (search_radius_px < 1 || search_radius_px > 200)
+    return std::unexpected(
+        core::FieldError("search_radius_px", fmt::format("must be 1..200 (got {})", search_radius_px)));
+  if (counter_example_px < 1 || counter_example_px > 100)
+    return std::unexpected(
+        core::FieldError("counter_example_px", fmt::format("must be 1..100 (got {})", counter_example_px)));
+  if (weak_hits < 1 || strong_hits <= weak_hits || strong_hits > 100000)
+    return std::unexpected(
+        core::FieldError("need", fmt::format("1 <= weak_hits < strong_hits (got {}, {})", weak_hits, strong_hits)));
+  if (!(enlarge_factor >= 1.0 && enlarge_factor <= 10.0))
+    return std::unexpected(
+        core::FieldError("enlarge_factor", fmt::format("must be in [1, 10] (got {})", enlarge_factor)));
+  if (max_search_radius_px < search_radius_px || max_search_radius_px > 400)
+    return std::unexpected(core::FieldError(
+        "max_search_radius_px", fmt::format("must be in [search_radius_px, 400] (got {})", max_search_radius_px)));
+  if (auto ok = network.Validate(); !ok) return std::unexpected(core::Within("network", ok.error()));
   return {};
 }
 
@@ -73,7 +78,7 @@ bool RbfTracker::Teach(const ProfileImage& image, int x, int y, bool even_if_rec
 
 std::expected<RbfTracker, std::string> RbfTracker::Start(const cv::Mat& grey, const core::Vec2& center_px,
                                                          const RbfTrackerParams& params) {
-  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error().ToString());
   if (grey.empty() || grey.channels() != 1) return std::unexpected(std::string("a single-channel frame is needed"));
   RbfTracker t(params);
   const ProfileImage image(grey);

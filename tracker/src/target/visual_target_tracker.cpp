@@ -43,24 +43,26 @@ std::string_view ToString(TemplateWarpMode mode) {
   return "unknown";
 }
 
-std::expected<void, std::string> VisualTargetTrackerParams::Validate() const {
+std::expected<void, core::InputError> VisualTargetTrackerParams::Validate() const {
   if (template_px < 5 || template_px % 2 == 0 || template_px > 201) {
-    return std::unexpected(fmt::format("template_px must be odd and in [5, 201] (got {})", template_px));
+    return std::unexpected(
+        core::FieldError("template_px", fmt::format("must be odd and in [5, 201] (got {})", template_px)));
   }
   if (ncc.search_px <= template_px || ncc.search_px > 2001) {
-    return std::unexpected(fmt::format("search_px must exceed template_px and be <= 2001 (got {})", ncc.search_px));
+    return std::unexpected(
+        core::FieldError("search_px", fmt::format("must exceed template_px and be <= 2001 (got {})", ncc.search_px)));
   }
   if (ncc.levels < 1 || ncc.levels > 6)
-    return std::unexpected(fmt::format("levels must be in [1, 6] (got {})", ncc.levels));
+    return std::unexpected(core::FieldError("levels", fmt::format("must be in [1, 6] (got {})", ncc.levels)));
   if (ncc.candidates < 1 || ncc.refine_px < 1)
-    return std::unexpected(std::string("candidates and refine_px must be >= 1"));
+    return std::unexpected(core::FieldError("candidates", "and refine_px must be >= 1"));
   if (!(min_ncc_score >= -1.0 && min_ncc_score <= 1.0) || !(min_stereo_score >= -1.0 && min_stereo_score <= 1.0)) {
-    return std::unexpected(std::string("min_ncc_score and min_stereo_score must be in [-1, 1]"));
+    return std::unexpected(core::FieldError("min_ncc_score", "and min_stereo_score must be in [-1, 1]"));
   }
-  if (point.state.max_lost_updates < 0) return std::unexpected(std::string("max_lost_updates must be >= 0"));
+  if (point.state.max_lost_updates < 0) return std::unexpected(core::FieldError("max_lost_updates", "must be >= 0"));
   if (!(ncc.subpixel_sigma_px >= 0.0 && ncc.subpixel_sigma_px <= kMaxSubpixelSigmaPx)) {
-    return std::unexpected(
-        fmt::format("subpixel_sigma_px must be in [0, {}] (got {})", kMaxSubpixelSigmaPx, ncc.subpixel_sigma_px));
+    return std::unexpected(core::FieldError(
+        "subpixel_sigma_px", fmt::format("must be in [0, {}] (got {})", kMaxSubpixelSigmaPx, ncc.subpixel_sigma_px)));
   }
   return {};
 }
@@ -79,7 +81,7 @@ VisualTargetTracker::VisualTargetTracker(const VisualTargetTrackerParams& params
 
 std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
     const StereoStop& stop, const core::Vec2& left_px, const VisualTargetTrackerParams& params) {
-  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error().ToString());
   PointStereoMatchParams sp = params.stereo;
   sp.template_px = params.template_px;
   const auto right = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, left_px, sp);
@@ -96,7 +98,7 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
 
 std::expected<VisualTargetTracker, std::string> VisualTargetTracker::DesignatePoint(
     const StereoStop& stop, const core::Vec3& p_s, double sigma_m, const VisualTargetTrackerParams& params) {
-  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error());
+  if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error().ToString());
   if (!(sigma_m > 0.0)) return std::unexpected(std::string("designation: sigma_m must be > 0"));
   const auto px = stop.left_s.Project(p_s);
   if (!px) return std::unexpected(std::string("designation: the point does not project into the left image"));

@@ -8,17 +8,19 @@
 
 namespace homing::tracker::vo {
 
-std::expected<void, std::string> FeatureParams::Validate() const {
+std::expected<void, core::InputError> FeatureParams::Validate() const {
   if (grid_cols < 1 || grid_rows < 1 || grid_cols > 64 || grid_rows > 64)
-    return std::unexpected(fmt::format("grid must be 1..64 blocks each way (got {}x{})", grid_cols, grid_rows));
+    return std::unexpected(
+        core::FieldError("grid", fmt::format("must be 1..64 blocks each way (got {}x{})", grid_cols, grid_rows)));
   if (per_block < 1 || per_block > 64)
-    return std::unexpected(fmt::format("per_block must be 1..64 (got {})", per_block));
+    return std::unexpected(core::FieldError("per_block", fmt::format("must be 1..64 (got {})", per_block)));
   if (!(quality > 0.0 && quality < 1.0))
-    return std::unexpected(fmt::format("quality must be in (0, 1) (got {})", quality));
+    return std::unexpected(core::FieldError("quality", fmt::format("must be in (0, 1) (got {})", quality)));
   if (!(min_separation_px >= 0.0 && min_separation_px <= 500.0))
-    return std::unexpected(fmt::format("min_separation_px must be in [0, 500] (got {})", min_separation_px));
+    return std::unexpected(
+        core::FieldError("min_separation_px", fmt::format("must be in [0, 500] (got {})", min_separation_px)));
   if (border_px < 0 || border_px > 500)
-    return std::unexpected(fmt::format("border_px must be 0..500 (got {})", border_px));
+    return std::unexpected(core::FieldError("border_px", fmt::format("must be 0..500 (got {})", border_px)));
   return {};
 }
 

@@ -17,48 +17,58 @@
 
 namespace homing::tracker::vo {
 
-std::expected<void, std::string> VoParams::Validate() const {
-  if (auto f = features.Validate(); !f) return std::unexpected("features: " + f.error());
-  if (auto s = stereo.Validate(); !s) return std::unexpected("stereo: " + s.error());
+std::expected<void, core::InputError> VoParams::Validate() const {
+  if (auto f = features.Validate(); !f) return std::unexpected(core::Within("features", f.error()));
+  if (auto s = stereo.Validate(); !s) return std::unexpected(core::Within("stereo", s.error()));
   if (track_template_px < 5 || track_template_px > 41 || track_template_px % 2 == 0)
-    return std::unexpected(fmt::format("track_template_px must be odd, 5..41 (got {})", track_template_px));
+    return std::unexpected(
+        core::FieldError("track_template_px", fmt::format("must be odd, 5..41 (got {})", track_template_px)));
   if (first_pass_template_px < 5 || first_pass_template_px > 41 || first_pass_template_px % 2 == 0)
-    return std::unexpected(fmt::format("first_pass_template_px must be odd, 5..41 (got {})", first_pass_template_px));
+    return std::unexpected(
+        core::FieldError("first_pass_template_px", fmt::format("must be odd, 5..41 (got {})", first_pass_template_px)));
   if (track_search_px < std::max(track_template_px, first_pass_template_px) || track_search_px > 801 ||
       track_search_px % 2 == 0)
-    return std::unexpected(
-        fmt::format("track_search_px must be odd, the templates' sides..801 (got {})", track_search_px));
+    return std::unexpected(core::FieldError(
+        "track_search_px", fmt::format("must be odd, the templates' sides..801 (got {})", track_search_px)));
   if (!(neighbour_px >= 0.0 && neighbour_px <= 5000.0))
-    return std::unexpected(fmt::format("neighbour_px must be in [0, 5000] (got {})", neighbour_px));
+    return std::unexpected(
+        core::FieldError("neighbour_px", fmt::format("must be in [0, 5000] (got {})", neighbour_px)));
   if (!(neighbour_span_px >= 2.0 && neighbour_span_px <= stereo.match.max_disparity_px))
-    return std::unexpected(
-        fmt::format("neighbour_span_px must be in [2, stereo max_disparity_px] (got {})", neighbour_span_px));
+    return std::unexpected(core::FieldError(
+        "neighbour_span_px", fmt::format("must be in [2, stereo max_disparity_px] (got {})", neighbour_span_px)));
   if (first_pass_points < 3 || first_pass_points > 10000)
-    return std::unexpected(fmt::format("first_pass_points must be 3..10000 (got {})", first_pass_points));
-  if (refine_search_px < track_template_px + 2 || refine_search_px > track_search_px || refine_search_px % 2 == 0)
     return std::unexpected(
-        fmt::format("refine_search_px must be odd, track_template_px + 2..track_search_px (got {})", refine_search_px));
+        core::FieldError("first_pass_points", fmt::format("must be 3..10000 (got {})", first_pass_points)));
+  if (refine_search_px < track_template_px + 2 || refine_search_px > track_search_px || refine_search_px % 2 == 0)
+    return std::unexpected(core::FieldError(
+        "refine_search_px",
+        fmt::format("must be odd, track_template_px + 2..track_search_px (got {})", refine_search_px)));
   if (track_levels < 1 || track_levels > 5)
-    return std::unexpected(fmt::format("track_levels must be 1..5 (got {})", track_levels));
+    return std::unexpected(core::FieldError("track_levels", fmt::format("must be 1..5 (got {})", track_levels)));
   if (!(min_track_score > -1.0 && min_track_score < 1.0))
-    return std::unexpected(fmt::format("min_track_score must be in (-1, 1) (got {})", min_track_score));
+    return std::unexpected(
+        core::FieldError("min_track_score", fmt::format("must be in (-1, 1) (got {})", min_track_score)));
   if (ransac_iterations < 1 || ransac_iterations > 100000)
-    return std::unexpected(fmt::format("ransac_iterations must be 1..100000 (got {})", ransac_iterations));
+    return std::unexpected(
+        core::FieldError("ransac_iterations", fmt::format("must be 1..100000 (got {})", ransac_iterations)));
   if (!(ransac_threshold_px > 0.0 && ransac_threshold_px <= 50.0))
-    return std::unexpected(fmt::format("ransac_threshold_px must be in (0, 50] (got {})", ransac_threshold_px));
+    return std::unexpected(
+        core::FieldError("ransac_threshold_px", fmt::format("must be in (0, 50] (got {})", ransac_threshold_px)));
   if (!(pixel_sigma_px > 0.0 && pixel_sigma_px <= 10.0))
-    return std::unexpected(fmt::format("pixel_sigma_px must be in (0, 10] (got {})", pixel_sigma_px));
-  if (auto e = estimator.Validate(); !e) return std::unexpected("estimator: " + e.error());
+    return std::unexpected(
+        core::FieldError("pixel_sigma_px", fmt::format("must be in (0, 10] (got {})", pixel_sigma_px)));
+  if (auto e = estimator.Validate(); !e) return std::unexpected(core::Within("estimator", e.error()));
   if (max_iterations < 1 || max_iterations > 100)
-    return std::unexpected(fmt::format("max_iterations must be 1..100 (got {})", max_iterations));
+    return std::unexpected(core::FieldError("max_iterations", fmt::format("must be 1..100 (got {})", max_iterations)));
   if (min_inliers < 3 || min_inliers > 10000)
-    return std::unexpected(fmt::format("min_inliers must be 3..10000 (got {})", min_inliers));
+    return std::unexpected(core::FieldError("min_inliers", fmt::format("must be 3..10000 (got {})", min_inliers)));
   for (auto [name, v, hi] : {std::tuple{"max_correction_m", max_correction_m, 100.0},
                              {"max_correction_step_fraction", max_correction_step_fraction, 100.0},
                              {"max_correction_deg", max_correction_deg, 180.0},
                              {"max_sigma_m", max_sigma_m, 100.0},
                              {"max_sigma_deg", max_sigma_deg, 180.0}}) {
-    if (!(v >= 0.0 && v <= hi)) return std::unexpected(fmt::format("{} must be in [0, {}] (got {})", name, hi, v));
+    if (!(v >= 0.0 && v <= hi))
+      return std::unexpected(core::FieldError(name, fmt::format("must be in [0, {}] (got {})", hi, v)));
   }
   return {};
 }

@@ -10,6 +10,7 @@
 #include <string>
 
 #include "homing/core/camera_ray.hpp"
+#include "homing/core/input_error.hpp"
 
 namespace homing::core {
 
@@ -21,7 +22,7 @@ struct CahvCamera {
   Vec3 H = Vec3(500.0, 0.0, 319.5);
   Vec3 V = Vec3(0.0, 500.0, 239.5);
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 
   std::expected<Projection, ProjectionError> Project(const Vec3& p) const;
   std::expected<Ray, ProjectionError> Unproject(const Vec2& pixel) const;
@@ -42,7 +43,7 @@ struct CahvorCamera {
   Vec3 O = Vec3::UnitZ();  // optical axis of the radial distortion (unit)
   Vec3 R = Vec3::Zero();   // radial distortion r0, r1, r2
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   std::expected<Projection, ProjectionError> Project(const Vec3& p) const;
   std::expected<Ray, ProjectionError> Unproject(const Vec2& pixel) const;
 };
@@ -54,7 +55,7 @@ struct CahvoreCamera {
   // 3 general (linearity given).
   double linearity = 1.0;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   std::expected<Projection, ProjectionError> Project(const Vec3& p) const;
   std::expected<Ray, ProjectionError> Unproject(const Vec2& pixel) const;
 };

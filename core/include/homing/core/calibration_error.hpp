@@ -6,6 +6,7 @@
 #include <string>
 
 #include "homing/core/camera.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 
 namespace homing::core {
@@ -20,7 +21,7 @@ struct CalibrationError {
   Vec2 principal_point_px = Vec2::Zero();  // added to (cx, cy)
   double k1_pct = 0.0;                     // k1 scaled by (1 + k1_pct / 100)
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   bool IsZero() const { return focal_pct == 0.0 && principal_point_px.isZero() && k1_pct == 0.0; }
 };
 

@@ -11,6 +11,7 @@
 
 #include "homing/core/cahv_camera.hpp"
 #include "homing/core/camera_ray.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/pinhole_camera.hpp"
 
 namespace homing::core {
@@ -27,7 +28,7 @@ class Camera {
 
   int width_px() const { return SizePx().first; }
   int height_px() const { return SizePx().second; }
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   // The model's name: "pinhole", "CAHV", "CAHVOR", "CAHVORE".
   std::string_view Name() const;
 

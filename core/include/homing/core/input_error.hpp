@@ -18,6 +18,15 @@ struct InputError {
   std::string ToString() const;
 };
 
+// A field's error before its place in a file is known: what a configuration's Validate()
+// returns, which the reader of the file then places (YamlFields::ErrorAtField).
+inline InputError FieldError(std::string field, std::string message) {
+  return InputError{{}, 0, 0, std::move(field), std::move(message)};
+}
+// The same error one level down: Within("initial_error", {"rotation_deg", ...}) is
+// {"initial_error.rotation_deg", ...}.
+InputError Within(std::string_view parent, InputError error);
+
 // A piece of user input as an error message quotes it: control characters escaped
 // (\n, \t, \xNN), at most max_chars of it (then "... (N bytes)"), so that a 10 MB token or
 // a terminal escape never reaches the terminal raw.

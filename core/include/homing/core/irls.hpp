@@ -49,17 +49,22 @@ struct IrlsOptions {
   bool robust = true;             // false: all weights 1 (ordinary least squares)
   MEstimatorParams estimator;
 
-  std::expected<void, std::string> Validate() const {
-    if (max_iterations < 1) return std::unexpected(fmt::format("max_iterations must be >= 1 (got {})", max_iterations));
+  std::expected<void, core::InputError> Validate() const {
+    if (max_iterations < 1)
+      return std::unexpected(core::FieldError("max_iterations", fmt::format("must be >= 1 (got {})", max_iterations)));
     if (!(initial_damping >= 0))
-      return std::unexpected(fmt::format("initial_damping must be >= 0 (got {})", initial_damping));
+      return std::unexpected(
+          core::FieldError("initial_damping", fmt::format("must be >= 0 (got {})", initial_damping)));
     if (!(step_tolerance > 0))
-      return std::unexpected(fmt::format("step_tolerance must be > 0 (got {})", step_tolerance));
+      return std::unexpected(core::FieldError("step_tolerance", fmt::format("must be > 0 (got {})", step_tolerance)));
     if (!(residual_step_tolerance >= 0))
-      return std::unexpected(fmt::format("residual_step_tolerance must be >= 0 (got {})", residual_step_tolerance));
+      return std::unexpected(
+          core::FieldError("residual_step_tolerance", fmt::format("must be >= 0 (got {})", residual_step_tolerance)));
     if (max_damping_attempts < 1)
-      return std::unexpected(fmt::format("max_damping_attempts must be >= 1 (got {})", max_damping_attempts));
-    if (!(min_damping >= 0)) return std::unexpected(fmt::format("min_damping must be >= 0 (got {})", min_damping));
+      return std::unexpected(
+          core::FieldError("max_damping_attempts", fmt::format("must be >= 1 (got {})", max_damping_attempts)));
+    if (!(min_damping >= 0))
+      return std::unexpected(core::FieldError("min_damping", fmt::format("must be >= 0 (got {})", min_damping)));
     return estimator.Validate();
   }
 };

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "homing/core/camera_ray.hpp"
+#include "homing/core/input_error.hpp"
 
 namespace homing::core {
 
@@ -27,7 +28,7 @@ struct PinholeCamera {
   Distortion distortion;
 
   // Empty when the parameters are usable; otherwise names the bad field and value.
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 
   // Pinhole projection of a point in the camera frame, with its analytic Jacobian.
   std::expected<Projection, ProjectionError> Project(const Vec3& p_C) const;

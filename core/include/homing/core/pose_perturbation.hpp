@@ -9,6 +9,7 @@
 #include <string>
 
 #include "homing/core/camera.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
 
 namespace homing::core {
@@ -18,7 +19,7 @@ struct InitialPoseError {
   double rotation_deg = 0.0;     // angle of the rotation error
   std::uint64_t seed = 1;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   bool IsZero() const { return translation_pct == 0.0 && rotation_deg == 0.0; }
 };
 
@@ -37,7 +38,7 @@ struct CoarsePrior {
   bool anywhere_in_image = true;
   std::uint64_t seed = 1;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 SE3 DrawCoarsePrior(const SE3& cMo, const Camera& camera, const CoarsePrior& prior, std::uint64_t draw);
 

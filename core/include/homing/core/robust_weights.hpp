@@ -3,7 +3,9 @@
 // residuals are centred on their median, the scale is 1.4826 * median(|r - med|)
 // floored at scale_floor, and each weight is w(|r - med| / (c * scale)).
 #include <expected>
+
 #include <string>
+#include "homing/core/input_error.hpp"
 
 #include <Eigen/Core>
 
@@ -22,7 +24,7 @@ struct MEstimatorParams {
   // normalised image coordinates: 0.0017).
   double scale_floor = 0.0017;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // Median as ViSP computes it: element ceil(n/2) - 1 of the sorted values (the lower

@@ -6,9 +6,11 @@
 // any direction (1 m at 10 m, 20 cm at 2 m), which keeps the template magnification
 // near 1 / (1 - 0.1) = 1.11 and a sideways azimuth change below 0.1 rad.
 #include <expected>
+
 #include <limits>
 #include <string>
 #include <string_view>
+#include "homing/core/input_error.hpp"
 
 namespace homing::core {
 
@@ -20,7 +22,7 @@ struct StepPolicy {
   double navigator_max_step_m = std::numeric_limits<double>::infinity();
   double pose_estimator_max_step_m = std::numeric_limits<double>::infinity();
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct StepDecision {
@@ -40,7 +42,7 @@ struct ExitCriterion {
   double goal_distance_m = 2.0;
   double tolerance_m = 0.01;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   bool Reached(double distance_to_target_m) const { return distance_to_target_m <= goal_distance_m + tolerance_m; }
 };
 

@@ -9,6 +9,7 @@
 #include <optional>
 #include <string>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/step_policy.hpp"
 #include "homing/core/tracker_state.hpp"
 
@@ -28,7 +29,7 @@ struct StopAndTrackParams {
   TrackerStateParams tracker;
   int max_cycles = 500;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 enum class MissionOutcome { kReachedGoal, kTrackerFailed, kCycleLimit };

@@ -7,6 +7,7 @@
 #include <expected>
 #include <string>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 #include "homing/models/mesh.hpp"
 
@@ -24,7 +25,7 @@ struct TerrainParams {
   double undulation_m = 0.05;  // amplitude of the multi-octave height noise
   std::uint64_t seed = 1;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   double SlopeRad() const;
 };
 

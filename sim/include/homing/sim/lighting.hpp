@@ -6,6 +6,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 
 namespace homing::sim {
@@ -30,7 +31,7 @@ struct Lighting {
   std::vector<DirectionalLight> suns;
   std::vector<SpotLight> spots;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // Abrupt illumination changes at given times (seed 004 Fig. 8 and 12): the lighting in

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/models/terrain.hpp"
@@ -37,7 +38,7 @@ struct RoverWorldParams {
   double sun_azimuth_deg = 135.0;  // from +x toward +y
   double ambient = 0.06;           // sky light
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 class RoverWorld {

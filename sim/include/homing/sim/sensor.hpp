@@ -7,7 +7,9 @@
 // sample instead of a logarithm, which made the noise the costliest part of a frame.
 #include <cstdint>
 #include <expected>
+
 #include <string>
+#include "homing/core/input_error.hpp"
 
 #include <opencv2/core.hpp>
 
@@ -29,7 +31,7 @@ struct SensorModel {
   std::uint64_t seed = 1;
   std::uint64_t frame_index = 0;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // radiance: CV_32F. Returns CV_8U, CV_16U or CV_32F (DN, unquantised) per `format`.

@@ -6,6 +6,7 @@
 #include <span>
 #include <string>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/core/types.hpp"
 #include "homing/tracker/modality.hpp"
@@ -23,7 +24,7 @@ struct HealthPolicy {
   double confident_position_pct = 1.0;
   double confident_rotation_deg = 2.0;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // The band's correspondences suffice: every modality that anchors the pose to the model

@@ -18,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/camera.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/option_table.hpp"
 #include "homing/core/tracker_state.hpp"
 #include "homing/models/ray_scene.hpp"
@@ -45,7 +46,7 @@ struct ModelTrackerConfig {
   HealthPolicy health;
   core::TrackerStateParams state;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct TrackResult {

@@ -66,13 +66,8 @@ class YamlFields {
   std::expected<void, core::InputError> Read(const std::string& key, double& value, const Range& range) const;
   std::expected<void, core::InputError> Read(const std::string& key, int& value, const Range& range) const;
 
-  // A config's Validate() message names its field first ("rate_hz must be ...",
-  // "camera.baseline_m: ..."): the error points at that field's value where the file has
-  // it (the deepest part of the path it has), else at `kind` with the field named; the
-  // field leaves the message.
-  core::InputError ValidationError(const std::string& message) const;
   // A typed field error (its field a path from this map: "drive.goal_distance_m",
-  // "surfaces[1].slip_mean") at that field's value where the file has it, else at the
+  // "surfaces[1].slip_mean") at that field where the file has it (a scalar's value, a block's key), else at the
   // deepest part of the path it has.
   core::InputError ErrorAtField(const core::InputError& field_error) const;
 

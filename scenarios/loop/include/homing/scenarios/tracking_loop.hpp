@@ -34,6 +34,33 @@ enum class FrameState { kNormal, kUncertain, kLost, kFailed };
 std::string_view ToString(FrameState state);  // "NORMAL", "UNCERTAIN", "LOST", "FAILED"
 FrameState FrameStateOf(core::TrackerState state, bool uncertain = false);
 
+// What a frame's tracker estimated, in its tracking frame: a pose (the model tracker's cMo,
+// a VO motion r1Mr0) or a point (a rover target p_c or p_r, the NN tracker's range D* on
+// the optical axis), with its covariance (a pose's: the left perturbation (v, w); a
+// point's: the top-left 3x3 block, the rest zero).
+struct Estimate {
+  enum class Type { kPose, kPoint };
+  Type type = Type::kPose;
+  core::SE3 pose;                         // kPose
+  core::Vec3 point = core::Vec3::Zero();  // kPoint
+  core::Mat6 covariance = core::Mat6::Zero();
+
+  static Estimate Pose(const core::SE3& pose, const core::Mat6& covariance);
+  static Estimate Point(const core::Vec3& point, const core::Mat3& covariance);
+  bool oriented() const { return type == Type::kPose; }
+  core::Vec3 position() const { return oriented() ? pose.translation() : point; }
+};
+
+// The truth of a frame, for scoring only: the target's pose, or the point's position, in
+// the same frame as the estimate.
+struct Truth {
+  core::SE3 pose;
+  bool oriented = true;  // false: a point target (only pose.translation() is its position)
+  static Truth Pose(const core::SE3& pose) { return {pose, true}; }
+  static Truth Point(const core::Vec3& p) { return {core::SE3(core::Mat3::Identity(), p), false}; }
+  core::Vec3 position() const { return pose.translation(); }
+};
+
 // One frame of any run: the same fields, frames.csv columns and summary keys for all.
 struct FrameRecord {
   int index = 0;
@@ -45,15 +72,11 @@ struct FrameRecord {
   int level = 0;
   bool tracked = false;
   int sites = 0, found = 0, klt_points = 0;
-  // The target in the tracking frame: the camera's for a pose tracker; for a point target
-  // tracked in the vehicle frame, a translation-only pose (oriented = false: no rotation).
-  core::SE3 cMo_est;
-  std::optional<core::SE3> cMo_true;
-  bool oriented = true;
-  double err_pct[3] = {0, 0, 0};  // position error in the camera frame, % of the distance
-  double err_deg[3] = {0, 0, 0};  // rotation error (theta-u of est * true^-1) per axis
-  double cov_diag[6] = {0, 0, 0, 0, 0, 0};
-  double track_ms = 0.0;  // Track() alone
+  Estimate estimate;
+  std::optional<Truth> truth;
+  double err_pct[3] = {0, 0, 0};  // position error in the estimate's frame, % of the distance
+  double err_deg[3] = {0, 0, 0};  // rotation error (theta-u of est * true^-1) per axis; zero for a point
+  double track_ms = 0.0;          // Track() alone
 };
 
 // What a run kind hands the loop for frame k.
@@ -62,7 +85,7 @@ struct AcquiredFrame {
   double t_s = 0.0;
   int source_index = -1;  // the frame's own number (a file's), when it is not the loop's k
   std::string phase;
-  std::optional<core::SE3> cMo_true;
+  std::optional<Truth> truth;  // scoring only
   // The rover approach without rendered images: the target's pixels in the stereo pair,
   // projected from the true target through the exact cameras plus noise (the rendered
   // rover kinds track the target in images instead).
@@ -91,8 +114,13 @@ concept TrackingRunKind = requires(R& run, int k, T& tracker, const TrackResultO
   { run.Act(k, tracker, result, record) } -> std::same_as<std::expected<bool, core::Error>>;
 };
 
+// Scores the record's estimate against its truth, where it has one (seed 004's measure: %
+// of the distance per axis, and for a pose, degrees per axis of est * true^-1); sets the
+// distance (the truth's, else the estimate's).
+void ScoreAgainstTruth(FrameRecord& f);
+
 // The record of one tracked frame (errors against the truth where there is one), one
-// overload per tracker result.
+// overload per tracker result (a kind may add its own beside its result type).
 FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackResult& result, double track_ms);
 // A point target carried by the pose estimate alone, with no image (dead reckoning): its
 // position in the vehicle frame, never measured.

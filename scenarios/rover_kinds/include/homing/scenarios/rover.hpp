@@ -1,5 +1,5 @@
 #pragma once
-// Rover targeted-driving campaigns on rendered images (seed 001 section 5). A campaign
+// Rover targeted driving on rendered images (seed 001 section 5). A `kind: rover` run
 // collects one data set: the rover drives (straight at a large rock from
 // start_distance_m to end_distance_m in steps of step_fraction of the remaining
 // distance, 5.1; crab around it at start_distance_m over arc_deg in steps of step_deg,
@@ -21,6 +21,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/scenarios/rover_cameras.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/rover_world.hpp"
@@ -57,7 +58,7 @@ using RoverPeerFactory = std::function<std::expected<RoverPeerStep, std::string>
     const RoverPeerConfig& config, const cv::Mat& first_grey8, const core::Vec2& designated_px)>;
 // Registers (or replaces) a peer type; call before reading scenario files.
 void RegisterRoverPeerType(const std::string& type, RoverPeerFactory factory);
-// Every peer type a campaign can run ("csrt", "kcf" and the registered ones), and whether
+// Every peer type a rover run can compare ("csrt", "kcf" and the registered ones), and whether
 // `type` is one of them.
 std::vector<std::string> RoverPeerTypes();
 bool IsRoverPeerType(const std::string& type);
@@ -114,7 +115,7 @@ struct RoverConfig {
   std::vector<RoverPeerConfig> peers;
   std::vector<RoverFault> faults;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 std::string_view ToString(RoverConfig::PoseEstimator estimator);
 std::string_view ToString(RoverConfig::VoCameras cameras);

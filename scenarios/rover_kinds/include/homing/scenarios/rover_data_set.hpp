@@ -99,9 +99,12 @@ struct DataSet {
   double wheel_error_m = 0.0;             // the wheels-and-IMU twin's (the same draws, never corrected)
   VoLog vo;                               // visual odometry's steps (pose_estimator: vo)
   std::vector<NavcamExposure> exposures;  // per stop
+  // The traverse as the one loop recorded it: per stop the pose estimate (the rock's frame
+  // in the rover's, rMo), against the truth (scoring only), LOST where VO failed.
+  std::vector<FrameRecord> traverse;
 };
 
-// The traverse of c.motion, a stereo pair at each stop with the mast aimed through the
+// The traverse of c.motion on the one frame loop, a stereo pair at each stop with the mast aimed through the
 // pose estimate at the rock's centre, which the collection script is given as a 3-D
 // site-frame designation (the data set is collected once for every configuration; no
 // tracker steers it). The pose estimate: odometry (commanded motion), with pitch and

@@ -7,6 +7,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/robust_weights.hpp"
 
 namespace homing::tracker::edge {
@@ -34,7 +35,7 @@ struct EdgeTrackerParams {
   double sigma_px = 1.0;             // a site's residual standard deviation, for combining modalities
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.5};  // scale floor 0.5 px
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 }  // namespace homing::tracker::edge

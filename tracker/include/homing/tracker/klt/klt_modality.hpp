@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/camera.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/option_table.hpp"
 #include "homing/models/ray_scene.hpp"
 #include "homing/tracker/modality.hpp"
@@ -40,7 +41,7 @@ struct KltParams {
   bool reproject_every_frame = true;
   core::MEstimatorParams estimator{core::MEstimator::kTukey, 4.6851, 1.345, 2.3849, 0.3};
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct KltPoint {

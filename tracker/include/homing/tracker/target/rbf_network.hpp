@@ -7,9 +7,11 @@
 // category 0) shrinks every neuron it falls inside; a new neuron starts with the
 // distance to the nearest counter-example seen (capped at max_influence).
 #include <expected>
+
 #include <limits>
 #include <string>
 #include <vector>
+#include "homing/core/input_error.hpp"
 
 namespace homing::tracker::target {
 
@@ -19,7 +21,7 @@ struct RbfNetworkParams {
   int max_neurons = 500;           // learning stops there (the network's memory)
   int max_counter_examples = 256;  // the most recent kept, to size new neurons' fields
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct RbfNeuron {

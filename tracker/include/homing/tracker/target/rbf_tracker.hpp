@@ -18,6 +18,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 #include "homing/tracker/target/profile_features.hpp"
 #include "homing/tracker/target/rbf_network.hpp"
@@ -39,7 +40,7 @@ struct RbfTrackerParams {
   int max_search_radius_px = 48;  // up to this
   RbfNetworkParams network;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct RbfUpdate {

@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/cahv_camera.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/tracker/target/affine_refiner.hpp"
 #include "homing/tracker/target/ncc.hpp"
 #include "homing/tracker/target/point_stereo_match.hpp"
@@ -37,7 +38,7 @@ struct VisualTargetTrackerParams {
   bool affine_refinement = false;  // seed 000's second stage
   AffineRefinerParams affine;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // One stop's stereo pair, grey CV_32F, and its CAHVOR models in the site frame as the

@@ -10,6 +10,7 @@
 
 #include <opencv2/core.hpp>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 
 namespace homing::tracker::vo {
@@ -21,7 +22,7 @@ struct FeatureParams {
   double min_separation_px = 12.0;   // between points of a block (full resolution)
   int border_px = 16;                // no point closer to the image border
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // Points of `image` (CV_32F), full-resolution pixels. A block that already holds

@@ -8,6 +8,7 @@
 #include <optional>
 #include <string>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/types.hpp"
 #include "homing/tracker/target/point_stereo_match.hpp"
 #include "homing/tracker/vo/stereo_frame.hpp"
@@ -34,7 +35,7 @@ struct StereoParams {
   double max_ray_gap_m = 0.02;  // rays that miss each other by more: a false match
   double pixel_sigma_px = 0.3;  // for the covariance
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct StereoPoint {

@@ -18,6 +18,7 @@
 #include <string>
 #include <vector>
 
+#include "homing/core/input_error.hpp"
 #include "homing/core/robust_weights.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/core/types.hpp"
@@ -57,7 +58,7 @@ struct VoParams {
   double max_correction_deg = 5.0;
   double max_sigma_m = 0.02, max_sigma_deg = 0.5;  // 1 sigma, largest axis
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // What the next update starts from: one pair's cameras, left image and its 3-D points.

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/imperfect_camera.hpp"
@@ -53,7 +54,7 @@ struct ClosedLoopConfig {
   bool shot_noise = true;
   sim::LightingSchedule lighting;  // empty: strong sun
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   double max_speed_lab_m_s() const { return max_speed_space_m_s * 0.015 / 0.40; }
 };
 

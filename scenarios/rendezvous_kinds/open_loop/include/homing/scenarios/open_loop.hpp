@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/models/ray_scene.hpp"
@@ -47,7 +48,7 @@ struct OpenLoopConfig : RendezvousWorldSpec, ApproachPath {
   std::vector<std::string> modalities{"edge"};
   std::map<std::string, core::OptionValues, std::less<>> modality_options;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // An illumination event the tracker side detected from the image.

@@ -38,7 +38,7 @@ struct SequenceConfig {
   bool constant_velocity = false;
   int pyramid_levels = 0;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct SequenceRun {

@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/scenarios/target.hpp"
 
@@ -38,7 +39,7 @@ struct TranslationSweepConfig {
   double read_noise_electrons = 8.0;
   bool shot_noise = true;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct SweepTrial {

@@ -48,7 +48,7 @@ struct PointApproachConfig {
   int max_lost_updates = 2;
   double distance_tolerance_sigma = 3.0;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
   double FocalPx() const { return focal_length_m / pixel_size_m; }
 };
 

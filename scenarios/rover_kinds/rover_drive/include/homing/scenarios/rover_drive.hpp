@@ -20,6 +20,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/stereo.hpp"
 #include "homing/core/stop_and_track.hpp"
 #include "homing/scenarios/rover.hpp"
@@ -39,7 +40,7 @@ struct RoverDriveConfig {
   double navigator_max_step_m = 1.0;
   int max_stops = 60;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // One stop of a drive: the tracker's update, the step taken after it, and the scores.

@@ -18,6 +18,7 @@
 #include <opencv2/core.hpp>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/rover.hpp"
 #include "homing/scenarios/stereo_sequence.hpp"
@@ -32,7 +33,7 @@ struct RoverImagesConfig : StereoSequenceSpec {  // the pairs, calibration and o
   core::Vec2 designated_px = core::Vec2::Zero();
   std::vector<RoverTrackerConfig> trackers;  // empty: flown
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 // One pair as a configuration saw it.

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "homing/core/error.hpp"
+#include "homing/core/input_error.hpp"
 #include "homing/models/terrain.hpp"
 #include "homing/scenarios/rover.hpp"
 
@@ -29,7 +30,7 @@ struct RoverSlopesConfig {
   RoverConfig base;  // world (its terrain type replaced), navcam, motion, targets, trackers
   std::vector<SlopeTerrain> terrains;
 
-  std::expected<void, std::string> Validate() const;
+  std::expected<void, core::InputError> Validate() const;
 };
 
 struct SlopeTrialResult {

@@ -102,6 +102,9 @@ add_test(NAME slurm_campaign
          COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/slurm/slurm_campaign_test.sh $<TARGET_FILE:homing> ${PROJECT_SOURCE_DIR})
 set_tests_properties(slurm_campaign PROPERTIES SKIP_RETURN_CODE 77 TIMEOUT 900 RUN_SERIAL TRUE)
 
+# One range per field: the readers' table agrees with each configuration's Validate().
+add_test(NAME docs.one_range_per_field COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/check_ranges.py
+                                               ${PROJECT_SOURCE_DIR})
 # docs/scenario_schema.md is generated from `homing run --print-defaults`: it must be current.
 add_test(NAME docs.scenario_schema
          COMMAND /usr/bin/python3 ${PROJECT_SOURCE_DIR}/scripts/scenario_schema.py $<TARGET_FILE:homing>

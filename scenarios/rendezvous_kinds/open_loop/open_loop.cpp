@@ -61,9 +61,9 @@ std::expected<void, core::InputError> OpenLoopConfig::Validate() const {
     if (auto ok = coarse_prior->Validate(); !ok)
       return std::unexpected(core::Within("initial_error.coarse_prior", ok.error()));
   }
-  if (converge_within_frames < 1)
+  if (converge_within_frames < 1 || converge_within_frames > 2000)
     return std::unexpected(core::FieldError("initial_error.converge_within_frames",
-                                            fmt::format("must be >= 1 (got {})", converge_within_frames)));
+                                            fmt::format("must be in [1, 2000] (got {})", converge_within_frames)));
   return {};
 }
 

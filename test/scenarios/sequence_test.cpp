@@ -108,6 +108,28 @@ TEST(Sequence, TracksFramesOnDiskAgainstTheirGroundTruth) {
   EXPECT_NE(header.find("err_z_pct"), std::string::npos);
 }
 
+// The files a scenario names are opened once, by the check, and the run receives them: with
+// the camera, the .cao and the start pose gone from the disk after the check, the checked
+// scenario still runs to the same result as one read at run time.
+TEST(Sequence, TheRunUsesTheFilesTheCheckOpened) {
+  const testutil::TestDir dir("sequence_opened");
+  const auto file = WriteCubeSequence(dir.path());
+  auto checked = CheckScenarioFile(file);
+  ASSERT_TRUE(checked) << checked.error().front().ToString();
+  const auto unchecked = LoadScenario(file);  // parsed only: its files are read at run time
+  ASSERT_TRUE(unchecked) << unchecked.error().ToString();
+  const auto reference = RunSequence(testutil::ConfigOf<SequenceConfig>(*unchecked));
+  ASSERT_TRUE(reference) << reference.error().ToString();
+  for (const char* f : {"camera.yaml", "cube.cao", "start.txt"}) std::filesystem::remove(dir / f);
+  EXPECT_FALSE(RunSequence(testutil::ConfigOf<SequenceConfig>(*unchecked)));  // gone from the disk
+  const auto run = RunSequence(*checked->scenario.As<SequenceConfig>());
+  ASSERT_TRUE(run) << run.error().ToString();
+  ASSERT_EQ(run->frames.size(), reference->frames.size());
+  for (std::size_t k = 0; k < run->frames.size(); ++k) {
+    EXPECT_EQ(run->frames[k].estimate.pose.Matrix(), reference->frames[k].estimate.pose.Matrix()) << k;
+  }
+}
+
 TEST(Sequence, BadInputNamesTheFileAndField) {
   const testutil::TestDir dir("sequence");
   const auto file = WriteCubeSequence(dir.path());

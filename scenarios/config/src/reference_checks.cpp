@@ -14,19 +14,26 @@ void AtField(const YamlFields& root, const std::string& field, const std::string
   out.push_back(root.ErrorAtField(core::FieldError(field, message)));
 }
 
-void CheckBands(const std::vector<ModelBand>& bands, InputErrors& out) {
-  for (const ModelBand& band : bands) {
-    if (band.cao.empty()) continue;                                        // derived from the mesh
-    if (auto m = models::ReadCao(band.cao); !m) out.push_back(m.error());  // at the .cao's own line
+void CheckBands(std::vector<ModelBand>& bands, InputErrors& out) {
+  for (ModelBand& band : bands) {
+    if (band.cao.empty()) continue;  // derived from the mesh
+    auto m = models::ReadCao(band.cao);
+    if (!m) {
+      out.push_back(m.error());  // at the .cao's own line
+      continue;
+    }
+    band.opened_cao = std::make_shared<const models::LineModel>(std::move(*m));
   }
 }
 
-void CheckTarget(const YamlFields& root, const TargetSpec& t, InputErrors& out) {
+void CheckTarget(const YamlFields& root, TargetSpec& t, InputErrors& out) {
   if (t.builtin()) return;
   if (auto m = models::LoadMesh(t.mesh, {t.scale}); !m) {
     core::InputError e = m.error();
     if (e.line == 0) e = root.ErrorAtField(core::FieldError("target.mesh", e.ToString()));
     out.push_back(e);
+  } else {
+    t.opened_mesh = std::make_shared<const models::TriangleMesh>(std::move(*m));
   }
   CheckBands(t.models, out);
 }

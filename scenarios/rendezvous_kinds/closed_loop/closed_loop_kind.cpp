@@ -68,8 +68,8 @@ Kind ClosedLoopKind() {
   Kind k{
       "closed_loop", "the 2 1/2 D servo flying the three approach phases on the arm (seed 004 IV.E)", "", {}, {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("closed_loop", ParseClosedLoop(root)); };
-  k.check_files = [](const YamlFields& root, const Scenario& s) {
-    const auto& c = *s.As<ClosedLoopConfig>();
+  k.check_files = [](const YamlFields& root, Scenario& s) {
+    auto& c = *s.As<ClosedLoopConfig>();
     InputErrors out;
     CheckTarget(root, c.target, out);
     return out;

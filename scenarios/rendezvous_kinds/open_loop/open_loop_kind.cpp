@@ -63,11 +63,14 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
 Kind OpenLoopKind() {
   Kind k{"open_loop", "the tracker on a rendered approach against ground truth (seed 004 IV.C)", "", {}, {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("open_loop", ParseOpenLoop(root)); };
-  k.check_files = [](const YamlFields& root, const Scenario& s) {
-    const auto& c = *s.As<OpenLoopConfig>();
+  k.check_files = [](const YamlFields& root, Scenario& s) {
+    auto& c = *s.As<OpenLoopConfig>();
     InputErrors out;
     CheckTarget(root, c.target, out);
-    if (!c.camera_file.empty()) (void)CheckCamera(root, "camera", c.camera_file, out);
+    if (!c.camera_file.empty()) {
+      if (auto camera = CheckCamera(root, "camera", c.camera_file, out))
+        c.opened_camera = std::make_shared<const core::Camera>(*camera);
+    }
     return out;
   };
   k.run = [](const Scenario& s, const RunContext& c) {

@@ -257,7 +257,8 @@ std::expected<std::vector<core::SE3>, core::InputError> ReadPoseCsv(const std::f
 
 std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, const std::filesystem::path& video_path) {
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
-  auto camera = core::ReadCamera(c.camera);
+  auto camera =
+      c.opened_camera ? std::expected<core::Camera, core::InputError>(*c.opened_camera) : core::ReadCamera(c.camera);
   if (!camera) return std::unexpected(core::Error::BadInput(camera.error()));
   tracker::ModelTrackerConfig tc;
   tc.constant_velocity = c.constant_velocity;
@@ -273,7 +274,8 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   if (!scene) return std::unexpected(core::Error::Internal(scene.error()));
   bool have_scene = false;
   if (!c.mesh.empty()) {
-    auto mesh = models::LoadMesh(c.mesh);
+    auto mesh = c.opened_mesh ? std::expected<models::TriangleMesh, core::InputError>(*c.opened_mesh)
+                              : models::LoadMesh(c.mesh);
     if (!mesh) return std::unexpected(core::Error::BadInput(mesh.error()));
     if (auto ok = scene->AddObject(std::make_shared<const models::TriangleMesh>(std::move(*mesh)), core::SE3()); !ok)
       return std::unexpected(core::Error::BadInput(ok.error()));
@@ -288,7 +290,8 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   scene->Commit();
   auto tracker = tracker::ModelTracker::Create(tc, *camera, have_scene ? &*scene : nullptr);
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
-  auto start = core::ReadPoseFile(c.initial_pose);
+  auto start = c.opened_initial_pose ? std::expected<core::SE3, core::InputError>(*c.opened_initial_pose)
+                                     : core::ReadPoseFile(c.initial_pose);
   if (!start) return std::unexpected(core::Error::BadInput(start.error()));
   if (!(start->translation().z() > 0)) {
     return std::unexpected(

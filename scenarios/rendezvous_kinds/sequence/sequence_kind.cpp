@@ -28,12 +28,21 @@ std::vector<std::filesystem::path> SequenceImages(const SequenceConfig& c) {
   return files;
 }
 
-void CheckSequence(const YamlFields& root, const SequenceConfig& c, InputErrors& out) {
+void CheckSequence(const YamlFields& root, SequenceConfig& c, InputErrors& out) {
   const auto camera = CheckCamera(root, "camera", c.camera, out);
-  if (auto p = core::ReadPoseFile(c.initial_pose); !p) out.push_back(p.error());
+  if (camera) c.opened_camera = std::make_shared<const core::Camera>(*camera);
+  if (auto p = core::ReadPoseFile(c.initial_pose); !p) {
+    out.push_back(p.error());
+  } else {
+    c.opened_initial_pose = std::make_shared<const core::SE3>(*p);
+  }
   CheckBands(c.models, out);
   if (!c.mesh.empty()) {
-    if (auto m = models::LoadMesh(c.mesh); !m) out.push_back(m.error());
+    if (auto m = models::LoadMesh(c.mesh); !m) {
+      out.push_back(m.error());
+    } else {
+      c.opened_mesh = std::make_shared<const models::TriangleMesh>(std::move(*m));
+    }
   }
   const auto files = SequenceImages(c);
   std::error_code ec;
@@ -90,7 +99,7 @@ Kind SequenceKind() {
       "images: \"frames/%04d.png\"\ncamera: \"camera.xml\"\ninitial_pose: \"start.pos\"\n"
       "models: [{cao: \"model.cao\"}]\n";
   k.parse = [](const YamlFields& root) { return AsScenario("sequence", ParseSequence(root)); };
-  k.check_files = [](const YamlFields& root, const Scenario& s) {
+  k.check_files = [](const YamlFields& root, Scenario& s) {
     InputErrors out;
     CheckSequence(root, *s.As<SequenceConfig>(), out);
     return out;

@@ -40,8 +40,8 @@ Kind TranslationSweepKind() {
          {},
          {}};
   k.parse = [](const YamlFields& root) { return AsScenario("translation_sweep", ParseTranslationSweep(root)); };
-  k.check_files = [](const YamlFields& root, const Scenario& s) {
-    const auto& c = *s.As<TranslationSweepConfig>();
+  k.check_files = [](const YamlFields& root, Scenario& s) {
+    auto& c = *s.As<TranslationSweepConfig>();
     InputErrors out;
     CheckTarget(root, c.target, out);
     return out;

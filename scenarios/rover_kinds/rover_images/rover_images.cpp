@@ -115,7 +115,7 @@ std::expected<RoverImagesRun, core::Error> RunRoverImages(const RoverImagesConfi
   if (run.config.trackers.empty()) run.config.trackers = {FlownTracker()};
   const RoverImagesConfig& c = run.config;
   if (auto ok = c.Validate(); !ok) return std::unexpected(core::Error::BadInput(ok.error()));
-  auto sequence = OpenStereoSequence(c);
+  auto sequence = OpenedStereoSequence(c);
   if (!sequence) return std::unexpected(sequence.error());
   const StereoSequence& pairs = *sequence;
   run.pairs = static_cast<int>(pairs.left.size()), run.odometry = !c.odometry.empty();

@@ -10,7 +10,7 @@ Kind RoverImagesKind() {
       "left: \"left/%04d.png\"\nright: \"right/%04d.png\"\n"
       "calibration: {left: \"left.cahvor\", right: \"right.cahvor\"}\ndesignation: {pixel: [512, 384]}\n";
   k.parse = [](const YamlFields& root) { return AsScenario("rover_images", ParseRoverImages(root)); };
-  k.check_files = [](const YamlFields& root, const Scenario& s) {
+  k.check_files = [](const YamlFields& root, Scenario& s) {
     return CheckStereoFiles(root, *s.As<RoverImagesConfig>());
   };
   k.run = [](const Scenario& s, const RunContext& c) {

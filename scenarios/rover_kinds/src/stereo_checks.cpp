@@ -5,7 +5,7 @@
 
 namespace homing::scenarios {
 
-std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, const StereoSequenceSpec& spec) {
+std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, StereoSequenceSpec& spec) {
   InputErrors out;
   auto s = OpenStereoSequence(spec);
   if (!s) {
@@ -16,6 +16,7 @@ std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, const Ste
   for (std::size_t k = 0; k < s->left.size(); ++k) {
     if (auto pair = ReadStereoPair(*s, k); !pair && ++bad <= 5) AtField(root, "left", pair.error().ToString(), out);
   }
+  if (bad == 0) spec.opened = std::make_shared<const StereoSequence>(std::move(*s));
   if (bad > 5) AtField(root, "left", fmt::format("{} pairs in all are unreadable or of the wrong size", bad), out);
   return out;
 }

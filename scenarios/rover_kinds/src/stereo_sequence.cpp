@@ -170,4 +170,9 @@ std::expected<std::pair<cv::Mat, cv::Mat>, core::Error> ReadStereoPair(const Ste
   return std::pair{*l, *r};
 }
 
+std::expected<StereoSequence, core::Error> OpenedStereoSequence(const StereoSequenceSpec& spec) {
+  if (spec.opened) return *spec.opened;
+  return OpenStereoSequence(spec);
+}
+
 }  // namespace homing::scenarios

@@ -118,7 +118,7 @@ std::expected<VoImagesRun, core::Error> RunVoImages(const VoImagesConfig& config
   run.config = config;
   if (auto ok = config.vo.Validate(); !ok)
     return std::unexpected(core::Error::BadInput(core::Within("vo", ok.error())));
-  auto sequence = OpenStereoSequence(config);
+  auto sequence = OpenedStereoSequence(config);
   if (!sequence) return std::unexpected(sequence.error());
   const StereoSequence& s = *sequence;
   auto times = ReadTimes(config.timestamps, s.left.size());

@@ -10,9 +10,7 @@ Kind VoImagesKind() {
       "left: \"left/%04d.png\"\nright: \"right/%04d.png\"\n"
       "calibration: {left: \"left.cahvor\", right: \"right.cahvor\"}\n";
   k.parse = [](const YamlFields& root) { return AsScenario("vo_images", ParseVoImages(root)); };
-  k.check_files = [](const YamlFields& root, const Scenario& s) {
-    return CheckStereoFiles(root, *s.As<VoImagesConfig>());
-  };
+  k.check_files = [](const YamlFields& root, Scenario& s) { return CheckStereoFiles(root, *s.As<VoImagesConfig>()); };
   k.run = [](const Scenario& s, const RunContext& c) {
     const VoImagesConfig& config = *s.As<VoImagesConfig>();
     std::vector<std::string> files{"trajectory.csv", "trajectory.tum"};

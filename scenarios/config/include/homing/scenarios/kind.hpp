@@ -44,8 +44,9 @@ struct Kind {
   std::function<std::expected<Scenario, core::InputError>(const YamlFields&)> parse;
   std::function<std::expected<KindOutcome, core::Error>(const Scenario&, const RunContext&)> run;
   // Opens and checks the files the parsed scenario names (cameras, poses, .cao, meshes,
-  // images), each problem one error; empty: the kind names none.
-  std::function<std::vector<core::InputError>(const YamlFields&, const Scenario&)> check_files;
+  // images), each problem one error, and keeps what it opened in the scenario for the run
+  // (each file read once: what was checked is what runs); empty: the kind names none.
+  std::function<std::vector<core::InputError>(const YamlFields&, Scenario&)> check_files;
 };
 
 class KindRegistry {

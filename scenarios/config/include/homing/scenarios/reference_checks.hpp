@@ -19,10 +19,10 @@ using InputErrors = std::vector<core::InputError>;
 
 // An error at the scenario's field, the referenced file's problem as the message.
 void AtField(const YamlFields& root, const std::string& field, const std::string& message, InputErrors& out);
-// Each band's .cao (bands derived from the mesh name none).
-void CheckBands(const std::vector<ModelBand>& bands, InputErrors& out);
-// A mesh target's mesh and bands (the built-in mock-up names no file).
-void CheckTarget(const YamlFields& root, const TargetSpec& target, InputErrors& out);
+// Each band's .cao (bands derived from the mesh name none), kept in the band once read.
+void CheckBands(std::vector<ModelBand>& bands, InputErrors& out);
+// A mesh target's mesh and bands (the built-in mock-up names no file), kept once read.
+void CheckTarget(const YamlFields& root, TargetSpec& target, InputErrors& out);
 // The camera file at `field`; the camera when it reads.
 std::optional<core::Camera> CheckCamera(const YamlFields& root, const std::string& field,
                                         const std::filesystem::path& file, InputErrors& out);

@@ -19,6 +19,10 @@ class Scenario {
   const Config* As() const {
     return std::any_cast<Config>(&config_);
   }
+  template <typename Config>
+  Config* As() {
+    return std::any_cast<Config>(&config_);
+  }
 
  private:
   std::string kind_;

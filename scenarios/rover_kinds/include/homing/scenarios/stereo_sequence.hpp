@@ -8,6 +8,7 @@
 // pair to the next: dx_m,dy_m,dz_m,droll_deg,dpitch_deg,dyaw_deg).
 #include <expected>
 #include <filesystem>
+#include <memory>
 #include <string>
 #include <utility>
 #include <vector>
@@ -22,6 +23,8 @@
 
 namespace homing::scenarios {
 
+struct StereoSequence;
+
 struct StereoSequenceSpec {
   std::string left, right;  // printf patterns (left/%04d.png) or folders (their images in name order)
   int first_pair = 0;       // the first index of a pattern
@@ -33,6 +36,9 @@ struct StereoSequenceSpec {
   core::Vec3 right_T_m = core::Vec3(-0.2, 0.0, 0.0);
   double mount_height_m = 1.5, mount_tilt_deg = 0.0;
   std::filesystem::path odometry;  // optional CSV, one row per step (pairs - 1)
+  // The listing, calibration and odometry as the scenario's check opened them (the run
+  // uses them; the images are read again pair by pair); empty: opened at run time.
+  std::shared_ptr<const StereoSequence> opened;
 };
 
 struct StereoSequence {
@@ -45,12 +51,14 @@ struct StereoSequence {
 // Lists the images and reads the calibration and odometry; every problem an exit-3 error
 // naming the file (and line).
 std::expected<StereoSequence, core::Error> OpenStereoSequence(const StereoSequenceSpec& spec);
+// The check's opened sequence where there is one, else OpenStereoSequence.
+std::expected<StereoSequence, core::Error> OpenedStereoSequence(const StereoSequenceSpec& spec);
 // Pair k, grey CV_32F in [0, 1] of its type's range; the calibration's size is required.
 std::expected<std::pair<cv::Mat, cv::Mat>, core::Error> ReadStereoPair(const StereoSequence& s, std::size_t k);
 // A CAHVOR model moved by sMr: its vectors rotated, its centre moved (seed 001 4.3).
 core::CahvorCamera PlaceCahvor(const core::SE3& sMr, core::CahvorCamera m);
 // Kind::check_files of the stereo-pair kinds: the calibration opens and every pair reads
 // at its size (the first five problems, then a count), at the scenario's `left` field.
-std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, const StereoSequenceSpec& spec);
+std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, StereoSequenceSpec& spec);
 
 }  // namespace homing::scenarios

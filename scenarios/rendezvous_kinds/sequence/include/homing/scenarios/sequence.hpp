@@ -37,6 +37,10 @@ struct SequenceConfig {
   double rate_hz = 30.0;                 // for the time column
   bool constant_velocity = false;
   int pyramid_levels = 0;
+  // The files as the scenario's check opened them (the run uses them); empty: read at run time.
+  std::shared_ptr<const core::Camera> opened_camera;
+  std::shared_ptr<const core::SE3> opened_initial_pose;
+  std::shared_ptr<const models::TriangleMesh> opened_mesh;
 
   std::expected<void, core::InputError> Validate() const;
 };

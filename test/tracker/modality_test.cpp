@@ -104,7 +104,7 @@ TEST(KltModality, TracksTheTrueMotionAndRecoversThePose) {
   const double median = errors[errors.size() / 2];
   const ResidualBlock* const one[] = {&m};
   const PoseSolution s = OptimizePose(one, cMo0, {.max_iterations = 20, .convergence_px = 1e-4});
-  const auto e = core::PoseDifference(s.cMo, cMo1);
+  const auto e = core::PoseDifference(s.pose, cMo1);
   // The rotation error against the optimizer's own covariance (3 sigma of its worst axis).
   const double sigma_rad = std::sqrt(s.covariance.bottomRightCorner<3, 3>().diagonal().maxCoeff());
   std::printf("klt: %zu tracked of %d, median error %.3f px; pose from KLT alone %.3f mm, %.4f deg (sigma %.4f deg)\n",
@@ -140,7 +140,7 @@ TEST(PoseOptimizer, ANonFiniteJacobianIsNeverConverged) {
   const PoseSolution s = OptimizePose(one, cMo, {});
   EXPECT_FALSE(s.converged);
   EXPECT_TRUE(s.failed);
-  EXPECT_TRUE(s.cMo.translation().isApprox(cMo.translation()));
+  EXPECT_TRUE(s.pose.translation().isApprox(cMo.translation()));
 }
 
 }  // namespace

@@ -177,7 +177,7 @@ PoseSolution ModelTracker::Refine(const cv::Mat& gray, core::SE3& pose, TrackRes
   for (int c = 0; c < config_.correspondence_iterations; ++c) {
     for (auto& m : modalities_[level_]) m->ComputeCorrespondences(gray, pose);
     sol = OptimizePose(blocks, pose, {.max_iterations = p.max_iterations, .convergence_px = p.convergence_px});
-    pose = sol.cMo;
+    pose = sol.pose;
   }
   for (auto& m : modalities_[level_]) {
     m->EndFrame(gray, pose);

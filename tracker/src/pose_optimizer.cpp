@@ -62,7 +62,7 @@ struct PoseProblem {
 PoseSolution OptimizePose(std::span<const ResidualBlock* const> modalities, const core::SE3& cMo,
                           const PoseOptimizerOptions& options) {
   PoseSolution out;
-  out.cMo = cMo;
+  out.pose = cMo;
   for (const ResidualBlock* m : modalities) out.used_residuals += m->CorrespondenceCount();
   if (out.used_residuals < 6) return out;
   core::IrlsOptions irls;
@@ -74,7 +74,7 @@ PoseSolution OptimizePose(std::span<const ResidualBlock* const> modalities, cons
   irls.min_damping = 1e-7;
   const PoseProblem problem{modalities, options.free_dof, {}};
   const auto sol = core::SolveIrls(problem, cMo, irls);
-  out.cMo = sol.x;
+  out.pose = sol.x;
   out.iterations = sol.iterations;
   out.converged = sol.converged;
   out.failed = sol.failed;

@@ -117,7 +117,7 @@ core::SE3 EdgePyramidModality::SearchCoarse(const cv::Mat& gray, core::SE3 pose)
     options.free_dof << true, true, false, false, false, true;
     const ResidualBlock* const one[] = {&coarse};
     const PoseSolution s = OptimizePose(one, pose, options);
-    if (s.used_residuals >= 12 && !s.failed && s.cMo.translation().z() > 0.0) pose = s.cMo;
+    if (s.used_residuals >= 12 && !s.failed && s.pose.translation().z() > 0.0) pose = s.pose;
   }
   return pose;
 }
@@ -135,8 +135,8 @@ core::SE3 EdgePyramidModality::DescendFromPrior(const std::vector<cv::Mat>& pyra
       edges.ComputeCorrespondences(pyramid[l], pose);
       const ResidualBlock* const one[] = {&edges};
       const PoseSolution sol = OptimizePose(one, pose, options);
-      if (sol.used_residuals < 12 || sol.failed || !PlausibleStep(pose, sol.cMo)) break;
-      pose = sol.cMo;
+      if (sol.used_residuals < 12 || sol.failed || !PlausibleStep(pose, sol.pose)) break;
+      pose = sol.pose;
     }
     edges.Reset();
   }

@@ -299,7 +299,7 @@ std::vector<int> EstimateMotion(const StereoCameras& cams0, const StereoCameras&
   const ResidualBlock* const m[] = {&modality};
   // Converged when a step moves the residuals' rms by under 1e-3 (of a sigma).
   const PoseSolution sol = OptimizePose(m, ls, {.max_iterations = params.max_iterations, .convergence_px = 1e-3});
-  u.r1Mr0 = sol.failed ? ls : sol.cMo;
+  u.r1Mr0 = sol.failed ? ls : sol.pose;
   u.covariance = sol.covariance, u.iterations = sol.iterations, u.residual_rms_px = sol.residual_rms;
   u.failure = sol.failed ? VoFailure::kNotConverged : FailureTest(u, r1Mr0_predicted, params);
   return inliers;

@@ -11,8 +11,10 @@
 
 namespace homing::tracker {
 
+// The solved pose of the blocks' frame in the camera's: cMo for a model, the previous
+// rig's frame in the current one (r1Mr0) for VO's motion.
 struct PoseSolution {
-  core::SE3 cMo;
+  core::SE3 pose;
   core::Mat6 covariance = core::Mat6::Zero();  // of the left perturbation (v, w), camera frame
   double residual_rms = 0.0;                   // weighted, at the last linearisation (px for image modalities)
   int iterations = 0;

@@ -25,7 +25,7 @@ endif()
 set(CMAKE_CXX_STANDARD 23)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
 # ViSP's config also adds -fopenmp globally, which turns on Eigen's OpenMP matrix
-# products. Inside homing's own TBB parallelism (the renderer, the rover campaign's
+# products. Inside homing's own TBB parallelism (the renderer, the rover kind's
 # target runs) they oversubscribe the cores and their threads spin: a rover affine stage
 # took 1.3 s instead of 20 ms. homing parallelises above Eigen, so Eigen stays serial.
 add_compile_definitions(EIGEN_DONT_PARALLELIZE)

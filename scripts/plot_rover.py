@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Plots a rover campaign like seed 001 Fig. 8 and 10: the percentage of targets tracked
+"""Plots a `kind: rover` run like seed 001 Fig. 8 and 10: the percentage of targets tracked
 against the step size, one line per tracker configuration (solid) and peer (dashed); the
 step is the % of the target distance for a straight traverse (Fig. 8) and the heading
 change in degrees for a crab arc or turns in place (Fig. 10). A second panel shows the mean

@@ -6,6 +6,7 @@
 #include <opencv2/imgproc.hpp>
 #include <optional>
 #include <random>
+#include <tuple>
 
 #include <fmt/format.h>
 

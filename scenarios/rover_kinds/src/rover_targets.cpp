@@ -1,10 +1,10 @@
+// Seed 001 Fig. 7 and 9: the targets the scientist picks in the first image (PickTargets).
 #include <algorithm>
 #include <cmath>
 
 #include "homing/core/types.hpp"
 #include "homing/scenarios/rover_data_set.hpp"
 
-// Seed 001 Fig. 7 and 9: the targets the scientist picks in the first image.
 namespace homing::scenarios {
 
 using core::Vec2;

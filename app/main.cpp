@@ -197,6 +197,7 @@ struct CliArgs {
   std::string bench_name, bench_out = "out/bench";
   homing::bench::EdgeBenchOptions edge{};
   std::string gallery_out = "docs/gallery", models_out = "models/data";
+  std::optional<std::uint64_t> generate_satellite;
 };
 
 struct Subcommands {
@@ -269,6 +270,9 @@ Subcommands AddSubcommands(CLI::App& app, CliArgs& a) {
   s.gallery->add_option("--out", a.gallery_out, "Output directory")->capture_default_str();
   s.models = app.add_subcommand("models", "Write the mock-up mesh (OBJ+MTL) and its .cao line models");
   s.models->add_option("--out", a.models_out, "Output directory")->capture_default_str();
+  s.models->add_option(
+      "--generate-satellite", a.generate_satellite,
+      "Write only the generated satellite of this seed (OBJ+MTL; seeds from 1000 on are the test split)");
   return s;
 }
 
@@ -290,6 +294,8 @@ int Dispatch(const Subcommands& s, const CliArgs& a) {
     for (const auto& f : *written) fmt::print("{}\n", f.string());
     return int{hs::kExitOk};
   };
+  if (*s.models && a.generate_satellite)
+    return report(homing::app::ExportGeneratedSatellite(*a.generate_satellite, a.models_out));
   if (*s.models) return report(homing::app::ExportModels(a.models_out));
   if (*s.gallery) return report(homing::app::WriteGallery(a.gallery_out));
   // `homing` alone and `homing run` without a file both run the built-in default.

@@ -12,6 +12,7 @@ homing_library(NAME models
     src/mesh_primitives.cpp
     src/relay_satellite.cpp
     src/satellite.cpp
+    src/satellite_generator.cpp
     src/space_scaling.cpp
     src/terrain.cpp
   DEPS homing::core

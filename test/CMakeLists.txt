@@ -39,7 +39,7 @@ homing_test(NAME core_tests
 
 homing_test(NAME models_tests
   SOURCES models/cao_io_test.cpp models/mesh_test.cpp models/ray_scene_test.cpp models/satellite_test.cpp
-          models/mesh_edges_test.cpp
+          models/mesh_edges_test.cpp models/satellite_generator_test.cpp
   LIBS homing::models)
 
 homing_test(NAME sim_tests

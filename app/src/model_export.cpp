@@ -6,6 +6,7 @@
 #include "homing/models/mesh_io.hpp"
 #include "homing/models/relay_satellite.hpp"
 #include "homing/models/satellite.hpp"
+#include "homing/models/satellite_generator.hpp"
 
 namespace homing::app {
 
@@ -45,6 +46,16 @@ std::expected<std::vector<std::filesystem::path>, std::string> ExportModels(cons
     }
   }
   return written;
+}
+
+std::expected<std::vector<std::filesystem::path>, std::string> ExportGeneratedSatellite(
+    std::uint64_t seed, const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(out_dir, ec);
+  if (ec) return std::unexpected(fmt::format("cannot create {}: {}", out_dir.string(), ec.message()));
+  const auto obj = out_dir / fmt::format("satellite_{}.obj", seed);
+  if (auto ok = models::WriteObj(obj, models::GenerateSatellite(seed).mesh); !ok) return std::unexpected(ok.error());
+  return std::vector<std::filesystem::path>{obj};
 }
 
 }  // namespace homing::app

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "homing/models/satellite_generator.hpp"
 #include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
@@ -183,6 +184,25 @@ TEST(Target, RelayFromItsMeshAloneIsTrackedWithinTheSeedsAccuracyFarAndNear) {
   }
 }
 
+// A generated satellite as the target (a tuning-split seed): its mesh is the generator's, its
+// bands derived from the mesh, and the approach's first second is tracked within seed 004's bar.
+TEST(Target, AGeneratedSatelliteIsTrackedFromItsMeshAlone) {
+  const testutil::TestDir dir("target_generated");
+  std::ofstream(dir / "g.yaml") << "kind: open_loop\nmax_frames: 15\ntarget:\n  generate: {seed: 7}\n";
+  auto loaded = LoadScenario(dir / "g.yaml");
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  auto c = testutil::ConfigOf<OpenLoopConfig>(*loaded);
+  ASSERT_EQ(c.target.generate_seed, 7u);
+  ASSERT_EQ(c.target.models.size(), 2u);  // far and near, from the mesh
+  auto world = MakeOpenLoopWorld(c);
+  ASSERT_TRUE(world) << world.error().ToString();
+  EXPECT_EQ(world->target().name, "satellite_7");
+  EXPECT_EQ(world->target().mesh->triangles.size(), models::GenerateSatellite(7).mesh.triangles.size());
+  const auto run = RunOpenLoop(c);
+  ASSERT_TRUE(run) << run.error().ToString();
+  ExpectSeedAccuracy(nlohmann::json::parse(OpenLoopSummaryJson(*run)), 15);
+}
+
 // Bad target blocks fail at their own field.
 TEST(Target, BadTargetFieldsAreRejectedAtTheirLine) {
   const testutil::TestDir dir("target_fields");
@@ -201,6 +221,8 @@ TEST(Target, BadTargetFieldsAreRejectedAtTheirLine) {
       {"  mesh: " + relay + "\n  materials: {solar_cell: glossy}\n", "target.materials.solar_cell", 4},
       {"  mesh: " + relay + "\n  docking_axis: [0, 0, 0]\n", "target.docking_axis", 4},
       {"  models:\n    - {cao: " + kSource + "/models/data/relay_far.cao}\n", "target", 2},  // bands without a mesh
+      {"  generate: {seed: 3}\n  mesh: " + relay + "\n", "target.generate", 3},              // both
+      {"  generate: {seed: 3, size: 2}\n", "target.generate.size", 3},
   };
   for (const Case& k : cases) {
     const auto loaded = LoadScenario(write("t.yaml", k.target));

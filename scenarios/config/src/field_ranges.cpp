@@ -152,6 +152,7 @@ constexpr FieldRangeEntry kRanges[] = {
     {"surfaces[].slope_deg", {0.0, 45.0, "deg"}},
     {"target.bearing_deg", {-180.0, 180.0, "deg"}},
     {"target.docking_axis", {-1000000.0, 1000000.0, ""}},
+    {"target.generate.seed", {0.0, 4294967295.0, ""}},
     {"target.height_m", {-100.0, 100.0, "m"}},
     {"target.models[].crease_deg", {0.0, 180.0, "deg"}},
     {"target.models[].detail_distance_m", {0.0, 1000000.0, "m"}},

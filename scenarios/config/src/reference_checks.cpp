@@ -28,6 +28,10 @@ void CheckBands(std::vector<ModelBand>& bands, InputErrors& out) {
 
 void CheckTarget(const YamlFields& root, TargetSpec& t, InputErrors& out) {
   if (t.builtin()) return;
+  if (t.generate_seed) {  // no mesh file: only the bands' .cao files, if any
+    CheckBands(t.models, out);
+    return;
+  }
   if (auto m = models::LoadMesh(t.mesh, {t.scale}); !m) {
     core::InputError e = m.error();
     if (e.line == 0) e = root.ErrorAtField(core::FieldError("target.mesh", e.ToString()));

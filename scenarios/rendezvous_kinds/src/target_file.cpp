@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include "homing/scenarios/homing_try.hpp"
+#include "homing/scenarios/scenario_fields.hpp"
 
 namespace homing::scenarios {
 
@@ -62,7 +63,15 @@ std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, s
 std::expected<void, core::InputError> ReadTarget(const YamlFields& root, TargetSpec& t) {
   auto target = root.Child("target");
   if (!target) return std::unexpected(target.error());
-  HOMING_TRY(target->AllowOnly({"mesh", "scale", "docking_axis", "materials", "models", "wing_angle_deg"}));
+  HOMING_TRY(target->AllowOnly({"mesh", "generate", "scale", "docking_axis", "materials", "models", "wing_angle_deg"}));
+  if (target->Raw("generate").IsDefined()) {  // generate: {seed}: a generated satellite
+    auto generate = target->Child("generate");
+    if (!generate) return std::unexpected(generate.error());
+    HOMING_TRY(generate->AllowOnly({"seed"}));
+    std::uint64_t seed = 0;
+    HOMING_TRY(ReadSeed(*generate, seed));
+    t.generate_seed = seed;
+  }
   std::string mesh;
   HOMING_TRY(target->Read("mesh", mesh));
   if (!mesh.empty()) {
@@ -88,6 +97,7 @@ std::expected<void, core::InputError> ReadTarget(const YamlFields& root, TargetS
     t.material_classes[name] = *c;
   }
   HOMING_TRY(ReadModelBands(*target, t.models, true));
+  if (t.generate_seed && t.models.empty()) t.models = MeshDerivedBands();
   if (auto ok = t.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return {};
 }

@@ -70,7 +70,7 @@ homing_test(NAME scenario_tests
           scenarios/rover_test.cpp scenarios/rover_slopes_test.cpp
           scenarios/rover_drive_test.cpp scenarios/rover_images_test.cpp scenarios/target_test.cpp
           scenarios/nn_drive_test.cpp scenarios/campaign_test.cpp
-          scenarios/bad_input_test.cpp scenarios/run_report_test.cpp
+          scenarios/bad_input_test.cpp scenarios/run_report_test.cpp scenarios/tracking_summary_test.cpp
   LIBS homing::scenarios homing::campaign homing::app opencv_imgcodecs)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")

@@ -192,34 +192,41 @@ bool PastTheBound(const FrameRecord& f) {
 bool FalseConfident(const FrameRecord& f) { return f.truth && f.state == FrameState::kNormal && PastTheBound(f); }
 
 nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
-  std::vector<double> e[6], ms;
+  std::vector<double> e[6], ms;  // over the tracked frames: an untracked frame's pose is no estimate
   int tracked = 0;
   bool truth = !frames.empty(), oriented = true;
   for (const FrameRecord& f : frames) {
-    for (int i = 0; i < 3; ++i) e[i].push_back(f.err_pct[i]), e[3 + i].push_back(f.err_deg[i]);
-    ms.push_back(f.track_ms);
-    tracked += f.tracked;
     truth = truth && f.truth.has_value();
     oriented = oriented && f.estimate.oriented();
+    if (!f.tracked) continue;
+    for (int i = 0; i < 3; ++i) e[i].push_back(f.err_pct[i]), e[3 + i].push_back(f.err_deg[i]);
+    ms.push_back(f.track_ms);
+    ++tracked;
   }
   nlohmann::json j;
   j["frames"] = frames.size();
   j["tracked_frames"] = tracked;
+  j["untracked_frames"] = static_cast<int>(frames.size()) - tracked;
   j["model_switches"] = ModelSwitches(frames);
   j["uncertain_frames"] = std::ranges::count_if(frames, Uncertain);
-  const nlohmann::json m = StatsJson(ms, false);
-  j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};
+  if (tracked > 0) {
+    const nlohmann::json m = StatsJson(ms, false);
+    j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};  // tracked frames
+  }
   if (truth) {
     j["false_confident_frames"] = std::ranges::count_if(frames, FalseConfident);
     // The health's false alarms: UNCERTAIN while the pose was within the bound.
     j["uncertain_within_bound_frames"] =
         std::ranges::count_if(frames, [](const FrameRecord& f) { return Uncertain(f) && !PastTheBound(f); });
+  }
+  if (truth && tracked > 0) {  // no statistics of nothing: without a tracked frame there is no error
     j["error"] = PoseErrorJson(e);
     if (!oriented) {  // a point target has no orientation to be wrong about
       for (const char* key : {"rot_x_deg", "rot_y_deg", "rot_z_deg"}) j["error"].erase(key);
     }
     j["error_note"] =
-        "position: |error| in the camera frame as % of the camera-target distance; rotation: |theta-u| per axis";
+        "over the tracked frames (untracked_frames beside them); position: |error| in the camera frame as % of the "
+        "camera-target distance; rotation: |theta-u| per axis";
   }
   return j;
 }

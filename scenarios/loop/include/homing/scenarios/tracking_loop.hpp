@@ -163,8 +163,9 @@ inline constexpr double kFalseConfidentDeg = 2.0;
 bool FalseConfident(const FrameRecord& f);
 
 // The one recorder: frames.csv's common columns (each kind may append its own), and the
-// summary keys every run has (frames, tracked_frames, model_switches, ms_per_frame, and
-// error and false_confident_frames where there is ground truth).
+// summary keys every run has (frames, tracked_frames, untracked_frames, model_switches, and
+// over the tracked frames only ms_per_frame and, with ground truth, error; with ground
+// truth false_confident_frames; a run without a tracked frame has no ms_per_frame or error).
 std::string FrameCsvHeader();
 std::string FrameCsvColumns(const FrameRecord& f);  // no line end: a kind appends its own
 std::string FramesCsv(const std::vector<FrameRecord>& frames);

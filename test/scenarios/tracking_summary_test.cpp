@@ -2,6 +2,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include <opencv2/imgproc.hpp>
+
+#include "homing/scenarios/overlay.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 
 namespace homing::scenarios {
@@ -37,6 +40,33 @@ TEST(TrackingSummary, ARunWithoutATrackedFrameHasNoErrorStatistics) {
   EXPECT_FALSE(j.contains("error"));
   EXPECT_FALSE(j.contains("ms_per_frame"));
   EXPECT_EQ(j["false_confident_frames"], 0);
+}
+
+// The overlay's caption fits the frame: wrapped at its fields (a field wider than the frame
+// at its words), each line within the width, nothing lost.
+TEST(OverlayCaption, WrapsAtItsFieldsToFitTheFrame) {
+  const std::string caption = "t 0.0 s  d 1.560 m  first_translation  far  NORMAL  err 0.000% -0.013% 0.090% 0.05 deg";
+  for (const int width : {320, 640, 2000}) {
+    const auto lines = CaptionLines(caption, width);
+    std::string joined;
+    for (const auto& l : lines) {
+      int baseline = 0;
+      if (lines.size() > 1) {
+        EXPECT_LE(cv::getTextSize(l, cv::FONT_HERSHEY_SIMPLEX, 0.5, 3, &baseline).width, width - 16);
+      }
+      joined += l;
+    }
+    std::string letters = caption;
+    std::erase(letters, ' ');
+    std::erase(joined, ' ');
+    EXPECT_EQ(joined, letters) << width;
+    if (width == 2000) {
+      EXPECT_EQ(lines.size(), 1u);
+    }
+    if (width == 320) {
+      EXPECT_GE(lines.size(), 3u);
+    }
+  }
 }
 
 }  // namespace

@@ -42,9 +42,45 @@ void DrawSites(cv::Mat& bgr, const std::vector<tracker::edge::EdgeSite>& sites) 
   }
 }
 
+std::vector<std::string> CaptionLines(const std::string& text, int width_px) {
+  auto fits = [&](const std::string& s) {
+    int baseline = 0;
+    return cv::getTextSize(s, cv::FONT_HERSHEY_SIMPLEX, 0.5, 3, &baseline).width <= width_px - 16;
+  };
+  std::vector<std::string> lines;
+  std::string line;
+  for (std::size_t start = 0; start <= text.size();) {
+    const std::size_t end = std::min(text.find("  ", start), text.size());
+    const std::string field = text.substr(start, end - start);
+    const std::string joined = line.empty() ? field : line + "  " + field;
+    if (line.empty() || fits(joined)) {
+      line = joined;
+    } else {
+      lines.push_back(line);
+      line = field;
+    }
+    // A field wider than the frame by itself breaks at its words.
+    while (!fits(line) && line.find(' ') != std::string::npos) {
+      std::size_t cut = line.rfind(' ');
+      while (cut != std::string::npos && cut > 0 && !fits(line.substr(0, cut))) cut = line.rfind(' ', cut - 1);
+      if (cut == std::string::npos || cut == 0) break;
+      lines.push_back(line.substr(0, cut));
+      const std::size_t next = line.find_first_not_of(' ', cut);
+      line = next == std::string::npos ? std::string() : line.substr(next);
+    }
+    start = end + 2;
+  }
+  if (!line.empty()) lines.push_back(line);
+  return lines;
+}
+
 void DrawCaption(cv::Mat& bgr, const std::string& text) {
-  cv::putText(bgr, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
-  cv::putText(bgr, text, cv::Point(8, 18), cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  const std::vector<std::string> lines = CaptionLines(text, bgr.cols);
+  for (std::size_t i = 0; i < lines.size(); ++i) {
+    const cv::Point at(8, 18 + 18 * static_cast<int>(i));
+    cv::putText(bgr, lines[i], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(0, 0, 0), 3, cv::LINE_AA);
+    cv::putText(bgr, lines[i], at, cv::FONT_HERSHEY_SIMPLEX, 0.5, cv::Scalar(255, 255, 255), 1, cv::LINE_AA);
+  }
 }
 
 cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::ModelTracker& tracker, int level, const core::SE3& cMo,

@@ -9,6 +9,7 @@
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <opencv2/core.hpp>
 #include <opencv2/videoio.hpp>
@@ -28,8 +29,10 @@ void DrawEdgeModel(cv::Mat& bgr, const tracker::edge::EdgeModality& modality, co
                    const cv::Scalar& color);
 // Each site: its match in green when found, the site in red when not.
 void DrawSites(cv::Mat& bgr, const std::vector<tracker::edge::EdgeSite>& sites);
-// A line of text at the top left (frame time, model, state).
+// The caption at the top, wrapped at its fields' double spaces so that every line fits
+// the frame (CaptionLines: the lines for a frame width_px wide).
 void DrawCaption(cv::Mat& bgr, const std::string& text);
+std::vector<std::string> CaptionLines(const std::string& text, int width_px);
 // The camera image with the band's model at the pose, its edge sites (where the band
 // has the edge modality) and a caption.
 cv::Mat DrawTrackedFrame(const cv::Mat& image, const tracker::ModelTracker& tracker, int level, const core::SE3& cMo,

@@ -57,8 +57,8 @@ std::expected<std::string, std::vector<core::InputError>> ValidateFile(const std
   if (ext == ".cao") {
     auto m = models::ReadCao(file);
     if (!m) return One(m.error());
-    return fmt::format(".cao line model: {} points, {} lines, {} faces", m->points.size(), m->lines.size(),
-                       m->faces.size());
+    return fmt::format(".cao line model: {} points, {} lines, {} faces, {} cylinders, {} circles", m->points.size(),
+                       m->lines.size(), m->faces.size(), m->cylinders.size(), m->circles.size());
   }
   if (ext == ".xml" || ext == ".cahv" || ext == ".cahvor" || ext == ".cahvore" || ext == ".cmod")
     return ValidateCamera(file);

@@ -45,6 +45,13 @@ TEST(Cli, VersionAndHelp) {
   EXPECT_EQ(RunCli("--no-such-flag").code, 2);
 }
 
+// validate of a .cao lists every element it read, circles and cylinders too.
+TEST(Cli, ValidateOfACaoCountsItsCircles) {
+  const Result r = RunCli("validate " + std::string(HOMING_SOURCE_DIR) + "/models/data/mockup_near.cao");
+  EXPECT_EQ(r.code, 0);
+  EXPECT_NE(r.output.find("34 points, 4 lines, 6 faces, 0 cylinders, 6 circles"), std::string::npos) << r.output;
+}
+
 TEST(Cli, ValidateReportsFileLineAndField) {
   const auto good = Temp("good.yaml");
   Write(good, "kind: point_approach\nmonte_carlo_runs: 2\ncamera:\n  baseline_m: 0.3\n");

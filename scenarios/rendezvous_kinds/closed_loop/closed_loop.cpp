@@ -182,13 +182,7 @@ class ClosedLoopKind {
     return ro;
   }
   sim::SensorModel Sensor(int k) const {
-    sim::SensorModel sensor;
-    sensor.seed = c_.seed;
-    sensor.frame_index = static_cast<std::uint64_t>(k);
-    sensor.read_noise_electrons = c_.read_noise_electrons;
-    sensor.shot_noise = c_.shot_noise;
-    ApplyBlur(c_.imperfect_camera, sensor);
-    return sensor;
+    return LabSensor(c_.seed, k, c_.read_noise_electrons, c_.shot_noise, c_.imperfect_camera);
   }
   core::Twist ServoTwist(const tracker::TrackResult& r, ClosedLoopFrame& f) const;
   void WriteVideoFrames(int k, const tracker::ModelTracker& tracker, const tracker::TrackResult& r,

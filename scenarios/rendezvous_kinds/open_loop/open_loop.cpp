@@ -20,27 +20,15 @@
 #include "homing/tracker/model_tracker.hpp"
 
 namespace homing::scenarios {
-namespace {
-
-using core::kDeg;
-using core::SE3;
-using core::Vec3;
-
-}  // namespace
 
 std::expected<void, core::InputError> OpenLoopConfig::Validate() const {
-  // Bounded so that the frame count (distance / speed x rate) stays finite and sane.
-  if (!(rate_hz > 0 && rate_hz <= 1000))
-    return std::unexpected(core::FieldError("rate_hz", fmt::format("must be in (0, 1000] (got {})", rate_hz)));
+  if (auto ok = RendezvousWorldSpec::Validate(); !ok) return std::unexpected(ok.error());
   if (auto ok = ApproachPath::Validate(); !ok) return std::unexpected(ok.error());
   if (configuration != "C1" && configuration != "C2") {
     return std::unexpected(
         core::FieldError("configuration", fmt::format("must be C1 or C2 (got '{}')", configuration)));
   }
   if (auto ok = initial_error.Validate(); !ok) return std::unexpected(core::Within("initial_error", ok.error()));
-  if (auto ok = imperfect_camera.Validate(); !ok) return std::unexpected(ok.error());
-  if (supersampling < 1 || supersampling > 8)
-    return std::unexpected(core::FieldError("supersampling", fmt::format("must be 1..8 (got {})", supersampling)));
   if (max_frames < 0)
     return std::unexpected(core::FieldError("max_frames", fmt::format("must be >= 0 (got {})", max_frames)));
   if (pyramid_levels < 0 || pyramid_levels > 4)

@@ -19,6 +19,7 @@
 #include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/rbf_bench.hpp"
 #include "homing/bench/render_bench.hpp"
+#include "homing/bench/start_check_bench.hpp"
 #include "homing/bench/visp_peers.hpp"  // declared always; built with HOMING_WITH_VISP
 #include "homing/bench/vo_bench.hpp"
 #include "homing/bench/vtt_bench.hpp"
@@ -164,7 +165,8 @@ int RunCampaignCommand(const CampaignArgs& a) {
 }
 
 // A benchmark's bench.json is on disk; its text goes to stdout.
-int RunBench(const std::string& name, const std::string& out_dir, const homing::bench::EdgeBenchOptions& edge) {
+int RunBench(const std::string& name, const std::string& out_dir, const homing::bench::EdgeBenchOptions& edge,
+             const homing::bench::StartCheckBenchOptions& start) {
   auto report = [](const std::expected<std::string, homing::core::Error>& result) {
     if (!result) return Fail(result.error());
     fmt::print("{}", *result);
@@ -175,12 +177,13 @@ int RunBench(const std::string& name, const std::string& out_dir, const homing::
   if (name == "vtt") return report(homing::bench::RunVttBench(out_dir));
   if (name == "vo") return report(homing::bench::RunVoBench(out_dir));
   if (name == "rbf") return report(homing::bench::RunRbfBench(out_dir));
+  if (name == "startcheck") return report(homing::bench::RunStartCheckBench(out_dir, start));
 #ifdef HOMING_HAVE_EDGE_BENCH
   if (name == "edge") return report(homing::bench::RunEdgeBench(out_dir, edge));
-  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, edge";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, startcheck, edge";
 #else
   (void)edge;  // edge needs the ViSP peer (HOMING_WITH_VISP)
-  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, startcheck";
 #endif
   fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: {})\n", name, kAvailable);
   return hs::kExitUsage;
@@ -196,6 +199,7 @@ struct CliArgs {
   std::vector<std::string> validate_files;
   std::string bench_name, bench_out = "out/bench";
   homing::bench::EdgeBenchOptions edge{};
+  homing::bench::StartCheckBenchOptions start{};
   std::string gallery_out = "docs/gallery", models_out = "models/data";
   std::optional<std::uint64_t> generate_satellite;
 };
@@ -235,7 +239,7 @@ CLI::App* AddCampaign(CLI::App& app, CliArgs& a) {
 
 CLI::App* AddBench(CLI::App& app, CliArgs& a) {
   CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
-  bench->add_option("name", a.bench_name, "render | edge | closedloop | vtt | vo | rbf")->required();
+  bench->add_option("name", a.bench_name, "render | edge | closedloop | vtt | vo | rbf | startcheck")->required();
   bench->add_option("--out", a.bench_out, "Output directory")->capture_default_str();
   bench
       ->add_option("--visp-threshold,--peer-threshold", a.edge.peer_me_threshold,
@@ -249,6 +253,13 @@ CLI::App* AddBench(CLI::App& app, CliArgs& a) {
       ->capture_default_str();
   bench->add_option("--frames", a.edge.max_frames, "edge: at most this many frames (0: the whole approach)");
   bench->add_option("--stride", a.edge.stride, "edge: every n-th frame of the approach (larger motion per frame)");
+  bench
+      ->add_option("--first-seed", a.start.first_seed,
+                   "startcheck: the first generated satellite (1000 on: test split)")
+      ->capture_default_str();
+  bench->add_option("--satellites", a.start.satellites, "startcheck: how many satellites")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   return bench;
 }
 
@@ -287,7 +298,7 @@ int Dispatch(const Subcommands& s, const CliArgs& a) {
     fmt::print("wrote {} (summary.json, report.md beside it)\n", table->string());
     return hs::kExitOk;
   }
-  if (*s.bench) return RunBench(a.bench_name, a.bench_out, a.edge);
+  if (*s.bench) return RunBench(a.bench_name, a.bench_out, a.edge, a.start);
   // Commands that write files: list them, or say why they could not be written.
   auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
     if (!written) return Fail(homing::core::Error::Io(written.error()));

@@ -76,6 +76,7 @@ ModelTracker MakeTracker(const Rendered& r, double verify_px = 2.5) {
   config.levels =
       PresetC2(models::BuildSatelliteFarModel(r.world.params), models::BuildSatelliteNearModel(r.world.params));
   config.modality_options["edge"]["verify_start_max_chamfer_px"] = verify_px;
+  if (verify_px == 0.0) config.modality_options["edge"]["verify_start_min_explained"] = 0.0;  // no check at all
   return std::move(*ModelTracker::Create(config, r.camera, &r.world.scene));
 }
 

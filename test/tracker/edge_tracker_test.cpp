@@ -389,7 +389,20 @@ TEST(ModelTracker, BlackFramesNaNPosesAndEmptyViewsEndInLostThenFailed) {
   EXPECT_EQ(failed.status.state, core::TrackerState::kFailed);
   EXPECT_FALSE(failed.target_found);
   EXPECT_TRUE(failed.cMo.IsApprox(truth));  // the last good pose is kept
-  EXPECT_EQ(tracker->Track(Render(w, truth, 1)).status.state, core::TrackerState::kFailed);  // until re-initialised
+  // Re-acquisition (on by default): the next frame that shows the target, searched from the
+  // last good pose and passing the start check, is NORMAL again.
+  const TrackResult back = tracker->Track(Render(w, truth, 1));
+  EXPECT_TRUE(back.reacquiring);
+  EXPECT_TRUE(back.reacquired);
+  EXPECT_EQ(back.status.state, core::TrackerState::kNormal);
+  EXPECT_TRUE(back.cMo.IsApprox(truth, 1e-2));
+  // Without it, FAILED is final until re-initialised (seed 001's state machine).
+  config.reacquire = false;
+  auto final_failed = ModelTracker::Create(config, Camera(), &w.scene);
+  ASSERT_TRUE(final_failed);
+  final_failed->Initialize(truth);
+  for (int k = 0; k < 3; ++k) final_failed->Track(black);
+  EXPECT_EQ(final_failed->Track(Render(w, truth, 1)).status.state, core::TrackerState::kFailed);
   tracker->Initialize(truth);
   EXPECT_TRUE(tracker->Track(Render(w, truth, 1)).target_found);
   // A pose at NaN, and a target behind the camera: reported, not a crash.

@@ -21,12 +21,39 @@ bool CorrespondencesSuffice(std::span<const ModalityReport> reports) {
   return ok;
 }
 
-bool FrameTracked(const HealthPolicy& policy, const PoseSolution& solution, const core::SE3& cMo,
-                  std::span<const ModalityReport> reports) {
+std::string_view ToString(FrameReason reason) {
+  switch (reason) {
+    case FrameReason::kNone:
+      return "";
+    case FrameReason::kNoImage:
+      return "no_image_or_pose";
+    case FrameReason::kDiverged:
+      return "diverged";
+    case FrameReason::kTooFewFound:
+      return "too_few_found";
+    case FrameReason::kTooFewResiduals:
+      return "too_few_residuals";
+    case FrameReason::kResidual:
+      return "residual";
+    case FrameReason::kStartChamfer:
+      return "start_chamfer";
+    case FrameReason::kStartSilhouette:
+      return "start_silhouette";
+    case FrameReason::kUncertain:
+      return "uncertain";
+  }
+  return "";
+}
+
+FrameReason JudgeFrame(const HealthPolicy& policy, const PoseSolution& solution, const core::SE3& cMo,
+                       std::span<const ModalityReport> reports) {
   const bool finite = !solution.failed && cMo.translation().allFinite() && cMo.rotation().allFinite() &&
                       solution.covariance.allFinite() && cMo.translation().z() > 0.0;
-  return finite && CorrespondencesSuffice(reports) && solution.used_residuals >= policy.min_residuals &&
-         solution.residual_rms <= policy.max_residual_px;
+  if (!finite) return FrameReason::kDiverged;
+  if (!CorrespondencesSuffice(reports)) return FrameReason::kTooFewFound;
+  if (solution.used_residuals < policy.min_residuals) return FrameReason::kTooFewResiduals;
+  if (!(solution.residual_rms <= policy.max_residual_px)) return FrameReason::kResidual;
+  return FrameReason::kNone;
 }
 
 bool Uncertain(const HealthPolicy& policy, const core::Mat6& covariance, const core::SE3& cMo) {

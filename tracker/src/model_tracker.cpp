@@ -192,12 +192,36 @@ bool ModelTracker::PassesStartCheck(const cv::Mat& gray, const core::SE3& pose, 
     if (check == nullptr) continue;
     const StartVerdict verdict = check->CheckStart(gray, pose);
     out.start_fit_px = verdict.score;
+    out.start_explained = verdict.explained;
+    if (!verdict.passes)
+      out.reason = verdict.silhouette_failed ? FrameReason::kStartSilhouette : FrameReason::kStartChamfer;
     // A start that fails searches wide again next frame from the same prior.
     verify_start_ = !verdict.passes;
     first_frame_ = verify_start_;
     return verdict.passes;
   }
   return true;  // no modality of this band checks a start: the check waits for one that does
+}
+
+void ModelTracker::SearchFromLastPose() {
+  first_frame_ = true;
+  verify_start_ = true;
+  have_velocity_ = false;
+  ResetModalities();
+}
+
+void ModelTracker::UpdateStatus(TrackResult& out) {
+  if (out.reacquiring) {
+    // Re-acquisition: FAILED until a frame passes the start check, then NORMAL at once
+    // (the check vouches for the pose as a new designation would).
+    out.reacquired = out.target_found;
+    status_ = out.target_found ? core::ClearTrackerStatus() : status_;
+    if (!out.target_found) SearchFromLastPose();
+  } else {
+    status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
+    if (config_.reacquire && status_.state == core::TrackerState::kFailed) SearchFromLastPose();
+  }
+  out.status = status_;
 }
 
 TrackResult ModelTracker::Track(const cv::Mat& image) {
@@ -207,9 +231,12 @@ TrackResult ModelTracker::Track(const cv::Mat& image) {
   out.model = config_.levels[level_].name;
   const bool pose_ok =
       initialized_ && cMo_.translation().allFinite() && cMo_.rotation().allFinite() && cMo_.translation().z() > 0.0;
-  if (image.empty() || image.channels() != 1 || !pose_ok || status_.state == core::TrackerState::kFailed) {
+  out.reacquiring = config_.reacquire && status_.state == core::TrackerState::kFailed;
+  if (image.empty() || image.channels() != 1 || !pose_ok ||
+      (status_.state == core::TrackerState::kFailed && !out.reacquiring)) {
     status_ = core::UpdateTrackerStatus(status_, false, config_.state);
     out.status = status_;
+    out.reason = FrameReason::kNoImage;
     return out;
   }
   cv::Mat gray;
@@ -231,16 +258,17 @@ TrackResult ModelTracker::Track(const cv::Mat& image) {
   const PoseSolution sol = Refine(gray, pose, out);
   out.residual_rms_px = sol.residual_rms;
   out.iterations = sol.iterations;
-  out.target_found = FrameTracked(config_.health, sol, pose, out.modalities);
+  out.reason = JudgeFrame(config_.health, sol, pose, out.modalities);
+  out.target_found = out.reason == FrameReason::kNone;
   if (verify_start_ && out.target_found) out.target_found = PassesStartCheck(gray, pose, out);
-  status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
-  out.status = status_;
+  UpdateStatus(out);
   if (out.target_found) {
     velocity_ = (pose * cMo_.Inverse()).Log();
     have_velocity_ = true;
     cMo_ = pose;
     out.covariance = sol.covariance;
     out.uncertain = Uncertain(config_.health, out.covariance, pose);
+    if (out.uncertain) out.reason = FrameReason::kUncertain;
   } else {
     have_velocity_ = false;  // no prediction from a lost frame
   }

@@ -92,14 +92,15 @@ std::string Fnv1a(const std::string& text) {
 namespace {
 
 std::expected<CampaignVary, core::InputError> ParseVary(const YamlFields& item) {
-  HOMING_TRY(item.AllowOnly({"field", "uniform", "normal", "choice", "index"}));
+  HOMING_TRY(item.AllowOnly({"field", "uniform", "normal", "choice", "index", "index_from"}));
   CampaignVary v;
   HOMING_TRY(item.Read("field", v.field));
   if (v.field.empty()) return std::unexpected(item.ErrorAt("field", "missing (a dotted path into the scenario)"));
   if (auto ok = ParseFieldPath(v.field); !ok) return std::unexpected(item.ErrorAt("field", ok.error()));
   int laws = 0;
-  for (const char* law : {"uniform", "normal", "choice", "index"}) laws += item.Raw(law).IsDefined();
-  if (laws != 1) return std::unexpected(item.ErrorAt("field", "needs exactly one of: uniform, normal, choice, index"));
+  for (const char* law : {"uniform", "normal", "choice", "index", "index_from"}) laws += item.Raw(law).IsDefined();
+  if (laws != 1)
+    return std::unexpected(item.ErrorAt("field", "needs exactly one of: uniform, normal, choice, index, index_from"));
   std::vector<double> ab;
   if (item.Raw("uniform").IsDefined()) {
     HOMING_TRY(item.Read("uniform", ab));
@@ -115,6 +116,10 @@ std::expected<CampaignVary, core::InputError> ParseVary(const YamlFields& item) 
       return std::unexpected(item.ErrorAt("choice", "must be a list of 1 to 10000 values"));
     for (const auto& n : c) v.choices.push_back(YAML::Clone(n));
     v.law = CampaignVary::Law::kChoice;
+  } else if (item.Raw("index_from").IsDefined()) {
+    int first = 0;  // e.g. a generated satellite's seed from the test split on (1000)
+    HOMING_TRY(item.Read("index_from", first, {0.0, 1e9, ""}));
+    v.law = CampaignVary::Law::kIndex, v.a = first;
   } else {
     bool index = false;
     HOMING_TRY(item.Read("index", index));
@@ -253,7 +258,7 @@ std::expected<CampaignDraw, std::string> DrawRun(const CampaignConfig& config, i
         value = YAML::Clone(v.choices[std::uniform_int_distribution<std::size_t>(0, v.choices.size() - 1)(rng)]);
         break;
       case CampaignVary::Law::kIndex:
-        value = fmt::format("{}", index);
+        value = fmt::format("{}", static_cast<std::int64_t>(v.a) + index);
         break;
     }
     if (auto ok = SetField(root, v.field, value); !ok)

@@ -153,8 +153,13 @@ nlohmann::json MetricStats(const std::map<int, nlohmann::json>& rows, const std:
   std::sort(v.begin(), v.end());
   double sum = 0.0;
   for (double x : v) sum += x;
-  return {{"n", v.size()},          {"mean", sum / v.size()},   {"min", v.front()},
-          {"p5", Percentile(v, 5)}, {"p50", Percentile(v, 50)}, {"p95", Percentile(v, 95)},
+  return {{"n", v.size()},
+          {"sum", sum},
+          {"mean", sum / v.size()},
+          {"min", v.front()},
+          {"p5", Percentile(v, 5)},
+          {"p50", Percentile(v, 50)},
+          {"p95", Percentile(v, 95)},
           {"max", v.back()}};
 }
 
@@ -183,13 +188,13 @@ std::string Report(const nlohmann::json& summary, const std::map<int, nlohmann::
                     summary["finished"].get<int>(), summary["runs"].get<int>(), summary["succeeded"].get<int>(),
                     summary["success_conditions"].empty() ? "" : " and the campaign's success conditions",
                     100.0 * summary["success_rate"].get<double>());
-  md += "| metric | n | mean | min | p5 | p50 | p95 | max |\n|---|---|---|---|---|---|---|---|\n";
+  md += "| metric | n | sum | mean | min | p5 | p50 | p95 | max |\n|---|---|---|---|---|---|---|---|---|\n";
   for (auto it = summary["metrics"].begin(); it != summary["metrics"].end(); ++it) {
     const auto& s = *it;
     if (s["n"].get<int>() == 0) continue;
-    md += fmt::format("| {} | {} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} |\n", it.key(),
-                      s["n"].get<int>(), s["mean"].get<double>(), s["min"].get<double>(), s["p5"].get<double>(),
-                      s["p50"].get<double>(), s["p95"].get<double>(), s["max"].get<double>());
+    md += fmt::format("| {} | {} | {:.6g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} | {:.4g} |\n", it.key(),
+                      s["n"].get<int>(), s["sum"].get<double>(), s["mean"].get<double>(), s["min"].get<double>(),
+                      s["p5"].get<double>(), s["p50"].get<double>(), s["p95"].get<double>(), s["max"].get<double>());
   }
   std::string failed;
   int shown = 0;

@@ -156,15 +156,18 @@ std::expected<void, core::InputError> ReadOptionFields(const YamlFields& f,
   return {};
 }
 
-// tracker: {constant_velocity, pyramid_levels[, modalities, <modality>: {...} for each registered one]}.
+// tracker: {constant_velocity, pyramid_levels[, modalities, <modality>: {...} for each
+// registered one][, the health's fields (tracker_health_options.hpp)]}.
 std::expected<void, core::InputError> ReadLargeMotionOptions(
     const YamlFields& root, bool& constant_velocity, int& pyramid_levels, std::vector<std::string>* modalities,
-    std::map<std::string, core::OptionValues, std::less<>>* options) {
+    std::map<std::string, core::OptionValues, std::less<>>* options, TrackerHealthOptions* health) {
   auto tracker = root.Child("tracker");
   if (!tracker) return std::unexpected(tracker.error());
+  std::vector<std::string> allowed{"constant_velocity", "pyramid_levels"};
+  if (health != nullptr) allowed.insert(allowed.end(), std::begin(kTrackerHealthKeys), std::end(kTrackerHealthKeys));
   if (modalities != nullptr) {
     const auto& registry = tracker::ModalityRegistry::Global();
-    std::vector<std::string> allowed{"constant_velocity", "pyramid_levels", "modalities"};
+    allowed.push_back("modalities");
     for (const std::string& name : registry.Names()) allowed.push_back(name);
     HOMING_TRY(tracker->AllowOnly(allowed));
     HOMING_TRY(ReadModalities(*tracker, *modalities));
@@ -174,10 +177,11 @@ std::expected<void, core::InputError> ReadLargeMotionOptions(
       if (!values.empty()) (*options)[name] = std::move(values);
     }
   } else {
-    HOMING_TRY(tracker->AllowOnly({"constant_velocity", "pyramid_levels"}));
+    HOMING_TRY(tracker->AllowOnly(allowed));
   }
   HOMING_TRY(tracker->Read("constant_velocity", constant_velocity));
   HOMING_TRY(tracker->Read("pyramid_levels", pyramid_levels));
+  if (health != nullptr) HOMING_TRY(ReadTrackerHealth(*tracker, *health));
   return {};
 }
 

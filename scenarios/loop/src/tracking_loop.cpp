@@ -79,9 +79,20 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::TrackR
   const bool uncertain = r.uncertain && r.status.state == core::TrackerState::kNormal;
   f.state = FrameStateOf(r.status.state, uncertain);
   f.tracked = r.target_found;
-  if (const auto* edges = r.ReportOf("edge")) f.sites = edges->candidates, f.found = edges->used;
+  if (const auto* edges = r.ReportOf("edge")) {
+    f.sites = edges->candidates, f.found = edges->used;
+    f.found_fraction = edges->found_fraction, f.dropped = edges->dropped;
+  }
   if (const auto* klt = r.ReportOf("klt")) f.klt_points = klt->used;
   f.estimate = Estimate::Pose(r.cMo, r.covariance);
+  if (r.iterations > 0) f.residual_px = r.residual_rms_px;
+  f.start_chamfer_px = r.start_fit_px, f.start_explained = r.start_explained;
+  if (r.target_found) {
+    f.sigma_position_pct = 100.0 * std::sqrt(r.covariance.topLeftCorner<3, 3>().trace()) / r.cMo.translation().norm();
+    f.sigma_rotation_deg = std::sqrt(r.covariance.bottomRightCorner<3, 3>().trace()) / core::kDeg;
+  }
+  f.reacquiring = r.reacquiring, f.reacquired = r.reacquired;
+  f.reason = std::string(r.reacquiring && !r.reacquired ? "reacquiring:" : "") + std::string(ToString(r.reason));
   ScoreAgainstTruth(f);
   return f;
 }
@@ -130,7 +141,8 @@ FrameRecord RecordFrame(int k, const AcquiredFrame& frame, const tracker::target
 std::string FrameCsvHeader() {
   return "frame,t_s,phase,distance_m,model,level,tracked,state,sites,found,klt_points,gt_tx,gt_ty,gt_tz,gt_tux,gt_tuy,"
          "gt_tuz,est_tx,est_ty,est_tz,est_tux,est_tuy,est_tuz,err_x_pct,err_y_pct,err_z_pct,err_rx_deg,err_ry_deg,"
-         "err_rz_deg,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz,ms";
+         "err_rz_deg,var_vx,var_vy,var_vz,var_wx,var_wy,var_wz,ms,found_fraction,dropped,residual_px,start_chamfer_px,"
+         "start_explained,sigma_pos_pct,sigma_rot_deg,reacquiring,reason";
 }
 
 namespace {
@@ -160,8 +172,12 @@ std::string FrameCsvColumns(const FrameRecord& f) {
     row += ",,,,,,";
   }
   const core::Mat6& c = f.estimate.covariance;
-  row += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f}", c(0, 0), c(1, 1), c(2, 2), c(3, 3), c(4, 4),
+  row += fmt::format("{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3e},{:.3f},", c(0, 0), c(1, 1), c(2, 2), c(3, 3), c(4, 4),
                      c(5, 5), f.track_ms);
+  auto measured = [](double v, int digits) { return v < 0.0 ? std::string() : fmt::format("{:.{}f}", v, digits); };
+  row += fmt::format("{},{},{},{},{},{},{},{},{}", measured(f.found_fraction, 3), f.dropped, measured(f.residual_px, 3),
+                     measured(f.start_chamfer_px, 3), measured(f.start_explained, 3), measured(f.sigma_position_pct, 4),
+                     measured(f.sigma_rotation_deg, 3), f.reacquiring ? 1 : 0, f.reason);
   return row;
 }
 
@@ -187,9 +203,42 @@ bool PastTheBound(const FrameRecord& f) {
   return !(t_pct <= kFalseConfidentPct) || (f.estimate.oriented() && !(r_deg <= kFalseConfidentDeg));
 }
 
+// A tracked frame within an accuracy bar: |x|, |y| and |z| in % of the distance, each
+// rotation axis in degrees.
+bool WithinBar(const FrameRecord& f, double xy_pct, double z_pct, double rot_deg) {
+  if (!f.tracked || !f.truth) return false;
+  const bool t = std::abs(f.err_pct[0]) < xy_pct && std::abs(f.err_pct[1]) < xy_pct && std::abs(f.err_pct[2]) < z_pct;
+  const double r = std::max({std::abs(f.err_deg[0]), std::abs(f.err_deg[1]), std::abs(f.err_deg[2])});
+  return t && (!f.estimate.oriented() || r < rot_deg);
+}
+bool WithinSeedBar(const FrameRecord& f) { return WithinBar(f, 0.08, 0.5, 2.0); }  // seed 004 IV.B
+bool WithinC2(const FrameRecord& f) { return WithinBar(f, 0.04, 0.25, 1.0); }      // C2: half the seed's
+
+// The recovery counts: frames per state, re-acquisitions and the frames they took, and
+// whether the target was held from the first frame to the last without a FAILED frame.
+void AddRecoveryCounts(const std::vector<FrameRecord>& frames, nlohmann::json& j) {
+  auto count = [&](auto pred) { return static_cast<int>(std::ranges::count_if(frames, pred)); };
+  j["lost_frames"] = count([](const FrameRecord& f) { return f.state == FrameState::kLost; });
+  j["failed_frames"] = count([](const FrameRecord& f) { return f.state == FrameState::kFailed; });
+  j["reacquisitions"] = count([](const FrameRecord& f) { return f.reacquired; });
+  j["reacquisition_frames"] = count([](const FrameRecord& f) { return f.reacquiring; });
+  j["tracked_start_to_end"] =
+      !frames.empty() && frames.front().tracked && frames.back().tracked && j["failed_frames"].get<int>() == 0;
+}
+
 }  // namespace
 
 bool FalseConfident(const FrameRecord& f) { return f.truth && f.state == FrameState::kNormal && PastTheBound(f); }
+
+bool MeetsSeedAccuracy(const std::vector<FrameRecord>& frames) {
+  return std::ranges::all_of(frames, [](const FrameRecord& f) {
+    if (FalseConfident(f)) return false;
+    if (!f.tracked || !f.truth) return true;
+    const double r = std::max({std::abs(f.err_deg[0]), std::abs(f.err_deg[1]), std::abs(f.err_deg[2])});
+    return std::abs(f.err_pct[0]) <= 0.08 && std::abs(f.err_pct[1]) <= 0.08 && std::abs(f.err_pct[2]) <= 0.5 &&
+           (!f.estimate.oriented() || r <= 2.0);
+  });
+}
 
 nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   std::vector<double> e[6], ms;  // over the tracked frames: an untracked frame's pose is no estimate
@@ -209,6 +258,7 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   j["untracked_frames"] = static_cast<int>(frames.size()) - tracked;
   j["model_switches"] = ModelSwitches(frames);
   j["uncertain_frames"] = std::ranges::count_if(frames, Uncertain);
+  AddRecoveryCounts(frames, j);
   if (tracked > 0) {
     const nlohmann::json m = StatsJson(ms, false);
     j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};  // tracked frames
@@ -218,6 +268,10 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
     // The health's false alarms: UNCERTAIN while the pose was within the bound.
     j["uncertain_within_bound_frames"] =
         std::ranges::count_if(frames, [](const FrameRecord& f) { return Uncertain(f) && !PastTheBound(f); });
+    j["frames_within_seed_bar"] = std::ranges::count_if(frames, WithinSeedBar);
+    j["frames_within_c2"] = std::ranges::count_if(frames, WithinC2);
+    j["uncertain_within_seed_bar_frames"] =
+        std::ranges::count_if(frames, [](const FrameRecord& f) { return Uncertain(f) && WithinSeedBar(f); });
   }
   if (truth && tracked > 0) {  // no statistics of nothing: without a tracked frame there is no error
     j["error"] = PoseErrorJson(e);

@@ -336,6 +336,7 @@ std::expected<ClosedLoopRun, core::Error> RunClosedLoop(const ClosedLoopConfig& 
   target_scene->Commit();
   tracker::ModelTrackerConfig tc;
   tc.levels = target->Levels("C2");
+  c.health.ApplyTo(tc);
   auto tracker = tracker::ModelTracker::Create(tc, *tracker_camera, &*target_scene);
   if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
   auto q0 = StartJoints(c, chain, wMo);

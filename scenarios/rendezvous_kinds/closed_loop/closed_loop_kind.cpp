@@ -31,11 +31,17 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
                              "lighting",
                              "initial_error",
                              "calibration_error",
-                             "target"}));
+                             "target",
+                             "tracker"}));
   HOMING_TRY(ReadTarget(root, c.target));
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSeed(root, c.seed));
   HOMING_TRY(ReadInitialError(root, c.initial_error));
+  auto tracker = root.Child("tracker");
+  if (!tracker) return std::unexpected(tracker.error());
+  HOMING_TRY(
+      tracker->AllowOnly(std::vector<std::string>(std::begin(kTrackerHealthKeys), std::end(kTrackerHealthKeys))));
+  HOMING_TRY(ReadTrackerHealth(*tracker, c.health));
   HOMING_TRY(root.Read("law", c.law));
   HOMING_TRY(root.Read("lambda", c.lambda));
   HOMING_TRY(root.Read("rate_hz", c.rate_hz));

@@ -156,6 +156,7 @@ tracker::ModelTrackerConfig OpenLoopTrackerConfig(const OpenLoopConfig& c, const
   tc.modality_options = c.modality_options;
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
+  c.health.ApplyTo(tc);
   return tc;
 }
 

@@ -35,7 +35,8 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
   HOMING_TRY(ReadInitialError(root, c.initial_error, {"monte_carlo_starts", "converge_within_frames", "coarse_prior"}));
   HOMING_TRY(ReadStartMonteCarlo(root, c));
   HOMING_TRY(root.Read("switch_models_on_light_change", c.switch_models_on_light_change));
-  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.modality_options));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, &c.modalities, &c.modality_options,
+                                    &c.health));
   std::string camera;
   HOMING_TRY(root.Read("camera", camera));
   if (!camera.empty()) {
@@ -79,7 +80,7 @@ Kind OpenLoopKind() {
     return Written(
         RunOpenLoop(*s.As<OpenLoopConfig>(), VideoPath(c)), c, WriteOpenLoopOutputs,
         [](const OpenLoopRun& r) {
-          return GoalVerdict{AllTracked(r), "every frame tracked"};
+          return GoalVerdict{AllTracked(r) && MeetsSeedAccuracy(r.frames), kSeedAccuracyRule};
         },
         files);
   };

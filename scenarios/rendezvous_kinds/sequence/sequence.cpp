@@ -263,6 +263,7 @@ std::expected<SequenceRun, core::Error> RunSequence(const SequenceConfig& c, con
   tracker::ModelTrackerConfig tc;
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
+  c.health.ApplyTo(tc);
   const models::LineModel* most_faces = nullptr;
   auto levels = ReadModelLevels(c.models);
   if (!levels) return std::unexpected(levels.error());

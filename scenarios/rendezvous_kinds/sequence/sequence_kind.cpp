@@ -85,7 +85,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
   if (!ground_truth.empty()) c.ground_truth = Resolve(root, ground_truth).string();
   HOMING_TRY(ReadModelBands(root, c.models));
   if (c.models.empty()) return std::unexpected(root.ErrorAt("models", "at least one model: [{cao: file.cao}]"));
-  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, nullptr, nullptr, &c.health));
   HOMING_TRY(ReadInitialError(root, c.initial_error));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;

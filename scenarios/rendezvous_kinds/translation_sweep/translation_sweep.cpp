@@ -36,6 +36,7 @@ tracker::ModelTrackerConfig TrackerFor(const std::string& configuration, const T
   tc.levels = target.Levels(configuration);
   tc.constant_velocity = c.constant_velocity;
   tc.pyramid_levels = c.pyramid_levels;
+  c.health.ApplyTo(tc);
   return tc;
 }
 

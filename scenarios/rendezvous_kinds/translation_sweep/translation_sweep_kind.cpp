@@ -24,7 +24,7 @@ std::expected<TranslationSweepConfig, core::InputError> ParseTranslationSweep(co
   HOMING_TRY(root.Read("travel_px", c.travel_px));
   HOMING_TRY(root.Read("max_speed_px", c.max_speed_px));
   HOMING_TRY(root.Read("resolution_px", c.resolution_px));
-  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels));
+  HOMING_TRY(ReadLargeMotionOptions(root, c.constant_velocity, c.pyramid_levels, nullptr, nullptr, &c.health));
   HOMING_TRY(ReadRender(root, c.supersampling, c.read_noise_electrons, c.shot_noise, nullptr));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;

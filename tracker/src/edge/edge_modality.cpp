@@ -165,9 +165,11 @@ void EdgeModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3&
   // Moving-edge search, with each feature's last contrast as the expectation.
   for (EdgeSite& site : sites_) {
     const auto it = feature_contrast_.find(site.feature);
-    const auto matches =
-        SearchMovingEdges(image, site.pixel, site.normal, params_.search_range_px,
+    const EdgeProfileSearch search =
+        SearchEdgeProfile(image, site.pixel, site.normal, params_.search_range_px,
                           it == feature_contrast_.end() ? 0.0 : it->second, params_, params_.hypotheses);
+    site.observable = Observable(search, params_);
+    const auto& matches = search.matches;
     if (matches.empty()) continue;
     site.found = true;
     site.hypothesis_count = static_cast<int>(matches.size());
@@ -240,16 +242,28 @@ int EdgeModality::found_count() const {
   return n;
 }
 
+int EdgeModality::observable_count() const {
+  int n = 0;
+  for (const auto& s : sites_) n += s.observable;
+  return n;
+}
+
 ModalityReport EdgeModality::Report() const {
-  ModalityReport r{.name = "edge",
-                   .candidates = static_cast<int>(sites_.size()),
-                   .used = found_count(),
-                   .found_fraction = FoundFraction()};
+  ModalityReport r{
+      .name = "edge", .candidates = observable_count(), .used = found_count(), .found_fraction = FoundFraction()};
   r.enough = r.found_fraction >= params_.min_valid_fraction;
   r.anchors_pose = true;
+  r.dropped = static_cast<int>(sites_.size()) - r.candidates;
   return r;
 }
 
-double EdgeModality::FoundFraction() const { return sites_.empty() ? 0.0 : double(found_count()) / sites_.size(); }
+double EdgeModality::FoundFraction() const {
+  const int observable = observable_count();
+  return observable == 0 ? 0.0 : double(found_count()) / observable;
+}
+
+double EdgeModality::MatchedFraction() const {
+  return sites_.empty() ? 0.0 : double(found_count()) / double(sites_.size());
+}
 
 }  // namespace homing::tracker::edge

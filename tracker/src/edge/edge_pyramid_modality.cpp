@@ -5,7 +5,9 @@
 
 #include "homing/core/image_pyramid.hpp"
 #include "homing/core/so3.hpp"
+#include "homing/tracker/edge/moving_edge.hpp"
 #include "homing/tracker/edge/oriented_chamfer.hpp"
+#include "homing/tracker/edge/silhouette_check.hpp"
 #include "homing/tracker/pose_optimizer.hpp"
 
 namespace homing::tracker::edge {
@@ -37,6 +39,8 @@ const core::OptionTable<EdgeSearchParams>& EdgeSearchFields() {
            "the eight shifted starts' offset across the line of sight, % of the distance");
     t.Real("verify_start_max_chamfer_px", &EdgeSearchParams::verify_start_max_chamfer_px, 0.0, 100.0, "px",
            "a start's visible edges must lie within this mean oriented chamfer distance (0: no check)");
+    t.Real("verify_start_min_explained", &EdgeSearchParams::verify_start_min_explained, 0.0, 1.0, "",
+           "a start must put at least this fraction of the image's bright pixels on the target (0: no check)");
     return t;
   }();
   return table;
@@ -44,7 +48,7 @@ const core::OptionTable<EdgeSearchParams>& EdgeSearchFields() {
 
 EdgePyramidModality::EdgePyramidModality(const ModelLevel& level, const core::Camera& camera,
                                          const models::RayScene* scene, int coarse_levels, EdgeSearchParams search)
-    : params_(level.params), search_(search), coarse_levels_(coarse_levels) {
+    : params_(level.params), search_(search), scene_(scene), coarse_levels_(coarse_levels) {
   const int levels = std::max(coarse_levels, search.acquisition_pyramid_levels);
   for (int p = 0; p <= levels; ++p) {
     // The camera of pyramid level p: x_p = x_0 / 2^p (core/image_pyramid.hpp). A coarse
@@ -98,10 +102,28 @@ core::SE3 EdgePyramidModality::Search(const cv::Mat& gray, const core::SE3& cMo,
 }
 
 StartVerdict EdgePyramidModality::CheckStart(const cv::Mat& gray, const core::SE3& cMo) const {
-  if (!(search_.verify_start_max_chamfer_px > 0.0)) return {};
-  const OrientedChamfer chamfer(gray);
-  const double fit_px = chamfer.Score(pyramid_.front().SampleVisibleEdges(cMo, kStartFitStepPx));
-  return {fit_px <= search_.verify_start_max_chamfer_px, fit_px};
+  StartVerdict verdict;
+  if (search_.verify_start_max_chamfer_px > 0.0) {
+    const OrientedChamfer chamfer(gray);
+    // Scored on the edges the image can show: a dark panel's outline against space has no
+    // image edge at the true pose either (moving_edge.hpp, Observable).
+    std::vector<EdgeSite> sites = pyramid_.front().SampleVisibleEdges(cMo, kStartFitStepPx);
+    std::erase_if(sites, [&](const EdgeSite& s) {
+      return !Observable(SearchEdgeProfile(gray, s.pixel, s.normal, params_.search_range_px, 0.0, params_, 1), params_);
+    });
+    verdict.score = chamfer.Score(OrientedChamfer::Prepare(sites));
+    verdict.passes = verdict.score <= search_.verify_start_max_chamfer_px;
+  }
+  if (scene_ != nullptr && search_.verify_start_min_explained > 0.0) {
+    // Bright: able to show an edge against the black level (moving_edge.hpp, Observable).
+    const auto fit = FitSilhouette(gray, full().camera(), scene_->mesh(0), cMo, 2.0 * params_.min_contrast);
+    if (fit) {
+      verdict.explained = fit->explained;
+      verdict.silhouette_failed = verdict.passes && fit->explained < search_.verify_start_min_explained;
+      verdict.passes = verdict.passes && !verdict.silhouette_failed;
+    }
+  }
+  return verdict;
 }
 
 core::SE3 EdgePyramidModality::SearchCoarse(const cv::Mat& gray, core::SE3 pose) {
@@ -162,7 +184,7 @@ core::SE3 EdgePyramidModality::SearchFromPrior(const cv::Mat& gray, const core::
     const core::SE3 pose = DescendFromPrior(pyramid, core::SE3(prior.rotation(), prior.translation() + offset_m));
     edges.Reset();
     edges.ComputeCorrespondences(gray, pose);
-    found = edges.FoundFraction();
+    found = edges.MatchedFraction();
     return pose;
   };
   double prior_found = 0.0, best_found = -1.0;

@@ -47,10 +47,10 @@ EdgeMatch LocateEdge(const float* profile, int best, double d, const EdgeTracker
 
 }  // namespace
 
-std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,
-                                         int range_px, double expected_contrast, const EdgeTrackerParams& p,
-                                         int max_hypotheses) {
-  std::vector<EdgeMatch> out;
+EdgeProfileSearch SearchEdgeProfile(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n, int range_px,
+                                    double expected_contrast, const EdgeTrackerParams& p, int max_hypotheses) {
+  EdgeProfileSearch result;
+  std::vector<EdgeMatch>& out = result.matches;
   const core::Vec2 t(-n.y(), n.x());
   const int half = range_px + 2;
   // Profile along the normal, each sample the mean of 2 m + 1 along the edge (an oriented
@@ -64,11 +64,14 @@ std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2&
     for (int j = -mask; j <= mask; ++j) {
       const core::Vec2 q = site + k * n + j * t;
       const float v = SampleBilinear(image, q.x(), q.y());
-      if (!std::isfinite(v)) return out;
+      if (!std::isfinite(v)) return result;
       sum += v;
     }
     profile[k] = sum / static_cast<float>(2 * mask + 1);
   }
+  result.in_image = true;
+  const auto [lo, hi] = std::minmax_element(profile - half, profile + half + 1);
+  result.profile_range = *hi - *lo;
   auto derivative = [&](int k) { return 0.5 * (profile[k + 1] - profile[k - 1]); };
   struct Peak {
     int k;
@@ -88,7 +91,13 @@ std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2&
   std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return std::abs(a.d) > std::abs(b.d); });
   if (static_cast<int>(peaks.size()) > max_hypotheses) peaks.resize(std::max(0, max_hypotheses));
   for (const Peak& peak : peaks) out.push_back(LocateEdge(profile, peak.k, peak.d, p));
-  return out;
+  return result;
+}
+
+std::vector<EdgeMatch> SearchMovingEdges(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,
+                                         int range_px, double expected_contrast, const EdgeTrackerParams& p,
+                                         int max_hypotheses) {
+  return SearchEdgeProfile(image, site, n, range_px, expected_contrast, p, max_hypotheses).matches;
 }
 
 std::optional<EdgeMatch> SearchMovingEdge(const cv::Mat& image, const core::Vec2& site, const core::Vec2& n,

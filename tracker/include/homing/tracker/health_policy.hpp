@@ -5,6 +5,7 @@
 #include <expected>
 #include <span>
 #include <string>
+#include <string_view>
 
 #include "homing/core/input_error.hpp"
 #include "homing/core/se3.hpp"
@@ -27,14 +28,29 @@ struct HealthPolicy {
   std::expected<void, core::InputError> Validate() const;
 };
 
+// Why a frame is not NORMAL (kNone where it is): the first test it failed, in the order
+// the tracker runs them; frames.csv's `reason` column.
+enum class FrameReason {
+  kNone,
+  kNoImage,          // no image, no pose to start from, or FAILED with re-acquisition off
+  kDiverged,         // the solution is not finite or puts the target behind the camera
+  kTooFewFound,      // a modality that anchors the pose missed its own minimum (the found fraction)
+  kTooFewResiduals,  // fewer usable residuals than min_residuals
+  kResidual,         // the robust residual is above max_residual_px
+  kStartChamfer,     // the start check: the visible edges lie off the image's edges
+  kStartSilhouette,  // the start check: the image's bright pixels lie off the target
+  kUncertain,        // tracked, but the covariance does not vouch for the bound
+};
+std::string_view ToString(FrameReason reason);
+
+// The first loss test the frame fails, kNone where it is tracked: a finite solution in front
+// of the camera, enough correspondences and residuals, a robust residual within the policy.
+FrameReason JudgeFrame(const HealthPolicy& policy, const PoseSolution& solution, const core::SE3& cMo,
+                       std::span<const ModalityReport> reports);
+
 // The band's correspondences suffice: every modality that anchors the pose to the model
 // met its own minimum; with none that does (KLT alone), every modality did.
 bool CorrespondencesSuffice(std::span<const ModalityReport> reports);
-
-// A finite solution in front of the camera, enough residuals and correspondences, a
-// robust residual within the policy.
-bool FrameTracked(const HealthPolicy& policy, const PoseSolution& solution, const core::SE3& cMo,
-                  std::span<const ModalityReport> reports);
 
 // The covariance does not vouch for the policy's bound.
 bool Uncertain(const HealthPolicy& policy, const core::Mat6& covariance, const core::SE3& cMo);

@@ -18,6 +18,7 @@ namespace homing::tracker {
 struct ModalityReport {
   std::string name;
   int candidates = 0;           // correspondences it looked for (edge sites sampled, points tracked)
+  int dropped = 0;              // sampled, then dropped: the image shows no contrast there (edge sites)
   int used = 0;                 // correspondences it gave the update (sites matched, points kept)
   double found_fraction = 0.0;  // used / candidates where that means something, else 0
   // Its own minimum for a tracked frame is met (a fraction of sites found, a point count).

@@ -40,6 +40,11 @@ struct ModelTrackerConfig {
   // about weakly observed axes.
   bool constant_velocity = false;
   int pyramid_levels = 0;
+  // FAILED (LOST for max_lost_updates frames) sends the tracker back to acquisition from its
+  // last tracked pose: every frame the search from a prior and the start check, until a
+  // frame passes (then NORMAL again). Off: FAILED is final, as in seed 001's state machine,
+  // until the next Initialize.
+  bool reacquire = true;
   // Each modality's fields by its registry name (`tracker.<name>` in scenario files),
   // applied to every band that uses it.
   std::map<std::string, core::OptionValues, std::less<>> modality_options;
@@ -61,8 +66,12 @@ struct TrackResult {
   double residual_rms_px = 0.0;
   int iterations = 0;
   double distance_m = 0.0;
-  double start_fit_px = -1.0;  // the start check's measure, where it ran this frame
-  bool uncertain = false;      // tracked, but its covariance does not vouch for the health policy's bound
+  double start_fit_px = -1.0;               // the start check's measure, where it ran this frame
+  double start_explained = -1.0;            // ... its silhouette fraction (-1: not measured)
+  bool uncertain = false;                   // tracked, but its covariance does not vouch for the health policy's bound
+  bool reacquiring = false;                 // FAILED before this frame: it searched from the last tracked pose
+  bool reacquired = false;                  // ... and found the target (NORMAL again)
+  FrameReason reason = FrameReason::kNone;  // why it is not NORMAL
 
   // The report of the modality of that name, or nullptr where the band has none.
   const ModalityReport* ReportOf(std::string_view name) const;
@@ -112,6 +121,10 @@ class ModelTracker {
   PoseSolution Refine(const cv::Mat& gray, core::SE3& pose, TrackResult& out);
   // The start check on a tracked frame; false where it fails.
   bool PassesStartCheck(const cv::Mat& gray, const core::SE3& pose, TrackResult& out);
+  // The next frame searches from the last tracked pose, as after Initialize.
+  void SearchFromLastPose();
+  // The state after a frame: the state machine, or re-acquisition's own rule.
+  void UpdateStatus(TrackResult& out);
 
   ModelTrackerConfig config_;
   core::Camera camera_;

@@ -24,7 +24,9 @@ class PoseSearch {
 
 struct StartVerdict {
   bool passes = true;
-  double score = -1.0;  // the check's own measure (e.g. a chamfer distance, px), -1 where it did not run
+  bool silhouette_failed = false;  // it failed on the silhouette, not (only) on the edges
+  double score = -1.0;             // the check's own measure (e.g. a chamfer distance, px), -1 where it did not run
+  double explained = -1.0;         // the fraction of the image's bright pixels on the target (-1: not measured)
 };
 
 // A check that a tracked pose from a start fits the image, so a wrong lock from a bad start

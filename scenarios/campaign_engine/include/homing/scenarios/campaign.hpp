@@ -40,7 +40,7 @@ struct CampaignVary {
   enum class Law { kUniform, kNormal, kChoice, kIndex };
   std::string field;  // dotted path into the scenario, [k] for list items
   Law law = Law::kUniform;
-  double a = 0.0, b = 0.0;          // uniform: [a, b]; normal: mean a, sigma b
+  double a = 0.0, b = 0.0;          // uniform: [a, b]; normal: mean a, sigma b; index: first a
   std::vector<YAML::Node> choices;  // choice: one of them, equally likely
 };
 

@@ -12,6 +12,7 @@
 #include "homing/core/option_table.hpp"
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/scenarios/imperfect_camera.hpp"
+#include "homing/scenarios/tracker_health_options.hpp"
 #include "homing/scenarios/yaml_fields.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/tracker/modality_registry.hpp"
@@ -47,11 +48,12 @@ std::expected<void, core::InputError> ReadModalityOptions(const YamlFields& trac
                                                           const tracker::ModalityEntry& entry,
                                                           core::OptionValues& values);
 
-// tracker: {constant_velocity, pyramid_levels[, modalities, <modality>: {...} for each registered one]}.
+// tracker: {constant_velocity, pyramid_levels[, modalities, <modality>: {...} for each
+// registered one][, the health's fields (tracker_health_options.hpp)]}.
 std::expected<void, core::InputError> ReadLargeMotionOptions(
     const YamlFields& root, bool& constant_velocity, int& pyramid_levels,
     std::vector<std::string>* modalities = nullptr,
-    std::map<std::string, core::OptionValues, std::less<>>* options = nullptr);
+    std::map<std::string, core::OptionValues, std::less<>>* options = nullptr, TrackerHealthOptions* health = nullptr);
 
 // render: {supersampling, read_noise_electrons, shot_noise[, mli_roughness][, distortion,
 // defocus_sigma_px, motion_blur_px, motion_blur_angle_deg]}.

@@ -77,6 +77,16 @@ struct FrameRecord {
   double err_pct[3] = {0, 0, 0};  // position error in the estimate's frame, % of the distance
   double err_deg[3] = {0, 0, 0};  // rotation error (theta-u of est * true^-1) per axis; zero for a point
   double track_ms = 0.0;          // Track() alone
+  // The health's measures (the model tracker's frames; -1 where not measured) and why the
+  // frame is not NORMAL (tracker::FrameReason's name, "" where it is).
+  double found_fraction = -1.0;  // edge sites found of those with contrast
+  int dropped = 0;               // edge sites without contrast
+  double residual_px = -1.0;
+  double start_chamfer_px = -1.0, start_explained = -1.0;  // the start check, where it ran
+  double sigma_position_pct = -1.0, sigma_rotation_deg = -1.0;
+  bool reacquiring = false;  // searched from the last tracked pose after FAILED
+  bool reacquired = false;   // ... and found the target
+  std::string reason;
 };
 
 // What a run kind hands the loop for frame k.
@@ -160,6 +170,13 @@ std::expected<std::vector<FrameRecord>, core::Error> RunTrackingLoop(R& run, T& 
 // truth by more than 1 % of the distance or 2 deg (the rotation only where oriented).
 inline constexpr double kFalseConfidentPct = 1.0;
 inline constexpr double kFalseConfidentDeg = 2.0;
+// Seed 004 IV.B's accuracy on every tracked frame (|x|, |y| <= 0.08 %, |z| <= 0.5 % of the
+// distance, every rotation axis <= 2 deg) and no frame NORMAL beyond 1 % / 2 deg: the
+// rendezvous kinds' accuracy goal, as their reports' target rows state it.
+bool MeetsSeedAccuracy(const std::vector<FrameRecord>& frames);
+inline constexpr const char* kSeedAccuracyRule =
+    "every frame tracked; over them x, y <= 0.08 %, z <= 0.5 %, rotation <= 2 deg; none NORMAL beyond 1 % / 2 deg";
+
 bool FalseConfident(const FrameRecord& f);
 
 // The one recorder: frames.csv's common columns (each kind may append its own), and the

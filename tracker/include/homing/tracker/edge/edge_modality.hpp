@@ -32,6 +32,7 @@ struct EdgeSite {
   int hypothesis_count = 0;
   int feature = 0;  // segment index, then circles
   bool found = false;
+  bool observable = true;  // its profile has the contrast to show an edge (moving_edge.hpp, Observable)
 };
 
 class EdgeModality final : public Modality {
@@ -68,7 +69,12 @@ class EdgeModality final : public Modality {
 
   const std::vector<EdgeSite>& sites() const { return sites_; }
   int found_count() const;
+  int observable_count() const;
+  // Found sites of the observable ones: sites without the contrast to show an edge are
+  // dropped, not counted as missed (a dark panel against space is not a lost target).
   double FoundFraction() const;
+  // Found sites of all sampled: how much of the model a pose explains (a pose search's score).
+  double MatchedFraction() const;
   const EdgeTrackerParams& params() const { return params_; }
   const models::LineModel& model() const { return model_; }
   const core::Camera& camera() const { return camera_; }

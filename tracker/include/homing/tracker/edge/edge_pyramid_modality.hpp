@@ -3,7 +3,7 @@
 // at full resolution and on the image pyramid the searches use. Beyond its residuals it
 // searches for the pose coarse to fine (a PoseSearch: per frame, and from an uncertain
 // prior on the first frame), checks a start against the image's edges (a StartCheck,
-// oriented_chamfer.hpp), and learns its contrasts again after an abrupt illumination
+// oriented_chamfer.hpp, silhouette_check.hpp), and learns its contrasts again after an abrupt illumination
 // change (seed 004 IV.C.3).
 #include <expected>
 #include <memory>
@@ -32,6 +32,9 @@ struct EdgeSearchParams {
   // pose must fit the image, its visible edges within this mean oriented chamfer
   // distance (px) of the image's edges. 0: off.
   double verify_start_max_chamfer_px = 2.5;
+  // ... and, with the target's mesh, at least this fraction of the image's bright pixels
+  // must lie on the target at the pose (silhouette_check.hpp). 0: off.
+  double verify_start_min_explained = 0.98;
 };
 
 const core::OptionTable<EdgeSearchParams>& EdgeSearchFields();
@@ -72,6 +75,7 @@ class EdgePyramidModality final : public Modality, public PoseSearch, public Sta
 
   EdgeTrackerParams params_;
   EdgeSearchParams search_;
+  const models::RayScene* scene_;
   int coarse_levels_;
   // pyramid_[p]: the line model searched at pyramid level p (its own contrast memory and
   // face state); p = 0 is full resolution.

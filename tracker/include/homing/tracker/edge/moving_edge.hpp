@@ -21,6 +21,27 @@ struct EdgeMatch {
   double contrast = 0.0;   // signed gradient along the normal at the match
 };
 
+// The search along one site's normal: its matches and the range of grey levels its
+// profile spans (max - min of the mask-averaged samples over +-(R + 2) px), which says
+// whether any edge could be found there at all.
+struct EdgeProfileSearch {
+  std::vector<EdgeMatch> matches;
+  double profile_range = 0.0;
+  bool in_image = false;  // the whole profile lies inside the image
+};
+
+// A site can show a moving edge only where its profile spans at least twice the
+// detection threshold: a step of contrast C gives a central-difference peak of at most
+// C / 2. A site below that (a near-black panel against black space, an edge between two
+// faces shaded alike) has nothing to find, at any pose the search could reach.
+inline bool Observable(const EdgeProfileSearch& s, const EdgeTrackerParams& p) {
+  return !s.in_image || s.profile_range >= 2.0 * p.min_contrast;
+}
+
+EdgeProfileSearch SearchEdgeProfile(const cv::Mat& image, const core::Vec2& site, const core::Vec2& unit_normal,
+                                    int range_px, double expected_contrast, const EdgeTrackerParams& params,
+                                    int max_hypotheses);
+
 // image: CV_32F grey levels. expected_contrast: the site's last contrast, or 0 for the
 // first search (then only the threshold applies). At most `max_hypotheses` matches,
 // strongest first; empty when none passes the tests.

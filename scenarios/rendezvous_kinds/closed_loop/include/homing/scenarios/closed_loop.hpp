@@ -19,6 +19,7 @@
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/imperfect_camera.hpp"
 #include "homing/scenarios/target.hpp"
+#include "homing/scenarios/tracker_health_options.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 
@@ -53,6 +54,7 @@ struct ClosedLoopConfig {
   ImperfectCamera imperfect_camera;  // lens distortion, blur, the tracker's calibration error
   bool shot_noise = true;
   sim::LightingSchedule lighting;  // empty: strong sun
+  TrackerHealthOptions health;     // tracker.health, max_lost_updates, reacquire
 
   std::expected<void, core::InputError> Validate() const;
   double max_speed_lab_m_s() const { return max_speed_space_m_s * 0.015 / 0.40; }

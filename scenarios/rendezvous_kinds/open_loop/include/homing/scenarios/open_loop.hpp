@@ -21,6 +21,7 @@
 #include "homing/scenarios/rendezvous_world.hpp"
 #include "homing/scenarios/start_monte_carlo.hpp"
 #include "homing/scenarios/target.hpp"
+#include "homing/scenarios/tracker_health_options.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 #include "homing/sim/lighting.hpp"
 #include "homing/sim/renderer.hpp"
@@ -47,6 +48,7 @@ struct OpenLoopConfig : RendezvousWorldSpec, ApproachPath {
   // fields by name (`tracker.<name>`), for every band.
   std::vector<std::string> modalities{"edge"};
   std::map<std::string, core::OptionValues, std::less<>> modality_options;
+  TrackerHealthOptions health;  // tracker.health, max_lost_updates, reacquire
 
   std::expected<void, core::InputError> Validate() const;
 };

@@ -19,6 +19,7 @@
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/core/se3.hpp"
 #include "homing/scenarios/model_band.hpp"
+#include "homing/scenarios/tracker_health_options.hpp"
 #include "homing/scenarios/tracking_loop.hpp"
 
 namespace homing::scenarios {
@@ -37,6 +38,7 @@ struct SequenceConfig {
   double rate_hz = 30.0;                 // for the time column
   bool constant_velocity = false;
   int pyramid_levels = 0;
+  TrackerHealthOptions health;  // tracker.health, max_lost_updates, reacquire
   // The files as the scenario's check opened them (the run uses them); empty: read at run time.
   std::shared_ptr<const core::Camera> opened_camera;
   std::shared_ptr<const core::SE3> opened_initial_pose;

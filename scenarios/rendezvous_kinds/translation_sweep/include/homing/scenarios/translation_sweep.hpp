@@ -17,6 +17,7 @@
 #include "homing/core/input_error.hpp"
 #include "homing/core/pose_perturbation.hpp"
 #include "homing/scenarios/target.hpp"
+#include "homing/scenarios/tracker_health_options.hpp"
 
 namespace homing::scenarios {
 
@@ -35,6 +36,7 @@ struct TranslationSweepConfig {
   // The tracker's large-motion options (seed 004 had neither).
   bool constant_velocity = true;
   int pyramid_levels = 2;
+  TrackerHealthOptions health;  // tracker.health, max_lost_updates, reacquire
   int supersampling = 2;
   double read_noise_electrons = 8.0;
   bool shot_noise = true;

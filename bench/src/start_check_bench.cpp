@@ -1,0 +1,181 @@
+#include "homing/bench/start_check_bench.hpp"
+
+#include <fmt/format.h>
+
+#include <nlohmann/json.hpp>
+#include <random>
+#include <vector>
+
+#include "homing/core/atomic_file.hpp"
+#include "homing/core/pose_perturbation.hpp"
+#include "homing/core/so3.hpp"
+#include "homing/scenarios/rendezvous_world.hpp"
+#include "homing/tracker/model_tracker.hpp"
+#include "homing/tracker/pose_search.hpp"
+
+namespace homing::bench {
+namespace {
+
+struct ViewCounts {
+  double distance_m = 0.0;  // of the first satellite (all share the path)
+  int starts = 0;
+  int accepted = 0;       // the start check passes at the exact true pose
+  int tracked = 0;        // the first frame from the true pose is tracked and within 1 % / 2 deg
+  int tracked_wrong = 0;  // ... tracked, but beyond it (the search moved it off)
+  int wrong_locks = 0, rejected = 0, recovered = 0;
+};
+
+// A wrong pose the tracker could not move back to the truth: beyond 1 % of the distance or 2 deg.
+bool Wrong(const core::SE3& est, const core::SE3& truth) {
+  const double t_pct = 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
+  const double r_deg = core::LogSO3(est.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
+  return t_pct > 1.0 || r_deg > 2.0;
+}
+
+// The campaign's random sun (unseen_satellites.yaml): lighting the approach side.
+sim::LightingSchedule RandomSun(std::uint64_t seed) {
+  std::mt19937_64 rng(seed * 7919 + 11);
+  std::uniform_real_distribution<double> u(-0.6, 0.6);
+  sim::LightingSchedule schedule;
+  sim::LightingSchedule::Entry e;
+  e.lighting.ambient = 0.03;
+  e.lighting.suns.push_back({core::Vec3(u(rng), u(rng), 0.9).normalized(), 1.0, true});
+  schedule.entries.push_back(e);
+  return schedule;
+}
+
+// The start check of the band for the pose's distance, at that pose.
+tracker::StartVerdict CheckAt(const tracker::ModelTracker& tracker, const cv::Mat& image, const core::SE3& cMo) {
+  const auto& levels = tracker.config().levels;
+  const double d = cMo.translation().norm();
+  int level = 0;
+  for (std::size_t i = 0; i < levels.size(); ++i)
+    if (d >= levels[i].min_distance_m && d < levels[i].max_distance_m) level = static_cast<int>(i);
+  cv::Mat gray;
+  image.convertTo(gray, CV_32F);
+  for (const auto& m : tracker.modalities(level))
+    if (const auto* check = dynamic_cast<const tracker::StartCheck*>(m.get())) return check->CheckStart(gray, cMo);
+  return {};
+}
+
+// The frame count of the nominal approach at the world's rate.
+int ApproachFrames(const scenarios::ApproachPath& path, double rate_hz) {
+  int k = 0;
+  while (scenarios::ApproachPose(path, k / rate_hz)) ++k;
+  return k;
+}
+
+// One row of samples.csv: the check's measures where it ran.
+std::string SampleRow(const char* start, std::uint64_t seed, int view, double distance_m, bool tracked,
+                      const core::SE3& est, const core::SE3& truth, double fit_px, double explained) {
+  const double t_pct = 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
+  const double r_deg = core::LogSO3(est.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
+  return fmt::format("{},{},{},{:.4f},{},{:.4f},{:.3f},{:.3f},{:.4f}\n", start, seed, view, distance_m, tracked ? 1 : 0,
+                     t_pct, r_deg, fit_px, explained);
+}
+
+std::expected<void, core::Error> CountSatellite(std::uint64_t seed, const StartCheckBenchOptions& o,
+                                                std::vector<ViewCounts>& views, std::string& samples) {
+  scenarios::RendezvousWorldSpec spec;
+  spec.seed = seed;
+  spec.target.generate_seed = seed;
+  spec.target.models = scenarios::MeshDerivedBands();  // as target: {generate: {seed}} reads it
+  spec.lighting = RandomSun(seed);
+  auto world = scenarios::RendezvousWorld::Create(spec);
+  if (!world) return std::unexpected(world.error());
+  tracker::ModelTrackerConfig tc;
+  tc.levels = world->target().Levels("C2");
+  auto tracker = tracker::ModelTracker::Create(tc, world->tracker_camera(), &world->scene());
+  if (!tracker) return std::unexpected(core::Error::BadInput(tracker.error()));
+  const scenarios::ApproachPath path;
+  const int frames = ApproachFrames(path, spec.rate_hz);
+  sim::RenderOutput out;
+  for (int v = 0; v < o.views; ++v) {
+    const int k = o.views == 1 ? 0 : v * (frames - 1) / (o.views - 1);
+    const core::SE3 truth = scenarios::ApproachPose(path, k / spec.rate_hz)->cMo;
+    world->Render(k, truth, out);
+    ViewCounts& c = views[v];
+    c.distance_m = truth.translation().norm();
+    ++c.starts;
+    const tracker::StartVerdict at_truth = CheckAt(*tracker, out.image, truth);
+    c.accepted += at_truth.passes ? 1 : 0;
+    samples +=
+        SampleRow("truth", seed, v, c.distance_m, at_truth.passes, truth, truth, at_truth.score, at_truth.explained);
+    tracker->Initialize(truth);
+    const tracker::TrackResult a = tracker->Track(out.image);
+    c.tracked += a.target_found && !Wrong(a.cMo, truth) ? 1 : 0;
+    c.tracked_wrong += a.target_found && Wrong(a.cMo, truth) ? 1 : 0;
+    for (int w = 0; w < o.wrong_per_view; ++w) {
+      std::mt19937_64 rng(seed * 1000003 + v * 101 + w);
+      const core::InitialPoseError error{.translation_pct = std::uniform_real_distribution<double>(5, 20)(rng),
+                                         .rotation_deg = std::uniform_real_distribution<double>(5, 30)(rng),
+                                         .seed = seed};
+      tracker->Initialize(core::PerturbPose(truth, error, v * 64 + w));
+      const tracker::TrackResult r = tracker->Track(out.image);
+      samples +=
+          SampleRow("wrong", seed, v, c.distance_m, r.target_found, r.cMo, truth, r.start_fit_px, r.start_explained);
+      if (r.target_found && !Wrong(r.cMo, truth)) {
+        ++c.recovered;  // the search found the truth: no wrong lock to reject
+      } else {
+        ++c.wrong_locks;
+        c.rejected += r.target_found ? 0 : 1;
+      }
+    }
+  }
+  return {};
+}
+
+}  // namespace
+
+std::expected<std::string, core::Error> RunStartCheckBench(const std::filesystem::path& out_dir,
+                                                           const StartCheckBenchOptions& o) {
+  std::vector<ViewCounts> views(o.views);
+  std::string samples = "start,seed,view,distance_m,tracked,err_pct,err_deg,chamfer_px,explained\n";
+  for (int i = 0; i < o.satellites; ++i)
+    if (auto ok = CountSatellite(o.first_seed + i, o, views, samples); !ok) return std::unexpected(ok.error());
+  if (auto ok = core::WriteFileAtomically(out_dir / "samples.csv", samples); !ok)
+    return std::unexpected(core::Error::Io(ok.error()));
+  nlohmann::json j, rows = nlohmann::json::array();
+  ViewCounts all;
+  double min_accept = 1.0;
+  for (const ViewCounts& c : views) {
+    const double accept = c.starts ? double(c.accepted) / c.starts : 0.0;
+    min_accept = std::min(min_accept, accept);
+    rows.push_back({{"distance_m", c.distance_m},
+                    {"starts", c.starts},
+                    {"accepted", c.accepted},
+                    {"acceptance", accept},
+                    {"tracked_from_truth", c.tracked},
+                    {"tracked_wrong_from_truth", c.tracked_wrong},
+                    {"wrong_locks", c.wrong_locks},
+                    {"rejected", c.rejected},
+                    {"recovered", c.recovered}});
+    all.starts += c.starts, all.accepted += c.accepted, all.wrong_locks += c.wrong_locks;
+    all.tracked += c.tracked, all.tracked_wrong += c.tracked_wrong;
+    all.rejected += c.rejected, all.recovered += c.recovered;
+  }
+  j["first_seed"] = o.first_seed;
+  j["satellites"] = o.satellites;
+  j["split"] = o.first_seed >= 1000 ? "test" : (o.first_seed + o.satellites <= 1000 ? "tuning" : "both");
+  j["views"] = rows;
+  j["acceptance"] = all.starts ? double(all.accepted) / all.starts : 0.0;
+  j["acceptance_min_over_distances"] = min_accept;
+  j["rejection"] = all.wrong_locks ? double(all.rejected) / all.wrong_locks : 1.0;
+  j["wrong_locks"] = all.wrong_locks;
+  j["tracked_from_truth"] = all.starts ? double(all.tracked) / all.starts : 0.0;
+  j["tracked_wrong_from_truth"] = all.tracked_wrong;
+  j["recovered_from_wrong_starts"] = all.recovered;
+  j["targets"] = {{"acceptance_min_over_distances", ">= 0.99"}, {"rejection", ">= 0.99"}};
+  j["met"] = min_accept >= 0.99 && j["rejection"].get<double>() >= 0.99;
+  j["note"] =
+      "accepted: the start check passes at the exact true pose; tracked_from_truth: the first frame "
+      "from the true pose is tracked (health and start check on the pose that frame's search reached) "
+      "within 1 % / 2 deg; wrong lock: a start 5-20 % and 5-30 deg off still beyond 1 % / 2 deg after that "
+      "frame's search, rejected when the frame is not tracked";
+  const std::string text = j.dump(2) + "\n";
+  if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
+    return std::unexpected(core::Error::Io(ok.error()));
+  return text;
+}
+
+}  // namespace homing::bench

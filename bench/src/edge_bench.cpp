@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -37,8 +38,17 @@ struct PoseScore {
     for (double x : v) s += std::isfinite(x) ? x : 1e9;
     return v.empty() ? 0.0 : s / v.size();
   }
+  // The latency's tail over the frames: the 50th, 95th and 99th percentile and the worst.
+  nlohmann::json Percentiles() const {
+    if (ms.empty()) return {};
+    std::vector<double> v = ms;
+    std::sort(v.begin(), v.end());
+    auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))]; };
+    return {{"p50", at(0.50)}, {"p95", at(0.95)}, {"p99", at(0.99)}, {"max", v.back()}, {"first", ms.front()}};
+  }
   nlohmann::json Json() const {
     return {{"ms_per_frame", Mean(ms)},
+            {"ms_percentiles", Percentiles()},
             {"err_t_mm_mean", Mean(err_t_mm)},
             {"err_r_deg_mean", Mean(err_r_deg)},
             {"tracked", tracked}};

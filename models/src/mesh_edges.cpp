@@ -5,6 +5,9 @@
 #include <cmath>
 #include <map>
 #include <numbers>
+#include <unordered_map>
+
+#include "segment_grid.hpp"
 
 namespace homing::models {
 namespace {
@@ -12,8 +15,15 @@ namespace {
 using core::Vec3;
 
 // Vertex indices welded by position (quantised to the tolerance).
+struct CellHash {
+  std::size_t operator()(const std::array<long long, 3>& k) const {
+    return std::hash<long long>()(k[0] * 73856093LL ^ k[1] * 19349663LL ^ k[2] * 83492791LL);
+  }
+};
+
 std::vector<int> Weld(const TriangleMesh& m, double tolerance_m, std::vector<Vec3>& points) {
-  std::map<std::array<long long, 3>, int> index;
+  std::unordered_map<std::array<long long, 3>, int, CellHash> index;
+  index.reserve(m.vertices.size());
   std::vector<int> welded(m.vertices.size());
   for (std::size_t i = 0; i < m.vertices.size(); ++i) {
     const Vec3 p = m.vertices[i].cast<double>();
@@ -35,7 +45,7 @@ constexpr double kCollinearCos = 0.9986;         // 3 deg
 constexpr double kAmbiguousLengthRatio = 0.8;    // of two parallel edges, "about as long"
 
 std::vector<std::vector<int>> Chains(const LineModel& m, std::vector<bool>& closed) {
-  std::map<int, std::vector<int>> at;  // vertex -> its lines
+  std::vector<std::vector<int>> at(m.points.size());  // vertex -> its lines
   for (std::size_t i = 0; i < m.lines.size(); ++i)
     at[m.lines[i].p1].push_back(int(i)), at[m.lines[i].p2].push_back(int(i));
   std::vector<bool> used(m.lines.size(), false);
@@ -121,27 +131,39 @@ LineModel CreaseEdges(const TriangleMesh& mesh, const CreaseParams& params) {
     Vec3 normal;
     int opposite;  // the face's third vertex
   };
-  std::map<std::pair<int, int>, std::vector<Side>> edge_faces;  // undirected edge -> its faces
+  struct EdgeSide {
+    int u, v;  // the undirected edge, u < v
+    Side side;
+  };
+  std::vector<EdgeSide> sides;  // every face's three edges, then grouped by edge (a sort, not a map)
+  sides.reserve(3 * mesh.triangles.size());
   for (const auto& t : mesh.triangles) {
     const int a = w[t[0]], b = w[t[1]], c = w[t[2]];
     if (a == b || b == c || a == c) continue;  // degenerate after welding
     const Vec3 n = (out.points[b] - out.points[a]).cross(out.points[c] - out.points[a]);
     if (!(n.norm() > 0)) continue;
     for (auto [u, v, o] : {std::array{a, b, c}, {b, c, a}, {c, a, b}})
-      edge_faces[{std::min(u, v), std::max(u, v)}].push_back({n.normalized(), o});
+      sides.push_back({std::min(u, v), std::max(u, v), {n.normalized(), o}});
   }
+  std::stable_sort(sides.begin(), sides.end(), [](const EdgeSide& x, const EdgeSide& y) {
+    return std::pair{x.u, x.v} < std::pair{y.u, y.v};
+  });
   const double cos_crease = std::cos(params.crease_deg * std::numbers::pi / 180.0);
   const double cos_flat = std::cos(params.contour_min_deg * std::numbers::pi / 180.0);
-  for (const auto& [edge, faces] : edge_faces) {
+  for (std::size_t first = 0; first < sides.size();) {
+    std::size_t last = first + 1;
+    while (last < sides.size() && sides[last].u == sides[first].u && sides[last].v == sides[first].v) ++last;
     // Two faces: a crease if their normals differ by more than the angle (either winding),
     // a contour edge if they still bend (a curved surface's facets); a boundary or a seam
     // of more than two faces is always a line.
-    const double c = faces.size() == 2 ? std::abs(faces[0].normal.dot(faces[1].normal)) : -1.0;
+    const EdgeSide& e = sides[first];
+    const double c = last - first == 2 ? std::abs(e.side.normal.dot(sides[first + 1].side.normal)) : -1.0;
     if (c < cos_crease) {
-      out.lines.push_back({edge.first, edge.second, "crease", {}});
+      out.lines.push_back({e.u, e.v, "crease", {}});
     } else if (params.contour_edges && c < cos_flat) {
-      out.contour_edges.push_back({edge.first, edge.second, faces[0].opposite, faces[1].opposite, "contour"});
+      out.contour_edges.push_back({e.u, e.v, e.side.opposite, sides[first + 1].side.opposite, "contour"});
     }
+    first = last;
   }
   LineModel merged;
   merged.points = out.points;
@@ -210,18 +232,41 @@ bool Joinable(const LineModel& m, const ModelLine& i, const ModelLine& j, double
 // on one carrier (within lateral_m) whose gaps are under gap_m, spanning them all along the
 // longest piece. A hand-made far model draws a wing so; in pieces, each loses its ends
 // (no sites near a corner) and the wing's sites go to the smaller parts.
+// The cell size of a grid whose Near() finds what lies within `reach_m`: the segments are
+// sampled every half cell, so a cell of 2.5 reach keeps a pair's nearest samples under a cell
+// apart; coarse enough that the model's extent spans at most 4096 cells.
+double GridCell(const LineModel& m, double reach_m) {
+  reach_m *= 2.5;
+  core::Vec3 lo = core::Vec3::Constant(1e300), hi = core::Vec3::Constant(-1e300);
+  for (const Vec3& p : m.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
+  const double extent = m.points.empty() ? 0.0 : (hi - lo).maxCoeff();
+  return std::max({reach_m, extent / 4096.0, 1e-9});
+}
+
 LineModel JoinCollinear(const LineModel& in, double lateral_m, double gap_m) {
   const int n = static_cast<int>(in.lines.size());
   std::vector<int> parent(n);
   for (int i = 0; i < n; ++i) parent[i] = i;
-  for (int i = 0; i < n; ++i)
-    for (int j = i + 1; j < n; ++j)
+  // Joinable pieces come within gap_m (and lateral_m) of each other: neighbours in the grid.
+  SegmentGrid grid(GridCell(in, gap_m + lateral_m), 2 * in.lines.size());
+  for (int i = 0; i < n; ++i) grid.Insert(i, in.points[in.lines[i].p1], in.points[in.lines[i].p2]);
+  std::vector<int> seen_by(n, -1);  // the last i that looked at j
+  for (int i = 0; i < n; ++i) {
+    grid.NearSegment(in.points[in.lines[i].p1], in.points[in.lines[i].p2], [&](int j) {
+      if (j <= i || seen_by[j] == i || Root(parent, i) == Root(parent, j)) return;
+      seen_by[j] = i;
       if (Joinable(in, in.lines[i], in.lines[j], lateral_m, gap_m)) parent[Root(parent, j)] = Root(parent, i);
-  std::map<int, std::vector<int>> groups;
-  for (int i = 0; i < n; ++i) groups[Root(parent, i)].push_back(i);
+    });
+  }
+  // Groups in the order of their first piece (a union's root depends on the search order).
+  std::map<int, std::vector<int>> by_root;
+  for (int i = 0; i < n; ++i) by_root[Root(parent, i)].push_back(i);
+  std::vector<std::vector<int>> groups;
+  for (auto& [root, members] : by_root) groups.push_back(std::move(members));
+  std::sort(groups.begin(), groups.end(), [](const auto& a, const auto& b) { return a.front() < b.front(); });
   LineModel out = in;
   out.lines.clear();
-  for (const auto& [root, members] : groups) {
+  for (const auto& members : groups) {
     const int longest = *std::max_element(members.begin(), members.end(),
                                           [&](int a, int b) { return LineLength(in, a) < LineLength(in, b); });
     if (members.size() == 1) {
@@ -253,11 +298,18 @@ std::vector<int> ResolvableLines(const LineModel& in, const std::vector<int>& or
                                  double cos_parallel) {
   std::vector<int> kept;
   std::vector<bool> ambiguous;  // per kept line
+  // A shadowing kept edge passes within min_sep_m of the middle: a neighbour in the grid.
+  SegmentGrid grid(GridCell(in, min_sep_m), 2 * order.size());
+  std::vector<int> near;
   for (const int i : order) {
     const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2], d = (b - a).normalized();
     const Vec3 mid = 0.5 * (a + b);
     bool shadowed = false;
-    for (std::size_t j = 0; j < kept.size() && !shadowed; ++j) {
+    near.clear();  // kept indices, in the order they were kept (as a scan of all would meet them)
+    grid.Near(mid, [&](int j) { near.push_back(j); });
+    std::sort(near.begin(), near.end());
+    near.erase(std::unique(near.begin(), near.end()), near.end());
+    for (const int j : near) {
       const int k = kept[j];
       const Vec3 ka = in.points[in.lines[k].p1], kb = in.points[in.lines[k].p2], kd = (kb - ka).normalized();
       if (std::abs(d.dot(kd)) < cos_parallel) continue;
@@ -269,8 +321,10 @@ std::vector<int> ResolvableLines(const LineModel& in, const std::vector<int>& or
       // As seen along the approach axis (+z): a plate's faces overlap, a gap's sides do not.
       const double apparent = separation.head<2>().norm();
       if (apparent >= same_m && LineLength(in, i) >= kAmbiguousLengthRatio * LineLength(in, k)) ambiguous[j] = true;
+      break;
     }
     if (shadowed) continue;
+    grid.Insert(static_cast<int>(kept.size()), a, b);
     kept.push_back(i);
     ambiguous.push_back(false);
   }
@@ -292,11 +346,10 @@ LineModel PruneForDistance(const LineModel& unjoined, const DetailParams& p) {
     if (LineLength(in, i) >= min_length_m) order.push_back(i);
   // Longest first; of equal lengths (a plate's two faces), the one nearer the approach face
   // +z, as for circles (the face a chaser sees).
-  auto key = [&](int i) {
-    return std::pair{std::llround(LineLength(in, i) * 1e6),
-                     in.points[in.lines[i].p1].z() + in.points[in.lines[i].p2].z()};
-  };
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return key(a) > key(b); });
+  std::vector<std::pair<long long, double>> key(in.lines.size());
+  for (const int i : order)
+    key[i] = {std::llround(LineLength(in, i) * 1e6), in.points[in.lines[i].p1].z() + in.points[in.lines[i].p2].z()};
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return key[a] > key[b]; });
   LineModel out;
   out.points = in.points;
   for (const int i : ResolvableLines(in, order, min_sep_m, p.same_edge_px * m_per_px, cos_parallel))

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "homing/core/so3.hpp"
 #include "homing/models/mesh_edges.hpp"
 #include "homing/models/mesh_primitives.hpp"
 #include "homing/models/satellite.hpp"
@@ -147,6 +148,37 @@ TEST(MeshEdges, TheMockupsSalientEdgesAreFound) {
   for (const auto& c : m.circles) ring_rims += std::abs(c.radius_m - 0.0125) < 1e-4 ? 1 : 0;
   EXPECT_EQ(ring_rims, 2);
   EXPECT_GT(m.lines.size(), 100u);
+}
+
+}  // namespace
+}  // namespace homing::models
+
+namespace homing::models {
+namespace {
+
+// A CAD export's size: 83 334 small boxes (1 000 008 triangles), each turned its own way,
+// 5 cm apart: every box keeps its twelve edges (none is collinear with or beside another's),
+// and the search stays near-linear (its time is in docs/results/rendezvous.md; all pairs
+// of the 10^6 edges would take hours).
+TEST(MeshEdges, AMillionTriangleMeshKeepsEveryBoxsEdges) {
+  TriangleMesh mesh;
+  constexpr int kSide = 44;
+  int boxes = 0;
+  for (int i = 0; i < kSide && boxes < 83334; ++i)
+    for (int j = 0; j < kSide && boxes < 83334; ++j)
+      for (int k = 0; k < kSide && boxes < 83334; ++k, ++boxes) {
+        const Vec3 axis = Vec3(std::sin(boxes * 1.3), std::cos(boxes * 0.7), 0.5 + 0.4 * std::sin(boxes * 2.9));
+        const SE3 pose(core::ExpSO3(axis.normalized() * (0.3 + 0.5 * std::abs(std::sin(boxes * 0.37)))),
+                       Vec3(0.05 * i, 0.05 * j, 0.05 * k));
+        AddBox(mesh, pose, Vec3(0.01, 0.008, 0.006), "white", "bolt");
+      }
+  ASSERT_GE(mesh.triangles.size(), 1000000u);
+  const LineModel creases = CreaseEdges(mesh);
+  EXPECT_EQ(creases.lines.size(), 12u * boxes);
+  DetailParams far;  // 1 m at 880 px: edges of 12-20 mm project to 10-18 px, 3 cm apart at least
+  far.distance_m = 1.0;
+  const LineModel pruned = PruneForDistance(creases, far);
+  EXPECT_EQ(pruned.lines.size(), 12u * boxes);
 }
 
 }  // namespace

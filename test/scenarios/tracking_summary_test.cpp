@@ -42,6 +42,32 @@ TEST(TrackingSummary, ARunWithoutATrackedFrameHasNoErrorStatistics) {
   EXPECT_EQ(j["false_confident_frames"], 0);
 }
 
+// The recovery counts: a loss, FAILED, a re-acquisition that took two frames; the frames
+// within seed 004's bar and C2; the accuracy goal fails on one tracked frame beyond the bar.
+TEST(TrackingSummary, CountsLossesReacquisitionsAndFramesWithinTheBars) {
+  std::vector<FrameRecord> frames{Frame(true, 0.1, 1.0),  Frame(false, 0.0, 1.0), Frame(false, 0.0, 1.0),
+                                  Frame(false, 0.0, 1.0), Frame(false, 0.0, 1.0), Frame(true, 0.3, 1.0),
+                                  Frame(true, 0.2, 1.0)};
+  frames[3].state = frames[4].state = FrameState::kFailed;
+  frames[4].reacquiring = frames[5].reacquiring = true;
+  frames[5].reacquired = true;
+  frames[6].state = FrameState::kUncertain;
+  auto j = TrackingSummaryJson(frames);
+  EXPECT_EQ(j["lost_frames"], 2);
+  EXPECT_EQ(j["failed_frames"], 2);
+  EXPECT_EQ(j["reacquisitions"], 1);
+  EXPECT_EQ(j["reacquisition_frames"], 2);
+  EXPECT_FALSE(j["tracked_start_to_end"].get<bool>());  // it was FAILED on the way
+  EXPECT_EQ(j["frames_within_seed_bar"], 3);            // z 0.1, 0.3, 0.2 % < 0.5 %
+  EXPECT_EQ(j["frames_within_c2"], 2);                  // z < 0.25 %
+  EXPECT_EQ(j["uncertain_within_seed_bar_frames"], 1);
+  EXPECT_TRUE(MeetsSeedAccuracy(frames));
+  frames[6].err_pct[2] = 0.6;  // beyond seed 004's z bar
+  EXPECT_FALSE(MeetsSeedAccuracy(frames));
+  j = TrackingSummaryJson({Frame(true, 0.1, 1.0), Frame(false, 0.0, 1.0), Frame(true, 0.1, 1.0)});
+  EXPECT_TRUE(j["tracked_start_to_end"].get<bool>());
+}
+
 // The overlay's caption fits the frame: wrapped at its fields (a field wider than the frame
 // at its words), each line within the width, nothing lost.
 TEST(OverlayCaption, WrapsAtItsFieldsToFitTheFrame) {

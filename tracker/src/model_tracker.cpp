@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include <opencv2/calib3d.hpp>
+#include <opencv2/imgproc.hpp>
 
 #include "homing/core/so3.hpp"
 #include "homing/tracker/modality_registry.hpp"
@@ -50,6 +51,27 @@ const ModalityReport* TrackResult::ReportOf(std::string_view name) const {
   return nullptr;
 }
 
+namespace {
+
+// The one-off costs of a first frame (binding the image libraries' symbols, their thread
+// pool and buffers, the scene's first rays) are paid here, before the approach, not in the
+// first frame's budget: one frame of a grey image with a bright square, the model 1 m ahead,
+// searched, refined and start-checked, then forgotten.
+void WarmUp(ModelTracker& tracker) {
+  cv::Mat image(tracker.camera().height_px(), tracker.camera().width_px(), CV_8U, cv::Scalar(0));
+  cv::rectangle(image, cv::Rect(image.cols / 3, image.rows / 3, image.cols / 3, image.rows / 3), cv::Scalar(200),
+                cv::FILLED);
+  const core::SE3 ahead(core::Mat3::Identity(), core::Vec3(0.0, 0.0, 1.0));
+  cv::Mat gray;
+  image.convertTo(gray, CV_32F);
+  for (const auto& m : tracker.modalities(0))
+    if (const auto* check = dynamic_cast<const StartCheck*>(m.get())) check->CheckStart(gray, ahead);
+  tracker.Initialize(ahead);
+  tracker.Track(image);
+}
+
+}  // namespace
+
 ModelTracker::ModelTracker(ModelTrackerConfig config, core::Camera camera)
     : config_(std::move(config)), camera_(std::move(camera)) {}
 
@@ -71,6 +93,9 @@ std::expected<ModelTracker, std::string> ModelTracker::Create(ModelTrackerConfig
       tracker.modalities_.back().push_back(std::move(*m));
     }
   }
+  WarmUp(tracker);
+  tracker.initialized_ = false;  // as created: no pose until Initialize
+  tracker.status_ = core::ClearTrackerStatus();
   return tracker;
 }
 

@@ -72,7 +72,7 @@ std::expected<void, core::InputError> ReadImperfectCamera(const YamlFields& root
   HOMING_TRY(cal->Read("focal_pct", c.calibration.focal_pct));
   if (!(std::abs(c.calibration.focal_pct) <= core::kMaxFocalErrorPct))
     return std::unexpected(cal->ErrorAt("focal_pct", fmt::format("must be in [-{0}, {0}] %", core::kMaxFocalErrorPct)));
-  std::vector<double> pp;
+  std::vector<double> pp{0.0, 0.0};
   HOMING_TRY(cal->Read("principal_point_px", pp));
   if (!pp.empty() && pp.size() != 2) return std::unexpected(cal->ErrorAt("principal_point_px", "must be [dx, dy]"));
   if (pp.size() == 2) c.calibration.principal_point_px = core::Vec2(pp[0], pp[1]);

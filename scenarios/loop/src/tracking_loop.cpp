@@ -259,9 +259,20 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
   j["model_switches"] = ModelSwitches(frames);
   j["uncertain_frames"] = std::ranges::count_if(frames, Uncertain);
   AddRecoveryCounts(frames, j);
+  if (!frames.empty()) j["first_frame_ms"] = frames.front().track_ms;  // acquisition's cost, tracked or not
   if (tracked > 0) {
     const nlohmann::json m = StatsJson(ms, false);
     j["ms_per_frame"] = {{"mean", m["mean"]}, {"std", m["sd"]}};  // tracked frames
+    // The latency's tail: a frame's Track() time at the 50th, 95th, 99th percentile and worst.
+    std::vector<double> sorted = ms;
+    std::sort(sorted.begin(), sorted.end());
+    auto at = [&](double q) {
+      return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
+    };
+    j["ms_per_frame"]["p50"] = at(0.50);
+    j["ms_per_frame"]["p95"] = at(0.95);
+    j["ms_per_frame"]["p99"] = at(0.99);
+    j["ms_per_frame"]["max"] = sorted.back();
   }
   if (truth) {
     j["false_confident_frames"] = std::ranges::count_if(frames, FalseConfident);

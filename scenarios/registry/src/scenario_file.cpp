@@ -57,7 +57,33 @@ std::expected<std::string, core::InputError> DefaultsYaml(const std::string& kin
     if (!f.given || f.path == "kind") continue;  // a placeholder: the only fields given
     f.range = f.range.empty() ? "required (e.g. this)" : "required (e.g. this); " + f.range;
   }
-  return FieldLogYaml(loaded->fields, true);
+  std::string listing = FieldLogYaml(loaded->fields, true);
+  // The optional blocks, each example on its own (some exclude each other), as comments: the
+  // listing stays a scenario that parses to the defaults.
+  const Kind* k = KindRegistry::Global().Find(kind);
+  for (const std::string& optional_text : k != nullptr ? k->optional_yaml : std::vector<std::string>{}) {
+    auto with = LoadYamlText(text + optional_text, "<optional fields of " + kind + ">");
+    if (!with) return std::unexpected(with.error());
+    with->SetCheckFiles(false);
+    auto optional = LoadScenarioFields(*with);
+    if (!optional) return std::unexpected(optional.error());
+    FieldLog extra;
+    for (FieldRead& f : optional->fields) {
+      const bool known = std::ranges::any_of(loaded->fields, [&](const FieldRead& g) { return g.path == f.path; });
+      if (known) continue;
+      if (f.given) f.range = f.range.empty() ? "optional (e.g. this)" : "optional (e.g. this); " + f.range;
+      extra.push_back(std::move(f));
+    }
+    if (extra.empty()) continue;
+    listing += "# optional, e.g.:\n";
+    const std::string block = FieldLogYaml(extra, true);
+    for (std::size_t at = 0; at < block.size();) {
+      const std::size_t end = block.find('\n', at);
+      listing += "# " + block.substr(at, end - at) + "\n";
+      at = end == std::string::npos ? block.size() : end + 1;
+    }
+  }
+  return listing;
 }
 
 LoadedScenario DefaultLoadedScenario() {

@@ -71,8 +71,14 @@ std::expected<ClosedLoopConfig, core::InputError> ParseClosedLoop(const YamlFiel
 }  // namespace
 
 Kind ClosedLoopKind() {
-  Kind k{
-      "closed_loop", "the 2 1/2 D servo flying the three approach phases on the arm (seed 004 IV.E)", "", {}, {}, {}};
+  Kind k{"closed_loop",
+         "the 2 1/2 D servo flying the three approach phases on the arm (seed 004 IV.E)",
+         "",
+         {},
+         {},
+         {},
+         {}};
+  k.optional_yaml = kRendezvousOptionalYaml;
   k.parse = [](const YamlFields& root) { return AsScenario("closed_loop", ParseClosedLoop(root)); };
   k.check_files = [](const YamlFields& root, Scenario& s) {
     auto& c = *s.As<ClosedLoopConfig>();

@@ -62,7 +62,8 @@ std::expected<OpenLoopConfig, core::InputError> ParseOpenLoop(const YamlFields& 
 }  // namespace
 
 Kind OpenLoopKind() {
-  Kind k{"open_loop", "the tracker on a rendered approach against ground truth (seed 004 IV.C)", "", {}, {}, {}};
+  Kind k{"open_loop", "the tracker on a rendered approach against ground truth (seed 004 IV.C)", "", {}, {}, {}, {}};
+  k.optional_yaml = kRendezvousOptionalYaml;
   k.parse = [](const YamlFields& root) { return AsScenario("open_loop", ParseOpenLoop(root)); };
   k.check_files = [](const YamlFields& root, Scenario& s) {
     auto& c = *s.As<OpenLoopConfig>();

@@ -94,7 +94,7 @@ std::expected<SequenceConfig, core::InputError> ParseSequence(const YamlFields& 
 }  // namespace
 
 Kind SequenceKind() {
-  Kind k{"sequence", "the tracker on a recorded image sequence", "", {}, {}, {}};
+  Kind k{"sequence", "the tracker on a recorded image sequence", "", {}, {}, {}, {}};
   k.required_yaml =
       "images: \"frames/%04d.png\"\ncamera: \"camera.xml\"\ninitial_pose: \"start.pos\"\n"
       "models: [{cao: \"model.cao\"}]\n";

@@ -15,10 +15,11 @@ std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, s
   for (const YamlFields& m : *list) {
     if (allow_mesh_edges) {
       HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
-                              "max_iterations", "modalities", "crease_deg", "detail_distance_m", "min_edge_px"}));
+                              "max_iterations", "min_valid_fraction", "modalities", "crease_deg", "detail_distance_m",
+                              "min_edge_px"}));
     } else {
       HOMING_TRY(m.AllowOnly({"cao", "name", "min_distance_m", "max_distance_m", "sample_step_px", "search_range_px",
-                              "max_iterations", "modalities"}));
+                              "max_iterations", "min_valid_fraction", "modalities"}));
     }
     ModelBand model;
     std::string cao;
@@ -54,6 +55,9 @@ std::expected<void, core::InputError> ReadModelBands(const YamlFields& parent, s
     HOMING_TRY(m.Read("max_iterations", model.max_iterations));
     if (model.max_iterations < 1 || model.max_iterations > 1000)
       return std::unexpected(m.ErrorAt("max_iterations", "must be in 1..1000"));
+    HOMING_TRY(m.Read("min_valid_fraction", model.min_valid_fraction));
+    if (!(model.min_valid_fraction >= 0 && model.min_valid_fraction <= 1))
+      return std::unexpected(m.ErrorAt("min_valid_fraction", "must be in [0, 1]"));
     HOMING_TRY(ReadModalities(m, model.modalities));
     bands.push_back(model);
   }
@@ -76,7 +80,7 @@ std::expected<void, core::InputError> ReadTarget(const YamlFields& root, TargetS
   HOMING_TRY(target->Read("mesh", mesh));
   if (!mesh.empty()) {
     t.mesh = target->PathOf(mesh);
-    if (std::error_code ec; !std::filesystem::is_regular_file(t.mesh, ec))
+    if (!target->FileExists(t.mesh))
       return std::unexpected(target->ErrorAt("mesh", fmt::format("'{}' does not exist", t.mesh.string())));
   }
   HOMING_TRY(target->Read("scale", t.scale));

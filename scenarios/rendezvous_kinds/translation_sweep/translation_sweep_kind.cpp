@@ -38,7 +38,9 @@ Kind TranslationSweepKind() {
          "",
          {},
          {},
+         {},
          {}};
+  k.optional_yaml = kRendezvousTargetOptionalYaml;
   k.parse = [](const YamlFields& root) { return AsScenario("translation_sweep", ParseTranslationSweep(root)); };
   k.check_files = [](const YamlFields& root, Scenario& s) {
     auto& c = *s.As<TranslationSweepConfig>();

@@ -7,7 +7,7 @@
 namespace homing::scenarios::kinds {
 
 Kind NnTrackerKind() {
-  Kind k{"nn_tracker", "the neural-network tracker driving to a rock (seed 003)", "", {}, {}, {}};
+  Kind k{"nn_tracker", "the neural-network tracker driving to a rock (seed 003)", "", {}, {}, {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("nn_tracker", ParseNnDrive(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
     return Written(RunNnDrive(*s.As<NnDriveConfig>()), c, WriteNnDriveOutputs,

@@ -73,7 +73,7 @@ std::expected<PointApproachConfig, core::InputError> ParsePointApproach(const Ya
 }  // namespace
 
 Kind PointApproachKind() {
-  Kind k{"point_approach", "a rover's point approach with point stereo, Monte Carlo", "", {}, {}, {}};
+  Kind k{"point_approach", "a rover's point approach with point stereo, Monte Carlo", "", {}, {}, {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("point_approach", ParsePointApproach(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
     return Written(std::expected<PointApproachRuns, core::Error>(RunPointApproachRuns(*s.As<PointApproachConfig>())), c,

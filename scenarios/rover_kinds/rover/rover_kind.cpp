@@ -7,7 +7,8 @@
 namespace homing::scenarios::kinds {
 
 Kind RoverKind() {
-  Kind k{"rover", "rover targeted driving: the trackers over a traverse of stops (seed 000, seed 001)", "", {}, {}, {}};
+  Kind k{"rover", "rover targeted driving: the trackers over a traverse of stops (seed 000, seed 001)", "", {}, {}, {},
+         {}};
   k.parse = [](const YamlFields& root) { return AsScenario("rover", ParseRover(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
     return Written(RunRover(*s.As<RoverConfig>()), c, WriteRoverOutputs,

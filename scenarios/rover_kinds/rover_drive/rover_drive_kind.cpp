@@ -7,7 +7,7 @@
 namespace homing::scenarios::kinds {
 
 Kind RoverDriveKind() {
-  Kind k{"rover_drive", "driving to a designated rock, stop by stop (seed 001 Table I)", "", {}, {}, {}};
+  Kind k{"rover_drive", "driving to a designated rock, stop by stop (seed 001 Table I)", "", {}, {}, {}, {}};
   k.parse = [](const YamlFields& root) { return AsScenario("rover_drive", ParseRoverDrive(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {
     return Written(

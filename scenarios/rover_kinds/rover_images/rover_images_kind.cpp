@@ -5,7 +5,7 @@
 namespace homing::scenarios::kinds {
 
 Kind RoverImagesKind() {
-  Kind k{"rover_images", "the rover's trackers on recorded stereo pairs", "", {}, {}, {}};
+  Kind k{"rover_images", "the rover's trackers on recorded stereo pairs", "", {}, {}, {}, {}};
   k.required_yaml =
       "left: \"left/%04d.png\"\nright: \"right/%04d.png\"\n"
       "calibration: {left: \"left.cahvor\", right: \"right.cahvor\"}\ndesignation: {pixel: [512, 384]}\n";

@@ -12,6 +12,7 @@ Kind RoverSlopesKind() {
          "terrains: [{terrain: \"flat\"}]\n",
          {},
          {},
+         {},
          {}};
   k.parse = [](const YamlFields& root) { return AsScenario("rover_slopes", ParseRoverSlopes(root)); };
   k.run = [](const Scenario& s, const RunContext& c) {

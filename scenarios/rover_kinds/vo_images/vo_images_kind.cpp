@@ -5,7 +5,7 @@
 namespace homing::scenarios::kinds {
 
 Kind VoImagesKind() {
-  Kind k{"vo_images", "stereo visual odometry on recorded pairs", "", {}, {}, {}};
+  Kind k{"vo_images", "stereo visual odometry on recorded pairs", "", {}, {}, {}, {}};
   k.required_yaml =
       "left: \"left/%04d.png\"\nright: \"right/%04d.png\"\n"
       "calibration: {left: \"left.cahvor\", right: \"right.cahvor\"}\n";

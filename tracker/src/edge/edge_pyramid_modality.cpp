@@ -101,10 +101,24 @@ core::SE3 EdgePyramidModality::Search(const cv::Mat& gray, const core::SE3& cMo,
   return cMo;
 }
 
+// The image's edge map is the start check's cost: a frame that checks twice (the prior's
+// descent, then the tracked pose) builds it once. The key is the image's buffer and a
+// sample of its pixels, so a new frame in a reused buffer is not taken for the last one.
+const OrientedChamfer& EdgePyramidModality::ChamferOf(const cv::Mat& gray) const {
+  double sample = 0.0;
+  for (int i = 0; i < 64; ++i) sample += gray.at<float>((i * 7919) % gray.rows, (i * 104729) % gray.cols);
+  const ChamferKey key{gray.data, gray.rows, gray.cols, sample};
+  if (!chamfer_ || !(chamfer_key_ == key)) {
+    chamfer_ = std::make_shared<const OrientedChamfer>(gray);
+    chamfer_key_ = key;
+  }
+  return *chamfer_;
+}
+
 StartVerdict EdgePyramidModality::CheckStart(const cv::Mat& gray, const core::SE3& cMo) const {
   StartVerdict verdict;
   if (search_.verify_start_max_chamfer_px > 0.0) {
-    const OrientedChamfer chamfer(gray);
+    const OrientedChamfer& chamfer = ChamferOf(gray);
     // Scored on the edges the image can show: a dark panel's outline against space has no
     // image edge at the true pose either (moving_edge.hpp, Observable).
     std::vector<EdgeSite> sites = pyramid_.front().SampleVisibleEdges(cMo, kStartFitStepPx);
@@ -189,6 +203,13 @@ core::SE3 EdgePyramidModality::SearchFromPrior(const cv::Mat& gray, const core::
   };
   double prior_found = 0.0, best_found = -1.0;
   const core::SE3 from_prior = descend(core::Vec3::Zero(), prior_found);
+  // The prior's own descent that passes the start check needs no other start: the shifted
+  // ones are there to escape a capture the check would reject (and cost eight descents).
+  const bool checks = search_.verify_start_max_chamfer_px > 0.0 || search_.verify_start_min_explained > 0.0;
+  if (checks && CheckStart(gray, from_prior).passes) {
+    edges.Reset();
+    return from_prior;
+  }
   core::SE3 best = from_prior;
   for (std::size_t i = 1; i < offsets_m.size(); ++i) {
     double found = 0.0;

@@ -41,6 +41,10 @@ struct Kind {
   // Fields a kind cannot do without (a user's files): what `--print-defaults` reads in
   // their place, marked "required".
   std::string required_yaml;
+  // Optional blocks a default run leaves out (a list of bands, a lighting schedule): examples
+  // (each read on its own: some exclude each other), only for `--print-defaults` and the
+  // schema, marked optional.
+  std::vector<std::string> optional_yaml;
   std::function<std::expected<Scenario, core::InputError>(const YamlFields&)> parse;
   std::function<std::expected<KindOutcome, core::Error>(const Scenario&, const RunContext&)> run;
   // Opens and checks the files the parsed scenario names (cameras, poses, .cao, meshes,

@@ -55,6 +55,21 @@ std::expected<void, core::InputError> ReadLargeMotionOptions(
     std::vector<std::string>* modalities = nullptr,
     std::map<std::string, core::OptionValues, std::less<>>* options = nullptr, TrackerHealthOptions* health = nullptr);
 
+// The optional blocks of a rendezvous kind's target (Kind::optional_yaml): a mesh with its
+// materials and bands, a generated satellite; and of its light: a lighting schedule.
+inline const std::vector<std::string> kRendezvousTargetOptionalYaml{
+    "target:\n"
+    "  mesh: satellite.obj\n"
+    "  materials: {solar_cells: solar}\n"
+    "  models:\n"
+    "    - {name: far, min_distance_m: 0.43}\n",
+    "target:\n"
+    "  generate: {seed: 1000}\n"};
+inline const std::vector<std::string> kRendezvousOptionalYaml{
+    kRendezvousTargetOptionalYaml[0], kRendezvousTargetOptionalYaml[1],
+    "lighting:\n"
+    "  - {at_s: 0, ambient: 0.03, sun_direction: [0.35, 0.25, 0.9], sun_irradiance: 1.0}\n"};
+
 // render: {supersampling, read_noise_electrons, shot_noise[, mli_roughness][, distortion,
 // defocus_sigma_px, motion_blur_px, motion_blur_angle_deg]}.
 std::expected<void, core::InputError> ReadRender(const YamlFields& root, int& supersampling,

@@ -12,6 +12,7 @@
 
 #include "homing/core/option_table.hpp"
 #include "homing/tracker/edge/edge_modality.hpp"
+#include "homing/tracker/edge/oriented_chamfer.hpp"
 #include "homing/tracker/modality_registry.hpp"
 #include "homing/tracker/pose_search.hpp"
 
@@ -80,6 +81,15 @@ class EdgePyramidModality final : public Modality, public PoseSearch, public Sta
   // pyramid_[p]: the line model searched at pyramid level p (its own contrast memory and
   // face state); p = 0 is full resolution.
   std::vector<EdgeModality> pyramid_;
+  struct ChamferKey {
+    const void* data = nullptr;
+    int rows = 0, cols = 0;
+    double sample = 0.0;
+    bool operator==(const ChamferKey&) const = default;
+  };
+  const OrientedChamfer& ChamferOf(const cv::Mat& gray) const;
+  mutable std::shared_ptr<const OrientedChamfer> chamfer_;  // the last image's edge map
+  mutable ChamferKey chamfer_key_;
   double last_found_fraction_ = 0.0;
   bool new_frame_ = true;  // the next ComputeCorrespondences is the frame's first
   bool relearnt_ = false;

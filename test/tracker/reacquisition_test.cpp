@@ -1,0 +1,90 @@
+// Re-acquisition after a loss and the start check's silhouette half, on the rendered
+// mock-up: a second of occlusion on a moving approach, and a start that explains the
+// image's bright pixels only at the right pose.
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "homing/core/so3.hpp"
+#include "homing/tracker/edge/presets.hpp"
+#include "homing/tracker/edge/silhouette_check.hpp"
+#include "homing/tracker/model_tracker.hpp"
+#include "satellite_world.hpp"
+
+namespace homing::tracker {
+namespace {
+
+using core::SE3;
+using core::Vec3;
+
+// The camera at 1.2 m, 20 deg off the docking axis, approaching the target's centre at
+// seed 004's 0.015 m/s and 15 Hz (1 mm a frame).
+SE3 ApproachPose(int k) {
+  const Vec3 dir = Vec3(std::sin(20 * core::kDeg), 0.0, std::cos(20 * core::kDeg));
+  return test::CameraLookingAt((1.2 - 0.001 * k) * dir, Vec3::Zero());
+}
+
+double PositionErrorPct(const SE3& est, const SE3& truth) {
+  return 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
+}
+
+// Frames 10-24 (one second) show a black disc over the whole target: the tracker goes
+// LOST, then FAILED, searches from its last pose every frame meanwhile, and holds the
+// target again within a few frames of it showing, to seed 004's accuracy.
+TEST(Reacquisition, AnOccludedSecondIsLostThenTrackedAgain) {
+  const test::SatelliteWorld w = test::MakeSatelliteWorld();
+  const core::Camera camera{test::LabCameraWithDistortion()};
+  ModelTrackerConfig config;
+  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+  auto tracker = ModelTracker::Create(config, camera, &w.scene);
+  ASSERT_TRUE(tracker) << tracker.error();
+  tracker->Initialize(ApproachPose(0));
+  int reacquired_at = -1, reacquiring_frames = 0;
+  for (int k = 0; k < 45; ++k) {
+    cv::Mat image = test::RenderSatellite(w, camera, ApproachPose(k), 2, 8.0);
+    if (k >= 10 && k < 25) cv::circle(image, {image.cols / 2, image.rows / 2}, 400, cv::Scalar(0), cv::FILLED);
+    const TrackResult r = tracker->Track(image);
+    if (k < 10) {
+      EXPECT_EQ(r.status.state, core::TrackerState::kNormal) << "frame " << k;
+    }
+    if (k >= 10 && k < 25) {
+      EXPECT_FALSE(r.target_found) << "frame " << k;  // nothing to see: never a NORMAL guess
+      if (k >= 13) {
+        EXPECT_EQ(r.status.state, core::TrackerState::kFailed) << "frame " << k;
+      }
+    }
+    reacquiring_frames += r.reacquiring ? 1 : 0;
+    if (r.reacquired && reacquired_at < 0) reacquired_at = k;
+    if (reacquired_at >= 0) {
+      EXPECT_TRUE(r.target_found) << "frame " << k;
+      EXPECT_LT(PositionErrorPct(r.cMo, ApproachPose(k)), 0.5) << "frame " << k;
+    }
+  }
+  EXPECT_GE(reacquired_at, 25);
+  EXPECT_LE(reacquired_at, 28);                       // within three frames of the target showing again
+  EXPECT_EQ(reacquiring_frames, reacquired_at - 12);  // from the frame after FAILED to the one that found it
+}
+
+// The silhouette: every bright pixel lies on the mock-up at the true pose; shifted 5 % across
+// the line of sight, a large part of them lies off it. A grey scene (no dark background)
+// says nothing.
+TEST(Reacquisition, TheSilhouetteExplainsTheImageOnlyAtTheRightPose) {
+  const test::SatelliteWorld w = test::MakeSatelliteWorld();
+  const core::Camera camera{test::LabCameraWithDistortion()};
+  const SE3 truth = ApproachPose(0);
+  cv::Mat image;
+  test::RenderSatellite(w, camera, truth, 2, 8.0).convertTo(image, CV_32F);
+  const models::TriangleMesh& mesh = w.scene.mesh(0);
+  const auto right = edge::FitSilhouette(image, camera, mesh, truth, 16.0);
+  ASSERT_TRUE(right);
+  EXPECT_GT(right->bright_pixels, 1000);
+  EXPECT_GT(right->explained, 0.99);
+  const SE3 shifted(truth.rotation(), truth.translation() + Vec3(0.05 * 1.2, 0.0, 0.0));
+  const auto wrong = edge::FitSilhouette(image, camera, mesh, shifted, 16.0);
+  ASSERT_TRUE(wrong);
+  EXPECT_LT(wrong->explained, 0.8);
+  EXPECT_FALSE(edge::FitSilhouette(cv::Mat(image.size(), CV_32F, cv::Scalar(128)), camera, mesh, truth, 16.0));
+}
+
+}  // namespace
+}  // namespace homing::tracker

@@ -97,6 +97,7 @@ std::expected<void, core::Error> CountSatellite(std::uint64_t seed, const StartC
     ViewCounts& c = views[v];
     c.distance_m = truth.translation().norm();
     ++c.starts;
+    tracker->Initialize(truth);  // the check as a start meets it: the modalities' state cleared
     const tracker::StartVerdict at_truth = CheckAt(*tracker, out.image, truth);
     c.accepted += at_truth.passes ? 1 : 0;
     samples +=

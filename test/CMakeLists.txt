@@ -52,7 +52,7 @@ homing_test(NAME tracker_tests
   SOURCES tracker/edge_tracker_test.cpp tracker/illumination_monitor_test.cpp tracker/modality_test.cpp tracker/target_test.cpp
           tracker/acquisition_test.cpp tracker/visual_odometry_test.cpp tracker/patch_match_test.cpp
           tracker/rbf_tracker_test.cpp tracker/silhouette_test.cpp tracker/registered_modality_test.cpp
-          tracker/reacquisition_test.cpp
+          tracker/reacquisition_test.cpp tracker/outline_test.cpp
           modalities/fiducials/fiducial_modality.cpp
   LIBS homing::tracker homing::sim)
 target_include_directories(tracker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/modalities/fiducials)

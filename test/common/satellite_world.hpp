@@ -39,17 +39,24 @@ inline SatelliteWorld MakeSatelliteWorld() {
   return w;
 }
 
-inline cv::Mat RenderSatellite(const SatelliteWorld& w, const core::Camera& camera, const core::SE3& cMo,
-                               int supersampling = 3, double noise_e = 0.0) {
+// A render of any scene: one sun from sun_o (object frame) and an ambient term, shot and read
+// noise of noise_e electrons (0: none).
+inline cv::Mat RenderScene(const models::RayScene& scene, const core::Camera& camera, const core::SE3& cMo,
+                           int supersampling, double noise_e, const core::Vec3& sun_o, double ambient) {
   sim::RenderOptions opt;
   opt.supersampling = supersampling;
   sim::Lighting light;
-  light.ambient = 0.05;
-  light.suns.push_back({core::Vec3(0.35, 0.25, 0.9).normalized(), 1.0, true});
+  light.ambient = ambient;
+  light.suns.push_back({sun_o.normalized(), 1.0, true});
   sim::SensorModel sensor;
   sensor.shot_noise = noise_e > 0;
   sensor.read_noise_electrons = noise_e;
-  return sim::Renderer(camera, opt).Render(w.scene, cMo.Inverse(), light, sensor).image;
+  return sim::Renderer(camera, opt).Render(scene, cMo.Inverse(), light, sensor).image;
+}
+
+inline cv::Mat RenderSatellite(const SatelliteWorld& w, const core::Camera& camera, const core::SE3& cMo,
+                               int supersampling = 3, double noise_e = 0.0) {
+  return RenderScene(w.scene, camera, cMo, supersampling, noise_e, core::Vec3(0.35, 0.25, 0.9), 0.05);
 }
 
 }  // namespace homing::test

@@ -86,5 +86,47 @@ TEST(Reacquisition, TheSilhouetteExplainsTheImageOnlyAtTheRightPose) {
   EXPECT_FALSE(edge::FitSilhouette(cv::Mat(image.size(), CV_32F, cv::Scalar(128)), camera, mesh, truth, 16.0));
 }
 
+// The periodic check while tracking: from frame 10 a bright square that is not the target
+// (40 px, where the target is not) shows beside it. The edges still track, but the image's
+// bright pixels are no longer explained: every frame is UNCERTAIN for the silhouette, the
+// 15th in a row FAILED, and the search from the last pose that passed goes on failing the
+// start check until the square is gone (frame 40); then tracked again within 0.5 %.
+TEST(Reacquisition, AnUnexplainedBrightObjectIsUncertainThenFailed) {
+  const test::SatelliteWorld w = test::MakeSatelliteWorld();
+  const core::Camera camera{test::LabCameraWithDistortion()};
+  ModelTrackerConfig config;
+  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+  ASSERT_EQ(config.health.verify_every_frames, 1);
+  ASSERT_EQ(config.health.verify_failures_to_reacquire, 15);
+  auto tracker = ModelTracker::Create(config, camera, &w.scene);
+  ASSERT_TRUE(tracker) << tracker.error();
+  tracker->Initialize(ApproachPose(0));
+  int reacquired_at = -1;
+  for (int k = 0; k < 50; ++k) {
+    cv::Mat image = test::RenderSatellite(w, camera, ApproachPose(k), 2, 8.0);
+    if (k >= 10 && k < 40) cv::rectangle(image, cv::Rect(20, 20, 40, 40), cv::Scalar(200), cv::FILLED);
+    const TrackResult r = tracker->Track(image);
+    if (k < 10) {
+      EXPECT_EQ(r.status.state, core::TrackerState::kNormal) << "frame " << k;
+      EXPECT_GT(r.start_explained, 0.98) << "frame " << k;
+    } else if (k < 24) {
+      EXPECT_TRUE(r.target_found) << "frame " << k;
+      EXPECT_TRUE(r.uncertain) << "frame " << k;
+      EXPECT_EQ(r.reason, FrameReason::kCheckSilhouette) << "frame " << k;
+      EXPECT_LT(r.start_explained, 0.98) << "frame " << k;
+    } else if (k < 40) {
+      EXPECT_FALSE(r.target_found) << "frame " << k;
+      EXPECT_EQ(r.status.state, core::TrackerState::kFailed) << "frame " << k;
+    }
+    if (r.reacquired && reacquired_at < 0) reacquired_at = k;
+    if (reacquired_at >= 0) {
+      EXPECT_TRUE(r.target_found) << "frame " << k;
+      EXPECT_LT(PositionErrorPct(r.cMo, ApproachPose(k)), 0.5) << "frame " << k;
+    }
+  }
+  EXPECT_GE(reacquired_at, 40);
+  EXPECT_LE(reacquired_at, 43);
+}
+
 }  // namespace
 }  // namespace homing::tracker

@@ -9,6 +9,9 @@ std::expected<void, core::InputError> HealthPolicy::Validate() const {
   if (min_residuals < 6) return std::unexpected(core::FieldError("min_residuals", "must be >= 6"));
   if (!(confident_sigmas >= 0.0 && confident_position_pct > 0.0 && confident_rotation_deg > 0.0))
     return std::unexpected(core::FieldError("confident_sigmas", "must be >= 0, the bound's percent and degrees > 0"));
+  if (verify_every_frames < 0) return std::unexpected(core::FieldError("verify_every_frames", "must be >= 0"));
+  if (verify_failures_to_reacquire < 1)
+    return std::unexpected(core::FieldError("verify_failures_to_reacquire", "must be >= 1"));
   return {};
 }
 
@@ -41,6 +44,10 @@ std::string_view ToString(FrameReason reason) {
       return "start_silhouette";
     case FrameReason::kUncertain:
       return "uncertain";
+    case FrameReason::kCheckChamfer:
+      return "check_chamfer";
+    case FrameReason::kCheckSilhouette:
+      return "check_silhouette";
   }
   return "";
 }

@@ -2,3 +2,4 @@
 // the function there that returns the modality's registry entry).
 HOMING_MODALITY(edge, EdgeModalityEntry)
 HOMING_MODALITY(klt, KltModalityEntry)
+HOMING_MODALITY(silhouette, SilhouetteModalityEntry)

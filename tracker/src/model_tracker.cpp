@@ -108,6 +108,7 @@ void ModelTracker::Initialize(const core::SE3& cMo, bool verify_start) {
   forced_level_ = -1;
   have_velocity_ = false;
   velocity_.setZero();
+  StartChecksAfresh(cMo);
   ResetModalities();
   level_ = LevelFor(cMo.translation().norm());
 }
@@ -228,7 +229,37 @@ bool ModelTracker::PassesStartCheck(const cv::Mat& gray, const core::SE3& pose, 
   return true;  // no modality of this band checks a start: the check waits for one that does
 }
 
+void ModelTracker::StartChecksAfresh(const core::SE3& checked) {
+  last_checked_cMo_ = checked;
+  check_failures_ = 0;
+  frames_since_check_ = 0;
+}
+
+FrameReason ModelTracker::VerifyTracked(const cv::Mat& gray, const core::SE3& pose, TrackResult& out) {
+  const HealthPolicy& h = config_.health;
+  if (h.verify_every_frames <= 0) return FrameReason::kNone;
+  ++frames_since_check_;
+  if (check_failures_ == 0 && frames_since_check_ < h.verify_every_frames) return FrameReason::kNone;
+  for (const auto& m : modalities_[level_]) {
+    const auto* check = dynamic_cast<const StartCheck*>(m.get());
+    if (check == nullptr) continue;
+    frames_since_check_ = 0;
+    const StartVerdict verdict = check->CheckTracked(gray, pose);
+    out.start_fit_px = verdict.score;
+    out.start_explained = verdict.explained;
+    if (verdict.passes) {
+      StartChecksAfresh(pose);
+      return FrameReason::kNone;
+    }
+    out.check_failed = true;
+    if (++check_failures_ >= h.verify_failures_to_reacquire) out.target_found = false;
+    return verdict.silhouette_failed ? FrameReason::kCheckSilhouette : FrameReason::kCheckChamfer;
+  }
+  return FrameReason::kNone;  // no modality of this band checks a pose
+}
+
 void ModelTracker::SearchFromLastPose() {
+  check_failures_ = 0;
   first_frame_ = true;
   verify_start_ = true;
   have_velocity_ = false;
@@ -242,6 +273,12 @@ void ModelTracker::UpdateStatus(TrackResult& out) {
     out.reacquired = out.target_found;
     status_ = out.target_found ? core::ClearTrackerStatus() : status_;
     if (!out.target_found) SearchFromLastPose();
+  } else if (out.check_failed && !out.target_found) {
+    // A lock that failed the periodic check frame after frame is a wrong one: FAILED at
+    // once, and the search starts again from the last pose that passed it.
+    status_ = core::TrackerStatus{core::TrackerState::kFailed, config_.state.max_lost_updates};
+    cMo_ = last_checked_cMo_;
+    if (config_.reacquire) SearchFromLastPose();
   } else {
     status_ = core::UpdateTrackerStatus(status_, out.target_found, config_.state);
     if (config_.reacquire && status_.state == core::TrackerState::kFailed) SearchFromLastPose();
@@ -285,7 +322,14 @@ TrackResult ModelTracker::Track(const cv::Mat& image) {
   out.iterations = sol.iterations;
   out.reason = JudgeFrame(config_.health, sol, pose, out.modalities);
   out.target_found = out.reason == FrameReason::kNone;
-  if (verify_start_ && out.target_found) out.target_found = PassesStartCheck(gray, pose, out);
+  FrameReason check = FrameReason::kNone;  // the periodic check's, where it failed
+  if (verify_start_ && out.target_found) {
+    out.target_found = PassesStartCheck(gray, pose, out);
+    if (out.target_found) StartChecksAfresh(pose);
+  } else if (out.target_found) {
+    check = VerifyTracked(gray, pose, out);
+  }
+  if (check != FrameReason::kNone) out.reason = check;
   UpdateStatus(out);
   if (out.target_found) {
     velocity_ = (pose * cMo_.Inverse()).Log();
@@ -294,6 +338,7 @@ TrackResult ModelTracker::Track(const cv::Mat& image) {
     out.covariance = sol.covariance;
     out.uncertain = Uncertain(config_.health, out.covariance, pose);
     if (out.uncertain) out.reason = FrameReason::kUncertain;
+    if (check != FrameReason::kNone) out.uncertain = true, out.reason = check;
   } else {
     have_velocity_ = false;  // no prediction from a lost frame
   }

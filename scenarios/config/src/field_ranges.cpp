@@ -182,6 +182,8 @@ constexpr FieldRangeEntry kRanges[] = {
     {"tracker.health.confident_sigmas", {0.0, 100.0, "sigma"}},
     {"tracker.health.max_residual_px", {1e-6, 1000.0, "px"}},
     {"tracker.health.min_residuals", {6.0, 100000.0, "residuals"}},
+    {"tracker.health.verify_every_frames", {0.0, 10000.0, "frames"}},
+    {"tracker.health.verify_failures_to_reacquire", {1.0, 10000.0, "frames"}},
     {"tracker.max_lost_updates", {0.0, 1000.0, "updates"}},
     {"tracker.pyramid_levels", {0.0, 4.0, "levels"}},
     {"trackers[].levels", {1.0, 6.0, "levels"}},

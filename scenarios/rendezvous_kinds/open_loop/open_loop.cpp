@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <nlohmann/json.hpp>
@@ -96,11 +97,11 @@ class OpenLoopKind {
     pending_ = monitor_.UpdateSites(f.sites, f.found, r.level);
     if (pending_) Record(k, *pending_);
     if (!video_) return true;
-    video_->Write(
-        DrawTrackedFrame(buffers_.image, tracker, r.level, r.cMo,
-                         fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f}% {:.3f}% {:.3f}% {:.2f} deg",
-                                     f.t_s, f.distance_m, f.phase, f.model, ToString(f.state), f.err_pct[0],
-                                     f.err_pct[1], f.err_pct[2], std::abs(f.err_deg[1]))));
+    video_->Write(DrawTrackedFrame(
+        buffers_.image, tracker, r.level, r.cMo,
+        fmt::format("t {:.1f} s  d {:.3f} m  {}  {}  {}  err {:.3f} {:.3f} {:.3f} %  rot {:.2f} deg", f.t_s,
+                    f.distance_m, f.phase, f.model, ToString(f.state), f.err_pct[0], f.err_pct[1], f.err_pct[2],
+                    std::max({std::abs(f.err_deg[0]), std::abs(f.err_deg[1]), std::abs(f.err_deg[2])}))));
     return true;
   }
 

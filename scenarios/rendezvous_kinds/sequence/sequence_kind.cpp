@@ -1,4 +1,7 @@
 #include <fmt/format.h>
+
+#include <algorithm>
+
 #include "homing/scenarios/sequence.hpp"
 #include "homing/scenarios/target_file.hpp"
 
@@ -110,7 +113,11 @@ Kind SequenceKind() {
     return Written(
         RunSequence(*s.As<SequenceConfig>(), VideoPath(c)), c, WriteSequenceOutputs,
         [](const SequenceRun& r) {
-          return GoalVerdict{AllTracked(r), "every frame tracked"};
+          // A recording's own ground truth (where given) can vouch for the health alone: the
+          // seed's accuracy bar is for its rendered approach, not for any user's recording.
+          if (!r.has_ground_truth) return GoalVerdict{AllTracked(r), "every frame tracked"};
+          return GoalVerdict{AllTracked(r) && std::ranges::none_of(r.frames, FalseConfident),
+                             "every frame tracked; none NORMAL beyond 1 % / 2 deg of the ground truth"};
         },
         files);
   };

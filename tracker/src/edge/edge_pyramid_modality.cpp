@@ -128,16 +128,28 @@ StartVerdict EdgePyramidModality::CheckStart(const cv::Mat& gray, const core::SE
     verdict.score = chamfer.Score(OrientedChamfer::Prepare(sites));
     verdict.passes = verdict.score <= search_.verify_start_max_chamfer_px;
   }
-  if (scene_ != nullptr && search_.verify_start_min_explained > 0.0) {
-    // Bright: able to show an edge against the black level (moving_edge.hpp, Observable).
-    const auto fit = FitSilhouette(gray, full().camera(), scene_->mesh(0), cMo, 2.0 * params_.min_contrast);
-    if (fit) {
-      verdict.explained = fit->explained;
-      verdict.silhouette_failed = verdict.passes && fit->explained < search_.verify_start_min_explained;
-      verdict.passes = verdict.passes && !verdict.silhouette_failed;
-    }
-  }
+  const bool edges_pass = verdict.passes;
+  CheckSilhouette(gray, cMo, verdict);
+  // It failed on the silhouette only where the edges passed; either failure fails it.
+  verdict.silhouette_failed = edges_pass && verdict.silhouette_failed;
+  verdict.passes = edges_pass && verdict.passes;
   return verdict;
+}
+
+StartVerdict EdgePyramidModality::CheckTracked(const cv::Mat& gray, const core::SE3& cMo) const {
+  StartVerdict verdict;
+  CheckSilhouette(gray, cMo, verdict);
+  return verdict;
+}
+
+void EdgePyramidModality::CheckSilhouette(const cv::Mat& gray, const core::SE3& cMo, StartVerdict& verdict) const {
+  if (scene_ == nullptr || !(search_.verify_start_min_explained > 0.0)) return;
+  // Bright: able to show an edge against the black level (moving_edge.hpp, Observable).
+  const auto fit = FitSilhouette(gray, full().camera(), scene_->mesh(0), cMo, 2.0 * params_.min_contrast);
+  if (!fit) return;
+  verdict.explained = fit->explained;
+  verdict.silhouette_failed = fit->explained < search_.verify_start_min_explained;
+  verdict.passes = !verdict.silhouette_failed;
 }
 
 core::SE3 EdgePyramidModality::SearchCoarse(const cv::Mat& gray, core::SE3 pose) {

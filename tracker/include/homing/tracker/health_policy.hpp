@@ -24,6 +24,14 @@ struct HealthPolicy {
   double confident_sigmas = 2.0;
   double confident_position_pct = 1.0;
   double confident_rotation_deg = 2.0;
+  // While tracking, every this many frames the pose is checked against the image
+  // (pose_search.hpp, StartCheck::CheckTracked: the edge modality's silhouette half): a
+  // pose that fails is UNCERTAIN and checked every frame until one passes; failing
+  // verify_failures_to_reacquire frames in a row, the lock is taken for a wrong one and the
+  // tracker goes to FAILED (re-acquisition). 0: off. Every frame by default: a check every
+  // N-th frame is a latency spike every N-th frame.
+  int verify_every_frames = 1;
+  int verify_failures_to_reacquire = 15;
 
   std::expected<void, core::InputError> Validate() const;
 };
@@ -40,6 +48,8 @@ enum class FrameReason {
   kStartChamfer,     // the start check: the visible edges lie off the image's edges
   kStartSilhouette,  // the start check: the image's bright pixels lie off the target
   kUncertain,        // tracked, but the covariance does not vouch for the bound
+  kCheckChamfer,     // tracked, but the periodic check finds the visible edges off the image's
+  kCheckSilhouette,  // tracked, but the periodic check finds bright pixels off the target
 };
 std::string_view ToString(FrameReason reason);
 

@@ -71,6 +71,7 @@ struct TrackResult {
   bool uncertain = false;                   // tracked, but its covariance does not vouch for the health policy's bound
   bool reacquiring = false;                 // FAILED before this frame: it searched from the last tracked pose
   bool reacquired = false;                  // ... and found the target (NORMAL again)
+  bool check_failed = false;                // tracked, but the periodic check failed (health_policy.hpp)
   FrameReason reason = FrameReason::kNone;  // why it is not NORMAL
 
   // The report of the modality of that name, or nullptr where the band has none.
@@ -121,6 +122,11 @@ class ModelTracker {
   PoseSolution Refine(const cv::Mat& gray, core::SE3& pose, TrackResult& out);
   // The start check on a tracked frame; false where it fails.
   bool PassesStartCheck(const cv::Mat& gray, const core::SE3& pose, TrackResult& out);
+  // The periodic check of a tracked pose (HealthPolicy::verify_every_frames): the reason
+  // where it failed (the frame then UNCERTAIN, or a loss after too many in a row).
+  FrameReason VerifyTracked(const cv::Mat& gray, const core::SE3& pose, TrackResult& out);
+  // A pose passed a check: the count to the next starts again.
+  void StartChecksAfresh(const core::SE3& checked);
   // The next frame searches from the last tracked pose, as after Initialize.
   void SearchFromLastPose();
   // The state after a frame: the state machine, or re-acquisition's own rule.
@@ -136,8 +142,11 @@ class ModelTracker {
   int level_ = 0;
   int forced_level_ = -1;
   bool initialized_ = false;
-  bool first_frame_ = false;   // the next Track is the first since Initialize
-  bool verify_start_ = false;  // no frame since Initialize has passed the start check yet
+  bool first_frame_ = false;    // the next Track is the first since Initialize
+  bool verify_start_ = false;   // no frame since Initialize has passed the start check yet
+  core::SE3 last_checked_cMo_;  // the last pose that passed a start or periodic check
+  int frames_since_check_ = 0;
+  int check_failures_ = 0;  // periodic checks failed in a row
 };
 
 }  // namespace homing::tracker

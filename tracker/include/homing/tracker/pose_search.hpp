@@ -35,6 +35,9 @@ class StartCheck {
  public:
   virtual ~StartCheck() = default;
   virtual StartVerdict CheckStart(const cv::Mat& gray, const core::SE3& cMo) const = 0;
+  // The periodic check of a pose while tracking (health_policy.hpp, verify_every_frames):
+  // the part of the start check cheap enough for every frame; by default all of it.
+  virtual StartVerdict CheckTracked(const cv::Mat& gray, const core::SE3& cMo) const { return CheckStart(gray, cMo); }
 };
 
 }  // namespace homing::tracker

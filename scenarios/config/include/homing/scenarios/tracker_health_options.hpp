@@ -28,7 +28,8 @@ struct TrackerHealthOptions {
 inline constexpr const char* kTrackerHealthKeys[] = {"health", "max_lost_updates", "reacquire"};
 
 // tracker: {health: {max_residual_px, min_residuals, confident_sigmas, confident_position_pct,
-// confident_rotation_deg}, max_lost_updates, reacquire}, from the tracker block itself.
+// confident_rotation_deg, verify_every_frames, verify_failures_to_reacquire}, max_lost_updates,
+// reacquire}, from the tracker block itself.
 std::expected<void, core::InputError> ReadTrackerHealth(const YamlFields& tracker, TrackerHealthOptions& options);
 
 }  // namespace homing::scenarios

@@ -63,6 +63,9 @@ class EdgePyramidModality final : public Modality, public PoseSearch, public Sta
 
   core::SE3 Search(const cv::Mat& gray, const core::SE3& cMo, SearchStart from) override;
   StartVerdict CheckStart(const cv::Mat& gray, const core::SE3& cMo) const override;
+  // The silhouette half alone: the chamfer's edge map costs tens of ms a frame, the
+  // silhouette about one (the moving edges already test the edges every frame).
+  StartVerdict CheckTracked(const cv::Mat& gray, const core::SE3& cMo) const override;
 
   // The band's moving edges at full resolution (sites, drawing, visibility).
   const EdgeModality& full() const { return pyramid_.front(); }
@@ -73,6 +76,8 @@ class EdgePyramidModality final : public Modality, public PoseSearch, public Sta
   // The first frame's wide search from an uncertain prior: coarse to fine, six DOF.
   core::SE3 SearchFromPrior(const cv::Mat& gray, const core::SE3& prior);
   core::SE3 DescendFromPrior(const std::vector<cv::Mat>& pyramid, core::SE3 pose);
+  // The start check's silhouette half, into the verdict (a no-op without the mesh).
+  void CheckSilhouette(const cv::Mat& gray, const core::SE3& cMo, StartVerdict& verdict) const;
 
   EdgeTrackerParams params_;
   EdgeSearchParams search_;

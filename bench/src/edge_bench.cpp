@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "homing/core/atomic_file.hpp"
+#include "homing/core/percentile.hpp"
 #include "homing/models/cao_io.hpp"
 #include "homing/scenarios/rendezvous_world.hpp"
 #include "homing/scenarios/target.hpp"
@@ -43,8 +44,8 @@ struct PoseScore {
     if (ms.empty()) return {};
     std::vector<double> v = ms;
     std::sort(v.begin(), v.end());
-    auto at = [&](double q) { return v[std::min(v.size() - 1, static_cast<std::size_t>(q * v.size()))]; };
-    return {{"p50", at(0.50)}, {"p95", at(0.95)}, {"p99", at(0.99)}, {"max", v.back()}, {"first", ms.front()}};
+    auto at = [&](double p) { return core::NearestRankPercentile(v, p); };
+    return {{"p50", at(50)}, {"p95", at(95)}, {"p99", at(99)}, {"max", v.back()}, {"first", ms.front()}};
   }
   nlohmann::json Json() const {
     return {{"ms_per_frame", Mean(ms)},

@@ -9,6 +9,8 @@ std::expected<void, core::InputError> HealthPolicy::Validate() const {
   if (min_residuals < 6) return std::unexpected(core::FieldError("min_residuals", "must be >= 6"));
   if (!(confident_sigmas >= 0.0 && confident_position_pct > 0.0 && confident_rotation_deg > 0.0))
     return std::unexpected(core::FieldError("confident_sigmas", "must be >= 0, the bound's percent and degrees > 0"));
+  if (!(confident_found_fraction >= 0.0 && confident_found_fraction <= 1.0))
+    return std::unexpected(core::FieldError("confident_found_fraction", "must be in [0, 1]"));
   if (verify_every_frames < 0) return std::unexpected(core::FieldError("verify_every_frames", "must be >= 0"));
   if (verify_failures_to_reacquire < 1)
     return std::unexpected(core::FieldError("verify_failures_to_reacquire", "must be >= 1"));
@@ -20,7 +22,7 @@ bool CorrespondencesSuffice(std::span<const ModalityReport> reports) {
   for (const ModalityReport& r : reports) any_anchor = any_anchor || r.anchors_pose;
   bool ok = !reports.empty();
   for (const ModalityReport& r : reports)
-    if (r.anchors_pose || !any_anchor) ok = ok && r.enough;
+    if (r.health_measure && (r.anchors_pose || !any_anchor)) ok = ok && r.enough;
   return ok;
 }
 
@@ -63,7 +65,11 @@ FrameReason JudgeFrame(const HealthPolicy& policy, const PoseSolution& solution,
   return FrameReason::kNone;
 }
 
-bool Uncertain(const HealthPolicy& policy, const core::Mat6& covariance, const core::SE3& cMo) {
+bool Uncertain(const HealthPolicy& policy, const core::Mat6& covariance, const core::SE3& cMo,
+               std::span<const ModalityReport> reports) {
+  for (const ModalityReport& r : reports)
+    if (r.anchors_pose && r.health_measure && r.candidates > 0 && r.found_fraction < policy.confident_found_fraction)
+      return true;
   if (!(policy.confident_sigmas > 0.0)) return false;
   const double k = policy.confident_sigmas;
   const double position_pct = 100.0 * std::sqrt(covariance.topLeftCorner<3, 3>().trace()) / cMo.translation().norm();

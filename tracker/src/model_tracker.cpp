@@ -336,7 +336,7 @@ TrackResult ModelTracker::Track(const cv::Mat& image) {
     have_velocity_ = true;
     cMo_ = pose;
     out.covariance = sol.covariance;
-    out.uncertain = Uncertain(config_.health, out.covariance, pose);
+    out.uncertain = Uncertain(config_.health, out.covariance, pose, out.modalities);
     if (out.uncertain) out.reason = FrameReason::kUncertain;
     if (check != FrameReason::kNone) out.uncertain = true, out.reason = check;
   } else {

@@ -10,6 +10,7 @@
 
 #include "campaign_internal.hpp"
 #include "homing/core/atomic_file.hpp"
+#include "homing/core/percentile.hpp"
 
 namespace homing::scenarios::campaign {
 namespace {
@@ -139,11 +140,7 @@ std::vector<std::string> MetricColumns(const nlohmann::json& campaign, const std
   return {all.begin(), all.end()};
 }
 
-// Nearest rank: the smallest value with at least p % of the values at or under it.
-double Percentile(const std::vector<double>& sorted, double p) {
-  const std::size_t rank = static_cast<std::size_t>(std::ceil(p / 100.0 * sorted.size()));
-  return sorted[std::clamp<std::size_t>(rank, 1, sorted.size()) - 1];
-}
+double Percentile(const std::vector<double>& sorted, double p) { return core::NearestRankPercentile(sorted, p); }
 
 nlohmann::json MetricStats(const std::map<int, nlohmann::json>& rows, const std::string& name) {
   std::vector<double> v;

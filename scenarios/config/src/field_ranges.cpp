@@ -177,6 +177,7 @@ constexpr FieldRangeEntry kRanges[] = {
     {"terrains[].slope_deg", {0.0, 45.0, "deg"}},
     {"terrains[].trials", {1.0, 50.0, "trials"}},
     {"tracker.distance_tolerance_sigma", {0.0, 100.0, "sigma"}},
+    {"tracker.health.confident_found_fraction", {0.0, 1.0, ""}},
     {"tracker.health.confident_position_pct", {1e-6, 100.0, "%"}},
     {"tracker.health.confident_rotation_deg", {1e-6, 180.0, "deg"}},
     {"tracker.health.confident_sigmas", {0.0, 100.0, "sigma"}},

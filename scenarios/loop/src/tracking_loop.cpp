@@ -5,6 +5,7 @@
 
 #include <fmt/format.h>
 
+#include "homing/core/percentile.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/core/types.hpp"
 #include "homing/scenarios/run_summary.hpp"
@@ -204,12 +205,13 @@ bool PastTheBound(const FrameRecord& f) {
 }
 
 // A tracked frame within an accuracy bar: |x|, |y| and |z| in % of the distance, each
-// rotation axis in degrees.
+// rotation axis in degrees (at most the bar, as the summary's targets read).
 bool WithinBar(const FrameRecord& f, double xy_pct, double z_pct, double rot_deg) {
   if (!f.tracked || !f.truth) return false;
-  const bool t = std::abs(f.err_pct[0]) < xy_pct && std::abs(f.err_pct[1]) < xy_pct && std::abs(f.err_pct[2]) < z_pct;
+  const bool t =
+      std::abs(f.err_pct[0]) <= xy_pct && std::abs(f.err_pct[1]) <= xy_pct && std::abs(f.err_pct[2]) <= z_pct;
   const double r = std::max({std::abs(f.err_deg[0]), std::abs(f.err_deg[1]), std::abs(f.err_deg[2])});
-  return t && (!f.estimate.oriented() || r < rot_deg);
+  return t && (!f.estimate.oriented() || r <= rot_deg);
 }
 bool WithinSeedBar(const FrameRecord& f) { return WithinBar(f, 0.08, 0.5, 2.0); }  // seed 004 IV.B
 bool WithinC2(const FrameRecord& f) { return WithinBar(f, 0.04, 0.25, 1.0); }      // C2: half the seed's
@@ -233,10 +235,7 @@ bool FalseConfident(const FrameRecord& f) { return f.truth && f.state == FrameSt
 bool MeetsSeedAccuracy(const std::vector<FrameRecord>& frames) {
   return std::ranges::all_of(frames, [](const FrameRecord& f) {
     if (FalseConfident(f)) return false;
-    if (!f.tracked || !f.truth) return true;
-    const double r = std::max({std::abs(f.err_deg[0]), std::abs(f.err_deg[1]), std::abs(f.err_deg[2])});
-    return std::abs(f.err_pct[0]) <= 0.08 && std::abs(f.err_pct[1]) <= 0.08 && std::abs(f.err_pct[2]) <= 0.5 &&
-           (!f.estimate.oriented() || r <= 2.0);
+    return !f.tracked || !f.truth || WithinSeedBar(f);
   });
 }
 
@@ -266,12 +265,9 @@ nlohmann::json TrackingSummaryJson(const std::vector<FrameRecord>& frames) {
     // The latency's tail: a frame's Track() time at the 50th, 95th, 99th percentile and worst.
     std::vector<double> sorted = ms;
     std::sort(sorted.begin(), sorted.end());
-    auto at = [&](double q) {
-      return sorted[std::min(sorted.size() - 1, static_cast<std::size_t>(q * sorted.size()))];
-    };
-    j["ms_per_frame"]["p50"] = at(0.50);
-    j["ms_per_frame"]["p95"] = at(0.95);
-    j["ms_per_frame"]["p99"] = at(0.99);
+    j["ms_per_frame"]["p50"] = core::NearestRankPercentile(sorted, 50);
+    j["ms_per_frame"]["p95"] = core::NearestRankPercentile(sorted, 95);
+    j["ms_per_frame"]["p99"] = core::NearestRankPercentile(sorted, 99);
     j["ms_per_frame"]["max"] = sorted.back();
   }
   if (truth) {

@@ -156,7 +156,8 @@ ModalityReport SilhouetteModality::Report() const {
   r.used = CorrespondenceCount();
   r.found_fraction = r.candidates == 0 ? 0.0 : double(r.used) / r.candidates;
   r.anchors_pose = true;
-  r.enough = true;  // it never decides a loss: the band's edges do
+  r.health_measure = false;  // it never decides a loss or a doubt: the band's edges do
+  r.enough = true;
   return r;
 }
 

@@ -20,10 +20,14 @@ struct HealthPolicy {
   int min_residuals = 6;         // fewer usable residuals than this is a loss
   // A tracked pose is uncertain (tracking goes on) when this many standard deviations of
   // its own covariance exceed the bound: sqrt(tr cov_v) in % of the distance or
-  // sqrt(tr cov_w) in degrees. 0: off.
-  double confident_sigmas = 2.0;
+  // sqrt(tr cov_w) in degrees. 0: off. This and confident_found_fraction are fitted on the
+  // tuning split's satellites (scripts/fit_health.py).
+  double confident_sigmas = 3.0;
   double confident_position_pct = 1.0;
   double confident_rotation_deg = 2.0;
+  // ... or when a modality that anchors the pose found less than this fraction of its
+  // observable correspondences (a band's line model that no longer fits the view). 0: off.
+  double confident_found_fraction = 0.5;
   // While tracking, every this many frames the pose is checked against the image
   // (pose_search.hpp, StartCheck::CheckTracked: the edge modality's silhouette half): a
   // pose that fails is UNCERTAIN and checked every frame until one passes; failing
@@ -62,7 +66,9 @@ FrameReason JudgeFrame(const HealthPolicy& policy, const PoseSolution& solution,
 // met its own minimum; with none that does (KLT alone), every modality did.
 bool CorrespondencesSuffice(std::span<const ModalityReport> reports);
 
-// The covariance does not vouch for the policy's bound.
-bool Uncertain(const HealthPolicy& policy, const core::Mat6& covariance, const core::SE3& cMo);
+// The covariance does not vouch for the policy's bound, or an anchoring modality found too
+// little of what it looked for.
+bool Uncertain(const HealthPolicy& policy, const core::Mat6& covariance, const core::SE3& cMo,
+               std::span<const ModalityReport> reports);
 
 }  // namespace homing::tracker

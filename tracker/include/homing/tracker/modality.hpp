@@ -26,6 +26,9 @@ struct ModalityReport {
   // It measures the pose against the model (edges), not only the motion since the last
   // frame (KLT points carry the estimate's own error forward): see health_policy.hpp.
   bool anchors_pose = false;
+  // Its found fraction and minimum are a measure of the frame's health (false: it only adds
+  // residuals, and the health policy leaves it out).
+  bool health_measure = true;
   bool relearnt = false;  // it learnt its appearance (contrasts, templates) again this frame
 };
 

@@ -20,6 +20,7 @@ homing_library(NAME core
     src/se3.cpp
     src/so3.cpp
     src/stereo.cpp
+    src/stop_request.cpp
     src/subpixel_peak.cpp
     src/svd.cpp
   DEPS Eigen3::Eigen opencv_core opencv_imgproc fmt::fmt OpenMP::OpenMP_CXX

@@ -56,6 +56,8 @@ std::string_view ToString(ErrorKind kind) {
       return "unreachable goal";
     case ErrorKind::kIo:
       return "input/output";
+    case ErrorKind::kInterrupted:
+      return "interrupted";
     case ErrorKind::kInternal:
       break;
   }

@@ -9,8 +9,10 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "homing/core/stop_request.hpp"
 #include "homing/models/satellite_generator.hpp"
 #include "homing/scenarios/closed_loop.hpp"
+#include "homing/scenarios/exit_codes.hpp"
 #include "homing/scenarios/open_loop.hpp"
 #include "homing/scenarios/scenario_file.hpp"
 #include "homing/scenarios/target.hpp"
@@ -230,6 +232,26 @@ TEST(Target, BadTargetFieldsAreRejectedAtTheirLine) {
     EXPECT_EQ(loaded.error().field, k.field) << loaded.error().ToString();
     EXPECT_EQ(loaded.error().line, k.line) << loaded.error().ToString();
   }
+}
+
+// A stop request (Ctrl-C) while a target loads ends the load between its stages, as an
+// interruption (exit 130), not as bad input or a crash.
+TEST(Target, AStopRequestEndsTheLoadAsAnInterruption) {
+  TargetSpec spec;
+  spec.generate_seed = 7;
+  spec.models = MeshDerivedBands();
+  core::PinholeCamera pinhole;
+  pinhole.width_px = 640, pinhole.height_px = 480, pinhole.fx = pinhole.fy = 880.0;
+  pinhole.cx = 319.5, pinhole.cy = 239.5;
+  const core::Camera camera{pinhole};
+  const auto loaded = LoadTarget(spec, &camera);
+  ASSERT_TRUE(loaded) << loaded.error().ToString();
+  core::RequestStop();
+  const auto stopped = LoadTarget(spec, &camera);
+  core::ClearStopRequest();
+  ASSERT_FALSE(stopped);
+  EXPECT_EQ(stopped.error().kind, core::ErrorKind::kInterrupted);
+  EXPECT_EQ(ExitCodeFor(stopped.error().kind), kExitInterrupted);
 }
 
 }  // namespace

@@ -2,11 +2,11 @@
 
 #include <atomic>
 
+#include "homing/core/stop_request.hpp"
+
 namespace homing::scenarios {
 namespace {
 std::atomic<std::int64_t> g_frames{0}, g_frames_expected{0}, g_tasks{0}, g_tasks_total{0};
-std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free, "RequestStop runs in a signal handler");
 }  // namespace
 
 ProgressSnapshot CurrentProgress() {
@@ -19,8 +19,8 @@ void ExpectTasks(std::int64_t tasks) { g_tasks_total.store(tasks, std::memory_or
 void CountTask() { g_tasks.fetch_add(1, std::memory_order_relaxed); }
 void ResetProgress() { g_frames = 0, g_frames_expected = 0, g_tasks = 0, g_tasks_total = 0; }
 
-void RequestStop() { g_stop.store(true, std::memory_order_relaxed); }
-bool StopRequested() { return g_stop.load(std::memory_order_relaxed); }
-void ClearStopRequest() { g_stop.store(false, std::memory_order_relaxed); }
+void RequestStop() { core::RequestStop(); }
+bool StopRequested() { return core::StopRequested(); }
+void ClearStopRequest() { core::ClearStopRequest(); }
 
 }  // namespace homing::scenarios

@@ -13,6 +13,7 @@ enum class ErrorKind {
   kBadInput,     // a scenario, camera, model or pose file (or a config) is malformed or out of range
   kUnreachable,  // the inputs are well formed but the goal cannot be reached (e.g. out of the arm's reach)
   kIo,           // an output (file, video) could not be written, or an input could not be read
+  kInterrupted,  // a stop request (Ctrl-C) ended it before it had anything to write
   kInternal,     // a bug
 };
 std::string_view ToString(ErrorKind kind);
@@ -28,6 +29,9 @@ struct Error {
   }
   static Error Io(std::string message, std::filesystem::path file = {}) {
     return {ErrorKind::kIo, {std::move(file), 0, 0, "", std::move(message)}};
+  }
+  static Error Interrupted(std::string message) {
+    return {ErrorKind::kInterrupted, {{}, 0, 0, "", std::move(message)}};
   }
   static Error Internal(std::string message) { return {ErrorKind::kInternal, {{}, 0, 0, "", std::move(message)}}; }
 

@@ -23,6 +23,8 @@ constexpr ExitCode ExitCodeFor(core::ErrorKind kind) {
       return kExitGoalNotMet;
     case core::ErrorKind::kIo:
       return kExitOutputFailed;
+    case core::ErrorKind::kInterrupted:
+      return kExitInterrupted;
     case core::ErrorKind::kInternal:
       break;
   }

@@ -54,7 +54,11 @@ SilhouetteModality::SilhouetteModality(const edge::EdgeTrackerParams& band, cons
     : band_(band), camera_(camera), scene_(&scene), params_(params) {}
 
 std::vector<SilhouetteSite> SilhouetteModality::SampleOutline(const cv::Size& size, const core::SE3& cMo) const {
-  const cv::Mat mask = edge::ProjectMeshMask(size, camera_, scene_->mesh(0), cMo);
+  return SampleOutline(edge::ProjectMeshMask(size, camera_, scene_->mesh(0), cMo), cMo);
+}
+
+std::vector<SilhouetteSite> SilhouetteModality::SampleOutline(const cv::Mat& mask, const core::SE3& cMo) const {
+  const cv::Size size = mask.size();
   std::vector<std::vector<cv::Point>> contours;
   cv::findContours(mask, contours, cv::RETR_EXTERNAL, cv::CHAIN_APPROX_NONE);
   const core::SE3 oMc = cMo.Inverse();
@@ -99,14 +103,14 @@ std::vector<SilhouetteSite> SilhouetteModality::SampleOutline(const cv::Size& si
 }
 
 void SilhouetteModality::ComputeCorrespondences(const cv::Mat& image, const core::SE3& cMo) {
-  sites_ = SampleOutline(image.size(), cMo);
+  cv::Mat mask = edge::ProjectMeshMask(image.size(), camera_, scene_->mesh(0), cMo);
+  sites_ = SampleOutline(mask, cMo);
   if (sites_.empty()) return;
   // The threshold from the noise of the space about the target (its projection grown a
   // little, so the outline's own blur is not taken for noise).
-  cv::Mat grown = edge::ProjectMeshMask(image.size(), camera_, scene_->mesh(0), cMo);
   const int k = 2 * kBackgroundMarginPx + 1;
-  cv::dilate(grown, grown, cv::getStructuringElement(cv::MORPH_RECT, {k, k}));
-  const edge::BackgroundLevels background = edge::MeasureBackground(image, grown);
+  cv::dilate(mask, mask, cv::getStructuringElement(cv::MORPH_RECT, {k, k}));
+  const edge::BackgroundLevels background = edge::MeasureBackground(image, mask);
   edge::EdgeTrackerParams search = band_;
   search.min_contrast = std::max(params_.min_contrast, params_.noise_sigmas * background.noise);
   for (SilhouetteSite& site : sites_) {

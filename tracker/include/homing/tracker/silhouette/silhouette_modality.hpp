@@ -66,6 +66,8 @@ class SilhouetteModality final : public Modality {
   std::vector<SilhouetteSite> SampleOutline(const cv::Size& image_size, const core::SE3& cMo) const;
 
  private:
+  // ... from the mesh's projection at cMo (ProjectMeshMask).
+  std::vector<SilhouetteSite> SampleOutline(const cv::Mat& mask, const core::SE3& cMo) const;
   edge::EdgeTrackerParams band_;
   core::Camera camera_;
   const models::RayScene* scene_;

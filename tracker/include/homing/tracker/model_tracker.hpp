@@ -66,8 +66,8 @@ struct TrackResult {
   double residual_rms_px = 0.0;
   int iterations = 0;
   double distance_m = 0.0;
-  double start_fit_px = -1.0;               // the start check's measure, where it ran this frame
-  double start_explained = -1.0;            // ... its silhouette fraction (-1: not measured)
+  double start_fit_px = -1.0;               // the start check's measure, where it ran this frame (-1: not run)
+  double start_explained = -1.0;            // ... its silhouette fraction, or the periodic check's (-1: not measured)
   bool uncertain = false;                   // tracked, but its covariance does not vouch for the health policy's bound
   bool reacquiring = false;                 // FAILED before this frame: it searched from the last tracked pose
   bool reacquired = false;                  // ... and found the target (NORMAL again)

@@ -102,12 +102,18 @@ core::SE3 EdgePyramidModality::Search(const cv::Mat& gray, const core::SE3& cMo,
 }
 
 // The image's edge map is the start check's cost: a frame that checks twice (the prior's
-// descent, then the tracked pose) builds it once. The key is the image's buffer and a
-// sample of its pixels, so a new frame in a reused buffer is not taken for the last one.
+// descent, then the tracked pose) builds it once. The key is the image's buffer and two
+// sums over all its pixels (plain and row-weighted), so a new frame in a reused buffer is
+// not taken for the last one: a sample of pixels is all black in most frames of space.
 const OrientedChamfer& EdgePyramidModality::ChamferOf(const cv::Mat& gray) const {
-  double sample = 0.0;
-  for (int i = 0; i < 64; ++i) sample += gray.at<float>((i * 7919) % gray.rows, (i * 104729) % gray.cols);
-  const ChamferKey key{gray.data, gray.rows, gray.cols, sample};
+  double sum = 0.0, weighted = 0.0;
+  for (int y = 0; y < gray.rows; ++y) {
+    const float* row = gray.ptr<float>(y);
+    double row_sum = 0.0;
+    for (int x = 0; x < gray.cols; ++x) row_sum += row[x] * (1.0 + 1e-3 * x);
+    sum += row_sum, weighted += row_sum * (y + 1);
+  }
+  const ChamferKey key{gray.data, gray.rows, gray.cols, sum, weighted};
   if (!chamfer_ || !(chamfer_key_ == key)) {
     chamfer_ = std::make_shared<const OrientedChamfer>(gray);
     chamfer_key_ = key;

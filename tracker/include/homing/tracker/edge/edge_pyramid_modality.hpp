@@ -89,7 +89,7 @@ class EdgePyramidModality final : public Modality, public PoseSearch, public Sta
   struct ChamferKey {
     const void* data = nullptr;
     int rows = 0, cols = 0;
-    double sample = 0.0;
+    double sum = 0.0, weighted_sum = 0.0;
     bool operator==(const ChamferKey&) const = default;
   };
   const OrientedChamfer& ChamferOf(const cv::Mat& gray) const;

@@ -128,5 +128,39 @@ TEST(Reacquisition, AnUnexplainedBrightObjectIsUncertainThenFailed) {
   EXPECT_LE(reacquired_at, 43);
 }
 
+// The check's edge map is cached per image: a second frame in the same buffer is scored on
+// its own edges, even where a sample of its pixels (black space) matches the first's. At the
+// true pose the first frame passes; the second, rendered 5 % across the line of sight into
+// the same buffer, fails at that pose.
+TEST(Reacquisition, ANewFrameInTheSameBufferIsCheckedOnItsOwnEdges) {
+  const test::SatelliteWorld w = test::MakeSatelliteWorld();
+  const core::Camera camera{test::LabCameraWithDistortion()};
+  ModelTrackerConfig config;
+  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+  auto tracker = ModelTracker::Create(config, camera, &w.scene);
+  ASSERT_TRUE(tracker) << tracker.error();
+  const SE3 truth = ApproachPose(0);
+  const SE3 shifted(truth.rotation(), truth.translation() + Vec3(0.05 * 1.2, 0.0, 0.0));
+  const auto* check = dynamic_cast<const StartCheck*>(tracker->modalities(tracker->level()).front().get());
+  ASSERT_NE(check, nullptr);
+  // Black at a scatter of pixels in both frames, as space is where a target is small.
+  auto blacken = [](cv::Mat& g) {
+    for (int i = 0; i < 64; ++i) g.at<float>((i * 7919) % g.rows, (i * 104729) % g.cols) = 0.0f;
+  };
+  cv::Mat gray;
+  test::RenderSatellite(w, camera, truth, 2, 8.0).convertTo(gray, CV_32F);
+  blacken(gray);
+  const uchar* buffer = gray.data;
+  const StartVerdict first = check->CheckStart(gray, truth);
+  EXPECT_TRUE(first.passes);
+  test::RenderSatellite(w, camera, shifted, 2, 8.0).convertTo(gray, CV_32F);
+  blacken(gray);
+  ASSERT_EQ(gray.data, buffer);  // the same buffer, as a frame loop reuses it
+  const StartVerdict second = check->CheckStart(gray, truth);
+  EXPECT_FALSE(second.passes);
+  // The edges' own half fails too (on the first frame's edge map it would pass).
+  EXPECT_GT(second.score, 2.5) << "first " << first.score;
+}
+
 }  // namespace
 }  // namespace homing::tracker

@@ -3,6 +3,9 @@
 // image's bright pixels only at the right pose.
 #include <gtest/gtest.h>
 
+#include <expected>
+#include <string>
+
 #include <opencv2/imgproc.hpp>
 
 #include "homing/core/so3.hpp"
@@ -28,15 +31,20 @@ double PositionErrorPct(const SE3& est, const SE3& truth) {
   return 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
 }
 
+// The mock-up's C2 tracker, every other setting its default.
+std::expected<ModelTracker, std::string> MockupTracker(const test::SatelliteWorld& w, const core::Camera& camera) {
+  ModelTrackerConfig config;
+  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
+  return ModelTracker::Create(config, camera, &w.scene);
+}
+
 // Frames 10-24 (one second) show a black disc over the whole target: the tracker goes
 // LOST, then FAILED, searches from its last pose every frame meanwhile, and holds the
 // target again within a few frames of it showing, to seed 004's accuracy.
 TEST(Reacquisition, AnOccludedSecondIsLostThenTrackedAgain) {
   const test::SatelliteWorld w = test::MakeSatelliteWorld();
   const core::Camera camera{test::LabCameraWithDistortion()};
-  ModelTrackerConfig config;
-  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
-  auto tracker = ModelTracker::Create(config, camera, &w.scene);
+  auto tracker = MockupTracker(w, camera);
   ASSERT_TRUE(tracker) << tracker.error();
   tracker->Initialize(ApproachPose(0));
   int reacquired_at = -1, reacquiring_frames = 0;
@@ -94,12 +102,10 @@ TEST(Reacquisition, TheSilhouetteExplainsTheImageOnlyAtTheRightPose) {
 TEST(Reacquisition, AnUnexplainedBrightObjectIsUncertainThenFailed) {
   const test::SatelliteWorld w = test::MakeSatelliteWorld();
   const core::Camera camera{test::LabCameraWithDistortion()};
-  ModelTrackerConfig config;
-  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
-  ASSERT_EQ(config.health.verify_every_frames, 1);
-  ASSERT_EQ(config.health.verify_failures_to_reacquire, 15);
-  auto tracker = ModelTracker::Create(config, camera, &w.scene);
+  auto tracker = MockupTracker(w, camera);
   ASSERT_TRUE(tracker) << tracker.error();
+  ASSERT_EQ(tracker->config().health.verify_every_frames, 1);
+  ASSERT_EQ(tracker->config().health.verify_failures_to_reacquire, 15);
   tracker->Initialize(ApproachPose(0));
   int reacquired_at = -1;
   for (int k = 0; k < 50; ++k) {
@@ -135,9 +141,7 @@ TEST(Reacquisition, AnUnexplainedBrightObjectIsUncertainThenFailed) {
 TEST(Reacquisition, ANewFrameInTheSameBufferIsCheckedOnItsOwnEdges) {
   const test::SatelliteWorld w = test::MakeSatelliteWorld();
   const core::Camera camera{test::LabCameraWithDistortion()};
-  ModelTrackerConfig config;
-  config.levels = edge::PresetC2(models::BuildSatelliteFarModel(w.params), models::BuildSatelliteNearModel(w.params));
-  auto tracker = ModelTracker::Create(config, camera, &w.scene);
+  auto tracker = MockupTracker(w, camera);
   ASSERT_TRUE(tracker) << tracker.error();
   const SE3 truth = ApproachPose(0);
   const SE3 shifted(truth.rotation(), truth.translation() + Vec3(0.05 * 1.2, 0.0, 0.0));

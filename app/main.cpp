@@ -17,6 +17,7 @@
 #include "gallery.hpp"
 #include "homing/bench/closedloop_bench.hpp"
 #include "homing/bench/edge_bench.hpp"  // declared always; built with HOMING_WITH_VISP
+#include "homing/bench/mesh_bench.hpp"
 #include "homing/bench/rbf_bench.hpp"
 #include "homing/bench/render_bench.hpp"
 #include "homing/bench/start_check_bench.hpp"
@@ -166,7 +167,7 @@ int RunCampaignCommand(const CampaignArgs& a) {
 
 // A benchmark's bench.json is on disk; its text goes to stdout.
 int RunBench(const std::string& name, const std::string& out_dir, const homing::bench::EdgeBenchOptions& edge,
-             const homing::bench::StartCheckBenchOptions& start) {
+             const homing::bench::StartCheckBenchOptions& start, const homing::bench::MeshBenchOptions& mesh) {
   auto report = [](const std::expected<std::string, homing::core::Error>& result) {
     if (!result) return Fail(result.error());
     fmt::print("{}", *result);
@@ -178,12 +179,13 @@ int RunBench(const std::string& name, const std::string& out_dir, const homing::
   if (name == "vo") return report(homing::bench::RunVoBench(out_dir));
   if (name == "rbf") return report(homing::bench::RunRbfBench(out_dir));
   if (name == "startcheck") return report(homing::bench::RunStartCheckBench(out_dir, start));
+  if (name == "mesh") return report(homing::bench::RunMeshBench(out_dir, mesh));
 #ifdef HOMING_HAVE_EDGE_BENCH
   if (name == "edge") return report(homing::bench::RunEdgeBench(out_dir, edge));
-  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, startcheck, edge";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, startcheck, mesh, edge";
 #else
   (void)edge;  // edge needs the ViSP peer (HOMING_WITH_VISP)
-  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, startcheck";
+  constexpr const char* kAvailable = "render, closedloop, vtt, vo, rbf, startcheck, mesh";
 #endif
   fmt::print(stderr, "homing: benchmark '{}' is not available in this build (available: {})\n", name, kAvailable);
   return hs::kExitUsage;
@@ -200,6 +202,7 @@ struct CliArgs {
   std::string bench_name, bench_out = "out/bench";
   homing::bench::EdgeBenchOptions edge{};
   homing::bench::StartCheckBenchOptions start{};
+  homing::bench::MeshBenchOptions mesh{};
   std::string gallery_out = "docs/gallery", models_out = "models/data";
   std::optional<std::uint64_t> generate_satellite;
 };
@@ -239,7 +242,8 @@ CLI::App* AddCampaign(CLI::App& app, CliArgs& a) {
 
 CLI::App* AddBench(CLI::App& app, CliArgs& a) {
   CLI::App* bench = app.add_subcommand("bench", "Run a benchmark against its peer, write DIR/bench.json");
-  bench->add_option("name", a.bench_name, "render | edge | closedloop | vtt | vo | rbf | startcheck")->required();
+  bench->add_option("name", a.bench_name, "render | edge | closedloop | vtt | vo | rbf | startcheck | mesh")
+      ->required();
   bench->add_option("--out", a.bench_out, "Output directory")->capture_default_str();
   bench
       ->add_option("--visp-threshold,--peer-threshold", a.edge.peer_me_threshold,
@@ -260,6 +264,9 @@ CLI::App* AddBench(CLI::App& app, CliArgs& a) {
   bench->add_option("--satellites", a.start.satellites, "startcheck: how many satellites")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  bench->add_option("--boxes", a.mesh.boxes, "mesh: the detail's boxes, 12 triangles each")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 1000000));
   return bench;
 }
 
@@ -298,7 +305,7 @@ int Dispatch(const Subcommands& s, const CliArgs& a) {
     fmt::print("wrote {} (summary.json, report.md beside it)\n", table->string());
     return hs::kExitOk;
   }
-  if (*s.bench) return RunBench(a.bench_name, a.bench_out, a.edge, a.start);
+  if (*s.bench) return RunBench(a.bench_name, a.bench_out, a.edge, a.start, a.mesh);
   // Commands that write files: list them, or say why they could not be written.
   auto report = [](const std::expected<std::vector<std::filesystem::path>, std::string>& written) {
     if (!written) return Fail(homing::core::Error::Io(written.error()));

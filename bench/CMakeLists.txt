@@ -1,8 +1,9 @@
 # Benchmarks: each measures its peer in the same process. Run by `homing bench NAME`.
 add_library(homing_bench STATIC src/render_bench.cpp src/closedloop_bench.cpp src/vtt_bench.cpp src/vo_bench.cpp
-  src/rbf_bench.cpp src/start_check_bench.cpp)
+  src/rbf_bench.cpp src/start_check_bench.cpp src/mesh_bench.cpp)
 target_include_directories(homing_bench PUBLIC include)
-target_link_libraries(homing_bench PUBLIC homing::sim PRIVATE homing::rendezvous_kinds homing::rover_kinds homing::tracker homing_warnings nlohmann_json::nlohmann_json
+find_package(TBB REQUIRED)
+target_link_libraries(homing_bench PUBLIC homing::sim PRIVATE TBB::tbb homing::rendezvous_kinds homing::rover_kinds homing::tracker homing_warnings nlohmann_json::nlohmann_json
   opencv_video opencv_calib3d opencv_tracking fmt::fmt)
 add_library(homing::bench ALIAS homing_bench)
 # Position independent like the other libraries, so it shares their precompiled header.

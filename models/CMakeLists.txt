@@ -6,6 +6,7 @@ homing_library(NAME models
     src/face_mesh.cpp
     src/line_model.cpp
     src/mesh.cpp
+    src/mesh_detail.cpp
     src/mesh_edges.cpp
     src/mesh_io.cpp
     src/ray_scene.cpp

@@ -40,6 +40,7 @@ homing_test(NAME core_tests
 homing_test(NAME models_tests
   SOURCES models/cao_io_test.cpp models/mesh_test.cpp models/ray_scene_test.cpp models/satellite_test.cpp
           models/mesh_edges_test.cpp models/satellite_generator_test.cpp
+          models/segment_grid_test.cpp
   LIBS homing::models)
 
 homing_test(NAME sim_tests
@@ -52,13 +53,13 @@ homing_test(NAME tracker_tests
   SOURCES tracker/edge_tracker_test.cpp tracker/illumination_monitor_test.cpp tracker/modality_test.cpp tracker/target_test.cpp
           tracker/acquisition_test.cpp tracker/visual_odometry_test.cpp tracker/patch_match_test.cpp
           tracker/rbf_tracker_test.cpp tracker/silhouette_test.cpp tracker/registered_modality_test.cpp
-          tracker/reacquisition_test.cpp tracker/outline_test.cpp
+          tracker/reacquisition_test.cpp tracker/outline_test.cpp tracker/mesh_mask_test.cpp
           modalities/fiducials/fiducial_modality.cpp
   LIBS homing::tracker homing::sim)
 target_include_directories(tracker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/modalities/fiducials)
 
 homing_test(NAME bench_tests
-  SOURCES bench/start_check_bench_test.cpp
+  SOURCES bench/start_check_bench_test.cpp bench/mesh_bench_test.cpp
   LIBS homing::bench nlohmann_json::nlohmann_json)
 
 homing_test(NAME arm_tests

@@ -3,6 +3,11 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
+#include <bit>
+#include <cstdint>
+#include <cstring>
+#include <vector>
 
 #include <assimp/postprocess.h>
 #include <assimp/scene.h>
@@ -41,6 +46,37 @@ int AddMaterial(const aiScene& scene, unsigned index, TriangleMesh& out) {
   return mi;
 }
 
+// The first vertex at each exact position, by index (a mesh file repeats a shared corner's
+// position per face, as the OBJ and STL importers hand it over): assimp's
+// JoinIdenticalVertices did this at several times the cost of the whole import on a
+// 10^6-triangle mesh. An open-addressing table of the positions' bits, first come first kept.
+std::vector<unsigned> FirstAtPosition(const aiMesh& mesh) {
+  const unsigned n = mesh.mNumVertices;
+  const std::size_t size = std::bit_ceil(std::max<std::size_t>(2u * n, 16u));
+  std::vector<unsigned> table(size, ~0u), first(n);
+  auto bits = [&](unsigned v) {
+    std::uint32_t b[3];
+    std::memcpy(b, &mesh.mVertices[v], sizeof(b));
+    return std::array<std::uint32_t, 3>{b[0], b[1], b[2]};
+  };
+  for (unsigned v = 0; v < n; ++v) {
+    const auto key = bits(v);
+    std::uint64_t h =
+        (key[0] * 0x9E3779B97F4A7C15ull) ^ (key[1] * 0xC2B2AE3D27D4EB4Full) ^ (key[2] * 0x165667B19E3779F9ull);
+    for (std::size_t slot = (h ^ (h >> 29)) & (size - 1);; slot = (slot + 1) & (size - 1)) {
+      if (table[slot] == ~0u) {
+        table[slot] = first[v] = v;
+        break;
+      }
+      if (bits(table[slot]) == key) {
+        first[v] = table[slot];
+        break;
+      }
+    }
+  }
+  return first;
+}
+
 void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, TriangleMesh& out) {
   const aiMatrix4x4 M = parent * node.mTransformation;
   for (unsigned k = 0; k < node.mNumMeshes; ++k) {
@@ -49,16 +85,23 @@ void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     if (part.empty()) part = fmt::format("mesh_{}", node.mMeshes[k]);
     const int mi = AddMaterial(scene, mesh.mMaterialIndex, out);
     const int pi = out.PartIndex(part);
-    const int base = static_cast<int>(out.vertices.size());
+    const std::vector<unsigned> first = FirstAtPosition(mesh);
+    std::vector<int> index(mesh.mNumVertices);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
+      if (first[v] != v) {
+        index[v] = index[first[v]];
+        continue;
+      }
+      index[v] = static_cast<int>(out.vertices.size());
       const aiVector3D p = M * mesh.mVertices[v];
       out.vertices.emplace_back(float(p.x * scale), float(p.y * scale), float(p.z * scale));
     }
     for (unsigned f = 0; f < mesh.mNumFaces; ++f) {
       const aiFace& face = mesh.mFaces[f];
       if (face.mNumIndices != 3) continue;  // points and lines carry no surface
-      out.triangles.emplace_back(base + int(face.mIndices[0]), base + int(face.mIndices[1]),
-                                 base + int(face.mIndices[2]));
+      // An index past the mesh's vertices stays out of range: TriangleMesh::Validate refuses it.
+      auto at = [&](unsigned i) { return i < mesh.mNumVertices ? index[i] : -1; };
+      out.triangles.emplace_back(at(face.mIndices[0]), at(face.mIndices[1]), at(face.mIndices[2]));
       out.triangle_material.push_back(mi);
       out.triangle_part.push_back(pi);
     }
@@ -74,8 +117,7 @@ std::expected<TriangleMesh, core::InputError> LoadMesh(const std::filesystem::pa
   if (!std::filesystem::exists(path, ec)) return std::unexpected(Error(path, "mesh file does not exist"));
   if (!(options.scale_to_m > 0.0)) return std::unexpected(Error(path, "scale_to_m must be positive"));
   Assimp::Importer importer;
-  const aiScene* scene =
-      importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_JoinIdenticalVertices | aiProcess_SortByPType);
+  const aiScene* scene = importer.ReadFile(path.string(), aiProcess_Triangulate | aiProcess_SortByPType);
   if (scene == nullptr || scene->mRootNode == nullptr) {
     return std::unexpected(Error(path, fmt::format("cannot import mesh: {}", importer.GetErrorString())));
   }

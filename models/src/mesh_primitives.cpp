@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "homing/core/so3.hpp"
+
 namespace homing::models {
 
 using core::SE3;
@@ -35,6 +37,19 @@ void AddBox(TriangleMesh& m, const SE3& pose, const Vec3& half, const std::array
       for (int k = 0; k < 2; ++k) m.triangle_material.push_back(mi), m.triangle_part.push_back(pi);
     }
   }
+}
+
+TriangleMesh ScatteredBoxes(int count, double spacing_m, const Vec3& half) {
+  TriangleMesh mesh;
+  const int side = static_cast<int>(std::ceil(std::cbrt(static_cast<double>(count)) - 1e-9));
+  for (int n = 0; n < count; ++n) {
+    const int i = n / (side * side), j = (n / side) % side, k = n % side;
+    const Vec3 axis(std::sin(n * 1.3), std::cos(n * 0.7), 0.5 + 0.4 * std::sin(n * 2.9));
+    const SE3 pose(core::ExpSO3(axis.normalized() * (0.3 + 0.5 * std::abs(std::sin(n * 0.37)))),
+                   spacing_m * Vec3(i, j, k));
+    AddBox(mesh, pose, half, "white", "bolt");
+  }
+  return mesh;
 }
 
 void AddBox(TriangleMesh& m, const SE3& pose, const Vec3& half, const std::string& material, const std::string& part) {

@@ -1,11 +1,13 @@
 #pragma once
-// A uniform hash grid of 3-D segments, for the pair searches of mesh_edges.cpp: two
-// segments that come within the cell size of each other share a cell or neighbouring
-// ones, so each search looks at its neighbourhood instead of every segment (n log n-like
-// where all pairs would be quadratic on a CAD export's 10^5 edges).
+// A uniform grid of 3-D segments, for the pair searches of mesh_edges.cpp: two segments that
+// come within `reach` of each other share a cell or neighbouring ones, so each search looks
+// at its neighbourhood instead of every segment (near-linear where all pairs would be
+// quadratic on a CAD export's 10^5-10^6 edges). The cells are one dense array over the
+// model's box (at most kMaxCells, coarser cells where the box would need more), each the
+// head of a list of its segments: a probe is an array read, not a hash lookup.
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <cstdint>
-#include <unordered_map>
 #include <vector>
 
 #include "homing/core/types.hpp"
@@ -14,68 +16,94 @@ namespace homing::models {
 
 class SegmentGrid {
  public:
-  explicit SegmentGrid(double cell_m, std::size_t expected_cells = 0) : cell_m_(cell_m) {
-    cells_.reserve(expected_cells);
+  static constexpr long long kMaxCells = 1LL << 23;  // 32 MB of list heads
+
+  // Over the box lo-hi (every segment lies in it); cells of at least 2.5 reach_m.
+  SegmentGrid(double reach_m, const core::Vec3& lo, const core::Vec3& hi) : lo_(lo) {
+    const core::Vec3 extent = (hi - lo).cwiseMax(core::Vec3::Zero());
+    cell_m_ = std::max(2.5 * reach_m, 1e-12);
+    auto cells = [&] {
+      long long n = 1;
+      for (int k = 0; k < 3; ++k) n *= dims_[k] = 1 + static_cast<long long>(extent[k] / cell_m_);
+      return n;
+    };
+    while (cells() > kMaxCells) cell_m_ *= 1.25;
+    // A segment within reach of p has a sample (every half cell) within this of p: the
+    // nearest sample is at most a quarter cell along it from its nearest point.
+    query_m_ = std::hypot(reach_m, cell_m_ / 4.0);
+    head_.assign(cells(), -1);
   }
 
-  // The segment's cells: sampled every half cell from a to b.
+  // The segment's cells: sampled every half cell from a to b (each cell once).
   void Insert(int id, const core::Vec3& a, const core::Vec3& b) {
     const int steps = 1 + static_cast<int>(2.0 * (b - a).norm() / cell_m_);
-    std::int64_t last = 0;
+    const std::size_t first = entries_.size();
     for (int s = 0; s <= steps; ++s) {
-      const std::int64_t key = Key(a + (b - a) * (static_cast<double>(s) / steps));
-      if (s > 0 && key == last) continue;
-      auto& list = cells_[key];
-      if (list.empty() || list.back() != id) list.push_back(id);
-      last = key;
+      const long long cell = Index(Key(a + (b - a) * (static_cast<double>(s) / steps)));
+      if (std::any_of(entries_.begin() + first, entries_.end(), [&](const Entry& e) { return e.cell == cell; }))
+        continue;
+      entries_.push_back({id, head_[cell], cell});
+      head_[cell] = static_cast<int>(entries_.size()) - 1;
     }
   }
 
-  // Every segment in the 27 cells about p (each once per call of `visit`, maybe repeated
-  // across cells: the caller tolerates or filters repeats).
+  // Every segment that may come within reach of p (each once per cell it is in: the caller
+  // tolerates or filters repeats): the cells that meet the box p +- query (at most 2 a side).
   template <typename Visit>
   void Near(const core::Vec3& p, Visit visit) const {
-    const long long x = Cell(p.x()), y = Cell(p.y()), z = Cell(p.z());
-    for (long long dx = -1; dx <= 1; ++dx)
-      for (long long dy = -1; dy <= 1; ++dy)
-        for (long long dz = -1; dz <= 1; ++dz) {
-          const auto it = cells_.find(Pack(x + dx, y + dy, z + dz));
-          if (it == cells_.end()) continue;
-          for (const int id : it->second) visit(id);
-        }
+    VisitBox(p, p, query_m_, visit);
   }
 
-  // Near() along the segment a-b: every cell of its box grown by one, or for a long
-  // segment, about samples every half cell.
+  // Near() along the segment a-b: the cells of its box grown by the query distance, or for
+  // a long segment, boxes about samples every half cell. Only ids above `above`: a cell lists
+  // its segments latest first, so where they were inserted in increasing id order its walk
+  // stops at the first id at or below it (a pair search over i < j halves its work so).
   template <typename Visit>
-  void NearSegment(const core::Vec3& a, const core::Vec3& b, Visit visit) const {
-    const core::Vec3 lo = a.cwiseMin(b), hi = a.cwiseMax(b);
-    const long long x0 = Cell(lo.x()) - 1, y0 = Cell(lo.y()) - 1, z0 = Cell(lo.z()) - 1;
-    const long long x1 = Cell(hi.x()) + 1, y1 = Cell(hi.y()) + 1, z1 = Cell(hi.z()) + 1;
-    if ((x1 - x0 + 1) * (y1 - y0 + 1) * (z1 - z0 + 1) <= 125) {
-      for (long long x = x0; x <= x1; ++x)
-        for (long long y = y0; y <= y1; ++y)
-          for (long long z = z0; z <= z1; ++z) {
-            const auto it = cells_.find(Pack(x, y, z));
-            if (it == cells_.end()) continue;
-            for (const int id : it->second) visit(id);
-          }
-      return;
-    }
+  void NearSegment(const core::Vec3& a, const core::Vec3& b, Visit visit, int above = -1) const {
+    if (VisitBox(a.cwiseMin(b), a.cwiseMax(b), query_m_, visit, 125, above)) return;
     const int steps = 1 + static_cast<int>(2.0 * (b - a).norm() / cell_m_);
-    for (int s = 0; s <= steps; ++s) Near(a + (b - a) * (static_cast<double>(s) / steps), visit);
+    for (int s = 0; s <= steps; ++s) {
+      const core::Vec3 p = a + (b - a) * (static_cast<double>(s) / steps);
+      VisitBox(p, p, query_m_ + cell_m_ / 4.0, visit, 1LL << 62, above);  // a-b is a quarter cell from a sample
+    }
   }
 
  private:
-  long long Cell(double v) const { return static_cast<long long>(std::floor(v / cell_m_)); }
-  static std::int64_t Pack(long long x, long long y, long long z) {
-    constexpr long long kMask = (1 << 21) - 1;  // 21 bits a coordinate: 2 million cells across
-    return ((x & kMask) << 42) | ((y & kMask) << 21) | (z & kMask);
-  }
-  std::int64_t Key(const core::Vec3& p) const { return Pack(Cell(p.x()), Cell(p.y()), Cell(p.z())); }
+  using CellKey = std::array<long long, 3>;
+  struct Entry {
+    int id, next;  // next: the cell's next entry, -1 at its end
+    long long cell;
+  };
 
-  double cell_m_;
-  std::unordered_map<std::int64_t, std::vector<int>> cells_;
+  // Visits the cells meeting [lo - grow, hi + grow] (ids above `above`, in insertion order
+  // reversed until the first that is not); false (nothing visited) if they are more than max_cells.
+  template <typename Visit>
+  bool VisitBox(const core::Vec3& lo, const core::Vec3& hi, double grow, Visit& visit, long long max_cells = 1LL << 62,
+                int above = -1) const {
+    const CellKey c0 = Key(lo - core::Vec3::Constant(grow)), c1 = Key(hi + core::Vec3::Constant(grow));
+    if ((c1[0] - c0[0] + 1) * (c1[1] - c0[1] + 1) * (c1[2] - c0[2] + 1) > max_cells) return false;
+    for (long long x = c0[0]; x <= c1[0]; ++x)
+      for (long long y = c0[1]; y <= c1[1]; ++y)
+        for (long long z = c0[2]; z <= c1[2]; ++z)
+          for (int e = head_[Index({x, y, z})]; e >= 0 && entries_[e].id > above; e = entries_[e].next)
+            visit(entries_[e].id);
+    return true;
+  }
+
+  // Clamped to the box: what lies outside it is nearest its border cells.
+  CellKey Key(const core::Vec3& p) const {
+    CellKey k;
+    for (int a = 0; a < 3; ++a)
+      k[a] = std::clamp(static_cast<long long>(std::floor((p[a] - lo_[a]) / cell_m_)), 0LL, dims_[a] - 1);
+    return k;
+  }
+  long long Index(const CellKey& k) const { return (k[0] * dims_[1] + k[1]) * dims_[2] + k[2]; }
+
+  core::Vec3 lo_;
+  double cell_m_ = 0.0, query_m_ = 0.0;
+  std::array<long long, 3> dims_{1, 1, 1};
+  std::vector<int> head_;  // per cell: its last entry, -1: empty
+  std::vector<Entry> entries_;
 };
 
 }  // namespace homing::models

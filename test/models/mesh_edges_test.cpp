@@ -161,17 +161,8 @@ namespace {
 // and the search stays near-linear (its time is in docs/results/rendezvous.md; all pairs
 // of the 10^6 edges would take hours).
 TEST(MeshEdges, AMillionTriangleMeshKeepsEveryBoxsEdges) {
-  TriangleMesh mesh;
-  constexpr int kSide = 44;
-  int boxes = 0;
-  for (int i = 0; i < kSide && boxes < 83334; ++i)
-    for (int j = 0; j < kSide && boxes < 83334; ++j)
-      for (int k = 0; k < kSide && boxes < 83334; ++k, ++boxes) {
-        const Vec3 axis = Vec3(std::sin(boxes * 1.3), std::cos(boxes * 0.7), 0.5 + 0.4 * std::sin(boxes * 2.9));
-        const SE3 pose(core::ExpSO3(axis.normalized() * (0.3 + 0.5 * std::abs(std::sin(boxes * 0.37)))),
-                       Vec3(0.05 * i, 0.05 * j, 0.05 * k));
-        AddBox(mesh, pose, Vec3(0.01, 0.008, 0.006), "white", "bolt");
-      }
+  constexpr int boxes = 83334;
+  const TriangleMesh mesh = ScatteredBoxes(boxes, 0.05, Vec3(0.01, 0.008, 0.006));
   ASSERT_GE(mesh.triangles.size(), 1000000u);
   const LineModel creases = CreaseEdges(mesh);
   EXPECT_EQ(creases.lines.size(), 12u * boxes);

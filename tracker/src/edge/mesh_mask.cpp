@@ -8,6 +8,30 @@
 #include <opencv2/imgproc.hpp>
 
 namespace homing::tracker::edge {
+namespace {
+
+// Whether every pixel a small triangle could set is set already (the pixels about its
+// vertices' box, fixed point `shift`): a dense mesh's triangles mostly fall inside what
+// others filled, and reading a few pixels is far cheaper than filling them. A large
+// triangle is filled without the test.
+bool AlreadyFilled(const cv::Mat& mask, const cv::Point (&tri)[3], int shift) {
+  constexpr int kMaxTestedPixels = 64;
+  const int x0 = std::max(0, (std::min({tri[0].x, tri[1].x, tri[2].x}) >> shift) - 1);
+  const int x1 = std::min(mask.cols - 1, (std::max({tri[0].x, tri[1].x, tri[2].x}) >> shift) + 1);
+  const int y0 = std::max(0, (std::min({tri[0].y, tri[1].y, tri[2].y}) >> shift) - 1);
+  const int y1 = std::min(mask.rows - 1, (std::max({tri[0].y, tri[1].y, tri[2].y}) >> shift) + 1);
+  if (x0 > x1 || y0 > y1) return true;  // off the image: nothing to set
+  if ((x1 - x0 + 1) * (y1 - y0 + 1) > kMaxTestedPixels) return false;
+  for (int y = y0; y <= y1; ++y) {
+    const std::uint8_t* row = mask.ptr<std::uint8_t>(y);
+    for (int x = x0; x <= x1; ++x)
+      if (row[x] == 0) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
 cv::Mat ProjectMeshMask(const cv::Size& size, const core::Camera& camera, const models::TriangleMesh& mesh,
                         const core::SE3& cMo) {
   cv::Mat mask(size, CV_8U, cv::Scalar(0));
@@ -25,6 +49,7 @@ cv::Mat ProjectMeshMask(const cv::Size& size, const core::Camera& camera, const 
   for (const Eigen::Vector3i& t : mesh.triangles) {
     if (!ok[t[0]] || !ok[t[1]] || !ok[t[2]]) continue;
     const cv::Point tri[3] = {px[t[0]], px[t[1]], px[t[2]]};
+    if (AlreadyFilled(mask, tri, kShift)) continue;
     cv::fillConvexPoly(mask, tri, 3, cv::Scalar(255), cv::LINE_8, kShift);
   }
   return mask;

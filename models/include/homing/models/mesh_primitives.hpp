@@ -25,6 +25,10 @@ void AddRing(TriangleMesh& m, const core::SE3& pose, double r_in, double r_out, 
 // A closed cylinder (side and both caps) of the given radius from a to b.
 void AddCylinderBetween(TriangleMesh& m, const core::Vec3& a, const core::Vec3& b, double radius, int segments,
                         const std::string& material, const std::string& part);
+// A CAD export's size and density: `count` boxes of half-size `half` on a cubic lattice
+// spacing_m apart (about count^(1/3) a side), each turned its own way so that no edge is
+// collinear with or beside another box's: twelve triangles and twelve crease edges a box.
+TriangleMesh ScatteredBoxes(int count, double spacing_m, const core::Vec3& half);
 
 // A rectangle face (4 points, counter-clockwise seen from +z of the pose).
 void AddRectFace(LineModel& m, const core::SE3& pose, double x0, double x1, double y0, double y1, double z,

@@ -1,6 +1,7 @@
 // `homing`: the command-line tool. run / validate / bench.
 #include <fmt/format.h>
 
+#include <malloc.h>
 #include <oneapi/tbb/global_control.h>
 
 #include <CLI/CLI.hpp>
@@ -163,6 +164,16 @@ int RunCampaignCommand(const CampaignArgs& a) {
     return hs::kExitGoalNotMet;
   }
   return hs::kExitOk;
+}
+
+// A frame loop frees and allocates the same image buffers every frame. glibc maps a large
+// buffer afresh and unmaps it on free (its threshold adapts only slowly), so every new
+// buffer is a run of page faults, which on a virtual machine cost more than the frame's
+// work; kept in the heap instead, a frame reuses the last one's memory, and the first frame
+// the warm-up's (the latency targets are of the tracker, not of the kernel).
+void KeepFreedMemory() {
+  mallopt(M_MMAP_THRESHOLD, 64 << 20);  // larger blocks (a 10^6-triangle mesh's) still mapped
+  mallopt(M_TRIM_THRESHOLD, 256 << 20);
 }
 
 // A benchmark's bench.json is on disk; its text goes to stdout.
@@ -349,6 +360,7 @@ int main(int argc, char** argv) {
       fmt::print(stderr, "homing: --out must name a folder (got an empty string)\n");
       return hs::kExitUsage;
     }
+  KeepFreedMemory();
   std::unique_ptr<tbb::global_control> thread_limit;
   if (args.threads > 0) {
     thread_limit = std::make_unique<tbb::global_control>(tbb::global_control::max_allowed_parallelism, args.threads);

@@ -54,8 +54,9 @@ homing_test(NAME tracker_tests
           tracker/acquisition_test.cpp tracker/visual_odometry_test.cpp tracker/patch_match_test.cpp
           tracker/rbf_tracker_test.cpp tracker/silhouette_test.cpp tracker/registered_modality_test.cpp
           tracker/reacquisition_test.cpp tracker/outline_test.cpp tracker/mesh_mask_test.cpp
+          tracker/truncated_distance_test.cpp
           modalities/fiducials/fiducial_modality.cpp
-  LIBS homing::tracker homing::sim)
+  LIBS homing::tracker homing::sim opencv_imgcodecs)
 target_include_directories(tracker_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/modalities/fiducials)
 
 homing_test(NAME bench_tests

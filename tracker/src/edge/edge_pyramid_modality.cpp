@@ -115,7 +115,11 @@ const OrientedChamfer& EdgePyramidModality::ChamferOf(const cv::Mat& gray) const
   }
   const ChamferKey key{gray.data, gray.rows, gray.cols, sum, weighted};
   if (!chamfer_ || !(chamfer_key_ == key)) {
-    chamfer_ = std::make_shared<const OrientedChamfer>(gray);
+    if (chamfer_ && chamfer_.use_count() == 1) {
+      chamfer_->Rebuild(gray);  // in the last one's buffers (a copy of the modality shares it: a new one then)
+    } else {
+      chamfer_ = std::make_shared<OrientedChamfer>(gray);
+    }
     chamfer_key_ = key;
   }
   return *chamfer_;

@@ -1,5 +1,7 @@
 #include "homing/tracker/edge/oriented_chamfer.hpp"
 
+#include "homing/tracker/edge/truncated_distance.hpp"
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
@@ -21,52 +23,58 @@ int BinOf(double gx, double gy) {
 
 }  // namespace
 
-OrientedChamfer::OrientedChamfer(const cv::Mat& gray, const ChamferParams& params) : params_(params) {
+OrientedChamfer::OrientedChamfer(const cv::Mat& gray, const ChamferParams& params) : params_(params) { Rebuild(gray); }
+
+void OrientedChamfer::Stretch(const cv::Mat& gray) {
   // Stretched so that the brightest 0.5 % of the pixels saturate: the edge thresholds then
   // hold in low light as in good (a dim target's contrasts scale with its brightness).
-  cv::Mat g32, g8;
-  gray.convertTo(g32, CV_32F);
-  cv::Mat hist;
+  Buffers& b = buffers_;
+  gray.convertTo(b.g32, CV_32F);
   const int channels[] = {0}, bins[] = {256};
   const float range[] = {0.0f, 256.0f};
   const float* ranges[] = {range};
-  cv::calcHist(&g32, 1, channels, cv::Mat(), hist, 1, bins, ranges);
+  cv::calcHist(&b.g32, 1, channels, cv::Mat(), b.hist, 1, bins, ranges);
   double cumulative = 0.0, bright = 255.0;
   for (int v = 255; v >= 0; --v) {
-    cumulative += hist.at<float>(v);
-    if (cumulative >= kBrightFraction * static_cast<double>(g32.total())) {
+    cumulative += b.hist.at<float>(v);
+    if (cumulative >= kBrightFraction * static_cast<double>(b.g32.total())) {
       bright = std::max(v, kMinBrightLevel);
       break;
     }
   }
-  g32.convertTo(g8, CV_8U, 255.0 / bright);
-  cv::Mat blurred, edges, gx, gy;
-  cv::GaussianBlur(g8, blurred, cv::Size(3, 3), 0.0);
-  cv::Canny(blurred, edges, params.canny_low, params.canny_high, 3, true);
-  cv::Sobel(blurred, gx, CV_32F, 1, 0, 3);
-  cv::Sobel(blurred, gy, CV_32F, 0, 1, 3);
-  // Per bin, 0 where an edge of that bin or a neighbouring one lies (distanceTransform
-  // measures the distance to the nearest zero).
-  std::array<cv::Mat, kBins> free;
-  for (auto& f : free) f = cv::Mat(g8.size(), CV_8U, cv::Scalar(255));
-  for (int y = 0; y < edges.rows; ++y) {
-    const auto* e = edges.ptr<std::uint8_t>(y);
-    const auto* px = gx.ptr<float>(y);
-    const auto* py = gy.ptr<float>(y);
-    for (int x = 0; x < edges.cols; ++x) {
+  b.g32.convertTo(b.g8, CV_8U, 255.0 / bright);
+}
+
+void OrientedChamfer::Rebuild(const cv::Mat& gray) {
+  Stretch(gray);
+  Buffers& b = buffers_;
+  cv::GaussianBlur(b.g8, b.blurred, cv::Size(3, 3), 0.0);
+  cv::Canny(b.blurred, b.edges, params_.canny_low, params_.canny_high, 3, true);
+  cv::Sobel(b.blurred, b.gx, CV_32F, 1, 0, 3);
+  cv::Sobel(b.blurred, b.gy, CV_32F, 0, 1, 3);
+  // Per bin, 0 where an edge of that bin or a neighbouring one lies (the distance
+  // transform measures the distance to the nearest zero).
+  for (auto& f : b.free) f.create(b.g8.size(), CV_8U), f.setTo(255);
+  for (int y = 0; y < b.edges.rows; ++y) {
+    const auto* e = b.edges.ptr<std::uint8_t>(y);
+    const auto* px = b.gx.ptr<float>(y);
+    const auto* py = b.gy.ptr<float>(y);
+    for (int x = 0; x < b.edges.cols; ++x) {
       if (e[x] == 0) continue;
-      const int b = BinOf(px[x], py[x]);
-      for (int d = -1; d <= 1; ++d) free[(b + d + kBins) % kBins].at<std::uint8_t>(y, x) = 0;
+      const int bin = BinOf(px[x], py[x]);
+      for (int d = -1; d <= 1; ++d) b.free[(bin + d + kBins) % kBins].at<std::uint8_t>(y, x) = 0;
     }
   }
-  std::vector<cv::Point> on;
-  cv::findNonZero(edges, on);
-  const std::size_t every = std::max<std::size_t>(1, on.size() / std::max(1, params.max_edge_points));
-  for (std::size_t i = 0; i < on.size(); i += every) {
-    edge_points_.pixel.emplace_back(float(on[i].x), float(on[i].y));
-    edge_points_.bin.push_back(BinOf(gx.at<float>(on[i]), gy.at<float>(on[i])));
+  cv::findNonZero(b.edges, b.on);
+  const std::size_t every = std::max<std::size_t>(1, b.on.size() / std::max(1, params_.max_edge_points));
+  edge_points_ = {};
+  for (std::size_t i = 0; i < b.on.size(); i += every) {
+    edge_points_.pixel.emplace_back(float(b.on[i].x), float(b.on[i].y));
+    edge_points_.bin.push_back(BinOf(b.gx.at<float>(b.on[i]), b.gy.at<float>(b.on[i])));
   }
-  for (int b = 0; b < kBins; ++b) cv::distanceTransform(free[b], distance_[b], cv::DIST_L2, cv::DIST_MASK_PRECISE);
+  // Scores read min(truncation, distance): the transform exact up to the truncation suffices.
+  const int radius = static_cast<int>(std::ceil(params_.truncation_px));
+  for (int bin = 0; bin < kBins; ++bin) TruncatedDistance(b.free[bin], radius, distance_[bin], b.column);
 }
 
 float OrientedChamfer::Distance(float px, float py, int bin) const {

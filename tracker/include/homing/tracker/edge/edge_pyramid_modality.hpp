@@ -93,7 +93,7 @@ class EdgePyramidModality final : public Modality, public PoseSearch, public Sta
     bool operator==(const ChamferKey&) const = default;
   };
   const OrientedChamfer& ChamferOf(const cv::Mat& gray) const;
-  mutable std::shared_ptr<const OrientedChamfer> chamfer_;  // the last image's edge map
+  mutable std::shared_ptr<OrientedChamfer> chamfer_;  // the last image's edge map
   mutable ChamferKey chamfer_key_;
   double last_found_fraction_ = 0.0;
   bool new_frame_ = true;  // the next ComputeCorrespondences is the frame's first

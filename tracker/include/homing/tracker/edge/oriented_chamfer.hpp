@@ -1,7 +1,7 @@
 #pragma once
-// The oriented chamfer distance of a model's projected edges to an image's edges (issue
-// 12): the image's Canny edges split by the direction of their gradient into bins, one
-// distance transform per bin (each holding its neighbours too, so a site matches an image
+// The oriented chamfer distance of a model's projected edges to an image's edges: the
+// image's Canny edges split by the direction of their gradient into bins, one truncated
+// distance transform per bin (truncated_distance.hpp) (each holding its neighbours too, so a site matches an image
 // edge within about +-1.5 bins of its own normal); a model site scores the distance to the
 // nearest image edge of its orientation, truncated. Scores hypotheses in acquisition and
 // the tracked pose's fit.
@@ -26,6 +26,15 @@ class OrientedChamfer {
   static constexpr int kBins = 8;  // over 180 deg: 22.5 deg each
   // gray: CV_8U or CV_32F (0..255).
   explicit OrientedChamfer(const cv::Mat& gray, const ChamferParams& params = {});
+  // Its buffers are reused by Rebuild, so a copy would share them: moved only.
+  OrientedChamfer(const OrientedChamfer&) = delete;
+  OrientedChamfer& operator=(const OrientedChamfer&) = delete;
+  OrientedChamfer(OrientedChamfer&&) = default;
+  OrientedChamfer& operator=(OrientedChamfer&&) = default;
+  // The same chamfer of another image, in the buffers of the last (a frame loop's first
+  // frame then touches no new memory: on a virtual machine the page faults of fresh buffers
+  // were most of its cost).
+  void Rebuild(const cv::Mat& gray);
 
   // Sites reduced to what a score reads (pixel, orientation bin), for scoring them at many shifts.
   struct Prepared {
@@ -48,10 +57,18 @@ class OrientedChamfer {
 
  private:
   float Distance(float x, float y, int bin) const;
+  void Stretch(const cv::Mat& gray);  // into buffers_.g8
+
+  struct Buffers {
+    cv::Mat g32, hist, g8, blurred, edges, gx, gy, column;
+    std::array<cv::Mat, kBins> free;
+    std::vector<cv::Point> on;
+  };
 
   ChamferParams params_;
   std::array<cv::Mat, kBins> distance_;  // CV_32F, px to the nearest edge of bin b (or its neighbours)
   Prepared edge_points_;                 // the image's edge pixels, subsampled
+  Buffers buffers_;
 };
 
 }  // namespace homing::tracker::edge

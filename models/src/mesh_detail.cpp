@@ -105,6 +105,31 @@ SegmentGrid GridOver(const Model& m, double reach_m) {
   return SegmentGrid(reach_m, lo, hi);
 }
 
+// The union-find's groups in the order of their first piece (a union's root depends on the
+// search order), each group's members in index order.
+struct Groups {
+  std::vector<int> start, members;  // group g: members[start[g] .. start[g + 1])
+  int count() const { return static_cast<int>(start.size()) - 1; }
+  std::span<const int> Members(int g) const { return {members.data() + start[g], members.data() + start[g + 1]}; }
+};
+
+Groups GroupsOf(std::vector<int>& parent) {
+  const int n = static_cast<int>(parent.size());
+  std::vector<int> group_of(n, -1), group(n);  // group_of: by root
+  int count = 0;
+  for (int i = 0; i < n; ++i) {
+    int& g = group_of[Root(parent, i)];
+    if (g < 0) g = count++;
+    group[i] = g;
+  }
+  Groups out{std::vector<int>(count + 1, 0), std::vector<int>(n)};
+  for (int i = 0; i < n; ++i) ++out.start[group[i] + 1];
+  for (int g = 0; g < count; ++g) out.start[g + 1] += out.start[g];
+  std::vector<int> fill(out.start.begin(), out.start.end() - 1);
+  for (int i = 0; i < n; ++i) out.members[fill[group[i]]++] = i;
+  return out;
+}
+
 // Collinear pieces become one line (a solar wing's panels across their gaps): the pieces
 // on one carrier (within lateral_m) whose gaps are under gap_m, spanning them all along the
 // longest piece. A hand-made far model draws a wing so; in pieces, each loses its ends
@@ -131,25 +156,12 @@ JoinedModel JoinCollinear(const LineModel& in, double lateral_m, double gap_m) {
         },
         i);  // the pairs j > i
   }
-  // Groups in the order of their first piece (a union's root depends on the search order),
-  // each group's members in index order: group_start[g] .. group_start[g + 1] of `members`.
-  std::vector<int> group_of(n, -1), group(n);  // group_of: by root
-  int groups = 0;
-  for (int i = 0; i < n; ++i) {
-    int& g = group_of[Root(parent, i)];
-    if (g < 0) g = groups++;
-    group[i] = g;
-  }
-  std::vector<int> group_start(groups + 1, 0), members(n);
-  for (int i = 0; i < n; ++i) ++group_start[group[i] + 1];
-  for (int g = 0; g < groups; ++g) group_start[g + 1] += group_start[g];
-  std::vector<int> fill(group_start.begin(), group_start.end() - 1);
-  for (int i = 0; i < n; ++i) members[fill[group[i]]++] = i;
+  const Groups groups = GroupsOf(parent);
   JoinedModel out;
   out.points = in.points;
-  out.lines.reserve(groups);
-  for (int g = 0; g < groups; ++g) {
-    const std::span<const int> group_members(members.data() + group_start[g], group_start[g + 1] - group_start[g]);
+  out.lines.reserve(groups.count());
+  for (int g = 0; g < groups.count(); ++g) {
+    const std::span<const int> group_members = groups.Members(g);
     const int longest = *std::max_element(group_members.begin(), group_members.end(),
                                           [&](int a, int b) { return carriers[a].length < carriers[b].length; });
     if (group_members.size() == 1) {

@@ -98,11 +98,11 @@ bool Joinable(const LineModel& m, const std::vector<Carrier>& c, int i, int j, d
 
 // A grid of the model's segments, within reach_m of each other (its box: all the points).
 template <typename Model>
-SegmentGrid GridOver(const Model& m, double reach_m) {
+SegmentGrid GridOver(const Model& m, double reach_m, std::size_t segments) {
   core::Vec3 lo = core::Vec3::Zero(), hi = core::Vec3::Zero();
   if (!m.points.empty()) lo = hi = m.points.front();
   for (const Vec3& p : m.points) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
-  return SegmentGrid(reach_m, lo, hi);
+  return SegmentGrid(reach_m, lo, hi, segments);
 }
 
 // The union-find's groups in the order of their first piece (a union's root depends on the
@@ -139,7 +139,7 @@ JoinedModel JoinCollinear(const LineModel& in, double lateral_m, double gap_m) {
   std::vector<int> parent(n);
   for (int i = 0; i < n; ++i) parent[i] = i;
   // Joinable pieces come within gap_m (and lateral_m) of each other: neighbours in the grid.
-  SegmentGrid grid = GridOver(in, gap_m + lateral_m);
+  SegmentGrid grid = GridOver(in, gap_m + lateral_m, in.lines.size());
   for (int i = 0; i < n; ++i) grid.Insert(i, in.points[in.lines[i].p1], in.points[in.lines[i].p2]);
   std::vector<int> seen_by(n, -1);  // the last i that looked at j
   const std::vector<Carrier> carriers = Carriers(in);
@@ -199,7 +199,7 @@ std::vector<int> ResolvableLines(const JoinedModel& in, const std::vector<int>& 
   std::vector<Kept> kept_line;  // per kept line, what the search reads (one place in memory)
   std::vector<bool> ambiguous;  // per kept line
   // A shadowing kept edge passes within min_sep_m of the middle: a neighbour in the grid.
-  SegmentGrid grid = GridOver(in, min_sep_m);
+  SegmentGrid grid = GridOver(in, min_sep_m, order.size());
   for (const int i : order) {
     const Vec3 a = in.points[in.lines[i].p1], b = in.points[in.lines[i].p2], d = (b - a).normalized();
     const Vec3 mid = 0.5 * (a + b);

@@ -3,8 +3,8 @@
 // come within `reach` of each other share a cell or neighbouring ones, so each search looks
 // at its neighbourhood instead of every segment (near-linear where all pairs would be
 // quadratic on a CAD export's 10^5-10^6 edges). The cells are one dense array over the
-// model's box (at most kMaxCells, coarser cells where the box would need more), each the
-// head of a list of its segments: a probe is an array read, not a hash lookup.
+// model's box (at most 8 a segment and kMaxCells, coarser cells where the box would need
+// more), each the head of a list of its segments: a probe is an array read, not a hash lookup.
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -18,8 +18,10 @@ class SegmentGrid {
  public:
   static constexpr long long kMaxCells = 1LL << 23;  // 32 MB of list heads
 
-  // Over the box lo-hi (every segment lies in it); cells of at least 2.5 reach_m.
-  SegmentGrid(double reach_m, const core::Vec3& lo, const core::Vec3& hi) : lo_(lo) {
+  // Over the box lo-hi (every segment lies in it) for about `segments` of them; cells of at
+  // least 2.5 reach_m.
+  SegmentGrid(double reach_m, const core::Vec3& lo, const core::Vec3& hi, std::size_t segments) : lo_(lo) {
+    const long long max_cells = std::clamp<long long>(8 * static_cast<long long>(segments), 4096, kMaxCells);
     const core::Vec3 extent = (hi - lo).cwiseMax(core::Vec3::Zero());
     cell_m_ = std::max(2.5 * reach_m, 1e-12);
     auto cells = [&] {
@@ -27,7 +29,7 @@ class SegmentGrid {
       for (int k = 0; k < 3; ++k) n *= dims_[k] = 1 + static_cast<long long>(extent[k] / cell_m_);
       return n;
     };
-    while (cells() > kMaxCells) cell_m_ *= 1.25;
+    while (cells() > max_cells) cell_m_ *= 1.25;
     // A segment within reach of p has a sample (every half cell) within this of p: the
     // nearest sample is at most a quarter cell along it from its nearest point.
     query_m_ = std::hypot(reach_m, cell_m_ / 4.0);

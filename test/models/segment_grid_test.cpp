@@ -50,7 +50,7 @@ TEST_P(SegmentGridTest, VisitsEverySegmentWithinReach) {
     segments.push_back({a, b});
     lo = lo.cwiseMin(a).cwiseMin(b), hi = hi.cwiseMax(a).cwiseMax(b);
   }
-  SegmentGrid grid(c.reach_m, lo, hi);
+  SegmentGrid grid(c.reach_m, lo, hi, segments.size());
   for (int i = 0; i < static_cast<int>(segments.size()); ++i) grid.Insert(i, segments[i].first, segments[i].second);
   int within = 0;
   std::uniform_int_distribution<int> pick(0, static_cast<int>(segments.size()) - 1);
@@ -89,7 +89,7 @@ TEST_P(SegmentGridTest, VisitsEverySegmentWithinReach) {
 INSTANTIATE_TEST_SUITE_P(Reaches, SegmentGridTest,
                          ::testing::Values(Case{0.005, 0.02},   // short edges
                                            Case{0.005, 0.3},    // long edges: sampled queries
-                                           Case{0.0001, 0.05},  // cells coarser than the reach (at most kMaxCells)
+                                           Case{0.0001, 0.05},  // cells coarser than the reach (8 a segment)
                                            Case{0.02, 0.1}));
 
 }  // namespace

@@ -22,18 +22,20 @@ class SegmentGrid {
   // least 2.5 reach_m.
   SegmentGrid(double reach_m, const core::Vec3& lo, const core::Vec3& hi, std::size_t segments) : lo_(lo) {
     const long long max_cells = std::clamp<long long>(8 * static_cast<long long>(segments), 4096, kMaxCells);
-    const core::Vec3 extent = (hi - lo).cwiseMax(core::Vec3::Zero());
-    cell_m_ = std::max(2.5 * reach_m, 1e-12);
-    auto cells = [&] {
-      long long n = 1;
-      for (int k = 0; k < 3; ++k) n *= dims_[k] = 1 + static_cast<long long>(extent[k] / cell_m_);
+    core::Vec3 extent = (hi - lo).cwiseMax(core::Vec3::Zero());
+    if (!extent.allFinite()) extent.setZero();
+    cell_m_ = std::isfinite(reach_m) ? std::max(2.5 * reach_m, 1e-12) : 1.0;
+    auto cells = [&] {  // in double: a tiny cell over a large box would overflow an integer
+      double n = 1.0;
+      for (int k = 0; k < 3; ++k) n *= 1.0 + std::floor(extent[k] / cell_m_);
       return n;
     };
-    while (cells() > max_cells) cell_m_ *= 1.25;
+    while (cells() > static_cast<double>(max_cells)) cell_m_ *= 1.25;
+    for (int k = 0; k < 3; ++k) dims_[k] = 1 + static_cast<long long>(extent[k] / cell_m_);
     // A segment within reach of p has a sample (every half cell) within this of p: the
     // nearest sample is at most a quarter cell along it from its nearest point.
     query_m_ = std::hypot(reach_m, cell_m_ / 4.0);
-    head_.assign(cells(), -1);
+    head_.assign(static_cast<std::size_t>(dims_[0] * dims_[1] * dims_[2]), -1);
   }
 
   // The segment's cells: sampled every half cell from a to b (each cell once).

@@ -38,15 +38,6 @@ class FlatIndex {
     return {value, true};
   }
 
-  // The value under key, or -1.
-  int Find(const Key& key) const {
-    for (std::size_t slot = MixKey(key) & mask_; values_[slot] >= 0; slot = (slot + 1) & mask_)
-      if (keys_[slot] == key) return values_[slot];
-    return -1;
-  }
-
-  std::size_t size() const { return size_; }
-
  private:
   void Grow() {
     FlatIndex bigger(keys_.size());

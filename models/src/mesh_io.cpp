@@ -4,7 +4,6 @@
 
 #include <algorithm>
 #include <array>
-#include <bit>
 #include <cstdint>
 #include <cstring>
 #include <vector>
@@ -13,6 +12,7 @@
 #include <assimp/scene.h>
 #include <assimp/Importer.hpp>
 
+#include "flat_index.hpp"
 #include "homing/core/atomic_file.hpp"
 
 namespace homing::models {
@@ -46,35 +46,12 @@ int AddMaterial(const aiScene& scene, unsigned index, TriangleMesh& out) {
   return mi;
 }
 
-// The first vertex at each exact position, by index (a mesh file repeats a shared corner's
-// position per face, as the OBJ and STL importers hand it over): assimp's
-// JoinIdenticalVertices did this at several times the cost of the whole import on a
-// 10^6-triangle mesh. An open-addressing table of the positions' bits, first come first kept.
-std::vector<unsigned> FirstAtPosition(const aiMesh& mesh) {
-  const unsigned n = mesh.mNumVertices;
-  const std::size_t size = std::bit_ceil(std::max<std::size_t>(2u * n, 16u));
-  std::vector<unsigned> table(size, ~0u), first(n);
-  auto bits = [&](unsigned v) {
-    std::uint32_t b[3];
-    std::memcpy(b, &mesh.mVertices[v], sizeof(b));
-    return std::array<std::uint32_t, 3>{b[0], b[1], b[2]};
-  };
-  for (unsigned v = 0; v < n; ++v) {
-    const auto key = bits(v);
-    std::uint64_t h =
-        (key[0] * 0x9E3779B97F4A7C15ull) ^ (key[1] * 0xC2B2AE3D27D4EB4Full) ^ (key[2] * 0x165667B19E3779F9ull);
-    for (std::size_t slot = (h ^ (h >> 29)) & (size - 1);; slot = (slot + 1) & (size - 1)) {
-      if (table[slot] == ~0u) {
-        table[slot] = first[v] = v;
-        break;
-      }
-      if (bits(table[slot]) == key) {
-        first[v] = table[slot];
-        break;
-      }
-    }
-  }
-  return first;
+// A corner's position as bits: the key of the exact-position join below.
+std::array<std::uint32_t, 3> PositionBits(const aiVector3D& p) {
+  static_assert(sizeof(aiVector3D) == 12, "assimp built with float positions");
+  std::array<std::uint32_t, 3> bits;
+  std::memcpy(bits.data(), &p, sizeof(bits));
+  return bits;
 }
 
 void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent, double scale, TriangleMesh& out) {
@@ -85,14 +62,16 @@ void AddNode(const aiScene& scene, const aiNode& node, const aiMatrix4x4& parent
     if (part.empty()) part = fmt::format("mesh_{}", node.mMeshes[k]);
     const int mi = AddMaterial(scene, mesh.mMaterialIndex, out);
     const int pi = out.PartIndex(part);
-    const std::vector<unsigned> first = FirstAtPosition(mesh);
+    // One vertex per exact position, first come first kept (a file repeats a shared corner per
+    // face, as the OBJ and STL importers hand it over): assimp's JoinIdenticalVertices did this
+    // at several times the cost of the whole import on a 10^6-triangle mesh.
+    FlatIndex<std::array<std::uint32_t, 3>> at_position(mesh.mNumVertices / 4);  // grows as needed
     std::vector<int> index(mesh.mNumVertices);
     for (unsigned v = 0; v < mesh.mNumVertices; ++v) {
-      if (first[v] != v) {
-        index[v] = index[first[v]];
-        continue;
-      }
-      index[v] = static_cast<int>(out.vertices.size());
+      const auto [id, inserted] =
+          at_position.Emplace(PositionBits(mesh.mVertices[v]), static_cast<int>(out.vertices.size()));
+      index[v] = id;
+      if (!inserted) continue;
       const aiVector3D p = M * mesh.mVertices[v];
       out.vertices.emplace_back(float(p.x * scale), float(p.y * scale), float(p.z * scale));
     }

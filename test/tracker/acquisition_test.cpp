@@ -64,6 +64,23 @@ TEST(OrientedChamfer, ScoresTheDistanceToEdgesOfTheSiteOrientation) {
   EXPECT_GT(chamfer.ReverseScore(OrientedChamfer::Prepare(half)), 3.0);
 }
 
+// A far, dim target on black covers less than 0.5 % of the frame: its inner edges must
+// survive the stretch (a stretch by the frame's brightest 0.5 % saturates the target whole:
+// there the inner square scores the truncation).
+TEST(OrientedChamfer, KeepsTheInnerEdgesOfASmallDimTarget) {
+  cv::Mat image(480, 640, CV_32F, cv::Scalar(1.0));
+  cv::rectangle(image, cv::Point(300, 220), cv::Point(335, 255), cv::Scalar(55.0), cv::FILLED);  // 1296 px
+  cv::rectangle(image, cv::Point(310, 230), cv::Point(325, 245), cv::Scalar(30.0), cv::FILLED);
+  const OrientedChamfer chamfer(image);
+  // Within a pixel on average (the edge pixels lie either side of the filled squares' borders).
+  EXPECT_LT(chamfer.Score(RectangleSites(300, 220, 335, 255)), 1.0);
+  EXPECT_LT(chamfer.Score(RectangleSites(310, 230, 325, 245)), 1.0);
+  EXPECT_GT(chamfer.Coverage(RectangleSites(310, 230, 325, 245), 1.5), 0.95);
+  // A frame darker than the stretch's floor is not stretched to noise: no edge at all.
+  const OrientedChamfer dark(cv::Mat(480, 640, CV_32F, cv::Scalar(3.0)));
+  EXPECT_DOUBLE_EQ(dark.Score(RectangleSites(300, 220, 335, 255)), dark.truncation_px());
+}
+
 struct Rendered {
   test::SatelliteWorld world = test::MakeSatelliteWorld();
   core::Camera camera{test::LabCameraWithDistortion()};

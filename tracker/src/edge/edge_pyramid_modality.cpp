@@ -232,13 +232,19 @@ core::SE3 EdgePyramidModality::SearchFromPrior(const cv::Mat& gray, const core::
     edges.Reset();
     return from_prior;
   }
+  // Else the shifted starts; one that passes the check is preferred to any that does not
+  // (the check is what the tracker's state will rest on), then the most sites matched.
   core::SE3 best = from_prior;
+  bool best_passes = false;
   for (std::size_t i = 1; i < offsets_m.size(); ++i) {
     double found = 0.0;
     const core::SE3 pose = descend(offsets_m[i], found);
-    if (found > best_found) best_found = found, best = pose;
+    const bool passes = checks && CheckStart(gray, pose).passes;
+    if (passes > best_passes || (passes == best_passes && found > best_found))
+      best_found = found, best = pose, best_passes = passes;
   }
   edges.Reset();
+  if (best_passes) return best;
   return best_found > prior_found + kShiftedStartMargin ? best : from_prior;
 }
 

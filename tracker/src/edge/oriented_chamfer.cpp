@@ -26,19 +26,23 @@ int BinOf(double gx, double gy) {
 OrientedChamfer::OrientedChamfer(const cv::Mat& gray, const ChamferParams& params) : params_(params) { Rebuild(gray); }
 
 void OrientedChamfer::Stretch(const cv::Mat& gray) {
-  // Stretched so that the brightest 0.5 % of the pixels saturate: the edge thresholds then
-  // hold in low light as in good (a dim target's contrasts scale with its brightness).
+  // Stretched so that the brightest 0.5 % of the lit pixels (those above the darkest level
+  // stretched) saturate: the edge thresholds then hold in low light as in good (a dim
+  // target's contrasts scale with its brightness). Of the lit pixels, not of the frame: a
+  // far target covers less than 0.5 % of it, and would saturate whole, its inner edges gone.
   Buffers& b = buffers_;
   gray.convertTo(b.g32, CV_32F);
   const int channels[] = {0}, bins[] = {256};
   const float range[] = {0.0f, 256.0f};
   const float* ranges[] = {range};
   cv::calcHist(&b.g32, 1, channels, cv::Mat(), b.hist, 1, bins, ranges);
-  double cumulative = 0.0, bright = 255.0;
-  for (int v = 255; v >= 0; --v) {
+  double lit = 0.0;
+  for (int v = kMinBrightLevel; v < 256; ++v) lit += b.hist.at<float>(v);
+  double cumulative = 0.0, bright = kMinBrightLevel;
+  for (int v = 255; v >= kMinBrightLevel; --v) {
     cumulative += b.hist.at<float>(v);
-    if (cumulative >= kBrightFraction * static_cast<double>(b.g32.total())) {
-      bright = std::max(v, kMinBrightLevel);
+    if (lit > 0.0 && cumulative >= kBrightFraction * lit) {
+      bright = v;
       break;
     }
   }

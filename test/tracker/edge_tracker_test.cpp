@@ -56,6 +56,33 @@ TEST(MovingEdge, FindsAStepEdgeToSubpixelAccuracy) {
   }
 }
 
+// A dim step (contrast 20 grey levels, as a dark panel's against space) through a defocused
+// lens (Gaussian, sigma 0.9 px): its central difference peaks at 7.3, below the 8 of the
+// threshold, while its profile spans the 16 that Observable asks. It is found, in place;
+// a ramp of the same change beside a sharp edge is not preferred to the sharp edge.
+TEST(MovingEdge, FindsABlurredDimStepThatObservablePromises) {
+  EdgeTrackerParams p;
+  for (double edge : {50.0, 50.3, 50.6}) {
+    cv::Mat img = StepEdge(edge, 4.0f, 24.0f), blurred;
+    cv::GaussianBlur(img, blurred, cv::Size(0, 0), 0.9);
+    const EdgeProfileSearch s = SearchEdgeProfile(blurred, Vec2(47.0, 30.0), Vec2(1, 0), 6, 0.0, p, 3);
+    EXPECT_TRUE(Observable(s, p));
+    ASSERT_EQ(s.matches.size(), 1u) << edge;
+    EXPECT_LT(std::abs(s.matches[0].contrast), p.min_contrast);  // the peak alone would not pass
+    // To a tenth of a pixel: the area rule's +-2 px window holds 2.2 sigma of this blur.
+    EXPECT_NEAR(47.0 + s.matches[0].offset_px, edge, 0.1) << edge;
+  }
+  // Far from any edge the same dim image shows none.
+  cv::Mat flat = StepEdge(50.0, 4.0f, 24.0f), blurred;
+  cv::GaussianBlur(flat, blurred, cv::Size(0, 0), 0.9);
+  EXPECT_FALSE(SearchMovingEdge(blurred, Vec2(30.0, 30.0), Vec2(1, 0), 6, 0.0, p));
+  // A sharp edge in range is taken alone: the step test is the fallback.
+  const cv::Mat both = blurred + StepEdge(54.5, 0.0f, 100.0f);
+  const auto all = SearchMovingEdges(both, Vec2(49.0, 30.0), Vec2(1, 0), 8, 0.0, p, 3);
+  ASSERT_EQ(all.size(), 1u);
+  EXPECT_NEAR(49.0 + all[0].offset_px, 54.5, 0.05);
+}
+
 TEST(MovingEdge, KeepsTheExpectedPolarityAndRange) {
   EdgeTrackerParams p;
   const cv::Mat img = StepEdge(50.0, 200.0f, 20.0f);                               // bright to dark: negative contrast

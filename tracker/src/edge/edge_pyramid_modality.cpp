@@ -216,21 +216,27 @@ core::SE3 EdgePyramidModality::SearchFromPrior(const cv::Mat& gray, const core::
     for (int dx = -1; dx <= 1; ++dx)
       if (dx != 0 || dy != 0) offsets_m.emplace_back(dx * step_m, dy * step_m, 0.0);
   EdgeModality& edges = pyramid_.front();
-  auto descend = [&](const core::Vec3& offset_m, double& found) {
-    const core::SE3 pose = DescendFromPrior(pyramid, core::SE3(prior.rotation(), prior.translation() + offset_m));
+  auto descend = [&](const std::vector<cv::Mat>& levels, const core::Vec3& offset_m, double& found) {
+    const core::SE3 pose = DescendFromPrior(levels, core::SE3(prior.rotation(), prior.translation() + offset_m));
     edges.Reset();
     edges.ComputeCorrespondences(gray, pose);
     found = edges.MatchedFraction();
     return pose;
   };
   double prior_found = 0.0, best_found = -1.0;
-  const core::SE3 from_prior = descend(core::Vec3::Zero(), prior_found);
-  // The prior's own descent that passes the start check needs no other start: the shifted
-  // ones are there to escape a capture the check would reject (and cost eight descents).
+  const core::SE3 from_prior = descend(pyramid, core::Vec3::Zero(), prior_found);
+  // The prior's own descent that passes the start check needs no other start: the others
+  // are there to escape a capture the check would reject (and cost nine descents). First
+  // the prior refined at full resolution alone: a coarse level can blur a repeated
+  // structure (a wing's panels) into a shift that the finer levels then keep.
   const bool checks = search_.verify_start_max_chamfer_px > 0.0 || search_.verify_start_min_explained > 0.0;
-  if (checks && CheckStart(gray, from_prior).passes) {
-    edges.Reset();
-    return from_prior;
+  double fine_found = 0.0;
+  for (const bool coarse : {true, false}) {
+    const core::SE3 pose = coarse ? from_prior : descend({pyramid.front()}, core::Vec3::Zero(), fine_found);
+    if (checks && CheckStart(gray, pose).passes) {
+      edges.Reset();
+      return pose;
+    }
   }
   // Else the shifted starts; one that passes the check is preferred to any that does not
   // (the check is what the tracker's state will rest on), then the most sites matched.
@@ -238,7 +244,7 @@ core::SE3 EdgePyramidModality::SearchFromPrior(const cv::Mat& gray, const core::
   bool best_passes = false;
   for (std::size_t i = 1; i < offsets_m.size(); ++i) {
     double found = 0.0;
-    const core::SE3 pose = descend(offsets_m[i], found);
+    const core::SE3 pose = descend(pyramid, offsets_m[i], found);
     const bool passes = checks && CheckStart(gray, pose).passes;
     if (passes > best_passes || (passes == best_passes && found > best_found))
       best_found = found, best = pose, best_passes = passes;

@@ -77,16 +77,27 @@ EdgeProfileSearch SearchEdgeProfile(const cv::Mat& image, const core::Vec2& site
     int k;
     double d;
   };
+  // Peaks of the central difference above the threshold; where there is none, peaks whose
+  // step (half the change over +-2 px, of the peak's sign) is: the two agree on a sharp
+  // step, but a blurred one spreads its change wider than a central difference spans (a
+  // 0.9 px Gaussian keeps 0.37 C of a step C in the difference, 0.49 C in the step), and
+  // what Observable promised is then found. Only as the fallback: in clutter the step
+  // test also passes ramps, and a sharp edge in range is the better match.
   std::vector<Peak> peaks;
-  for (int k = -range_px; k <= range_px; ++k) {
-    const double d = derivative(k), a = std::abs(d);
-    if (a < p.min_contrast || a < std::abs(derivative(k - 1)) || a < std::abs(derivative(k + 1))) continue;
-    if (expected_contrast != 0.0) {
-      const double ratio = d / expected_contrast;  // negative when the sign differs
-      if (ratio < p.contrast_ratio_min || ratio > p.contrast_ratio_max) continue;
+  for (const bool by_step : {false, true}) {
+    for (int k = -range_px; k <= range_px; ++k) {
+      const double d = derivative(k), a = std::abs(d);
+      if (a < std::abs(derivative(k - 1)) || a < std::abs(derivative(k + 1))) continue;
+      const double step = 0.5 * (profile[k + 2] - profile[k - 2]);
+      if (by_step ? !(step * d > 0.0 && std::abs(step) >= p.min_contrast) : a < p.min_contrast) continue;
+      if (expected_contrast != 0.0) {
+        const double ratio = d / expected_contrast;  // negative when the sign differs
+        if (ratio < p.contrast_ratio_min || ratio > p.contrast_ratio_max) continue;
+      }
+      if (!peaks.empty() && peaks.back().k == k - 1 && std::abs(peaks.back().d) == a) continue;  // a plateau: once
+      peaks.push_back({k, d});
     }
-    if (!peaks.empty() && peaks.back().k == k - 1 && std::abs(peaks.back().d) == a) continue;  // a plateau: once
-    peaks.push_back({k, d});
+    if (!peaks.empty()) break;
   }
   std::sort(peaks.begin(), peaks.end(), [](const Peak& a, const Peak& b) { return std::abs(a.d) > std::abs(b.d); });
   if (static_cast<int>(peaks.size()) > max_hypotheses) peaks.resize(std::max(0, max_hypotheses));

@@ -275,6 +275,8 @@ CLI::App* AddBench(CLI::App& app, CliArgs& a) {
   bench->add_option("--satellites", a.start.satellites, "startcheck: how many satellites")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  bench->add_flag("--realistic-lens", a.start.realistic_lens,
+                  "startcheck: render through realistic.yaml's lens and blur (no calibration error)");
   bench->add_option("--boxes", a.mesh.boxes, "mesh: the detail's boxes, 12 triangles each")
       ->capture_default_str()
       ->check(CLI::Range(1, 1000000));

@@ -44,6 +44,17 @@ sim::LightingSchedule RandomSun(std::uint64_t seed) {
   return schedule;
 }
 
+// scenarios/rendezvous/realistic.yaml's render lines: its lens and blur, without its
+// calibration error (the check is asked about the image, not the calibration).
+scenarios::ImperfectCamera RealisticLens() {
+  scenarios::ImperfectCamera c;
+  c.lens = {.k1 = -0.12, .k2 = 0.05, .p1 = 0.0008, .p2 = -0.0005};
+  c.defocus_sigma_px = 0.7;
+  c.motion_blur_px = 1.5;
+  c.motion_blur_angle_deg = 30.0;
+  return c;
+}
+
 // The start check of the band for the pose's distance, at that pose.
 tracker::StartVerdict CheckAt(const tracker::ModelTracker& tracker, const cv::Mat& image, const core::SE3& cMo) {
   const auto& levels = tracker.config().levels;
@@ -81,6 +92,7 @@ std::expected<void, core::Error> CountSatellite(std::uint64_t seed, const StartC
   spec.target.generate_seed = seed;
   spec.target.models = scenarios::MeshDerivedBands();  // as target: {generate: {seed}} reads it
   spec.lighting = RandomSun(seed);
+  if (o.realistic_lens) spec.imperfect_camera = RealisticLens();
   auto world = scenarios::RendezvousWorld::Create(spec);
   if (!world) return std::unexpected(world.error());
   tracker::ModelTrackerConfig tc;
@@ -157,6 +169,7 @@ std::expected<std::string, core::Error> RunStartCheckBench(const std::filesystem
   }
   j["first_seed"] = o.first_seed;
   j["satellites"] = o.satellites;
+  j["camera"] = o.realistic_lens ? "realistic lens and blur" : "nominal";
   j["split"] = o.first_seed >= 1000 ? "test" : (o.first_seed + o.satellites <= 1000 ? "tuning" : "both");
   j["views"] = rows;
   j["acceptance"] = all.starts ? double(all.accepted) / all.starts : 0.0;

@@ -81,6 +81,19 @@ TEST(OrientedChamfer, KeepsTheInnerEdgesOfASmallDimTarget) {
   EXPECT_DOUBLE_EQ(dark.Score(RectangleSites(300, 220, 335, 255)), dark.truncation_px());
 }
 
+// A dark panel (21 grey levels over black; Observable asks 16) beside a saturated glint,
+// through a defocused lens (sigma 0.9 px): the glint holds the stretch at full scale, and
+// the panel's outline must still be an edge of the map (the thresholds before missed it).
+TEST(OrientedChamfer, ShowsABlurredDarkPanelBesideAGlint) {
+  cv::Mat image(480, 640, CV_32F, cv::Scalar(1.0));
+  cv::rectangle(image, cv::Point(200, 150), cv::Point(300, 330), cv::Scalar(22.0), cv::FILLED);
+  cv::rectangle(image, cv::Point(340, 200), cv::Point(380, 260), cv::Scalar(255.0), cv::FILLED);
+  cv::GaussianBlur(image, image, cv::Size(0, 0), 0.9);
+  const OrientedChamfer chamfer(image);
+  EXPECT_GT(chamfer.Coverage(RectangleSites(200, 150, 300, 330), 1.5), 0.95);
+  EXPECT_LT(chamfer.Score(RectangleSites(200, 150, 300, 330)), 1.0);
+}
+
 struct Rendered {
   test::SatelliteWorld world = test::MakeSatelliteWorld();
   core::Camera camera{test::LabCameraWithDistortion()};

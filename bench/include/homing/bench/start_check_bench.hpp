@@ -19,6 +19,9 @@ struct StartCheckBenchOptions {
   int satellites = 100;
   int views = 8;           // poses along the approach, first frame to last
   int wrong_per_view = 4;  // wrong starts per view
+  // Rendered through realistic.yaml's lens and blur (distortion the tracker is told,
+  // defocus, motion blur; no calibration error): the check as that camera meets it.
+  bool realistic_lens = false;
 };
 
 std::expected<std::string, core::Error> RunStartCheckBench(const std::filesystem::path& out_dir,

@@ -16,9 +16,14 @@
 namespace homing::tracker::edge {
 
 struct ChamferParams {
-  double canny_low = 20.0, canny_high = 50.0;  // on the 8-bit image, after a 3x3 blur
-  double truncation_px = 10.0;                 // a site farther than this from any edge scores this
-  int max_edge_points = 150;                   // image edge pixels kept for the reverse score
+  // On the stretched 8-bit image, after a 3x3 blur (Sobel units). Low enough that a dark
+  // panel against space, blurred by the optics, shows an edge where moving_edge.hpp's
+  // Observable expects one; high enough that sensor noise and film texture do not fill the
+  // map, so that a pose 5 % off still scores badly (fitted on the tuning split under
+  // realistic.yaml's lens and blur; 10 / 30 accepted as many, but passed such a pose).
+  double canny_low = 15.0, canny_high = 40.0;
+  double truncation_px = 10.0;  // a site farther than this from any edge scores this
+  int max_edge_points = 150;    // image edge pixels kept for the reverse score
 };
 
 class OrientedChamfer {

@@ -230,12 +230,14 @@ core::SE3 EdgePyramidModality::SearchFromPrior(const cv::Mat& gray, const core::
   // the prior refined at full resolution alone: a coarse level can blur a repeated
   // structure (a wing's panels) into a shift that the finer levels then keep.
   const bool checks = search_.verify_start_max_chamfer_px > 0.0 || search_.verify_start_min_explained > 0.0;
-  double fine_found = 0.0;
-  for (const bool coarse : {true, false}) {
-    const core::SE3 pose = coarse ? from_prior : descend({pyramid.front()}, core::Vec3::Zero(), fine_found);
-    if (checks && CheckStart(gray, pose).passes) {
-      edges.Reset();
-      return pose;
+  if (checks) {
+    double fine_found = 0.0;
+    for (const bool coarse : {true, false}) {
+      const core::SE3 pose = coarse ? from_prior : descend({pyramid.front()}, core::Vec3::Zero(), fine_found);
+      if (CheckStart(gray, pose).passes) {
+        edges.Reset();
+        return pose;
+      }
     }
   }
   // Else the shifted starts; one that passes the check is preferred to any that does not

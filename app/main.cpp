@@ -275,6 +275,12 @@ CLI::App* AddBench(CLI::App& app, CliArgs& a) {
   bench->add_option("--satellites", a.start.satellites, "startcheck: how many satellites")
       ->capture_default_str()
       ->check(CLI::Range(1, 100000));
+  bench->add_option("--wrong-per-view", a.start.wrong_per_view, "startcheck: starts 5-20 % / 5-30 deg off per view")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
+  bench->add_option("--near-per-view", a.start.near_per_view, "startcheck: starts 2 % / 3 deg off per view")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
   bench->add_flag("--realistic-lens", a.start.realistic_lens,
                   "startcheck: render through realistic.yaml's lens and blur (no calibration error)");
   bench->add_option("--boxes", a.mesh.boxes, "mesh: the detail's boxes, 12 triangles each")

@@ -23,6 +23,8 @@ struct ViewCounts {
   int tracked = 0;        // the first frame from the true pose is tracked and within 1 % / 2 deg
   int tracked_wrong = 0;  // ... tracked, but beyond it (the search moved it off)
   int wrong_locks = 0, rejected = 0, recovered = 0;
+  // Starts 2 % / 3 deg off: acquired within 1 % / 2 deg, tracked beyond it, of them NORMAL.
+  int near_starts = 0, near_acquired = 0, near_wrong = 0, near_normal_wrong = 0;
 };
 
 // A wrong pose the tracker could not move back to the truth: beyond 1 % of the distance or 2 deg.
@@ -78,11 +80,51 @@ int ApproachFrames(const scenarios::ApproachPath& path, double rate_hz) {
 
 // One row of samples.csv: the check's measures where it ran.
 std::string SampleRow(const char* start, std::uint64_t seed, int view, double distance_m, bool tracked,
-                      const core::SE3& est, const core::SE3& truth, double fit_px, double explained) {
+                      const core::SE3& est, const core::SE3& truth, double fit_px, double explained,
+                      bool uncertain = false) {
   const double t_pct = 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
   const double r_deg = core::LogSO3(est.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
-  return fmt::format("{},{},{},{:.4f},{},{:.4f},{:.3f},{:.3f},{:.4f}\n", start, seed, view, distance_m, tracked ? 1 : 0,
-                     t_pct, r_deg, fit_px, explained);
+  return fmt::format("{},{},{},{:.4f},{},{:.4f},{:.3f},{:.3f},{:.4f},{}\n", start, seed, view, distance_m,
+                     tracked ? 1 : 0, t_pct, r_deg, fit_px, explained, uncertain ? 1 : 0);
+}
+
+// Starts 5-20 % and 5-30 deg off: wrong locks the first frame's search does not undo, and
+// whether the check refuses them.
+void CountWrongStarts(tracker::ModelTracker& tracker, const cv::Mat& image, const core::SE3& truth, std::uint64_t seed,
+                      int v, int count, ViewCounts& c, std::string& samples) {
+  for (int w = 0; w < count; ++w) {
+    std::mt19937_64 rng(seed * 1000003 + v * 101 + w);
+    const core::InitialPoseError error{.translation_pct = std::uniform_real_distribution<double>(5, 20)(rng),
+                                       .rotation_deg = std::uniform_real_distribution<double>(5, 30)(rng),
+                                       .seed = seed};
+    tracker.Initialize(core::PerturbPose(truth, error, v * 64 + w));
+    const tracker::TrackResult r = tracker.Track(image);
+    samples += SampleRow("wrong", seed, v, c.distance_m, r.target_found, r.refined_cMo, truth, r.start_fit_px,
+                         r.start_explained, r.uncertain);
+    if (r.target_found && !Wrong(r.cMo, truth)) {
+      ++c.recovered;  // the search found the truth: no wrong lock to reject
+    } else {
+      ++c.wrong_locks;
+      c.rejected += r.target_found ? 0 : 1;
+    }
+  }
+}
+
+// Starts as realistic.yaml's initial error draws them: 2 % of the distance and 3 deg off.
+void CountNearStarts(tracker::ModelTracker& tracker, const cv::Mat& image, const core::SE3& truth, std::uint64_t seed,
+                     int v, int count, ViewCounts& c, std::string& samples) {
+  for (int n = 0; n < count; ++n) {
+    const core::InitialPoseError error{.translation_pct = 2.0, .rotation_deg = 3.0, .seed = seed};
+    tracker.Initialize(core::PerturbPose(truth, error, 1'000'000 + v * 64 + n));
+    const tracker::TrackResult r = tracker.Track(image);
+    samples += SampleRow("near", seed, v, c.distance_m, r.target_found, r.refined_cMo, truth, r.start_fit_px,
+                         r.start_explained, r.uncertain);
+    const bool wrong = Wrong(r.cMo, truth);
+    ++c.near_starts;
+    c.near_acquired += r.target_found && !wrong ? 1 : 0;
+    c.near_wrong += r.target_found && wrong ? 1 : 0;
+    c.near_normal_wrong += r.target_found && !r.uncertain && wrong ? 1 : 0;
+  }
 }
 
 std::expected<void, core::Error> CountSatellite(std::uint64_t seed, const StartCheckBenchOptions& o,
@@ -118,24 +160,26 @@ std::expected<void, core::Error> CountSatellite(std::uint64_t seed, const StartC
     const tracker::TrackResult a = tracker->Track(out.image);
     c.tracked += a.target_found && !Wrong(a.cMo, truth) ? 1 : 0;
     c.tracked_wrong += a.target_found && Wrong(a.cMo, truth) ? 1 : 0;
-    for (int w = 0; w < o.wrong_per_view; ++w) {
-      std::mt19937_64 rng(seed * 1000003 + v * 101 + w);
-      const core::InitialPoseError error{.translation_pct = std::uniform_real_distribution<double>(5, 20)(rng),
-                                         .rotation_deg = std::uniform_real_distribution<double>(5, 30)(rng),
-                                         .seed = seed};
-      tracker->Initialize(core::PerturbPose(truth, error, v * 64 + w));
-      const tracker::TrackResult r = tracker->Track(out.image);
-      samples +=
-          SampleRow("wrong", seed, v, c.distance_m, r.target_found, r.cMo, truth, r.start_fit_px, r.start_explained);
-      if (r.target_found && !Wrong(r.cMo, truth)) {
-        ++c.recovered;  // the search found the truth: no wrong lock to reject
-      } else {
-        ++c.wrong_locks;
-        c.rejected += r.target_found ? 0 : 1;
-      }
-    }
+    CountWrongStarts(*tracker, out.image, truth, seed, v, o.wrong_per_view, c, samples);
+    CountNearStarts(*tracker, out.image, truth, seed, v, o.near_per_view, c, samples);
   }
   return {};
+}
+
+nlohmann::json ViewRow(const ViewCounts& c, double acceptance) {
+  return {{"distance_m", c.distance_m},
+          {"starts", c.starts},
+          {"accepted", c.accepted},
+          {"acceptance", acceptance},
+          {"tracked_from_truth", c.tracked},
+          {"tracked_wrong_from_truth", c.tracked_wrong},
+          {"wrong_locks", c.wrong_locks},
+          {"rejected", c.rejected},
+          {"recovered", c.recovered},
+          {"near_starts", c.near_starts},
+          {"near_acquired", c.near_acquired},
+          {"near_tracked_wrong", c.near_wrong},
+          {"near_normal_wrong", c.near_normal_wrong}};
 }
 
 }  // namespace
@@ -143,7 +187,7 @@ std::expected<void, core::Error> CountSatellite(std::uint64_t seed, const StartC
 std::expected<std::string, core::Error> RunStartCheckBench(const std::filesystem::path& out_dir,
                                                            const StartCheckBenchOptions& o) {
   std::vector<ViewCounts> views(o.views);
-  std::string samples = "start,seed,view,distance_m,tracked,err_pct,err_deg,chamfer_px,explained\n";
+  std::string samples = "start,seed,view,distance_m,tracked,err_pct,err_deg,chamfer_px,explained,uncertain\n";
   for (int i = 0; i < o.satellites; ++i)
     if (auto ok = CountSatellite(o.first_seed + i, o, views, samples); !ok) return std::unexpected(ok.error());
   if (auto ok = core::WriteFileAtomically(out_dir / "samples.csv", samples); !ok)
@@ -154,18 +198,12 @@ std::expected<std::string, core::Error> RunStartCheckBench(const std::filesystem
   for (const ViewCounts& c : views) {
     const double accept = c.starts ? double(c.accepted) / c.starts : 0.0;
     min_accept = std::min(min_accept, accept);
-    rows.push_back({{"distance_m", c.distance_m},
-                    {"starts", c.starts},
-                    {"accepted", c.accepted},
-                    {"acceptance", accept},
-                    {"tracked_from_truth", c.tracked},
-                    {"tracked_wrong_from_truth", c.tracked_wrong},
-                    {"wrong_locks", c.wrong_locks},
-                    {"rejected", c.rejected},
-                    {"recovered", c.recovered}});
+    rows.push_back(ViewRow(c, accept));
     all.starts += c.starts, all.accepted += c.accepted, all.wrong_locks += c.wrong_locks;
     all.tracked += c.tracked, all.tracked_wrong += c.tracked_wrong;
     all.rejected += c.rejected, all.recovered += c.recovered;
+    all.near_starts += c.near_starts, all.near_acquired += c.near_acquired, all.near_wrong += c.near_wrong;
+    all.near_normal_wrong += c.near_normal_wrong;
   }
   j["first_seed"] = o.first_seed;
   j["satellites"] = o.satellites;
@@ -179,13 +217,17 @@ std::expected<std::string, core::Error> RunStartCheckBench(const std::filesystem
   j["tracked_from_truth"] = all.starts ? double(all.tracked) / all.starts : 0.0;
   j["tracked_wrong_from_truth"] = all.tracked_wrong;
   j["recovered_from_wrong_starts"] = all.recovered;
+  j["acquired_from_near_starts"] = all.near_starts ? double(all.near_acquired) / all.near_starts : 0.0;
+  j["tracked_wrong_from_near_starts"] = all.near_wrong;
+  j["normal_wrong_from_near_starts"] = all.near_normal_wrong;
   j["targets"] = {{"acceptance_min_over_distances", ">= 0.99"}, {"rejection", ">= 0.99"}};
   j["met"] = min_accept >= 0.99 && j["rejection"].get<double>() >= 0.99;
   j["note"] =
       "accepted: the start check passes at the exact true pose; tracked_from_truth: the first frame "
       "from the true pose is tracked (health and start check on the pose that frame's search reached) "
       "within 1 % / 2 deg; wrong lock: a start 5-20 % and 5-30 deg off still beyond 1 % / 2 deg after that "
-      "frame's search, rejected when the frame is not tracked";
+      "frame's search, rejected when the frame is not tracked; near start: 2 % / 3 deg off, acquired when the "
+      "first frame is tracked within 1 % / 2 deg, normal_wrong when tracked NORMAL beyond it";
   const std::string text = j.dump(2) + "\n";
   if (auto ok = core::WriteFileAtomically(out_dir / "bench.json", text); !ok)
     return std::unexpected(core::Error::Io(ok.error()));

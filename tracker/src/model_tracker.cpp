@@ -288,7 +288,7 @@ void ModelTracker::UpdateStatus(TrackResult& out) {
 
 TrackResult ModelTracker::Track(const cv::Mat& image) {
   TrackResult out;
-  out.cMo = cMo_;
+  out.cMo = out.refined_cMo = cMo_;
   out.level = level_;
   out.model = config_.levels[level_].name;
   const bool pose_ok =
@@ -318,6 +318,7 @@ TrackResult ModelTracker::Track(const cv::Mat& image) {
   }
   first_frame_ = false;
   const PoseSolution sol = Refine(gray, pose, out);
+  out.refined_cMo = pose;
   out.residual_rms_px = sol.residual_rms;
   out.iterations = sol.iterations;
   out.reason = JudgeFrame(config_.health, sol, pose, out.modalities);

@@ -56,6 +56,7 @@ struct ModelTrackerConfig {
 
 struct TrackResult {
   core::SE3 cMo;
+  core::SE3 refined_cMo;  // where this frame's search and update went, tracked or not (cMo holds the last tracked)
   core::Mat6 covariance = core::Mat6::Zero();
   bool target_found = false;
   core::TrackerStatus status;

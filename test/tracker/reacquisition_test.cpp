@@ -62,6 +62,10 @@ TEST(Reacquisition, AnOccludedSecondIsLostThenTrackedAgain) {
       }
     }
     reacquiring_frames += r.reacquiring ? 1 : 0;
+    // refined_cMo is where the frame's search and update went; a tracked frame keeps it.
+    if (r.target_found) {
+      EXPECT_EQ((r.refined_cMo.translation() - r.cMo.translation()).norm(), 0.0) << "frame " << k;
+    }
     if (r.reacquired && reacquired_at < 0) reacquired_at = k;
     if (reacquired_at >= 0) {
       EXPECT_TRUE(r.target_found) << "frame " << k;

@@ -4,8 +4,8 @@
 // approach: at the true pose, how often a start is accepted (at every distance of the
 // approach), and from wrong poses (5-30 deg and 5-20 % off), how often a wrong lock is
 // rejected; and from near starts (realistic.yaml's 2 % / 3 deg, drawn per start), how often
-// the first frame's acquisition reaches the truth. Seeds from 1000 on are the test split; the tracker is configured as
-// every rendezvous kind configures it for a generated satellite.
+// the first frame's acquisition reaches the truth. Seeds from 1000 on are the test split;
+// the tracker is configured as every rendezvous kind configures it for a generated satellite.
 #include <cstdint>
 #include <expected>
 #include <filesystem>

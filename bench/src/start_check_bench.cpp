@@ -8,7 +8,7 @@
 
 #include "homing/core/atomic_file.hpp"
 #include "homing/core/pose_perturbation.hpp"
-#include "homing/core/so3.hpp"
+#include "homing/core/se3.hpp"
 #include "homing/scenarios/rendezvous_world.hpp"
 #include "homing/tracker/model_tracker.hpp"
 #include "homing/tracker/pose_search.hpp"
@@ -27,11 +27,19 @@ struct ViewCounts {
   int near_starts = 0, near_acquired = 0, near_wrong = 0, near_normal_wrong = 0;
 };
 
+// A pose's error against the truth: position in % of the distance, rotation in degrees.
+struct ErrorPctDeg {
+  double t_pct = 0.0, r_deg = 0.0;
+};
+ErrorPctDeg ErrorOf(const core::SE3& est, const core::SE3& truth) {
+  const core::PoseError e = core::PoseDifference(est, truth);
+  return {100.0 * e.translation_m / truth.translation().norm(), e.rotation_rad / core::kDeg};
+}
+
 // A wrong pose the tracker could not move back to the truth: beyond 1 % of the distance or 2 deg.
 bool Wrong(const core::SE3& est, const core::SE3& truth) {
-  const double t_pct = 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
-  const double r_deg = core::LogSO3(est.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
-  return t_pct > 1.0 || r_deg > 2.0;
+  const ErrorPctDeg e = ErrorOf(est, truth);
+  return e.t_pct > 1.0 || e.r_deg > 2.0;
 }
 
 // The campaign's random sun (unseen_satellites.yaml): lighting the approach side.
@@ -82,10 +90,9 @@ int ApproachFrames(const scenarios::ApproachPath& path, double rate_hz) {
 std::string SampleRow(const char* start, std::uint64_t seed, int view, double distance_m, bool tracked,
                       const core::SE3& est, const core::SE3& truth, double fit_px, double explained,
                       bool uncertain = false) {
-  const double t_pct = 100.0 * (est.translation() - truth.translation()).norm() / truth.translation().norm();
-  const double r_deg = core::LogSO3(est.rotation() * truth.rotation().transpose()).norm() / core::kDeg;
+  const ErrorPctDeg e = ErrorOf(est, truth);
   return fmt::format("{},{},{},{:.4f},{},{:.4f},{:.3f},{:.3f},{:.4f},{}\n", start, seed, view, distance_m,
-                     tracked ? 1 : 0, t_pct, r_deg, fit_px, explained, uncertain ? 1 : 0);
+                     tracked ? 1 : 0, e.t_pct, e.r_deg, fit_px, explained, uncertain ? 1 : 0);
 }
 
 // Starts 5-20 % and 5-30 deg off: wrong locks the first frame's search does not undo, and

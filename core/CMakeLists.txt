@@ -7,6 +7,8 @@ homing_library(NAME core
     src/camera_io.cpp
     src/camera_io_jpl.cpp
     src/camera_text.cpp
+    src/camera_storage.cpp
+    src/stereo_extrinsics.cpp
     src/camera_ray.cpp
     src/image_pyramid.cpp
     src/input_error.cpp
@@ -23,5 +25,5 @@ homing_library(NAME core
     src/stop_request.cpp
     src/subpixel_peak.cpp
     src/svd.cpp
-  DEPS Eigen3::Eigen opencv_core opencv_imgproc fmt::fmt OpenMP::OpenMP_CXX
+  DEPS Eigen3::Eigen opencv_core opencv_imgproc fmt::fmt OpenMP::OpenMP_CXX yaml-cpp
   PRIVATE_DEPS PkgConfig::PUGIXML)

@@ -29,6 +29,7 @@ homing_test(NAME core_tests
     core/camera_test.cpp
     core/cahv_camera_test.cpp
     core/camera_io_test.cpp
+    core/stereo_extrinsics_test.cpp
     core/stereo_test.cpp
     core/robust_test.cpp
     core/image_test.cpp

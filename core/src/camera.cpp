@@ -20,6 +20,28 @@ std::expected<Vec2, ProjectionError> PixelOf(const M& m, const Vec3& p_c) {
   return p->pixel;
 }
 
+// The CAHV core's centre, axes and focal length; the pinhole has its own (above).
+Vec3 CahvCenter(const PinholeCamera&) { return Vec3::Zero(); }
+template <typename M>
+Vec3 CahvCenter(const M& m) {
+  return CahvOf(m).C;
+}
+Mat3 CahvAxes(const PinholeCamera&) { return Mat3::Identity(); }
+template <typename M>
+Mat3 CahvAxes(const M& m) {
+  const CahvCamera& c = CahvOf(m);
+  Mat3 R;
+  R.row(0) = c.HorizontalAxis().transpose();
+  R.row(1) = c.VerticalAxis().transpose();
+  R.row(2) = c.A.normalized().transpose();
+  return R;
+}
+double CahvFocalPx(const PinholeCamera& p) { return 0.5 * (p.fx + p.fy); }
+template <typename M>
+double CahvFocalPx(const M& m) {
+  return 0.5 * (CahvOf(m).Hs() + CahvOf(m).Vs());
+}
+
 }  // namespace
 
 // The image size of any model: the pinhole's own, or its CAHV core's.
@@ -54,6 +76,21 @@ std::expected<Vec2, ProjectionError> Camera::ProjectPoint(const Vec3& p_c) const
 
 std::expected<Ray, ProjectionError> Camera::Unproject(const Vec2& pixel) const {
   return std::visit([&](const auto& m) { return m.Unproject(pixel); }, model_);
+}
+
+Vec3 Camera::Center() const {
+  if (std::holds_alternative<PinholeCamera>(model_)) return Vec3::Zero();
+  return std::visit([](const auto& m) { return CahvCenter(m); }, model_);
+}
+
+Mat3 Camera::Axes() const {
+  if (std::holds_alternative<PinholeCamera>(model_)) return Mat3::Identity();
+  return std::visit([](const auto& m) { return CahvAxes(m); }, model_);
+}
+
+double Camera::FocalPx() const {
+  if (const auto* p = std::get_if<PinholeCamera>(&model_)) return 0.5 * (p->fx + p->fy);
+  return std::visit([](const auto& m) { return CahvFocalPx(m); }, model_);
 }
 
 bool Camera::InImage(const Vec2& pixel, double margin_px) const {

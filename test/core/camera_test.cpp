@@ -7,6 +7,8 @@
 
 #include "homing/core/camera.hpp"
 #include "homing/core/camera_conversion.hpp"
+#include "homing/core/placed_camera.hpp"
+#include "homing/core/so3.hpp"
 #include "homing/core/stereo.hpp"
 
 namespace homing::core {
@@ -74,6 +76,25 @@ TEST(Camera, StereoThroughTheCameraTypeEqualsStereoThroughTheModels) {
   EXPECT_EQ(direct->point, through->point);
   EXPECT_LT((through->point - p).norm(), 1e-6);
   EXPECT_EQ(direct->covariance, through->covariance);
+}
+
+// The centre, axes and focal length a stereo rig needs (eq. 1's baseline and f, the template
+// warp's axes) are the same whether a camera is a placed pinhole or its exact CAHVOR model.
+TEST(Camera, CentreAxesAndFocalLengthAgreeAcrossModels) {
+  PinholeCamera pinhole = Pinhole();
+  pinhole.distortion = Distortion{};  // PinholeToCahvor is exact without distortion
+  const SE3 sMc(ExpSO3(Vec3(0.1, -0.4, 0.25)), Vec3(1.0, -2.0, 1.5));
+  const PlacedCamera placed{pinhole, sMc.Inverse()};
+  const auto cahvor = PinholeToCahvor(pinhole, sMc);
+  ASSERT_TRUE(cahvor);
+  const PlacedCamera as_cahvor{*cahvor};
+  for (const PlacedCamera& c : {placed, as_cahvor}) {
+    EXPECT_LT((c.Center() - sMc.translation()).norm(), 1e-12);
+    EXPECT_LT((c.Axes() - sMc.rotation().transpose()).norm(), 1e-12);
+    EXPECT_NEAR(c.model.FocalPx(), 1290.0, 1e-9);
+    const Vec3 p_s(3.0, 0.5, -0.2);
+    EXPECT_LT((c.InCamera(p_s) - sMc.Inverse() * p_s).norm(), 1e-12);
+  }
 }
 
 }  // namespace

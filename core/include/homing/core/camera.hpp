@@ -37,6 +37,15 @@ class Camera {
   std::expected<Vec2, ProjectionError> ProjectPoint(const Vec3& p_c) const;
   // The ray through a pixel, in the camera frame (unit direction).
   std::expected<Ray, ProjectionError> Unproject(const Vec2& pixel) const;
+  // The optical centre in the model's frame (a CAHV model's C; the pinhole's origin; a
+  // CAHVORE's C, where its entrance pupil sits for rays along A).
+  Vec3 Center() const;
+  // The camera's axes in the model's frame, as rows: x right, y down, z forward (a CAHV
+  // model's H', V' and A, seed 001 eq. 9; the pinhole's identity).
+  Mat3 Axes() const;
+  // Focal length in pixels at the principal point: the mean of the two axes' (fx, fy; a
+  // CAHV model's Hs, Vs).
+  double FocalPx() const;
   // Inside the image (pixel centres run from 0 to width - 1), margin_px from its border.
   bool InImage(const Vec2& pixel, double margin_px = 0.0) const;
 

@@ -18,6 +18,11 @@ struct PlacedCamera {
   std::expected<Projection, ProjectionError> Project(const Vec3& p_f) const;
   // The pixel's ray in f.
   std::expected<Ray, ProjectionError> Unproject(const Vec2& pixel) const;
+  // The optical centre in f, and the camera's axes (x right, y down, z forward) as rows in f.
+  Vec3 Center() const { return cMf.Inverse() * model.Center(); }
+  Mat3 Axes() const { return model.Axes() * cMf.rotation(); }
+  // p_f in the camera's own axes about its centre (x right, y down, z forward).
+  Vec3 InCamera(const Vec3& p_f) const { return Axes() * (p_f - Center()); }
   // The camera moved by fMg: the same camera with points given in frame g.
   PlacedCamera InFrame(const SE3& fMg) const { return {model, cMf * fMg}; }
 };

@@ -42,7 +42,7 @@ std::expected<Pair, core::Error> RenderPair(const sim::RoverWorld& world, const 
   }
   auto l = core::PinholeToCahvor(cam, sMl), r = core::PinholeToCahvor(cam, sMr);
   if (!l || !r) return std::unexpected(core::Error::Internal("camera models"));
-  p.stop = {img[0], img[1], *l, *r};
+  p.stop = {img[0], img[1], {*l}, {*r}};
   return p;
 }
 

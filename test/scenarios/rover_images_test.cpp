@@ -11,10 +11,12 @@
 #include <cmath>
 #include <fstream>
 #include <nlohmann/json.hpp>
+#include <opencv2/core/persistence.hpp>
 #include <opencv2/imgcodecs.hpp>
 
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/camera_io.hpp"
+#include "homing/core/placed_camera.hpp"
 #include "homing/core/so3.hpp"
 #include "homing/scenarios/rover_images.hpp"
 #include "homing/scenarios/scenario_file.hpp"
@@ -60,7 +62,34 @@ Vec3 RollPitchYawDeg(const core::Mat3& R) {  // R = Rz(yaw) Ry(pitch) Rx(roll)
   return Vec3(std::atan2(R(2, 1), R(2, 2)), -std::asin(R(2, 0)), std::atan2(R(1, 0), R(0, 0))) / core::kDeg;
 }
 
-Sequence WriteSequence(const testutil::TestDir& dir) {
+// The rig: the seed's navcam written as CAHVOR files (B = 20 cm), or any pinhole with
+// OpenCV's distortion written as OpenCV YAML files with an OpenCV extrinsics file.
+struct Rig {
+  core::PinholeCamera pinhole = SeedNavcam();
+  double baseline_m = 0.2;
+  bool cahvor_files = true;
+  static core::PinholeCamera SeedNavcam() {
+    core::PinholeCamera c;
+    c.width_px = 1024, c.height_px = 768, c.fx = c.fy = 0.006 / 4.65e-6, c.cx = 511.5, c.cy = 383.5;
+    return c;
+  }
+};
+
+void WriteCalibration(const testutil::TestDir& dir, const Rig& rig, const SE3& rMl, const SE3& rMr) {
+  if (rig.cahvor_files) {
+    const auto left_r = core::PinholeToCahvor(rig.pinhole, rMl), right_r = core::PinholeToCahvor(rig.pinhole, rMr);
+    EXPECT_TRUE(core::WriteJplCameraModel(dir / "left.cahvor", *left_r));
+    EXPECT_TRUE(core::WriteJplCameraModel(dir / "right.cahvor", *right_r));
+    return;
+  }
+  EXPECT_TRUE(core::WriteOpenCvCalibration(dir / "left.yaml", rig.pinhole));
+  EXPECT_TRUE(core::WriteOpenCvCalibration(dir / "right.yaml", rig.pinhole));
+  // stereoCalibrate's convention, p_right = R p_left + T: the right camera B along x.
+  cv::FileStorage fs((dir / "extrinsics.yml").string(), cv::FileStorage::WRITE);
+  fs << "R" << cv::Mat(cv::Mat::eye(3, 3, CV_64F)) << "T" << cv::Mat(cv::Vec3d(-rig.baseline_m, 0.0, 0.0));
+}
+
+Sequence WriteSequence(const testutil::TestDir& dir, const Rig& rig = {}) {
   sim::RoverWorldParams p;
   p.terrain.size_m = 20.0;
   sim::RockPlacement rock;
@@ -69,16 +98,11 @@ Sequence WriteSequence(const testutil::TestDir& dir) {
   p.rocks = {rock};
   const auto world = sim::RoverWorld::Create(p);
   EXPECT_TRUE(world);
-  core::PinholeCamera pinhole;
-  pinhole.width_px = 1024, pinhole.height_px = 768, pinhole.fx = pinhole.fy = 0.006 / 4.65e-6;
-  pinhole.cx = 511.5, pinhole.cy = 383.5;
-  const SE3 rMl = LeftMount(), rMr = LeftMount() * SE3(core::Mat3::Identity(), Vec3(0.2, 0, 0));
-  const auto left_r = core::PinholeToCahvor(pinhole, rMl), right_r = core::PinholeToCahvor(pinhole, rMr);
-  EXPECT_TRUE(core::WriteJplCameraModel(dir / "left.cahvor", *left_r));
-  EXPECT_TRUE(core::WriteJplCameraModel(dir / "right.cahvor", *right_r));
+  const SE3 rMl = LeftMount(), rMr = LeftMount() * SE3(core::Mat3::Identity(), Vec3(rig.baseline_m, 0, 0));
+  WriteCalibration(dir, rig, rMl, rMr);
   std::filesystem::create_directories(dir / "left");
   std::filesystem::create_directories(dir / "right");
-  const sim::Renderer renderer{core::Camera(pinhole)};
+  const sim::Renderer renderer{core::Camera(rig.pinhole)};
   std::ofstream odometry(dir / "odometry.csv");
   odometry << "dx_m,dy_m,dz_m,droll_deg,dpitch_deg,dyaw_deg\n";
   Sequence s;
@@ -96,9 +120,9 @@ Sequence WriteSequence(const testutil::TestDir& dir) {
       cv::imwrite((dir / (side == 0 ? "left" : "right") / fmt::format("{:02d}.png", k)).string(), out.image);
     }
     if (k == 0) {
-      const auto left_s = core::PinholeToCahvor(pinhole, sMr * rMl);
-      s.designated_px = left_s->Project(world->RockCentre(0) - Vec3(0.4, 0.0, 0.0))->pixel;
-      const auto ray = left_s->Unproject(s.designated_px);
+      const core::PlacedCamera left_s{rig.pinhole, (sMr * rMl).Inverse()};
+      s.designated_px = left_s.Project(world->RockCentre(0) - Vec3(0.4, 0.0, 0.0))->pixel;
+      const auto ray = left_s.Unproject(s.designated_px);
       const auto hit = world->Intersect(ray->origin, ray->direction);
       EXPECT_TRUE(hit && hit->rock == 0);
       s.p_r0 = sMr.Inverse() * hit->p_s;
@@ -115,12 +139,15 @@ Sequence WriteSequence(const testutil::TestDir& dir) {
   return s;
 }
 
+constexpr const char* kCahvorFiles = "{left: left.cahvor, right: right.cahvor}";
+
 std::expected<RoverImagesRun, std::string> RunFile(const testutil::TestDir& dir, const Sequence& s,
-                                                   const std::string& extra) {
+                                                   const std::string& extra,
+                                                   const std::string& calibration = kCahvorFiles) {
   std::ofstream(dir / "s.yaml") << fmt::format(
-      "kind: rover_images\nleft: left\nright: right/%02d.png\ncalibration: {{left: left.cahvor, right: "
-      "right.cahvor}}\ndesignation: {{pixel: [{:.3f}, {:.3f}]}}\n{}",
-      s.designated_px.x(), s.designated_px.y(), extra);
+      "kind: rover_images\nleft: left\nright: right/%02d.png\ncalibration: {}\ndesignation: {{pixel: [{:.3f}, "
+      "{:.3f}]}}\n{}",
+      calibration, s.designated_px.x(), s.designated_px.y(), extra);
   const auto scenario = LoadScenario(dir / "s.yaml");
   if (!scenario) return std::unexpected(scenario.error().ToString());
   auto run = RunRoverImages(testutil::ConfigOf<RoverImagesConfig>(*scenario));
@@ -215,6 +242,58 @@ TEST(RoverImages, TracksAUsersStereoPairsWithAndWithoutOdometry) {
   ASSERT_FALSE(size);
   EXPECT_NE(size.error().find("00.png: 1024x768 pixels, but the calibration is 640x480"), std::string::npos)
       << size.error();
+}
+
+// A rig unlike the seed's navcam: a pinhole with OpenCV's five distortion coefficients,
+// f = 1450 px, B = 40 cm (f B = 580 px m), calibrated as OpenCV writes it (two camera
+// files and an extrinsics file). The designated rock about 5 m away lies about 110 px of
+// disparity away, beyond the seed's 80 px search from infinity: the search spans the rig's
+// ranges, and stereo runs through the distorted model itself (nothing converts to CAHVOR).
+TEST(RoverImages, ADistortedPinholeRigWithAnExtrinsicsFileDesignatesAndTracksAtNativeResolution) {
+  const testutil::TestDir dir("rover_images_pinhole");
+  Rig rig;
+  rig.cahvor_files = false, rig.baseline_m = 0.4;
+  rig.pinhole.width_px = 1280, rig.pinhole.height_px = 960, rig.pinhole.fx = rig.pinhole.fy = 1450.0;
+  rig.pinhole.cx = 641.3, rig.pinhole.cy = 478.6;
+  rig.pinhole.distortion = core::Distortion{-0.12, 0.05, 4e-4, -3e-4, -0.01};
+  const Sequence s = WriteSequence(dir, rig);
+  const std::string calibration =
+      "{left: left.yaml, right: right.yaml, extrinsics: extrinsics.yml, mount_tilt_deg: 15}";
+  const auto run = RunFile(dir, s, "odometry: odometry.csv\n", calibration);
+  ASSERT_TRUE(run) << run.error();
+  ASSERT_EQ(run->tracks.size(), 1u);
+  const auto& t = run->tracks[0];
+  ASSERT_TRUE(t.designation_error.empty()) << t.designation_error;
+  EXPECT_EQ(t.found, kPairs - 1);
+  EXPECT_GT(t.designated_p_s.norm(), 5.0);
+  EXPECT_LT((t.designated_p_s - s.p_r0).norm(), 0.03);  // eq. 1 at 5 m: 4.3 cm per px of disparity
+  EXPECT_LT((t.steps.back().update.p_s - s.p_r0).norm(), 0.03);
+  // A designation the tracker refuses: its reason in summary.json's notes, which the
+  // terminal and report.md print.
+  const auto strict = RunFile(dir, s, "trackers: [{name: strict, min_stereo_score: 0.999}]\n", calibration);
+  ASSERT_TRUE(strict) << strict.error();
+  ASSERT_FALSE(strict->tracks[0].designation_error.empty());
+  app::RunReport report;
+  report.summary = nlohmann::json::parse(RoverImagesSummaryJson(*strict));
+  const std::string terminal = app::TerminalSummary(report, app::RunReportInput{});
+  EXPECT_NE(terminal.find("strict: not designated: designation: stereo score"), std::string::npos) << terminal;
+  // The same file with T in millimetres, and the same mistake inline: "units?", at the field.
+  cv::FileStorage mm((dir / "extrinsics_mm.yml").string(), cv::FileStorage::WRITE);
+  mm << "R" << cv::Mat(cv::Mat::eye(3, 3, CV_64F)) << "T" << cv::Mat(cv::Vec3d(-400.0, 0.0, 0.0));
+  mm.release();
+  for (const auto& [cal, field] :
+       {std::pair{std::string("{left: left.yaml, right: right.yaml, extrinsics: extrinsics_mm.yml}"),
+                  std::string("calibration.extrinsics")},
+        std::pair{std::string("{left: left.yaml, right: right.yaml, R: [1, 0, 0, 0, 1, 0, 0, 0, 1], T: [-400, 0, 0]}"),
+                  std::string("calibration.T")}}) {
+    std::ofstream(dir / "mm.yaml") << "kind: rover_images\nleft: left\nright: right/%02d.png\ncalibration: " << cal
+                                   << "\ndesignation: {pixel: [600, 500]}\n";
+    const auto checked = CheckScenarioFile(dir / "mm.yaml");
+    ASSERT_FALSE(checked) << cal;
+    EXPECT_EQ(checked.error().front().field, field);
+    EXPECT_GT(checked.error().front().line, 0);
+    EXPECT_NE(checked.error().front().message.find("units?"), std::string::npos) << checked.error().front().ToString();
+  }
 }
 
 TEST(RoverImages, BadInputNamesTheFile) {

@@ -229,12 +229,17 @@ TEST(TemplateWarp, Seed001Equations6To10GiveTheCameraMotionsScaleAndRoll) {
   sMc_new = core::SE3(sMc_old.rotation() * core::ExpSO3(core::Vec3(0, 0, 7 * kDeg)), sMc_old.translation() + dir);
   const auto old_cam = core::PinholeToCahvor(Navcam(), sMc_old), new_cam = core::PinholeToCahvor(Navcam(), sMc_new);
   ASSERT_TRUE(old_cam && new_cam);
-  const auto w = PredictTemplateWarp(*old_cam, *new_cam, p);
-  ASSERT_TRUE(w);
-  const double d = (p - sMc_old.translation()).norm();
-  EXPECT_NEAR(w->scale, d / (d - 1.0), 1e-12);
-  // The camera turned +7 deg about its z (x toward y): the scene turns -7 deg in the image.
-  EXPECT_NEAR(w->roll_rad, -7 * kDeg, 1e-3);
+  // The same motion through the CAHVOR models and through the pinholes themselves, placed.
+  const core::PlacedCamera pin_old{Navcam(), sMc_old.Inverse()}, pin_new{Navcam(), sMc_new.Inverse()};
+  for (const auto& [a, b] :
+       {std::pair{core::PlacedCamera{*old_cam}, core::PlacedCamera{*new_cam}}, std::pair{pin_old, pin_new}}) {
+    const auto w = PredictTemplateWarp(a, b, p);
+    ASSERT_TRUE(w);
+    const double d = (p - sMc_old.translation()).norm();
+    EXPECT_NEAR(w->scale, d / (d - 1.0), 1e-12);
+    // The camera turned +7 deg about its z (x toward y): the scene turns -7 deg in the image.
+    EXPECT_NEAR(w->roll_rad, -7 * kDeg, 1e-3);
+  }
 }
 
 // A rectified navcam pair 20 cm apart on a fronto-parallel textured plane at Z = 4 m
@@ -243,13 +248,14 @@ struct PlanePair {
   core::PinholeCamera cam = Navcam();
   double Z = 4.0, B = 0.2, disparity = cam.fx * B / Z;
   cv::Mat left, right;
-  std::optional<core::CahvorCamera> L, R;
+  std::optional<core::PlacedCamera> L, R;
 };
 PlanePair MakePlanePair(double down_px) {
   PlanePair p;
   p.left = Texture(1024, 768, 4), p.right = Shift(p.left, -p.disparity, down_px);
-  if (auto l = core::PinholeToCahvor(p.cam, core::SE3())) p.L = *l;
-  if (auto r = core::PinholeToCahvor(p.cam, core::SE3(core::Mat3::Identity(), core::Vec3(p.B, 0, 0)))) p.R = *r;
+  if (auto l = core::PinholeToCahvor(p.cam, core::SE3())) p.L = core::PlacedCamera{*l};
+  if (auto r = core::PinholeToCahvor(p.cam, core::SE3(core::Mat3::Identity(), core::Vec3(p.B, 0, 0))))
+    p.R = core::PlacedCamera{*r};
   return p;
 }
 

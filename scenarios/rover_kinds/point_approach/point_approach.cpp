@@ -77,8 +77,6 @@ class PointApproachKind {
 
   tracker::target::PointStereoParams TrackerParams() const {
     tracker::target::PointStereoParams p;
-    p.baseline_m = c_.baseline_m;
-    p.focal_px = c_.FocalPx();
     p.pixel_sigma_px = c_.pixel_noise_px;
     p.distance_tolerance_sigma = c_.distance_tolerance_sigma;
     p.slip_mean = c_.slip_mean;
@@ -111,7 +109,8 @@ class PointApproachKind {
     }
     std::optional<tracker::target::StereoObservation> observed;
     if (cams_ && frame.stereo_px_simulated_from_truth) {
-      observed = tracker::target::StereoObservation{cams_->first, cams_->second, *frame.stereo_px_simulated_from_truth};
+      observed =
+          tracker::target::StereoObservation{{cams_->first}, {cams_->second}, *frame.stereo_px_simulated_from_truth};
     }
     auto u = tracker.Update(observed, predicted_R);
     if (u.target_found) target_W_est_ = wMr_est_ * u.p_r;

@@ -52,7 +52,7 @@ struct TargetRunKind {
     f.t_s = k + 1;
     f.source_index = order[k + 1];
     // The truth in the true left camera's frame, as the update's p_c is in the estimated one.
-    f.truth = Truth::Point(tracker::target::PointInCamera(data.stops[order[k + 1]].left_true, target.p_s));
+    f.truth = Truth::Point(core::PlacedCamera{data.stops[order[k + 1]].left_true}.InCamera(target.p_s));
     return f;
   }
   tracker::target::VisualTargetUpdate Track(Tracker& t, const AcquiredFrame& f) {
@@ -102,7 +102,7 @@ void TrackAndScore(const RoverConfig& c, const DataSet& data, const std::vector<
   const double range_m = (target.p_s - final_stop.left_true.cahv.C).norm();
   run.final_error_px = (last.left_px - truth_px->pixel).norm();
   run.final_error_cm = 100.0 * run.final_error_px * range_m / c.navcam.FocalPx();
-  run.final_3d_error_cm = 100.0 * (last.p_c - tracker::target::PointInCamera(final_stop.left_true, target.p_s)).norm();
+  run.final_3d_error_cm = 100.0 * (last.p_c - core::PlacedCamera{final_stop.left_true}.InCamera(target.p_s)).norm();
   run.tracked = !run.failed && run.final_error_cm <= 1.0;  // seed 000 section 3
 }
 

@@ -133,7 +133,7 @@ class DriveKind {
     }
     auto models = w_.rig.Models(poses_.sMr_est, angles_);  // the tracker's prediction: the pose estimate's
     if (!models) return std::unexpected(core::Error::Internal("camera models: " + models.error()));
-    return std::pair{tracker::target::StereoStop{left, right, models->first, models->second}, truth->first};
+    return std::pair{tracker::target::StereoStop{left, right, {models->first}, {models->second}}, truth->first};
   }
 
   std::expected<std::optional<AcquiredFrame>, core::Error> Acquire(int k, VisualTargetTracker& t) {
@@ -145,7 +145,7 @@ class DriveKind {
     f.image = stop_.left;
     f.t_s = k + 1;
     f.phase = "approach";
-    f.truth = Truth::Point(tracker::target::PointInCamera(left_true_, p_true_));
+    f.truth = Truth::Point(core::PlacedCamera{left_true_}.InCamera(p_true_));
     return f;
   }
   VisualTargetUpdate Track(VisualTargetTracker& t, const AcquiredFrame&) { return t.Update(stop_); }
@@ -288,7 +288,7 @@ RoverDriveRun DriveRun(const DriveWorld& w, int tracker, int index, double& rend
     run.failure = "designation: " + t.error();
     return run;
   }
-  run.designation_range_m = (t->target_s() - stop0.left_s.cahv.C).norm();
+  run.designation_range_m = (t->target_s() - stop0.left_s.Center()).norm();
   run.designation_error_cm = 100.0 * (t->target_s() - pick->p_true).norm();
   kind.SetTargetTruth(pick->p_true);
   run.first_left = stop0.left;

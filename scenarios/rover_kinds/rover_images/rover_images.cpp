@@ -14,6 +14,7 @@
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/camera_io.hpp"
 #include "homing/core/so3.hpp"
+#include "homing/core/stereo_extrinsics.hpp"
 #include "homing/core/types.hpp"
 #include "homing/scenarios/rover_products.hpp"
 #include "homing/scenarios/run_summary.hpp"
@@ -29,8 +30,8 @@ using tracker::target::VisualTargetUpdate;
 std::expected<tracker::target::StereoStop, core::Error> ReadStop(const StereoSequence& s, std::size_t k) {
   auto pair = ReadStereoPair(s, k);
   if (!pair) return std::unexpected(pair.error());
-  return tracker::target::StereoStop{pair->first, pair->second, PlaceCahvor(s.sMr[k], s.left_r),
-                                     PlaceCahvor(s.sMr[k], s.right_r)};
+  const SE3 rMs = s.sMr[k].Inverse();  // the cameras take site-frame points
+  return tracker::target::StereoStop{pair->first, pair->second, s.left_r.InFrame(rMs), s.right_r.InFrame(rMs)};
 }
 
 // The pairs after the first through one configuration, as a kind of the one frame loop.
@@ -74,6 +75,8 @@ std::expected<RoverImagesTrack, core::Error> TrackPairs(const StereoSequence& pa
   track.tracker = cfg.name;
   track.final_left = first.left;
   tracker::target::VisualTargetTrackerParams params = cfg.params;
+  if (c.scale_to_focal) params = tracker::target::ScaledToFocal(params, first.left_s.model.FocalPx());
+  params.designation_min_range_m = c.min_range_m, params.designation_max_range_m = c.max_range_m;
   if (c.odometry.empty()) params.point.slip_mean = 1.0, params.point.slip_sigma = 0.0;
   auto t = VisualTargetTracker::Designate(first, c.designated_px, params);
   if (!t) {
@@ -85,7 +88,7 @@ std::expected<RoverImagesTrack, core::Error> TrackPairs(const StereoSequence& pa
   auto frames = RunTrackingLoop(kind, *t);
   if (!frames) return std::unexpected(frames.error());
   track.final_state = t->status().state;
-  track.subframe_strip = SubframeStrip(kind.subframes, cfg.params.template_px);
+  track.subframe_strip = SubframeStrip(kind.subframes, params.template_px);
   return track;
 }
 
@@ -101,8 +104,8 @@ std::expected<void, core::InputError> RoverImagesConfig::Validate() const {
     return std::unexpected(core::FieldError("max_step_m", fmt::format("must be in (0, 100] (got {})", max_step_m)));
   if (!(std::abs(right_R.determinant() - 1.0) < 1e-6 && (right_R * right_R.transpose()).isIdentity(1e-6)))
     return std::unexpected(core::FieldError("calibration.R", "must be a rotation matrix"));
-  if (!(right_T_m.norm() > 1e-3))
-    return std::unexpected(core::FieldError("calibration.T", "must give a baseline > 1 mm"));
+  if (auto ok = core::CheckStereoExtrinsics({right_R, right_T_m}); !ok && extrinsics.empty())
+    return std::unexpected(core::FieldError("calibration.T", ok.error()));
   for (const auto& t : trackers)
     if (auto ok = t.params.Validate(); !ok)
       return std::unexpected(core::Within(fmt::format("trackers.{}", t.name), ok.error()));
@@ -143,6 +146,7 @@ std::string RoverImagesSummaryJson(const RoverImagesRun& run) {
   j["odometry"] = run.odometry;
   j["designated_px"] = {run.config.designated_px.x(), run.config.designated_px.y()};
   j["trackers"] = nlohmann::json::array();
+  std::vector<std::string> notes;  // the reasons, for the terminal and report.md
   for (const auto& t : run.tracks) {
     nlohmann::json r = {{"tracker", t.tracker},
                         {"updates", t.updates},
@@ -160,7 +164,14 @@ std::string RoverImagesSummaryJson(const RoverImagesRun& run) {
     for (const auto& s : t.steps) ms.push_back(s.record.track_ms);
     r["ms_per_update"] = StatsJson(ms, false);
     j["trackers"].push_back(r);
+    if (!t.designation_error.empty()) {
+      notes.push_back(fmt::format("{}: not designated: {}", t.tracker, t.designation_error));
+    } else if (!t.steps.empty() && !t.steps.back().update.loss.empty()) {
+      const auto& u = t.steps.back().update;
+      notes.push_back(fmt::format("{}: {} at the last pair: {}", t.tracker, core::ToString(u.status.state), u.loss));
+    }
   }
+  j["notes"] = notes;
   return j.dump(2) + "\n";
 }
 

@@ -287,7 +287,7 @@ class DataSetTraverse {
     auto models = rig_.Models(e.poses.sMr_est, angles_);  // the tracker's prediction: the pose estimate's
     if (!models) return std::unexpected(core::Error::Internal("camera models"));
     DataStop s;
-    s.stop = {left_, right_, models->first, models->second};
+    s.stop = {left_, right_, {models->first}, {models->second}};
     s.left_true = left_true_, s.commanded_since_last_m = commanded_m_;
     s.distance_m = distance_m_;
     data_.stops.push_back(std::move(s));

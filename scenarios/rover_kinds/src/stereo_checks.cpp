@@ -9,7 +9,8 @@ std::vector<core::InputError> CheckStereoFiles(const YamlFields& root, StereoSeq
   InputErrors out;
   auto s = OpenStereoSequence(spec);
   if (!s) {
-    AtField(root, "left", s.error().ToString(), out);
+    const core::InputError& e = s.error().where;
+    AtField(root, e.field.empty() ? "left" : e.field, e.message, out);
     return out;
   }
   int bad = 0;

@@ -13,6 +13,7 @@
 #include "homing/core/camera_conversion.hpp"
 #include "homing/core/camera_io.hpp"
 #include "homing/core/so3.hpp"
+#include "homing/core/stereo_extrinsics.hpp"
 #include "homing/core/types.hpp"
 #include "homing/scenarios/image_files.hpp"
 
@@ -22,15 +23,20 @@ namespace {
 using core::SE3;
 using core::Vec3;
 
+// An error of a file a spec field names, at that field (CheckStereoFiles places it in the
+// scenario file).
+core::Error AtSpecField(std::string field, std::string message) {
+  return core::Error::BadInput(core::FieldError(std::move(field), std::move(message)));
+}
+
 std::expected<std::vector<std::filesystem::path>, std::string> ListImages(const std::string& spec, int first,
-                                                                          int max_files, const char* field) {
+                                                                          int max_files) {
   std::vector<std::filesystem::path> files;
   std::error_code ec;
   if (IsPattern(spec)) {
     for (int k = first; static_cast<int>(files.size()) < max_files; ++k) {
       const std::string f = FrameFile(spec, k);
-      if (f.empty())
-        return std::unexpected(fmt::format("{}: '{}' is not a printf pattern like l%04d.png", field, spec));
+      if (f.empty()) return std::unexpected(fmt::format("'{}' is not a printf pattern like l%04d.png", spec));
       if (!std::filesystem::exists(f, ec)) break;
       files.emplace_back(f);
     }
@@ -38,9 +44,9 @@ std::expected<std::vector<std::filesystem::path>, std::string> ListImages(const 
     files = FilesInNameOrder(spec, IsImageFile);
     if (static_cast<int>(files.size()) > max_files) files.resize(static_cast<std::size_t>(max_files));
   } else {
-    return std::unexpected(fmt::format("{}: '{}' is neither a printf pattern nor a folder", field, spec));
+    return std::unexpected(fmt::format("'{}' is neither a printf pattern nor a folder", spec));
   }
-  if (files.empty()) return std::unexpected(fmt::format("{}: no images in '{}'", field, spec));
+  if (files.empty()) return std::unexpected(fmt::format("no images in '{}'", spec));
   return files;
 }
 
@@ -67,45 +73,55 @@ std::expected<cv::Mat, std::string> ReadGrey(const std::filesystem::path& path, 
 
 }  // namespace
 
-core::CahvorCamera PlaceCahvor(const SE3& sMr, core::CahvorCamera m) {
-  const core::Mat3 R = sMr.rotation();
-  m.cahv.C = sMr * m.cahv.C;
-  m.cahv.A = R * m.cahv.A, m.cahv.H = R * m.cahv.H, m.cahv.V = R * m.cahv.V, m.O = R * m.O;
-  return m;
-}
-
 namespace {
 
-// A camera file as a CAHVOR model in the rover frame: JPL models as they are (CAHV with
-// no distortion), pinholes placed at rMc.
-std::expected<core::CahvorCamera, std::string> ReadRoverCamera(const std::filesystem::path& path, const SE3& rMc) {
-  const std::string ext = path.extension().string();
-  if (ext == ".cahv" || ext == ".cahvor" || ext == ".cahvore" || ext == ".cmod") {
-    auto m = core::ReadJplCameraModel(path);
-    if (!m) return std::unexpected(m.error().ToString());
-    if (const auto* cahv = std::get_if<core::CahvCamera>(&*m)) return core::CahvorCamera{*cahv, cahv->A, Vec3::Zero()};
-    if (const auto* cahvor = std::get_if<core::CahvorCamera>(&*m)) return *cahvor;
-    return std::unexpected(fmt::format("{}: a CAHVORE model (the target tracker takes CAHV or CAHVOR)", path.string()));
+// A camera file as the model it is, in the rover frame: a JPL model (CAHV, CAHVOR,
+// CAHVORE) is given in that frame already; any other (a pinhole with OpenCV's distortion)
+// is placed at rMc. Nothing is converted: stereo searches through the model itself. A
+// Kalibr camchain gives camera `kalibr_name` of its own.
+std::expected<core::PlacedCamera, core::InputError> ReadRoverCamera(const std::filesystem::path& path, const SE3& rMc,
+                                                                    const std::string& kalibr_name) {
+  std::expected<core::Camera, core::InputError> m = std::unexpected(core::InputError{});
+  if (core::IsKalibrCamchain(path)) {
+    auto pinhole = core::ReadKalibrCamera(path, kalibr_name);
+    m = pinhole ? std::expected<core::Camera, core::InputError>(core::Camera(*pinhole))
+                : std::unexpected(pinhole.error());
+  } else {
+    m = core::ReadCamera(path);
   }
-  auto pinhole = core::ReadPinholeCamera(path);
-  if (!pinhole) return std::unexpected(pinhole.error().ToString());
-  auto m = core::PinholeToCahvor(*pinhole, rMc);
-  if (!m) return std::unexpected(fmt::format("{}: {}", path.string(), m.error()));
-  return *m;
+  if (!m) return std::unexpected(m.error());
+  if (m->As<core::PinholeCamera>()) return core::PlacedCamera{*m, rMc.Inverse()};
+  return core::PlacedCamera{*m};
 }
 
-std::expected<std::pair<core::CahvorCamera, core::CahvorCamera>, std::string> ReadCalibration(
+// The right camera from the left (p_right = R p_left + T): the extrinsics file's, else the
+// scenario's R and T.
+std::expected<core::StereoExtrinsics, core::Error> ReadExtrinsics(const StereoSequenceSpec& c) {
+  core::StereoExtrinsics e{c.right_R, c.right_T_m};
+  if (!c.extrinsics.empty()) {
+    auto read = core::ReadStereoExtrinsics(c.extrinsics, c.left_camera);
+    if (!read) return std::unexpected(AtSpecField("calibration.extrinsics", read.error().ToString()));
+    e = *read;
+  } else if (auto ok = core::CheckStereoExtrinsics(e); !ok) {
+    return std::unexpected(AtSpecField("calibration.T", ok.error()));
+  }
+  return e;
+}
+
+std::expected<std::pair<core::PlacedCamera, core::PlacedCamera>, core::Error> ReadCalibration(
     const StereoSequenceSpec& c) {
   core::Mat3 body_to_camera;  // camera z forward (rover x), x right (-y), y down (-z)
   body_to_camera.col(0) = Vec3(0, -1, 0), body_to_camera.col(1) = Vec3(0, 0, -1), body_to_camera.col(2) = Vec3(1, 0, 0);
   const SE3 rMl(core::ExpSO3(Vec3(0, c.mount_tilt_deg * core::kDeg, 0)) * body_to_camera, Vec3(0, 0, c.mount_height_m));
-  const SE3 lMr_cam = SE3(c.right_R, c.right_T_m).Inverse();  // p_left = R^T (p_right - T)
-  auto left = ReadRoverCamera(c.left_camera, rMl);
-  if (!left) return std::unexpected(left.error());
-  auto right = ReadRoverCamera(c.right_camera, rMl * lMr_cam);
-  if (!right) return std::unexpected(right.error());
-  if (left->cahv.width_px != right->cahv.width_px || left->cahv.height_px != right->cahv.height_px)
-    return std::unexpected(std::string("calibration: the left and right cameras differ in image size"));
+  auto extrinsics = ReadExtrinsics(c);
+  if (!extrinsics) return std::unexpected(extrinsics.error());
+  const SE3 lMr_cam = SE3(extrinsics->R, extrinsics->T_m).Inverse();  // p_left = R^T (p_right - T)
+  auto left = ReadRoverCamera(c.left_camera, rMl, "cam0");
+  if (!left) return std::unexpected(AtSpecField("calibration.left", left.error().ToString()));
+  auto right = ReadRoverCamera(c.right_camera, rMl * lMr_cam, "cam1");
+  if (!right) return std::unexpected(AtSpecField("calibration.right", right.error().ToString()));
+  if (left->model.width_px() != right->model.width_px() || left->model.height_px() != right->model.height_px())
+    return std::unexpected(AtSpecField("calibration.right", "the left and right cameras differ in image size"));
   return std::pair{*left, *right};
 }
 
@@ -142,9 +158,10 @@ std::expected<std::vector<SE3>, std::string> ReadOdometry(const std::filesystem:
 
 std::expected<StereoSequence, core::Error> OpenStereoSequence(const StereoSequenceSpec& c) {
   StereoSequence s;
-  auto left = ListImages(c.left, c.first_pair, c.max_pairs, "left");
-  auto right = ListImages(c.right, c.first_pair, c.max_pairs, "right");
-  if (!left || !right) return std::unexpected(core::Error::BadInput(left ? right.error() : left.error()));
+  auto left = ListImages(c.left, c.first_pair, c.max_pairs);
+  auto right = ListImages(c.right, c.first_pair, c.max_pairs);
+  if (!left || !right)
+    return std::unexpected(AtSpecField(left ? "right" : "left", left ? right.error() : left.error()));
   if (left->size() != right->size() || left->size() < 2) {
     return std::unexpected(core::Error::BadInput(
         fmt::format("{} left and {} right images: a stereo sequence needs as many of each, at least 2", left->size(),
@@ -152,17 +169,17 @@ std::expected<StereoSequence, core::Error> OpenStereoSequence(const StereoSequen
   }
   s.left = std::move(*left), s.right = std::move(*right);
   auto cams = ReadCalibration(c);
-  if (!cams) return std::unexpected(core::Error::BadInput(cams.error()));
+  if (!cams) return std::unexpected(cams.error());
   s.left_r = cams->first, s.right_r = cams->second;
   auto poses = ReadOdometry(c.odometry, s.left.size());
-  if (!poses) return std::unexpected(core::Error::BadInput(poses.error()));
+  if (!poses) return std::unexpected(AtSpecField("odometry", poses.error()));
   s.sMr = std::move(*poses);
   s.odometry = !c.odometry.empty();
   return s;
 }
 
 std::expected<std::pair<cv::Mat, cv::Mat>, core::Error> ReadStereoPair(const StereoSequence& s, std::size_t k) {
-  const int w = s.left_r.cahv.width_px, h = s.left_r.cahv.height_px;
+  const int w = s.left_r.model.width_px(), h = s.left_r.model.height_px();
   auto l = ReadGrey(s.left[k], w, h);
   if (!l) return std::unexpected(core::Error::BadInput(l.error()));
   auto r = ReadGrey(s.right[k], w, h);

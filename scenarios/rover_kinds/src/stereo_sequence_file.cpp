@@ -2,6 +2,7 @@
 // the rover trackers or VO run on them.
 #include <fmt/format.h>
 
+#include "homing/core/stereo_extrinsics.hpp"
 #include "homing/scenarios/homing_try.hpp"
 #include "homing/scenarios/rover_scenario_file.hpp"
 
@@ -9,12 +10,13 @@ namespace homing::scenarios {
 
 namespace {
 
-// calibration: {left: FILE, right: FILE, R: [9 numbers], T: [3 numbers], mount_height_m, mount_tilt_deg}
+// calibration: {left: FILE, right: FILE, R: [9 numbers], T: [3 numbers] | extrinsics: FILE, mount_height_m,
+// mount_tilt_deg}
 std::expected<void, core::InputError> ReadStereoCalibration(const YamlFields& root, StereoSequenceSpec& c) {
   auto cal = root.Child("calibration");
   if (!cal) return std::unexpected(cal.error());
-  HOMING_TRY(cal->AllowOnly({"left", "right", "R", "T", "mount_height_m", "mount_tilt_deg"}));
-  std::string left, right;
+  HOMING_TRY(cal->AllowOnly({"left", "right", "R", "T", "extrinsics", "mount_height_m", "mount_tilt_deg"}));
+  std::string left, right, extrinsics;
   HOMING_TRY(cal->Read("left", left));
   HOMING_TRY(cal->Read("right", right));
   if (left.empty()) return std::unexpected(cal->ErrorAt("left", "required (a camera file)", true));
@@ -24,16 +26,28 @@ std::expected<void, core::InputError> ReadStereoCalibration(const YamlFields& ro
     if (!cal->FileExists(*path))
       return std::unexpected(cal->ErrorAt(key, fmt::format("'{}' is not a readable file", path->string())));
   }
-  std::vector<double> R, T;
+  // The defaults as they print (--print-defaults): no rotation, the right camera 20 cm right.
+  std::vector<double> R{1, 0, 0, 0, 1, 0, 0, 0, 1}, T{-0.2, 0, 0};
+  const bool given = cal->Raw("R").IsDefined() || cal->Raw("T").IsDefined();
   HOMING_TRY(cal->Read("R", R));
   HOMING_TRY(cal->Read("T", T));
-  if (!R.empty() && R.size() != 9) return std::unexpected(cal->ErrorAt("R", "must be 9 numbers (row-major 3x3)"));
-  if (!T.empty() && T.size() != 3) return std::unexpected(cal->ErrorAt("T", "must be 3 numbers (m)"));
-  if (!R.empty()) c.right_R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
-  if (!T.empty()) c.right_T_m = core::Vec3(T[0], T[1], T[2]);
+  HOMING_TRY(cal->Read("extrinsics", extrinsics));
+  if (!extrinsics.empty()) {
+    if (given)
+      return std::unexpected(cal->ErrorAt("extrinsics", "give either an extrinsics file or R and T, not both"));
+    c.extrinsics = cal->PathOf(extrinsics);
+    if (!cal->FileExists(c.extrinsics))
+      return std::unexpected(
+          cal->ErrorAt("extrinsics", fmt::format("'{}' is not a readable file", c.extrinsics.string())));
+  }
+  if (R.size() != 9) return std::unexpected(cal->ErrorAt("R", "must be 9 numbers (row-major 3x3)"));
+  if (T.size() != 3) return std::unexpected(cal->ErrorAt("T", "must be 3 numbers (m)"));
+  c.right_R = Eigen::Map<const Eigen::Matrix<double, 3, 3, Eigen::RowMajor>>(R.data());
+  c.right_T_m = core::Vec3(T[0], T[1], T[2]);
   if (!(std::abs(c.right_R.determinant() - 1.0) < 1e-6 && (c.right_R * c.right_R.transpose()).isIdentity(1e-6)))
     return std::unexpected(cal->ErrorAt("R", "is not a rotation matrix"));
-  if (!(c.right_T_m.norm() > 1e-3)) return std::unexpected(cal->ErrorAt("T", "must give a baseline > 1 mm"));
+  if (auto ok = core::CheckStereoExtrinsics({c.right_R, c.right_T_m}); !ok && c.extrinsics.empty())
+    return std::unexpected(cal->ErrorAt("T", ok.error()));
   HOMING_TRY(cal->Read("mount_height_m", c.mount_height_m));
   HOMING_TRY(cal->Read("mount_tilt_deg", c.mount_tilt_deg));
   if (!(std::abs(c.mount_tilt_deg) <= 89.0))
@@ -73,7 +87,7 @@ std::expected<void, core::InputError> ReadSequenceFields(const YamlFields& root,
 
 std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFields& root) {
   HOMING_TRY(root.AllowOnly({"kind", "name", "left", "right", "first_pair", "max_pairs", "calibration", "odometry",
-                             "max_step_m", "designation", "trackers"}));
+                             "max_step_m", "designation", "trackers", "scale_to_focal"}));
   RoverImagesConfig c;
   HOMING_TRY(root.Read("name", c.name));
   HOMING_TRY(ReadSequenceFields(root, c));
@@ -82,12 +96,17 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
     return std::unexpected(root.ErrorAt("max_step_m", "must be in (0, 100] m"));
   auto designation = root.Child("designation");
   if (!designation) return std::unexpected(designation.error());
-  HOMING_TRY(designation->AllowOnly({"pixel"}));
+  HOMING_TRY(designation->AllowOnly({"pixel", "min_range_m", "max_range_m"}));
   std::vector<double> px;
   HOMING_TRY(designation->Read("pixel", px));
   if (px.size() != 2 || px[0] < 0 || px[1] < 0)
     return std::unexpected(designation->ErrorAt("pixel", "required: [u, v] in the first left image", px.empty()));
   c.designated_px = core::Vec2(px[0], px[1]);
+  HOMING_TRY(designation->Read("min_range_m", c.min_range_m));
+  HOMING_TRY(designation->Read("max_range_m", c.max_range_m));
+  if (!(c.min_range_m > 0.0 && c.max_range_m > c.min_range_m && c.max_range_m <= 1e5))
+    return std::unexpected(designation->ErrorAt("max_range_m", "must exceed min_range_m > 0 (and be <= 1e5 m)"));
+  HOMING_TRY(root.Read("scale_to_focal", c.scale_to_focal));
   HOMING_TRY(ReadTrackers(root, c.trackers));
   if (c.trackers.empty()) c.trackers = {FlownTracker()};
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));

@@ -46,7 +46,7 @@ std::expected<std::vector<double>, core::Error> ReadTimes(const std::filesystem:
 }
 
 tracker::vo::StereoFrame Frame(const StereoSequence& s, std::pair<cv::Mat, cv::Mat> images) {
-  return {std::move(images.first), std::move(images.second), {core::Camera(s.left_r)}, {core::Camera(s.right_r)}};
+  return {std::move(images.first), std::move(images.second), s.left_r, s.right_r};
 }
 
 std::string TumLine(double t, const SE3& sMr) {

@@ -1,5 +1,7 @@
 #include "homing/tracker/target/point_stereo_match.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <opencv2/imgproc.hpp>
@@ -64,31 +66,30 @@ cv::Mat Patch(const cv::Mat& image, const core::Vec2& c, int n) {
 
 }  // namespace
 
-std::expected<PointStereoMatch, std::string> MatchPointStereo(
-    const cv::Mat& left, const cv::Mat& right, const core::CahvorCamera& left_cam, const core::CahvorCamera& right_cam,
-    const core::Vec2& left_px, const PointStereoMatchParams& params, std::optional<double> predicted_range_m) {
-  return MatchPointStereo(left, right, core::PlacedCamera{left_cam}, core::PlacedCamera{right_cam}, left_px, params,
-                          predicted_range_m);
-}
-
 namespace {
 
+constexpr int kMaxCurveSamples = 20000;  // a 20000 px disparity range: no rig has one
+
 // The samples of the epipolar curve to search: inverse ranges [lo, hi] at about one pixel
-// a step, a span of max_disparity_px (centred on the predicted range where there is one).
+// a step: a span of max_disparity_px centred on the predicted range where there is one,
+// else from 1 / max_range_m, both within 1 / min_range_m.
 struct CurveSpan {
   double inverse_lo, inverse_hi;
   int steps;
 };
-CurveSpan SearchSpan(double px_per_inverse_m, const PointStereoMatchParams& params,
-                     std::optional<double> predicted_range_m) {
+std::expected<CurveSpan, std::string> SearchSpan(double px_per_inverse_m, const PointStereoMatchParams& params,
+                                                 std::optional<double> predicted_range_m) {
   const double span_inverse = params.max_disparity_px / px_per_inverse_m;
-  double inverse_lo = 0.0;
+  double inverse_lo = params.max_range_m > params.min_range_m ? 1.0 / params.max_range_m : 0.0;
   if (predicted_range_m && *predicted_range_m > params.min_range_m) {
     inverse_lo = std::max(0.0, 1.0 / *predicted_range_m - 0.5 * span_inverse);
   }
   const double inverse_hi = std::min(1.0 / params.min_range_m, inverse_lo + span_inverse);
-  const int steps = std::max(2, static_cast<int>(std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m)));
-  return {inverse_lo, inverse_hi, steps};
+  const double span_px = std::ceil((inverse_hi - inverse_lo) * px_per_inverse_m);
+  if (!(span_px <= kMaxCurveSamples))
+    return std::unexpected(fmt::format("the search spans {:.0f} px of disparity (at most {}): raise min_range_m",
+                                       span_px, kMaxCurveSamples));
+  return CurveSpan{inverse_lo, inverse_hi, std::max(2, static_cast<int>(span_px))};
 }
 
 // The best sample along the curve, refined between its neighbours by a parabola.
@@ -121,18 +122,17 @@ std::expected<PointStereoMatch, std::string> MatchPointStereo(
   if (!ray) return std::unexpected(std::string("the left pixel has no ray"));
   const core::Vec3 dir = ray->direction.normalized();
   auto curve = [&](double inverse_range) -> std::optional<core::Vec2> {
-    const double range = inverse_range > 0 ? 1.0 / inverse_range : 1e7;
-    const auto p = right_cam.Project(ray->origin + range * dir);
-    if (!p) return std::nullopt;
-    return p->pixel;
+    const auto p = right_cam.Project(ray->origin + (inverse_range > 0 ? 1.0 / inverse_range : 1e7) * dir);
+    return p ? std::optional<core::Vec2>(p->pixel) : std::nullopt;
   };
   const auto at_infinity = curve(0.0), nearest = curve(1.0 / params.min_range_m);
   if (!at_infinity || !nearest) return std::unexpected(std::string("the epipolar curve leaves the right model"));
-  // Disparity grows about linearly with inverse range: sample the curve at ~1 px steps
-  // over [inverse_lo, inverse_hi], a span of max_disparity_px.
+  // Disparity grows about linearly with inverse range: sample the curve at ~1 px steps.
   const double px_per_inverse_m = (*nearest - *at_infinity).norm() * params.min_range_m;
   if (!(px_per_inverse_m > 1e-9)) return std::unexpected(std::string("the cameras have no baseline"));
-  const auto [inverse_lo, inverse_hi, steps] = SearchSpan(px_per_inverse_m, params, predicted_range_m);
+  const auto span = SearchSpan(px_per_inverse_m, params, predicted_range_m);
+  if (!span) return std::unexpected(span.error());
+  const auto [inverse_lo, inverse_hi, steps] = *span;
   const ZeroMeanTemplate templ = Prepare(Patch(left, left_px, n));
   const int tol = params.vertical_tolerance_px, rows = 2 * tol + 1;
   std::vector<double> best_along(steps + 1, -2.0), score((steps + 1) * rows, -2.0);

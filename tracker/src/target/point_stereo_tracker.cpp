@@ -25,21 +25,22 @@ PointStereoUpdate PointStereoTracker::Update(const std::optional<StereoObservati
   // Seed 001 loss criterion 3: the 3-sigma stereo range errors of this and of the last
   // accepted measurement (eq. 1 with 1 px is 3 sigma) and the slip the odometry cannot
   // see since that measurement, bounded by its mean plus three sigma.
-  const double stereo_now = core::StereoRangeError(measured->range_m, params_.baseline_m, params_.focal_px, 1.0);
-  const double stereo_prev = core::StereoRangeError(last_fix_range_m_, params_.baseline_m, params_.focal_px, 1.0);
+  const core::Vec3 C = observed->left_r.Center();
+  const double baseline_m = (observed->right_r.Center() - C).norm(), focal_px = observed->left_r.model.FocalPx();
+  const double stereo_now = core::StereoRangeError(measured->range_m, baseline_m, focal_px, 1.0);
+  const double stereo_prev = core::StereoRangeError(last_fix_range_m_, baseline_m, focal_px, 1.0);
   const double k = params_.distance_tolerance_sigma / 3.0;
   const double odometry_bound = (params_.slip_mean + 3.0 * params_.slip_sigma) * driven_since_fix_m_;
   u.tolerance_m = std::hypot(k * stereo_now, k * stereo_prev, odometry_bound);
   // The correction along the line of sight: measured against predicted range from the
   // left camera (the frame may be the rover's or the site's).
-  const core::Vec3& C = observed->left_r.cahv.C;
   if (std::abs((measured->point - C).norm() - (predicted_p_r - C).norm()) > u.tolerance_m) {
     return Lost(u, "distance tolerance");
   }
   const double distance = measured->point.head<2>().norm();
   if (params_.cumulative_check) {  // criterion 4
     const double s = params_.cumulative_tolerance_sigma / 3.0;
-    const double designation = core::StereoRangeError(designation_range_m_, params_.baseline_m, params_.focal_px, 1.0);
+    const double designation = core::StereoRangeError(designation_range_m_, baseline_m, focal_px, 1.0);
     const double slip = (params_.slip_mean + 3.0 * params_.slip_sigma) * driven_total_m_;
     if ((measured->point - designated_p_).norm() > std::hypot(s * designation, slip)) {
       return Lost(u, "cumulative tolerance");

@@ -2,27 +2,15 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <tuple>
 
 #include "homing/core/stereo.hpp"
 #include "homing/tracker/target/template_warp.hpp"
 
 namespace homing::tracker::target {
-
-namespace {
-core::Mat3 CameraRows(const core::CahvorCamera& camera) {
-  core::Mat3 R;
-  R.row(0) = camera.cahv.HorizontalAxis().transpose();
-  R.row(1) = camera.cahv.VerticalAxis().transpose();
-  R.row(2) = camera.cahv.A.transpose();
-  return R;
-}
-}  // namespace
-
-core::Vec3 PointInCamera(const core::CahvorCamera& camera, const core::Vec3& p_s) {
-  return CameraRows(camera) * (p_s - camera.cahv.C);
-}
 
 std::expected<TemplateWarpMode, std::string> ParseTemplateWarpMode(const std::string& name) {
   if (name == "none") return TemplateWarpMode::kNone;
@@ -43,6 +31,20 @@ std::string_view ToString(TemplateWarpMode mode) {
   return "unknown";
 }
 
+VisualTargetTrackerParams ScaledToFocal(VisualTargetTrackerParams p, double focal_px) {
+  const double s = focal_px / kSeedNavcamFocalPx;
+  if (!(s > 0.0) || std::abs(s - 1.0) < 0.02) return p;  // the seed's navcam, to rounding
+  const auto odd = [&](int px, int lo, int hi) {
+    return std::clamp(2 * int(std::lround(0.5 * (px * s - 1))) + 1, lo, hi);
+  };
+  p.template_px = odd(p.template_px, 5, 201);
+  p.ncc.search_px = std::max(odd(p.ncc.search_px, 7, 2001), p.template_px + 2);
+  p.ncc.levels = std::clamp(p.ncc.levels + int(std::lround(std::log2(s))), 1, 6);
+  p.stereo.max_disparity_px *= s;
+  for (int& t : p.affine.template_sizes_px) t = std::max(4, int(std::lround(t * s)));
+  return p;
+}
+
 std::expected<void, core::InputError> VisualTargetTrackerParams::Validate() const {
   if (template_px < 5 || template_px % 2 == 0 || template_px > 201) {
     return std::unexpected(
@@ -59,6 +61,12 @@ std::expected<void, core::InputError> VisualTargetTrackerParams::Validate() cons
   if (!(min_ncc_score >= -1.0 && min_ncc_score <= 1.0) || !(min_stereo_score >= -1.0 && min_stereo_score <= 1.0)) {
     return std::unexpected(core::FieldError("min_ncc_score", "and min_stereo_score must be in [-1, 1]"));
   }
+  if (!(designation_min_range_m > 0.0 && designation_max_range_m > designation_min_range_m &&
+        designation_max_range_m <= 1e5)) {
+    return std::unexpected(
+        core::FieldError("min_range_m", fmt::format("must be > 0 and below max_range_m (<= 1e5 m) (got {} and {})",
+                                                    designation_min_range_m, designation_max_range_m)));
+  }
   if (point.state.max_lost_updates < 0) return std::unexpected(core::FieldError("max_lost_updates", "must be >= 0"));
   if (!(ncc.subpixel_sigma_px >= 0.0 && ncc.subpixel_sigma_px <= kMaxSubpixelSigmaPx)) {
     return std::unexpected(core::FieldError(
@@ -66,6 +74,23 @@ std::expected<void, core::InputError> VisualTargetTrackerParams::Validate() cons
   }
   return {};
 }
+
+namespace {
+
+// A designated point must be in front of both cameras and within the designation's ranges.
+std::expected<void, std::string> CheckDesignatedPoint(const StereoStop& stop, const core::Vec3& p_s,
+                                                      const VisualTargetTrackerParams& params) {
+  const core::Vec3 l = stop.left_s.InCamera(p_s), r = stop.right_s.InCamera(p_s);
+  if (!(l.z() > 0.0 && r.z() > 0.0)) return std::unexpected(std::string("the point lies behind a camera"));
+  const double range_m = l.norm();
+  if (!(range_m >= params.designation_min_range_m && range_m <= params.designation_max_range_m)) {
+    return std::unexpected(fmt::format("the point's range {:.3g} m is outside [{:.3g}, {:.3g}] m", range_m,
+                                       params.designation_min_range_m, params.designation_max_range_m));
+  }
+  return {};
+}
+
+}  // namespace
 
 VisualTargetTracker::VisualTargetTracker(const VisualTargetTrackerParams& params, const StereoStop& stop,
                                          const core::Vec2& px, const core::Triangulation& fix)
@@ -84,6 +109,8 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
   if (auto ok = params.Validate(); !ok) return std::unexpected(ok.error().ToString());
   PointStereoMatchParams sp = params.stereo;
   sp.template_px = params.template_px;
+  sp.min_range_m = params.designation_min_range_m, sp.max_range_m = params.designation_max_range_m;
+  sp.max_disparity_px = std::numeric_limits<double>::infinity();  // the whole curve between them
   const auto right = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, left_px, sp);
   if (!right) return std::unexpected("designation: point stereo: " + right.error());
   if (right->score < params.min_stereo_score) {
@@ -93,6 +120,8 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
   const auto fix =
       core::TriangulatePixels(stop.left_s, left_px, stop.right_s, right->right_px, params.point.pixel_sigma_px);
   if (!fix) return std::unexpected("designation: " + fix.error());
+  if (auto ok = CheckDesignatedPoint(stop, fix->point, params); !ok)
+    return std::unexpected("designation: " + ok.error());
   return VisualTargetTracker(params, stop, left_px, *fix);
 }
 
@@ -109,7 +138,7 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::DesignatePo
   }
   if (auto stereo = Designate(stop, px->pixel, params)) return stereo;  // stereo matched there: its fix
   core::Triangulation fix;
-  fix.point = p_s, fix.range_m = (p_s - stop.left_s.cahv.C).norm();
+  fix.point = p_s, fix.range_m = (p_s - stop.left_s.Center()).norm();
   fix.covariance = sigma_m * sigma_m * core::Mat3::Identity();
   return VisualTargetTracker(params, stop, px->pixel, fix);
 }
@@ -158,10 +187,10 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
     u.loss = p.loss;
     if (p.target_found) p_s_ = p.p_r, u.covariance = p.covariance;
     u.p_s = p_s_;
-    u.p_c = PointInCamera(stop.left_s, p_s_);
-    const core::Mat3 R = CameraRows(stop.left_s);
+    u.p_c = stop.left_s.InCamera(p_s_);
+    const core::Mat3 R = stop.left_s.Axes();
     u.covariance_c = R * u.covariance * R.transpose();
-    u.distance_m = (p_s_ - stop.left_s.cahv.C).head<2>().norm();
+    u.distance_m = (p_s_ - stop.left_s.Center()).head<2>().norm();
     return u;
   };
   // Seed 000's fault table: NCC fails -> rely on the pose estimate (the 3-D point stands).
@@ -177,7 +206,7 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
   PointStereoMatchParams sp = params_.stereo;
   sp.template_px = params_.template_px;
   const auto r = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, u.left_px, sp,
-                                  (p_s_ - stop.left_s.cahv.C).norm());
+                                  (p_s_ - stop.left_s.Center()).norm());
   // No stereo -> keep the previous 3-D point (seed 000); the 2-D track goes on.
   if (!r) return finish(point_.Update(std::nullopt, p_s_, "point stereo: " + r.error()));
   u.right_px = r->right_px;

@@ -10,7 +10,7 @@
 #include <optional>
 #include <string>
 
-#include "homing/core/cahv_camera.hpp"
+#include "homing/core/placed_camera.hpp"
 #include "homing/core/stereo.hpp"
 #include "homing/core/tracker_state.hpp"
 #include "homing/core/types.hpp"
@@ -18,8 +18,6 @@
 namespace homing::tracker::target {
 
 struct PointStereoParams {
-  double baseline_m = 0.20;
-  double focal_px = 1290.3;
   double pixel_sigma_px = 0.2;            // of each tracked pixel coordinate, 1 sigma
   double distance_tolerance_sigma = 3.0;  // the loss criterion's width
   // The odometry's unseen slip per metre commanded: its mean and 1-sigma spread.
@@ -37,9 +35,10 @@ struct StereoPixels {
   core::Vec2 left_px, right_px;
 };
 
-// What a stop observed: the target's pixels and the stop's camera models (rover frame).
+// What a stop observed: the target's pixels and the stop's camera models (rover frame);
+// eq. 1's baseline and focal length are the models' own.
 struct StereoObservation {
-  core::CahvorCamera left_r, right_r;
+  core::PlacedCamera left_r, right_r;
   StereoPixels pixels;
 };
 

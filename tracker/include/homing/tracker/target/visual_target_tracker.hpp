@@ -13,8 +13,8 @@
 
 #include <opencv2/core.hpp>
 
-#include "homing/core/cahv_camera.hpp"
 #include "homing/core/input_error.hpp"
+#include "homing/core/placed_camera.hpp"
 #include "homing/tracker/target/affine_refiner.hpp"
 #include "homing/tracker/target/ncc.hpp"
 #include "homing/tracker/target/point_stereo_match.hpp"
@@ -32,6 +32,10 @@ struct VisualTargetTrackerParams {
   int template_px = 21;  // seed 001 5: 21x21 best on natural rock
   NccParams ncc;         // 161x161 search
   PointStereoMatchParams stereo;
+  // Designation searches the whole epipolar curve between these ranges (from the left
+  // camera), and a designated point outside them, or behind either camera, is refused.
+  double designation_min_range_m = 1.0;
+  double designation_max_range_m = 100.0;
   double min_ncc_score = 0.7;      // loss criterion 1
   double min_stereo_score = 0.7;   // loss criterion 2
   PointStereoParams point;         // criteria 3 and 4, the state machine
@@ -41,11 +45,21 @@ struct VisualTargetTrackerParams {
   std::expected<void, core::InputError> Validate() const;
 };
 
-// One stop's stereo pair, grey CV_32F, and its CAHVOR models in the site frame as the
-// pose estimate places them.
+// The focal length of seed 001's navcam (6 mm, 4.65 um pixels), which its pixel sizes
+// (21 px template, 161 px search, 3 levels, 80 px of disparity) are for.
+inline constexpr double kSeedNavcamFocalPx = 0.006 / 4.65e-6;
+// The same tracker for a camera of focal length focal_px: the template, the search window,
+// the stereo span and the affine templates scaled by focal_px / kSeedNavcamFocalPx (odd
+// sizes), one pyramid level more per doubling, so that they cover the same angles; the
+// seed's navcam gets its own numbers back.
+VisualTargetTrackerParams ScaledToFocal(VisualTargetTrackerParams params, double focal_px);
+
+// One stop's stereo pair, grey CV_32F, and its camera models (any of core's: CAHV,
+// CAHVOR, CAHVORE, pinhole with OpenCV distortion) placed in the site frame as the pose
+// estimate places them.
 struct StereoStop {
   cv::Mat left, right;
-  core::CahvorCamera left_s, right_s;
+  core::PlacedCamera left_s, right_s;
 };
 
 struct VisualTargetUpdate {
@@ -66,9 +80,6 @@ struct VisualTargetUpdate {
   double distance_m = 0.0;             // horizontal distance from the left camera
   std::string loss;                    // the criterion that fired ("" when found)
 };
-
-// A site-frame point in a CAHV(OR) model's camera frame (x along H', y along V', z along A).
-core::Vec3 PointInCamera(const core::CahvorCamera& camera, const core::Vec3& p_s);
 
 class VisualTargetTracker {
  public:
@@ -114,7 +125,7 @@ class VisualTargetTracker {
   // that stop's left model (for eqs. 6-10).
   cv::Mat template_image_;
   core::Vec2 template_px_;
-  core::CahvorCamera template_cam_;
+  core::PlacedCamera template_cam_;
   // The designation's fixed templates and their affine warp into the template's source
   // image (the last refined one, carried forward by eqs. 6-10 between stops), for the
   // affine refinement.

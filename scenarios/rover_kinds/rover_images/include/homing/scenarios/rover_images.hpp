@@ -31,6 +31,12 @@ struct RoverImagesConfig : StereoSequenceSpec {  // the pairs, calibration and o
   // per pair at 100 % slip (seed 001 4.6's slip term).
   double max_step_m = 1.0;
   core::Vec2 designated_px = core::Vec2::Zero();
+  // The designation's stereo search spans these ranges (the rig's baseline and focal
+  // length turn them into disparities); a point outside them is refused.
+  double min_range_m = 1.0, max_range_m = 100.0;
+  // The trackers' pixel sizes (template, search window, pyramid depth, stereo span) are
+  // seed 001's for its navcam and scale with this rig's focal length (ScaledToFocal).
+  bool scale_to_focal = true;
   std::vector<RoverTrackerConfig> trackers;  // empty: flown
 
   std::expected<void, core::InputError> Validate() const;

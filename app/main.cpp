@@ -119,7 +119,7 @@ int RunCommand(const RunArgs& a) {
   if (!report) return Fail(homing::core::Error::Io(report.error()));
   if (!a.quiet) fmt::print("{}", homing::app::TerminalSummary(*report, in));
   if (in.interrupted) return hs::kExitInterrupted;
-  return outcome.outcome.goal.met ? hs::kExitOk : hs::kExitGoalNotMet;
+  return report->goal_met ? hs::kExitOk : hs::kExitGoalNotMet;
 }
 
 // Every file is checked (one bad file does not stop the others); exit 3 if any is bad.

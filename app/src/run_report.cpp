@@ -195,17 +195,29 @@ void MakePlots(const RunReportInput& in, const std::string& kind, RunReport& rep
   }
 }
 
+// The summary's "notes": why a run did what it did (a refused designation, the loss that
+// ended a track), for the terminal and report.md as well as summary.json.
+std::vector<std::string> Notes(const nlohmann::json& summary) {
+  std::vector<std::string> out;
+  if (const auto it = summary.find("notes"); it != summary.end() && it->is_array())
+    for (const auto& n : *it)
+      if (n.is_string()) out.push_back(n.get<std::string>());
+  return out;
+}
+
 std::string ReportMarkdown(const RunReport& r, const RunReportInput& in) {
   const std::string kind = r.summary.value("kind", "?"), name = r.summary.value("name", "");
   std::string md = fmt::format("# {}: {}\n\n", kind, name);
   md += in.interrupted ? "**Interrupted** (Ctrl-C / SIGTERM): the numbers cover what was done.\n\n"
-                       : fmt::format("Goal: **{}**{}.\n\n", in.goal_met ? "met" : "not met",
+                       : fmt::format("Goal: **{}**{}.\n\n", r.goal_met ? "met" : "not met",
                                      in.goal_rule.empty() ? "" : " (" + in.goal_rule + ")");
   md += "| number | measured | target | met | source |\n|---|---|---|---|---|\n";
   for (const KeyNumber& k : r.numbers)
     md += fmt::format("| {} | {:.6g} | {} | {} | {} |\n", k.label, k.value, k.target.empty() ? "-" : k.target,
                       k.met ? (*k.met ? "yes" : "**no**") : "-", k.source.empty() ? "-" : k.source);
   md += "\n";
+  for (const std::string& note : Notes(r.summary)) md += "- " + note + "\n";
+  if (!Notes(r.summary).empty()) md += "\n";
   for (const auto& p : r.plots) md += fmt::format("![{}]({})\n\n", p.stem().string(), p.string());
   if (!r.plot_note.empty()) md += r.plot_note + "\n\n";
   md += "Files: `summary.json` (every number), `resolved_scenario.yaml` (every field, defaults marked)";
@@ -259,6 +271,7 @@ std::expected<RunReport, std::string> WriteRunReport(const RunReportInput& in) {
       return std::unexpected(ok.error());
   }
   r.numbers = KeyNumbers(r.summary);
+  r.goal_met = in.goal_met && std::ranges::none_of(r.numbers, [](const KeyNumber& k) { return k.met == false; });
   if (in.plots) MakePlots(in, r.summary.value("kind", ""), r);
   if (auto ok = core::WriteFileAtomically(in.out_dir / "report.md", ReportMarkdown(r, in)); !ok)
     return std::unexpected(ok.error());
@@ -268,13 +281,14 @@ std::expected<RunReport, std::string> WriteRunReport(const RunReportInput& in) {
 std::string TerminalSummary(const RunReport& r, const RunReportInput& in) {
   std::string s = fmt::format("{} {}: {}\n", r.summary.value("kind", "?"), r.summary.value("name", ""),
                               in.interrupted ? "INTERRUPTED (partial results)"
-                                             : (in.goal_met ? "goal met" : "GOAL NOT MET") +
+                                             : (r.goal_met ? "goal met" : "GOAL NOT MET") +
                                                    (in.goal_rule.empty() ? std::string() : " (" + in.goal_rule + ")"));
   for (const KeyNumber& k : r.numbers) {
     s += fmt::format("  {:<42} {:>12.6g}", k.label, k.value);
     if (k.met) s += fmt::format("   target {} {}", k.target, *k.met ? "ok" : "MISSED");
     s += "\n";
   }
+  for (const std::string& note : Notes(r.summary)) s += "  " + note + "\n";
   s += fmt::format("  report: {}/report.md  (all numbers: summary.json)\n", in.out_dir.string());
   return s;
 }

@@ -44,6 +44,9 @@ struct RunReport {
   std::vector<KeyNumber> numbers;
   std::vector<std::filesystem::path> plots;
   std::string plot_note;  // why a plot is missing ("" when all were made)
+  // The kind's goal, and no key number that states a target missed it: a summary that
+  // prints a target MISSED never says "goal met", whatever the kind's own rule checked.
+  bool goal_met = false;
 };
 
 // Writes resolved_scenario.yaml, the plots and report.md into out_dir (summary.json is

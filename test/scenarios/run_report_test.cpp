@@ -278,6 +278,31 @@ TEST(RunReport, KeyNumbersResolveInRealSummaries) {
   }
 }
 
+// A summary whose key numbers miss a stated target never reads "goal met", whatever the
+// kind's own rule said (a closed loop that converged 0.48 m from the dock, say).
+TEST(RunReport, AGoalIsNeverMetBesideAMissedTarget) {
+  homing::testutil::TestDir dir("goal_guard");
+  for (const double final_t_m : {0.0003, 0.48}) {
+    Write(dir / "summary.json", nlohmann::json{{"kind", "closed_loop"},
+                                               {"name", "t"},
+                                               {"frames", 10},
+                                               {"loop_ms_per_frame", 1.0},
+                                               {"final_error", {{"t_m", final_t_m}, {"r_deg", 0.1}}},
+                                               {"joint_limit_violations", 0},
+                                               {"false_confident_frames", 0}}
+                                    .dump());
+    homing::app::RunReportInput in;
+    in.out_dir = dir.path(), in.goal_met = true, in.plots = false;
+    const auto r = homing::app::WriteRunReport(in);
+    ASSERT_TRUE(r) << r.error();
+    const bool met = final_t_m < 0.001;
+    EXPECT_EQ(r->goal_met, met);
+    const std::string terminal = homing::app::TerminalSummary(*r, in);
+    EXPECT_NE(terminal.find(met ? "goal met" : "GOAL NOT MET"), std::string::npos) << terminal;
+    EXPECT_NE(Slurp(dir / "report.md").find(met ? "Goal: **met**" : "Goal: **not met**"), std::string::npos);
+  }
+}
+
 // Ctrl-C: the run stops at its next frame, writes what it did (summary.json marked
 // interrupted, report.md saying so) and exits 130.
 TEST(RunInterrupt, SigintStopsCleanlyWithPartialResults) {

@@ -1,4 +1,6 @@
 #include <fmt/format.h>
+
+#include <algorithm>
 #include "homing/scenarios/closed_loop.hpp"
 #include "homing/scenarios/target_file.hpp"
 
@@ -93,7 +95,13 @@ Kind ClosedLoopKind() {
         RunClosedLoop(*s.As<ClosedLoopConfig>(), c.video ? c.out_dir : std::filesystem::path()), c,
         WriteClosedLoopOutputs,
         [](const ClosedLoopRun& r) {
-          return GoalVerdict{r.converged, "docked: the servo converged"};
+          // The targets the summary states (app/src/run_report.cpp's closed-loop rows).
+          const bool none_false_confident =
+              std::ranges::none_of(r.frames, [](const ClosedLoopFrame& f) { return FalseConfident(f.record); });
+          return GoalVerdict{r.converged && r.final_t_m <= 0.001 && r.final_r_deg <= 0.5 &&
+                                 r.joint_limit_violations == 0 && none_false_confident,
+                             "docked (the servo converged) within 1 mm and 0.5 deg, no joint limit violated, none "
+                             "NORMAL beyond 1 % / 2 deg"};
         },
         files);
   };

@@ -76,10 +76,11 @@ homing_test(NAME scenario_tests
   SOURCES scenarios/point_approach_test.cpp scenarios/cli_test.cpp scenarios/open_loop_test.cpp
           scenarios/translation_sweep_test.cpp scenarios/sequence_test.cpp scenarios/closed_loop_test.cpp
           scenarios/rover_test.cpp scenarios/rover_slopes_test.cpp
-          scenarios/rover_drive_test.cpp scenarios/rover_images_test.cpp scenarios/target_test.cpp
+          scenarios/rover_drive_test.cpp scenarios/rover_images_test.cpp scenarios/real_stereo_test.cpp
+          scenarios/target_test.cpp
           scenarios/nn_drive_test.cpp scenarios/campaign_test.cpp
           scenarios/bad_input_test.cpp scenarios/run_report_test.cpp scenarios/tracking_summary_test.cpp
-  LIBS homing::scenarios homing::campaign homing::app opencv_imgcodecs)
+  LIBS homing::scenarios homing::campaign homing::app opencv_imgcodecs opencv_calib3d)
 add_dependencies(scenario_tests homing)
 target_compile_definitions(scenario_tests PRIVATE HOMING_CLI="$<TARGET_FILE:homing>")
 if(HOMING_WITH_VISP)

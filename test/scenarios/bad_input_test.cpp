@@ -138,7 +138,9 @@ TEST(BadInput, FramePatternsAreBounded) {
 // A PGM header claiming 100000 x 100000 pixels made OpenCV throw out of imread (exit 5).
 TEST(BadInput, AnImageHeaderTooLargeIsAnError) {
   testutil::TestDir dir("bad_image");
-  Write(dir / "huge.pgm", "P5\n100000 100000\n255\n" + std::string(64, 'x'));
+  std::string pgm = "P5\n100000 100000\n255\n";  // appended to: GCC 12 warns falsely on literal + string
+  pgm.append(64, 'x');
+  Write(dir / "huge.pgm", pgm);
   const auto image = scenarios::ReadImage(dir / "huge.pgm");
   ASSERT_FALSE(image);
   EXPECT_NE(image.error().find("huge.pgm"), std::string::npos) << image.error();

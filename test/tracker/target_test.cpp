@@ -242,6 +242,26 @@ TEST(TemplateWarp, Seed001Equations6To10GiveTheCameraMotionsScaleAndRoll) {
   }
 }
 
+// Through a lens with strong barrel distortion, a target near the image corner seen again by
+// the same camera needs no warp: the old image's own direction of the adjacent point is taken
+// off (its absolute direction there is several degrees off the rows).
+TEST(TemplateWarp, TheSameDistortedCameraGivesNoRollAtTheCorner) {
+  core::PinholeCamera lens;
+  lens.width_px = 640, lens.height_px = 480, lens.fx = lens.fy = 536.0, lens.cx = 342.4, lens.cy = 235.5;
+  lens.distortion = core::Distortion{-0.265, -0.047, 1.8e-3, -3.2e-4, 0.252};
+  const core::PlacedCamera cam{lens};
+  const auto ray = cam.Unproject(core::Vec2(40.0, 440.0));
+  ASSERT_TRUE(ray);
+  const core::Vec3 p = ray->origin + 0.9 * ray->direction;
+  const auto w = PredictTemplateWarp(cam, cam, p);
+  ASSERT_TRUE(w);
+  EXPECT_NEAR(w->scale, 1.0, 1e-12);
+  EXPECT_NEAR(w->roll_rad, 0.0, 1e-12);
+  const auto a = cam.Project(p), b = cam.Project(p + 0.05 * core::Vec3::UnitX());
+  ASSERT_TRUE(a && b);
+  EXPECT_GT(std::abs(std::atan2((b->pixel - a->pixel).y(), (b->pixel - a->pixel).x())), 2 * kDeg);
+}
+
 // A rectified navcam pair 20 cm apart on a fronto-parallel textured plane at Z = 4 m
 // (disparity f B / Z), the right image moved down_px lower than the calibration says.
 struct PlanePair {
@@ -291,6 +311,32 @@ TEST(PointStereo, TheCoarsePassOnTheCurveStillFindsAMatchOffItWithinTheTolerance
       EXPECT_NEAR(m->right_px.y(), px.y() + 1.0, 1e-9) << on_curve;  // the row nearest the shift
     }
   }
+}
+
+// A confident match of the wrong place: the designated patch is hidden from the right camera
+// and a copy of it (a repeated texture) sits 48 px to its left, so the forward search finds
+// the copy's right view at a high score. Searched back from there, the right template lands
+// on the copy, not on the designated pixel: the forward-backward check refuses it.
+TEST(PointStereo, TheForwardBackwardCheckRefusesARepeatedPatternsMatch) {
+  PlanePair pair = MakePlanePair(0.0);
+  ASSERT_TRUE(pair.L && pair.R);
+  const core::Vec2 px(500, 380);
+  const int n = 41, x0 = int(px.x()) - n / 2, y0 = int(px.y()) - n / 2;
+  cv::Mat noise(n, n, CV_32F);
+  cv::randn(noise, 0.0, 0.003);  // a tenth of the texture's contrast
+  cv::Mat copy = pair.left(cv::Rect(x0, y0, n, n)) + noise;
+  copy.copyTo(pair.left(cv::Rect(x0 - 48, y0, n, n)));
+  pair.right = Shift(pair.left, -pair.disparity, 0.0);
+  Texture(n, n, 9).copyTo(pair.right(cv::Rect(int(x0 - pair.disparity), y0, n, n)));  // hidden from the right
+  const StereoStop stop{pair.left, pair.right, *pair.L, *pair.R};
+  VisualTargetTrackerParams params;
+  const auto refused = VisualTargetTracker::Designate(stop, px, params);
+  ASSERT_FALSE(refused);
+  EXPECT_NE(refused.error().find("forward-backward"), std::string::npos) << refused.error();
+  params.max_back_match_px = 0.0;  // without the check the copy is designated, 48 px of disparity off
+  const auto wrong = VisualTargetTracker::Designate(stop, px, params);
+  ASSERT_TRUE(wrong) << wrong.error();
+  EXPECT_GT(std::abs(wrong->target_s().z() - pair.Z), 0.5);
 }
 
 }  // namespace

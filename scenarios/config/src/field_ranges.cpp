@@ -192,6 +192,7 @@ constexpr FieldRangeEntry kRanges[] = {
     {"tracker.max_lost_updates", {0.0, 1000.0, "updates"}},
     {"tracker.pyramid_levels", {0.0, 4.0, "levels"}},
     {"trackers[].levels", {1.0, 6.0, "levels"}},
+    {"trackers[].max_back_match_px", {0.0, 100.0, "px"}},
     {"trackers[].max_lost_updates", {0.0, 1000.0, "updates"}},
     {"trackers[].min_ncc_score", {-1.0, 1.0, ""}},
     {"trackers[].min_stereo_score", {-1.0, 1.0, ""}},

@@ -218,14 +218,15 @@ std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, 
 
 }  // namespace
 
-// trackers: [{name, warp, template_px, search_px, levels, min_ncc_score, min_stereo_score, max_lost_updates,
-//             affine_refinement, subpixel, subpixel_sigma_px}]
+// trackers: [{name, warp, template_px, search_px, levels, min_ncc_score, min_stereo_score,
+//             max_back_match_px, max_lost_updates, affine_refinement, subpixel, subpixel_sigma_px}]
 std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out) {
   auto items = root.Items("trackers");
   if (!items) return std::unexpected(items.error());
   for (const auto& t : *items) {
-    HOMING_TRY(t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
-                            "max_lost_updates", "affine_refinement", "subpixel", "subpixel_sigma_px"}));
+    HOMING_TRY(
+        t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
+                     "max_back_match_px", "max_lost_updates", "affine_refinement", "subpixel", "subpixel_sigma_px"}));
     RoverTrackerConfig c;
     std::string warp = "scale_roll";
     HOMING_TRY(t.Read("name", c.name));
@@ -238,6 +239,7 @@ std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::
     HOMING_TRY(t.Read("levels", c.params.ncc.levels));
     HOMING_TRY(t.Read("min_ncc_score", c.params.min_ncc_score));
     HOMING_TRY(t.Read("min_stereo_score", c.params.min_stereo_score));
+    HOMING_TRY(t.Read("max_back_match_px", c.params.max_back_match_px));
     HOMING_TRY(t.Read("max_lost_updates", c.params.point.state.max_lost_updates));
     HOMING_TRY(t.Read("affine_refinement", c.params.affine_refinement));
     std::string subpixel(tracker::target::ToString(c.params.ncc.subpixel));

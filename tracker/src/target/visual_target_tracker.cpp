@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <tuple>
 
 #include "homing/core/stereo.hpp"
@@ -32,7 +33,9 @@ std::string_view ToString(TemplateWarpMode mode) {
 }
 
 VisualTargetTrackerParams ScaledToFocal(VisualTargetTrackerParams p, double focal_px) {
-  const double s = focal_px / kSeedNavcamFocalPx;
+  // Only up: a template needs its seed 001 pixel count for NCC to discriminate, whatever
+  // angle it covers (9 px of a 536 px camera matched neighbouring keys of a keyboard).
+  const double s = std::max(1.0, focal_px / kSeedNavcamFocalPx);
   if (!(s > 0.0) || std::abs(s - 1.0) < 0.02) return p;  // the seed's navcam, to rounding
   const auto odd = [&](int px, int lo, int hi) {
     return std::clamp(2 * int(std::lround(0.5 * (px * s - 1))) + 1, lo, hi);
@@ -67,6 +70,8 @@ std::expected<void, core::InputError> VisualTargetTrackerParams::Validate() cons
         core::FieldError("min_range_m", fmt::format("must be > 0 and below max_range_m (<= 1e5 m) (got {} and {})",
                                                     designation_min_range_m, designation_max_range_m)));
   }
+  if (!(max_back_match_px >= 0.0 && max_back_match_px <= 100.0))
+    return std::unexpected(core::FieldError("max_back_match_px", "must be in [0, 100] px (0: off)"));
   if (point.state.max_lost_updates < 0) return std::unexpected(core::FieldError("max_lost_updates", "must be >= 0"));
   if (!(ncc.subpixel_sigma_px >= 0.0 && ncc.subpixel_sigma_px <= kMaxSubpixelSigmaPx)) {
     return std::unexpected(core::FieldError(
@@ -76,6 +81,21 @@ std::expected<void, core::InputError> VisualTargetTrackerParams::Validate() cons
 }
 
 namespace {
+
+// The forward-backward check: the loss where the right match's template, searched back
+// along its own curve in the left image, lands more than max_back_match_px from left_px.
+std::optional<std::string> BackMatchLoss(const StereoStop& stop, const core::Vec2& left_px, const PointStereoMatch& m,
+                                         const PointStereoMatchParams& sp, const VisualTargetTrackerParams& params,
+                                         std::optional<double> predicted_range_m) {
+  if (!(params.max_back_match_px > 0.0)) return std::nullopt;
+  const auto back =
+      MatchPointStereo(stop.right, stop.left, stop.right_s, stop.left_s, m.right_px, sp, predicted_range_m);
+  if (!back) return "stereo forward-backward: " + back.error();
+  const double off_px = (back->right_px - left_px).norm();
+  if (off_px <= params.max_back_match_px) return std::nullopt;
+  return fmt::format("stereo forward-backward: the right match leads back {:.1f} px away (> {:.1f})", off_px,
+                     params.max_back_match_px);
+}
 
 // A designated point must be in front of both cameras and within the designation's ranges.
 std::expected<void, std::string> CheckDesignatedPoint(const StereoStop& stop, const core::Vec3& p_s,
@@ -117,6 +137,8 @@ std::expected<VisualTargetTracker, std::string> VisualTargetTracker::Designate(
     return std::unexpected(
         fmt::format("designation: stereo score {:.2f} < {:.2f}", right->score, params.min_stereo_score));
   }
+  if (auto loss = BackMatchLoss(stop, left_px, *right, sp, params, std::nullopt))
+    return std::unexpected("designation: " + *loss);
   const auto fix =
       core::TriangulatePixels(stop.left_s, left_px, stop.right_s, right->right_px, params.point.pixel_sigma_px);
   if (!fix) return std::unexpected("designation: " + fix.error());
@@ -205,8 +227,8 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
   template_cam_ = stop.left_s;
   PointStereoMatchParams sp = params_.stereo;
   sp.template_px = params_.template_px;
-  const auto r = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, u.left_px, sp,
-                                  (p_s_ - stop.left_s.Center()).norm());
+  const double predicted_range_m = (p_s_ - stop.left_s.Center()).norm();
+  const auto r = MatchPointStereo(stop.left, stop.right, stop.left_s, stop.right_s, u.left_px, sp, predicted_range_m);
   // No stereo -> keep the previous 3-D point (seed 000); the 2-D track goes on.
   if (!r) return finish(point_.Update(std::nullopt, p_s_, "point stereo: " + r.error()));
   u.right_px = r->right_px;
@@ -215,6 +237,8 @@ VisualTargetUpdate VisualTargetTracker::Update(const StereoStop& stop) {
     return finish(point_.Update(std::nullopt, p_s_,
                                 fmt::format("stereo score {:.2f} < {:.2f}", r->score, params_.min_stereo_score)));
   }
+  if (auto loss = BackMatchLoss(stop, u.left_px, *r, sp, params_, predicted_range_m))
+    return finish(point_.Update(std::nullopt, p_s_, *loss));
   return finish(point_.Update(StereoObservation{stop.left_s, stop.right_s, {u.left_px, r->right_px}}, p_s_));
 }
 

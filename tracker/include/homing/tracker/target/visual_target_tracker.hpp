@@ -36,8 +36,12 @@ struct VisualTargetTrackerParams {
   // camera), and a designated point outside them, or behind either camera, is refused.
   double designation_min_range_m = 1.0;
   double designation_max_range_m = 100.0;
-  double min_ncc_score = 0.7;      // loss criterion 1
-  double min_stereo_score = 0.7;   // loss criterion 2
+  double min_ncc_score = 0.7;     // loss criterion 1
+  double min_stereo_score = 0.7;  // loss criterion 2
+  // The forward-backward check of point stereo: the right match's template, searched back
+  // along its own epipolar curve in the left image, must land within this of the left
+  // pixel, else the match is refused (a confident match of the wrong place). 0: off.
+  double max_back_match_px = 2.0;
   PointStereoParams point;         // criteria 3 and 4, the state machine
   bool affine_refinement = false;  // seed 000's second stage
   AffineRefinerParams affine;
@@ -48,10 +52,11 @@ struct VisualTargetTrackerParams {
 // The focal length of seed 001's navcam (6 mm, 4.65 um pixels), which its pixel sizes
 // (21 px template, 161 px search, 3 levels, 80 px of disparity) are for.
 inline constexpr double kSeedNavcamFocalPx = 0.006 / 4.65e-6;
-// The same tracker for a camera of focal length focal_px: the template, the search window,
-// the stereo span and the affine templates scaled by focal_px / kSeedNavcamFocalPx (odd
-// sizes), one pyramid level more per doubling, so that they cover the same angles; the
-// seed's navcam gets its own numbers back.
+// The same tracker for a camera of focal length focal_px: for a longer focal length the
+// template, the search window, the stereo span and the affine templates scaled by
+// focal_px / kSeedNavcamFocalPx (odd sizes), one pyramid level more per doubling, so that
+// they cover the same angles. Never down: the seed's sizes are the smallest (the navcam, and
+// a shorter lens, keep them).
 VisualTargetTrackerParams ScaledToFocal(VisualTargetTrackerParams params, double focal_px);
 
 // One stop's stereo pair, grey CV_32F, and its camera models (any of core's: CAHV,

@@ -35,7 +35,7 @@ struct RoverImagesConfig : StereoSequenceSpec {  // the pairs, calibration and o
   // length turn them into disparities); a point outside them is refused.
   double min_range_m = 1.0, max_range_m = 100.0;
   // The trackers' pixel sizes (template, search window, pyramid depth, stereo span) are
-  // seed 001's for its navcam and scale with this rig's focal length (ScaledToFocal).
+  // seed 001's for its navcam and grow with a longer focal length (ScaledToFocal).
   bool scale_to_focal = true;
   std::vector<RoverTrackerConfig> trackers;  // empty: flown
 

@@ -104,6 +104,14 @@ TEST(PrintDefaults, EveryKindPrintsAScenarioThatParses) {
     auto yaml = hs::DefaultsYaml(kind);
     ASSERT_TRUE(yaml) << kind << ": " << yaml.error().ToString();
     EXPECT_NE(yaml->find("kind: \"" + kind + "\""), std::string::npos) << *yaml;
+    if (kind.starts_with("rover")) {  // the trackers they default to, with their fields; a rig's R and T
+      EXPECT_NE(yaml->find("trackers:\n  - name: "), std::string::npos) << *yaml;
+      EXPECT_NE(yaml->find("  - name: \"flown\""), std::string::npos) << *yaml;
+      EXPECT_NE(yaml->find("    max_back_match_px: 2"), std::string::npos) << *yaml;
+    }
+    if (kind == "rover_images") {
+      EXPECT_NE(yaml->find("  T: [-0.2, 0, 0]"), std::string::npos) << *yaml;
+    }
     if (kind == "sequence" || kind == "rover_images" || kind == "vo_images" || kind == "rover_slopes") {
       // A user's files (or the slopes' terrain list) are needed: the listing marks them.
       EXPECT_NE(yaml->find("# required (e.g. this)"), std::string::npos) << *yaml;

@@ -237,6 +237,10 @@ std::expected<std::vector<YamlFields>, core::InputError> YamlFields::Items(const
   return out;
 }
 
+YamlFields YamlFields::DefaultItem(const std::string& key, std::size_t index) const {
+  return Sub(YAML::Node(YAML::NodeType::Map), fmt::format("{}[{}]", FieldPath(key), index));
+}
+
 std::expected<YamlFields, core::InputError> YamlFields::Child(const std::string& key) const {
   if (!node_.IsMap() || !node_[key]) return Sub(YAML::Node(YAML::NodeType::Map), FieldPath(key));
   const YAML::Node n = node_[key];

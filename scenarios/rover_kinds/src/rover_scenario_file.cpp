@@ -218,45 +218,59 @@ std::expected<void, core::InputError> ReadPoseEstimator(const YamlFields& root, 
 
 }  // namespace
 
+namespace {
+
+// One tracker's fields over c (a listed tracker starts from the defaults of a configuration,
+// a default one from itself).
+std::expected<RoverTrackerConfig, core::InputError> ReadTracker(const YamlFields& t, RoverTrackerConfig c) {
+  HOMING_TRY(
+      t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
+                   "max_back_match_px", "max_lost_updates", "affine_refinement", "subpixel", "subpixel_sigma_px"}));
+  std::string warp(tracker::target::ToString(c.params.warp));
+  HOMING_TRY(t.Read("name", c.name));
+  HOMING_TRY(t.Read("warp", warp));
+  auto mode = tracker::target::ParseTemplateWarpMode(warp);
+  if (!mode) return std::unexpected(t.ErrorAt("warp", mode.error()));
+  c.params.warp = *mode;
+  HOMING_TRY(t.Read("template_px", c.params.template_px));
+  HOMING_TRY(t.Read("search_px", c.params.ncc.search_px));
+  HOMING_TRY(t.Read("levels", c.params.ncc.levels));
+  HOMING_TRY(t.Read("min_ncc_score", c.params.min_ncc_score));
+  HOMING_TRY(t.Read("min_stereo_score", c.params.min_stereo_score));
+  HOMING_TRY(t.Read("max_back_match_px", c.params.max_back_match_px));
+  HOMING_TRY(t.Read("max_lost_updates", c.params.point.state.max_lost_updates));
+  HOMING_TRY(t.Read("affine_refinement", c.params.affine_refinement));
+  std::string subpixel(tracker::target::ToString(c.params.ncc.subpixel));
+  HOMING_TRY(t.Read("subpixel", subpixel));
+  auto method = tracker::target::ParseSubpixel(subpixel);
+  if (!method) return std::unexpected(t.ErrorAt("subpixel", method.error()));
+  c.params.ncc.subpixel = *method;
+  HOMING_TRY(t.Read("subpixel_sigma_px", c.params.ncc.subpixel_sigma_px));
+  // Checked here as well as by Validate, so the message points at this field's line.
+  if (!(c.params.ncc.subpixel_sigma_px >= 0.0 &&
+        c.params.ncc.subpixel_sigma_px <= tracker::target::kMaxSubpixelSigmaPx)) {
+    return std::unexpected(t.ErrorAt("subpixel_sigma_px", fmt::format("must be in [0, {}] px (0: unweighted)",
+                                                                      tracker::target::kMaxSubpixelSigmaPx)));
+  }
+  if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
+  if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAtField(ok.error()));
+  return c;
+}
+
+}  // namespace
+
 // trackers: [{name, warp, template_px, search_px, levels, min_ncc_score, min_stereo_score,
 //             max_back_match_px, max_lost_updates, affine_refinement, subpixel, subpixel_sigma_px}]
-std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out) {
+std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out,
+                                                   const std::vector<RoverTrackerConfig>& defaults) {
   auto items = root.Items("trackers");
   if (!items) return std::unexpected(items.error());
-  for (const auto& t : *items) {
-    HOMING_TRY(
-        t.AllowOnly({"name", "warp", "template_px", "search_px", "levels", "min_ncc_score", "min_stereo_score",
-                     "max_back_match_px", "max_lost_updates", "affine_refinement", "subpixel", "subpixel_sigma_px"}));
-    RoverTrackerConfig c;
-    std::string warp = "scale_roll";
-    HOMING_TRY(t.Read("name", c.name));
-    HOMING_TRY(t.Read("warp", warp));
-    auto mode = tracker::target::ParseTemplateWarpMode(warp);
-    if (!mode) return std::unexpected(t.ErrorAt("warp", mode.error()));
-    c.params.warp = *mode;
-    HOMING_TRY(t.Read("template_px", c.params.template_px));
-    HOMING_TRY(t.Read("search_px", c.params.ncc.search_px));
-    HOMING_TRY(t.Read("levels", c.params.ncc.levels));
-    HOMING_TRY(t.Read("min_ncc_score", c.params.min_ncc_score));
-    HOMING_TRY(t.Read("min_stereo_score", c.params.min_stereo_score));
-    HOMING_TRY(t.Read("max_back_match_px", c.params.max_back_match_px));
-    HOMING_TRY(t.Read("max_lost_updates", c.params.point.state.max_lost_updates));
-    HOMING_TRY(t.Read("affine_refinement", c.params.affine_refinement));
-    std::string subpixel(tracker::target::ToString(c.params.ncc.subpixel));
-    HOMING_TRY(t.Read("subpixel", subpixel));
-    auto method = tracker::target::ParseSubpixel(subpixel);
-    if (!method) return std::unexpected(t.ErrorAt("subpixel", method.error()));
-    c.params.ncc.subpixel = *method;
-    HOMING_TRY(t.Read("subpixel_sigma_px", c.params.ncc.subpixel_sigma_px));
-    // Checked here as well as by Validate, so the message points at this field's line.
-    if (!(c.params.ncc.subpixel_sigma_px >= 0.0 &&
-          c.params.ncc.subpixel_sigma_px <= tracker::target::kMaxSubpixelSigmaPx)) {
-      return std::unexpected(t.ErrorAt("subpixel_sigma_px", fmt::format("must be in [0, {}] px (0: unweighted)",
-                                                                        tracker::target::kMaxSubpixelSigmaPx)));
-    }
-    if (c.name.empty()) return std::unexpected(t.ErrorAt("name", "missing", true));
-    if (auto ok = c.params.Validate(); !ok) return std::unexpected(t.ErrorAtField(ok.error()));
-    out.push_back(c);
+  const bool listed = !items->empty();
+  for (std::size_t i = 0; i < (listed ? items->size() : defaults.size()); ++i) {
+    auto c = listed ? ReadTracker((*items)[i], RoverTrackerConfig{})
+                    : ReadTracker(root.DefaultItem("trackers", i), defaults[i]);
+    if (!c) return std::unexpected(c.error());
+    out.push_back(*c);
   }
   return {};
 }
@@ -328,8 +342,10 @@ std::expected<void, core::InputError> ReadGoalTracker(const YamlFields& root, Ro
 }
 
 // The fields every rover kind shares (rover_slopes adds its terrains).
-// extra: the kind's own top-level key.
-std::expected<RoverConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra) {
+// extra: the kind's own top-level key; default_trackers: the configurations without a
+// trackers list.
+std::expected<RoverConfig, core::InputError> ParseRoverFields(const YamlFields& root, const char* extra,
+                                                              const std::vector<RoverTrackerConfig>& default_trackers) {
   RoverConfig c;
   c.world.rocks = {sim::RockPlacement{}};  // one large rock at the origin
   HOMING_TRY(root.AllowOnly({"kind", "name", "seed", "world", "navcam", "motion", "pose_estimator", "vo", "vo_cameras",
@@ -360,10 +376,9 @@ std::expected<RoverConfig, core::InputError> ParseRoverFields(const YamlFields& 
   HOMING_TRY(targets->Read("rock", c.target_rock));
   HOMING_TRY(targets->Read("count", c.targets));
   HOMING_TRY(targets->Read("boundary", c.boundary_targets));
-  HOMING_TRY(ReadTrackers(root, c.trackers));
+  HOMING_TRY(ReadTrackers(root, c.trackers, default_trackers));
   HOMING_TRY(ReadPeers(root, c.peers));
   HOMING_TRY(ReadFaults(root, c.faults));
-  if (c.trackers.empty()) c.trackers = DefaultRoverTrackers();
   HOMING_TRY(ReadGoalTracker(root, c));
   return c;
 }
@@ -399,14 +414,14 @@ std::expected<void, core::InputError> ReadTerrains(const YamlFields& root, std::
 }  // namespace
 
 std::expected<RoverConfig, core::InputError> ParseRover(const YamlFields& root) {
-  auto c = ParseRoverFields(root, "kind");
+  auto c = ParseRoverFields(root, "kind", DefaultRoverTrackers());
   if (!c) return c;
   if (auto ok = c->Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }
 
 std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFields& root) {
-  auto base = ParseRoverFields(root, "terrains");
+  auto base = ParseRoverFields(root, "terrains", DefaultRoverTrackers());
   if (!base) return std::unexpected(base.error());
   RoverSlopesConfig c;
   c.name = base->name, c.base = *base;
@@ -417,12 +432,10 @@ std::expected<RoverSlopesConfig, core::InputError> ParseRoverSlopes(const YamlFi
 
 // drive: {runs, start_bearing_deg, goal_distance_m, goal_tolerance_m, step_fraction, navigator_max_step_m, max_stops}
 std::expected<RoverDriveConfig, core::InputError> ParseRoverDrive(const YamlFields& root) {
-  auto base = ParseRoverFields(root, "drive");
+  auto base = ParseRoverFields(root, "drive", {FlownTracker()});
   if (!base) return std::unexpected(base.error());
   RoverDriveConfig c;
   c.name = base->name, c.base = *base;
-  auto listed = root.Items("trackers");
-  if (listed && listed->empty()) c.base.trackers = {FlownTracker()};
   auto drive = root.Child("drive");
   if (!drive) return std::unexpected(drive.error());
   HOMING_TRY(drive->AllowOnly({"runs", "start_bearing_deg", "goal_distance_m", "goal_tolerance_m", "step_fraction",

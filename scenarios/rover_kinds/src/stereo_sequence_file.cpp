@@ -107,8 +107,7 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
   if (!(c.min_range_m > 0.0 && c.max_range_m > c.min_range_m && c.max_range_m <= 1e5))
     return std::unexpected(designation->ErrorAt("max_range_m", "must exceed min_range_m > 0 (and be <= 1e5 m)"));
   HOMING_TRY(root.Read("scale_to_focal", c.scale_to_focal));
-  HOMING_TRY(ReadTrackers(root, c.trackers));
-  if (c.trackers.empty()) c.trackers = {FlownTracker()};
+  HOMING_TRY(ReadTrackers(root, c.trackers, {FlownTracker()}));
   if (auto ok = c.Validate(); !ok) return std::unexpected(root.ErrorAtField(ok.error()));
   return c;
 }

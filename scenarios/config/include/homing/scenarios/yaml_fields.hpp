@@ -55,6 +55,10 @@ class YamlFields {
   std::expected<void, core::InputError> Read(const std::string& key, std::vector<std::string>& value) const;
   // The maps of a list of maps (absent: empty).
   std::expected<std::vector<YamlFields>, core::InputError> Items(const std::string& key) const;
+  // Item `index` of a list the file does not give: an empty map at "key[index]", whose reads
+  // keep (and log as defaults) the values a reader starts from, so that a default list of
+  // maps prints as its fields (--print-defaults, the resolved scenario).
+  YamlFields DefaultItem(const std::string& key, std::size_t index) const;
   // A nested map; an absent key gives an empty map.
   std::expected<YamlFields, core::InputError> Child(const std::string& key) const;
   // The map's keys in file order (a map of user-chosen names, e.g. materials: {name: class}).

@@ -20,8 +20,10 @@ std::expected<RoverImagesConfig, core::InputError> ParseRoverImages(const YamlFi
 std::expected<VoImagesConfig, core::InputError> ParseVoImages(const YamlFields& root);
 // world: {...}, the rover world of the rover kinds and nn_tracker.
 std::expected<void, core::InputError> ReadRoverWorld(const YamlFields& root, sim::RoverWorldParams& world);
-// trackers: [...], the rover trackers' configurations (rover kinds, rover_images).
-std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out);
+// trackers: [...], the rover trackers' configurations (rover kinds, rover_images); without
+// the list, `defaults`, read as default items (so that they print with their fields).
+std::expected<void, core::InputError> ReadTrackers(const YamlFields& root, std::vector<RoverTrackerConfig>& out,
+                                                   const std::vector<RoverTrackerConfig>& defaults);
 // vo: {...}, the visual odometry's settings of the rover kinds and vo_images.
 std::expected<void, core::InputError> ReadVoParams(const YamlFields& root, tracker::vo::VoParams& params);
 

@@ -182,6 +182,11 @@ RoverTableRow Row(const RoverConfig& c, const std::string& name, bool peer, int 
     ++row.targets;
     row.boundary_targets += r.boundary ? 1 : 0;
     for (const auto& f : r.frames) row.ms_per_update_mean += f.track_ms, ++updates;
+    for (std::size_t i = 0; i < r.updates.size() && i < r.truth_px.size(); ++i) {
+      const auto& u = r.updates[i];
+      row.normal_while_off += u.status.state == core::TrackerState::kNormal && r.truth_px[i].x() >= 0.0 &&
+                              (u.left_px - r.truth_px[i]).norm() > kFalseMatchPx;
+    }
     if (!r.tracked) continue;
     ++row.tracked;
     row.boundary_tracked += r.boundary ? 1 : 0;
@@ -329,7 +334,8 @@ std::string RoverSummaryJson(const RoverRun& run) {
                           {"boundary_tracked", r.boundary_tracked},
                           {"final_error_cm_mean", r.final_error_cm_mean},
                           {"final_error_cm_max", r.final_error_cm_max},
-                          {"ms_per_update_mean", r.ms_per_update_mean}});
+                          {"ms_per_update_mean", r.ms_per_update_mean},
+                          {"normal_while_off_5px", r.normal_while_off}});
   }
   j["ms_per_update"] = {{"mean", run.ms_per_update_mean},
                         {"std", run.ms_per_update_std},

@@ -152,7 +152,11 @@ struct RoverTableRow {
   int boundary_targets = 0, boundary_tracked = 0;              // of those, on the occluding boundary
   double final_error_cm_mean = 0.0, final_error_cm_max = 0.0;  // over tracked targets
   double ms_per_update_mean = 0.0;
+  // Updates NORMAL while the tracked pixel is more than kFalseMatchPx from the target's true
+  // projection (scoring only): a confident false match.
+  int normal_while_off = 0;
 };
+inline constexpr double kFalseMatchPx = 5.0;
 
 struct RoverRun {
   RoverConfig config;

@@ -87,6 +87,17 @@ void WriteCalibration(const testutil::TestDir& dir, const Rig& rig, const SE3& r
   // stereoCalibrate's convention, p_right = R p_left + T: the right camera B along x.
   cv::FileStorage fs((dir / "extrinsics.yml").string(), cv::FileStorage::WRITE);
   fs << "R" << cv::Mat(cv::Mat::eye(3, 3, CV_64F)) << "T" << cv::Mat(cv::Vec3d(-rig.baseline_m, 0.0, 0.0));
+  // The same rig as Kalibr writes it (pinhole-radtan: k1 k2 p1 p2), T_cn_cnm1 = [R T; 0 1].
+  const auto& c = rig.pinhole;
+  std::ofstream k(dir / "camchain.yaml");
+  for (const char* cam : {"cam0", "cam1"}) {
+    k << cam << ":\n  camera_model: pinhole\n  distortion_model: radtan\n"
+      << fmt::format("  distortion_coeffs: [{}, {}, {}, {}]\n  intrinsics: [{}, {}, {}, {}]\n", c.distortion.k1,
+                     c.distortion.k2, c.distortion.p1, c.distortion.p2, c.fx, c.fy, c.cx, c.cy)
+      << fmt::format("  resolution: [{}, {}]\n", c.width_px, c.height_px);
+  }
+  k << fmt::format("  T_cn_cnm1:\n  - [1, 0, 0, {}]\n  - [0, 1, 0, 0]\n  - [0, 0, 1, 0]\n  - [0, 0, 0, 1]\n",
+                   -rig.baseline_m);
 }
 
 Sequence WriteSequence(const testutil::TestDir& dir, const Rig& rig = {}) {
@@ -294,6 +305,23 @@ TEST(RoverImages, ADistortedPinholeRigWithAnExtrinsicsFileDesignatesAndTracksAtN
     EXPECT_GT(checked.error().front().line, 0);
     EXPECT_NE(checked.error().front().message.find("units?"), std::string::npos) << checked.error().front().ToString();
   }
+}
+
+// The seed's navcam given as a Kalibr camchain alone (both cameras and the extrinsics).
+TEST(RoverImages, AKalibrCamchainIsTheWholeCalibration) {
+  const testutil::TestDir dir("rover_images_kalibr");
+  Rig rig;
+  rig.cahvor_files = false;
+  const Sequence s = WriteSequence(dir, rig);
+  const auto run =
+      RunFile(dir, s, "odometry: odometry.csv\n",
+              "{left: camchain.yaml, right: camchain.yaml, extrinsics: camchain.yaml, mount_tilt_deg: 15}");
+  ASSERT_TRUE(run) << run.error();
+  const auto& t = run->tracks.at(0);
+  ASSERT_TRUE(t.designation_error.empty()) << t.designation_error;
+  EXPECT_EQ(t.found, kPairs - 1);
+  EXPECT_LT((t.designated_p_s - s.p_r0).norm(), 0.05);  // stereo at ~5 m
+  EXPECT_LT((t.steps.back().update.p_s - s.p_r0).norm(), 0.03);
 }
 
 TEST(RoverImages, BadInputNamesTheFile) {

@@ -79,16 +79,17 @@ namespace {
 // CAHVORE) is given in that frame already; any other (a pinhole with OpenCV's distortion)
 // is placed at rMc. Nothing is converted: stereo searches through the model itself. A
 // Kalibr camchain gives camera `kalibr_name` of its own.
+std::expected<core::Camera, core::InputError> ReadAnyCamera(const std::filesystem::path& path,
+                                                            const std::string& kalibr_name) {
+  if (!core::IsKalibrCamchain(path)) return core::ReadCamera(path);
+  auto pinhole = core::ReadKalibrCamera(path, kalibr_name);
+  if (!pinhole) return std::unexpected(pinhole.error());
+  return core::Camera(*pinhole);
+}
+
 std::expected<core::PlacedCamera, core::InputError> ReadRoverCamera(const std::filesystem::path& path, const SE3& rMc,
                                                                     const std::string& kalibr_name) {
-  std::expected<core::Camera, core::InputError> m = std::unexpected(core::InputError{});
-  if (core::IsKalibrCamchain(path)) {
-    auto pinhole = core::ReadKalibrCamera(path, kalibr_name);
-    m = pinhole ? std::expected<core::Camera, core::InputError>(core::Camera(*pinhole))
-                : std::unexpected(pinhole.error());
-  } else {
-    m = core::ReadCamera(path);
-  }
+  auto m = ReadAnyCamera(path, kalibr_name);
   if (!m) return std::unexpected(m.error());
   if (m->As<core::PinholeCamera>()) return core::PlacedCamera{*m, rMc.Inverse()};
   return core::PlacedCamera{*m};

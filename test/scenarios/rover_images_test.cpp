@@ -42,6 +42,7 @@ using core::SE3;
 using core::Vec3;
 
 constexpr int kPairs = 5;
+constexpr int kRigPairs = 3;
 
 // The world, the cameras on the rover (level at 1.5 m, tilted 15 deg down, B = 20 cm),
 // and the truth of the pixel the test designates.
@@ -100,7 +101,9 @@ void WriteCalibration(const testutil::TestDir& dir, const Rig& rig, const SE3& r
                    -rig.baseline_m);
 }
 
-Sequence WriteSequence(const testutil::TestDir& dir, const Rig& rig = {}) {
+// pairs: the first kPairs of the drive (the rig tests take three: their renders are the
+// tests' cost, most of all under the sanitizers).
+Sequence WriteSequence(const testutil::TestDir& dir, const Rig& rig = {}, int pairs = kPairs) {
   sim::RoverWorldParams p;
   p.terrain.size_m = 20.0;
   sim::RockPlacement rock;
@@ -119,7 +122,7 @@ Sequence WriteSequence(const testutil::TestDir& dir, const Rig& rig = {}) {
   Sequence s;
   SE3 previous;
   Vec3 p_s = Vec3::Zero();
-  for (int k = 0; k < kPairs; ++k) {
+  for (int k = 0; k < pairs; ++k) {
     const SE3 sMr = world->SettledPose(-5.5 + 0.4 * k, 0.05 * k, 0.01 * k);
     s.r0Mr.push_back(k == 0 ? SE3() : s.r0Mr.front() * (world->SettledPose(-5.5, 0, 0).Inverse() * sMr));
     for (int side = 0; side < 2; ++side) {
@@ -267,7 +270,7 @@ TEST(RoverImages, ADistortedPinholeRigWithAnExtrinsicsFileDesignatesAndTracksAtN
   rig.pinhole.width_px = 1280, rig.pinhole.height_px = 960, rig.pinhole.fx = rig.pinhole.fy = 1450.0;
   rig.pinhole.cx = 641.3, rig.pinhole.cy = 478.6;
   rig.pinhole.distortion = core::Distortion{-0.12, 0.05, 4e-4, -3e-4, -0.01};
-  const Sequence s = WriteSequence(dir, rig);
+  const Sequence s = WriteSequence(dir, rig, kRigPairs);
   const std::string calibration =
       "{left: left.yaml, right: right.yaml, extrinsics: extrinsics.yml, mount_tilt_deg: 15}";
   const auto run = RunFile(dir, s, "odometry: odometry.csv\n", calibration);
@@ -275,7 +278,7 @@ TEST(RoverImages, ADistortedPinholeRigWithAnExtrinsicsFileDesignatesAndTracksAtN
   ASSERT_EQ(run->tracks.size(), 1u);
   const auto& t = run->tracks[0];
   ASSERT_TRUE(t.designation_error.empty()) << t.designation_error;
-  EXPECT_EQ(t.found, kPairs - 1);
+  EXPECT_EQ(t.found, kRigPairs - 1);
   EXPECT_GT(t.designated_p_s.norm(), 5.0);
   EXPECT_LT((t.designated_p_s - s.p_r0).norm(), 0.03);  // eq. 1 at 5 m: 4.3 cm per px of disparity
   EXPECT_LT((t.steps.back().update.p_s - s.p_r0).norm(), 0.03);
@@ -312,14 +315,14 @@ TEST(RoverImages, AKalibrCamchainIsTheWholeCalibration) {
   const testutil::TestDir dir("rover_images_kalibr");
   Rig rig;
   rig.cahvor_files = false;
-  const Sequence s = WriteSequence(dir, rig);
+  const Sequence s = WriteSequence(dir, rig, kRigPairs);
   const auto run =
       RunFile(dir, s, "odometry: odometry.csv\n",
               "{left: camchain.yaml, right: camchain.yaml, extrinsics: camchain.yaml, mount_tilt_deg: 15}");
   ASSERT_TRUE(run) << run.error();
   const auto& t = run->tracks.at(0);
   ASSERT_TRUE(t.designation_error.empty()) << t.designation_error;
-  EXPECT_EQ(t.found, kPairs - 1);
+  EXPECT_EQ(t.found, kRigPairs - 1);
   EXPECT_LT((t.designated_p_s - s.p_r0).norm(), 0.05);  // stereo at ~5 m
   EXPECT_LT((t.steps.back().update.p_s - s.p_r0).norm(), 0.03);
 }

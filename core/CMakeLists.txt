@@ -9,6 +9,7 @@ homing_library(NAME core
     src/camera_text.cpp
     src/camera_storage.cpp
     src/stereo_extrinsics.cpp
+    src/yaml_nesting.cpp
     src/camera_ray.cpp
     src/image_pyramid.cpp
     src/input_error.cpp

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "camera_text.hpp"
+#include "homing/core/yaml_nesting.hpp"
 
 namespace homing::core::camera_text {
 
@@ -62,6 +63,8 @@ std::expected<void, InputError> OpenCameraStorage(const std::filesystem::path& p
     }
     const std::string ext = path.extension().string();
     const bool yaml = ext == ".yaml" || ext == ".yml";
+    // OpenCV's YAML parser recurses per nesting level as yaml-cpp's does.
+    if (auto e = yaml ? CheckYamlNesting(*text, path) : std::nullopt) return std::unexpected(*e);
     if (yaml && text->rfind("%YAML", 0) != 0) *text = "%YAML:1.0\n---\n" + *text;
     if (!fs.open(*text, cv::FileStorage::READ | cv::FileStorage::MEMORY | (yaml ? cv::FileStorage::FORMAT_YAML : 0))) {
       return std::unexpected(FileError(path, 0, "", "cannot be parsed as OpenCV YAML/XML"));

@@ -9,6 +9,7 @@
 
 #include "camera_storage.hpp"
 #include "camera_text.hpp"
+#include "homing/core/yaml_nesting.hpp"
 
 namespace homing::core {
 namespace {
@@ -37,6 +38,14 @@ Mat3 ToMat3(const cv::Mat& m) {
   return R;
 }
 
+// A Kalibr file as YAML, its nesting bounded first (yaml-cpp's parser is recursive).
+std::expected<YAML::Node, InputError> LoadKalibrYaml(const std::filesystem::path& path) {
+  auto text = camera_text::ReadCameraText(path);
+  if (!text) return std::unexpected(text.error());
+  if (auto e = CheckYamlNesting(*text, path)) return std::unexpected(*e);
+  return YAML::Load(*text);
+}
+
 InputError KalibrError(const std::filesystem::path& path, const YAML::Node& node, std::string field,
                        std::string message) {
   const int line = node && node.Mark().line >= 0 ? node.Mark().line + 1 : 0;
@@ -60,7 +69,9 @@ std::expected<std::vector<double>, InputError> KalibrNumbers(const std::filesyst
 
 // Kalibr: cam1's T_cn_cnm1 maps cam0's points into cam1's: p_1 = T p_0.
 std::expected<StereoExtrinsics, InputError> FromKalibr(const std::filesystem::path& path) {
-  const YAML::Node root = YAML::LoadFile(path.string());
+  const auto loaded = LoadKalibrYaml(path);
+  if (!loaded) return std::unexpected(loaded.error());
+  const YAML::Node& root = *loaded;
   const YAML::Node T = root["cam1"] ? root["cam1"]["T_cn_cnm1"] : YAML::Node();
   if (!T) return std::unexpected(FileError(path, 0, "cam1.T_cn_cnm1", "missing"));
   if (!T.IsSequence() || T.size() != 4)
@@ -153,8 +164,8 @@ bool IsKalibrCamchain(const std::filesystem::path& path) {
   const auto ext = path.extension().string();
   if (ext != ".yaml" && ext != ".yml") return false;
   try {
-    const YAML::Node root = YAML::LoadFile(path.string());
-    return root.IsMap() && root["cam0"] && root["cam0"].IsMap() && root["cam0"]["intrinsics"];
+    const auto root = LoadKalibrYaml(path);
+    return root && root->IsMap() && (*root)["cam0"] && (*root)["cam0"].IsMap() && (*root)["cam0"]["intrinsics"];
   } catch (const std::exception&) {
     return false;
   }
@@ -162,8 +173,9 @@ bool IsKalibrCamchain(const std::filesystem::path& path) {
 
 std::expected<PinholeCamera, InputError> ReadKalibrCamera(const std::filesystem::path& path, const std::string& name) {
   return Guarded(path, [&]() -> std::expected<PinholeCamera, InputError> {
-    const YAML::Node root = YAML::LoadFile(path.string());
-    const YAML::Node cam = root[name];
+    const auto root = LoadKalibrYaml(path);
+    if (!root) return std::unexpected(root.error());
+    const YAML::Node cam = (*root)[name];
     if (!cam || !cam.IsMap()) return std::unexpected(FileError(path, 0, name, "missing"));
     const std::string model = cam["camera_model"] ? cam["camera_model"].as<std::string>() : "pinhole";
     const std::string dist = cam["distortion_model"] ? cam["distortion_model"].as<std::string>() : "none";

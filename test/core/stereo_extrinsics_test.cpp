@@ -68,6 +68,13 @@ TEST(StereoExtrinsics, KalibrCamchainGivesTheExtrinsicsAndBothCameras) {
   EXPECT_DOUBLE_EQ(cam1->cy, 255.2);
   EXPECT_DOUBLE_EQ(cam1->distortion.p1, -0.0001);
   EXPECT_FALSE(ReadKalibrCamera(dir / "camchain.yaml", "cam2"));
+  // Brackets nested 100000 deep would overflow yaml-cpp's recursive parser: refused first.
+  std::ofstream(dir / "deep.yaml") << "cam0: {intrinsics: " << std::string(100000, '[') << "\n";
+  const auto deep = ReadKalibrCamera(dir / "deep.yaml", "cam0");
+  ASSERT_FALSE(deep);
+  EXPECT_NE(deep.error().message.find("nested deeper than 32"), std::string::npos) << deep.error().ToString();
+  EXPECT_FALSE(IsKalibrCamchain(dir / "deep.yaml"));
+  EXPECT_FALSE(ReadStereoExtrinsics(dir / "deep.yaml"));  // OpenCV's YAML parser is recursive too
 }
 
 // ROS camera_info: p_rect = R_rect p in each camera, and the right's P = [f' 0 c' Tx; ...]

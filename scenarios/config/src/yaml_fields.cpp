@@ -1,4 +1,5 @@
 #include "homing/scenarios/yaml_fields.hpp"
+#include "homing/core/yaml_nesting.hpp"
 
 #include "field_ranges.hpp"
 #include "homing/core/atomic_file.hpp"
@@ -294,38 +295,6 @@ std::expected<void, core::InputError> YamlFields::AllowOnly(std::initializer_lis
 
 namespace {
 
-// Deep nesting would overflow yaml-cpp's recursive parser before any check: flow
-// brackets and block indentation ("- - - -" included) are bounded first.
-std::optional<core::InputError> CheckNesting(const std::string& text, const std::filesystem::path& file) {
-  int depth = 0, line = 1, column = 0;
-  bool quoted = false, comment = false, line_start = true;
-  int lead = 0;
-  for (char c : text) {
-    ++column;
-    if (c == '\n') {
-      ++line, column = 0, comment = false, quoted = false, line_start = true, lead = 0;
-      continue;
-    }
-    if (line_start) {
-      if (c == ' ' || c == '-') {
-        if (++lead > 200) return core::InputError{file, line, column, "", "indented or nested over 200 columns"};
-        continue;
-      }
-      line_start = false;
-    }
-    if (comment) continue;
-    if (c == '"')
-      quoted = !quoted;
-    else if (!quoted && c == '#')
-      comment = true;
-    else if (!quoted && (c == '[' || c == '{') && ++depth > 32)
-      return core::InputError{file, line, column, "", "brackets nested deeper than 32"};
-    else if (!quoted && (c == ']' || c == '}'))
-      depth = std::max(0, depth - 1);
-  }
-  return std::nullopt;
-}
-
 core::InputError ErrorAtMark(const std::filesystem::path& file, const YAML::Mark& m, std::string message) {
   return core::InputError{file, m.line >= 0 ? m.line + 1 : 0, m.column >= 0 ? m.column + 1 : 0, "", std::move(message)};
 }
@@ -396,7 +365,7 @@ std::expected<YamlFields, core::InputError> LoadYamlText(const std::string& text
                                                          const std::filesystem::path& relative_to) {
   if (text.size() > kMaxScenarioBytes)
     return std::unexpected(core::InputError{file, 0, 0, "", "larger than a scenario can be (4 MiB)"});
-  if (auto e = CheckNesting(text, file)) return std::unexpected(*e);
+  if (auto e = core::CheckYamlNesting(text, file)) return std::unexpected(*e);
   YAML::Node root;
   try {
     root = YAML::Load(text);

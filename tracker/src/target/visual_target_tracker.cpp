@@ -36,7 +36,7 @@ VisualTargetTrackerParams ScaledToFocal(VisualTargetTrackerParams p, double foca
   // Only up: a template needs its seed 001 pixel count for NCC to discriminate, whatever
   // angle it covers (9 px of a 536 px camera matched neighbouring keys of a keyboard).
   const double s = std::max(1.0, focal_px / kSeedNavcamFocalPx);
-  if (!(s > 0.0) || std::abs(s - 1.0) < 0.02) return p;  // the seed's navcam, to rounding
+  if (s < 1.02) return p;  // the seed's navcam (to rounding) or a shorter lens
   const auto odd = [&](int px, int lo, int hi) {
     return std::clamp(2 * int(std::lround(0.5 * (px * s - 1))) + 1, lo, hi);
   };
